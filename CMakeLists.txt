@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.10)
+project(baxter_pivoting)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  # The planner and the simulator run tight numeric loops; debug builds make benches meaningless.
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+set(PIVOT_CATKIN_COMPONENTS
+  roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs cv_bridge image_transport urdf kdl_parser
+  message_generation)
+find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
+find_package(Eigen3 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(apriltag REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+# ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
+file(GLOB PIVOT_MSG_FILES RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
+file(GLOB PIVOT_SRV_FILES RELATIVE ${PROJECT_SOURCE_DIR}/srv ${PROJECT_SOURCE_DIR}/srv/*.srv)
+file(GLOB PIVOT_ACTION_FILES RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOURCE_DIR}/action/*.action)
+add_message_files(FILES ${PIVOT_MSG_FILES})
+add_service_files(FILES ${PIVOT_SRV_FILES})
+add_action_files(FILES ${PIVOT_ACTION_FILES})
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+
+# catkin_package cannot export imported targets (apriltag::, Ceres::): export plain variables.
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES baxter_pivoting_core
+  CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
+                 tf2 tf2_ros cv_bridge image_transport urdf kdl_parser message_runtime
+  DEPENDS EIGEN3)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ---- The ROS-free core: dynamics, planner, estimator, kinematics, tag geometry. -------------------
+# Every src/core/*.cpp belongs to it; the core never includes a ROS header.
+file(GLOB PIVOT_CORE_SOURCES ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+add_library(baxter_pivoting_core ${PIVOT_CORE_SOURCES})
+target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(baxter_pivoting_core PUBLIC
+  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${orocos_kdl_LIBRARIES})
+
+# ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
+# Each area file adds its node(s), rostests and benches; see cmake/areas/README.md.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+endif()
+file(GLOB PIVOT_AREA_FILES ${PROJECT_SOURCE_DIR}/cmake/areas/*.cmake)
+list(SORT PIVOT_AREA_FILES)
+foreach(area_file ${PIVOT_AREA_FILES})
+  include(${area_file})
+endforeach()
+
+# ---- Core unit tests: every test/core/test_*.cpp is one gtest executable. ------------------------
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB PIVOT_CORE_TESTS ${PROJECT_SOURCE_DIR}/test/core/test_*.cpp)
+  foreach(test_source ${PIVOT_CORE_TESTS})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(${PROJECT_NAME}_${test_name} ${test_source})
+    # Debian's catkin links gtest without its main().
+    target_link_libraries(${PROJECT_NAME}_${test_name} baxter_pivoting_core gtest_main)
+  endforeach()
+endif()
+
+# ---- Install ---------------------------------------------------------------------------------------
+install(TARGETS baxter_pivoting_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+if(EXISTS ${PROJECT_SOURCE_DIR}/urdf)
+  install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()

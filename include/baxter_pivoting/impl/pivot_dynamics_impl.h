@@ -1,0 +1,220 @@
+// Template implementations for pivot_dynamics.h (header-only so that Ceres Jets instantiate them).
+#pragma once
+
+#include <algorithm>
+
+namespace baxter_pivoting {
+namespace detail {
+
+template <typename T>
+T signOf(const T& x) {
+  return x < T(0) ? T(-1) : T(1);
+}
+
+/// One classic RK4 step of the sliding dynamics with the friction direction fixed to `sign`
+/// (friction is smooth while the direction does not change; a change is a stop event).
+template <typename T>
+PivotState<T> rk4Step(const PivotModel<T>& m, const PivotState<T>& s, double h, double d, double sign,
+                      const T& external) {
+  const T th(h);
+  const T k1t = s.omega;
+  const T k1w = m.slidingAcceleration(s.theta, s.omega, d, sign, external);
+  const T k2t = s.omega + T(0.5) * th * k1w;
+  const T k2w = m.slidingAcceleration(s.theta + T(0.5) * th * k1t, k2t, d, sign, external);
+  const T k3t = s.omega + T(0.5) * th * k2w;
+  const T k3w = m.slidingAcceleration(s.theta + T(0.5) * th * k2t, k3t, d, sign, external);
+  const T k4t = s.omega + th * k3w;
+  const T k4w = m.slidingAcceleration(s.theta + th * k3t, k4t, d, sign, external);
+  PivotState<T> out;
+  out.theta = s.theta + th / T(6) * (k1t + T(2) * k2t + T(2) * k3t + k4t);
+  out.omega = s.omega + th / T(6) * (k1w + T(2) * k2w + T(2) * k3w + k4w);
+  return out;
+}
+
+/// The RK4 step length for this model: at most max_step and a fraction of the viscous time
+/// constant J / mu, so that a large mu (e.g. the paper's wrong initial guess) stays accurate.
+template <typename T>
+double stepLength(const PivotModel<T>& m, const IntegrationOptions& o) {
+  double h = o.max_step;
+  const double mu = value(m.friction.mu);
+  if (mu > 0.0) h = std::min(h, o.relative_step * m.tool.pivotInertia() / mu);
+  return h;
+}
+
+/// Locates the stop inside a step from `s0` (sliding in direction `sign`, sign * omega(0) > 0)
+/// whose full length `h` ends with sign * omega(h) <= 0. The crossing of omega through zero is
+/// found on the RK4 step map itself (Illinois regula falsi, in double), so the event is as exact
+/// as the integrator. Returns the state at the stop with omega = 0 and sets `*t_stop` (a scalar T
+/// whose derivative part comes from one Newton step, dt* = -omega / omega_dot).
+template <typename T>
+PivotState<T> locateStop(const PivotModel<T>& m, const PivotState<T>& s0, double h, double d, double sign,
+                         const T& external, T* t_stop) {
+  auto g = [&](double x) { return sign * value(rk4Step(m, s0, x, d, sign, external).omega); };
+  double a = 0.0, b = h;
+  double ga = sign * value(s0.omega), gb = g(h);
+  double x = b;
+  int side = 0;
+  for (int it = 0; it < 60; ++it) {
+    if (gb == ga) break;
+    x = b - gb * (b - a) / (gb - ga);
+    const double gx = g(x);
+    if (std::abs(gx) < 1e-15 || (b - a) < 1e-16) break;
+    if (gx * gb > 0) {  // x replaces b; Illinois halves the retained end's weight after a repeat
+      b = x;
+      gb = gx;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = x;
+      ga = gx;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  PivotState<T> stop = rk4Step(m, s0, x, d, sign, external);
+  const T accel = m.slidingAcceleration(stop.theta, stop.omega, d, sign, external);
+  *t_stop = T(x);
+  if (std::abs(value(accel)) > 0.0) *t_stop = T(x) - stop.omega / accel;
+  stop.omega = T(0);
+  return stop;
+}
+
+template <typename T>
+PivotOutcome holdOutcome(const PivotModel<T>& m, const T& theta, double d) {
+  using std::abs;
+  return abs(m.gravityTorque(theta)) <= m.holdingTorque(d) ? PivotOutcome::kHeld : PivotOutcome::kSlipsBack;
+}
+
+/// 2 (x - ln(1 + x)) / x^2 and ln(1 + x) / x, both -> 1 as x -> 0 (series below 1e-4).
+template <typename T>
+void closedFormFactors(const T& x, T* energy_factor, T* time_factor) {
+  using std::log;
+  if (value(x) < 1e-4) {
+    *energy_factor = T(1) - T(2.0 / 3.0) * x + T(0.5) * x * x - T(0.4) * x * x * x;
+    *time_factor = T(1) - T(0.5) * x + x * x / T(3) - T(0.25) * x * x * x;
+  } else {
+    const T l = log(T(1) + x);
+    *energy_factor = T(2) * (x - l) / (x * x);
+    *time_factor = l / x;
+  }
+}
+
+}  // namespace detail
+
+template <typename T>
+PivotResult<T> closedFormPivot(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d) {
+  using std::abs;
+  PivotResult<T> r;
+  const T c = model.coulombTorque(d);
+  if (!(detail::value(c) > 0.0)) throw std::invalid_argument("closed form needs Coulomb friction: xi (d0 - d) must be > 0");
+  const T w = abs(omega0);
+  const T sign = detail::signOf(omega0);
+  const T J(model.tool.pivotInertia());
+  // x = mu w / c; theta_f - theta_0 = J w^2 / (2c) * E(x); t = J w / c * L(x).
+  const T x = model.friction.mu * w / c;
+  T energy_factor, time_factor;
+  detail::closedFormFactors(x, &energy_factor, &time_factor);
+  r.final_angle = theta0 + sign * J * w * w / (T(2) * c) * energy_factor;
+  r.stop_time = J * w / c * time_factor;
+  r.outcome = model.gravity.isZero() ? PivotOutcome::kHeld : detail::holdOutcome(model, r.final_angle, d);
+  return r;
+}
+
+template <typename T>
+bool advance(const PivotModel<T>& model, PivotState<T>& state, double dt, double d, const NonDeduced<T>& external,
+             const IntegrationOptions& options) {
+  using std::abs;
+  const bool contact = model.squeeze(d) > 0.0;
+  const double h_max = detail::stepLength(model, options);
+  double remaining = dt;
+  // Each pass either sticks for the rest of dt, takes one RK4 step, or stops inside one (the
+  // stop is an event; the step's remainder continues from rest). The cap only guards a bug.
+  for (int pass = 0; remaining > 1e-15 && pass < 1000000; ++pass) {
+    double sign;
+    if (abs(detail::value(state.omega)) <= options.karnopp_epsilon) {
+      const T torque = model.gravityTorque(state.theta) + external;
+      if (contact && abs(torque) <= model.holdingTorque(d)) {
+        state.omega = T(0);
+        return true;  // static friction holds: nothing moves for the rest of dt
+      }
+      if (detail::value(torque) == 0.0) {
+        state.omega = T(0);
+        return true;  // free and untouched: stays at rest
+      }
+      sign = detail::value(torque) < 0 ? -1.0 : 1.0;
+      // Kinetic friction larger than the torque that broke static friction (gamma < xi): the tool
+      // cannot start sliding in that direction either; it stays.
+      if (contact && sign * detail::value(torque) <= detail::value(model.coulombTorque(d))) {
+        state.omega = T(0);
+        return true;
+      }
+      state.omega = T(0);
+    } else {
+      sign = detail::value(state.omega) < 0 ? -1.0 : 1.0;
+    }
+    const double h = std::min(remaining, h_max);
+    PivotState<T> next = detail::rk4Step(model, state, h, d, sign, external);
+    if (contact && sign * detail::value(next.omega) <= 0.0 && sign * detail::value(state.omega) > 0.0) {
+      T t_stop;
+      state = detail::locateStop(model, state, h, d, sign, external, &t_stop);
+      remaining -= std::max(detail::value(t_stop), 1e-12);
+      continue;
+    }
+    state = next;
+    remaining -= h;
+  }
+  return abs(detail::value(state.omega)) <= options.karnopp_epsilon;
+}
+
+template <typename T>
+PivotResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d,
+                        const IntegrationOptions& options) {
+  using std::abs;
+  validatePivotInputs(detail::value(theta0), detail::value(omega0), d);
+  model.validate();
+  PivotResult<T> result;
+  if (model.squeeze(d) <= 0.0) {
+    result.outcome = PivotOutcome::kNotHeld;
+    result.final_angle = T(std::numeric_limits<double>::quiet_NaN());
+    return result;
+  }
+  if (abs(detail::value(omega0)) <= options.karnopp_epsilon) {
+    result.final_angle = theta0;
+    result.outcome = detail::holdOutcome(model, theta0, d);
+    return result;
+  }
+  if (options.use_closed_form && model.gravity.isZero() && !options.record_trajectory &&
+      detail::value(model.coulombTorque(d)) > 0.0) {
+    return closedFormPivot(model, theta0, omega0, d);
+  }
+  const double sign = detail::value(omega0) < 0 ? -1.0 : 1.0;
+  const double h = detail::stepLength(model, options);
+  const T zero(0);
+  PivotState<T> s{theta0, omega0};
+  double t = 0.0;
+  if (options.record_trajectory) result.trajectory.push_back({0.0, detail::value(s.theta), detail::value(s.omega)});
+  while (true) {
+    PivotState<T> next = detail::rk4Step(model, s, h, d, sign, zero);
+    if (sign * detail::value(next.omega) <= 0.0) {
+      T dt_stop;
+      s = detail::locateStop(model, s, h, d, sign, zero, &dt_stop);
+      result.final_angle = s.theta;
+      result.stop_time = T(t) + dt_stop;
+      result.outcome = detail::holdOutcome(model, s.theta, d);
+      if (options.record_trajectory)
+        result.trajectory.push_back({detail::value(result.stop_time), detail::value(s.theta), 0.0});
+      return result;
+    }
+    s = next;
+    t += h;
+    if (options.record_trajectory) result.trajectory.push_back({t, detail::value(s.theta), detail::value(s.omega)});
+    if (t >= options.max_time) {
+      result.final_angle = s.theta;
+      result.stop_time = T(t);
+      result.outcome = PivotOutcome::kTimeout;
+      return result;
+    }
+  }
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,10 @@
+# The current estimate of the pivot's friction (paper Eq. 4): published latched on /pivot/friction.
+Header header
+float64 mu                   # viscous coefficient, N m s/rad
+float64 xi                   # Coulomb coefficient times stiffness, N/rad (torque per metre of squeeze)
+float64[4] covariance        # covariance of (mu, xi), row-major 2x2
+float64 rms                  # residual RMS of the fit, rad
+uint32 observations_used
+uint32 observations_rejected
+bool converged
+string message               # e.g. which direction is unconstrained by the data

@@ -1,0 +1,9 @@
+# One observed pivot: the commanded action and where the tool came to rest.
+Header header
+float64 start_angle          # rad, measured before the attempt
+float64 initial_velocity     # rad/s, commanded theta_dot_0
+float64 finger_distance      # m, commanded d
+float64 gravity              # m/s^2, in-plane gravity g_p (0 = horizontal plane)
+float64 gravity_direction    # rad, direction of in-plane gravity in the pivot frame (0 = Eq. 5)
+float64 observed_angle       # rad, measured after the tool stopped
+float64 weight               # 0 means 1
