@@ -120,8 +120,8 @@ struct TrajectorySample {
 
 /// Numeric integration settings shared by `simulate` and `advance`.
 struct IntegrationOptions {
-  double max_step = 1e-3;         ///< s, largest RK4 step
-  double relative_step = 0.02;    ///< the step is also at most this fraction of J / mu
+  double max_step = 5e-3;         ///< s, largest RK4 step
+  double relative_step = 0.1;     ///< the step is also at most this fraction of J / mu
   double karnopp_epsilon = 1e-6;  ///< rad/s: |omega| <= eps counts as at rest (Karnopp band)
   double max_time = 10.0;         ///< s, give up (kTimeout) after this long
   bool use_closed_form = true;    ///< horizontal plane: use the exact closed form

@@ -43,33 +43,27 @@ double stepLength(const PivotModel<T>& m, const IntegrationOptions& o) {
 
 /// Locates the stop inside a step from `s0` (sliding in direction `sign`, sign * omega(0) > 0)
 /// whose full length `h` ends with sign * omega(h) <= 0. The crossing of omega through zero is
-/// found on the RK4 step map itself (Illinois regula falsi, in double), so the event is as exact
-/// as the integrator. Returns the state at the stop with omega = 0 and sets `*t_stop` (a scalar T
-/// whose derivative part comes from one Newton step, dt* = -omega / omega_dot).
+/// found on the RK4 step map itself, so the event is as exact as the integrator: Newton's method
+/// on x -> omega(rk4(s0, x)) with the model's acceleration as the derivative, kept inside the
+/// bracket [a, b] (bisection when a Newton step leaves it); done in double. Returns the state at
+/// the stop with omega = 0 and sets `*t_stop`, a scalar T whose derivative part comes from one
+/// more Newton step in T (dt* = -omega / omega_dot).
 template <typename T>
 PivotState<T> locateStop(const PivotModel<T>& m, const PivotState<T>& s0, double h, double d, double sign,
                          const T& external, T* t_stop) {
-  auto g = [&](double x) { return sign * value(rk4Step(m, s0, x, d, sign, external).omega); };
+  const double w0 = value(s0.omega), w1 = value(rk4Step(m, s0, h, d, sign, external).omega);
   double a = 0.0, b = h;
-  double ga = sign * value(s0.omega), gb = g(h);
-  double x = b;
-  int side = 0;
-  for (int it = 0; it < 60; ++it) {
-    if (gb == ga) break;
-    x = b - gb * (b - a) / (gb - ga);
-    const double gx = g(x);
-    if (std::abs(gx) < 1e-15 || (b - a) < 1e-16) break;
-    if (gx * gb > 0) {  // x replaces b; Illinois halves the retained end's weight after a repeat
-      b = x;
-      gb = gx;
-      if (side == -1) ga *= 0.5;
-      side = -1;
-    } else {
-      a = x;
-      ga = gx;
-      if (side == 1) gb *= 0.5;
-      side = 1;
-    }
+  double x = (w0 == w1) ? h : h * w0 / (w0 - w1);  // linear first guess
+  for (int it = 0; it < 30; ++it) {
+    const PivotState<T> sx = rk4Step(m, s0, x, d, sign, external);
+    const double w = value(sx.omega);
+    if (std::abs(w) < 1e-13) break;
+    if (sign * w > 0) a = x; else b = x;
+    const double accel = value(m.slidingAcceleration(sx.theta, sx.omega, d, sign, external));
+    double next = accel != 0.0 ? x - w / accel : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - x) < 1e-15) break;
+    x = next;
   }
   PivotState<T> stop = rk4Step(m, s0, x, d, sign, external);
   const T accel = m.slidingAcceleration(stop.theta, stop.omega, d, sign, external);
