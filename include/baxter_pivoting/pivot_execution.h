@@ -86,6 +86,18 @@ double releaseCommandTime(const GripperTiming& gripper, double current_distance,
 double regripCommandTime(const GripperTiming& gripper, double release_distance, double grip_distance,
                          double arm_stop_duration, double predicted_stop_time);
 
+/// In-plane gravity for the planner and the estimator (paper Eq. 5, generalised direction).
+struct PlaneGravity {
+  double g_p = 0.0;        ///< m/s^2, signed magnitude (0 = horizontal plane)
+  double direction = 0.0;  ///< rad, in the pivot frame
+};
+/// From the gravity vector in the pivot frame (m/s^2; its z component, along the pivot axis, exerts
+/// no torque). Below `horizontal_threshold` (m/s^2) the plane counts as horizontal, so a gripper
+/// levelled to within calibration error uses the exact horizontal-plane model.
+/// Thin wrapper of InPlaneGravity::fromPivotFrame for code that cannot include pivot_dynamics.h
+/// next to the generated Pivot action messages (both declare baxter_pivoting::PivotResult).
+PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold);
+
 /// A goal as the action receives it, checked before it is accepted.
 struct PivotGoalRequest {
   double target_angle = 0.0;  ///< rad
@@ -123,6 +135,7 @@ bool withinTolerance(double angle, double target, double tolerance);
 struct AttemptEntry {
   unsigned attempt = 0;
   double target_angle = 0.0;
+  double tolerance = 0.0;
   double start_angle = 0.0;
   double initial_velocity = 0.0;  ///< rad/s commanded
   double finger_distance = 0.0;   ///< m commanded

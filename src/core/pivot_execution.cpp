@@ -118,6 +118,15 @@ double regripCommandTime(const GripperTiming& gripper, double release_distance, 
   return arm_stop_duration + predicted_stop_time - gripper.travelTime(release_distance, grip_distance);
 }
 
+PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold) {
+  requireFiniteValue(g_x, "gravity x in the pivot frame");
+  requireFiniteValue(g_y, "gravity y in the pivot frame");
+  requireNonNegative(horizontal_threshold, "horizontal threshold");
+  if (std::hypot(g_x, g_y) <= horizontal_threshold) return {};
+  const InPlaneGravity g = InPlaneGravity::fromPivotFrame(g_x, g_y);
+  return {g.g_p, g.direction};
+}
+
 // ---- Goals ----------------------------------------------------------------------------------------
 ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& limits, double default_tolerance,
                          unsigned default_max_attempts) {
@@ -157,7 +166,7 @@ bool withinTolerance(double angle, double target, double tolerance) {
 
 // ---- Attempt log ----------------------------------------------------------------------------------
 std::string AttemptLog::csvHeader() {
-  return "goal,attempt,target_angle,start_angle,initial_velocity,finger_distance,gravity,predicted_angle,"
+  return "goal,attempt,target_angle,tolerance,start_angle,initial_velocity,finger_distance,gravity,predicted_angle,"
          "observed_angle,mu,xi,reached";
 }
 
@@ -165,7 +174,7 @@ std::string AttemptLog::csvLines() const {
   std::ostringstream os;
   os << std::setprecision(10);
   for (const auto& e : entries_) {
-    os << label_ << ',' << e.attempt << ',' << e.target_angle << ',' << e.start_angle << ',' << e.initial_velocity
+    os << label_ << ',' << e.attempt << ',' << e.target_angle << ',' << e.tolerance << ',' << e.start_angle << ',' << e.initial_velocity
        << ',' << e.finger_distance << ',' << e.gravity << ',' << e.predicted_angle << ',' << e.observed_angle << ','
        << e.mu << ',' << e.xi << ',' << (e.reached ? 1 : 0) << '\n';
   }

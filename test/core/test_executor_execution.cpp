@@ -164,6 +164,7 @@ TEST(AttemptLog, CsvHasAHeaderOnceAndOneLinePerAttempt) {
   AttemptEntry e;
   e.attempt = 1;
   e.target_angle = 0.79;
+  e.tolerance = 0.05;
   e.observed_angle = 0.5;
   e.mu = 0.01;
   e.xi = 5.0;
@@ -183,10 +184,28 @@ TEST(AttemptLog, CsvHasAHeaderOnceAndOneLinePerAttempt) {
   while (std::getline(in, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], AttemptLog::csvHeader());
-  EXPECT_EQ(lines[1].rfind("goal1,1,0.79,", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("goal1,1,0.79,0.05,", 0), 0u);
   EXPECT_EQ(lines[2].substr(lines[2].size() - 2), ",1");
   EXPECT_EQ(lines[3].rfind("goal2,2,", 0), 0u);
   std::remove(path.c_str());
   EXPECT_FALSE(a.appendCsv("/nonexistent_dir/x.csv", &error));
   EXPECT_NE(error.find("/nonexistent_dir"), std::string::npos);
+}
+
+TEST(PlaneGravity, MatchesTheDynamicsCoreAndLevelsSmallTilts) {
+  const auto g = planeGravityFromPivotFrame(1.7, 0.0, 0.05);
+  const auto ref = InPlaneGravity::fromPivotFrame(1.7, 0.0);
+  EXPECT_DOUBLE_EQ(g.g_p, ref.g_p);
+  EXPECT_DOUBLE_EQ(g.direction, ref.direction);
+  EXPECT_NEAR(g.g_p, -1.7, 1e-12);
+  const auto tilted = planeGravityFromPivotFrame(0.0, -2.0, 0.05);
+  EXPECT_NEAR(tilted.direction, -M_PI / 2, 1e-12);
+  // The torque the core computes from it: m r g_p sin(theta - direction) = m r (g_y cos - g_x sin).
+  PivotModel<double> m;
+  m.gravity = {tilted.g_p, tilted.direction};
+  const double theta = 0.3;
+  EXPECT_NEAR(m.gravityTorque(theta), m.tool.mass * m.tool.radius * (-2.0 * std::cos(theta)), 1e-12);
+  const auto level = planeGravityFromPivotFrame(0.03, 0.02, 0.05);
+  EXPECT_DOUBLE_EQ(level.g_p, 0.0);
+  EXPECT_THROW(planeGravityFromPivotFrame(NAN, 0.0, 0.05), std::invalid_argument);
 }
