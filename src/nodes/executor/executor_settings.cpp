@@ -24,8 +24,9 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
     throw ParameterError("parameter " + nh.resolveName("side") + " must be left or right (got " + s.side + ")");
   s.tool_radius = requireParamInRange(nh, "tool/radius", 1e-4, 1.0);
 
-  s.base_frame = optionalParam<std::string>(pnh, "frames/base", "base");
-  s.pivot_frame = optionalParam<std::string>(pnh, "frames/pivot", "pivot");
+  // The robot side shared with the simulator (config/robot.yaml, loaded into /pivot).
+  s.base_frame = requireParam<std::string>(nh, "base_frame");
+  s.pivot_frame = requireParam<std::string>(nh, "pivot_frame");
   s.tip_link = s.side + "_gripper";
 
   s.default_tolerance = requireParamInRange(pnh, "default_tolerance", 1e-4, 1.0);
@@ -63,8 +64,9 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
   s.stop_hold_time = requireParamInRange(pnh, "stage2/stop_hold_time", 0.0, 2.0);
   s.release_sync_offset = requireParamInRange(pnh, "stage2/release_sync_offset", -1.0, 1.0);
 
-  s.gripper_mapping.closed_distance = requireParamInRange(pnh, "gripper/closed_distance", 0.0, 0.2);
-  s.gripper_mapping.open_distance = requireParamInRange(pnh, "gripper/open_distance", 0.0, 0.2);
+  s.gripper_mapping.closed_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
+  s.gripper_mapping.open_distance =
+      s.gripper_mapping.closed_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002);
   s.gripper_timing.latency = requireParamInRange(pnh, "gripper/latency", 0.0, 2.0);
   s.gripper_timing.speed = requireParamInRange(pnh, "gripper/speed", 1e-4, 10.0);
   s.grip_percent = requireParamInRange(pnh, "gripper/grip_percent", 0.0, 100.0);

@@ -1,0 +1,52 @@
+# The executor (private parameters of node /pivot/executor; launch/executor.launch).
+# Shared settings come from /pivot: side, tool/* (config/tool.yaml), gripper mapping and frames
+# (config/robot.yaml).
+default_tolerance: 0.1        # rad, when a goal's tolerance is 0 (the paper's delta)
+default_max_attempts: 8       # when a goal's max_attempts is 0 (the paper's Fig. 9 needed 8)
+limits:                       # goals outside these are rejected with the reason
+  min_target: 0.0             # rad; the planner's state grid covers 0 .. 1.75
+  max_target: 1.75
+  max_tolerance: 0.5          # rad
+  max_attempts: 50
+# Start pose, chain order s0 s1 e0 e1 w0 w1 w2 (rad): the pivot axis (finger-closing axis) vertical,
+# so the tool turns in the horizontal plane; the gripper points forward 0.76 m ahead of and
+# 0.46 m beside the base, where the shoulder roll s0 alone moves the pivot point along r_perp at
+# theta = 0 (up to ~15 rad/s of theta_dot_0 within the joint velocity limits).
+start_pose:
+  left: [0.6179, 0.1659, -0.6722, 1.9329, -2.0012, 1.0513, -0.8695]
+  right: [-0.5576, 0.1086, 0.6901, 1.9255, -1.0707, -1.0626, 0.8937]
+start_pose_tolerance: 0.01    # rad per joint: arrived
+position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
+command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >= 100, up to 800)
+kinematics:
+  damping: 0.005              # damped least squares lambda
+  horizon: 0.1                # s: scale down before a joint would cross its position limit
+  min_twist_scale: 0.95       # below this fraction of the twist the joint limits bind: abort
+stage1:
+  rotation_fraction: 0.25     # of theta_dot_0 from turning the gripper about the pivot axis
+  max_linear_acceleration: 10.0   # m/s^2 of the pivot point (the tool stays gripped: m r a << grip torque)
+  max_angular_acceleration: 60.0  # rad/s^2 of the gripper
+  cruise_time: 0.05           # s at full speed before the stop (at least the fingers' lead time)
+  max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
+  max_distance: 0.4           # m of room for the pivot point in front of the start pose
+stage2:
+  arm_stop_duration: 0.02     # s from the zero-velocity command to the arm at rest
+  stop_hold_time: 0.1         # s of zero velocities before position hold
+  release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
+gripper:
+  latency: 0.02               # s from a command to the fingers moving
+  speed: 0.1                  # m/s of finger separation
+  grip_percent: 0.0           # position that grips the tool firmly (fingers stop on it)
+gravity: 9.81                 # m/s^2 along -z of the base frame
+horizontal_threshold: 0.05    # m/s^2: less in-plane gravity than this counts as the horizontal plane
+plan_method: ""               # empty: the planner's default
+timeouts:                     # s; every wait is bounded
+  joint_states: 0.5           # without a complete joint state, abort
+  robot_state: 3.0            # for the first /robot/state, joint state and gripper state of a goal
+  measure: 5.0                # the tag node's own wait for a still tool (MeasureAngle.timeout)
+  plan: 30.0                  # the planner's answer (a new friction estimate rebuilds its tables)
+  estimate: 20.0
+  reset: 15.0                 # back to the start pose
+  gripper: 3.0                # calibration
+  settle: 0.2                 # after the predicted stop, before measuring
+csv_path: ""                  # append every attempt here (empty: none)
