@@ -110,6 +110,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
   label << "g" << std::fixed << std::setprecision(3) << ros::WallTime::now().toSec();
   AttemptLog log(label.str());
   feedback_ = PivotFeedback();
+  feedback_.stage_name = "start-up checks";
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     feedback_.mu = mu_;
