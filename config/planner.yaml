@@ -1,0 +1,34 @@
+# The pivot planner (private parameters of node /pivot/planner; launch/planner.launch).
+# Defaults are the paper's first set-up (Sec. V-B): 36 states x 380 actions, delta 0.1 rad.
+method: dp                  # default solver: dp (exact dynamic programming) | q_learning (the paper's)
+states:                     # tool-angle grid, rad: min, min + step, ..., max
+  min: 0.0
+  max: 1.75
+  step: 0.05
+velocities:                 # initial angular velocity grid, rad/s (paper: 0..15 step 0.2 = 76 values)
+  min: 0.0
+  max: 15.0
+  step: 0.2
+finger_distances: [0.0171, 0.0175, 0.0179, 0.0183, 0.0187]   # m, each < tool/d0
+tolerance: 0.1              # delta of Eq. 9, rad: the goal is |theta - target| <= delta
+integration:                # the dynamics core's RK4, used only with in-plane gravity (horizontal: closed form)
+  max_step: 0.02            # s
+  relative_step: 0.5        # fraction of J / mu
+  max_time: 3.0             # s; a tool still moving then is a failure
+q_learning:                 # PyBrain's Q(alpha, gamma) and EpsilonGreedyExplorer(epsilon, decay)
+  alpha: 0.5
+  gamma: 0.99
+  epsilon: 0.3
+  epsilon_decay: 0.9999     # epsilon is multiplied by this after every action
+  iterations_per_episode: 50
+  max_episodes: 1000        # episodes trained per (target, tolerance, start state)
+  initial_value: 1.0        # Q table before learning (PyBrain's examples: initialize(1.), optimistic)
+  seed: 1
+noise:                      # actuation noise (Sec. III-D) for the robust choice and success_probability
+  velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
+  finger_sigma: 0.0005      # m, finger distance error ~ N(0, finger_sigma) (the paper's gripper accuracy)
+  samples: 5                # Gauss-Hermite nodes per dimension (samples^2 model evaluations per action)
+gravity:                    # in-plane gravity used when a request's gravity is NaN
+  g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
+  direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)
+max_cached_models: 8        # transition tables kept at once (one per gravity in use)

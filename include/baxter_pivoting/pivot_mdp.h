@@ -1,0 +1,160 @@
+// The discretised pivoting problem of the paper (Sec. IV-B): states are a grid of tool angles,
+// actions a grid of (initial angular velocity, finger distance) pairs (Eq. 8), the transition of
+// an action is the dynamics core's final angle, and the reward is Eq. 9 (1 inside the goal
+// tolerance, 0 elsewhere; the goal is terminal).
+//
+// The transition table is the expensive part (one `simulate()` per state and action) and does not
+// depend on the target, so it is built once per model and shared by every goal.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/pivot_dynamics.h"
+
+namespace baxter_pivoting {
+
+/// Values min, min + step, ..., max (the count is rounded, so max need not be an exact multiple
+/// within 1e-9 of a step).
+struct GridSpec {
+  double min = 0.0;
+  double max = 0.0;
+  double step = 1.0;
+};
+
+/// A uniform grid of values. Validated on construction (throws std::invalid_argument naming
+/// `name`, e.g. "states/step").
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  UniformGrid(const GridSpec& spec, const std::string& name);
+
+  std::size_t size() const { return count_; }
+  double value(std::size_t i) const { return spec_.min + spec_.step * static_cast<double>(i); }
+  double min() const { return spec_.min; }
+  double max() const { return value(count_ - 1); }
+  double step() const { return spec_.step; }
+  /// The index of the grid value nearest to x, or -1 when x lies more than half a step outside
+  /// the grid (or is not finite).
+  int nearest(double x) const;
+
+ private:
+  GridSpec spec_;
+  std::size_t count_ = 0;
+};
+
+/// One control action, a = (theta_dot_0, d) (Eq. 8).
+struct PivotAction {
+  double velocity;         ///< rad/s, initial angular velocity of the tool
+  double finger_distance;  ///< m
+};
+
+/// Settings of the discretised problem (config/planner.yaml).
+struct MdpConfig {
+  GridSpec states{0.0, 1.75, 0.05};       ///< tool angles, rad (paper: 36 states)
+  GridSpec velocities{0.0, 15.0, 0.2};    ///< rad/s (paper: 76 values)
+  std::vector<double> finger_distances{0.0171, 0.0175, 0.0179, 0.0183, 0.0187};  ///< m
+  double tolerance = 0.1;                 ///< delta of Eq. 9, rad
+  /// Integration for tables with gravity (the horizontal plane uses the closed form). Coarser than
+  /// the core's default: test_planner_mdp measures the difference.
+  IntegrationOptions integration = coarseIntegration();
+
+  static IntegrationOptions coarseIntegration() {
+    IntegrationOptions o;
+    o.max_step = 0.02;
+    o.relative_step = 0.5;
+    o.max_time = 3.0;
+    return o;
+  }
+  /// Throws std::invalid_argument naming the bad setting by its parameter name.
+  void validate(const ToolParameters& tool) const;
+};
+
+/// The action grid: index a = velocity_index * finger_distances.size() + distance_index, so a low
+/// index means a slow action with a firm grip (the tie-break of the greedy policies).
+class ActionGrid {
+ public:
+  ActionGrid() = default;
+  ActionGrid(const UniformGrid& velocities, const std::vector<double>& finger_distances);
+
+  std::size_t size() const { return velocities_.size() * distances_.size(); }
+  PivotAction operator[](std::size_t a) const {
+    return {velocities_.value(a / distances_.size()), distances_[a % distances_.size()]};
+  }
+  const UniformGrid& velocities() const { return velocities_; }
+  const std::vector<double>& fingerDistances() const { return distances_; }
+
+ private:
+  UniformGrid velocities_;
+  std::vector<double> distances_;
+};
+
+/// What one action does from one angle.
+struct Transition {
+  double final_angle = 0.0;  ///< rad, exact model prediction (NaN when the tool never stops)
+  float stop_time = 0.0f;    ///< s after release
+  int next_state = -1;       ///< grid index of the final angle; -1 = failure (left the range)
+  PivotOutcome outcome = PivotOutcome::kHeld;
+
+  bool failed() const { return next_state < 0; }
+  /// Held by static friction at the stop (false: the executor must close the fingers in time).
+  bool heldAtStop() const { return outcome == PivotOutcome::kHeld; }
+};
+
+/// The goal region of Eq. 9: |theta - target| <= tolerance.
+struct PivotGoal {
+  double target = 0.0;
+  double tolerance = 0.1;
+  bool contains(double angle) const { return std::abs(angle - target) <= tolerance; }
+  /// Reward of Eq. 9 for a transition: 1 when it lands (exactly, not snapped) inside the goal.
+  double reward(const Transition& t) const { return !t.failed() && contains(t.final_angle) ? 1.0 : 0.0; }
+};
+
+/// The discretised problem for one model: grids, the model and the integration settings.
+class PivotMdp {
+ public:
+  PivotMdp(const MdpConfig& config, const PivotModel<double>& model);
+
+  const UniformGrid& states() const { return states_; }
+  const ActionGrid& actions() const { return actions_; }
+  const PivotModel<double>& model() const { return model_; }
+  const MdpConfig& config() const { return config_; }
+
+  /// The exact prediction of one action from any angle (the dynamics core's simulate()), with the
+  /// final angle snapped to the state grid; outside the range, never stopping, or fingers not
+  /// touching the tool is a failure.
+  Transition evaluate(double theta, const PivotAction& action) const;
+
+ private:
+  MdpConfig config_;
+  PivotModel<double> model_;
+  UniformGrid states_;
+  ActionGrid actions_;
+};
+
+/// Every (state, action) transition of an MDP, row-major by state.
+class TransitionTable {
+ public:
+  /// One row per grid state. Uses the monotonicity of the final angle in the initial velocity
+  /// (phase-plane trajectories of one finger distance never cross): once a velocity carries the
+  /// tool past the end of the range, every faster one does too, and is marked failed unsimulated.
+  explicit TransitionTable(const PivotMdp& mdp);
+
+  /// One row of transitions from an arbitrary (off-grid) angle, with the same pruning.
+  static std::vector<Transition> row(const PivotMdp& mdp, double theta);
+
+  std::size_t states() const { return states_; }
+  std::size_t actions() const { return actions_; }
+  const Transition& at(std::size_t s, std::size_t a) const { return table_[s * actions_ + a]; }
+  /// simulate() calls made to build the table (the rest were pruned).
+  std::size_t simulations() const { return simulations_; }
+
+ private:
+  static std::size_t fillRow(const PivotMdp& mdp, double theta, Transition* out);
+  std::size_t states_ = 0, actions_ = 0, simulations_ = 0;
+  std::vector<Transition> table_;
+};
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,131 @@
+// The discretised pivoting problem: grids, one transition per (state, action), Eq. 9.
+#include "baxter_pivoting/pivot_mdp.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace baxter_pivoting {
+
+namespace {
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
+
+std::string str(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+UniformGrid::UniformGrid(const GridSpec& spec, const std::string& name) : spec_(spec) {
+  if (!std::isfinite(spec.min) || !std::isfinite(spec.max) || !std::isfinite(spec.step))
+    fail(name + ": min, max and step must be finite");
+  if (!(spec.step > 0.0)) fail(name + "/step must be > 0 (got " + str(spec.step) + ")");
+  if (spec.max < spec.min) fail(name + "/max (" + str(spec.max) + ") must be >= min (" + str(spec.min) + ")");
+  const double intervals = (spec.max - spec.min) / spec.step;
+  if (intervals > 1e7) fail(name + ": more than 1e7 values");
+  // Rounded, not floored: 1.75 / 0.05 is 34.999999... in binary.
+  count_ = static_cast<std::size_t>(std::llround(std::floor(intervals + 1e-9))) + 1;
+}
+
+int UniformGrid::nearest(double x) const {
+  if (!std::isfinite(x) || count_ == 0) return -1;
+  const double i = std::round((x - spec_.min) / spec_.step);
+  if (i < 0.0) return (x >= spec_.min - 0.5 * spec_.step) ? 0 : -1;
+  if (i > static_cast<double>(count_ - 1)) return (x <= max() + 0.5 * spec_.step) ? static_cast<int>(count_ - 1) : -1;
+  return static_cast<int>(i);
+}
+
+void MdpConfig::validate(const ToolParameters& tool) const {
+  UniformGrid s(states, "states");
+  UniformGrid v(velocities, "velocities");
+  if (s.size() < 1) fail("states: empty grid");
+  if (finger_distances.empty()) fail("finger_distances must not be empty");
+  for (double d : finger_distances) {
+    if (!std::isfinite(d) || d <= 0.0) fail("finger_distances: every distance must be > 0 (got " + str(d) + ")");
+    if (d >= tool.d0)
+      fail("finger_distances: " + str(d) + " m does not touch the tool (d0 = " + str(tool.d0) + " m)");
+  }
+  if (!std::isfinite(tolerance) || tolerance <= 0.0) fail("tolerance must be > 0 (got " + str(tolerance) + ")");
+  if (!(integration.max_step > 0.0) || !std::isfinite(integration.max_step))
+    fail("integration/max_step must be > 0 (got " + str(integration.max_step) + ")");
+  if (!(integration.relative_step > 0.0) || !std::isfinite(integration.relative_step))
+    fail("integration/relative_step must be > 0 (got " + str(integration.relative_step) + ")");
+  if (!(integration.max_time > 0.0) || !std::isfinite(integration.max_time))
+    fail("integration/max_time must be > 0 (got " + str(integration.max_time) + ")");
+}
+
+ActionGrid::ActionGrid(const UniformGrid& velocities, const std::vector<double>& finger_distances)
+    : velocities_(velocities), distances_(finger_distances) {}
+
+PivotMdp::PivotMdp(const MdpConfig& config, const PivotModel<double>& model)
+    : config_(config),
+      model_(model),
+      states_(config.states, "states"),
+      actions_(UniformGrid(config.velocities, "velocities"), config.finger_distances) {
+  config_.validate(model.tool);
+  model_.validate();
+  config_.integration.record_trajectory = false;
+}
+
+Transition PivotMdp::evaluate(double theta, const PivotAction& action) const {
+  Transition t;
+  const PivotResult<double> r = simulate(model_, theta, action.velocity, action.finger_distance, config_.integration);
+  t.outcome = r.outcome;
+  t.final_angle = r.final_angle;
+  t.stop_time = static_cast<float>(r.stop_time);
+  const bool stopped = r.outcome == PivotOutcome::kHeld || r.outcome == PivotOutcome::kSlipsBack;
+  t.next_state = stopped ? states_.nearest(r.final_angle) : -1;
+  return t;
+}
+
+std::size_t TransitionTable::fillRow(const PivotMdp& mdp, double theta, Transition* out) {
+  const ActionGrid& actions = mdp.actions();
+  const UniformGrid& v = actions.velocities();
+  const std::size_t nd = actions.fingerDistances().size();
+  const double lo = mdp.states().min() - 0.5 * mdp.states().step();
+  const double hi = mdp.states().max() + 0.5 * mdp.states().step();
+  std::size_t simulations = 0;
+  // Walk each finger distance's velocities away from zero in both directions; a tool carried
+  // beyond the range end in its direction of motion means every faster action fails too.
+  for (std::size_t id = 0; id < nd; ++id) {
+    std::size_t first_nonneg = 0;
+    while (first_nonneg < v.size() && v.value(first_nonneg) < 0.0) ++first_nonneg;
+    auto walk = [&](long begin, long end, long inc, double sign) {
+      bool beyond = false;
+      for (long iv = begin; iv != end; iv += inc) {
+        Transition& t = out[static_cast<std::size_t>(iv) * nd + id];
+        if (beyond) {
+          t = Transition{};
+          t.final_angle = sign > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+          t.outcome = PivotOutcome::kTimeout;
+          t.next_state = -1;
+          continue;
+        }
+        t = mdp.evaluate(theta, actions[static_cast<std::size_t>(iv) * nd + id]);
+        ++simulations;
+        // NaN (never stopped) compares false: only a finite or recorded position past the end counts.
+        const double reached = t.final_angle;
+        if (sign > 0 ? reached > hi : reached < lo) beyond = true;
+      }
+    };
+    walk(static_cast<long>(first_nonneg), static_cast<long>(v.size()), 1, 1.0);
+    walk(static_cast<long>(first_nonneg) - 1, -1, -1, -1.0);
+  }
+  return simulations;
+}
+
+TransitionTable::TransitionTable(const PivotMdp& mdp)
+    : states_(mdp.states().size()), actions_(mdp.actions().size()), table_(states_ * actions_) {
+  for (std::size_t s = 0; s < states_; ++s)
+    simulations_ += fillRow(mdp, mdp.states().value(s), &table_[s * actions_]);
+}
+
+std::vector<Transition> TransitionTable::row(const PivotMdp& mdp, double theta) {
+  std::vector<Transition> out(mdp.actions().size());
+  fillRow(mdp, theta, out.data());
+  return out;
+}
+
+}  // namespace baxter_pivoting
