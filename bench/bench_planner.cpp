@@ -1,0 +1,139 @@
+// The planner's time to a usable policy on the paper grid (table build, DP solve, Q-learning
+// until its greedy policy matches DP) with and without gravity, and its scaling with the grid.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "baxter_pivoting/pivot_planner.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+/// Best wall time of `repeats` runs, ms (the least disturbed by the other processes).
+double bestMs(int repeats, const std::function<void()>& fn) {
+  double best = 1e300;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = Clock::now();
+    fn();
+    best = std::min(best, msSince(t0));
+  }
+  return best;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+PivotModel<double> paperModel(double g_p) {
+  PivotModel<double> m;
+  m.friction = FrictionParameters<double>::make(0.00568, 11.976);
+  m.gravity = {g_p, 0.0};
+  return m;
+}
+
+struct QResult {
+  double episodes = 0, ms = 0, ms_per_episode = 0;
+  int reached = 0, runs = 0;
+};
+
+/// Q-learning from theta0 = 0 until the greedy policy's steps equal DP's, over several seeds.
+QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, int dp_steps, int seeds, int max_episodes) {
+  std::vector<double> episodes, ms;
+  QResult out;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    QLearningConfig c;
+    c.seed = static_cast<std::uint64_t>(seed);
+    QLearner learner(table, goal, 0, c);
+    const auto t0 = Clock::now();
+    int e = 0;
+    while (e < max_episodes) {
+      learner.runEpisode();
+      ++e;
+      if (learner.greedySteps(0) == dp_steps) break;
+    }
+    const double t = msSince(t0);
+    ++out.runs;
+    if (learner.greedySteps(0) == dp_steps) {
+      ++out.reached;
+      episodes.push_back(e);
+      ms.push_back(t);
+    }
+  }
+  if (!episodes.empty()) {
+    out.episodes = median(episodes);
+    out.ms = median(ms);
+    out.ms_per_episode = out.ms / out.episodes;
+  }
+  return out;
+}
+
+MdpConfig scaled(double state_factor, double velocity_factor) {
+  MdpConfig c;
+  c.states.step /= state_factor;
+  c.velocities.step /= velocity_factor;
+  return c;
+}
+}  // namespace
+
+int main() {
+  std::printf("## Planner: time to a usable policy (paper grid, 36 states x 380 actions)\n\n");
+  std::printf("From theta0 = 0, delta 0.1 rad, paper tool and friction, one thread, best of repeated runs "
+              "(Q-learning: median over 10 seeds of training until its greedy policy from theta0 needs as few "
+              "steps as DP's). With gravity the table uses RK4 with max_step 20 ms, relative_step 0.5 "
+              "(config/planner.yaml); the horizontal plane uses the closed form. The paper reports 18 ms per "
+              "50-iteration episode (PyBrain).\n\n");
+  std::printf("| plane | target | table build (ms) | simulate() calls | DP solve (ms) | DP table+solve (ms) | DP steps | "
+              "Q episodes | Q training (ms) | Q ms/episode | Q table+training (ms) | speed-up solve-only | speed-up end-to-end |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (double g : {0.0, -9.81, -1.7}) {
+    const PivotMdp mdp(MdpConfig{}, paperModel(g));
+    std::size_t sims = 0;
+    const double build = bestMs(g == 0.0 ? 50 : 10, [&] { sims = TransitionTable(mdp).simulations(); });
+    const TransitionTable table(mdp);
+    for (double target : {0.52, 0.79}) {
+      const PivotGoal goal{target, 0.1};
+      int steps = 0;
+      const double solve = bestMs(200, [&] { steps = solveShortestPath(table, goal).steps[0]; });
+      const QResult q = qLearningToDpSteps(table, goal, steps, 10, 20000);
+      std::printf("| %s | %.2f | %.3f | %zu | %.4f | %.3f | %d | ", g == 0.0 ? "horizontal" : (g < -5 ? "g_p -9.81" : "g_p -1.7"),
+                  target, build, sims, solve, build + solve, steps);
+      if (q.reached == 0) {
+        std::printf("not reached in 20000 | - | - | - | - | - |\n");
+      } else {
+        std::printf("%.0f (%d/%d seeds) | %.2f | %.4f | %.2f | %.0fx | %.1fx |\n", q.episodes, q.reached, q.runs, q.ms,
+                    q.ms_per_episode, build + q.ms, q.ms / solve, (build + q.ms) / (build + solve));
+      }
+    }
+  }
+
+  std::printf("\n## Planner: scaling with states x actions\n\n");
+  std::printf("Table build and DP solve (target 0.79 from every state) for the paper grid and for finer state and "
+              "velocity grids of about 10x and 100x the states x actions.\n\n");
+  std::printf("| plane | states | actions | states x actions | x paper | table build (ms) | ns per entry | DP solve (ms) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  const struct {
+    double sf, vf;
+  } grids[] = {{1, 1}, {2, 5}, {10, 10}};
+  for (double g : {0.0, -9.81}) {
+    double base = 0;
+    for (const auto& k : grids) {
+      const PivotMdp mdp(scaled(k.sf, k.vf), paperModel(g));
+      const std::size_t n = mdp.states().size() * mdp.actions().size();
+      if (base == 0) base = static_cast<double>(n);
+      const int repeats = n > 1000000 ? 1 : (n > 100000 ? 3 : 10);
+      const double build = bestMs(repeats, [&] { TransitionTable t(mdp); });
+      const TransitionTable table(mdp);
+      const double solve = bestMs(repeats * 3, [&] { solveShortestPath(table, PivotGoal{0.79, 0.1}); });
+      std::printf("| %s | %zu | %zu | %zu | %.1f | %.2f | %.0f | %.3f |\n", g == 0.0 ? "horizontal" : "g_p -9.81",
+                  mdp.states().size(), mdp.actions().size(), n, n / base, build, build * 1e6 / n, solve);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+// The planner node's wrapper: parameters in, /pivot/plan requests <-> PivotPlanner, friction
+// estimates from /pivot/friction into the planner.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <memory>
+
+#include "baxter_pivoting/FrictionEstimate.h"
+#include "baxter_pivoting/PlanPivot.h"
+#include "baxter_pivoting/pivot_planner.h"
+
+namespace baxter_pivoting {
+
+class PlannerRos {
+ public:
+  /// Reads every parameter once; throws ParameterError naming a missing or invalid one.
+  PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  static PlannerConfig loadConfig(const ros::NodeHandle& pnh);
+  bool onPlan(PlanPivot::Request& req, PlanPivot::Response& res);
+  void onFriction(const FrictionEstimate::ConstPtr& msg);
+
+  std::unique_ptr<PivotPlanner> planner_;
+  double static_friction_ = 0.0;  // tool/static_friction: 0 = equal to xi
+  ros::ServiceServer service_;
+  ros::Subscriber friction_sub_;
+};
+
+}  // namespace baxter_pivoting
