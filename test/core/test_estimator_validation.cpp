@@ -223,3 +223,4 @@ TEST(FrictionEstimatorConfig, InvalidSettingsAreNamed) {
   EXPECT_EQ(parseLossType("huber"), LossType::kHuber);
   EXPECT_THROW(parsePriorCentre("last"), std::invalid_argument);
 }
+

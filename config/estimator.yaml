@@ -1,0 +1,23 @@
+# Private parameters of the friction_estimator node (launch/friction_estimator.launch loads them
+# into ~). The shared tool description and initial_friction come from config/tool.yaml (/pivot).
+#
+# prior: the estimate before any observation and where the prior residuals pull. Absent (the
+# default) = the shared /pivot/initial_friction/{mu,xi}.
+# prior:
+#   mu: 0.1                 # N m s/rad
+#   xi: 1.0                 # N
+prior_weight: 0.25          # prior = a measurement of ln mu, ln xi with sd 1/prior_weight (here 4)
+prior_centre: prior         # prior | previous: pull toward the prior, or toward the last estimate
+bounds:                     # plausible range; the fit never leaves it
+  mu_min: 1.0e-5            # N m s/rad
+  mu_max: 1.0
+  xi_min: 0.01              # N
+  xi_max: 1000.0
+loss:
+  type: cauchy              # none | huber | cauchy
+  scale: 0.05               # rad: residuals beyond this are treated as outliers
+angle_sigma: 0.02           # rad, standard deviation of a measured tool angle
+max_iterations: 50          # Ceres iterations per fit
+min_rotation: 0.005         # rad: |observed - start| below this = the tool did not move (rejected)
+identifiability_log_sigma: 1.0  # a data-only sd of ln(mu), ln(xi) above this = unconstrained
+observations_file: ""       # YAML file keeping the observations across restarts; "" = none
