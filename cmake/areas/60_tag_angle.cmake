@@ -1,0 +1,6 @@
+# Tag angle area: the tag_angle node, its rostests (with a rendering test camera) and its bench.
+add_executable(${PROJECT_NAME}_tag_angle src/nodes/tag_angle_node.cpp)
+set_target_properties(${PROJECT_NAME}_tag_angle PROPERTIES OUTPUT_NAME tag_angle)
+target_link_libraries(${PROJECT_NAME}_tag_angle baxter_pivoting_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_tag_angle ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+install(TARGETS ${PROJECT_NAME}_tag_angle RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,31 @@
+# tag_angle's settings: private parameters of the node `tag_angle` (launch/tag_angle.launch).
+# The camera itself comes from camera/image_raw + camera/camera_info (remap for a real camera);
+# its pose from tf (the image's frame_id -> pivot_frame at the image stamp).
+tag:
+  family: tag36h11          # libapriltag family of the tag on the tool
+  id: 0                     # only this id is measured; other tags are ignored
+  edge_size: 0.03           # m, edge of the black square (libapriltag's tag size)
+detector:
+  decimation: 1.0           # libapriltag quad_decimate: >1 is faster, loses small/far tags (see bench)
+  threads: 1                # libapriltag worker threads
+  sharpening: 0.25          # libapriltag decode_sharpening
+  blur: 0.0                 # px, libapriltag quad_sigma (0 = none; ~0.8 for noisy images)
+  max_hamming: 0            # corrected bits accepted; 0 so a partly covered tag is never decoded
+  min_decision_margin: 20.0 # below this decision margin a decode is doubted (blur, cover)
+  edge_margin: 2.0          # px the whole tag, white border included, must keep from the image edge
+  max_reprojection_error: 0.5  # px rms of the corners for the best pose; more = not a flat square
+geometry:
+  mounting_offset: 0.0      # rad, the tag's x axis from the tool's direction, about the pivot axis
+  reference_direction: [1.0, 0.0]  # (x, y) in the pivot frame where theta = 0 (design: pivot x)
+  max_tilt: 0.35            # rad, largest angle between the tag normal and the pivot axis accepted
+  ambiguity_tilt_margin: 0.02  # rad: pose hypotheses this close in tilt are resolved by continuity
+stillness:
+  threshold: 0.005          # rad, max - min of the angle over the window for "stationary"
+  window: 0.5               # s
+  min_samples: 5            # frames the window must hold
+  jump_threshold: 0.3       # rad from a still tool's angle beyond which one frame is doubted
+pivot_frame: pivot          # the angle's frame (z = pivot axis)
+tool_frame: tool            # the measured tool frame broadcast as a child of pivot_frame
+transform_timeout: 0.05     # s to wait for the camera -> pivot transform at an image's stamp
+measure_timeout: 5.0        # s, measure_angle's wait when the request says 0
+camera_info_timeout: 2.0    # s without camera_info before it is reported missing
