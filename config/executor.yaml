@@ -34,8 +34,9 @@ stage2:
   stop_hold_time: 0.1         # s of zero velocities before position hold
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:
-  latency: 0.02               # s from a command to the fingers moving
-  speed: 0.1                  # m/s of finger separation
+  configure_velocity: 100.0   # % of the maximum finger speed, sent with `configure` before each goal
+  latency: 0.05               # s from a command to the fingers moving
+  speed: 0.0833               # m/s of finger separation at that velocity (200 %/s x 0.4167 mm/%)
   grip_percent: 0.0           # position that grips the tool firmly (fingers stop on it)
 gravity: 9.81                 # m/s^2 along -z of the base frame
 horizontal_threshold: 0.05    # m/s^2: less in-plane gravity than this counts as the horizontal plane

@@ -148,6 +148,12 @@ void BaxterArm::gripperGo(double percent) {
   sendGripper(EndEffectorCommand::CMD_GO, args.str());
 }
 
+void BaxterArm::gripperConfigureVelocity(double percent) {
+  std::ostringstream args;
+  args << "{\"velocity\": " << std::clamp(percent, 1.0, 100.0) << "}";
+  sendGripper(EndEffectorCommand::CMD_CONFIGURE, args.str());
+}
+
 void BaxterArm::gripperCalibrate() { sendGripper(EndEffectorCommand::CMD_CALIBRATE, ""); }
 
 void BaxterArm::setPositionSpeedRatio(double ratio) {

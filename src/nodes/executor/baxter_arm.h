@@ -45,6 +45,8 @@ class BaxterArm {
   /// `go` to a position in percent (clipped to [0, 100]).
   void gripperGo(double percent);
   void gripperCalibrate();
+  /// `configure` the speed of position moves (percent of the maximum).
+  void gripperConfigureVelocity(double percent);
   /// Position-mode speed ratio (0..1) for the return to the start pose.
   void setPositionSpeedRatio(double ratio);
 

@@ -70,6 +70,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
   s.gripper_timing.latency = requireParamInRange(pnh, "gripper/latency", 0.0, 2.0);
   s.gripper_timing.speed = requireParamInRange(pnh, "gripper/speed", 1e-4, 10.0);
   s.grip_percent = requireParamInRange(pnh, "gripper/grip_percent", 0.0, 100.0);
+  s.gripper_velocity = requireParamInRange(pnh, "gripper/configure_velocity", 1.0, 100.0);
   try {
     s.gripper_mapping.validate();
   } catch (const std::invalid_argument& e) {

@@ -54,6 +54,7 @@ struct ExecutorSettings {
   GripperMapping gripper_mapping;
   GripperTiming gripper_timing;
   double grip_percent = 0.0;
+  double gripper_velocity = 100.0;  ///< configure velocity, % (gripper_timing.speed must match it)
 
   double gravity = 9.81;               ///< m/s^2, along -z of the base frame
   double horizontal_threshold = 0.05;  ///< m/s^2: smaller in-plane gravity counts as horizontal

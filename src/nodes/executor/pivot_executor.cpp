@@ -144,6 +144,8 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
         ros::WallDuration(0.01).sleep();
       }
     }
+    // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
+    arm_.gripperConfigureVelocity(settings_.gripper_velocity);
     feedback_.attempt = 1;
     returnToStart();
     double angle = NAN;
