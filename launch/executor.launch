@@ -5,12 +5,15 @@
   <arg name="side" default="left"/>
   <arg name="csv_path" default=""/>
   <arg name="config" default="$(find baxter_pivoting)/config/executor.yaml"/>
+  <!-- A second file loaded on top (e.g. test/ros/e2e_tilted_pose.yaml). -->
+  <arg name="overrides" default=""/>
   <rosparam command="load" file="$(find baxter_pivoting)/config/tool.yaml" ns="/pivot"/>
   <rosparam command="load" file="$(find baxter_pivoting)/config/robot.yaml" ns="/pivot"/>
   <param name="/pivot/side" value="$(arg side)"/>
   <group ns="pivot">
     <node pkg="baxter_pivoting" type="executor" name="executor" output="screen" required="true">
       <rosparam command="load" file="$(arg config)"/>
+      <rosparam if="$(eval overrides != '')" command="load" file="$(arg overrides)"/>
       <param name="csv_path" value="$(arg csv_path)"/>
     </node>
   </group>

@@ -1,0 +1,38 @@
+<!-- The pivoting nodes for a real Baxter (no simulator): the robot publishes /robot/* and
+     /robot_description; this adds robot_state_publisher, the pivot frame, the tag angle node on a
+     real camera, the planner, the friction estimator and the executor. The camera's pose must be in
+     tf (camera_frame below, published here as a static transform from a calibration).
+       roslaunch baxter_pivoting pivot.launch side:=left image:=/cameras/left_hand_camera/image
+                 info:=/cameras/left_hand_camera/camera_info camera_parent:=left_hand camera_frame:=left_hand_camera -->
+<launch>
+  <arg name="side" default="left"/>
+  <arg name="image" default="camera/image_raw"/>
+  <arg name="info" default="camera/camera_info"/>
+  <!-- Static camera pose "x y z qx qy qz qw" in camera_parent; empty: something else publishes it. -->
+  <arg name="camera_pose" default=""/>
+  <arg name="camera_parent" default="base"/>
+  <arg name="camera_frame" default="camera"/>
+  <arg name="csv_path" default=""/>
+  <arg name="executor_overrides" default=""/>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <remap from="joint_states" to="/robot/joint_states"/>
+  </node>
+  <include file="$(find baxter_pivoting)/launch/pivot_frames.launch">
+    <arg name="side" value="$(arg side)"/>
+  </include>
+  <node if="$(eval camera_pose != '')" pkg="tf2_ros" type="static_transform_publisher" name="camera_pose_publisher"
+        args="$(arg camera_pose) $(arg camera_parent) $(arg camera_frame)"/>
+  <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
+    <arg name="image" value="$(arg image)"/>
+    <arg name="info" value="$(arg info)"/>
+  </include>
+  <include file="$(find baxter_pivoting)/launch/planner.launch"/>
+  <include file="$(find baxter_pivoting)/launch/friction_estimator.launch"/>
+  <include file="$(find baxter_pivoting)/launch/executor.launch">
+    <arg name="side" value="$(arg side)"/>
+    <arg name="csv_path" value="$(arg csv_path)"/>
+    <arg name="overrides" value="$(arg executor_overrides)"/>
+  </include>
+  <param name="/pivot/side" value="$(arg side)"/>
+</launch>

@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""End-to-end: goals through /pivot/pivot on the simulated Baxter with the real nodes.
+
+Private parameters say what the scenario expects:
+  target, tolerance (0 = default), goals (how many, each from theta0 ~ 0), max_attempts
+  min_first_attempt_successes  goals that must succeed in their first attempt
+  min_attempts                 every goal must need at least this many attempts (a multi-step target)
+  true_mu, true_xi, estimate_rel_tol  (optional) the final estimate within this fraction of the truth
+  expected_gravity             (optional) g_p every attempt record must carry (the tilted gripper)
+  goal_timeout                 s per goal
+Between goals the simulator's test hook puts the tool back near 0 (~reset_service, a
+baxter_pivoting/ResetTool-like std_srvs service named by the sim); the executor itself never reads
+ground truth.
+"""
+import math
+import sys
+import unittest
+
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+
+from e2e_common import PivotClient, describe
+
+PKG = "baxter_pivoting"
+
+
+class E2EGoals(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.client = PivotClient(wait=120.0)
+
+    def reset_tool(self):
+        import tool_reset  # the simulator's hook, wrapped in one place
+        tool_reset.reset_tool_angle(rospy.get_param("~start_angle", 0.0))
+
+    def test_goals(self):
+        target = rospy.get_param("~target")
+        tolerance = rospy.get_param("~tolerance", 0.0)
+        goals = rospy.get_param("~goals", 1)
+        max_attempts = rospy.get_param("~max_attempts", 0)
+        timeout = rospy.get_param("~goal_timeout", 120.0)
+        min_first = rospy.get_param("~min_first_attempt_successes", 0)
+        min_attempts = rospy.get_param("~min_attempts", 1)
+        first_attempt_successes = 0
+        results = []
+        for i in range(goals):
+            if i > 0:
+                self.reset_tool()
+            state, result = self.client.run(target, timeout, tolerance=tolerance, max_attempts=max_attempts)
+            rospy.loginfo("goal %d: %s", i + 1, describe(state, result))
+            self.assertEqual(state, GoalStatus.SUCCEEDED, "goal %d: %s" % (i + 1, describe(state, result)))
+            self.assertTrue(result.success)
+            self.assertGreaterEqual(len(result.records), 1)
+            self.assertEqual(result.attempts, len(result.records))
+            if max_attempts:
+                self.assertLessEqual(result.attempts, max_attempts)
+            self.assertGreaterEqual(result.attempts, min_attempts,
+                                    "goal %d reached in %d attempt(s); the scenario needs >= %d"
+                                    % (i + 1, result.attempts, min_attempts))
+            tol = tolerance if tolerance > 0 else rospy.get_param("/pivot/executor/default_tolerance")
+            self.assertLessEqual(abs(result.final_angle - target), tol + 1e-9)
+            last = result.records[-1]
+            self.assertTrue(last.reached)
+            self.assertAlmostEqual(last.observed_angle, result.final_angle, places=9)
+            if rospy.has_param("~expected_gravity"):
+                for r in result.records:
+                    self.assertAlmostEqual(r.gravity, rospy.get_param("~expected_gravity"), delta=0.15)
+            if result.attempts == 1:
+                first_attempt_successes += 1
+            results.append(result)
+        self.assertGreaterEqual(first_attempt_successes, min_first,
+                                "%d of %d goals succeeded in one attempt" % (first_attempt_successes, goals))
+        if rospy.has_param("~true_mu"):
+            rel = rospy.get_param("~estimate_rel_tol")
+            last = results[-1].records[-1]
+            for name, est, true in (("mu", last.mu, rospy.get_param("~true_mu")),
+                                    ("xi", last.xi, rospy.get_param("~true_xi"))):
+                self.assertTrue(math.isfinite(est))
+                self.assertLessEqual(abs(est - true) / true, rel,
+                                     "%s estimate %.5g vs true %.5g" % (name, est, true))
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_e2e_goals")
+    rostest.rosrun(PKG, "e2e_goals", E2EGoals, sys.argv)
