@@ -15,7 +15,9 @@
   <arg name="csv_path" default=""/>
   <arg name="executor_overrides" default=""/>
 
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+  <!-- Baxter publishes tf itself; start a second state publisher only for a robot that does not. -->
+  <arg name="state_publisher" default="false"/>
+  <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
     <remap from="joint_states" to="/robot/joint_states"/>
   </node>
   <include file="$(find baxter_pivoting)/launch/pivot_frames.launch">
