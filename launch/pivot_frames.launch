@@ -12,6 +12,7 @@
   <arg name="qz" default="-0.5"/>
   <arg name="qw" default="0.5"/>
   <arg name="pivot_frame" default="pivot"/>
-  <node pkg="tf2_ros" type="static_transform_publisher" name="pivot_frame_publisher"
+  <!-- Debian 12 packages no tf2_ros static_transform_publisher: our own, same arguments. -->
+  <node pkg="baxter_pivoting" type="static_frame_publisher" name="pivot_frame_publisher"
         args="$(arg x) $(arg y) $(arg z) $(arg qx) $(arg qy) $(arg qz) $(arg qw) $(arg side)_gripper $(arg pivot_frame)"/>
 </launch>

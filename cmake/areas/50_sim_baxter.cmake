@@ -13,3 +13,18 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_sim_message_md5 ${catkin_LIBRARIES} gtest_main)
   add_dependencies(${PROJECT_NAME}_test_sim_message_md5 ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endif()
+
+# ---- the node -------------------------------------------------------------------------------------
+add_executable(${PROJECT_NAME}_sim_baxter
+  src/nodes/sim_baxter.cpp src/nodes/sim_baxter_node.cpp src/nodes/sim_baxter_camera.cpp)
+set_target_properties(${PROJECT_NAME}_sim_baxter PROPERTIES OUTPUT_NAME sim_baxter)
+target_link_libraries(${PROJECT_NAME}_sim_baxter baxter_pivoting_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_sim_baxter ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+install(TARGETS ${PROJECT_NAME}_sim_baxter RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
+add_executable(${PROJECT_NAME}_static_frame_publisher src/nodes/static_frame_publisher.cpp)
+set_target_properties(${PROJECT_NAME}_static_frame_publisher PROPERTIES OUTPUT_NAME static_frame_publisher)
+target_link_libraries(${PROJECT_NAME}_static_frame_publisher ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_static_frame_publisher ${catkin_EXPORTED_TARGETS})
+install(TARGETS ${PROJECT_NAME}_static_frame_publisher RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

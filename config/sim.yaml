@@ -1,0 +1,63 @@
+# The simulated Baxter's world and robot: private parameters of the node `sim_baxter`
+# (launch/sim_baxter.launch). The tool's geometry comes from config/tool.yaml (/pivot/tool), the
+# gripper position mapping from config/robot.yaml (/pivot/gripper). SI units.
+seed: 1                       # every random draw (finger error, velocity error) comes from this
+noise: true                   # false: no actuation errors at all (finger_sigma, velocity_error_sigma ignored)
+start_enabled: true           # a real Baxter boots disabled; the sim starts enabled for convenience
+physics_rate: 1000.0          # Hz, arm, gripper and tool integration (>= 500)
+publish_rate: 100.0           # Hz, /robot/joint_states, endpoint_state, gripper state, true angle, sim_tool tf
+state_rate: 20.0              # Hz, /robot/state and gripper properties
+
+# The tool's TRUE friction (the paper's values); the estimator must find these.
+true_friction:
+  mu: 0.00568                 # N m s / rad
+  xi: 11.976                  # N
+  static: 0.0                 # gamma of the holding torque gamma (d0 - d); 0 = equal to xi
+# eq7: an instantaneous stop gives the paper's Eq. 7 (omega = v.r_perp / r + gripper rotation);
+# rigid_body: angular momentum of a pinned rigid body (omega = m r v.r_perp / J + gripper rotation).
+inertial_coupling: eq7
+tool_start_angle: 0.0         # rad
+
+arm:
+  command_timeout: 0.2        # s, Baxter's default (settable on /robot/limb/<side>/joint_command_timeout)
+  speed_ratio: 0.3            # position-mode speed ratio, Baxter's default
+  # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does.
+  max_acceleration: [10.0, 10.0, 10.0, 10.0, 20.0, 20.0, 20.0]
+  velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
+  # Start joint angles: gripper approach axis along base x, pivot axis vertical (the tool turns in
+  # the horizontal plane), pivot point at about (0.75, +-0.35, 0.15) m.
+  start_positions:
+    left: [0.8955, 0.6469, -0.9990, 2.1906, 0.8369, -0.7067, -0.0022]
+    right: [-0.8955, 0.6469, 0.9990, 2.1906, -0.8369, -0.7067, 0.0022]
+
+gripper:
+  hardware_id: 65538          # electric gripper id (commands with another id are ignored)
+  max_speed: 200.0            # %/s at configure velocity 100 (baxter_interface's default 50 gives 100 %/s)
+  latency: 0.05               # s from a command to the start of finger motion
+  calibration_time: 1.0       # s
+  finger_sigma: 0.0005        # m, finger-distance error per go (the paper's gripper accuracy)
+  start_calibrated: false     # as on the robot: calibrate first
+  start_position: 0.0         # %, closed on the tool
+
+camera:
+  rate: 30.0                  # Hz
+  frame: pivot_camera         # optical frame (z forward, x right, y down), child of <side>_gripper
+  width: 960                  # Kinect 2 qHD stream, as in the paper
+  height: 540
+  fx: 530.0
+  fy: 530.0
+  cx: 479.5
+  cy: 269.5
+  # Pose in <side>_gripper: 0.35 m along the finger-closing axis from the pivot, looking back along
+  # it at the tag (camera x = pivot x, camera z = -pivot z). Rides with the gripper.
+  position: [0.0, 0.35, -0.015]
+  orientation: [0.5, -0.5, 0.5, 0.5]   # quaternion x y z w
+  background: 128             # grey level behind the tag
+  noise_sigma: 2.0            # grey levels of Gaussian pixel noise (0 = none)
+  motion_blur: true           # average sub-frames over the exposure while the tool turns
+  exposure: 0.01              # s
+tag:
+  family: tag36h11
+  id: 0
+  edge_size: 0.03             # m, the black square
+  offset: 0.05                # m, tag centre along the tool's x from the pivot; tag x = tool x, facing the camera

@@ -1,0 +1,168 @@
+// The simulated tag camera (see sim_baxter_camera.h).
+#include "sim_baxter_camera.h"
+
+#include <cv_bridge/cv_bridge.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "baxter_pivoting/ros/params.h"
+
+namespace baxter_pivoting {
+
+namespace {
+Eigen::Isometry3d poseParam(const ros::NodeHandle& pnh, const std::string& position, const std::string& orientation) {
+  const auto p = requireParam<std::vector<double>>(pnh, position);
+  const auto q = requireParam<std::vector<double>>(pnh, orientation);
+  if (p.size() != 3 || !std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); }))
+    throw ParameterError("parameter " + pnh.resolveName(position) + " must be 3 finite numbers");
+  const Eigen::Quaterniond quat(q.size() == 4 ? q[3] : 0.0, q.size() == 4 ? q[0] : 0.0, q.size() == 4 ? q[1] : 0.0,
+                                q.size() == 4 ? q[2] : 0.0);
+  if (q.size() != 4 || !std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-3)
+    throw ParameterError("parameter " + pnh.resolveName(orientation) + " must be a unit quaternion [x, y, z, w]");
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  t.linear() = quat.normalized().toRotationMatrix();
+  return t;
+}
+}  // namespace
+
+SimCameraConfig loadSimCameraConfig(const ros::NodeHandle& pnh, unsigned seed) {
+  SimCameraConfig c;
+  c.rate = requireParamInRange(pnh, "camera/rate", 0.1, 200.0);
+  c.frame = requireParam<std::string>(pnh, "camera/frame");
+  c.camera.width = requireParam<int>(pnh, "camera/width");
+  c.camera.height = requireParam<int>(pnh, "camera/height");
+  if (c.camera.width <= 0 || c.camera.height <= 0 || c.camera.width > 8192 || c.camera.height > 8192)
+    throw ParameterError("parameters " + pnh.resolveName("camera/width") + "/height must be in 1..8192");
+  c.camera.fx = requireParamInRange(pnh, "camera/fx", 1.0, 1e5);
+  c.camera.fy = requireParamInRange(pnh, "camera/fy", 1.0, 1e5);
+  c.camera.cx = requireParamInRange(pnh, "camera/cx", -1e5, 1e5);
+  c.camera.cy = requireParamInRange(pnh, "camera/cy", -1e5, 1e5);
+  c.gripper_T_camera = poseParam(pnh, "camera/position", "camera/orientation");
+  c.background = static_cast<int>(requireParamInRange(pnh, "camera/background", 0, 255));
+  c.noise_sigma = requireParamInRange(pnh, "camera/noise_sigma", 0.0, 100.0);
+  c.motion_blur = requireParam<bool>(pnh, "camera/motion_blur");
+  c.exposure = requireParamInRange(pnh, "camera/exposure", 0.0, 1.0);
+  c.tag.family = requireParam<std::string>(pnh, "tag/family");
+  c.tag.id = requireParam<int>(pnh, "tag/id");
+  c.tag.edge_size = requireParamInRange(pnh, "tag/edge_size", 1e-4, 1.0);
+  c.tag_offset = requireParamInRange(pnh, "tag/offset", -1.0, 1.0);
+  c.seed = seed;
+  return c;
+}
+
+namespace {
+TagRenderer makeRenderer(const TagAppearance& tag) {
+  try {
+    return TagRenderer(tag);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(std::string("parameter tag: ") + e.what());
+  }
+}
+}  // namespace
+
+SimBaxterCamera::SimBaxterCamera(ros::NodeHandle& nh, const SimCameraConfig& config,
+                                 const Eigen::Isometry3d& gripper_T_pivot, std::function<CameraSnapshot()> snapshot)
+    : config_(config),
+      renderer_(makeRenderer(config.tag)),
+      snapshot_(std::move(snapshot)),
+      it_(nh),
+      rng_(config.seed) {
+  camera_T_pivot_ = config_.gripper_T_camera.inverse() * gripper_T_pivot;
+  // The tag lies on the tool's face towards +z of the pivot frame, its x along the tool; its z
+  // (libapriltag: into the tag) therefore points along -z of the pivot frame.
+  tool_T_tag_ = Eigen::Isometry3d::Identity();
+  tool_T_tag_.translation() = Eigen::Vector3d(config_.tag_offset, 0.0, 0.0);
+  tool_T_tag_.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  pub_ = it_.advertiseCamera("camera/image_raw", 1);
+}
+
+SimBaxterCamera::~SimBaxterCamera() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimBaxterCamera::start() {
+  running_ = true;
+  thread_ = std::thread(&SimBaxterCamera::loop, this);
+}
+
+Eigen::Isometry3d SimBaxterCamera::cameraTTag(double theta) const {
+  return camera_T_pivot_ * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * tool_T_tag_;
+}
+
+cv::Mat SimBaxterCamera::renderFrame(double theta, double omega) {
+  const auto bg = static_cast<unsigned char>(config_.background);
+  // Motion blur: the tag sweeps omega * exposure during the exposure; average sub-frames about
+  // 5 mrad apart (at most 6, to bound the cost of a fast swing).
+  const double sweep = config_.motion_blur ? omega * config_.exposure : 0.0;
+  const int n = std::min(6, std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / 0.005))));
+  cv::Mat frame;
+  if (n == 1) {
+    frame = renderer_.render(config_.camera, cameraTTag(theta), bg);
+  } else {
+    cv::Mat acc = cv::Mat::zeros(config_.camera.height, config_.camera.width, CV_32F);
+    for (int k = 0; k < n; ++k) {
+      const double a = theta - sweep * (1.0 - static_cast<double>(k) / (n - 1));
+      cv::Mat sub;
+      renderer_.render(config_.camera, cameraTTag(a), bg).convertTo(sub, CV_32F);
+      acc += sub;
+    }
+    acc.convertTo(frame, CV_8U, 1.0 / n);
+  }
+  if (config_.noise_sigma > 0.0) {
+    cv::Mat noise(frame.size(), CV_16S);
+    rng_.fill(noise, cv::RNG::NORMAL, 0.0, config_.noise_sigma);
+    cv::Mat noisy;
+    frame.convertTo(noisy, CV_16S);
+    noisy += noise;
+    noisy.convertTo(frame, CV_8U);  // saturates at 0 and 255
+  }
+  return frame;
+}
+
+void SimBaxterCamera::loop() {
+  using clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / config_.rate));
+  auto next = clock::now();
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = config_.frame;
+  info.width = config_.camera.width;
+  info.height = config_.camera.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  const double fx = config_.camera.fx, fy = config_.camera.fy, cx = config_.camera.cx, cy = config_.camera.cy;
+  info.K = {fx, 0, cx, 0, fy, cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
+  while (running_ && ros::ok()) {
+    next += period;
+    std::this_thread::sleep_until(next);
+    if (clock::now() - next > 10 * period) next = clock::now();  // fell far behind: do not burst
+    if (pub_.getNumSubscribers() == 0) continue;                 // nobody looks: save the CPU
+    const ros::Time stamp = ros::Time::now();
+    const CameraSnapshot s = snapshot_();
+    cv_bridge::CvImage image;
+    image.header.stamp = stamp;
+    image.header.frame_id = config_.frame;
+    image.encoding = sensor_msgs::image_encodings::MONO8;
+    try {
+      image.image = renderFrame(s.theta, s.omega);
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(5.0, "sim_baxter camera: rendering failed: %s", e.what());
+      continue;
+    }
+    info.header.stamp = stamp;
+    pub_.publish(*image.toImageMsg(), info);
+  }
+}
+
+}  // namespace baxter_pivoting

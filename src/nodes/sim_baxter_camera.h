@@ -1,0 +1,72 @@
+// The simulated tag camera: a pinhole camera riding with the gripper that renders the AprilTag on
+// the simulated tool at its true angle (core TagRenderer), with optional pixel noise and motion
+// blur, published through image_transport at its own rate on its own thread so that rendering
+// never delays the physics loop.
+#pragma once
+
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "baxter_pivoting/tag_renderer.h"
+
+namespace baxter_pivoting {
+
+/// The tool's true state at the moment of a frame.
+struct CameraSnapshot {
+  double theta = 0.0, omega = 0.0;
+};
+
+struct SimCameraConfig {
+  PinholeCamera camera;
+  double rate = 30.0;
+  std::string frame = "pivot_camera";
+  Eigen::Isometry3d gripper_T_camera = Eigen::Isometry3d::Identity();
+  int background = 128;
+  double noise_sigma = 0.0;
+  bool motion_blur = false;
+  double exposure = 0.01;
+  TagAppearance tag;
+  double tag_offset = 0.05;  ///< m along the tool's x
+  unsigned seed = 1;
+};
+
+/// Reads the `camera/*` and `tag/*` parameters of `pnh`; throws ParameterError naming a bad one.
+SimCameraConfig loadSimCameraConfig(const ros::NodeHandle& pnh, unsigned seed);
+
+class SimBaxterCamera {
+ public:
+  SimBaxterCamera(ros::NodeHandle& nh, const SimCameraConfig& config, const Eigen::Isometry3d& gripper_T_pivot,
+                  std::function<CameraSnapshot()> snapshot);
+  ~SimBaxterCamera();
+  void start();
+
+  /// camera_T_tag for the tool at angle theta (exposed for tests of the geometry).
+  Eigen::Isometry3d cameraTTag(double theta) const;
+  /// One frame (mono8) for the tool at theta turning at omega.
+  cv::Mat renderFrame(double theta, double omega);
+
+ private:
+  void loop();
+
+  SimCameraConfig config_;
+  Eigen::Isometry3d camera_T_pivot_;
+  Eigen::Isometry3d tool_T_tag_;
+  TagRenderer renderer_;
+  std::function<CameraSnapshot()> snapshot_;
+  image_transport::ImageTransport it_;
+  image_transport::CameraPublisher pub_;
+  cv::RNG rng_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace baxter_pivoting
