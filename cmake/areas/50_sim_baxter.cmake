@@ -28,3 +28,16 @@ set_target_properties(${PROJECT_NAME}_static_frame_publisher PROPERTIES OUTPUT_N
 target_link_libraries(${PROJECT_NAME}_static_frame_publisher ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_static_frame_publisher ${catkin_EXPORTED_TARGETS})
 install(TARGETS ${PROJECT_NAME}_static_frame_publisher RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---- rostests: the node against test nodes (gtest executables in test/ros/) ----------------------
+if(CATKIN_ENABLE_TESTING)
+  function(sim_baxter_rostest name launch_file)
+    add_executable(${PROJECT_NAME}_test_${name} EXCLUDE_FROM_ALL ${ARGN})
+    target_link_libraries(${PROJECT_NAME}_test_${name} baxter_pivoting_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+    add_dependencies(${PROJECT_NAME}_test_${name} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+    add_dependencies(tests ${PROJECT_NAME}_test_${name})
+    add_rostest(${launch_file} DEPENDENCIES ${PROJECT_NAME}_test_${name} ${PROJECT_NAME}_sim_baxter
+                ${PROJECT_NAME}_static_frame_publisher)
+  endfunction()
+  sim_baxter_rostest(sim_arm test/ros/sim_arm.test test/ros/test_sim_baxter_arm.cpp)
+endif()
