@@ -230,8 +230,11 @@ class FrictionEstimatorNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "friction_estimator");
+  // Outlives the try block: when the last NodeHandle dies, roscpp shuts down and rosconsole with
+  // it, so a ROS_FATAL in the catch below would print nothing if the node's handles were the last.
+  ros::NodeHandle nh;
   try {
-    baxter_pivoting::FrictionEstimatorNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+    baxter_pivoting::FrictionEstimatorNode node{nh, ros::NodeHandle("~")};
     ros::spin();
   } catch (const baxter_pivoting::ParameterError& e) {
     ROS_FATAL_STREAM("friction_estimator: " << e.what());

@@ -7,6 +7,7 @@ in other namespaces. Every wait is bounded.
 """
 import math
 import os
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -182,7 +183,9 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
 
     def test_observations_survive_a_restart(self):
         ns = '/persist'
-        path = os.path.join(tempfile.mkdtemp(), 'friction.yaml')
+        folder = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, folder, True)
+        path = os.path.join(folder, 'friction.yaml')
         copy_params('/pivot', ns)
         rospy.set_param(ns + '/friction_estimator/observations_file', path)
         proc = start_node(ns)
@@ -216,12 +219,14 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         rospy.set_param(ns + '/friction_estimator/loss/type', 'tukey')
         proc = start_node(ns)
         try:
-            _, err = proc.communicate(timeout=30.0)
+            out, err = proc.communicate(timeout=30.0)
         except subprocess.TimeoutExpired:
             stop_node(proc)
             self.fail('the node did not exit on a bad parameter')
         self.assertEqual(proc.returncode, 1)
-        self.assertIn('loss/type', err.decode())
+        output = out.decode() + err.decode()
+        self.assertIn('loss/type', output)
+        self.assertIn('tukey', output)
 
     def wait_connected(self, endpoint):
         deadline = time.time() + TIMEOUT
