@@ -223,6 +223,23 @@ TEST(FrictionFit, RepeatingOneActionIsRankDeficient) {
   EXPECT_NE(fit.message.find("unconstrained"), std::string::npos) << fit.message;
 }
 
+TEST(FrictionFit, OneFingerDistanceLeavesXiPoorlyDetermined) {
+  // xi enters only through c = xi (d0 - d), and with several velocities at one d the shape of
+  // theta(omega0) still separates mu from c, so one distance is not exactly rank-deficient; but
+  // the data then pin down the xi-like direction about 3x worse than with spread distances.
+  const auto spread = fitFriction(spreadObservations(1, 0.0), wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  ASSERT_FALSE(spread.rank_deficient) << spread.message;
+  for (double d : {0.0171, 0.0175, 0.0179, 0.0183, 0.0187}) {
+    std::vector<FrictionObservation> obs;
+    std::mt19937 rng(1);
+    for (double w : {5.6, 8.4, 11.2, 14.0, 16.8, 21.0}) obs.push_back(observe({w, d}, rng, 0.0, 0.0));
+    const auto fit = fitFriction(obs, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(std::isfinite(fit.mu) && fit.mu > 0.0 && std::isfinite(fit.xi) && fit.xi > 0.0);
+    EXPECT_GT(fit.weak_direction_log_sigma, 2.5 * spread.weak_direction_log_sigma) << "d " << d << ": " << fit.message;
+    EXPECT_GT(std::abs(fit.weak_direction[1]), 0.9) << "d " << d;
+  }
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
