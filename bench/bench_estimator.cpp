@@ -75,26 +75,39 @@ void attemptsTable() {
   std::printf("Start mu 0.1, xi 1 (prior and first estimate); truth mu 0.00568, xi 11.976; angle noise "
               "0.02 rad; delta 0.1 rad; theta0 = 0. Each attempt starts where the last ended (put back at "
               "theta0 after an overshoot). The action is the best one-step action on the paper's grid under "
-              "the current estimate (a stand-in for the planner). Paper (pySMAC, 0.79 rad): 8 attempts.\n\n");
-  std::printf("| goal rad | median attempts | max attempts | reached | first attempt already within delta |\n");
-  std::printf("|---|---|---|---|---|\n");
+              "the current estimate (a stand-in for the planner); grids of the paper's 0.79 rad (5 distances x 0.28-21 "
+              "rad/s) and 0.52 rad (0.2-15 rad/s, two attempts needed for 0.79) experiments. Paper (pySMAC, "
+              "0.79 rad): 8 attempts.\n\n");
+  std::printf("| grid | goal rad | median attempts | max attempts | reached | first attempt already within delta |\n");
+  std::printf("|---|---|---|---|---|---|\n");
   FrictionEstimatorConfig config;
   config.prior_mu = kWrongMu;
   config.prior_xi = kWrongXi;
-  for (double goal : {0.79, 0.52, 0.35}) {
+  struct Case {
+    const char* grid_name;
+    std::vector<estimator_sim::GridAction> grid;
+    double goal;
+  };
+  const Case cases[] = {{"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.79},
+                        {"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.52},
+                        {"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.35},
+                        {"0.2-15 rad/s", estimator_sim::paperActionGrid15(), 0.79}};
+  for (const auto& c : cases) {
+    const double goal = c.goal;
     std::vector<double> attempts;
     int reached = 0, first = 0;
     for (unsigned seed = 1; seed <= 20; ++seed) {
       FrictionEstimator estimator(config);
       estimator_sim::LoopSettings s;
       s.goal = goal;
+      s.grid = c.grid;
       std::mt19937 rng(seed);
       const auto run = estimator_sim::runAlgorithm1(estimator, s, rng);
       attempts.push_back(run.attempts);
       reached += run.reached;
       first += run.reached && run.attempts == 1;
     }
-    std::printf("| %.2f | %.1f | %.0f | %d/20 | %d/20 |\n", goal, median(attempts),
+    std::printf("| %s | %.2f | %.1f | %.0f | %d/20 | %d/20 |\n", c.grid_name, goal, median(attempts),
                 *std::max_element(attempts.begin(), attempts.end()), reached, first);
   }
 }

@@ -31,6 +31,15 @@ inline std::vector<GridAction> paperActionGrid() {
   return grid;
 }
 
+/// The grid of the paper's 0.52 rad experiment (§V): 5 finger distances x 0.2 ... 15 rad/s in
+/// steps of 0.2. From theta0 = 0 it cannot reach 0.79 rad in one attempt.
+inline std::vector<GridAction> paperActionGrid15() {
+  std::vector<GridAction> grid;
+  for (double d : {0.0171, 0.0175, 0.0179, 0.0183, 0.0187})
+    for (int k = 1; k <= 75; ++k) grid.push_back({0.2 * k, d});
+  return grid;
+}
+
 inline PivotModel<double> modelWith(const ToolParameters& tool, double mu, double xi,
                                     const InPlaneGravity& gravity = {}) {
   PivotModel<double> m;
@@ -71,6 +80,7 @@ struct LoopSettings {
   /// true: every attempt starts from start_angle (the paper's repeated trials from theta0 = 0).
   bool restart_each_attempt = false;
   bool stop_at_goal = true;
+  std::vector<GridAction> grid = paperActionGrid();  ///< the actions the stand-in planner picks from
 };
 
 struct LoopResult {
@@ -92,7 +102,7 @@ inline LoopResult runAlgorithm1(FrictionEstimator& estimator, const LoopSettings
       measured_theta = true_theta + noise(rng);
     }
     const auto& est = estimator.estimate();
-    const GridAction a = bestOneStepAction(tool, est.mu, est.xi, measured_theta, s.goal);
+    const GridAction a = bestOneStepAction(tool, est.mu, est.xi, measured_theta, s.goal, s.grid);
     const double true_final = trueFinalAngle(tool, s.true_mu, s.true_xi, true_theta, a);
     FrictionObservation obs;
     obs.start_angle = measured_theta;
