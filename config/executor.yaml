@@ -17,6 +17,9 @@ start_pose:
   right: [-0.5576, 0.1086, 0.6901, 1.9255, -1.0707, -1.0626, 0.8937]
 start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
+reset:                        # the return to the start pose: a smooth trajectory of position targets
+  max_velocity: 0.6           # rad/s per joint
+  max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
 command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >= 100, up to 800)
 kinematics:
   damping: 0.005              # damped least squares lambda
@@ -24,14 +27,14 @@ kinematics:
   min_twist_scale: 0.95       # below this fraction of the twist the joint limits bind: abort
 stage1:
   rotation_fraction: 0.25     # of theta_dot_0 from turning the gripper about the pivot axis
-  max_linear_acceleration: 10.0   # m/s^2 of the pivot point (the tool stays gripped: m r a << grip torque)
+  max_linear_acceleration: 5.0    # m/s^2 of the pivot point (the tool stays gripped: m r a << grip torque)
   max_angular_acceleration: 60.0  # rad/s^2 of the gripper
   cruise_time: 0.05           # s at full speed before the stop (at least the fingers' lead time)
   max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
   max_distance: 0.4           # m of room for the pivot point in front of the start pose
 stage2:
-  arm_stop_duration: 0.02     # s from the zero-velocity command to the arm at rest
-  stop_hold_time: 0.1         # s of zero velocities before position hold
+  arm_stop_duration: 0.015    # s from the zero-velocity command to the arm at rest (1.5 rad/s at 100 rad/s^2)
+  stop_hold_time: 0.2         # s of zero velocities before position hold (the arm is at rest by then)
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:
   configure_velocity: 100.0   # % of the maximum finger speed, sent with `configure` before each goal

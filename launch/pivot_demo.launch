@@ -21,13 +21,11 @@
   <!-- Extra executor settings loaded over config/executor.yaml (e.g. a tilted start pose). -->
   <arg name="executor_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
+  <arg name="tag_decimation" default="2.0"/>
 
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>
-    <arg name="true_mu" value="$(arg true_mu)"/>
-    <arg name="true_xi" value="$(arg true_xi)"/>
-    <arg name="noise" value="$(arg noise)"/>
-    <arg name="seed" value="$(arg seed)"/>
+    <arg name="output" value="log"/>
   </include>
   <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
     <arg name="image" value="$(arg camera)/image_raw"/>
@@ -47,6 +45,24 @@
   <param name="/pivot/side" value="$(arg side)"/>
   <param name="/pivot/initial_friction/mu" value="$(arg mu)"/>
   <param name="/pivot/initial_friction/xi" value="$(arg xi)"/>
+  <param name="/pivot/sim_baxter/true_friction/mu" value="$(arg true_mu)"/>
+  <param name="/pivot/sim_baxter/true_friction/xi" value="$(arg true_xi)"/>
+  <param name="/pivot/sim_baxter/noise" value="$(arg noise)"/>
+  <param name="/pivot/sim_baxter/seed" value="$(arg seed)"/>
+  <!-- The simulated arm starts in the executor's start pose, as an operator would place it: a
+       long reconfiguring move with the tool in the fingers can make it slip before the first
+       measurement. -->
+  <rosparam param="/pivot/sim_baxter/arm/start_positions" subst_value="true">
+    left: [0.6179, 0.1659, -0.6722, 1.9329, -2.0012, 1.0513, -0.8695]
+    right: [-0.5576, 0.1086, 0.6901, 1.9255, -1.0707, -1.0626, 0.8937]
+  </rosparam>
+  <!-- Eq. 7 hands the pivot's velocity to the tool only if the arm stops much faster than friction
+       slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at
+       100-200 rad/s^2 (about 15 ms from full speed), the abrupt stop of paper Sec. IV-A. -->
+  <rosparam param="/pivot/sim_baxter/arm/max_acceleration">[100.0, 100.0, 100.0, 100.0, 200.0, 200.0, 200.0]</rosparam>
+  <!-- The simulated camera's 960x540 frames at decimation 1 cost ~0.3 s each on a busy 2-core
+       machine, too slow for the stillness window; decimation 2 keeps ~20 Hz (the tag is ~45 px). -->
+  <param name="/pivot/tag_angle/detector/decimation" value="$(arg tag_decimation)"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find baxter_pivoting)/config/pivot.rviz"/>
 </launch>

@@ -18,7 +18,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
   # End to end: every node of the package on the simulated Baxter.
   set(PIVOT_E2E_NODES ${PROJECT_NAME}_executor)
-  foreach(node planner friction_estimator tag_angle sim_baxter)
+  foreach(node planner friction_estimator tag_angle sim_baxter static_frame_publisher)
     if(TARGET ${PROJECT_NAME}_${node})
       list(APPEND PIVOT_E2E_NODES ${PROJECT_NAME}_${node})
     endif()

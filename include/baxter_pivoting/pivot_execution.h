@@ -64,6 +64,24 @@ struct Stage1Profile {
 Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_linear_acceleration,
                                 double max_angular_acceleration, double cruise_time);
 
+/// A smooth joint-space move (cosine profile, all joints arriving together) for the return to the
+/// start pose: commanding the robot's position mode with a far target lets its controller
+/// accelerate as hard as it can, which would make the loosely held tool slip; a trajectory of near
+/// targets bounds the acceleration the tool feels.
+class JointMove {
+ public:
+  /// From `from` to `to` (rad), no joint faster than `max_velocity` (rad/s) or accelerating more than
+  /// `max_acceleration` (rad/s^2). Throws std::invalid_argument on bad input.
+  JointMove(std::vector<double> from, std::vector<double> to, double max_velocity, double max_acceleration);
+  double duration() const { return duration_; }
+  /// Joint positions `t` seconds after the start (the target after the duration).
+  std::vector<double> at(double t) const;
+
+ private:
+  std::vector<double> from_, to_;
+  double duration_ = 0.0;
+};
+
 /// The gripper's timing: a fixed latency from command to motion, then a constant finger speed.
 struct GripperTiming {
   double latency = 0.05;  ///< s, command to first motion

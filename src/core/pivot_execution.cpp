@@ -91,6 +91,30 @@ Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_l
   return profile;
 }
 
+JointMove::JointMove(std::vector<double> from, std::vector<double> to, double max_velocity, double max_acceleration)
+    : from_(std::move(from)), to_(std::move(to)) {
+  if (from_.size() != to_.size())
+    throw std::invalid_argument("joint move: " + std::to_string(from_.size()) + " start and " +
+                                std::to_string(to_.size()) + " target joints");
+  requirePositiveValue(max_velocity, "joint move velocity");
+  requirePositiveValue(max_acceleration, "joint move acceleration");
+  double largest = 0.0;
+  for (size_t i = 0; i < from_.size(); ++i) {
+    requireFiniteValue(from_[i], "joint move start");
+    requireFiniteValue(to_[i], "joint move target");
+    largest = std::max(largest, std::abs(to_[i] - from_[i]));
+  }
+  // Cosine profile over T for a distance D: peak velocity (pi/2) D/T, peak acceleration (pi^2/2) D/T^2.
+  duration_ = std::max(0.5 * kPi * largest / max_velocity, kPi * std::sqrt(0.5 * largest / max_acceleration));
+}
+
+std::vector<double> JointMove::at(double t) const {
+  const double s = duration_ <= 0.0 || t >= duration_ ? 1.0 : t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(kPi * t / duration_));
+  std::vector<double> q(from_.size());
+  for (size_t i = 0; i < q.size(); ++i) q[i] = from_[i] + s * (to_[i] - from_[i]);
+  return q;
+}
+
 // ---- Stage 2 and 3 timing -------------------------------------------------------------------------
 void GripperTiming::validate() const {
   requireNonNegative(latency, "gripper latency");

@@ -209,3 +209,28 @@ TEST(PlaneGravity, MatchesTheDynamicsCoreAndLevelsSmallTilts) {
   EXPECT_DOUBLE_EQ(level.g_p, 0.0);
   EXPECT_THROW(planeGravityFromPivotFrame(NAN, 0.0, 0.05), std::invalid_argument);
 }
+
+TEST(JointMove, BoundsVelocityAndAccelerationAndArrives) {
+  const std::vector<double> a{0.0, 1.0, -0.5}, b{0.8, 1.0, 0.1};
+  const double v_max = 0.6, a_max = 2.0;
+  JointMove move(a, b, v_max, a_max);
+  ASSERT_GT(move.duration(), 0.0);
+  const double dt = 1e-3;
+  double peak_v = 0.0, peak_a = 0.0;
+  for (double t = dt; t < move.duration() - dt; t += dt) {
+    const auto q0 = move.at(t - dt), q1 = move.at(t), q2 = move.at(t + dt);
+    for (size_t i = 0; i < 3; ++i) {
+      peak_v = std::max(peak_v, std::abs(q2[i] - q0[i]) / (2 * dt));
+      peak_a = std::max(peak_a, std::abs(q2[i] - 2 * q1[i] + q0[i]) / (dt * dt));
+    }
+  }
+  EXPECT_LE(peak_v, v_max * 1.001);
+  EXPECT_LE(peak_a, a_max * 1.01);
+  EXPECT_GT(std::max(peak_v / v_max, peak_a / a_max), 0.98);  // one of the limits binds
+  const auto end = move.at(move.duration() + 1.0);
+  for (size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(end[i], b[i]);
+  EXPECT_EQ(move.at(-1.0), a);
+  EXPECT_DOUBLE_EQ(JointMove(a, a, v_max, a_max).duration(), 0.0);
+  EXPECT_THROW(JointMove(a, {0.0}, v_max, a_max), std::invalid_argument);
+  EXPECT_THROW(JointMove(a, b, 0.0, a_max), std::invalid_argument);
+}

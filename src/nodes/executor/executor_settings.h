@@ -34,6 +34,8 @@ struct ExecutorSettings {
   Eigen::VectorXd start_pose;          ///< rad, chain order
   double start_pose_tolerance = 0.01;  ///< rad, per joint, to count as arrived
   double position_speed_ratio = 0.5;
+  double reset_max_velocity = 0.5;      ///< rad/s per joint of the return to the start pose
+  double reset_max_acceleration = 1.0;  ///< rad/s^2 per joint (the tool is held only by friction)
 
   double command_rate = 200.0;  ///< Hz, velocity commands in stage 1/2 (>= 100)
   double kinematics_damping = 0.01;

@@ -438,18 +438,27 @@ void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
   arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
+  const Eigen::VectorXd q0 = currentJoints();
+  const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
+                       std::vector<double>(settings_.start_pose.data(),
+                                           settings_.start_pose.data() + settings_.start_pose.size()),
+                       settings_.reset_max_velocity, settings_.reset_max_acceleration);
+  if (move.duration() > settings_.timeouts.reset)
+    throw Aborted{"the return to the start pose would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
   const ros::WallTime start = ros::WallTime::now();
   ros::Rate rate(100.0);
   while (true) {
     checkCancelAndFaults();
+    const double t = (ros::WallTime::now() - start).toSec();
     const BaxterArm::JointSnapshot now = arm_.joints();
     const double error = (now.position - settings_.start_pose).cwiseAbs().maxCoeff();
     const double speed = now.velocity.cwiseAbs().maxCoeff();
-    if (error < settings_.start_pose_tolerance && speed < 0.05) break;
-    if ((ros::WallTime::now() - start).toSec() > settings_.timeouts.reset)
+    if (t >= move.duration() && error < settings_.start_pose_tolerance && speed < 0.05) break;
+    if (t > settings_.timeouts.reset)
       throw Aborted{"the arm did not reach the start pose within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
-    arm_.commandPositions(settings_.start_pose);
+    const std::vector<double> q = move.at(t);
+    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
     rate.sleep();
   }
   arm_.commandPositions(settings_.start_pose);
