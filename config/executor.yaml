@@ -24,7 +24,8 @@ command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >
 kinematics:
   damping: 0.005              # damped least squares lambda
   horizon: 0.1                # s: scale down before a joint would cross its position limit
-  min_twist_scale: 0.95       # below this fraction of the twist the joint limits bind: abort
+  min_twist_scale: 0.85       # below this fraction of the twist the joint limits bind: abort (above it the
+                              # observation reports the velocity actually delivered)
 stage1:
   rotation_fraction: 0.25     # of theta_dot_0 from turning the gripper about the pivot axis
   max_linear_acceleration: 5.0    # m/s^2 of the pivot point (the tool stays gripped: m r a << grip torque)

@@ -166,14 +166,16 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
       const PlanPivot::Response action = plan(angle, goal, gravity);
       feedback_.initial_velocity = action.initial_velocity;
       feedback_.finger_distance = action.finger_distance;
-      executePivot(angle, action);
+      // The observation carries the velocity the arm delivered (the limits may have scaled it).
+      PlanPivot::Response executed = action;
+      executed.initial_velocity = executePivot(angle, action);
       setStage(PivotFeedback::STAGE_OBSERVING);
       const double observed = measureAngle();
       attempts = attempt;
       feedback_.current_angle = observed;
       grip();  // the observation is taken: hold the tool for the estimate and the reset
       setStage(PivotFeedback::STAGE_ESTIMATING);
-      const FrictionEstimate estimate = addObservation(angle, action, gravity, observed);
+      const FrictionEstimate estimate = addObservation(angle, executed, gravity, observed);
       feedback_.mu = estimate.mu;
       feedback_.xi = estimate.xi;
       publishFeedback();
@@ -183,7 +185,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
       entry.target_angle = goal.target_angle;
       entry.tolerance = goal.tolerance;
       entry.start_angle = angle;
-      entry.initial_velocity = action.initial_velocity;
+      entry.initial_velocity = executed.initial_velocity;
       entry.finger_distance = action.finger_distance;
       entry.gravity = gravity.g_p;
       entry.predicted_angle = action.predicted_angle;
@@ -283,7 +285,12 @@ PlaneGravity PivotExecutor::gravityInPivotFrame() {
 
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity) {
   PlanPivot srv;
-  srv.request.current_angle = angle;
+  // The planner's states start at the lowest target (0: the tool along the approach axis); a
+  // measurement a hair below it (tag noise around a tool at rest at 0) is planned from there.
+  srv.request.current_angle =
+      angle < settings_.limits.min_target && angle > settings_.limits.min_target - goal.tolerance
+          ? settings_.limits.min_target
+          : angle;
   srv.request.target_angle = goal.target_angle;
   srv.request.tolerance = goal.tolerance;
   srv.request.gravity = gravity.g_p;
@@ -314,7 +321,7 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   return a;
 }
 
-void PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
+double PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
   // ---- Stage 1: the tool gripped, the pivot point driven along r_perp (and/or the gripper turned
   // about the pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
   const PivotPointVelocity velocity =
@@ -342,6 +349,7 @@ void PivotExecutor::executePivot(double angle, const PlanPivot::Response& action
   ros::Rate rate(settings_.command_rate);
   const ros::Time start = ros::Time::now();
   bool released = false;
+  double delivered = 1.0;  // smallest fraction of the twist the limits allowed at full speed
   while (true) {
     checkCancelAndFaults();
     const double t = (ros::Time::now() - start).toSec();
@@ -362,6 +370,7 @@ void PivotExecutor::executePivot(double angle, const PlanPivot::Response& action
     double scale = 1.0;
     const Eigen::VectorXd qdot = kinematics_.twistToJointVelocities(
         q, twist, settings_.kinematics_damping, settings_.kinematics_horizon, &scale);
+    if (t >= profile.ramp_time) delivered = std::min(delivered, scale);
     if (s > 0.0 && scale < settings_.min_twist_scale)
       throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of " +
                     fmt(velocity.linearSpeed()) + " m/s is deliverable from the start pose (lower the planner's "
@@ -404,6 +413,7 @@ void PivotExecutor::executePivot(double angle, const PlanPivot::Response& action
   const double settle = settings_.arm_stop_duration + stop_time + settings_.timeouts.settle -
                         (ros::Time::now() - stop).toSec();
   if (settle > 0.0) holdFor(hold, settle);
+  return delivered * action.initial_velocity;
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,

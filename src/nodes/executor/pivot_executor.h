@@ -50,7 +50,8 @@ class PivotExecutor {
   double measureAngle();
   PlaneGravity gravityInPivotFrame();
   PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity);
-  void executePivot(double angle, const PlanPivot::Response& action);
+  /// Stages 1-3; returns the initial angular velocity actually commanded at full speed (rad/s).
+  double executePivot(double angle, const PlanPivot::Response& action);
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const PlaneGravity& gravity,
                                   double observed);
   void returnToStart();
