@@ -9,17 +9,20 @@ limits:                       # goals outside these are rejected with the reason
   max_tolerance: 0.5          # rad
   max_attempts: 50
 # Start pose, chain order s0 s1 e0 e1 w0 w1 w2 (rad): the pivot axis (finger-closing axis) vertical,
-# so the tool turns in the horizontal plane; the gripper points forward 0.76 m ahead of and
-# 0.46 m beside the base, where the shoulder roll s0 alone moves the pivot point along r_perp at
-# theta = 0 (up to ~15 rad/s of theta_dot_0 within the joint velocity limits).
+# so the tool turns in the horizontal plane, and parallel to the wrist pitch w1, whose turn both
+# swings the pivot point along r_perp and turns the gripper about the pivot axis (a wrist flick,
+# with rotation_fraction = r / (r + lever)); the gripper points 45 degrees outward, pivot point at
+# (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
+# at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md).
 start_pose:
-  left: [0.6179, 0.1659, -0.6722, 1.9329, -2.0012, 1.0513, -0.8695]
-  right: [-0.5576, 0.1086, 0.6901, 1.9255, -1.0707, -1.0626, 0.8937]
+  left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
+  right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
 start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
-reset:                        # the return to the start pose: a smooth trajectory of position targets
+reset:                        # the return to the start pose: a smooth joint trajectory
   max_velocity: 0.6           # rad/s per joint
   max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
+  gain: 5.0                   # 1/s: velocity-mode tracking of the trajectory, then position hold
 command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >= 100, up to 800)
 kinematics:
   damping: 0.005              # damped least squares lambda
@@ -27,9 +30,9 @@ kinematics:
   min_twist_scale: 0.85       # below this fraction of the twist the joint limits bind: abort (above it the
                               # observation reports the velocity actually delivered)
 stage1:
-  rotation_fraction: 0.25     # of theta_dot_0 from turning the gripper about the pivot axis
-  max_linear_acceleration: 5.0    # m/s^2 of the pivot point (the tool stays gripped: m r a << grip torque)
-  max_angular_acceleration: 60.0  # rad/s^2 of the gripper
+  rotation_fraction: 0.15     # of theta_dot_0 from turning the gripper about the pivot axis (the wrist flick)
+  max_linear_acceleration: 8.0    # m/s^2 of the pivot point: (J/r) a + J alpha stays below the grip torque
+  max_angular_acceleration: 30.0  # rad/s^2 of the gripper
   cruise_time: 0.05           # s at full speed before the stop (at least the fingers' lead time)
   max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
   max_distance: 0.4           # m of room for the pivot point in front of the start pose

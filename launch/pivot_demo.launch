@@ -53,8 +53,8 @@
        long reconfiguring move with the tool in the fingers can make it slip before the first
        measurement. -->
   <rosparam param="/pivot/sim_baxter/arm/start_positions" subst_value="true">
-    left: [0.6179, 0.1659, -0.6722, 1.9329, -2.0012, 1.0513, -0.8695]
-    right: [-0.5576, 0.1086, 0.6901, 1.9255, -1.0707, -1.0626, 0.8937]
+    left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
+    right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
   </rosparam>
   <!-- Eq. 7 hands the pivot's velocity to the tool only if the arm stops much faster than friction
        slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at

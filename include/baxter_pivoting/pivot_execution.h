@@ -76,6 +76,8 @@ class JointMove {
   double duration() const { return duration_; }
   /// Joint positions `t` seconds after the start (the target after the duration).
   std::vector<double> at(double t) const;
+  /// Joint velocities at `t` (zero outside the move).
+  std::vector<double> velocityAt(double t) const;
 
  private:
   std::vector<double> from_, to_;

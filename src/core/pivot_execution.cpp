@@ -115,6 +115,14 @@ std::vector<double> JointMove::at(double t) const {
   return q;
 }
 
+std::vector<double> JointMove::velocityAt(double t) const {
+  std::vector<double> v(from_.size(), 0.0);
+  if (duration_ <= 0.0 || t <= 0.0 || t >= duration_) return v;
+  const double ds = 0.5 * kPi / duration_ * std::sin(kPi * t / duration_);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = ds * (to_[i] - from_[i]);
+  return v;
+}
+
 // ---- Stage 2 and 3 timing -------------------------------------------------------------------------
 void GripperTiming::validate() const {
   requireNonNegative(latency, "gripper latency");

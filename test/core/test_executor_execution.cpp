@@ -224,6 +224,12 @@ TEST(JointMove, BoundsVelocityAndAccelerationAndArrives) {
       peak_a = std::max(peak_a, std::abs(q2[i] - 2 * q1[i] + q0[i]) / (dt * dt));
     }
   }
+  // The velocity is the derivative of the positions.
+  for (double t : {0.1 * move.duration(), 0.5 * move.duration(), 0.9 * move.duration()}) {
+    const auto v = move.velocityAt(t), q0 = move.at(t - dt), q2 = move.at(t + dt);
+    for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(v[i], (q2[i] - q0[i]) / (2 * dt), 1e-5);
+  }
+  EXPECT_DOUBLE_EQ(move.velocityAt(move.duration() + 1.0)[0], 0.0);
   EXPECT_LE(peak_v, v_max * 1.001);
   EXPECT_LE(peak_a, a_max * 1.01);
   EXPECT_GT(std::max(peak_v / v_max, peak_a / a_max), 0.98);  // one of the limits binds

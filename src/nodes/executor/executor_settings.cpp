@@ -49,6 +49,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
   s.position_speed_ratio = requireParamInRange(pnh, "position_speed_ratio", 0.01, 1.0);
   s.reset_max_velocity = requireParamInRange(pnh, "reset/max_velocity", 0.01, 4.0);
   s.reset_max_acceleration = requireParamInRange(pnh, "reset/max_acceleration", 0.01, 100.0);
+  s.reset_gain = requireParamInRange(pnh, "reset/gain", 0.0, 50.0);
 
   s.command_rate = requireParamInRange(pnh, "command_rate", 100.0, 1000.0);
   s.kinematics_damping = requireParamInRange(pnh, "kinematics/damping", 0.0, 1.0);

@@ -36,6 +36,7 @@ struct ExecutorSettings {
   double position_speed_ratio = 0.5;
   double reset_max_velocity = 0.5;      ///< rad/s per joint of the return to the start pose
   double reset_max_acceleration = 1.0;  ///< rad/s^2 per joint (the tool is held only by friction)
+  double reset_gain = 5.0;              ///< 1/s, position correction while following the trajectory
 
   double command_rate = 200.0;  ///< Hz, velocity commands in stage 1/2 (>= 100)
   double kinematics_damping = 0.01;

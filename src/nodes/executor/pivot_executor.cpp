@@ -467,11 +467,18 @@ void PivotExecutor::returnToStart() {
     if (t > settings_.timeouts.reset)
       throw Aborted{"the arm did not reach the start pose within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
-    const std::vector<double> q = move.at(t);
-    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+    // Velocity mode along the smooth trajectory (feed-forward plus a position correction): a
+    // position-mode controller chasing moving targets accelerates in bursts that can make the
+    // tool slip in the fingers. Position mode holds the pose once the arm is there.
+    const std::vector<double> q_ref = move.at(t), v_ref = move.velocityAt(t);
+    Eigen::VectorXd qdot(static_cast<Eigen::Index>(q_ref.size()));
+    for (Eigen::Index i = 0; i < qdot.size(); ++i)
+      qdot[i] = v_ref[static_cast<size_t>(i)] + settings_.reset_gain * (q_ref[static_cast<size_t>(i)] - now.position[i]);
+    arm_.commandVelocities(qdot);
     rate.sleep();
   }
-  arm_.commandPositions(settings_.start_pose);
+  arm_.commandVelocities(Eigen::VectorXd::Zero(settings_.start_pose.size()));
+  arm_.commandPositions(arm_.joints().position);
 }
 
 // ---- Helpers -----------------------------------------------------------------------------------
