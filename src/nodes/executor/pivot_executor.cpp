@@ -88,6 +88,7 @@ void PivotExecutor::onGoal(GoalHandle gh) {
   busy_ = true;
   cancel_requested_ = false;
   active_ = gh;
+  active_status_ = "attempt 1, start-up checks";
   gh.setAccepted("accepted");
   worker_ = std::thread(&PivotExecutor::runGoal, this, gh, goal);
 }
