@@ -37,7 +37,7 @@ stage1:
   max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
   max_distance: 0.4           # m of room for the pivot point in front of the start pose
 stage2:
-  arm_stop_duration: 0.015    # s from the zero-velocity command to the arm at rest (1.5 rad/s at 100 rad/s^2)
+  arm_stop_duration: 0.005    # s from the zero-velocity command to the arm at rest (1.5 rad/s at 400 rad/s^2)
   stop_hold_time: 0.2         # s of zero velocities before position hold (the arm is at rest by then)
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:

@@ -22,6 +22,9 @@
   <arg name="executor_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
   <arg name="tag_decimation" default="2.0"/>
+  <!-- The simulator's joint acceleration limits (s0 s1 e0 e1 w0 w1 w2) and finger-distance error. -->
+  <arg name="joint_acceleration" default="[400.0, 400.0, 400.0, 400.0, 800.0, 800.0, 800.0]"/>
+  <arg name="finger_sigma" default="0.0005"/>
 
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>
@@ -58,8 +61,9 @@
   </rosparam>
   <!-- Eq. 7 hands the pivot's velocity to the tool only if the arm stops much faster than friction
        slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at
-       100-200 rad/s^2 (about 15 ms from full speed), the abrupt stop of paper Sec. IV-A. -->
-  <rosparam param="/pivot/sim_baxter/arm/max_acceleration">[100.0, 100.0, 100.0, 100.0, 200.0, 200.0, 200.0]</rosparam>
+       400-800 rad/s^2 (about 4 ms from full speed), the abrupt stop of paper Sec. IV-A. -->
+  <rosparam param="/pivot/sim_baxter/arm/max_acceleration" subst_value="true">$(arg joint_acceleration)</rosparam>
+  <param name="/pivot/sim_baxter/gripper/finger_sigma" value="$(arg finger_sigma)"/>
   <!-- The simulated camera's 960x540 frames at decimation 1 cost ~0.3 s each on a busy 2-core
        machine, too slow for the stillness window; decimation 2 keeps ~20 Hz (the tag is ~45 px). -->
   <param name="/pivot/tag_angle/detector/decimation" value="$(arg tag_decimation)"/>

@@ -20,6 +20,8 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 
+import tool_reset
+
 from e2e_common import PivotClient, describe
 
 PKG = "baxter_pivoting"
@@ -31,7 +33,6 @@ class E2EGoals(unittest.TestCase):
         cls.client = PivotClient(wait=120.0)
 
     def reset_tool(self):
-        import tool_reset  # the simulator's hook, wrapped in one place
         tool_reset.reset_tool_angle(rospy.get_param("~start_angle", 0.0))
 
     def test_goals(self):
@@ -47,6 +48,8 @@ class E2EGoals(unittest.TestCase):
         for i in range(goals):
             if i > 0:
                 self.reset_tool()
+            if rospy.get_param("~reset_friction", False):
+                tool_reset.reset_friction_to_prior()
             state, result = self.client.run(target, timeout, tolerance=tolerance, max_attempts=max_attempts)
             rospy.loginfo("goal %d: %s", i + 1, describe(state, result))
             self.assertEqual(state, GoalStatus.SUCCEEDED, "goal %d: %s" % (i + 1, describe(state, result)))

@@ -302,6 +302,9 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   if (!a.success) throw Aborted{"the planner found no action: " + a.message};
   if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))
     throw Aborted{"the planner returned a non-finite action"};
+  if (a.initial_velocity == 0.0)
+    throw Aborted{"the planner's best action does not move the tool (theta_dot_0 = 0, steps_to_goal " +
+                  std::to_string(a.steps_to_goal) + "): " + a.message};
   if (std::abs(a.initial_velocity) > settings_.max_initial_velocity)
     throw Aborted{"the planner asked for theta_dot_0 = " + fmt(a.initial_velocity) +
                   " rad/s but the arm delivers at most " + fmt(settings_.max_initial_velocity) +
