@@ -35,7 +35,9 @@ class E2EGoals(unittest.TestCase):
     def reset_tool(self):
         tool_reset.reset_tool_angle(rospy.get_param("~start_angle", 0.0))
 
-    def test_goals(self):
+    results = None  # the goals' results, for test_2_estimate
+
+    def test_1_goals(self):
         target = rospy.get_param("~target")
         tolerance = rospy.get_param("~tolerance", 0.0)
         goals = rospy.get_param("~goals", 1)
@@ -72,16 +74,21 @@ class E2EGoals(unittest.TestCase):
             if result.attempts == 1:
                 first_attempt_successes += 1
             results.append(result)
+        type(self).results = results
         self.assertGreaterEqual(first_attempt_successes, min_first,
                                 "%d of %d goals succeeded in one attempt" % (first_attempt_successes, goals))
-        if rospy.has_param("~true_mu"):
-            rel = rospy.get_param("~estimate_rel_tol")
-            last = results[-1].records[-1]
-            for name, est, true in (("mu", last.mu, rospy.get_param("~true_mu")),
-                                    ("xi", last.xi, rospy.get_param("~true_xi"))):
-                self.assertTrue(math.isfinite(est))
-                self.assertLessEqual(abs(est - true) / true, rel,
-                                     "%s estimate %.5g vs true %.5g" % (name, est, true))
+
+    def test_2_estimate(self):
+        """The final friction estimate against the simulated tool's (when the scenario names it)."""
+        if not rospy.has_param("~true_mu"):
+            self.skipTest("this scenario does not check the estimate")
+        self.assertTrue(type(self).results, "no goal succeeded, so there is no final estimate")
+        rel = rospy.get_param("~estimate_rel_tol")
+        last = type(self).results[-1].records[-1]
+        for name, est, true in (("mu", last.mu, rospy.get_param("~true_mu")),
+                                ("xi", last.xi, rospy.get_param("~true_xi"))):
+            self.assertTrue(math.isfinite(est))
+            self.assertLessEqual(abs(est - true) / true, rel, "%s estimate %.5g vs true %.5g" % (name, est, true))
 
 
 if __name__ == "__main__":
