@@ -18,4 +18,5 @@ install(TARGETS baxter_pivoting_planner RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN
 
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner.test DEPENDENCIES baxter_pivoting_planner)
+  add_rostest(test/ros/planner_v21.test DEPENDENCIES baxter_pivoting_planner)
 endif()

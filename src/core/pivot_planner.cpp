@@ -25,6 +25,7 @@ PlanAnswer failure(const std::string& message) {
 
 // The tolerance on "inside the state range" and "is a grid value": rounding of YAML decimals.
 constexpr double kAngleSlack = 1e-9;
+constexpr std::size_t kMaxCachedAnswers = 4096;
 }  // namespace
 
 void PlannerConfig::validate(const ToolParameters& tool) const {
@@ -120,6 +121,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
     return failure(std::string("planning failed: ") + e.what());
   }
+  // Measured angles rarely repeat exactly: bound the cache instead of letting it grow.
+  if (answers_.size() >= kMaxCachedAnswers) answers_.clear();
   answers_.emplace(key, answer);
   return answer;
 }
