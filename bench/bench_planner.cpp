@@ -88,27 +88,51 @@ int main() {
               "(Q-learning: median over 10 seeds of training until its greedy policy from theta0 needs as few "
               "steps as DP's). With gravity the table uses RK4 with max_step 20 ms, relative_step 0.5 "
               "(config/planner.yaml); the horizontal plane uses the closed form. The paper reports 18 ms per "
-              "50-iteration episode (PyBrain).\n\n");
-  std::printf("| plane | target | table build (ms) | simulate() calls | DP solve (ms) | DP table+solve (ms) | DP steps | "
-              "Q episodes | Q training (ms) | Q ms/episode | Q table+training (ms) | speed-up solve-only | speed-up end-to-end |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+              "50-iteration episode (PyBrain). \"DP: table to the goal\" is what the planner computes for a new goal: "
+              "only the rows of the states up to the goal, each only up to the velocity that overshoots it. "
+              "\"first plan()\" adds the robust choice (25 noise samples per candidate action).\n\n");
+  std::printf("| plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
+              "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to DP's steps | "
+              "Q training (ms) | Q ms per episode | Q full table + training (ms) | DP speed-up, solve only | "
+              "DP speed-up, end to end |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (double g : {0.0, -9.81, -1.7}) {
     const PivotMdp mdp(MdpConfig{}, paperModel(g));
     std::size_t sims = 0;
-    const double build = bestMs(g == 0.0 ? 50 : 10, [&] { sims = TransitionTable(mdp).simulations(); });
+    const int repeats = g == 0.0 ? 50 : 10;
+    const double build = bestMs(repeats, [&] { sims = TransitionTable(mdp).simulations(); });
     const TransitionTable table(mdp);
     for (double target : {0.52, 0.79}) {
       const PivotGoal goal{target, 0.1};
       int steps = 0;
       const double solve = bestMs(200, [&] { steps = solveShortestPath(table, goal).steps[0]; });
+      // What the planner does for a new goal: the rows up to the goal, only as far as it needs.
+      std::size_t goal_sims = 0;
+      const double to_goal = bestMs(repeats, [&] {
+        TransitionTable lazy(mdp, true);
+        const double limit = lazy.limitFor(target + 0.1);
+        for (std::size_t s = 0; s < lazy.states() && mdp.states().value(s) <= target + 0.1; ++s) lazy.ensure(s, limit);
+        solveShortestPath(lazy, goal);
+        goal_sims = lazy.simulations();
+      });
+      const double first_plan = bestMs(repeats, [&] {
+        PlannerConfig c;
+        c.gravity = {g, 0.0};
+        PivotPlanner planner(c, mdp.model().tool, mdp.model().friction);
+        PlanRequest r;
+        r.current_angle = 0.0;
+        r.target_angle = target;
+        planner.plan(r);
+      });
       const QResult q = qLearningToDpSteps(table, goal, steps, 10, 20000);
-      std::printf("| %s | %.2f | %.3f | %zu | %.4f | %.3f | %d | ", g == 0.0 ? "horizontal" : (g < -5 ? "g_p -9.81" : "g_p -1.7"),
-                  target, build, sims, solve, build + solve, steps);
+      std::printf("| %s | %.2f | %.3f | %.4f | %.3f | %zu / %zu | %.3f | %d | ",
+                  g == 0.0 ? "horizontal" : (g < -5 ? "g_p -9.81" : "g_p -1.7"), target, build, solve, to_goal, goal_sims,
+                  sims, first_plan, steps);
       if (q.reached == 0) {
         std::printf("not reached in 20000 | - | - | - | - | - |\n");
       } else {
         std::printf("%.0f (%d/%d seeds) | %.2f | %.4f | %.2f | %.0fx | %.1fx |\n", q.episodes, q.reached, q.runs, q.ms,
-                    q.ms_per_episode, build + q.ms, q.ms / solve, (build + q.ms) / (build + solve));
+                    q.ms_per_episode, build + q.ms, q.ms / solve, (build + q.ms) / to_goal);
       }
     }
   }

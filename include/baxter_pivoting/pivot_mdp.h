@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -134,27 +135,62 @@ class PivotMdp {
   ActionGrid actions_;
 };
 
-/// Every (state, action) transition of an MDP, row-major by state.
+/// Every (state, action) transition of an MDP, row-major by state, computed on demand.
+///
+/// For one finger distance the final angle grows with the initial velocity (phase-plane
+/// trajectories never cross). Each (state, finger distance) pair is therefore filled from the
+/// slowest velocity up, and stops:
+///  - for good once a velocity carries the tool past the end of the range: every faster one is
+///    marked failed unsimulated;
+///  - for now once a final angle passes the `limit` a caller asked for (ensure()); a later call
+///    with a higher limit continues from there. Entries not computed yet read as failures.
+/// With non-negative velocities the tool only turns forwards, so a goal needs nothing beyond the
+/// grid state just above it: the planner asks for that much only, and the DP answer is the same
+/// as on the full table (tested).
 class TransitionTable {
  public:
-  /// One row per grid state. Uses the monotonicity of the final angle in the initial velocity
-  /// (phase-plane trajectories of one finger distance never cross): once a velocity carries the
-  /// tool past the end of the range, every faster one does too, and is marked failed unsimulated.
+  /// The full table (every row to the end of the range).
   explicit TransitionTable(const PivotMdp& mdp);
+  /// An empty table to fill with ensure() / ensureAll().
+  TransitionTable(const PivotMdp& mdp, bool lazy);
 
-  /// One row of transitions from an arbitrary (off-grid) angle, with the same pruning.
-  static std::vector<Transition> row(const PivotMdp& mdp, double theta);
+  /// Computes every transition from state `s` whose final angle stays <= `limit` (and, per finger
+  /// distance, the first one beyond it). Negative velocities, if configured, are filled whole.
+  void ensure(std::size_t s, double limit);
+  /// ensure() every state to the end of the range: the full table.
+  void ensureAll();
+  /// The `limit` for ensure() that is enough for a goal: half a step above the highest grid
+  /// value inside the goal (a final angle beyond it snaps to a state above the goal).
+  double limitFor(double goal_upper_angle) const;
+  /// Whether a goal may use ensure()'s limit at all: only when no velocity is negative.
+  bool forwardOnly() const { return first_nonneg_ == 0; }
+
+  /// One row of transitions from an arbitrary (off-grid) angle, computed up to `limit`.
+  static std::vector<Transition> row(const PivotMdp& mdp, double theta,
+                                     double limit = std::numeric_limits<double>::infinity());
 
   std::size_t states() const { return states_; }
   std::size_t actions() const { return actions_; }
   const Transition& at(std::size_t s, std::size_t a) const { return table_[s * actions_ + a]; }
-  /// simulate() calls made to build the table (the rest were pruned).
+  /// simulate() calls made so far (the rest were pruned or not needed yet).
   std::size_t simulations() const { return simulations_; }
 
  private:
-  static std::size_t fillRow(const PivotMdp& mdp, double theta, Transition* out);
-  std::size_t states_ = 0, actions_ = 0, simulations_ = 0;
+  /// How far one (state, finger distance) pair is filled along the non-negative velocities.
+  struct Frontier {
+    std::size_t next = 0;  ///< velocity indices (from the first non-negative) computed so far
+    double reach = -std::numeric_limits<double>::infinity();  ///< final angle of the last one
+    bool done = false;     ///< all computed, or past the range end (the rest failed)
+    bool negatives_done = false;
+  };
+  static std::size_t extend(const PivotMdp& mdp, double theta, std::size_t id, double limit, Frontier* f,
+                            Transition* row);
+  static Transition notComputed();
+
+  const PivotMdp* mdp_;
+  std::size_t states_ = 0, actions_ = 0, simulations_ = 0, first_nonneg_ = 0;
   std::vector<Transition> table_;
+  std::vector<Frontier> frontiers_;  // per (state, finger distance)
 };
 
 }  // namespace baxter_pivoting

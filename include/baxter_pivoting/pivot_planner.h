@@ -126,7 +126,8 @@ class QLearner {
 // ---- Robustness under actuation noise ---------------------------------------------------------
 
 /// Deterministic samples of (alpha, finger-distance error) with probability weights summing to 1:
-/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions.
+/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions,
+/// heaviest first.
 class NoiseSamples {
  public:
   struct Sample {
@@ -141,8 +142,10 @@ class NoiseSamples {
 
 /// Probability that `action` from `theta` succeeds under the noise: lands inside the goal, or,
 /// when the plan allows `budget` > 1 steps, in a state from which `rest` needs at most budget - 1.
+/// With `at_least` > 0 it may stop early, returning some value below `at_least`, once the samples
+/// left (heaviest first) cannot lift it to `at_least` — for comparing candidates cheaply.
 double successProbability(const PivotMdp& mdp, double theta, const PivotAction& action, const PivotGoal& goal,
-                          int budget, const StepsToGoal& rest, const NoiseSamples& noise);
+                          int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least = 0.0);
 
 // ---- The planner --------------------------------------------------------------------------------
 
@@ -191,8 +194,12 @@ class PivotPlanner {
   };
   const Stats& stats() const { return stats_; }
 
-  /// The transition table for a gravity (built on first use) — for tests and benches.
-  const TransitionTable& table(const InPlaneGravity& gravity) { return model(gravity).table; }
+  /// The full transition table for a gravity (built on first use) — for tests and benches.
+  const TransitionTable& table(const InPlaneGravity& gravity) {
+    ModelCache& m = model(gravity);
+    m.table.ensureAll();
+    return m.table;
+  }
 
  private:
   struct QPolicy {
@@ -201,7 +208,7 @@ class PivotPlanner {
     int episodes;
   };
   struct ModelCache {
-    ModelCache(const MdpConfig& config, const PivotModel<double>& model) : mdp(config, model), table(mdp) {}
+    ModelCache(const MdpConfig& config, const PivotModel<double>& model) : mdp(config, model), table(mdp, true) {}
     PivotMdp mdp;
     TransitionTable table;
     std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
@@ -213,7 +220,7 @@ class PivotPlanner {
   PlanAnswer solve(const std::string& method, double current, const PivotGoal& goal, const InPlaneGravity& gravity);
   PlanAnswer planDp(ModelCache& m, double current, const PivotGoal& goal);
   PlanAnswer planQLearning(ModelCache& m, double current, const PivotGoal& goal);
-  std::vector<Transition> rowFrom(const ModelCache& m, double current) const;
+  std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
   PlanAnswer answerFor(const ModelCache& m, double current, const Transition& t, const PivotAction& a, int steps,
                        double probability) const;
   std::string unreachableMessage(const ModelCache& m, double current, const PivotGoal& goal) const;

@@ -80,51 +80,109 @@ Transition PivotMdp::evaluate(double theta, const PivotAction& action) const {
   return t;
 }
 
-std::size_t TransitionTable::fillRow(const PivotMdp& mdp, double theta, Transition* out) {
+namespace {
+std::size_t firstNonNegative(const UniformGrid& v) {
+  std::size_t i = 0;
+  while (i < v.size() && v.value(i) < 0.0) ++i;
+  return i;
+}
+}  // namespace
+
+Transition TransitionTable::notComputed() {
+  Transition t;
+  t.final_angle = std::numeric_limits<double>::quiet_NaN();
+  t.outcome = PivotOutcome::kTimeout;
+  t.next_state = -1;
+  return t;
+}
+
+std::size_t TransitionTable::extend(const PivotMdp& mdp, double theta, std::size_t id, double limit, Frontier* f,
+                                    Transition* row) {
   const ActionGrid& actions = mdp.actions();
   const UniformGrid& v = actions.velocities();
   const std::size_t nd = actions.fingerDistances().size();
+  const std::size_t first = firstNonNegative(v);
   const double lo = mdp.states().min() - 0.5 * mdp.states().step();
   const double hi = mdp.states().max() + 0.5 * mdp.states().step();
   std::size_t simulations = 0;
-  // Walk each finger distance's velocities away from zero in both directions; a tool carried
-  // beyond the range end in its direction of motion means every faster action fails too.
-  for (std::size_t id = 0; id < nd; ++id) {
-    std::size_t first_nonneg = 0;
-    while (first_nonneg < v.size() && v.value(first_nonneg) < 0.0) ++first_nonneg;
-    auto walk = [&](long begin, long end, long inc, double sign) {
-      bool beyond = false;
-      for (long iv = begin; iv != end; iv += inc) {
-        Transition& t = out[static_cast<std::size_t>(iv) * nd + id];
-        if (beyond) {
-          t = Transition{};
-          t.final_angle = sign > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-          t.outcome = PivotOutcome::kTimeout;
-          t.next_state = -1;
-          continue;
-        }
-        t = mdp.evaluate(theta, actions[static_cast<std::size_t>(iv) * nd + id]);
-        ++simulations;
-        // NaN (never stopped) compares false: only a finite or recorded position past the end counts.
-        const double reached = t.final_angle;
-        if (sign > 0 ? reached > hi : reached < lo) beyond = true;
+  auto failRest = [&](long from, long end, long inc, double sign) {
+    for (long iv = from; iv != end; iv += inc) {
+      Transition& t = row[static_cast<std::size_t>(iv) * nd + id];
+      t = notComputed();
+      t.final_angle = sign * std::numeric_limits<double>::infinity();
+    }
+  };
+  if (!f->negatives_done) {
+    // Negative velocities (only when configured) are filled whole, walking away from zero.
+    for (long iv = static_cast<long>(first) - 1; iv >= 0; --iv) {
+      Transition& t = row[static_cast<std::size_t>(iv) * nd + id];
+      t = mdp.evaluate(theta, actions[static_cast<std::size_t>(iv) * nd + id]);
+      ++simulations;
+      if (t.final_angle < lo) {  // NaN compares false: only a position past the start end counts
+        failRest(iv - 1, -1, -1, -1.0);
+        break;
       }
-    };
-    walk(static_cast<long>(first_nonneg), static_cast<long>(v.size()), 1, 1.0);
-    walk(static_cast<long>(first_nonneg) - 1, -1, -1, -1.0);
+    }
+    f->negatives_done = true;
+  }
+  while (!f->done && !(f->reach > limit)) {
+    const std::size_t iv = first + f->next;
+    if (iv >= v.size()) {
+      f->done = true;
+      break;
+    }
+    Transition& t = row[iv * nd + id];
+    t = mdp.evaluate(theta, actions[iv * nd + id]);
+    ++simulations;
+    ++f->next;
+    // A kTimeout's final_angle is where the tool was at the time limit: a lower bound of where
+    // it stops, so the monotonicity argument holds for it too.
+    if (t.final_angle > hi) {
+      failRest(static_cast<long>(iv) + 1, static_cast<long>(v.size()), 1, 1.0);
+      f->done = true;
+      break;
+    }
+    if (std::isfinite(t.final_angle)) f->reach = t.final_angle;
   }
   return simulations;
 }
 
-TransitionTable::TransitionTable(const PivotMdp& mdp)
-    : states_(mdp.states().size()), actions_(mdp.actions().size()), table_(states_ * actions_) {
-  for (std::size_t s = 0; s < states_; ++s)
-    simulations_ += fillRow(mdp, mdp.states().value(s), &table_[s * actions_]);
+TransitionTable::TransitionTable(const PivotMdp& mdp, bool lazy)
+    : mdp_(&mdp),
+      states_(mdp.states().size()),
+      actions_(mdp.actions().size()),
+      first_nonneg_(firstNonNegative(mdp.actions().velocities())),
+      table_(states_ * actions_, notComputed()),
+      frontiers_(states_ * mdp.actions().fingerDistances().size()) {
+  if (!lazy) ensureAll();
 }
 
-std::vector<Transition> TransitionTable::row(const PivotMdp& mdp, double theta) {
-  std::vector<Transition> out(mdp.actions().size());
-  fillRow(mdp, theta, out.data());
+TransitionTable::TransitionTable(const PivotMdp& mdp) : TransitionTable(mdp, false) {}
+
+void TransitionTable::ensure(std::size_t s, double limit) {
+  const std::size_t nd = mdp_->actions().fingerDistances().size();
+  for (std::size_t id = 0; id < nd; ++id)
+    simulations_ += extend(*mdp_, mdp_->states().value(s), id, limit, &frontiers_[s * nd + id], &table_[s * actions_]);
+}
+
+void TransitionTable::ensureAll() {
+  for (std::size_t s = 0; s < states_; ++s) ensure(s, std::numeric_limits<double>::infinity());
+}
+
+double TransitionTable::limitFor(double goal_upper_angle) const {
+  const UniformGrid& g = mdp_->states();
+  const double top = std::floor((goal_upper_angle - g.min()) / g.step() + 1e-9);
+  if (top < 0.0) return g.min() - 0.5 * g.step();
+  return std::min(g.value(static_cast<std::size_t>(std::min(top, static_cast<double>(g.size() - 1)))), g.max()) +
+         0.5 * g.step();
+}
+
+std::vector<Transition> TransitionTable::row(const PivotMdp& mdp, double theta, double limit) {
+  std::vector<Transition> out(mdp.actions().size(), notComputed());
+  for (std::size_t id = 0; id < mdp.actions().fingerDistances().size(); ++id) {
+    Frontier f;
+    extend(mdp, theta, id, limit, &f, out.data());
+  }
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -140,25 +141,35 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
   return method == "dp" ? planDp(m, current, goal) : planQLearning(m, current, goal);
 }
 
-std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current) const {
+std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current, double limit) const {
   const int s = m.mdp.states().nearest(current);
   if (s >= 0 && std::abs(m.mdp.states().value(static_cast<std::size_t>(s)) - current) <= kAngleSlack) {
     std::vector<Transition> row(m.table.actions());
     for (std::size_t a = 0; a < row.size(); ++a) row[a] = m.table.at(static_cast<std::size_t>(s), a);
     return row;
   }
-  return TransitionTable::row(m.mdp, current);  // off the grid: the first step stays exact
+  return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
 PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& goal) {
+  // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
+  // compute the table only that far (the rows of the states up to the goal).
+  const double upper = goal.target + goal.tolerance;
+  const double limit = m.table.forwardOnly() ? m.table.limitFor(upper) : std::numeric_limits<double>::infinity();
   const auto policy_key = std::make_pair(goal.target, goal.tolerance);
   auto it = m.dp.find(policy_key);
   if (it == m.dp.end()) {
+    if (m.table.forwardOnly()) {
+      for (std::size_t s = 0; s < m.table.states() && m.mdp.states().value(s) <= upper + kAngleSlack; ++s)
+        m.table.ensure(s, limit);
+    } else {
+      m.table.ensureAll();
+    }
     it = m.dp.emplace(policy_key, solveShortestPath(m.table, goal)).first;
     ++stats_.dp_solves;
   }
   const StepsToGoal& steps = it->second;
-  const std::vector<Transition> row = rowFrom(m, current);
+  const std::vector<Transition> row = rowFrom(m, current, limit);
   int best = kUnreachable;
   for (const Transition& t : row) {
     const int k = steps.via(t, goal);
@@ -171,7 +182,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& 
   double chosen_p = -1.0, chosen_err = 0.0;
   for (std::size_t a = 0; a < row.size(); ++a) {
     if (steps.via(row[a], goal) != best) continue;
-    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_);
+    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_, chosen_p);
     const double err = best == 1 ? std::abs(row[a].final_angle - goal.target) : 0.0;
     if (p > chosen_p + 1e-12 || (std::abs(p - chosen_p) <= 1e-12 && err < chosen_err)) {
       chosen = a;
@@ -190,6 +201,7 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Pivo
   const auto key = std::make_tuple(goal.target, goal.tolerance, start);
   auto it = m.q.find(key);
   if (it == m.q.end()) {
+    m.table.ensureAll();  // exploration may try any action
     QLearner learner(m.table, goal, static_cast<int>(start), config_.q_learning);
     for (int e = 0; e < config_.q_learning.max_episodes; ++e) learner.runEpisode();
     ++stats_.q_trainings;

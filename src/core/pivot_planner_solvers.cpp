@@ -174,12 +174,15 @@ NoiseSamples::NoiseSamples(const NoiseConfig& config) {
   for (std::size_t i = 0; i < xv.size(); ++i)
     for (std::size_t j = 0; j < xd.size(); ++j)
       samples_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), config.finger_sigma * xd[j], wv[i] * wd[j]});
+  std::stable_sort(samples_.begin(), samples_.end(), [](const Sample& a, const Sample& b) { return a.weight > b.weight; });
 }
 
 double successProbability(const PivotMdp& mdp, double theta, const PivotAction& action, const PivotGoal& goal,
-                          int budget, const StepsToGoal& rest, const NoiseSamples& noise) {
-  double p = 0.0;
+                          int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least) {
+  double p = 0.0, left = 1.0;
   for (const NoiseSamples::Sample& n : noise.samples()) {
+    if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
+    left -= n.weight;
     const double d = action.finger_distance + n.finger_error;
     if (d <= 0.0 || d >= mdp.model().tool.d0) continue;  // the fingers lose the tool: a failure
     const Transition t = mdp.evaluate(theta, {action.velocity * n.alpha, d});

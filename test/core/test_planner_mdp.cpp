@@ -83,6 +83,50 @@ TEST(PlannerMdp, VelocityPruningMatchesEvaluatingEverything) {
   }
 }
 
+// The planner fills the table only up to the grid state above a goal; its DP must equal the one on
+// the full table for every goal, in any order of goals (the table grows between them).
+TEST(PlannerMdp, TableFilledForAGoalGivesTheFullTablesDp) {
+  for (double g : {0.0, -9.81, 9.81}) {
+    const PivotMdp mdp(paperConfig().mdp, paperModel(g));
+    const TransitionTable full(mdp);
+    TransitionTable lazy(mdp, true);
+    ASSERT_TRUE(lazy.forwardOnly());
+    EXPECT_EQ(lazy.simulations(), 0u);
+    for (double target : {0.52, 0.2, 1.3, 0.79, 0.03, 1.75, 0.97}) {
+      for (double tolerance : {0.1, 0.03}) {
+        const PivotGoal goal{target, tolerance};
+        const double limit = lazy.limitFor(target + tolerance);
+        for (std::size_t s = 0; s < lazy.states() && mdp.states().value(s) <= target + tolerance + 1e-9; ++s)
+          lazy.ensure(s, limit);
+        const StepsToGoal a = solveShortestPath(lazy, goal), b = solveShortestPath(full, goal);
+        EXPECT_EQ(a.steps, b.steps) << "g " << g << " target " << target << " tolerance " << tolerance;
+        // What the lazy table did compute is what the full one holds.
+        for (std::size_t s = 0; s < lazy.states(); s += 4)
+          for (std::size_t act = 0; act < lazy.actions(); act += 3)
+            if (!lazy.at(s, act).failed()) {
+              ASSERT_EQ(lazy.at(s, act).final_angle, full.at(s, act).final_angle);
+            }
+      }
+    }
+    EXPECT_LE(lazy.simulations(), full.simulations());
+  }
+  // A low goal needs a small part of the table.
+  const PivotMdp mdp(paperConfig().mdp, paperModel(-9.81));
+  TransitionTable lazy(mdp, true);
+  const double limit = lazy.limitFor(0.62);
+  for (std::size_t s = 0; mdp.states().value(s) <= 0.62; ++s) lazy.ensure(s, limit);
+  EXPECT_LT(lazy.simulations(), TransitionTable(mdp).simulations() / 3);
+}
+
+TEST(PlannerMdp, LimitForAGoalIsHalfAStepAboveItsTopGridState) {
+  const PivotMdp mdp(paperConfig().mdp, paperModel());
+  const TransitionTable t(mdp, true);
+  EXPECT_NEAR(t.limitFor(0.62), 0.625, 1e-12);
+  EXPECT_NEAR(t.limitFor(0.60), 0.625, 1e-12);
+  EXPECT_NEAR(t.limitFor(0.599), 0.575, 1e-12);
+  EXPECT_NEAR(t.limitFor(5.0), 1.775, 1e-12);
+}
+
 // The table uses a coarser RK4 than the core's default when gravity is on; measure the error.
 TEST(PlannerMdp, CoarseIntegrationAgreesWithDefaultWithGravity) {
   for (double g : {-9.81, -1.7, 9.81}) {
