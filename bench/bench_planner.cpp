@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "baxter_pivoting/pivot_planner.h"
@@ -44,12 +45,14 @@ struct QResult {
 };
 
 /// Q-learning from theta0 = 0 until the greedy policy's steps equal DP's, over several seeds.
-QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, int dp_steps, int seeds, int max_episodes) {
+QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, int dp_steps, int seeds, int max_episodes,
+                           double initial_value = QLearningConfig{}.initial_value) {
   std::vector<double> episodes, ms;
   QResult out;
   for (int seed = 1; seed <= seeds; ++seed) {
     QLearningConfig c;
     c.seed = static_cast<std::uint64_t>(seed);
+    c.initial_value = initial_value;
     QLearner learner(table, goal, 0, c);
     const auto t0 = Clock::now();
     int e = 0;
@@ -134,6 +137,26 @@ int main() {
         std::printf("%.0f (%d/%d seeds) | %.2f | %.4f | %.2f | %.0fx | %.1fx |\n", q.episodes, q.reached, q.runs, q.ms,
                     q.ms_per_episode, build + q.ms, q.ms / solve, (build + q.ms) / to_goal);
       }
+    }
+  }
+
+  std::printf("\n## Planner: Q-learning's initial value\n\n");
+  std::printf("Seeds (of 10) whose greedy policy from theta0 = 0 reaches DP's steps-to-goal within 5000 episodes, horizontal "
+              "plane, PyBrain's alpha, gamma, epsilon and decay. With an all-zero table the first goal hit makes its action "
+              "greedy at once, but some seeds settle on a longer plan before exploration fades (epsilon x 0.9999 per "
+              "action) and never reach DP's steps; the optimistic 1 (PyBrain's examples, our default) tries every "
+              "action first.\n\n");
+  std::printf("| target | DP steps | initial 1: seeds, median episodes | initial 0: seeds, median episodes |\n|---|---:|---:|---:|\n");
+  {
+    const PivotMdp mdp(MdpConfig{}, paperModel(0.0));
+    const TransitionTable table(mdp);
+    for (double target : {0.52, 0.79, 1.2}) {
+      const PivotGoal goal{target, 0.1};
+      const int steps = solveShortestPath(table, goal).steps[0];
+      const QResult one = qLearningToDpSteps(table, goal, steps, 10, 5000, 1.0);
+      const QResult zero = qLearningToDpSteps(table, goal, steps, 10, 5000, 0.0);
+      std::printf("| %.2f | %d | %d, %.0f | %d, %s |\n", target, steps, one.reached, one.episodes, zero.reached,
+                  zero.reached ? std::to_string(static_cast<int>(zero.episodes)).c_str() : "-");
     }
   }
 
