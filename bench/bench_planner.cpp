@@ -40,6 +40,7 @@ PivotModel<double> paperModel(double g_p) {
 }
 
 struct QResult {
+  double first_reach = 0;  // median episodes until the greedy policy reaches the goal at all
   double episodes = 0, ms = 0, ms_per_episode = 0;
   int reached = 0, runs = 0;
 };
@@ -47,7 +48,7 @@ struct QResult {
 /// Q-learning from theta0 = 0 until the greedy policy's steps equal DP's, over several seeds.
 QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, int dp_steps, int seeds, int max_episodes,
                            double initial_value = QLearningConfig{}.initial_value) {
-  std::vector<double> episodes, ms;
+  std::vector<double> episodes, ms, first;
   QResult out;
   for (int seed = 1; seed <= seeds; ++seed) {
     QLearningConfig c;
@@ -55,12 +56,15 @@ QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, 
     c.initial_value = initial_value;
     QLearner learner(table, goal, 0, c);
     const auto t0 = Clock::now();
-    int e = 0;
+    int e = 0, first_reach = 0;
     while (e < max_episodes) {
       learner.runEpisode();
       ++e;
-      if (learner.greedySteps(0) == dp_steps) break;
+      const int steps = learner.greedySteps(0);
+      if (first_reach == 0 && steps != kUnreachable) first_reach = e;
+      if (steps == dp_steps) break;
     }
+    if (first_reach > 0) first.push_back(first_reach);
     const double t = msSince(t0);
     ++out.runs;
     if (learner.greedySteps(0) == dp_steps) {
@@ -69,6 +73,7 @@ QResult qLearningToDpSteps(const TransitionTable& table, const PivotGoal& goal, 
       ms.push_back(t);
     }
   }
+  if (!first.empty()) out.first_reach = median(first);
   if (!episodes.empty()) {
     out.episodes = median(episodes);
     out.ms = median(ms);
@@ -95,10 +100,11 @@ int main() {
               "only the rows of the states up to the goal, each only up to the velocity that overshoots it. "
               "\"first plan()\" adds the robust choice (25 noise samples per candidate action).\n\n");
   std::printf("| plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
-              "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to DP's steps | "
+              "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to reach the goal | "
+              "Q episodes to DP's steps | "
               "Q training (ms) | Q ms per episode | Q full table + training (ms) | DP speed-up, solve only | "
               "DP speed-up, end to end |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (double g : {0.0, -9.81, -1.7}) {
     const PivotMdp mdp(MdpConfig{}, paperModel(g));
     std::size_t sims = 0;
@@ -132,9 +138,9 @@ int main() {
                   g == 0.0 ? "horizontal" : (g < -5 ? "g_p -9.81" : "g_p -1.7"), target, build, solve, to_goal, goal_sims,
                   sims, first_plan, steps);
       if (q.reached == 0) {
-        std::printf("not reached in 20000 | - | - | - | - | - |\n");
+        std::printf("%.0f | not reached in 20000 | - | - | - | - | - |\n", q.first_reach);
       } else {
-        std::printf("%.0f (%d/%d seeds) | %.2f | %.4f | %.2f | %.0fx | %.1fx |\n", q.episodes, q.reached, q.runs, q.ms,
+        std::printf("%.0f | %.0f (%d/%d seeds) | %.2f | %.4f | %.2f | %.0fx | %.1fx |\n", q.first_reach, q.episodes, q.reached, q.runs, q.ms,
                     q.ms_per_episode, build + q.ms, q.ms / solve, (build + q.ms) / to_goal);
       }
     }

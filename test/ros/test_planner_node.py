@@ -62,6 +62,7 @@ class PlannerNodeTest(unittest.TestCase):
             (request(0.0, 0.52, tolerance=5.0), 'wider than the state range'),
             (request(0.0, 0.52, method='sarsa'), "unknown method 'sarsa'"),
             (request(0.0, 0.52, gravity=30.0), 'g_p'),
+            (request(0.0, 0.52, gravity=1.0, direction=NAN), 'direction'),
             (request(1.2, 0.3), 'unreachable'),
         ]
         for req, expected in cases:
