@@ -28,15 +28,23 @@ int main(int argc, char** argv) {
   }
   ros::ServiceClient client = nh.serviceClient<baxter_pivoting::PlanPivot>("/pivot/plan", /*persistent=*/true);
   using Clock = std::chrono::steady_clock;
+  // Repeated requests hit the planner's answer cache; `vary` gives every call a new (off-grid)
+  // current angle, so only the policy is cached and the first step and the robust choice are
+  // computed per call, as in the executor's attempts.
   struct Row {
     const char* what;
     double current, target, gravity;
-  } rows[] = {{"horizontal, 0 -> 0.52 (one step)", 0.0, 0.52, 0.0},
-              {"horizontal, 0 -> 0.79 (two steps)", 0.0, 0.79, 0.0},
-              {"g_p -9.81, 0 -> 0.52", 0.0, 0.52, -9.81}};
+    bool vary;
+  } rows[] = {{"horizontal, 0 -> 0.52 (one step), same request", 0.0, 0.52, 0.0, false},
+              {"horizontal, 0 -> 0.79 (two steps), same request", 0.0, 0.79, 0.0, false},
+              {"g_p -9.81, 0 -> 0.52, same request", 0.0, 0.52, -9.81, false},
+              {"horizontal, new current angle each call -> 0.79", 0.0, 0.79, 0.0, true},
+              {"g_p -9.81, new current angle each call -> 0.79", 0.0, 0.79, -9.81, true}};
   std::printf("## Planner: /pivot/plan round trip\n\n");
   std::printf("C++ client, one persistent connection to the planner node on this machine (loopback), %d calls "
-              "per row after the first (which builds the table and the policy), method dp.\n\n", calls);
+              "per row after the first (which builds the table and the policy), method dp. \"same request\" is answered "
+              "from the planner's answer cache; \"new current angle\" (0..0.2 rad, off the grid) only from the "
+              "cached policy: the first step (380 actions) and the robust choice are computed per call.\n\n", calls);
   std::printf("| request | first call (ms) | p50 (ms) | p99 (ms) | max (ms) |\n|---|---:|---:|---:|---:|\n");
   for (const Row& row : rows) {
     baxter_pivoting::PlanPivot srv;
@@ -52,6 +60,7 @@ int main(int argc, char** argv) {
     std::vector<double> ms;
     ms.reserve(calls);
     for (int i = 0; i < calls; ++i) {
+      if (row.vary) srv.request.current_angle = row.current + 0.2 * (i + 1) / (calls + 1);
       t0 = Clock::now();
       if (!client.call(srv)) {
         std::fprintf(stderr, "planner_roundtrip_client: call %d failed\n", i);

@@ -221,6 +221,10 @@ class PivotPlanner {
   PlanAnswer planDp(ModelCache& m, double current, const PivotGoal& goal);
   PlanAnswer planQLearning(ModelCache& m, double current, const PivotGoal& goal);
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
+  /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds
+  /// (the goal, or grid states needing at most budget - 1 more), rad; negative outside.
+  double successMargin(const ModelCache& m, double angle, const PivotGoal& goal, int budget,
+                       const StepsToGoal& steps) const;
   PlanAnswer answerFor(const ModelCache& m, double current, const Transition& t, const PivotAction& a, int steps,
                        double probability) const;
   std::string unreachableMessage(const ModelCache& m, double current, const PivotGoal& goal) const;

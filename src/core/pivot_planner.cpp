@@ -141,6 +141,28 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
   return method == "dp" ? planDp(m, current, goal) : planQLearning(m, current, goal);
 }
 
+double PivotPlanner::successMargin(const ModelCache& m, double angle, const PivotGoal& goal, int budget,
+                                   const StepsToGoal& steps) const {
+  // Inside the goal: the distance to its edges.
+  double margin = goal.contains(angle) ? goal.tolerance - std::abs(angle - goal.target) : -1e300;
+  if (budget > 1) {
+    // Or inside the run of grid states from which the rest of the plan is short enough.
+    const UniformGrid& g = m.mdp.states();
+    const int j = g.nearest(angle);
+    auto good = [&](int i) {
+      return i >= 0 && i < static_cast<int>(g.size()) && steps.steps[i] != kUnreachable && steps.steps[i] <= budget - 1;
+    };
+    if (good(j)) {
+      int lo = j, hi = j;
+      while (good(lo - 1)) --lo;
+      while (good(hi + 1)) ++hi;
+      const double left = g.value(lo) - 0.5 * g.step(), right = g.value(hi) + 0.5 * g.step();
+      margin = std::max(margin, std::min(angle - left, right - angle));
+    }
+  }
+  return margin;
+}
+
 std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current, double limit) const {
   const int s = m.mdp.states().nearest(current);
   if (s >= 0 && std::abs(m.mdp.states().value(static_cast<std::size_t>(s)) - current) <= kAngleSlack) {
@@ -176,18 +198,25 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& 
     if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
   }
   if (best == kUnreachable) return failure(unreachableMessage(m, current, goal));
-  // Among the equally short actions: the most likely to succeed under the noise, then (one step)
-  // the prediction nearest the target, then the lowest index.
+  // Among the equally short actions: the most likely to succeed under the noise, then the one whose
+  // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
+  // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
+  // few noise samples (the result does not depend on the order).
+  std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
+  for (std::size_t a = 0; a < row.size(); ++a)
+    if (steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
   std::size_t chosen = row.size();
-  double chosen_p = -1.0, chosen_err = 0.0;
-  for (std::size_t a = 0; a < row.size(); ++a) {
-    if (steps.via(row[a], goal) != best) continue;
+  double chosen_p = -1.0, chosen_margin = 0.0;
+  for (const auto& [margin, a] : candidates) {
     const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_, chosen_p);
-    const double err = best == 1 ? std::abs(row[a].final_angle - goal.target) : 0.0;
-    if (p > chosen_p + 1e-12 || (std::abs(p - chosen_p) <= 1e-12 && err < chosen_err)) {
+    const bool better = p > chosen_p + 1e-12 ||
+                        (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
+    if (better) {
       chosen = a;
       chosen_p = p;
-      chosen_err = err;
+      chosen_margin = margin;
     }
   }
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);

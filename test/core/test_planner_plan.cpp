@@ -95,7 +95,11 @@ TEST(PlannerPlan, GravityFromTheRequestOrTheConfig) {
   ASSERT_TRUE(horizontal.success);
   EXPECT_EQ(p.stats().tables_built, 2u);
   EXPECT_TRUE(horizontal.held_at_stop);
-  EXPECT_NE(horizontal.initial_velocity, configured.initial_velocity);
+  // The request's gravity was used: the same plan in the horizontal plane predicts another angle.
+  EXPECT_NEAR(horizontal.predicted_angle,
+              simulate(paperModel(), 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle, 1e-12);
+  EXPECT_GT(std::abs(horizontal.predicted_angle -
+                     simulate(vertical, 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle), 1e-3);
 }
 
 TEST(PlannerPlan, AlreadyThereIsZeroSteps) {

@@ -190,36 +190,38 @@ TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
   EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
 }
 
-// The DP's choice among equally short actions is the one most likely to land in the goal.
+// The DP's choice among equally short actions is the one most likely to succeed (one step: land
+// in the goal; two steps: land where one more step suffices), whatever the early exits skip.
 TEST(PlannerSolvers, DpPicksTheMostRobustOfTheShortestActions) {
   const auto model = paperModel();
   const PlannerConfig config = paperConfig(15.0);
   PivotPlanner planner(config, model.tool, model.friction);
-  PlanRequest r;
-  r.current_angle = 0.0;
-  r.target_angle = 0.52;
-  const PlanAnswer a = planner.plan(r);
-  ASSERT_TRUE(a.success);
   const PivotMdp mdp(config.mdp, model);
   const TransitionTable table(mdp);
-  const PivotGoal goal{0.52, 0.1};
-  const StepsToGoal steps = solveShortestPath(table, goal);
   const NoiseSamples noise(config.noise);
-  int one_step = 0;
-  double best_p = 0.0, nearest_p = 0.0, nearest_err = 1e9;
-  for (std::size_t act = 0; act < table.actions(); ++act) {
-    if (steps.via(table.at(0, act), goal) != 1) continue;
-    ++one_step;
-    const double p = successProbability(mdp, 0.0, mdp.actions()[act], goal, 1, steps, noise);
-    best_p = std::max(best_p, p);
-    const double err = std::abs(table.at(0, act).final_angle - 0.52);
-    if (err < nearest_err) {
-      nearest_err = err;
-      nearest_p = p;
+  for (const double target : {0.52, 0.79}) {
+    PlanRequest r;
+    r.current_angle = 0.0;
+    r.target_angle = target;
+    const PlanAnswer a = planner.plan(r);
+    ASSERT_TRUE(a.success);
+    const PivotGoal goal{target, 0.1};
+    const StepsToGoal steps = solveShortestPath(table, goal);
+    const int budget = steps.steps[0];
+    EXPECT_EQ(a.steps_to_goal, budget);
+    int candidates = 0;
+    double best_p = 0.0, lowest_p = 1.0;
+    for (std::size_t act = 0; act < table.actions(); ++act) {
+      if (steps.via(table.at(0, act), goal) != budget) continue;
+      ++candidates;
+      const double p = successProbability(mdp, 0.0, mdp.actions()[act], goal, budget, steps, noise);
+      best_p = std::max(best_p, p);
+      lowest_p = std::min(lowest_p, p);
     }
+    EXPECT_GT(candidates, 10) << target;
+    EXPECT_NEAR(a.success_probability, best_p, 1e-12) << target;
+    EXPECT_LT(lowest_p, best_p) << target;  // the choice matters
+    std::printf("target %.2f: %d candidates of %d steps, chosen p = %.3f, worst candidate p = %.3f\n", target,
+                candidates, budget, best_p, lowest_p);
   }
-  EXPECT_GT(one_step, 10);
-  EXPECT_NEAR(a.success_probability, best_p, 1e-12);
-  EXPECT_LE(nearest_p, best_p);
-  std::printf("one-step actions: %d; chosen p = %.3f, nearest-prediction action p = %.3f\n", one_step, best_p, nearest_p);
 }

@@ -46,8 +46,9 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertIn('steps', r.message)
         vertical = self.plan(request(0.0, 0.79, gravity=-9.81))
         self.assertTrue(vertical.success, vertical.message)
-        self.assertNotEqual((vertical.initial_velocity, vertical.finger_distance),
-                            (r.initial_velocity, r.finger_distance))
+        # The request's gravity is used: another action, or the same one predicted elsewhere.
+        self.assertNotEqual((vertical.initial_velocity, vertical.finger_distance, round(vertical.predicted_angle, 4)),
+                            (r.initial_velocity, r.finger_distance, round(r.predicted_angle, 4)))
         there = self.plan(request(0.5, 0.52))
         self.assertTrue(there.success)
         self.assertEqual(there.steps_to_goal, 0)
