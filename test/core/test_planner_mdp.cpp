@@ -63,15 +63,18 @@ TEST(PlannerMdp, LeavingTheRangeIsAFailure) {
 // Pruning claims every faster action of a finger distance fails once one overshoots; check it
 // against evaluating every action, with and without gravity (gravity pulling both ways).
 TEST(PlannerMdp, VelocityPruningMatchesEvaluatingEverything) {
+  MdpConfig both_ways = paperConfig().mdp;
+  both_ways.velocities = {-15.0, 15.0, 0.5};  // negative velocities are walked down from zero
+  for (const MdpConfig& config : {paperConfig().mdp, both_ways})
   for (double g : {0.0, -9.81, 9.81, 4.0}) {
-    const PivotMdp mdp(paperConfig().mdp, paperModel(g));
+    const PivotMdp mdp(config, paperModel(g));
     const TransitionTable table(mdp);
     std::size_t pruned = 0;
     for (std::size_t s = 0; s < table.states(); s += 5)
       for (std::size_t a = 0; a < table.actions(); ++a) {
         const Transition full = mdp.evaluate(mdp.states().value(s), mdp.actions()[a]);
         const Transition& t = table.at(s, a);
-        ASSERT_EQ(t.failed(), full.failed()) << "g " << g << " s " << s << " a " << a;
+        ASSERT_EQ(t.failed(), full.failed()) << "g " << g << " s " << s << " a " << a << " v_min " << config.velocities.min;
         if (!t.failed()) {
           EXPECT_DOUBLE_EQ(t.final_angle, full.final_angle);
         }
@@ -80,6 +83,7 @@ TEST(PlannerMdp, VelocityPruningMatchesEvaluatingEverything) {
     if (g == 0.0) {
       EXPECT_GT(pruned, 0u);  // the pruning does something
     }
+    EXPECT_EQ(table.forwardOnly(), config.velocities.min >= 0.0);
   }
 }
 

@@ -187,3 +187,20 @@ TEST(PlannerPlan, InvalidConfigurationIsRejected) {
   c.noise.samples = 0;
   EXPECT_THROW(PivotPlanner(c, m.tool, m.friction), std::invalid_argument);
 }
+
+TEST(PlannerPlan, NegativeVelocitiesInTheConfigReachLowerTargets) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.mdp.velocities = {-15.0, 15.0, 0.5};
+  PivotPlanner p(c, m.tool, m.friction);
+  for (const char* method : {"dp", "q_learning"}) {
+    PlanRequest r = request(1.0, 0.3);
+    r.method = method;
+    const PlanAnswer a = p.plan(r);
+    ASSERT_TRUE(a.success) << method << ": " << a.message;
+    EXPECT_LT(a.initial_velocity, 0.0) << method;
+    if (a.steps_to_goal == 1) {
+      EXPECT_NEAR(simulatedFinalAngle(m, 1.0, a.initial_velocity, a.finger_distance), 0.3, 0.1) << method;
+    }
+  }
+}

@@ -41,15 +41,19 @@ MdpConfig smallGrid() {
 
 TEST(PlannerSolvers, DpStepsEqualBruteForceOnSmallGrids) {
   int multi_step = 0, unreachable = 0;
+  MdpConfig both_ways = smallGrid();
+  both_ways.velocities = {-4.0, 4.0, 8.0};  // -4 and 4 rad/s: the tool may turn back
+  for (const MdpConfig& config : {smallGrid(), both_ways})
   for (double g : {0.0, -9.81, 5.0}) {
-    const PivotMdp mdp(smallGrid(), paperModel(g));
+    const PivotMdp mdp(config, paperModel(g));
     const TransitionTable table(mdp);
     for (double target : {0.2, 0.6, 1.0, 0.0}) {
       const PivotGoal goal{target, 0.05};
       const StepsToGoal dp = solveShortestPath(table, goal);
       for (std::size_t s = 0; s < table.states(); ++s) {
         const int brute = bruteForceSteps(mdp, mdp.states().value(s), goal, 6);
-        EXPECT_EQ(dp.steps[s], brute) << "g " << g << " target " << target << " state " << s;
+        EXPECT_EQ(dp.steps[s], brute) << "g " << g << " target " << target << " state " << s << " v_min "
+                                      << config.velocities.min;
         multi_step += brute > 1;
         unreachable += brute == kUnreachable;
       }
