@@ -1,6 +1,5 @@
 #!/usr/bin/python3
 """rostest for node `planner`: /pivot/plan answers good and bad requests and follows /pivot/friction."""
-import math
 import unittest
 
 import rospy

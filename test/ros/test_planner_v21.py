@@ -1,6 +1,5 @@
 #!/usr/bin/python3
 """rostest: the planner started with config/planner_v21.yaml (v_max 21 rad/s, 380 actions)."""
-import math
 import unittest
 
 import rospy
