@@ -41,23 +41,39 @@ double stepLength(const PivotModel<T>& m, const IntegrationOptions& o) {
   return h;
 }
 
-/// Locates the stop inside a step from `s0` (sliding in direction `sign`, sign * omega(0) > 0)
-/// whose full length `h` ends with sign * omega(h) <= 0. The crossing of omega through zero is
-/// found on the RK4 step map itself, so the event is as exact as the integrator: Newton's method
-/// on x -> omega(rk4(s0, x)) with the model's acceleration as the derivative, kept inside the
-/// bracket [a, b] (bisection when a Newton step leaves it); done in double. Returns the state at
-/// the stop with omega = 0 and sets `*t_stop`, a scalar T whose derivative part comes from one
-/// more Newton step in T (dt* = -omega / omega_dot).
+/// Locates the stop inside a step from `s0` (sliding in direction `sign`, sign * omega(0) > 0) to
+/// `s1` = rk4Step(s0, h), which ends with sign * omega(h) <= 0. The crossing of omega through zero
+/// is found on the RK4 step map itself, so the event is as exact as the integrator: a first guess
+/// from the cubic Hermite interpolant of omega over the step (values and accelerations at both
+/// ends, no extra RK4 step), then Newton's method on x -> omega(rk4(s0, x)) with the model's
+/// acceleration as the derivative, kept inside the bracket (bisection when a Newton step leaves
+/// it); all in double. Returns the state at the stop with omega = 0 and sets `*t_stop`, a scalar T
+/// whose derivative part comes from one more Newton step in T (dt* = -omega / omega_dot).
 template <typename T>
-PivotState<T> locateStop(const PivotModel<T>& m, const PivotState<T>& s0, double h, double d, double sign,
-                         const T& external, T* t_stop) {
-  const double w0 = value(s0.omega), w1 = value(rk4Step(m, s0, h, d, sign, external).omega);
+PivotState<T> locateStop(const PivotModel<T>& m, const PivotState<T>& s0, const PivotState<T>& s1, double h,
+                         double d, double sign, const T& external, T* t_stop) {
+  const double w0 = value(s0.omega), w1 = value(s1.omega);
+  const double a0 = h * value(m.slidingAcceleration(s0.theta, s0.omega, d, sign, external));
+  const double a1 = h * value(m.slidingAcceleration(s1.theta, s1.omega, d, sign, external));
+  // Hermite cubic in u = x / h: w(u) = w0 H00 + a0 H10 + w1 H01 + a1 H11; Newton on it from the
+  // linear guess, clamped to [0, 1].
+  double u = (w0 == w1) ? 1.0 : w0 / (w0 - w1);
+  for (int it = 0; it < 8; ++it) {
+    const double u2 = u * u, u3 = u2 * u;
+    const double w = w0 * (2 * u3 - 3 * u2 + 1) + a0 * (u3 - 2 * u2 + u) + w1 * (-2 * u3 + 3 * u2) + a1 * (u3 - u2);
+    const double dw = w0 * (6 * u2 - 6 * u) + a0 * (3 * u2 - 4 * u + 1) + w1 * (-6 * u2 + 6 * u) + a1 * (3 * u2 - 2 * u);
+    if (dw == 0.0) break;
+    const double next = std::min(1.0, std::max(0.0, u - w / dw));
+    if (std::abs(next - u) < 1e-14) break;
+    u = next;
+  }
   double a = 0.0, b = h;
-  double x = (w0 == w1) ? h : h * w0 / (w0 - w1);  // linear first guess
+  double x = u * h;
+  const double tolerance = 1e-12 * std::max(1.0, std::abs(w0));
   for (int it = 0; it < 30; ++it) {
     const PivotState<T> sx = rk4Step(m, s0, x, d, sign, external);
     const double w = value(sx.omega);
-    if (std::abs(w) < 1e-13) break;
+    if (std::abs(w) < tolerance) break;
     if (sign * w > 0) a = x; else b = x;
     const double accel = value(m.slidingAcceleration(sx.theta, sx.omega, d, sign, external));
     double next = accel != 0.0 ? x - w / accel : 0.5 * (a + b);
@@ -150,7 +166,7 @@ bool advance(const PivotModel<T>& model, PivotState<T>& state, double dt, double
     PivotState<T> next = detail::rk4Step(model, state, h, d, sign, external);
     if (contact && sign * detail::value(next.omega) <= 0.0 && sign * detail::value(state.omega) > 0.0) {
       T t_stop;
-      state = detail::locateStop(model, state, h, d, sign, external, &t_stop);
+      state = detail::locateStop(model, state, next, h, d, sign, external, &t_stop);
       remaining -= std::max(detail::value(t_stop), 1e-12);
       continue;
     }
@@ -191,7 +207,7 @@ PivotResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0,
     PivotState<T> next = detail::rk4Step(model, s, h, d, sign, zero);
     if (sign * detail::value(next.omega) <= 0.0) {
       T dt_stop;
-      s = detail::locateStop(model, s, h, d, sign, zero, &dt_stop);
+      s = detail::locateStop(model, s, next, h, d, sign, zero, &dt_stop);
       result.final_angle = s.theta;
       result.stop_time = T(t) + dt_stop;
       result.outcome = detail::holdOutcome(model, s.theta, d);
