@@ -6,10 +6,12 @@ tag:
   id: 0                     # only this id is measured; other tags are ignored
   edge_size: 0.03           # m, edge of the black square (libapriltag's tag size)
 detector:
-  decimation: 1.0           # libapriltag quad_decimate: >1 is faster, loses small/far tags (see bench)
+  decimation: 2.0           # libapriltag quad_decimate: >1 is faster, loses small/far tags; the corners
+                            # are refined at full resolution, so accuracy holds (bench_tag_angle)
   threads: 1                # libapriltag worker threads
   sharpening: 0.25          # libapriltag decode_sharpening
-  blur: 0.0                 # px, libapriltag quad_sigma (0 = none; ~0.8 for noisy images)
+  blur: 0.8                 # px, libapriltag quad_sigma for quad finding: with sensor noise it is both
+                            # faster (no noise fragments) and more accurate (bench_tag_angle); 0 = none
   max_hamming: 0            # corrected bits accepted; 0 so a partly covered tag is never decoded
   min_decision_margin: 20.0 # below this decision margin a decode is doubted (blur, cover)
   edge_margin: 2.0          # px the whole tag, white border included, must keep from the image edge

@@ -14,3 +14,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/tag_angle.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
   add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
 endif()
+
+pivot_add_bench(tag_angle bench/bench_tag_angle.cpp)
