@@ -40,4 +40,8 @@ if(CATKIN_ENABLE_TESTING)
                 ${PROJECT_NAME}_static_frame_publisher)
   endfunction()
   sim_baxter_rostest(sim_arm test/ros/sim_arm.test test/ros/test_sim_baxter_arm.cpp)
+  sim_baxter_rostest(sim_gripper test/ros/sim_gripper.test test/ros/test_sim_baxter_gripper.cpp)
+  sim_baxter_rostest(sim_tool test/ros/sim_tool_abrupt.test test/ros/test_sim_baxter_tool.cpp)
+  add_rostest(test/ros/sim_tool_gentle.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PROJECT_NAME}_sim_baxter
+              ${PROJECT_NAME}_static_frame_publisher)
 endif()
