@@ -22,7 +22,8 @@ geometry:
   max_tilt: 0.35            # rad, largest angle between the tag normal and the pivot axis accepted
   ambiguity_tilt_margin: 0.02  # rad: pose hypotheses this close in tilt are resolved by continuity
 stillness:
-  threshold: 0.005          # rad, max - min of the angle over the window for "stationary"
+  threshold: 0.01           # rad, max - min of the angle over the window for "stationary" (the sim
+                            # camera's noise alone spreads still angles by up to ~0.003 rad)
   window: 0.5               # s
   min_samples: 5            # frames the window must hold
   jump_threshold: 0.3       # rad from a still tool's angle beyond which one frame is doubted

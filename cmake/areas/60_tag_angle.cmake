@@ -13,6 +13,10 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_tag_test_camera ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
   add_rostest(test/ros/tag_angle.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
   add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
+  # On the simulated Baxter's camera (cmake/areas/50_sim_baxter.cmake defines its targets).
+  set(PIVOT_TAG_SIM_TARGETS ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
+  add_rostest(test/ros/tag_angle_sim.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})
+  add_rostest(test/ros/tag_angle_sim_out_of_view.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})
 endif()
 
 pivot_add_bench(tag_angle bench/bench_tag_angle.cpp)

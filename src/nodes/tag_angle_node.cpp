@@ -128,6 +128,7 @@ class TagAngleNode {
     if (status != FrameStatus::kMeasured && status != FrameStatus::kImplausibleJump) tracker_.add(image->header.stamp.toSec(), std::nullopt);
     out.spread = tracker_.spread();
     ++frames_;
+    last_stamp_ = image->header.stamp;
     last_status_ = status;
     last_reason_ = reason;
     last_stationary_ = out.stationary;
@@ -228,17 +229,19 @@ class TagAngleNode {
     }
     const double timeout = req.timeout > 0.0 ? req.timeout : config_.measure_timeout;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    const ros::Time requested = ros::Time::now();
     uint64_t start_frame;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       start_frame = frames_;
     }
-    // Answer only from a frame that arrived after the request, so a stale still window never
-    // answers for a camera that has since stopped.
+    // Answer only from a frame taken after the request (by its stamp), so neither a camera that
+    // has since stopped nor a frame still in flight from before a change answers for the tool.
     while (ros::ok()) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (frames_ > start_frame && last_status_ == FrameStatus::kMeasured && last_stationary_) {
+        if (frames_ > start_frame && last_stamp_ >= requested && last_status_ == FrameStatus::kMeasured &&
+            last_stationary_) {
           res.success = true;
           res.angle = *tracker_.median();
           res.spread = tracker_.spread();
@@ -291,6 +294,7 @@ class TagAngleNode {
   std::mutex mutex_;  // guards everything below it that both threads touch
   AngleTracker tracker_;
   uint64_t frames_ = 0;
+  ros::Time last_stamp_;
   FrameStatus last_status_ = FrameStatus::kNotDetected;
   std::string last_reason_;
   bool last_stationary_ = false;

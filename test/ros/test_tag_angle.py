@@ -71,7 +71,7 @@ class TagAngleTest(unittest.TestCase):
                           res.samples)
             self.assertLess(abs(res.angle - angle), ACCURACY, "measured %.4f for %.4f" % (res.angle, angle))
             self.assertGreaterEqual(res.samples, 5)
-            self.assertLessEqual(res.spread, 0.005)
+            self.assertLessEqual(res.spread, rospy.get_param("/pivot/tag_angle/stillness/threshold"))
 
     def test_b_stationary_false_while_turning_true_after(self):
         self.turn_to(0.2)
@@ -84,7 +84,7 @@ class TagAngleTest(unittest.TestCase):
             during = [m for _, m, truth in self.messages[start:] if m.detected and 0.25 < m.angle < 1.55]
         self.assertGreater(len(during), 5, "frames measured while turning")
         self.assertFalse(any(m.stationary for m in during), "stationary while the tool turned")
-        self.assertTrue(any(m.spread > 0.005 for m in during))
+        self.assertTrue(any(m.spread > rospy.get_param("/pivot/tag_angle/stillness/threshold") for m in during))
         self.wait_for(lambda: self.messages[-1][1].stationary, "stationary after the stop", timeout=5.0)
         with self.lock:
             last = self.messages[-1][1]
