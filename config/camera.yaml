@@ -29,6 +29,7 @@ stillness:
   jump_threshold: 0.3       # rad from a still tool's angle beyond which one frame is doubted
 pivot_frame: pivot          # the angle's frame (z = pivot axis)
 tool_frame: tool            # the measured tool frame broadcast as a child of pivot_frame
+tag_frame: tool_tag         # the measured tag broadcast as a child of the camera's frame
 transform_timeout: 0.05     # s to wait for the camera -> pivot transform at an image's stamp
 measure_timeout: 5.0        # s, measure_angle's wait when the request says 0
 camera_info_timeout: 2.0    # s without camera_info before it is reported missing

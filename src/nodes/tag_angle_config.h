@@ -19,6 +19,7 @@ struct TagAngleNodeConfig {
   StillnessConfig stillness;
   std::string pivot_frame = "pivot";
   std::string tool_frame = "tool";
+  std::string tag_frame = "tool_tag";  // the measured tag, a child of the camera's frame
   double transform_timeout = 0.05;  // s to wait for the camera -> pivot transform at an image stamp
   double measure_timeout = 5.0;     // s, measure_angle's default wait
   double camera_info_timeout = 2.0;  // s without camera_info before it counts as missing
@@ -68,9 +69,11 @@ inline TagAngleNodeConfig loadTagAngleConfig(const ros::NodeHandle& pnh) {
 
   c.pivot_frame = optionalParam<std::string>(pnh, "pivot_frame", c.pivot_frame);
   c.tool_frame = optionalParam<std::string>(pnh, "tool_frame", c.tool_frame);
-  if (c.pivot_frame.empty() || c.tool_frame.empty() || c.pivot_frame == c.tool_frame)
-    throw ParameterError("parameters " + pnh.resolveName("pivot_frame") + " and " + pnh.resolveName("tool_frame") +
-                         " must be distinct non-empty frame names");
+  c.tag_frame = optionalParam<std::string>(pnh, "tag_frame", c.tag_frame);
+  if (c.pivot_frame.empty() || c.tool_frame.empty() || c.tag_frame.empty() || c.pivot_frame == c.tool_frame ||
+      c.tag_frame == c.pivot_frame || c.tag_frame == c.tool_frame)
+    throw ParameterError("parameters " + pnh.resolveName("pivot_frame") + ", " + pnh.resolveName("tool_frame") + " and " +
+                         pnh.resolveName("tag_frame") + " must be distinct non-empty frame names");
   c.transform_timeout = requireParamInRange(pnh, "transform_timeout", 0.0, 5.0);
   c.measure_timeout = requireParamInRange(pnh, "measure_timeout", 0.01, 600.0);
   c.camera_info_timeout = requireParamInRange(pnh, "camera_info_timeout", 0.1, 60.0);

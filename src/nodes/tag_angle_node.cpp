@@ -2,7 +2,8 @@
 //
 // A thin translator around the core (tag_detector.h, tag_geometry.h): camera frames in (an
 // image_transport CameraSubscriber on camera/image_raw + camera/camera_info), ToolAngle out
-// (tool_angle), the measured tag pose (tag_pose) and tool frame (tf pivot -> tool) for rviz, and
+// (tool_angle), the measured tag pose (tag_pose, tf camera -> tool_tag) and tool frame (tf pivot ->
+// tool) for rviz, and
 // the measure_angle service that waits for a still tool. See docs/tag_angle.md.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -23,6 +24,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/ToolAngle.h"
@@ -209,13 +211,16 @@ class TagAngleNode {
     pose.header = header;
     pose.pose = tf2::toMsg(camera_T_tag);
     pose_pub_.publish(pose);
+    geometry_msgs::TransformStamped tag = tf2::eigenToTransform(camera_T_tag);
+    tag.header = header;
+    tag.child_frame_id = config_.tag_frame;
     geometry_msgs::TransformStamped tool;
     tool.header.stamp = header.stamp;
     tool.header.frame_id = config_.pivot_frame;
     tool.child_frame_id = config_.tool_frame;
     tool.transform.rotation.z = std::sin(angle / 2.0);
     tool.transform.rotation.w = std::cos(angle / 2.0);
-    tf_broadcaster_.sendTransform(tool);
+    tf_broadcaster_.sendTransform(std::vector<geometry_msgs::TransformStamped>{tag, tool});
   }
 
   bool onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& res) {

@@ -11,6 +11,8 @@ import unittest
 
 import rospy
 import rostest
+import tf2_ros
+from geometry_msgs.msg import PoseStamped
 from std_msgs.msg import Bool, Float64
 
 from baxter_pivoting.msg import ToolAngle
@@ -34,6 +36,8 @@ class TagAngleTest(unittest.TestCase):
                                       Bool, queue_size=1, latch=True)
         rospy.wait_for_service("/pivot/measure_angle", timeout=WAIT)
         cls.measure = rospy.ServiceProxy("/pivot/measure_angle", MeasureAngle)
+        cls.tf_buffer = tf2_ros.Buffer()
+        cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         cls.wait_for(lambda: cls.true_angle is not None and len(cls.messages) > 0, "first frames")
 
     @classmethod
@@ -110,7 +114,21 @@ class TagAngleTest(unittest.TestCase):
         self.assertTrue(res.success, res.message)
         self.assertLess(abs(res.angle - 0.5), ACCURACY)
 
-    def test_d_bad_timeout_rejected(self):
+    def test_d_tool_frame_and_tag_pose_for_rviz(self):
+        self.turn_to(0.9)
+        self.wait_for(lambda: self.messages[-1][1].stationary, "a still tool at 0.9 rad")
+        pose = rospy.wait_for_message("/pivot/tag_pose", PoseStamped, timeout=WAIT)
+        self.assertEqual(pose.header.frame_id, "pivot_camera")
+        self.assertGreater(pose.pose.position.z, 0.2)  # in front of the camera, about 0.35 m away
+        t = self.tf_buffer.lookup_transform("pivot", "tool", rospy.Time(0), rospy.Duration(WAIT)).transform
+        self.assertLess(abs(2.0 * math.atan2(t.rotation.z, t.rotation.w) - 0.9), ACCURACY)
+        self.assertLess(math.hypot(t.rotation.x, t.rotation.y), 1e-9)  # a rotation about the pivot axis only
+        tag = self.tf_buffer.lookup_transform("pivot", "tool_tag", rospy.Time(0), rospy.Duration(WAIT)).transform
+        # The tag is 6 cm along the tool (tag_test_camera's tag_radius) at 0.9 rad.
+        self.assertLess(math.hypot(tag.translation.x - 0.06 * math.cos(0.9), tag.translation.y - 0.06 * math.sin(0.9)),
+                        0.005)
+
+    def test_e_bad_timeout_rejected(self):
         res = self.measure(-1.0)
         self.assertFalse(res.success)
         self.assertIn("timeout", res.message)
