@@ -40,9 +40,9 @@ CameraIntrinsics intrinsics() {
   return c;
 }
 
-Eigen::Isometry3d pivotTcamera() {
+Eigen::Isometry3d pivotTcamera(double distance = 0.35) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << 0.04, 0.03, 0.35;
+  T.translation() << 0.04, 0.03, distance;
   T.linear() = (Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                    .toRotationMatrix();
   return T;
@@ -62,14 +62,14 @@ struct Frame {
   cv::Mat image;
 };
 
-std::vector<Frame> renderSweep(double noise_sigma, unsigned seed) {
+std::vector<Frame> renderSweep(double noise_sigma, unsigned seed, double distance = 0.35, int step = 1) {
   TagAppearance appearance;
   const TagRenderer renderer(appearance);
   cv::RNG rng(seed);
   std::vector<Frame> frames;
-  for (int i = 0; i <= 175; ++i) {
+  for (int i = 0; i <= 175; i += step) {
     const double theta = 0.01 * i;
-    cv::Mat image = renderer.render(camera(), pivotTcamera().inverse() * pivotTtag(theta));
+    cv::Mat image = renderer.render(camera(), pivotTcamera(distance).inverse() * pivotTtag(theta));
     if (noise_sigma > 0.0) {
       cv::Mat n(image.size(), CV_16SC1), noisy;
       rng.fill(n, cv::RNG::NORMAL, 0.0, noise_sigma);
@@ -88,7 +88,7 @@ struct Result {
 };
 
 // Detection + pose + angle, one thread: the errors over every frame, and the time per frame.
-Result run(const std::vector<Frame>& frames, double decimation, double blur) {
+Result run(const std::vector<Frame>& frames, double decimation, double blur, double distance = 0.35) {
   TagDetectorConfig config;
   config.decimation = decimation;
   config.threads = 1;
@@ -103,7 +103,7 @@ Result run(const std::vector<Frame>& frames, double decimation, double blur) {
     if (!obs.found) return std::nullopt;
     std::vector<Eigen::Isometry3d> poses;
     for (const auto& h : obs.poses) poses.push_back(h.camera_T_tag);
-    const ToolAngleEstimate e = toolAngleFromTag(poses, pivotTcamera(), geometry);
+    const ToolAngleEstimate e = toolAngleFromTag(poses, pivotTcamera(distance), geometry);
     if (!e.valid) return std::nullopt;
     return e.angle;
   };
@@ -119,12 +119,12 @@ Result run(const std::vector<Frame>& frames, double decimation, double blur) {
     r.max_error = std::max(r.max_error, err);
   }
   r.mean_error = r.found > 0 ? sum / r.found : NAN;
-  // The machine is shared: report the best of this pass and two more over 40 frames.
+  // The machine is shared: report the best of this pass and two more over 20 frames.
   r.fps = r.total / std::chrono::duration<double>(Clock::now() - start).count();
   for (int pass = 0; pass < 2; ++pass) {
     start = Clock::now();
-    for (std::size_t i = 0; i < 40 && i < frames.size(); ++i) measure(frames[i * frames.size() / 40]);
-    r.fps = std::max(r.fps, 40.0 / std::chrono::duration<double>(Clock::now() - start).count());
+    for (std::size_t i = 0; i < 20 && i < frames.size(); ++i) measure(frames[i * frames.size() / 20]);
+    r.fps = std::max(r.fps, 20.0 / std::chrono::duration<double>(Clock::now() - start).count());
   }
   return r;
 }
@@ -151,6 +151,22 @@ int main() {
         std::printf("| %.0f | %.1f | %.1f | %d/%d | %.5f | %.5f | %.1f |\n", noise, d, blur, r.found, r.total, r.mean_error,
                     r.max_error, r.fps);
       }
+    }
+  }
+  std::printf("\n");
+
+  std::printf("## Tag angle: decimation and distance\n\n");
+  std::printf("Decimation finds quads on a smaller image, so small (far) tags are lost first; the corners are still\n"
+              "refined at full resolution. 18 frames over 0..1.75 rad per cell, noise 2 grey levels, blur 0.8 px;\n"
+              "the 3 cm tag's black square is about 540 px * 0.03 m / distance wide.\n\n");
+  std::printf("| camera distance (m) | tag (px) | decimation | detected | mean abs error (rad) | max abs error (rad) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (double distance : {0.35, 0.7, 1.0, 1.4}) {
+    const std::vector<Frame> frames = renderSweep(2.0, 11, distance, 10);
+    for (double d : decimations) {
+      const Result r = run(frames, d, 0.8, distance);
+      std::printf("| %.2f | %.0f | %.1f | %d/%d | %.5f | %.5f |\n", distance, camera().fx * 0.03 / distance, d, r.found,
+                  r.total, r.mean_error, r.max_error);
     }
   }
   std::printf("\n");

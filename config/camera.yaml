@@ -6,8 +6,9 @@ tag:
   id: 0                     # only this id is measured; other tags are ignored
   edge_size: 0.03           # m, edge of the black square (libapriltag's tag size)
 detector:
-  decimation: 2.0           # libapriltag quad_decimate: >1 is faster, loses small/far tags; the corners
-                            # are refined at full resolution, so accuracy holds (bench_tag_angle)
+  decimation: 2.0           # libapriltag quad_decimate: >1 is faster; the corners are refined at full
+                            # resolution, so accuracy holds, but small tags are lost: 2 needs the black
+                            # square >= ~30 px (the sim's is 46), use 1 below that (bench_tag_angle)
   threads: 1                # libapriltag worker threads
   sharpening: 0.25          # libapriltag decode_sharpening
   blur: 0.8                 # px, libapriltag quad_sigma for quad finding: with sensor noise it is both

@@ -86,7 +86,9 @@ class TagAngleNode {
     info_watch_ = nh_.subscribe("camera/camera_info", 1, &TagAngleNode::onCameraInfo, this);
     // measure_angle blocks while it waits: it gets its own queue and thread so frames keep flowing.
     ros::AdvertiseServiceOptions ops = ros::AdvertiseServiceOptions::create<MeasureAngle>(
-        "measure_angle", [this](MeasureAngle::Request& req, MeasureAngle::Response& res) { return onMeasure(req, res); }, ros::VoidPtr(), &service_queue_);
+        "measure_angle",
+        [this](MeasureAngle::Request& req, MeasureAngle::Response& res) { return onMeasure(req, res); },
+        ros::VoidPtr(), &service_queue_);
     measure_srv_ = nh_.advertiseService(ops);
     service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
     service_spinner_->start();
@@ -127,7 +129,10 @@ class TagAngleNode {
     const FrameStatus status = measureFrame(image, *info, &out, &reason);
 
     std::lock_guard<std::mutex> lock(mutex_);
-    if (status != FrameStatus::kMeasured && status != FrameStatus::kImplausibleJump) tracker_.add(image->header.stamp.toSec(), std::nullopt);
+    // A frame without a trusted angle restarts the stillness window (a flagged jump was already
+    // judged by the tracker itself).
+    if (status != FrameStatus::kMeasured && status != FrameStatus::kImplausibleJump)
+      tracker_.add(image->header.stamp.toSec(), std::nullopt);
     out.spread = tracker_.spread();
     ++frames_;
     last_stamp_ = image->header.stamp;
