@@ -44,4 +44,6 @@ if(CATKIN_ENABLE_TESTING)
   sim_baxter_rostest(sim_tool test/ros/sim_tool_abrupt.test test/ros/test_sim_baxter_tool.cpp)
   add_rostest(test/ros/sim_tool_gentle.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PROJECT_NAME}_sim_baxter
               ${PROJECT_NAME}_static_frame_publisher)
+  sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
+  add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
 endif()
