@@ -47,3 +47,6 @@ if(CATKIN_ENABLE_TESTING)
   sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
 endif()
+
+# ---- bench: cost of the physics step and of a camera frame ---------------------------------------
+pivot_add_bench(sim_baxter bench/bench_sim_baxter.cpp)

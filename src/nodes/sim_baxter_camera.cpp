@@ -82,6 +82,10 @@ SimBaxterCamera::SimBaxterCamera(ros::NodeHandle& nh, const SimCameraConfig& con
   tool_T_tag_ = Eigen::Isometry3d::Identity();
   tool_T_tag_.translation() = Eigen::Vector3d(config_.tag_offset, 0.0, 0.0);
   tool_T_tag_.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  if (config_.noise_sigma > 0.0) {
+    noise_field_.create(config_.camera.height + kNoiseMargin, config_.camera.width + kNoiseMargin, CV_16S);
+    rng_.fill(noise_field_, cv::RNG::NORMAL, 0.0, config_.noise_sigma);
+  }
   pub_ = it_.advertiseCamera("camera/image_raw", 1);
 }
 
@@ -102,9 +106,9 @@ Eigen::Isometry3d SimBaxterCamera::cameraTTag(double theta) const {
 cv::Mat SimBaxterCamera::renderFrame(double theta, double omega) {
   const auto bg = static_cast<unsigned char>(config_.background);
   // Motion blur: the tag sweeps omega * exposure during the exposure; average sub-frames about
-  // 5 mrad apart (at most 6, to bound the cost of a fast swing).
+  // 5 mrad apart (at most 4: each costs a full render, 4-5 ms).
   const double sweep = config_.motion_blur ? omega * config_.exposure : 0.0;
-  const int n = std::min(6, std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / 0.005))));
+  const int n = std::min(4, std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / 0.005))));
   cv::Mat frame;
   if (n == 1) {
     frame = renderer_.render(config_.camera, cameraTTag(theta), bg);
@@ -119,11 +123,12 @@ cv::Mat SimBaxterCamera::renderFrame(double theta, double omega) {
     acc.convertTo(frame, CV_8U, 1.0 / n);
   }
   if (config_.noise_sigma > 0.0) {
-    cv::Mat noise(frame.size(), CV_16S);
-    rng_.fill(noise, cv::RNG::NORMAL, 0.0, config_.noise_sigma);
+    // Drawing 0.5 M Gaussian samples costs 13 ms a frame; a window at a random offset into one
+    // larger field drawn at start-up costs 1 ms and still differs from frame to frame.
+    const int ox = rng_.uniform(0, kNoiseMargin), oy = rng_.uniform(0, kNoiseMargin);
     cv::Mat noisy;
     frame.convertTo(noisy, CV_16S);
-    noisy += noise;
+    noisy += noise_field_(cv::Rect(ox, oy, frame.cols, frame.rows));
     noisy.convertTo(frame, CV_8U);  // saturates at 0 and 255
   }
   return frame;

@@ -65,6 +65,8 @@ class SimBaxterCamera {
   image_transport::ImageTransport it_;
   image_transport::CameraPublisher pub_;
   cv::RNG rng_;
+  static constexpr int kNoiseMargin = 64;  ///< px of random offset into the noise field
+  cv::Mat noise_field_;                    ///< CV_16S Gaussian noise, (height + margin) x (width + margin)
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
