@@ -4,7 +4,11 @@
 
 #include <cmath>
 
+#include <random>
+#include <vector>
+
 #include "baxter_pivoting/pivot_dynamics.h"
+#include "baxter_pivoting/sim_gripper.h"
 #include "baxter_pivoting/sim_tool.h"
 
 using namespace baxter_pivoting;
@@ -127,6 +131,49 @@ TEST(SimTool, ClosingTheFingersStopsASlidingTool) {
   }
   EXPECT_TRUE(tool.atRest());
   EXPECT_LT(steps, 30) << "a firm grip stops it within a few ms";
+}
+
+namespace {
+double standardDeviation(const std::vector<double>& x) {
+  double mean = 0.0, var = 0.0;
+  for (double v : x) mean += v / x.size();
+  for (double v : x) var += (v - mean) * (v - mean) / (x.size() - 1);
+  return std::sqrt(var);
+}
+}  // namespace
+
+TEST(SimTool, FingerNoiseSpreadsTheOutcomeAsTheCorePredicts) {
+  // Each attempt: the gripper goes to d* (its error drawn once per go), the arm stops abruptly.
+  const double d_star = 0.0176, sigma = 0.0003, v = 0.25;
+  SimGripperConfig g;
+  g.finger_sigma = sigma;
+  g.start_calibrated = true;
+  g.latency = 0.0;
+  g.max_speed = 1e6;
+  g.seed = 11;
+  SimGripper gripper(g);
+  const double percent = (d_star - g.closed_distance) / g.metres_per_percent;
+  std::vector<double> simulated, predicted;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, sigma);
+  double t = 0.0;
+  gripper.step(t, true);
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_EQ(gripper.handle(g.hardware_id, "go", "{\"position\": " + std::to_string(k % 2 ? percent : 0.0) + "}", t).status,
+              GripperCommandStatus::kAccepted);
+    ASSERT_EQ(gripper.handle(g.hardware_id, "go", "{\"position\": " + std::to_string(percent) + "}", t).status,
+              GripperCommandStatus::kAccepted);
+    t += kDt;
+    gripper.step(t, true);
+    ASSERT_NEAR(gripper.nominalDistance(), d_star, 1e-9) << "the reported position is the commanded one";
+    SimTool tool(kTool, kFriction, InertialCoupling::kEq7, 0.0);
+    simulated.push_back(stopAndRun(tool, v, 0.0, kDt, gripper.fingerDistance()));
+    predicted.push_back(corePrediction(v / kTool.radius, d_star + noise(rng)));  // independent draws
+  }
+  const double ratio = standardDeviation(simulated) / standardDeviation(predicted);
+  EXPECT_GT(standardDeviation(simulated), 0.003) << "the finger error matters (without it: 0)";
+  EXPECT_GT(ratio, 0.8);
+  EXPECT_LT(ratio, 1.25);
 }
 
 TEST(SimTool, PivotMotionTrackerDifferentiatesTheTwist) {
