@@ -165,6 +165,7 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
   enable_sub_ = nh.subscribe("/robot/set_super_enable", 10, &SimBaxterNode::onEnable, this);
   reset_sub_ = nh.subscribe("/robot/set_super_reset", 10, &SimBaxterNode::onReset, this);
   stop_sub_ = nh.subscribe("/robot/set_super_stop", 10, &SimBaxterNode::onStop, this);
+  publish_rate_sub_ = nh.subscribe("/robot/joint_state_publish_rate", 10, &SimBaxterNode::onPublishRate, this);
   set_angle_srv_ = nh.advertiseService("sim/set_tool_angle", &SimBaxterNode::onSetToolAngle, this);
   for (Limb& limb : limbs_) {
     Limb* l = &limb;
@@ -197,7 +198,7 @@ void SimBaxterNode::physicsLoop() {
   using clock = std::chrono::steady_clock;
   const double dt = 1.0 / physics_rate_;
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(dt));
-  const int publish_every = std::max(1, static_cast<int>(std::lround(physics_rate_ / publish_rate_)));
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / publish_rate_)));
   const int state_every = std::max(1, static_cast<int>(std::lround(physics_rate_ / state_rate_)));
   auto next = clock::now();
   for (long step = 0; running_ && ros::ok(); ++step) {
@@ -210,7 +211,7 @@ void SimBaxterNode::physicsLoop() {
       next = clock::now();
     }
     Snapshot snap;
-    const bool fast = step % publish_every == 0;
+    const bool fast = step % publish_every_.load() == 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stepPhysics(dt, monotonicNow());
@@ -409,6 +410,16 @@ void SimBaxterNode::onStop(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
   stopped_ = true;
   enabled_ = false;
+}
+
+void SimBaxterNode::onPublishRate(const std_msgs::UInt16::ConstPtr& msg) {
+  // As on the robot (joint_velocity_wobbler raises it to 500 Hz): the joint_states/endpoint rate.
+  if (msg->data < 1 || msg->data > physics_rate_) {
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: joint_state_publish_rate %u Hz dropped: must be in [1, %.0f]", msg->data,
+                       physics_rate_);
+    return;
+  }
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / msg->data)));
 }
 
 bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Response& res) {

@@ -7,6 +7,7 @@
 #include <std_msgs/Bool.h>
 #include <std_msgs/Empty.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/UInt16.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -72,6 +73,7 @@ class SimBaxterNode {
   void onEnable(const std_msgs::Bool::ConstPtr& msg);
   void onReset(const std_msgs::Empty::ConstPtr&);
   void onStop(const std_msgs::Empty::ConstPtr&);
+  void onPublishRate(const std_msgs::UInt16::ConstPtr& msg);
   bool onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Response& res);
 
   // Settings
@@ -90,12 +92,13 @@ class SimBaxterNode {
 
   // ROS side
   ros::Publisher joint_state_pub_, robot_state_pub_, true_angle_pub_;
-  ros::Subscriber enable_sub_, reset_sub_, stop_sub_;
+  ros::Subscriber enable_sub_, reset_sub_, stop_sub_, publish_rate_sub_;
   ros::ServiceServer set_angle_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::unique_ptr<SimBaxterCamera> camera_;
 
+  std::atomic<int> publish_every_{10};  ///< physics steps per joint_states message
   std::atomic<bool> running_{false};
   std::thread physics_thread_;
 };

@@ -2,6 +2,7 @@
 // kinematics predict, the command timeout stops the arm, limits hold, bad commands and a disabled
 // robot move nothing.
 #include <std_msgs/Bool.h>
+#include <std_msgs/UInt16.h>
 
 #include "sim_test_fixture.h"
 
@@ -150,6 +151,36 @@ TEST_F(SimArmTest, DisabledRobotMovesNothing) {
   drive(vec7(0.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 0.2);
   EXPECT_GT(std::abs(q()[0] - q0[0]), 0.01) << "moves again once enabled";
   sleep(0.5);
+}
+
+TEST_F(SimArmTest, JointStatePublishRateIsSettable) {
+  ros::Publisher rate = nh_.advertise<std_msgs::UInt16>("/robot/joint_state_publish_rate", 1, true);
+  // Median spacing of the last joint_states stamps (robust to scheduling hiccups).
+  auto median_spacing = [&] {
+    std::vector<double> stamps, gaps;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& kv : joints_by_stamp_) stamps.push_back(kv.first);
+    }
+    for (std::size_t i = stamps.size() > 101 ? stamps.size() - 101 : 1; i < stamps.size(); ++i)
+      gaps.push_back(stamps[i] - stamps[i - 1]);
+    std::sort(gaps.begin(), gaps.end());
+    return gaps.empty() ? NAN : gaps[gaps.size() / 2];
+  };
+  sleep(1.1);
+  EXPECT_NEAR(median_spacing(), 0.01, 0.002) << "100 Hz by default";
+  std_msgs::UInt16 msg;
+  msg.data = 0;  // invalid: ignored
+  rate.publish(msg);
+  sleep(0.3);
+  msg.data = 500;
+  rate.publish(msg);
+  sleep(0.6);
+  EXPECT_NEAR(median_spacing(), 0.002, 0.0008) << "raised to 500 Hz, as joint_velocity_wobbler does";
+  msg.data = 100;
+  rate.publish(msg);
+  sleep(1.1);
+  EXPECT_NEAR(median_spacing(), 0.01, 0.002);
 }
 
 TEST_F(SimArmTest, LimitsAreNeverExceeded) {
