@@ -46,6 +46,7 @@ if(CATKIN_ENABLE_TESTING)
               ${PROJECT_NAME}_static_frame_publisher)
   sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
+  add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
 endif()
 
 # ---- bench: cost of the physics step and of a camera frame ---------------------------------------

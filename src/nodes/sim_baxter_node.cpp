@@ -49,13 +49,12 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const st
 
 SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   readParameters(nh, pnh);
-  lookUpPivot(nh);
-  const unsigned seed = static_cast<unsigned>(requireParam<int>(pnh, "seed"));
-  camera_ = std::make_unique<SimBaxterCamera>(nh, loadSimCameraConfig(pnh, seed + 7), gripper_T_pivot_,
-                                              [this] { return cameraSnapshot(); });
+  const SimCameraConfig camera = loadSimCameraConfig(pnh, static_cast<unsigned>(requireParam<int>(pnh, "seed")) + 7);
+  lookUpPivot(nh, pnh);
+  camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot_, [this] { return cameraSnapshot(); });
   // The camera's frame rides with the tool's gripper.
-  const SimCameraConfig cam = loadSimCameraConfig(pnh, seed);
-  static_tf_.sendTransform(toTransform(cam.gripper_T_camera, tool_side_ + "_gripper", cam.frame, ros::Time::now()));
+  static_tf_.sendTransform(
+      toTransform(camera.gripper_T_camera, tool_side_ + "_gripper", camera.frame, ros::Time::now()));
   advertise(nh);
 }
 
@@ -143,9 +142,11 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   tool_limb_ = tool_side_ == "left" ? 0 : 1;
 }
 
-void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh) {
+void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // The pivot frame's one definition is launch/pivot_frames.launch (a static transform); wait for it.
-  const double timeout = optionalParam<double>(ros::NodeHandle("~"), "pivot_lookup_timeout", 10.0);
+  const double timeout = optionalParam<double>(pnh, "pivot_lookup_timeout", 10.0);
+  if (!std::isfinite(timeout) || timeout <= 0.0)
+    throw ParameterError("parameter " + pnh.resolveName("pivot_lookup_timeout") + " must be > 0");
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer, nh);
   const std::string gripper = tool_side_ + "_gripper";

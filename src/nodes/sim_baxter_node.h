@@ -58,7 +58,7 @@ class SimBaxterNode {
   };
 
   void readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh);
-  void lookUpPivot(ros::NodeHandle& nh);
+  void lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   void advertise(ros::NodeHandle& nh);
   void physicsLoop();
   void stepPhysics(double dt, double now);
