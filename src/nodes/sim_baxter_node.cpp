@@ -49,13 +49,12 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const st
 
 SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   readParameters(nh, pnh);
-  lookUpPivot(nh);
-  const unsigned seed = static_cast<unsigned>(requireParam<int>(pnh, "seed"));
-  camera_ = std::make_unique<SimBaxterCamera>(nh, loadSimCameraConfig(pnh, seed + 7), gripper_T_pivot_,
-                                              [this] { return cameraSnapshot(); });
+  const SimCameraConfig camera = loadSimCameraConfig(pnh, static_cast<unsigned>(requireParam<int>(pnh, "seed")) + 7);
+  lookUpPivot(nh, pnh);
+  camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot_, [this] { return cameraSnapshot(); });
   // The camera's frame rides with the tool's gripper.
-  const SimCameraConfig cam = loadSimCameraConfig(pnh, seed);
-  static_tf_.sendTransform(toTransform(cam.gripper_T_camera, tool_side_ + "_gripper", cam.frame, ros::Time::now()));
+  static_tf_.sendTransform(
+      toTransform(camera.gripper_T_camera, tool_side_ + "_gripper", camera.frame, ros::Time::now()));
   advertise(nh);
 }
 
@@ -143,9 +142,11 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   tool_limb_ = tool_side_ == "left" ? 0 : 1;
 }
 
-void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh) {
+void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // The pivot frame's one definition is launch/pivot_frames.launch (a static transform); wait for it.
-  const double timeout = optionalParam<double>(ros::NodeHandle("~"), "pivot_lookup_timeout", 10.0);
+  const double timeout = optionalParam<double>(pnh, "pivot_lookup_timeout", 10.0);
+  if (!std::isfinite(timeout) || timeout <= 0.0)
+    throw ParameterError("parameter " + pnh.resolveName("pivot_lookup_timeout") + " must be > 0");
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer, nh);
   const std::string gripper = tool_side_ + "_gripper";
@@ -165,6 +166,7 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
   enable_sub_ = nh.subscribe("/robot/set_super_enable", 10, &SimBaxterNode::onEnable, this);
   reset_sub_ = nh.subscribe("/robot/set_super_reset", 10, &SimBaxterNode::onReset, this);
   stop_sub_ = nh.subscribe("/robot/set_super_stop", 10, &SimBaxterNode::onStop, this);
+  publish_rate_sub_ = nh.subscribe("/robot/joint_state_publish_rate", 10, &SimBaxterNode::onPublishRate, this);
   set_angle_srv_ = nh.advertiseService("sim/set_tool_angle", &SimBaxterNode::onSetToolAngle, this);
   for (Limb& limb : limbs_) {
     Limb* l = &limb;
@@ -197,7 +199,7 @@ void SimBaxterNode::physicsLoop() {
   using clock = std::chrono::steady_clock;
   const double dt = 1.0 / physics_rate_;
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(dt));
-  const int publish_every = std::max(1, static_cast<int>(std::lround(physics_rate_ / publish_rate_)));
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / publish_rate_)));
   const int state_every = std::max(1, static_cast<int>(std::lround(physics_rate_ / state_rate_)));
   auto next = clock::now();
   for (long step = 0; running_ && ros::ok(); ++step) {
@@ -210,7 +212,7 @@ void SimBaxterNode::physicsLoop() {
       next = clock::now();
     }
     Snapshot snap;
-    const bool fast = step % publish_every == 0;
+    const bool fast = step % publish_every_.load() == 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stepPhysics(dt, monotonicNow());
@@ -409,6 +411,16 @@ void SimBaxterNode::onStop(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
   stopped_ = true;
   enabled_ = false;
+}
+
+void SimBaxterNode::onPublishRate(const std_msgs::UInt16::ConstPtr& msg) {
+  // As on the robot (joint_velocity_wobbler raises it to 500 Hz): the joint_states/endpoint rate.
+  if (msg->data < 1 || msg->data > physics_rate_) {
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: joint_state_publish_rate %u Hz dropped: must be in [1, %.0f]", msg->data,
+                       physics_rate_);
+    return;
+  }
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / msg->data)));
 }
 
 bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Response& res) {
