@@ -11,14 +11,15 @@ add_compile_options(-Wall -Wextra)
 
 set(PIVOT_CATKIN_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
-  tf2 tf2_ros tf2_eigen tf2_geometry_msgs cv_bridge image_transport urdf kdl_parser
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs cv_bridge image_transport urdf
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 find_package(apriltag REQUIRED)
-find_package(orocos_kdl REQUIRED)
+# The arm kinematics parse whatever URDF text /robot_description holds.
+find_package(urdfdom REQUIRED)
 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
 file(GLOB PIVOT_MSG_FILES RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
@@ -34,7 +35,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES baxter_pivoting_core
   CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
-                 tf2 tf2_ros cv_bridge image_transport urdf kdl_parser message_runtime
+                 tf2 tf2_ros cv_bridge image_transport urdf message_runtime
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -43,9 +44,9 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 # Every src/core/*.cpp belongs to it; the core never includes a ROS header.
 file(GLOB PIVOT_CORE_SOURCES ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
 add_library(baxter_pivoting_core ${PIVOT_CORE_SOURCES})
-target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(baxter_pivoting_core PUBLIC
-  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${orocos_kdl_LIBRARIES})
+  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES})
 
 # ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
 # Each area file adds its node(s), rostests and benches; see cmake/areas/README.md.

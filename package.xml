@@ -28,12 +28,11 @@
   <depend>cv_bridge</depend>
   <depend>image_transport</depend>
   <depend>urdf</depend>
-  <depend>kdl_parser</depend>
-  <depend>orocos_kdl</depend>
   <depend>eigen</depend>
   <depend>ceres-solver</depend>
   <depend>libopencv-dev</depend>
   <depend>apriltag</depend>
+  <depend>liburdfdom-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
