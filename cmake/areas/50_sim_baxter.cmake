@@ -1,12 +1,5 @@
 # Simulated Baxter (issue 5): the sim_baxter node, its rostests and benches.
 #
-# The shared arm kinematics (src/core/arm_kinematics.cpp) parses URDF text with urdfdom, which the
-# top-level CMakeLists does not link into the core: add it here, PUBLIC, so the core's gtests and
-# every node that links the core get it.
-find_package(urdfdom REQUIRED)
-target_include_directories(baxter_pivoting_core PUBLIC ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(baxter_pivoting_core PUBLIC ${urdfdom_LIBRARIES})
-
 if(CATKIN_ENABLE_TESTING)
   # md5sums of the Baxter-compatible messages (needs the generated headers, so not a core test).
   catkin_add_gtest(${PROJECT_NAME}_test_sim_message_md5 test/ros/test_sim_message_md5.cpp)
@@ -40,4 +33,14 @@ if(CATKIN_ENABLE_TESTING)
                 ${PROJECT_NAME}_static_frame_publisher)
   endfunction()
   sim_baxter_rostest(sim_arm test/ros/sim_arm.test test/ros/test_sim_baxter_arm.cpp)
+  sim_baxter_rostest(sim_gripper test/ros/sim_gripper.test test/ros/test_sim_baxter_gripper.cpp)
+  sim_baxter_rostest(sim_tool test/ros/sim_tool_abrupt.test test/ros/test_sim_baxter_tool.cpp)
+  add_rostest(test/ros/sim_tool_gentle.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PROJECT_NAME}_sim_baxter
+              ${PROJECT_NAME}_static_frame_publisher)
+  sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
+  add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
+  add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
 endif()
+
+# ---- bench: cost of the physics step and of a camera frame ---------------------------------------
+pivot_add_bench(sim_baxter bench/bench_sim_baxter.cpp)

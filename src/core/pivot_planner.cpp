@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +26,7 @@ PlanAnswer failure(const std::string& message) {
 
 // The tolerance on "inside the state range" and "is a grid value": rounding of YAML decimals.
 constexpr double kAngleSlack = 1e-9;
+constexpr std::size_t kMaxCachedAnswers = 4096;
 }  // namespace
 
 void PlannerConfig::validate(const ToolParameters& tool) const {
@@ -120,6 +122,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
     return failure(std::string("planning failed: ") + e.what());
   }
+  // Measured angles rarely repeat exactly: bound the cache instead of letting it grow.
+  if (answers_.size() >= kMaxCachedAnswers) answers_.clear();
   answers_.emplace(key, answer);
   return answer;
 }
@@ -137,43 +141,82 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
   return method == "dp" ? planDp(m, current, goal) : planQLearning(m, current, goal);
 }
 
-std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current) const {
+double PivotPlanner::successMargin(const ModelCache& m, double angle, const PivotGoal& goal, int budget,
+                                   const StepsToGoal& steps) const {
+  // Inside the goal: the distance to its edges.
+  double margin = goal.contains(angle) ? goal.tolerance - std::abs(angle - goal.target) : -1e300;
+  if (budget > 1) {
+    // Or inside the run of grid states from which the rest of the plan is short enough.
+    const UniformGrid& g = m.mdp.states();
+    const int j = g.nearest(angle);
+    auto good = [&](int i) {
+      return i >= 0 && i < static_cast<int>(g.size()) && steps.steps[i] != kUnreachable && steps.steps[i] <= budget - 1;
+    };
+    if (good(j)) {
+      int lo = j, hi = j;
+      while (good(lo - 1)) --lo;
+      while (good(hi + 1)) ++hi;
+      const double left = g.value(lo) - 0.5 * g.step(), right = g.value(hi) + 0.5 * g.step();
+      margin = std::max(margin, std::min(angle - left, right - angle));
+    }
+  }
+  return margin;
+}
+
+std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current, double limit) const {
   const int s = m.mdp.states().nearest(current);
   if (s >= 0 && std::abs(m.mdp.states().value(static_cast<std::size_t>(s)) - current) <= kAngleSlack) {
     std::vector<Transition> row(m.table.actions());
     for (std::size_t a = 0; a < row.size(); ++a) row[a] = m.table.at(static_cast<std::size_t>(s), a);
     return row;
   }
-  return TransitionTable::row(m.mdp, current);  // off the grid: the first step stays exact
+  return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
 PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& goal) {
+  // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
+  // compute the table only that far (the rows of the states up to the goal).
+  const double upper = goal.target + goal.tolerance;
+  const double limit = m.table.forwardOnly() ? m.table.limitFor(upper) : std::numeric_limits<double>::infinity();
   const auto policy_key = std::make_pair(goal.target, goal.tolerance);
   auto it = m.dp.find(policy_key);
   if (it == m.dp.end()) {
+    if (m.table.forwardOnly()) {
+      for (std::size_t s = 0; s < m.table.states() && m.mdp.states().value(s) <= upper + kAngleSlack; ++s)
+        m.table.ensure(s, limit);
+    } else {
+      m.table.ensureAll();
+    }
     it = m.dp.emplace(policy_key, solveShortestPath(m.table, goal)).first;
     ++stats_.dp_solves;
   }
   const StepsToGoal& steps = it->second;
-  const std::vector<Transition> row = rowFrom(m, current);
+  const std::vector<Transition> row = rowFrom(m, current, limit);
   int best = kUnreachable;
   for (const Transition& t : row) {
     const int k = steps.via(t, goal);
     if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
   }
   if (best == kUnreachable) return failure(unreachableMessage(m, current, goal));
-  // Among the equally short actions: the most likely to succeed under the noise, then (one step)
-  // the prediction nearest the target, then the lowest index.
+  // Among the equally short actions: the most likely to succeed under the noise, then the one whose
+  // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
+  // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
+  // few noise samples (the result does not depend on the order).
+  std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
+  for (std::size_t a = 0; a < row.size(); ++a)
+    if (steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
   std::size_t chosen = row.size();
-  double chosen_p = -1.0, chosen_err = 0.0;
-  for (std::size_t a = 0; a < row.size(); ++a) {
-    if (steps.via(row[a], goal) != best) continue;
-    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_);
-    const double err = best == 1 ? std::abs(row[a].final_angle - goal.target) : 0.0;
-    if (p > chosen_p + 1e-12 || (std::abs(p - chosen_p) <= 1e-12 && err < chosen_err)) {
+  double chosen_p = -1.0, chosen_margin = 0.0;
+  for (const auto& [margin, a] : candidates) {
+    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_, chosen_p);
+    const bool better = p > chosen_p + 1e-12 ||
+                        (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
+    if (better) {
       chosen = a;
       chosen_p = p;
-      chosen_err = err;
+      chosen_margin = margin;
     }
   }
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
@@ -187,6 +230,7 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Pivo
   const auto key = std::make_tuple(goal.target, goal.tolerance, start);
   auto it = m.q.find(key);
   if (it == m.q.end()) {
+    m.table.ensureAll();  // exploration may try any action
     QLearner learner(m.table, goal, static_cast<int>(start), config_.q_learning);
     for (int e = 0; e < config_.q_learning.max_episodes; ++e) learner.runEpisode();
     ++stats_.q_trainings;

@@ -2,7 +2,8 @@
 //
 // A thin translator around the core (tag_detector.h, tag_geometry.h): camera frames in (an
 // image_transport CameraSubscriber on camera/image_raw + camera/camera_info), ToolAngle out
-// (tool_angle), the measured tag pose (tag_pose) and tool frame (tf pivot -> tool) for rviz, and
+// (tool_angle), the measured tag pose (tag_pose, tf camera -> tool_tag) and tool frame (tf pivot ->
+// tool) for rviz, and
 // the measure_angle service that waits for a still tool. See docs/tag_angle.md.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -23,6 +24,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/ToolAngle.h"
@@ -84,7 +86,9 @@ class TagAngleNode {
     info_watch_ = nh_.subscribe("camera/camera_info", 1, &TagAngleNode::onCameraInfo, this);
     // measure_angle blocks while it waits: it gets its own queue and thread so frames keep flowing.
     ros::AdvertiseServiceOptions ops = ros::AdvertiseServiceOptions::create<MeasureAngle>(
-        "measure_angle", [this](MeasureAngle::Request& req, MeasureAngle::Response& res) { return onMeasure(req, res); }, ros::VoidPtr(), &service_queue_);
+        "measure_angle",
+        [this](MeasureAngle::Request& req, MeasureAngle::Response& res) { return onMeasure(req, res); },
+        ros::VoidPtr(), &service_queue_);
     measure_srv_ = nh_.advertiseService(ops);
     service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
     service_spinner_->start();
@@ -125,9 +129,13 @@ class TagAngleNode {
     const FrameStatus status = measureFrame(image, *info, &out, &reason);
 
     std::lock_guard<std::mutex> lock(mutex_);
-    if (status != FrameStatus::kMeasured && status != FrameStatus::kImplausibleJump) tracker_.add(image->header.stamp.toSec(), std::nullopt);
+    // A frame without a trusted angle restarts the stillness window (a flagged jump was already
+    // judged by the tracker itself).
+    if (status != FrameStatus::kMeasured && status != FrameStatus::kImplausibleJump)
+      tracker_.add(image->header.stamp.toSec(), std::nullopt);
     out.spread = tracker_.spread();
     ++frames_;
+    last_stamp_ = image->header.stamp;
     last_status_ = status;
     last_reason_ = reason;
     last_stationary_ = out.stationary;
@@ -208,13 +216,16 @@ class TagAngleNode {
     pose.header = header;
     pose.pose = tf2::toMsg(camera_T_tag);
     pose_pub_.publish(pose);
+    geometry_msgs::TransformStamped tag = tf2::eigenToTransform(camera_T_tag);
+    tag.header = header;
+    tag.child_frame_id = config_.tag_frame;
     geometry_msgs::TransformStamped tool;
     tool.header.stamp = header.stamp;
     tool.header.frame_id = config_.pivot_frame;
     tool.child_frame_id = config_.tool_frame;
     tool.transform.rotation.z = std::sin(angle / 2.0);
     tool.transform.rotation.w = std::cos(angle / 2.0);
-    tf_broadcaster_.sendTransform(tool);
+    tf_broadcaster_.sendTransform(std::vector<geometry_msgs::TransformStamped>{tag, tool});
   }
 
   bool onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& res) {
@@ -228,17 +239,19 @@ class TagAngleNode {
     }
     const double timeout = req.timeout > 0.0 ? req.timeout : config_.measure_timeout;
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    const ros::Time requested = ros::Time::now();
     uint64_t start_frame;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       start_frame = frames_;
     }
-    // Answer only from a frame that arrived after the request, so a stale still window never
-    // answers for a camera that has since stopped.
+    // Answer only from a frame taken after the request (by its stamp), so neither a camera that
+    // has since stopped nor a frame still in flight from before a change answers for the tool.
     while (ros::ok()) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (frames_ > start_frame && last_status_ == FrameStatus::kMeasured && last_stationary_) {
+        if (frames_ > start_frame && last_stamp_ >= requested && last_status_ == FrameStatus::kMeasured &&
+            last_stationary_) {
           res.success = true;
           res.angle = *tracker_.median();
           res.spread = tracker_.spread();
@@ -291,6 +304,7 @@ class TagAngleNode {
   std::mutex mutex_;  // guards everything below it that both threads touch
   AngleTracker tracker_;
   uint64_t frames_ = 0;
+  ros::Time last_stamp_;
   FrameStatus last_status_ = FrameStatus::kNotDetected;
   std::string last_reason_;
   bool last_stationary_ = false;

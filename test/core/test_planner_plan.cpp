@@ -95,7 +95,11 @@ TEST(PlannerPlan, GravityFromTheRequestOrTheConfig) {
   ASSERT_TRUE(horizontal.success);
   EXPECT_EQ(p.stats().tables_built, 2u);
   EXPECT_TRUE(horizontal.held_at_stop);
-  EXPECT_NE(horizontal.initial_velocity, configured.initial_velocity);
+  // The request's gravity was used: the same plan in the horizontal plane predicts another angle.
+  EXPECT_NEAR(horizontal.predicted_angle,
+              simulate(paperModel(), 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle, 1e-12);
+  EXPECT_GT(std::abs(horizontal.predicted_angle -
+                     simulate(vertical, 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle), 1e-3);
 }
 
 TEST(PlannerPlan, AlreadyThereIsZeroSteps) {
@@ -182,4 +186,21 @@ TEST(PlannerPlan, InvalidConfigurationIsRejected) {
   c = paperConfig();
   c.noise.samples = 0;
   EXPECT_THROW(PivotPlanner(c, m.tool, m.friction), std::invalid_argument);
+}
+
+TEST(PlannerPlan, NegativeVelocitiesInTheConfigReachLowerTargets) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.mdp.velocities = {-15.0, 15.0, 0.5};
+  PivotPlanner p(c, m.tool, m.friction);
+  for (const char* method : {"dp", "q_learning"}) {
+    PlanRequest r = request(1.0, 0.3);
+    r.method = method;
+    const PlanAnswer a = p.plan(r);
+    ASSERT_TRUE(a.success) << method << ": " << a.message;
+    EXPECT_LT(a.initial_velocity, 0.0) << method;
+    if (a.steps_to_goal == 1) {
+      EXPECT_NEAR(simulatedFinalAngle(m, 1.0, a.initial_velocity, a.finger_distance), 0.3, 0.1) << method;
+    }
+  }
 }

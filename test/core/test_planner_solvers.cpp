@@ -41,15 +41,19 @@ MdpConfig smallGrid() {
 
 TEST(PlannerSolvers, DpStepsEqualBruteForceOnSmallGrids) {
   int multi_step = 0, unreachable = 0;
+  MdpConfig both_ways = smallGrid();
+  both_ways.velocities = {-4.0, 4.0, 8.0};  // -4 and 4 rad/s: the tool may turn back
+  for (const MdpConfig& config : {smallGrid(), both_ways})
   for (double g : {0.0, -9.81, 5.0}) {
-    const PivotMdp mdp(smallGrid(), paperModel(g));
+    const PivotMdp mdp(config, paperModel(g));
     const TransitionTable table(mdp);
     for (double target : {0.2, 0.6, 1.0, 0.0}) {
       const PivotGoal goal{target, 0.05};
       const StepsToGoal dp = solveShortestPath(table, goal);
       for (std::size_t s = 0; s < table.states(); ++s) {
         const int brute = bruteForceSteps(mdp, mdp.states().value(s), goal, 6);
-        EXPECT_EQ(dp.steps[s], brute) << "g " << g << " target " << target << " state " << s;
+        EXPECT_EQ(dp.steps[s], brute) << "g " << g << " target " << target << " state " << s << " v_min "
+                                      << config.velocities.min;
         multi_step += brute > 1;
         unreachable += brute == kUnreachable;
       }
@@ -190,36 +194,38 @@ TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
   EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
 }
 
-// The DP's choice among equally short actions is the one most likely to land in the goal.
+// The DP's choice among equally short actions is the one most likely to succeed (one step: land
+// in the goal; two steps: land where one more step suffices), whatever the early exits skip.
 TEST(PlannerSolvers, DpPicksTheMostRobustOfTheShortestActions) {
   const auto model = paperModel();
   const PlannerConfig config = paperConfig(15.0);
   PivotPlanner planner(config, model.tool, model.friction);
-  PlanRequest r;
-  r.current_angle = 0.0;
-  r.target_angle = 0.52;
-  const PlanAnswer a = planner.plan(r);
-  ASSERT_TRUE(a.success);
   const PivotMdp mdp(config.mdp, model);
   const TransitionTable table(mdp);
-  const PivotGoal goal{0.52, 0.1};
-  const StepsToGoal steps = solveShortestPath(table, goal);
   const NoiseSamples noise(config.noise);
-  int one_step = 0;
-  double best_p = 0.0, nearest_p = 0.0, nearest_err = 1e9;
-  for (std::size_t act = 0; act < table.actions(); ++act) {
-    if (steps.via(table.at(0, act), goal) != 1) continue;
-    ++one_step;
-    const double p = successProbability(mdp, 0.0, mdp.actions()[act], goal, 1, steps, noise);
-    best_p = std::max(best_p, p);
-    const double err = std::abs(table.at(0, act).final_angle - 0.52);
-    if (err < nearest_err) {
-      nearest_err = err;
-      nearest_p = p;
+  for (const double target : {0.52, 0.79}) {
+    PlanRequest r;
+    r.current_angle = 0.0;
+    r.target_angle = target;
+    const PlanAnswer a = planner.plan(r);
+    ASSERT_TRUE(a.success);
+    const PivotGoal goal{target, 0.1};
+    const StepsToGoal steps = solveShortestPath(table, goal);
+    const int budget = steps.steps[0];
+    EXPECT_EQ(a.steps_to_goal, budget);
+    int candidates = 0;
+    double best_p = 0.0, lowest_p = 1.0;
+    for (std::size_t act = 0; act < table.actions(); ++act) {
+      if (steps.via(table.at(0, act), goal) != budget) continue;
+      ++candidates;
+      const double p = successProbability(mdp, 0.0, mdp.actions()[act], goal, budget, steps, noise);
+      best_p = std::max(best_p, p);
+      lowest_p = std::min(lowest_p, p);
     }
+    EXPECT_GT(candidates, 10) << target;
+    EXPECT_NEAR(a.success_probability, best_p, 1e-12) << target;
+    EXPECT_LT(lowest_p, best_p) << target;  // the choice matters
+    std::printf("target %.2f: %d candidates of %d steps, chosen p = %.3f, worst candidate p = %.3f\n", target,
+                candidates, budget, best_p, lowest_p);
   }
-  EXPECT_GT(one_step, 10);
-  EXPECT_NEAR(a.success_probability, best_p, 1e-12);
-  EXPECT_LE(nearest_p, best_p);
-  std::printf("one-step actions: %d; chosen p = %.3f, nearest-prediction action p = %.3f\n", one_step, best_p, nearest_p);
 }

@@ -1,6 +1,5 @@
 #!/usr/bin/python3
 """rostest for node `planner`: /pivot/plan answers good and bad requests and follows /pivot/friction."""
-import math
 import unittest
 
 import rospy
@@ -46,8 +45,9 @@ class PlannerNodeTest(unittest.TestCase):
         self.assertIn('steps', r.message)
         vertical = self.plan(request(0.0, 0.79, gravity=-9.81))
         self.assertTrue(vertical.success, vertical.message)
-        self.assertNotEqual((vertical.initial_velocity, vertical.finger_distance),
-                            (r.initial_velocity, r.finger_distance))
+        # The request's gravity is used: another action, or the same one predicted elsewhere.
+        self.assertNotEqual((vertical.initial_velocity, vertical.finger_distance, round(vertical.predicted_angle, 4)),
+                            (r.initial_velocity, r.finger_distance, round(r.predicted_angle, 4)))
         there = self.plan(request(0.5, 0.52))
         self.assertTrue(there.success)
         self.assertEqual(there.steps_to_goal, 0)
@@ -62,6 +62,7 @@ class PlannerNodeTest(unittest.TestCase):
             (request(0.0, 0.52, tolerance=5.0), 'wider than the state range'),
             (request(0.0, 0.52, method='sarsa'), "unknown method 'sarsa'"),
             (request(0.0, 0.52, gravity=30.0), 'g_p'),
+            (request(0.0, 0.52, gravity=1.0, direction=NAN), 'direction'),
             (request(1.2, 0.3), 'unreachable'),
         ]
         for req, expected in cases:
