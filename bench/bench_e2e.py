@@ -36,10 +36,20 @@ def main():
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     os.environ["ROS_IP"] = "127.0.0.1"
     log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_e2e_%d.log" % port), "w")
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch"],
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "out")
+    os.makedirs(out, exist_ok=True)
+    csv = os.path.join(out, "e2e_attempts.csv")
+    if os.path.exists(csv):
+        os.remove(csv)
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        return run()
+        status = run()
+        # Figures like the paper's Figs. 6-9 from every attempt of the bench (bench/out/*.png).
+        plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "plot_attempts")
+        if os.path.exists(csv):
+            subprocess.run(["/usr/bin/python3", plot, csv, "--out", out], stdout=subprocess.DEVNULL, check=False)
+        return status
     finally:
         launch.send_signal(signal.SIGINT)
         try:
@@ -107,13 +117,18 @@ def run():
         print("| final estimate mu: median (true %.5g) | %.5g |" % (TRUE_MU, statistics.median(mus)))
         print("| final estimate xi: median (true %.5g) | %.5g |" % (TRUE_XI, statistics.median(xis)))
         print("| wall time per run: mean (s) | %.1f |" % statistics.mean(s for _, s in fig9))
-    print("\n| known friction, from 0 | one-step successes | mean distance to target (rad) |\n|---|---|---|")
+    print("\n| known friction, from 0 | one-step successes | mean distance to target (rad) | aborted |\n|---|---|---|---|")
     for target, outcomes in one_step.items():
         ok = [o for o in outcomes if o and o[1].records]
         hits = sum(1 for o in ok if o[1].records[0].reached)
         dist = [abs(o[1].records[0].observed_angle - target) for o in ok]
-        print("| %.2f rad | %d / %d | %s |" % (target, hits, len(outcomes),
-                                              "%.4f" % statistics.mean(dist) if dist else "-"))
+        aborted = [o[1].message for o in outcomes if o and not o[1].records]
+        lost = sum(1 for m in aborted if "not seen" in m)
+        print("| %.2f rad | %d / %d | %s | %d (%d: tag lost from view) |"
+              % (target, hits, len(outcomes), "%.4f" % statistics.mean(dist) if dist else "-", len(aborted), lost))
+    print("\nWith a finger-distance error of sd 0.5 mm, a planned squeeze of 0.2 mm (d = 18.7 mm, the only "
+          "distance that reaches 0.52 rad) loses contact in about a third of the goals: the tool then turns "
+          "freely out of the camera's view and the goal aborts. The rostest runs at sd 0.1 mm.")
     print("\n0.79 rad is beyond one pivot's reach with velocities up to 15 rad/s (at most ~0.54 rad from 0 "
           "with the paper's friction), so its one-step rate measures the planner's first step, not a miss.")
     return 0
