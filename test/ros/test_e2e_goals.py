@@ -79,9 +79,7 @@ class E2EGoals(unittest.TestCase):
                                 "%d of %d goals succeeded in one attempt" % (first_attempt_successes, goals))
 
     def test_2_estimate(self):
-        """The final friction estimate against the simulated tool's (when the scenario names it)."""
-        if not rospy.has_param("~true_mu"):
-            self.skipTest("this scenario does not check the estimate")
+        """The final friction estimate against the simulated tool's (scenarios that name it)."""
         self.assertTrue(type(self).results, "no goal succeeded, so there is no final estimate")
         rel = rospy.get_param("~estimate_rel_tol")
         last = type(self).results[-1].records[-1]
@@ -93,4 +91,6 @@ class E2EGoals(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("test_e2e_goals")
+    if not rospy.has_param("~true_mu"):
+        del E2EGoals.test_2_estimate  # only scenarios that name the true friction check the estimate
     rostest.rosrun(PKG, "e2e_goals", E2EGoals, sys.argv)
