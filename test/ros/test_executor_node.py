@@ -168,7 +168,11 @@ class ExecutorNode(unittest.TestCase):
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
         self.assertIn("cancelled during planning", self.client.get_result().message)
-        # The tool is gripped again and the arm holds.
+        # The tool is gripped again and the arm holds. The hold command and the action result
+        # travel on different connections, so the result may arrive first: wait for it, bounded.
+        deadline = time.time() + 2.0
+        while self.robot.last_command().mode != JointCommand.POSITION_MODE and time.time() < deadline:
+            time.sleep(0.01)
         self.assertEqual(self.robot.last_command().mode, JointCommand.POSITION_MODE)
         with self.robot.lock:
             last_go = [c for c in self.robot.gripper_commands if c.command == "go"][-1]
