@@ -130,7 +130,7 @@ struct IntegrationOptions {
 
 /// What a pivot after release ends in.
 template <typename T>
-struct PivotResult {
+struct RotationResult {
   T final_angle = T(0);  ///< rad, where the tool first stops (meaningless for kNotHeld/kTimeout)
   T stop_time = T(0);    ///< s after release
   PivotOutcome outcome = PivotOutcome::kHeld;
@@ -177,7 +177,7 @@ void validatePivotInputs(double theta0, double omega0, double d);
 ///   theta_f - theta_0 = (J/mu) [omega0 - (c/mu) ln(1 + mu omega0 / c)],  c = xi (d0 - d),
 /// evaluated stably as mu -> 0 (limit J omega0^2 / (2c)). Requires d < d0 and c > 0.
 template <typename T>
-PivotResult<T> closedFormPivot(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d);
+RotationResult<T> closedFormPivot(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d);
 
 /// The stepping interface for a simulator: advances `state` by `dt` with finger distance `d` and
 /// an external torque (e.g. the inertial torque of the pivot's own acceleration), handling the
@@ -191,7 +191,7 @@ bool advance(const PivotModel<T>& model, PivotState<T>& state, double dt, double
 /// finger distance d until the tool first stops (the stop located as the zero crossing of omega),
 /// then whether static friction holds it. Throws std::invalid_argument on bad input.
 template <typename T>
-PivotResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d,
+RotationResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d,
                         const IntegrationOptions& options = {});
 
 /// Eq. 7 generalised: the tool's angular velocity relative to the gripper right after the gripper

@@ -114,8 +114,7 @@ struct PlaneGravity {
 /// From the gravity vector in the pivot frame (m/s^2; its z component, along the pivot axis, exerts
 /// no torque). Below `horizontal_threshold` (m/s^2) the plane counts as horizontal, so a gripper
 /// levelled to within calibration error uses the exact horizontal-plane model.
-/// Thin wrapper of InPlaneGravity::fromPivotFrame for code that cannot include pivot_dynamics.h
-/// next to the generated Pivot action messages (both declare baxter_pivoting::PivotResult).
+/// InPlaneGravity::fromPivotFrame with that threshold applied.
 PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold);
 
 /// A goal as the action receives it, checked before it is accepted.

@@ -31,7 +31,7 @@ struct AngleResidual {
     model.friction = FrictionParameters<T>::make(exp(p[0]), exp(p[1]));
     model.gravity = obs.gravity;
     try {
-      const PivotResult<T> r = simulate(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance, options);
+      const RotationResult<T> r = simulate(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance, options);
       // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
       // and far from any held observation, so the solver steers away from it.
       residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));

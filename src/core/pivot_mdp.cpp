@@ -71,7 +71,7 @@ PivotMdp::PivotMdp(const MdpConfig& config, const PivotModel<double>& model)
 
 Transition PivotMdp::evaluate(double theta, const PivotAction& action) const {
   Transition t;
-  const PivotResult<double> r = simulate(model_, theta, action.velocity, action.finger_distance, config_.integration);
+  const RotationResult<double> r = simulate(model_, theta, action.velocity, action.finger_distance, config_.integration);
   t.outcome = r.outcome;
   t.final_angle = r.final_angle;
   t.stop_time = static_cast<float>(r.stop_time);

@@ -101,7 +101,7 @@ TEST_F(SimToolTest, StopHandsTheToolEq7sVelocity) {
                                                     param("/pivot/sim_baxter/true_friction/xi"));
   model.gravity = InPlaneGravity::fromPivotFrame(g_p.x(), g_p.y());
   const double omega0 = angularVelocityFromGripper(v_p.x(), v_p.y(), w_p.z(), theta_before, model.tool.radius);
-  const PivotResult<double> predicted = simulate(model, theta_before, omega0, d);
+  const RotationResult<double> predicted = simulate(model, theta_before, omega0, d);
   ASSERT_EQ(predicted.outcome, PivotOutcome::kHeld);
   const double turn = predicted.final_angle - theta_before;
   ASSERT_GT(std::abs(turn), 0.05) << "the setup turns the tool by a measurable angle";

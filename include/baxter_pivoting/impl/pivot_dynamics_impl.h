@@ -112,9 +112,9 @@ void closedFormFactors(const T& x, T* energy_factor, T* time_factor) {
 }  // namespace detail
 
 template <typename T>
-PivotResult<T> closedFormPivot(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d) {
+RotationResult<T> closedFormPivot(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d) {
   using std::abs;
-  PivotResult<T> r;
+  RotationResult<T> r;
   const T c = model.coulombTorque(d);
   if (!(detail::value(c) > 0.0)) throw std::invalid_argument("closed form needs Coulomb friction: xi (d0 - d) must be > 0");
   const T w = abs(omega0);
@@ -177,12 +177,12 @@ bool advance(const PivotModel<T>& model, PivotState<T>& state, double dt, double
 }
 
 template <typename T>
-PivotResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d,
+RotationResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& theta0, const NonDeduced<T>& omega0, double d,
                         const IntegrationOptions& options) {
   using std::abs;
   validatePivotInputs(detail::value(theta0), detail::value(omega0), d);
   model.validate();
-  PivotResult<T> result;
+  RotationResult<T> result;
   if (model.squeeze(d) <= 0.0) {
     result.outcome = PivotOutcome::kNotHeld;
     result.final_angle = T(std::numeric_limits<double>::quiet_NaN());

@@ -1,10 +1,6 @@
 // Algorithm 1 on the robot. Every wait is a loop of command cycles that checks for a cancel and
 // for faults, so a goal ends (preempted or aborted, arm stopped, tool gripped) within a bounded time
 // whatever fails.
-//
-// Note: this file must not include pivot_dynamics.h (or ros/params.h, which includes it): the
-// dynamics core's PivotResult<T> template and the generated Pivot action's PivotResult message
-// share a name in namespace baxter_pivoting.
 #include "pivot_executor.h"
 
 #include <tf2_eigen/tf2_eigen.h>
