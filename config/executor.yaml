@@ -13,7 +13,7 @@ limits:                       # goals outside these are rejected with the reason
 # swings the pivot point along r_perp and turns the gripper about the pivot axis (a wrist flick,
 # with rotation_fraction = r / (r + lever)); the gripper points 45 degrees outward, pivot point at
 # (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
-# at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md).
+# at any tool angle 0 .. 0.9 rad (found by a search over poses; see the README's executor section).
 start_pose:
   left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
   right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]

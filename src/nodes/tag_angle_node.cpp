@@ -4,7 +4,7 @@
 // image_transport CameraSubscriber on camera/image_raw + camera/camera_info), ToolAngle out
 // (tool_angle), the measured tag pose (tag_pose, tf camera -> tool_tag) and tool frame (tf pivot ->
 // tool) for rviz, and
-// the measure_angle service that waits for a still tool. See docs/tag_angle.md.
+// the measure_angle service that waits for a still tool. See the README's tag_angle section.
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
