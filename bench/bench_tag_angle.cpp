@@ -13,49 +13,16 @@
 #include "baxter_pivoting/tag_detector.h"
 #include "baxter_pivoting/tag_geometry.h"
 #include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/testing/tag_scene.h"
 
 using namespace baxter_pivoting;
+using baxter_pivoting::testing::pivotTcamera;
+using baxter_pivoting::testing::pivotTtag;
 
 namespace {
 
-PinholeCamera camera() {
-  PinholeCamera c;
-  c.width = 960;
-  c.height = 540;
-  c.fx = c.fy = 540.0;
-  c.cx = 479.5;
-  c.cy = 269.5;
-  return c;
-}
-
-CameraIntrinsics intrinsics() {
-  const PinholeCamera p = camera();
-  CameraIntrinsics c;
-  c.width = p.width;
-  c.height = p.height;
-  c.fx = p.fx;
-  c.fy = p.fy;
-  c.cx = p.cx;
-  c.cy = p.cy;
-  return c;
-}
-
-Eigen::Isometry3d pivotTcamera(double distance = 0.35) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << 0.04, 0.03, distance;
-  T.linear() = (Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return T;
-}
-
-Eigen::Isometry3d pivotTtag(double theta) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = T.linear() * Eigen::Vector3d(0.06, 0.0, 0.0);
-  T.translation().z() = 0.004;
-  return T;
-}
+PinholeCamera camera() { return baxter_pivoting::testing::kinectLikeCamera(); }
+CameraIntrinsics intrinsics() { return baxter_pivoting::testing::intrinsicsOf(camera()); }
 
 struct Frame {
   double theta;

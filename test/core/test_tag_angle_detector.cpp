@@ -11,47 +11,15 @@
 #include "baxter_pivoting/tag_detector.h"
 #include "baxter_pivoting/tag_geometry.h"
 #include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/testing/tag_scene.h"
 
 namespace baxter_pivoting {
 namespace {
 
-PinholeCamera pinhole() {
-  PinholeCamera c;
-  c.fx = c.fy = 540.0;
-  c.cx = 479.5;
-  c.cy = 269.5;
-  return c;
-}
-
-CameraIntrinsics intrinsicsOf(const PinholeCamera& p) {
-  CameraIntrinsics c;
-  c.width = p.width;
-  c.height = p.height;
-  c.fx = p.fx;
-  c.fy = p.fy;
-  c.cx = p.cx;
-  c.cy = p.cy;
-  return c;
-}
-
-// The camera 0.35 m above the pivot, looking down its axis (camera z = -pivot z).
-Eigen::Isometry3d pivotTcamera() {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << 0.04, 0.03, 0.35;
-  T.linear() = (Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return T;
-}
-
-// The tag on the tool's +z face, 6 cm along the tool at angle theta (tag z into the tool = -z).
-Eigen::Isometry3d pivotTtag(double theta) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = (Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  T.translation() = T.linear() * Eigen::Vector3d(0.06, 0.0, 0.0);
-  T.translation().z() = 0.004;
-  return T;
-}
+using testing::intrinsicsOf;
+using testing::pivotTcamera;
+using testing::pivotTtag;
+PinholeCamera pinhole() { return testing::kinectLikeCamera(); }
 
 TagDetectorConfig detectorConfig(int id = 0) {
   TagDetectorConfig c;
