@@ -9,19 +9,12 @@
 #include <vector>
 
 #include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/testing/tag_scene.h"
 
 namespace baxter_pivoting {
 namespace {
 
-PinholeCamera kinectLikeCamera() {
-  PinholeCamera camera;
-  camera.width = 960;
-  camera.height = 540;
-  camera.fx = camera.fy = 540.0;
-  camera.cx = 479.5;
-  camera.cy = 269.5;
-  return camera;
-}
+using testing::kinectLikeCamera;
 
 Eigen::Isometry3d poseAt(double x, double y, double z, double roll, double pitch, double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
