@@ -8,26 +8,23 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "baxter_pivoting/format.h"
+
 #include "baxter_pivoting/pivot_dynamics.h"
 
 namespace baxter_pivoting {
 
 namespace {
-std::string show(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
 void requireFiniteValue(double x, const std::string& name) {
-  if (!std::isfinite(x)) throw std::invalid_argument(name + " must be finite (got " + show(x) + ")");
+  if (!std::isfinite(x)) throw std::invalid_argument(name + " must be finite (got " + formatNumber(x) + ")");
 }
 void requireNonNegative(double x, const std::string& name) {
   requireFiniteValue(x, name);
-  if (x < 0.0) throw std::invalid_argument(name + " must be >= 0 (got " + show(x) + ")");
+  if (x < 0.0) throw std::invalid_argument(name + " must be >= 0 (got " + formatNumber(x) + ")");
 }
 void requirePositiveValue(double x, const std::string& name) {
   requireFiniteValue(x, name);
-  if (x <= 0.0) throw std::invalid_argument(name + " must be > 0 (got " + show(x) + ")");
+  if (x <= 0.0) throw std::invalid_argument(name + " must be > 0 (got " + formatNumber(x) + ")");
 }
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
@@ -37,8 +34,8 @@ void GripperMapping::validate() const {
   requireNonNegative(closed_distance, "gripper closed distance");
   requireNonNegative(open_distance, "gripper open distance");
   if (open_distance <= closed_distance)
-    throw std::invalid_argument("gripper open distance (" + show(open_distance) +
-                                ") must exceed the closed distance (" + show(closed_distance) + ")");
+    throw std::invalid_argument("gripper open distance (" + formatNumber(open_distance) +
+                                ") must exceed the closed distance (" + formatNumber(closed_distance) + ")");
 }
 
 double GripperMapping::percentFromDistance(double distance) const {
@@ -60,7 +57,7 @@ PivotPointVelocity stage1Velocity(double theta_dot0, double theta, double radius
   requirePositiveValue(radius, "tool radius");
   requireFiniteValue(rotation_fraction, "rotation fraction");
   if (rotation_fraction < 0.0 || rotation_fraction > 1.0)
-    throw std::invalid_argument("rotation fraction must be in [0, 1] (got " + show(rotation_fraction) + ")");
+    throw std::invalid_argument("rotation fraction must be in [0, 1] (got " + formatNumber(rotation_fraction) + ")");
   PivotPointVelocity v;
   v.omega_z = rotation_fraction * theta_dot0;
   // Eq. 7 backwards, in the one place it is written (the dynamics core).
@@ -168,14 +165,14 @@ ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& li
     out.reason = why;
     return out;
   };
-  if (!std::isfinite(goal.target_angle)) return reject("target_angle must be finite (got " + show(goal.target_angle) + ")");
+  if (!std::isfinite(goal.target_angle)) return reject("target_angle must be finite (got " + formatNumber(goal.target_angle) + ")");
   if (goal.target_angle < limits.min_target || goal.target_angle > limits.max_target)
-    return reject("target_angle " + show(goal.target_angle) + " rad is outside [" + show(limits.min_target) + ", " +
-                  show(limits.max_target) + "]");
-  if (!std::isfinite(goal.tolerance)) return reject("tolerance must be finite (got " + show(goal.tolerance) + ")");
-  if (goal.tolerance < 0.0) return reject("tolerance must be >= 0 (got " + show(goal.tolerance) + "; 0 = default)");
+    return reject("target_angle " + formatNumber(goal.target_angle) + " rad is outside [" + formatNumber(limits.min_target) + ", " +
+                  formatNumber(limits.max_target) + "]");
+  if (!std::isfinite(goal.tolerance)) return reject("tolerance must be finite (got " + formatNumber(goal.tolerance) + ")");
+  if (goal.tolerance < 0.0) return reject("tolerance must be >= 0 (got " + formatNumber(goal.tolerance) + "; 0 = default)");
   if (goal.tolerance > limits.max_tolerance)
-    return reject("tolerance " + show(goal.tolerance) + " rad exceeds the limit " + show(limits.max_tolerance));
+    return reject("tolerance " + formatNumber(goal.tolerance) + " rad exceeds the limit " + formatNumber(limits.max_tolerance));
   if (goal.max_attempts > limits.max_attempts)
     return reject("max_attempts " + std::to_string(goal.max_attempts) + " exceeds the limit " +
                   std::to_string(limits.max_attempts));

@@ -6,23 +6,20 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "baxter_pivoting/format.h"
+
 namespace baxter_pivoting {
 
 namespace {
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
 
-std::string str(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
 }  // namespace
 
 UniformGrid::UniformGrid(const GridSpec& spec, const std::string& name) : spec_(spec) {
   if (!std::isfinite(spec.min) || !std::isfinite(spec.max) || !std::isfinite(spec.step))
     fail(name + ": min, max and step must be finite");
-  if (!(spec.step > 0.0)) fail(name + "/step must be > 0 (got " + str(spec.step) + ")");
-  if (spec.max < spec.min) fail(name + "/max (" + str(spec.max) + ") must be >= min (" + str(spec.min) + ")");
+  if (!(spec.step > 0.0)) fail(name + "/step must be > 0 (got " + formatNumber(spec.step) + ")");
+  if (spec.max < spec.min) fail(name + "/max (" + formatNumber(spec.max) + ") must be >= min (" + formatNumber(spec.min) + ")");
   const double intervals = (spec.max - spec.min) / spec.step;
   if (intervals > 1e7) fail(name + ": more than 1e7 values");
   // Rounded, not floored: 1.75 / 0.05 is 34.999999... in binary.
@@ -43,17 +40,17 @@ void MdpConfig::validate(const ToolParameters& tool) const {
   if (s.size() < 1) fail("states: empty grid");
   if (finger_distances.empty()) fail("finger_distances must not be empty");
   for (double d : finger_distances) {
-    if (!std::isfinite(d) || d <= 0.0) fail("finger_distances: every distance must be > 0 (got " + str(d) + ")");
+    if (!std::isfinite(d) || d <= 0.0) fail("finger_distances: every distance must be > 0 (got " + formatNumber(d) + ")");
     if (d >= tool.d0)
-      fail("finger_distances: " + str(d) + " m does not touch the tool (d0 = " + str(tool.d0) + " m)");
+      fail("finger_distances: " + formatNumber(d) + " m does not touch the tool (d0 = " + formatNumber(tool.d0) + " m)");
   }
-  if (!std::isfinite(tolerance) || tolerance <= 0.0) fail("tolerance must be > 0 (got " + str(tolerance) + ")");
+  if (!std::isfinite(tolerance) || tolerance <= 0.0) fail("tolerance must be > 0 (got " + formatNumber(tolerance) + ")");
   if (!(integration.max_step > 0.0) || !std::isfinite(integration.max_step))
-    fail("integration/max_step must be > 0 (got " + str(integration.max_step) + ")");
+    fail("integration/max_step must be > 0 (got " + formatNumber(integration.max_step) + ")");
   if (!(integration.relative_step > 0.0) || !std::isfinite(integration.relative_step))
-    fail("integration/relative_step must be > 0 (got " + str(integration.relative_step) + ")");
+    fail("integration/relative_step must be > 0 (got " + formatNumber(integration.relative_step) + ")");
   if (!(integration.max_time > 0.0) || !std::isfinite(integration.max_time))
-    fail("integration/max_time must be > 0 (got " + str(integration.max_time) + ")");
+    fail("integration/max_time must be > 0 (got " + formatNumber(integration.max_time) + ")");
 }
 
 ActionGrid::ActionGrid(const UniformGrid& velocities, const std::vector<double>& finger_distances)

@@ -8,15 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "baxter_pivoting/format.h"
+
 namespace baxter_pivoting {
 
 namespace {
-std::string num(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
 PlanAnswer failure(const std::string& message) {
   PlanAnswer a;
   a.success = false;
@@ -85,17 +81,17 @@ PivotPlanner::ModelCache& PivotPlanner::model(const InPlaneGravity& gravity) {
 PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   const UniformGrid states(config_.mdp.states, "states");
   const double lo = states.min(), hi = states.max();
-  const std::string range = "[" + num(lo) + ", " + num(hi) + "] rad";
-  if (!std::isfinite(request.current_angle)) return failure("current_angle must be finite (got " + num(request.current_angle) + ")");
-  if (!std::isfinite(request.target_angle)) return failure("target_angle must be finite (got " + num(request.target_angle) + ")");
+  const std::string range = "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] rad";
+  if (!std::isfinite(request.current_angle)) return failure("current_angle must be finite (got " + formatNumber(request.current_angle) + ")");
+  if (!std::isfinite(request.target_angle)) return failure("target_angle must be finite (got " + formatNumber(request.target_angle) + ")");
   if (request.current_angle < lo - kAngleSlack || request.current_angle > hi + kAngleSlack)
-    return failure("current_angle " + num(request.current_angle) + " rad is outside the state range " + range);
+    return failure("current_angle " + formatNumber(request.current_angle) + " rad is outside the state range " + range);
   if (request.target_angle < lo - kAngleSlack || request.target_angle > hi + kAngleSlack)
-    return failure("target_angle " + num(request.target_angle) + " rad is outside the state range " + range);
+    return failure("target_angle " + formatNumber(request.target_angle) + " rad is outside the state range " + range);
   if (!std::isfinite(request.tolerance) || request.tolerance < 0.0)
-    return failure("tolerance must be >= 0 (got " + num(request.tolerance) + "; 0 = the configured " + num(config_.mdp.tolerance) + ")");
+    return failure("tolerance must be >= 0 (got " + formatNumber(request.tolerance) + "; 0 = the configured " + formatNumber(config_.mdp.tolerance) + ")");
   if (request.tolerance > hi - lo)
-    return failure("tolerance " + num(request.tolerance) + " rad is wider than the state range " + range);
+    return failure("tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range);
   const std::string method = request.method.empty() ? config_.method : request.method;
   if (method != "dp" && method != "q_learning") return failure("unknown method '" + request.method + "' (dp | q_learning)");
   InPlaneGravity gravity = config_.gravity;
@@ -242,7 +238,7 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Pivo
     // Unreachable for DP too? Then say so; otherwise Q-learning is under-trained.
     const StepsToGoal exact = solveShortestPath(m.table, goal);
     if (exact.steps[start] == kUnreachable) return failure(unreachableMessage(m, current, goal));
-    return failure("Q-learning's greedy policy does not reach the target from " + num(current) + " rad after " +
+    return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
                    std::to_string(policy.episodes) + " episodes (dp reaches it in " + std::to_string(exact.steps[start]) +
                    " steps; raise q_learning/max_episodes or use method dp)");
   }
@@ -253,7 +249,7 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Pivo
   answer.message = (steps == 1 ? std::string("reaches the target in one step")
                                : "first of " + std::to_string(steps) + " steps") +
                    " (Q-learning, " + std::to_string(policy.episodes) + " episodes, greedy from the grid state " +
-                   num(m.mdp.states().value(start)) + " rad)";
+                   formatNumber(m.mdp.states().value(start)) + " rad)";
   return answer;
 }
 
@@ -285,9 +281,9 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
 
 std::string PivotPlanner::unreachableMessage(const ModelCache& m, double current, const PivotGoal& goal) const {
   const UniformGrid& v = m.mdp.actions().velocities();
-  std::string why = "target " + num(goal.target) + " rad (tolerance " + num(goal.tolerance) +
-                    ") is unreachable from " + num(current) + " rad with velocities " + num(v.min()) + ".." +
-                    num(v.max()) + " rad/s and the configured finger distances";
+  std::string why = "target " + formatNumber(goal.target) + " rad (tolerance " + formatNumber(goal.tolerance) +
+                    ") is unreachable from " + formatNumber(current) + " rad with velocities " + formatNumber(v.min()) + ".." +
+                    formatNumber(v.max()) + " rad/s and the configured finger distances";
   if (goal.target < current && v.min() >= 0.0) why += " (the actions turn the tool only towards larger angles)";
   return why;
 }
