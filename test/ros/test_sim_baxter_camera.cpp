@@ -50,13 +50,24 @@ TEST_F(SimCameraTest, TagIsDetectedWhereTheToolsPoseProjectsIt) {
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   ASSERT_TRUE(waitFor([&] { return image_ && info_; }, 10.0)) << "no image / camera_info";
-  const sensor_msgs::CameraInfo info = *info_;
+  sensor_msgs::CameraInfo info;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // the spinner's threads replace info_
+    info = *info_;
+  }
   EXPECT_EQ(info.width, 960u);
   EXPECT_EQ(info.height, 540u);
   EXPECT_EQ(info.header.frame_id, "pivot_camera");
   // The camera's pose comes from tf, as the tag node sees it.
-  const Eigen::Isometry3d camera_T_pivot = tf2::transformToEigen(
-      buffer.lookupTransform("pivot_camera", "pivot", ros::Time(0), ros::Duration(5.0)).transform);
+  // A transform that never arrives is a test failure, not an uncaught exception (which would
+  // abort the test node and leave no result file).
+  geometry_msgs::TransformStamped camera_T_pivot_msg;
+  try {
+    camera_T_pivot_msg = buffer.lookupTransform("pivot_camera", "pivot", ros::Time(0), ros::Duration(10.0));
+  } catch (const tf2::TransformException& e) {
+    FAIL() << "no transform pivot_camera <- pivot within 10 s: " << e.what();
+  }
+  const Eigen::Isometry3d camera_T_pivot = tf2::transformToEigen(camera_T_pivot_msg.transform);
 
   CameraIntrinsics camera;
   camera.width = info.width;

@@ -37,8 +37,13 @@ TEST_F(SimToolTest, StopHandsTheToolEq7sVelocity) {
 
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
-  const Eigen::Isometry3d gripper_T_pivot = tf2::transformToEigen(
-      buffer.lookupTransform(side_ + "_gripper", "pivot", ros::Time(0), ros::Duration(5.0)).transform);
+  geometry_msgs::TransformStamped gripper_T_pivot_msg;
+  try {  // a missing transform is a test failure, not an abort without a result file
+    gripper_T_pivot_msg = buffer.lookupTransform(side_ + "_gripper", "pivot", ros::Time(0), ros::Duration(10.0));
+  } catch (const tf2::TransformException& e) {
+    FAIL() << "no transform " << side_ << "_gripper <- pivot within 10 s: " << e.what();
+  }
+  const Eigen::Isometry3d gripper_T_pivot = tf2::transformToEigen(gripper_T_pivot_msg.transform);
 
   ros::ServiceClient set_angle = nh_.serviceClient<SetToolAngle>("/pivot/sim/set_tool_angle");
   ASSERT_TRUE(set_angle.waitForExistence(ros::Duration(5.0)));
