@@ -112,19 +112,15 @@ bool BaxterArm::gripperCalibrated() const {
   return have_gripper_state_ && gripper_state_.calibrated == EndEffectorState::STATE_TRUE;
 }
 
-void BaxterArm::commandVelocities(const Eigen::VectorXd& qdot) {
-  JointCommand cmd;
-  cmd.mode = JointCommand::VELOCITY_MODE;
-  cmd.names = names_;
-  cmd.command.assign(qdot.data(), qdot.data() + qdot.size());
-  joint_pub_.publish(cmd);
-}
+void BaxterArm::commandVelocities(const Eigen::VectorXd& qdot) { publishCommand(JointCommand::VELOCITY_MODE, qdot); }
 
-void BaxterArm::commandPositions(const Eigen::VectorXd& q) {
+void BaxterArm::commandPositions(const Eigen::VectorXd& q) { publishCommand(JointCommand::POSITION_MODE, q); }
+
+void BaxterArm::publishCommand(int mode, const Eigen::VectorXd& values) {
   JointCommand cmd;
-  cmd.mode = JointCommand::POSITION_MODE;
+  cmd.mode = mode;
   cmd.names = names_;
-  cmd.command.assign(q.data(), q.data() + q.size());
+  cmd.command.assign(values.data(), values.data() + values.size());
   joint_pub_.publish(cmd);
 }
 

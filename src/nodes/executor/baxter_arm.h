@@ -53,6 +53,8 @@ class BaxterArm {
   const std::vector<std::string>& jointNames() const { return names_; }
 
  private:
+  /// One JointCommand for every joint of the chain, in chain order.
+  void publishCommand(int mode, const Eigen::VectorXd& values);
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg);
   void onRobotState(const AssemblyState::ConstPtr& msg);
   void onGripperState(const EndEffectorState::ConstPtr& msg);
