@@ -19,10 +19,10 @@ start_pose:
   right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
 start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
-reset:                        # the return to the start pose: a smooth joint trajectory
+reset:                        # the return to the start pose: a smooth joint trajectory streamed as
+                              # position-mode targets at 100 Hz (like baxter_interface)
   max_velocity: 0.6           # rad/s per joint
   max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
-  gain: 5.0                   # 1/s: velocity-mode tracking of the trajectory, then position hold
 command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >= 100, up to 800)
 kinematics:
   damping: 0.005              # damped least squares lambda
@@ -48,6 +48,11 @@ gripper:
 gravity: 9.81                 # m/s^2 along -z of the base frame
 horizontal_threshold: 0.05    # m/s^2: less in-plane gravity than this counts as the horizontal plane
 plan_method: ""               # empty: the planner's default
+identification:               # paper Eq. 10 needs attempts that tell viscous (mu) from Coulomb (xi) apart
+  vary_finger_distance: true  # while the estimate leaves a direction unconstrained (FrictionEstimate
+                              # identified = false), plan at the finger distance farthest from this
+                              # goal's earlier ones, if that is as few steps and ...
+  max_probability_loss: 0.2   # ... at most this much less likely to succeed (planner's noise model)
 timeouts:                     # s; every wait is bounded
   joint_states: 0.5           # without a complete joint state, abort
   robot_state: 3.0            # for the first /robot/state, joint state and gripper state of a goal

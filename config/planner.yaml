@@ -26,7 +26,8 @@ q_learning:                 # PyBrain's Q(alpha, gamma) and EpsilonGreedyExplore
   seed: 1
 noise:                      # actuation noise (Sec. III-D) for the robust choice and success_probability
   velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
-  finger_sigma: 0.0005      # m, finger distance error ~ N(0, finger_sigma) (the paper's gripper accuracy)
+  finger_sigma: 0.0001      # m, finger distance error ~ N(0, finger_sigma): the gripper's repeatability
+                            # (config/sim.yaml explains why not the paper's 0.5 mm accuracy)
   samples: 5                # Gauss-Hermite nodes per dimension (samples^2 model evaluations per action)
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)

@@ -21,6 +21,8 @@ tool_start_angle: 0.0         # rad
 arm:
   command_timeout: 0.2        # s, Baxter's default (settable on /robot/limb/<side>/joint_command_timeout)
   speed_ratio: 0.3            # position-mode speed ratio, Baxter's default
+  position_acceleration: 4.0  # rad/s^2 of position mode's smoothed motion (raw position mode, velocity
+                              # mode and stops use max_acceleration below)
   # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does.
   max_acceleration: [10.0, 10.0, 10.0, 10.0, 20.0, 20.0, 20.0]
   velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
@@ -35,7 +37,12 @@ gripper:
   max_speed: 200.0            # %/s at configure velocity 100 (baxter_interface's default 50 gives 100 %/s)
   latency: 0.05               # s from a command to the start of finger motion
   calibration_time: 1.0       # s
-  finger_sigma: 0.0005        # m, finger-distance error per go (the paper's gripper accuracy)
+  # m, finger-distance error per go (repeatability). The paper quotes the gripper's accuracy as
+  # ~0.5 mm, yet all its one-step outcomes for 0.52 rad landed within 0.097 rad (Fig. 6): with a
+  # random 0.5 mm per command no action on its grid does better than ~70 % (README, "Finger
+  # error"), so its command-to-command error must be far smaller; a systematic offset is what
+  # Sec. III-D absorbs into xi. 0.1 mm here; the bench also runs 0.5 mm as a stress case.
+  finger_sigma: 0.0001
   start_calibrated: false     # as on the robot: calibrate first
   start_position: 0.0         # %, closed on the tool
 

@@ -24,7 +24,7 @@
   <arg name="tag_decimation" default="2.0"/>
   <!-- The simulator's joint acceleration limits (s0 s1 e0 e1 w0 w1 w2) and finger-distance error. -->
   <arg name="joint_acceleration" default="[400.0, 400.0, 400.0, 400.0, 800.0, 800.0, 800.0]"/>
-  <arg name="finger_sigma" default="0.0005"/>
+  <arg name="finger_sigma" default="0.0001"/>
 
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>

@@ -7,4 +7,6 @@ float64 rms                  # residual RMS of the fit, rad
 uint32 observations_used
 uint32 observations_rejected
 bool converged
+bool identified              # the observations alone fix both mu and xi (else the prior decides one
+                             # direction, named in message): worth varying the finger distance
 string message               # e.g. which direction is unconstrained by the data

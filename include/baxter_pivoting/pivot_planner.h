@@ -156,6 +156,10 @@ struct PlanRequest {
   double gravity = std::numeric_limits<double>::quiet_NaN();  ///< g_p, m/s^2; NaN = configured
   double gravity_direction = 0.0;                              ///< rad (used with a finite gravity)
   std::string method;          ///< "dp" | "q_learning"; empty = configured
+  /// Identification (finger distances already tried, m): when not empty, the first step may use
+  /// only the configured finger distance farthest from all of these, so that successive attempts
+  /// tell the viscous (mu) and Coulomb (xi) friction apart. Method dp only.
+  std::vector<double> explore_away_from;
 };
 
 struct PlanAnswer {
@@ -170,6 +174,10 @@ struct PlanAnswer {
   double success_probability = 0.0;
   double mu = 0.0, xi = 0.0;         ///< friction used
 };
+
+/// The entry of `distances` farthest from every value of `tried` (maximin; ties to the firmest,
+/// i.e. the first). NaN when `distances` is empty.
+double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried);
 
 class PivotPlanner {
  public:
@@ -214,11 +222,13 @@ class PivotPlanner {
     std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
     std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
   };
-  using AnswerKey = std::tuple<std::string, double, double, double, double, double>;
+  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double>;
 
   ModelCache& model(const InPlaneGravity& gravity);
-  PlanAnswer solve(const std::string& method, double current, const PivotGoal& goal, const InPlaneGravity& gravity);
-  PlanAnswer planDp(ModelCache& m, double current, const PivotGoal& goal);
+  /// `only_distance`: NaN = any finger distance, else the first step must use this one.
+  PlanAnswer solve(const std::string& method, double current, const PivotGoal& goal, const InPlaneGravity& gravity,
+                   double only_distance);
+  PlanAnswer planDp(ModelCache& m, double current, const PivotGoal& goal, double only_distance);
   PlanAnswer planQLearning(ModelCache& m, double current, const PivotGoal& goal);
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
   /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds

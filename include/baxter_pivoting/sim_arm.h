@@ -21,6 +21,9 @@ struct SimArmConfig {
   std::vector<double> max_acceleration;   ///< rad/s^2 per joint, > 0
   double command_timeout = 0.2;           ///< s, Baxter's default
   double speed_ratio = 0.3;               ///< position-mode speed, fraction of the velocity limit
+  /// rad/s^2, the acceleration of position mode's own smoothed motion (Baxter's position mode
+  /// interpolates to its targets; raw position mode and stops use the joints' max_acceleration).
+  double position_acceleration = 4.0;
   double velocity_error_sigma = 0.0;      ///< std of the velocity scale error, drawn per velocity session
   unsigned seed = 1;
 
@@ -61,7 +64,8 @@ class SimArm {
   std::mt19937 rng_;
   Eigen::VectorXd q_, qd_, qdd_;
   Eigen::VectorXd target_;       ///< position mode: joint targets; velocity mode: joint velocities
-  int mode_ = kPositionMode;
+  int mode_ = kPositionMode;      ///< kPositionMode also for raw position mode (see raw_)
+  bool raw_ = false;             ///< position targets from RAW_POSITION_MODE: no smoothing
   bool stopping_ = false;        ///< timed out: decelerating to rest before holding position
   double last_command_ = 0.0;
   double velocity_scale_ = 1.0;  ///< actuation error of the current velocity session

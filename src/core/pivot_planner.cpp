@@ -104,9 +104,17 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
     }
   }
   const PivotGoal goal{request.target_angle, request.tolerance > 0.0 ? request.tolerance : config_.mdp.tolerance};
+  for (double d : request.explore_away_from)
+    if (!std::isfinite(d)) return failure("explore_away_from must hold finite finger distances (got " + formatNumber(d) + ")");
+  double only_distance = std::numeric_limits<double>::quiet_NaN();
+  if (!request.explore_away_from.empty()) {
+    if (method != "dp") return failure("explore_away_from is supported by method dp only (got " + method + ")");
+    only_distance = farthestFingerDistance(config_.mdp.finger_distances, request.explore_away_from);
+  }
 
+  // NaN never compares equal: key "any distance" as -1.
   const AnswerKey key{method, request.current_angle, goal.target, goal.tolerance, gravity.g_p,
-                      gravity.g_p == 0.0 ? 0.0 : gravity.direction};
+                      gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance};
   const auto cached = answers_.find(key);
   if (cached != answers_.end()) {
     ++stats_.answer_cache_hits;
@@ -114,7 +122,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   }
   PlanAnswer answer;
   try {
-    answer = solve(method, request.current_angle, goal, gravity);
+    answer = solve(method, request.current_angle, goal, gravity, only_distance);
   } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
     return failure(std::string("planning failed: ") + e.what());
   }
@@ -125,7 +133,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
 }
 
 PlanAnswer PivotPlanner::solve(const std::string& method, double current, const PivotGoal& goal,
-                               const InPlaneGravity& gravity) {
+                               const InPlaneGravity& gravity, double only_distance) {
   ModelCache& m = model(gravity);
   if (goal.contains(current)) {
     // Nothing to do: report the firmest grip holding the tool where it is.
@@ -134,7 +142,7 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
     a.message = "already within tolerance of the target";
     return a;
   }
-  return method == "dp" ? planDp(m, current, goal) : planQLearning(m, current, goal);
+  return method == "dp" ? planDp(m, current, goal, only_distance) : planQLearning(m, current, goal);
 }
 
 double PivotPlanner::successMargin(const ModelCache& m, double angle, const PivotGoal& goal, int budget,
@@ -169,7 +177,7 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
   return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
-PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& goal) {
+PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& goal, double only_distance) {
   // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
   // compute the table only that far (the rows of the states up to the goal).
   const double upper = goal.target + goal.tolerance;
@@ -188,19 +196,27 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& 
   }
   const StepsToGoal& steps = it->second;
   const std::vector<Transition> row = rowFrom(m, current, limit);
+  // Identification restricts the first step's finger distance (the rest of the plan is free).
+  const bool restricted = !std::isnan(only_distance);
+  auto allowed = [&](std::size_t a) { return !restricted || m.mdp.actions()[a].finger_distance == only_distance; };
   int best = kUnreachable;
-  for (const Transition& t : row) {
-    const int k = steps.via(t, goal);
+  for (std::size_t a = 0; a < row.size(); ++a) {
+    if (!allowed(a)) continue;
+    const int k = steps.via(row[a], goal);
     if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
   }
-  if (best == kUnreachable) return failure(unreachableMessage(m, current, goal));
+  if (best == kUnreachable) {
+    std::string why = unreachableMessage(m, current, goal);
+    if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
+    return failure(why);
+  }
   // Among the equally short actions: the most likely to succeed under the noise, then the one whose
   // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
   // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
   // few noise samples (the result does not depend on the order).
   std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
   for (std::size_t a = 0; a < row.size(); ++a)
-    if (steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
+    if (allowed(a) && steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
   std::size_t chosen = row.size();
@@ -218,6 +234,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const PivotGoal& 
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
   answer.message = best == 1 ? "reaches the target in one step"
                              : "first of " + std::to_string(best) + " steps: the target is not reachable in one";
+  if (restricted) answer.message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
   return answer;
 }
 
@@ -251,6 +268,19 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Pivo
                    " (Q-learning, " + std::to_string(policy.episodes) + " episodes, greedy from the grid state " +
                    formatNumber(m.mdp.states().value(start)) + " rad)";
   return answer;
+}
+
+double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried) {
+  double chosen = std::numeric_limits<double>::quiet_NaN(), chosen_gap = -1.0;
+  for (double d : distances) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (double t : tried) gap = std::min(gap, std::abs(d - t));
+    if (gap > chosen_gap + 1e-12) {  // grid values are not exact: 0.0187 - 0.0179 != 0.0179 - 0.0171
+      chosen = d;
+      chosen_gap = gap;
+    }
+  }
+  return chosen;
 }
 
 PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Transition& t, const PivotAction& a,

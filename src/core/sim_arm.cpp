@@ -18,6 +18,8 @@ void SimArmConfig::validate() const {
   if (!std::isfinite(command_timeout) || command_timeout <= 0.0)
     throw std::invalid_argument("arm: command_timeout must be > 0");
   if (!(speed_ratio >= 0.0 && speed_ratio <= 1.0)) throw std::invalid_argument("arm: speed_ratio must be in [0, 1]");
+  if (!std::isfinite(position_acceleration) || position_acceleration <= 0.0)
+    throw std::invalid_argument("arm: position_acceleration must be finite and > 0");
   if (!std::isfinite(velocity_error_sigma) || velocity_error_sigma < 0.0)
     throw std::invalid_argument("arm: velocity_error_sigma must be >= 0");
 }
@@ -35,6 +37,7 @@ SimArm::SimArm(const SimArmConfig& config, const Eigen::VectorXd& q0) : config_(
 
 void SimArm::holdHere() {
   mode_ = kPositionMode;
+  raw_ = false;
   stopping_ = false;
   target_ = q_;
 }
@@ -76,6 +79,7 @@ std::string SimArm::command(int mode, const std::vector<std::string>& names, con
     }
   }
   mode_ = velocity ? kVelocityMode : kPositionMode;
+  raw_ = mode == kRawPositionMode;
   stopping_ = false;
   last_command_ = now;
   return "";
@@ -105,7 +109,11 @@ void SimArm::step(double dt, double now, bool enabled) {
   bool at_rest = true;
   for (int i = 0; i < n; ++i) {
     const JointLimits& lim = config_.limits[i];
-    const double a_max = config_.max_acceleration[i];
+    // Position mode moves smoothly (a gentle interpolation); velocity mode, raw position mode and
+    // the stop after a timeout use what the joint can do.
+    const bool smoothed = mode_ == kPositionMode && !raw_ && !stopping_;
+    const double a_max = smoothed ? std::min(config_.max_acceleration[i], config_.position_acceleration)
+                                  : config_.max_acceleration[i];
     double v_des = 0.0;
     if (stopping_) {
       v_des = 0.0;

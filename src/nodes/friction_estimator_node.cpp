@@ -139,6 +139,7 @@ class FrictionEstimatorNode {
     m.observations_used = static_cast<uint32_t>(f.observations_used);
     m.observations_rejected = static_cast<uint32_t>(estimator_.rejectedCount());
     m.converged = f.converged;
+    m.identified = !f.rank_deficient;
     m.message = f.message;
     return m;
   }

@@ -74,6 +74,7 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
   r.gravity = req.gravity;
   r.gravity_direction = req.gravity_direction;
   r.method = req.method;
+  r.explore_away_from = req.explore_away_from;
   const PlanAnswer a = planner_->plan(r);
   res.success = a.success;
   res.message = a.message;

@@ -108,6 +108,7 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   SimArmConfig arm;
   arm.command_timeout = requireParamInRange(pnh, "arm/command_timeout", 1e-3, 1e3);
   arm.speed_ratio = requireParamInRange(pnh, "arm/speed_ratio", 0.0, 1.0);
+  arm.position_acceleration = requireParamInRange(pnh, "arm/position_acceleration", 1e-3, 1e4);
   arm.velocity_error_sigma = noise ? requireParamInRange(pnh, "arm/velocity_error_sigma", 0.0, 1.0) : 0.0;
   const std::vector<double> accel = requireVector(pnh, "arm/max_acceleration", 7);
   for (std::size_t i = 0; i < 7; ++i)

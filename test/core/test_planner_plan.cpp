@@ -2,6 +2,9 @@
 // and every kind of bad request answered with success = false and a message naming it.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "baxter_pivoting/pivot_planner.h"
 #include "planner_test_helpers.h"
 
@@ -203,4 +206,52 @@ TEST(PlannerPlan, NegativeVelocitiesInTheConfigReachLowerTargets) {
       EXPECT_NEAR(simulatedFinalAngle(m, 1.0, a.initial_velocity, a.finger_distance), 0.3, 0.1) << method;
     }
   }
+}
+
+TEST(PlannerPlan, FarthestFingerDistanceIsMaximinWithTiesToTheFirmest) {
+  const std::vector<double> d{0.0171, 0.0175, 0.0179, 0.0183, 0.0187};
+  EXPECT_EQ(farthestFingerDistance(d, {0.0171}), 0.0187);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0187}), 0.0171);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0171, 0.0187}), 0.0179);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0179}), 0.0171);  // 0.0171 and 0.0187 tie: the firmest
+  EXPECT_EQ(farthestFingerDistance(d, {}), 0.0171);
+  EXPECT_TRUE(std::isnan(farthestFingerDistance({}, {0.0171})));
+}
+
+TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer free = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(free.success) << free.message;
+  ASSERT_EQ(free.steps_to_goal, 1);
+  ASSERT_EQ(free.finger_distance, 0.0187);  // the only distance reaching 0.52 rad in one step
+  PlanRequest away = request(0.0, 0.52);
+  away.explore_away_from = {free.finger_distance};
+  const PlanAnswer a = p.plan(away);
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_EQ(a.finger_distance, 0.0171);
+  EXPECT_EQ(a.steps_to_goal, 2);  // the firmest grip cannot reach 0.52 rad in one step at 15 rad/s
+  EXPECT_NE(a.message.find("for identification"), std::string::npos) << a.message;
+  // The answer is the model's prediction for that action, and leaves the unrestricted one alone.
+  const auto m = paperModel();
+  EXPECT_NEAR(a.predicted_angle, simulate(m, 0.0, a.initial_velocity, a.finger_distance).final_angle, 1e-9);
+  EXPECT_LT(a.predicted_angle, 0.52 - 0.1);
+  expectSame(p.plan(request(0.0, 0.52)), free);
+  // Both ends tried: the middle.
+  away.explore_away_from = {0.0171, 0.0187};
+  EXPECT_EQ(p.plan(away).finger_distance, 0.0179);
+}
+
+TEST(PlannerPlan, BadExploreAwayFromIsRefused) {
+  PivotPlanner p = paperPlanner();
+  PlanRequest r = request(0.0, 0.52);
+  r.explore_away_from = {std::numeric_limits<double>::quiet_NaN()};
+  PlanAnswer a = p.plan(r);
+  EXPECT_FALSE(a.success);
+  EXPECT_NE(a.message.find("explore_away_from"), std::string::npos) << a.message;
+  r.explore_away_from = {0.0187};
+  r.method = "q_learning";
+  a = p.plan(r);
+  EXPECT_FALSE(a.success);
+  EXPECT_NE(a.message.find("dp only"), std::string::npos) << a.message;
+  EXPECT_TRUE(p.plan(request(0.0, 0.52)).success);
 }

@@ -294,3 +294,38 @@ TEST(SimArm, VelocityErrorScaleHasTheConfiguredSpread) {
   EXPECT_NEAR(mean, 1.0, 0.005);
   EXPECT_NEAR(sd, 0.05, 0.004);
 }
+
+TEST(SimArm, PositionModeIsSmoothedRawPositionModeIsNot) {
+  SimArmConfig c = twoJointArm(400.0);
+  c.position_acceleration = 4.0;
+  // Position mode: even a distant target is approached at position_acceleration only.
+  SimArm smooth(c, Eigen::Vector2d(0.0, 0.0));
+  ASSERT_TRUE(smooth.setSpeedRatio(1.0));
+  ASSERT_EQ(smooth.command(kPositionMode, {"a"}, {0.5}, 0.0), "");
+  double peak = 0.0;
+  for (double t = 1e-3; t < 2.0; t += 1e-3) {
+    const double v_before = smooth.qd()[0];
+    smooth.step(1e-3, t, true);
+    // The step that settles exactly on the target drops the last few mrad/s at once.
+    if (smooth.q()[0] == 0.5) EXPECT_LE(std::abs(v_before), 3.0 * 4.0 * 1e-3 + 1e-9);
+    else peak = std::max(peak, std::abs(smooth.qdd()[0]));
+  }
+  EXPECT_NEAR(smooth.q()[0], 0.5, 1e-9);
+  EXPECT_LE(peak, 4.0 + 1e-6);
+  // Raw position mode goes straight to the joint controller: the joint's own 400 rad/s^2.
+  SimArm raw(c, Eigen::Vector2d(0.0, 0.0));
+  ASSERT_TRUE(raw.setSpeedRatio(1.0));
+  ASSERT_EQ(raw.command(kRawPositionMode, {"a"}, {0.5}, 0.0), "");
+  raw.step(1e-3, 1e-3, true);
+  EXPECT_NEAR(raw.qdd()[0], 400.0, 1e-6);
+  // A stop after a stale velocity command is not smoothed either.
+  SimArm stop(c, Eigen::Vector2d(0.0, 0.0));
+  ASSERT_EQ(stop.command(kVelocityMode, {"a"}, {1.0}, 0.0), "");
+  for (double t = 1e-3; t < 0.19; t += 1e-3) stop.step(1e-3, t, true);
+  ASSERT_NEAR(stop.qd()[0], 1.0, 1e-9);
+  for (double t = 0.19; t < 0.2055; t += 1e-3) stop.step(1e-3, t, true);
+  EXPECT_DOUBLE_EQ(stop.qd()[0], 0.0) << "stopped at 400 rad/s^2 within ~3 ms of the timeout";
+  // Invalid setting.
+  c.position_acceleration = 0.0;
+  EXPECT_THROW(SimArm(c, Eigen::Vector2d(0.0, 0.0)), std::invalid_argument);
+}

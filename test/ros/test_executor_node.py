@@ -132,6 +132,11 @@ class ExecutorNode(unittest.TestCase):
         self.assertFalse(result.success)
 
     def test_planner_not_answering_aborts_and_stops_the_arm(self):
+        with self.robot.lock:  # away from the start pose, so that the reset has to move the arm
+            self.robot.q = [0.0] * 7
+        rospy.sleep(0.3)  # the executor must see the new joint states before the goal's first hold
+        with self.robot.lock:
+            first = len(self.robot.commands)
         start = rospy.get_time()
         state, result = self.run_goal(PivotGoal(target_angle=0.5), 30.0)
         self.assertEqual(state, GoalStatus.ABORTED, result.message)
@@ -144,7 +149,20 @@ class ExecutorNode(unittest.TestCase):
         with self.robot.lock:
             for q, p in zip(self.robot.q, pose):
                 self.assertAlmostEqual(q, p, delta=0.02)
+            commands = self.robot.commands[first:]
         self.assertLess(rospy.get_time() - start, 25.0)
+        # The return to the start pose is position mode, streamed along a smooth trajectory: many
+        # small steps (at most reset/max_velocity for a few 10 ms cycles), never one jump, ending
+        # on the start pose itself. (After the abort the arm is stopped: zero velocities, a hold.)
+        arrived = [i for i, c in enumerate(commands)
+                   if c.mode == JointCommand.POSITION_MODE and max(abs(q - p) for q, p in zip(c.command, pose)) < 1e-9]
+        self.assertTrue(arrived, "no position command on the start pose")
+        reset = commands[:arrived[0] + 1]
+        self.assertTrue(all(c.mode == JointCommand.POSITION_MODE for c in reset), sorted(set(c.mode for c in reset)))
+        self.assertGreater(len(reset), 100, "%d commands, first %s" % (len(reset), [list(c.command) for c in commands[:3]]))
+        max_velocity = rospy.get_param("/pivot/executor/reset/max_velocity")
+        steps = [max(abs(a - b) for a, b in zip(c1.command, c0.command)) for c0, c1 in zip(reset, reset[1:])]
+        self.assertLess(max(steps), 5 * 0.01 * max_velocity)
 
     def test_second_goal_rejected_and_cancel_preempts(self):
         planning = threading.Event()

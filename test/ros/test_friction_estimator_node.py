@@ -116,6 +116,7 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         self.assertGreater(r.estimate.xi, 0.0)
         self.assertLess(r.estimate.mu, 0.05, 'one fast pivot must pull mu far down from the wrong 0.1')
         self.assertIn('unconstrained', r.estimate.message)  # one observation, two unknowns
+        self.assertFalse(r.estimate.identified)
         m = friction.wait_for(lambda m: m.observations_used == 1)
         self.assertIsNotNone(m, '/pivot/friction not updated')
         self.assertAlmostEqual(m.mu, r.estimate.mu)
@@ -178,6 +179,8 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         m = friction.wait_for(lambda m: m.observations_used == 2)
         self.assertIsNotNone(m, 'replayed observations not fitted')
         self.assertLess(m.mu, 0.02)
+        # Two finger distances separate the viscous from the Coulomb friction.
+        self.assertTrue(m.identified, m.message)
         pub.unregister()
         friction.close()
 

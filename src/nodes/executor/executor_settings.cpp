@@ -49,7 +49,6 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
   s.position_speed_ratio = requireParamInRange(pnh, "position_speed_ratio", 0.01, 1.0);
   s.reset_max_velocity = requireParamInRange(pnh, "reset/max_velocity", 0.01, 4.0);
   s.reset_max_acceleration = requireParamInRange(pnh, "reset/max_acceleration", 0.01, 100.0);
-  s.reset_gain = requireParamInRange(pnh, "reset/gain", 0.0, 50.0);
 
   s.command_rate = requireParamInRange(pnh, "command_rate", 100.0, 1000.0);
   s.kinematics_damping = requireParamInRange(pnh, "kinematics/damping", 0.0, 1.0);
@@ -83,6 +82,8 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::Node
   s.gravity = requireParamInRange(pnh, "gravity", 0.0, 20.0);
   s.horizontal_threshold = requireParamInRange(pnh, "horizontal_threshold", 0.0, 5.0);
   s.plan_method = optionalParam<std::string>(pnh, "plan_method", "");
+  s.vary_finger_distance = requireParam<bool>(pnh, "identification/vary_finger_distance");
+  s.max_probability_loss = requireParamInRange(pnh, "identification/max_probability_loss", 0.0, 1.0);
 
   s.timeouts.joint_states = requireParamInRange(pnh, "timeouts/joint_states", 0.01, 10.0);
   s.timeouts.robot_state = requireParamInRange(pnh, "timeouts/robot_state", 0.01, 10.0);

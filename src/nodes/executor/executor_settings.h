@@ -36,7 +36,6 @@ struct ExecutorSettings {
   double position_speed_ratio = 0.5;
   double reset_max_velocity = 0.5;      ///< rad/s per joint of the return to the start pose
   double reset_max_acceleration = 1.0;  ///< rad/s^2 per joint (the tool is held only by friction)
-  double reset_gain = 5.0;              ///< 1/s, position correction while following the trajectory
 
   double command_rate = 200.0;  ///< Hz, velocity commands in stage 1/2 (>= 100)
   double kinematics_damping = 0.01;
@@ -62,6 +61,11 @@ struct ExecutorSettings {
   double gravity = 9.81;               ///< m/s^2, along -z of the base frame
   double horizontal_threshold = 0.05;  ///< m/s^2: smaller in-plane gravity counts as horizontal
   std::string plan_method;             ///< empty: the planner's default
+  /// While the estimate leaves a friction direction unconstrained, try a finger distance far from
+  /// those of this goal's earlier attempts, if that costs no extra step and at most this much
+  /// success probability (one finger distance cannot tell viscous from Coulomb friction apart).
+  bool vary_finger_distance = true;
+  double max_probability_loss = 0.2;
 
   ExecutorTimeouts timeouts;
   std::string csv_path;  ///< empty: no CSV

@@ -98,6 +98,7 @@ void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(friction_mutex_);
   mu_ = msg->mu;
   xi_ = msg->xi;
+  identified_ = msg->identified;
 }
 
 // ---- One goal (its own thread) -----------------------------------------------------------------
@@ -148,6 +149,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
     double angle = NAN;
     bool reached = false;
     unsigned attempts = 0;
+    std::vector<double> tried;  // finger distances of this goal's attempts
     for (unsigned attempt = 1; attempt <= goal.max_attempts; ++attempt) {
       feedback_.attempt = attempt;
       setStage(PivotFeedback::STAGE_MEASURING);
@@ -160,7 +162,8 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
       }
       const PlaneGravity gravity = gravityInPivotFrame();
       setStage(PivotFeedback::STAGE_PLANNING);
-      const PlanPivot::Response action = plan(angle, goal, gravity);
+      const PlanPivot::Response action = plan(angle, goal, gravity, tried);
+      tried.push_back(action.finger_distance);
       feedback_.initial_velocity = action.initial_velocity;
       feedback_.finger_distance = action.finger_distance;
       // The observation carries the velocity the arm delivered (the limits may have scaled it).
@@ -175,6 +178,10 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
       const FrictionEstimate estimate = addObservation(angle, executed, gravity, observed);
       feedback_.mu = estimate.mu;
       feedback_.xi = estimate.xi;
+      {
+        std::lock_guard<std::mutex> lock(friction_mutex_);
+        identified_ = estimate.identified;
+      }
       publishFeedback();
 
       AttemptEntry entry;
@@ -280,7 +287,8 @@ PlaneGravity PivotExecutor::gravityInPivotFrame() {
   return planeGravityFromPivotFrame(g.x(), g.y(), settings_.horizontal_threshold);
 }
 
-PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity) {
+PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                                               const std::vector<double>& explore_away_from) {
   PlanPivot srv;
   // The planner's states start at the lowest target (0: the tool along the approach axis); a
   // measurement a hair below it (tag noise around a tool at rest at 0) is planned from there.
@@ -293,9 +301,31 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   srv.request.gravity = gravity.g_p;
   srv.request.gravity_direction = gravity.direction;
   srv.request.method = settings_.plan_method;
-  const PlanPivot out = callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)");
-  const auto& a = out.response;
+  srv.request.explore_away_from = explore_away_from;
+  return callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)").response;
+}
+
+PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                                        const std::vector<double>& tried) {
+  PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
   if (!a.success) throw Aborted{"the planner found no action: " + a.message};
+  bool identified;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    identified = identified_;
+  }
+  // Identification (paper Eq. 10 needs data that separate mu from xi): a pivot at another finger
+  // distance, when it is as short a plan and nearly as likely to succeed. Q-learning has no such
+  // choice (the planner refuses it); then the plain answer stands.
+  if (settings_.vary_finger_distance && !identified && !tried.empty()) {
+    const PlanPivot::Response probe = requestPlan(angle, goal, gravity, tried);
+    if (probe.success && probe.finger_distance != a.finger_distance && probe.steps_to_goal == a.steps_to_goal &&
+        probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
+      ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
+               a.finger_distance, probe.message.c_str());
+      a = probe;
+    }
+  }
   if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))
     throw Aborted{"the planner returned a non-finite action"};
   if (a.initial_velocity == 0.0)
@@ -467,18 +497,14 @@ void PivotExecutor::returnToStart() {
     if (t > settings_.timeouts.reset)
       throw Aborted{"the arm did not reach the start pose within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
-    // Velocity mode along the smooth trajectory (feed-forward plus a position correction): a
-    // position-mode controller chasing moving targets accelerates in bursts that can make the
-    // tool slip in the fingers. Position mode holds the pose once the arm is there.
-    const std::vector<double> q_ref = move.at(t), v_ref = move.velocityAt(t);
-    Eigen::VectorXd qdot(static_cast<Eigen::Index>(q_ref.size()));
-    for (Eigen::Index i = 0; i < qdot.size(); ++i)
-      qdot[i] = v_ref[static_cast<size_t>(i)] + settings_.reset_gain * (q_ref[static_cast<size_t>(i)] - now.position[i]);
-    arm_.commandVelocities(qdot);
+    // Position mode along the smooth trajectory, one waypoint per cycle (as baxter_interface's
+    // move_to_joint_positions streams filtered targets): the tool is held by friction only, so the
+    // arm must never lunge at a distant target. The last waypoint is the start pose itself.
+    const std::vector<double> q_ref = move.at(std::min(t, move.duration()));
+    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q_ref.data(), static_cast<Eigen::Index>(q_ref.size())));
     rate.sleep();
   }
-  arm_.commandVelocities(Eigen::VectorXd::Zero(settings_.start_pose.size()));
-  arm_.commandPositions(arm_.joints().position);
+  arm_.commandPositions(settings_.start_pose);
 }
 
 // ---- Helpers -----------------------------------------------------------------------------------

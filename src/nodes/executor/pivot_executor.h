@@ -49,7 +49,12 @@ class PivotExecutor {
   // One attempt's stages; each throws Preempted or Aborted.
   double measureAngle();
   PlaneGravity gravityInPivotFrame();
-  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity);
+  /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
+  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                           const std::vector<double>& tried);
+  /// One /pivot/plan call (throws only when the planner does not answer).
+  PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                                  const std::vector<double>& explore_away_from);
   /// Stages 1-3; returns the initial angular velocity actually commanded at full speed (rad/s).
   double executePivot(double angle, const PlanPivot::Response& action);
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const PlaneGravity& gravity,
@@ -95,6 +100,7 @@ class PivotExecutor {
   PivotFeedback feedback_;
   std::mutex friction_mutex_;
   double mu_ = 0.0, xi_ = 0.0;
+  bool identified_ = false;  ///< the latest estimate fixes both mu and xi from data
 };
 
 }  // namespace baxter_pivoting
