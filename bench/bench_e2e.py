@@ -6,10 +6,13 @@
    target 0.79 rad: attempts to reach the goal, final error, final estimate.
 2. Known friction, tool at 0: how often one attempt reaches 0.52 rad and 0.79 rad.
 
-One launch of launch/pivot_demo.launch on a free port for everything; the simulator's noise streams
-continue from its seed across runs, so every run sees different actuation errors. Runs are bounded;
+Both at the simulator's default finger repeatability (sd 0.1 mm) and at the paper's quoted gripper
+accuracy taken as a per-command error (sd 0.5 mm), a stress case. One launch of
+launch/pivot_demo.launch on a free port per finger error; the simulator's noise streams continue
+from its seed across runs, so every run sees different actuation errors. Runs are bounded;
 BENCH_E2E_RUNS (default 20) and BENCH_E2E_ONE_STEP (default 10) set the counts.
 """
+import json
 import os
 import signal
 import socket
@@ -21,6 +24,7 @@ import time
 RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
 ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
 TRUE_MU, TRUE_XI = 0.00568, 11.976
+FINGER_SIGMAS = (0.0001, 0.0005)  # m: the simulator's default, then the stress case
 
 
 def free_port():
@@ -32,24 +36,42 @@ def free_port():
 
 
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--measure":
+        out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "out")
+        os.makedirs(out, exist_ok=True)
+        print(json.dumps(measure(float(sys.argv[2]), out)))
+        return 0
+    # One child process per launch: rospy joins one master per process.
+    measured = []
+    for sigma in FINGER_SIGMAS:
+        child = subprocess.run([sys.executable, os.path.abspath(__file__), "--measure", repr(sigma)],
+                               stdout=subprocess.PIPE, check=False, timeout=3600)
+        lines = child.stdout.decode().strip().splitlines()
+        measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
+    report(measured)
+    return 0 if all(m is not None for m in measured) else 1
+
+
+def measure(finger_sigma, out):
+    """One launch at this finger error: the Fig. 9 runs and the one-step goals (None: no server)."""
     port = free_port()
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     os.environ["ROS_IP"] = "127.0.0.1"
     log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_e2e_%d.log" % port), "w")
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "out")
-    os.makedirs(out, exist_ok=True)
-    csv = os.path.join(out, "e2e_attempts.csv")
+    default = finger_sigma == FINGER_SIGMAS[0]
+    csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
         os.remove(csv)
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv],
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv,
+                               "finger_sigma:=%g" % finger_sigma],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        status = run()
+        result = run(port)
         # Figures like the paper's Figs. 6-9 from every attempt of the bench (bench/out/*.png).
         plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "plot_attempts")
-        if os.path.exists(csv):
+        if default and os.path.exists(csv):
             subprocess.run(["/usr/bin/python3", plot, csv, "--out", out], stdout=subprocess.DEVNULL, check=False)
-        return status
+        return None if result is None else dict(result, finger_sigma=finger_sigma)
     finally:
         launch.send_signal(signal.SIGINT)
         try:
@@ -58,7 +80,7 @@ def main():
             os.killpg(launch.pid, signal.SIGKILL)
 
 
-def run():
+def run(port):
     import actionlib
     import rospy
     from actionlib_msgs.msg import GoalStatus
@@ -69,8 +91,7 @@ def run():
     rospy.init_node("bench_e2e", anonymous=True, disable_signals=True)
     client = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
     if not client.wait_for_server(rospy.Duration(120.0)):
-        print("## End-to-end pivoting on the simulated Baxter\n\nNo /pivot/pivot server within 120 s: not measured.")
-        return 1
+        return None
     rospy.wait_for_service("/pivot/reset_friction", 30.0)
     rospy.wait_for_service("/pivot/sim/set_tool_angle", 30.0)
     reset_friction = rospy.ServiceProxy("/pivot/reset_friction", ResetFriction)
@@ -83,55 +104,85 @@ def run():
         rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
         start = time.time()
         client.send_goal(PivotGoal(target_angle=target, max_attempts=max_attempts))
-        if not client.wait_for_result(rospy.Duration(300.0)):
+        finished = client.wait_for_result(rospy.Duration(300.0))
+        if not finished:
             client.cancel_goal()
             client.wait_for_result(rospy.Duration(10.0))
-            return None, time.time() - start
-        return (client.get_state(), client.get_result()), time.time() - start
+        r = client.get_result()
+        records = [dict(mu=x.mu, xi=x.xi, observed_angle=x.observed_angle, reached=x.reached) for x in r.records] if r else []
+        return dict(succeeded=finished and client.get_state() == GoalStatus.SUCCEEDED and r.success,
+                    attempts=r.attempts if r else 0, final_angle=r.final_angle if r else float("nan"),
+                    message=r.message if r else "no result", records=records, seconds=time.time() - start)
 
-    fig9 = []
-    for _ in range(RUNS):
-        outcome, seconds = goal(0.79, 8, 0.1, 1.0)
-        fig9.append((outcome, seconds))
-    one_step = {}
-    for target in (0.52, 0.79):
-        one_step[target] = [goal(target, 1, TRUE_MU, TRUE_XI)[0] for _ in range(ONE_STEP)]
+    fig9 = [goal(0.79, 8, 0.1, 1.0) for _ in range(RUNS)]
+    one_step = {"%.2f" % t: [goal(t, 1, TRUE_MU, TRUE_XI) for _ in range(ONE_STEP)] for t in (0.52, 0.79)}
+    return dict(tolerance=tolerance, fig9=fig9, one_step=one_step)
 
+
+def within(value, truth, fraction=0.2):
+    return abs(value - truth) <= fraction * truth
+
+
+def report(measured):
+    ok = [m for m in measured if m is not None]
     print("## End-to-end pivoting on the simulated Baxter (bench_e2e.py)\n")
-    print("Every node of the package on the simulated Baxter (pivot_demo.launch: finger error sd 0.5 mm, "
-          "arm velocity error sd 2 %%, tag measured from rendered camera images), goal tolerance %.3f rad, "
-          "planner velocities up to 15 rad/s. Fig. 9 case: %d runs from the paper's wrong guess "
-          "(xi = 1, mu = 0.1) to 0.79 rad, at most 8 attempts (the paper needed 8)." % (tolerance, RUNS))
-    reached = [(o, s) for o, s in fig9 if o and o[0] == GoalStatus.SUCCEEDED and o[1].success]
-    attempts = [o[1].attempts for o, _ in reached]
-    errors = [abs(o[1].final_angle - 0.79) for o, _ in reached]
-    mus = [o[1].records[-1].mu for o, _ in reached if o[1].records]
-    xis = [o[1].records[-1].xi for o, _ in reached if o[1].records]
-    print("\n| Fig. 9 case | value |\n|---|---|")
-    print("| runs reaching the goal | %d / %d |" % (len(reached), RUNS))
-    if attempts:
-        print("| attempts to goal: mean / median / max | %.2f / %g / %d |"
-              % (statistics.mean(attempts), statistics.median(attempts), max(attempts)))
-        print("| runs within 4 attempts | %d / %d |" % (sum(1 for a in attempts if a <= 4), RUNS))
-        print("| final error: mean / max (rad) | %.4f / %.4f |" % (statistics.mean(errors), max(errors)))
-        print("| final estimate mu: median (true %.5g) | %.5g |" % (TRUE_MU, statistics.median(mus)))
-        print("| final estimate xi: median (true %.5g) | %.5g |" % (TRUE_XI, statistics.median(xis)))
-        print("| wall time per run: mean (s) | %.1f |" % statistics.mean(s for _, s in fig9))
-    print("\n| known friction, from 0 | one-step successes | mean distance to target (rad) | aborted |\n|---|---|---|---|")
-    for target, outcomes in one_step.items():
-        ok = [o for o in outcomes if o and o[1].records]
-        hits = sum(1 for o in ok if o[1].records[0].reached)
-        dist = [abs(o[1].records[0].observed_angle - target) for o in ok]
-        aborted = [o[1].message for o in outcomes if o and not o[1].records]
-        lost = sum(1 for m in aborted if "not seen" in m)
-        print("| %.2f rad | %d / %d | %s | %d (%d: tag lost from view) |"
-              % (target, hits, len(outcomes), "%.4f" % statistics.mean(dist) if dist else "-", len(aborted), lost))
-    print("\nWith a finger-distance error of sd 0.5 mm, a planned squeeze of 0.2 mm (d = 18.7 mm, the only "
-          "distance that reaches 0.52 rad) loses contact in about a third of the goals: the tool then turns "
-          "freely out of the camera's view and the goal aborts. The rostest runs at sd 0.1 mm.")
+    if not ok:
+        print("No /pivot/pivot server within 120 s: not measured.")
+        return
+    tolerance = ok[0]["tolerance"]
+    print("Every node of the package on the simulated Baxter (pivot_demo.launch: arm velocity error sd 2 %%, tag "
+          "measured from rendered camera images), goal tolerance %.3f rad, planner velocities up to 15 rad/s, "
+          "finger-distance error per command sd 0.1 mm (the simulator's default) and 0.5 mm (stress). Fig. 9 "
+          "case: %d runs from the paper's wrong guess (xi = 1, mu = 0.1) to 0.79 rad, at most 8 attempts (the "
+          "paper needed 8); the executor varies the finger distance while the estimate is unidentified."
+          % (tolerance, RUNS))
+    print("\n| Fig. 9 case | finger sd 0.1 mm | finger sd 0.5 mm |\n|---|---|---|")
+    rows = {}
+    for m in measured:
+        if m is None:
+            continue
+        fig9 = m["fig9"]
+        reached = [o for o in fig9 if o["succeeded"]]
+        attempts = [o["attempts"] for o in reached]
+        errors = [abs(o["final_angle"] - 0.79) for o in reached]
+        finals = [o["records"][-1] for o in reached if o["records"]]
+        col = rows.setdefault
+        col("runs reaching the goal", []).append("%d / %d" % (len(reached), RUNS))
+        col("attempts to goal: mean / median / max", []).append(
+            "%.2f / %g / %d" % (statistics.mean(attempts), statistics.median(attempts), max(attempts)) if attempts else "-")
+        col("runs within 4 attempts", []).append("%d / %d" % (sum(1 for a in attempts if a <= 4), RUNS))
+        col("final error: mean / max (rad)", []).append(
+            "%.4f / %.4f" % (statistics.mean(errors), max(errors)) if errors else "-")
+        col("final estimate mu: median (true %.5g)" % TRUE_MU, []).append(
+            "%.5g" % statistics.median(r["mu"] for r in finals) if finals else "-")
+        col("final estimate xi: median (true %.5g)" % TRUE_XI, []).append(
+            "%.5g" % statistics.median(r["xi"] for r in finals) if finals else "-")
+        col("final mu and xi both within 20 % of the truth", []).append(
+            "%d / %d" % (sum(1 for r in finals if within(r["mu"], TRUE_MU) and within(r["xi"], TRUE_XI)), RUNS))
+        col("final mu within 20 % / xi within 20 %", []).append(
+            "%d / %d" % (sum(1 for r in finals if within(r["mu"], TRUE_MU)), sum(1 for r in finals if within(r["xi"], TRUE_XI))))
+        col("wall time per run: mean (s)", []).append("%.1f" % statistics.mean(o["seconds"] for o in fig9))
+    for name, values in rows.items():
+        print("| %s | %s |" % (name, " | ".join(values + ["not measured"] * (2 - len(values)))))
+    print("\n| known friction, from 0 | finger sd | one-step successes | mean distance to target (rad) | aborted |"
+          "\n|---|---|---|---|---|")
+    for m in ok:
+        sigma = m["finger_sigma"]
+        for key, outcomes in m["one_step"].items():
+            target = float(key)
+            done = [o for o in outcomes if o["records"]]
+            hits = sum(1 for o in done if o["records"][0]["reached"])
+            dist = [abs(o["records"][0]["observed_angle"] - target) for o in done]
+            aborted = [o["message"] for o in outcomes if not o["records"]]
+            lost = sum(1 for m in aborted if "not seen" in m)
+            print("| %.2f rad | %.1f mm | %d / %d | %s | %d (%d: tag lost from view) |"
+                  % (target, sigma * 1000, hits, len(outcomes), "%.4f" % statistics.mean(dist) if dist else "-",
+                     len(aborted), lost))
+    print("\nAt sd 0.5 mm a planned squeeze of 0.2 mm (d = 18.7 mm) can lose contact: the tool then turns freely "
+          "out of the camera's view and the goal aborts; and the closed-form model says no action of the 15 rad/s "
+          "grid lands within 0.1 rad of 0.52 rad more than ~70 % of the time at that error (README, Finger error).")
     print("\n0.79 rad is beyond one pivot's reach with velocities up to 15 rad/s (at most ~0.54 rad from 0 "
           "with the paper's friction), so its one-step rate measures the planner's first step, not a miss.")
-    return 0
 
 
 if __name__ == "__main__":

@@ -23,7 +23,10 @@ reset:                        # the return to the start pose: a smooth joint tra
                               # position-mode targets at 100 Hz (like baxter_interface)
   max_velocity: 0.6           # rad/s per joint
   max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
-command_rate: 200.0           # Hz of velocity commands in stages 1-2 (Baxter: >= 100, up to 800)
+command_rate: 800.0           # Hz of velocity commands in stages 1-2 (Baxter's SDK: 100 by default,
+                              # reliable up to 800). Each command is a velocity step the joints take
+                              # at their acceleration limit: at 200 Hz those jolts let the gripped tool
+                              # slip back ~0.013 rad during the ramp (simulator), at 800 Hz ~0.001
 kinematics:
   damping: 0.005              # damped least squares lambda
   horizon: 0.1                # s: scale down before a joint would cross its position limit

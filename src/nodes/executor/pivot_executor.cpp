@@ -369,10 +369,11 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
     throw Aborted{"stage 1 needs " + fmt(travel) + " m of travel at " + fmt(velocity.linearSpeed()) +
                   " m/s but the start pose leaves " + fmt(settings_.max_stage1_distance) +
                   " m (executor stage1/max_distance binds)"};
-  const Eigen::Isometry3d base_T_pivot = lookup(settings_.base_frame, settings_.pivot_frame);
   const Eigen::Isometry3d tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  const Eigen::Vector3d v_base = base_T_pivot.linear() * Eigen::Vector3d(velocity.v_x, velocity.v_y, 0.0);
-  const Eigen::Vector3d w_base = base_T_pivot.linear() * Eigen::Vector3d(0.0, 0.0, velocity.omega_z);
+  // The velocity is the pivot point's in the pivot frame *as it turns with the gripper*: Eq. 7 takes
+  // v . r_perp at the stop, and r_perp turns with the gripper's rotation (omega_z), so a velocity
+  // fixed in the base frame would have lost cos(omega_z t) of it by then (~3 % at 15 rad/s).
+  const Eigen::Vector3d v_pivot(velocity.v_x, velocity.v_y, 0.0), w_pivot(0.0, 0.0, velocity.omega_z);
   const double release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
 
   setStage(PivotFeedback::STAGE_ACCELERATING);
@@ -391,11 +392,12 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
     const Eigen::VectorXd q = currentJoints();
     const double s = profile.scaleAt(t);
     const Eigen::Isometry3d base_T_tip = kinematics_.forward(q);
-    const Eigen::Vector3d pivot_point = (base_T_tip * tip_T_pivot).translation();
-    const Eigen::Vector3d w = s * w_base;
+    const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
+    const Eigen::Vector3d pivot_point = base_T_pivot.translation();
+    const Eigen::Vector3d w = s * (base_T_pivot.linear() * w_pivot);
     // The commanded twist is the pivot point's; the kinematics takes the tip origin's.
     Eigen::Matrix<double, 6, 1> twist;
-    twist.head<3>() = s * v_base + w.cross(base_T_tip.translation() - pivot_point);
+    twist.head<3>() = s * (base_T_pivot.linear() * v_pivot) + w.cross(base_T_tip.translation() - pivot_point);
     twist.tail<3>() = w;
     double scale = 1.0;
     const Eigen::VectorXd qdot = kinematics_.twistToJointVelocities(
