@@ -10,7 +10,8 @@ Both at the simulator's default finger repeatability (sd 0.1 mm) and at the pape
 accuracy taken as a per-command error (sd 0.5 mm), a stress case. One launch of
 launch/pivot_demo.launch on a free port per finger error; the simulator's noise streams continue
 from its seed across runs, so every run sees different actuation errors. Runs are bounded;
-BENCH_E2E_RUNS (default 20) and BENCH_E2E_ONE_STEP (default 10) set the counts.
+BENCH_E2E_RUNS (default 20) and BENCH_E2E_ONE_STEP (default 10) set the counts,
+BENCH_E2E_FINGER_SIGMAS (m, default "0.0001 0.0005") the finger errors.
 """
 import json
 import os
@@ -24,7 +25,8 @@ import time
 RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
 ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
 TRUE_MU, TRUE_XI = 0.00568, 11.976
-FINGER_SIGMAS = (0.0001, 0.0005)  # m: the simulator's default, then the stress case
+# m: the simulator's default, then the stress case (BENCH_E2E_FINGER_SIGMAS="0.0001" for one)
+FINGER_SIGMAS = tuple(float(x) for x in os.environ.get("BENCH_E2E_FINGER_SIGMAS", "0.0001 0.0005").split())
 
 
 def free_port():
@@ -58,7 +60,7 @@ def measure(finger_sigma, out):
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     os.environ["ROS_IP"] = "127.0.0.1"
     log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_e2e_%d.log" % port), "w")
-    default = finger_sigma == FINGER_SIGMAS[0]
+    default = finger_sigma == 0.0001
     csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
         os.remove(csv)

@@ -80,15 +80,12 @@ class E2EGoals(unittest.TestCase):
                                 "%d of %d goals succeeded in one attempt" % (first_attempt_successes, goals))
 
     def test_2_estimate(self):
-        """The friction estimate learned from the attempts.
+        """The friction estimate learned from the attempts: within 20 % of the simulated tool's.
 
-        The issue asks for both estimates within 20 % of the simulated tool's after the Fig. 9 run;
-        that does not hold (see the issue note): the goal is often reached in 1-3 attempts, mostly
-        at one finger distance, which leaves a direction of (mu, xi) unconstrained, and the
-        simulated stop transfers less than Eq. 7 (finite deceleration, finger timing), an error the
-        paper folds into the estimate (Sec. III-D). What must hold: the estimator used every
-        attempt, and its fit explains the observed outcomes (residual RMS well inside the
-        tolerance) while the initial guess's own prediction of the first attempt was far off.
+        Only possible because the executor varies the finger distance while the estimate is not
+        identified (attempts at one distance leave a direction of (mu, xi) to the prior, which from
+        the wrong guess says xi ~ 1). Also: the estimator used every attempt, its fit explains them,
+        and the initial guess's own prediction of the first attempt was far off.
         """
         self.assertTrue(type(self).results, "no goal succeeded, so there is no final estimate")
         records = [r for result in type(self).results for r in result.records]
@@ -99,11 +96,17 @@ class E2EGoals(unittest.TestCase):
         first_error = abs(records[0].predicted_angle - records[0].observed_angle)
         self.assertGreater(first_error, 3.0 * max(estimate.rms, 0.01),
                            "the guess predicted the first attempt within %.3f rad" % first_error)
+        self.assertGreater(len(set(r.finger_distance for r in records)), 1, "every attempt at one finger distance")
+        self.assertTrue(estimate.identified, estimate.message)
+        summary = "final estimate mu %.5g xi %.5g (true %.5g, %.5g), rms %.4f after %d attempt(s)" % (
+            estimate.mu, estimate.xi, rospy.get_param("~true_mu"), rospy.get_param("~true_xi"), estimate.rms,
+            len(records))
+        rospy.loginfo(summary)
         for name, est in (("mu", estimate.mu), ("xi", estimate.xi)):
+            truth = rospy.get_param("~true_" + name)
             self.assertTrue(math.isfinite(est) and est > 0, "%s estimate %r" % (name, est))
-        rospy.loginfo("final estimate mu %.5g xi %.5g (true %.5g, %.5g), rms %.4f after %d attempt(s)",
-                      estimate.mu, estimate.xi, rospy.get_param("~true_mu"), rospy.get_param("~true_xi"),
-                      estimate.rms, len(records))
+            self.assertLessEqual(abs(est - truth), 0.2 * truth, "%s not within 20 %%: %s" % (name, summary))
+
 
 if __name__ == "__main__":
     rospy.init_node("test_e2e_goals")

@@ -9,11 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "async_service_call.h"
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
+#include "baxter_pivoting/pivot_dynamics.h"
 
 namespace baxter_pivoting {
 
@@ -317,8 +319,12 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   // Identification (paper Eq. 10 needs data that separate mu from xi): a pivot at another finger
   // distance, when it is as short a plan and nearly as likely to succeed. Q-learning has no such
   // choice (the planner refuses it); then the plain answer stands.
-  if (settings_.vary_finger_distance && !identified && !tried.empty()) {
-    const PlanPivot::Response probe = requestPlan(angle, goal, gravity, tried);
+  if (settings_.vary_finger_distance && !identified) {
+    // Nothing tried yet: away from the closed gripper, i.e. the widest grip, whose outcome depends
+    // on mu almost alone (least squeeze); then the distance farthest from those tried pins xi.
+    const std::vector<double> away =
+        tried.empty() ? std::vector<double>{settings_.gripper_mapping.closed_distance} : tried;
+    const PlanPivot::Response probe = requestPlan(angle, goal, gravity, away);
     if (probe.success && probe.finger_distance != a.finger_distance && probe.steps_to_goal == a.steps_to_goal &&
         probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
       ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
@@ -410,6 +416,9 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
     arm_.commandVelocities(qdot);
     rate.sleep();
   }
+  // What the stop hands the tool (Eq. 7) from the joints' own velocities at full speed: the arm's
+  // velocity error (paper Sec. III-D) is then measured instead of being folded into mu.
+  const double measured = measuredInitialVelocity(angle, tip_T_pivot, start + ros::Duration(profile.ramp_time));
 
   // ---- Stage 2: stop as abruptly as the arm allows; the fingers reach d* at the sync point.
   setStage(PivotFeedback::STAGE_RELEASING);
@@ -445,7 +454,25 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
   const double settle = settings_.arm_stop_duration + stop_time + settings_.timeouts.settle -
                         (ros::Time::now() - stop).toSec();
   if (settle > 0.0) holdFor(hold, settle);
-  return delivered * action.initial_velocity;
+  const double commanded = delivered * action.initial_velocity;
+  // A joint state far off the command (a glitch, or none from the cruise) is not trusted.
+  if (std::isfinite(measured) && std::abs(measured - commanded) <= 0.25 * std::abs(commanded)) {
+    ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", measured, commanded);
+    return measured;
+  }
+  ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
+           "%.3f rad/s", measured, commanded);
+  return commanded;
+}
+
+double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
+                                              const ros::Time& cruise_start) const {
+  const BaxterArm::JointSnapshot joints = arm_.joints();
+  if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Matrix<double, 6, 1> twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
+  const Eigen::Matrix3d pivot_R_base = (kinematics_.forward(joints.position) * tip_T_pivot).linear().transpose();
+  const Eigen::Vector3d v = pivot_R_base * twist.head<3>(), w = pivot_R_base * twist.tail<3>();
+  return angularVelocityFromGripper(v.x(), v.y(), w.z(), angle, settings_.tool_radius);
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,

@@ -55,8 +55,12 @@ class PivotExecutor {
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
-  /// Stages 1-3; returns the initial angular velocity actually commanded at full speed (rad/s).
+  /// Stages 1-3; returns the initial angular velocity delivered at full speed (rad/s): measured
+  /// from the joint velocities before the stop, else the commanded one.
   double executePivot(double angle, const PlanPivot::Response& action);
+  /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
+  double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
+                                 const ros::Time& cruise_start) const;
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const PlaneGravity& gravity,
                                   double observed);
   void returnToStart();
