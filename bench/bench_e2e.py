@@ -64,8 +64,12 @@ def measure(finger_sigma, out):
     csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
         os.remove(csv)
+    # The planner's noise model matches the simulated gripper, as a user would configure it.
+    planner_noise = os.path.join(out, "planner_finger_sigma.yaml")
+    with open(planner_noise, "w") as f:
+        f.write("noise:\n  finger_sigma: %r\n" % finger_sigma)
     launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv,
-                               "finger_sigma:=%g" % finger_sigma],
+                               "finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         result = run(port)
@@ -134,11 +138,12 @@ def report(measured):
     tolerance = ok[0]["tolerance"]
     print("Every node of the package on the simulated Baxter (pivot_demo.launch: arm velocity error sd 2 %%, tag "
           "measured from rendered camera images), goal tolerance %.3f rad, planner velocities up to 15 rad/s, "
-          "finger-distance error per command sd 0.1 mm (the simulator's default) and 0.5 mm (stress). Fig. 9 "
+          "finger-distance error per command sd 0.1 mm (the simulator's default) and 0.5 mm (stress), the planner's noise model set to match. Fig. 9 "
           "case: %d runs from the paper's wrong guess (xi = 1, mu = 0.1) to 0.79 rad, at most 8 attempts (the "
           "paper needed 8); the executor varies the finger distance while the estimate is unidentified."
           % (tolerance, RUNS))
-    print("\n| Fig. 9 case | finger sd 0.1 mm | finger sd 0.5 mm |\n|---|---|---|")
+    print("\n| Fig. 9 case | %s |\n|---|%s" % (" | ".join("finger sd %.1f mm" % (m["finger_sigma"] * 1000) for m in ok),
+                                            "---|" * len(ok)))
     rows = {}
     for m in measured:
         if m is None:
@@ -165,7 +170,7 @@ def report(measured):
             "%d / %d" % (sum(1 for r in finals if within(r["mu"], TRUE_MU)), sum(1 for r in finals if within(r["xi"], TRUE_XI))))
         col("wall time per run: mean (s)", []).append("%.1f" % statistics.mean(o["seconds"] for o in fig9))
     for name, values in rows.items():
-        print("| %s | %s |" % (name, " | ".join(values + ["not measured"] * (2 - len(values)))))
+        print("| %s | %s |" % (name, " | ".join(values)))
     print("\n| known friction, from 0 | finger sd | one-step successes | mean distance to target (rad) | aborted |"
           "\n|---|---|---|---|---|")
     for m in ok:

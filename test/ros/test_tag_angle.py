@@ -16,6 +16,7 @@ from geometry_msgs.msg import PoseStamped
 from std_msgs.msg import Bool, Float64
 
 from baxter_pivoting.msg import ToolAngle
+from ros_wait import wait_until
 from baxter_pivoting.srv import MeasureAngle
 
 WAIT = 20.0          # s, bound on every wait for the system
@@ -52,13 +53,7 @@ class TagAngleTest(unittest.TestCase):
 
     @classmethod
     def wait_for(cls, condition, what, timeout=WAIT):
-        deadline = rospy.get_time() + timeout
-        while not rospy.is_shutdown() and rospy.get_time() < deadline:
-            with cls.lock:
-                if condition():
-                    return
-            rospy.sleep(0.02)
-        raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
+        wait_until(condition, what, timeout, lock=cls.lock, period=0.02)
 
     def turn_to(self, angle):
         self.visible.publish(Bool(True))

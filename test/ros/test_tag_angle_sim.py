@@ -15,6 +15,7 @@ import rostest
 from std_msgs.msg import Float64
 
 from baxter_pivoting.msg import ToolAngle
+from ros_wait import wait_until
 from baxter_pivoting.srv import MeasureAngle, SetToolAngle
 
 WAIT = 30.0      # s, bound on every wait for the system (the simulator starts in a few seconds)
@@ -47,13 +48,7 @@ class SimFixture(unittest.TestCase):
 
     @classmethod
     def wait_for(cls, condition, what, timeout=WAIT):
-        deadline = rospy.get_time() + timeout
-        while not rospy.is_shutdown() and rospy.get_time() < deadline:
-            with cls.lock:
-                if condition():
-                    return
-            rospy.sleep(0.01)
-        raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
+        wait_until(condition, what, timeout, lock=cls.lock, period=0.01)
 
     def put_tool_at(self, angle):
         res = self.set_angle(angle)

@@ -321,15 +321,24 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   // choice (the planner refuses it); then the plain answer stands.
   if (settings_.vary_finger_distance && !identified) {
     // Nothing tried yet: away from the closed gripper, i.e. the widest grip, whose outcome depends
-    // on mu almost alone (least squeeze); then the distance farthest from those tried pins xi.
-    const std::vector<double> away =
+    // on mu almost alone (least squeeze); then the distance farthest from those tried pins xi. A
+    // candidate that costs a step or too much success probability is set aside and the next
+    // farthest is asked for, until the planner repeats one (each distance is asked at most once).
+    std::vector<double> away =
         tried.empty() ? std::vector<double>{settings_.gripper_mapping.closed_distance} : tried;
-    const PlanPivot::Response probe = requestPlan(angle, goal, gravity, away);
-    if (probe.success && probe.finger_distance != a.finger_distance && probe.steps_to_goal == a.steps_to_goal &&
-        probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
-      ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
-               a.finger_distance, probe.message.c_str());
-      a = probe;
+    constexpr int kMaxProbes = 16;  // more than any finger-distance grid has entries
+    for (int asked = 0; asked < kMaxProbes; ++asked) {
+      const PlanPivot::Response probe = requestPlan(angle, goal, gravity, away);
+      if (!probe.success || std::find(away.begin(), away.end(), probe.finger_distance) != away.end()) break;
+      if (probe.finger_distance == a.finger_distance) break;  // the plain answer is that distance already
+      if (probe.steps_to_goal == a.steps_to_goal &&
+          probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
+        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
+                 a.finger_distance, probe.message.c_str());
+        a = probe;
+        break;
+      }
+      away.push_back(probe.finger_distance);
     }
   }
   if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))

@@ -1,0 +1,17 @@
+"""Bounded waiting for the Python rostests: poll a condition under an optional lock."""
+import rospy
+
+
+def wait_until(condition, what, timeout, lock=None, period=0.02):
+    """Returns once condition() holds; raises AssertionError naming `what` after `timeout` s."""
+    deadline = rospy.get_time() + timeout
+    while not rospy.is_shutdown() and rospy.get_time() < deadline:
+        if lock is None:
+            if condition():
+                return
+        else:
+            with lock:
+                if condition():
+                    return
+        rospy.sleep(period)
+    raise AssertionError("timed out after %.0f s waiting for %s" % (timeout, what))
