@@ -55,6 +55,10 @@ class E2EGoals(unittest.TestCase):
                 tool_reset.reset_friction_to_prior()
             state, result = self.client.run(target, timeout, tolerance=tolerance, max_attempts=max_attempts)
             rospy.loginfo("goal %d: %s", i + 1, describe(state, result))
+            for r in (result.records if result else []):
+                rospy.loginfo("  attempt %d: %.4f -> %.4f rad (predicted %.4f), theta_dot_0 %.3f, d %.4f, mu %.5g xi %.5g",
+                              r.attempt, r.start_angle, r.observed_angle, r.predicted_angle, r.initial_velocity,
+                              r.finger_distance, r.mu, r.xi)
             self.assertEqual(state, GoalStatus.SUCCEEDED, "goal %d: %s" % (i + 1, describe(state, result)))
             self.assertTrue(result.success)
             self.assertGreaterEqual(len(result.records), 1)
