@@ -2,9 +2,11 @@
 feedback, and watchers of the arm and gripper on Baxter's own topics (never the simulator's ground
 truth)."""
 import threading
+import time
 
 import actionlib
 import rospy
+from actionlib.action_client import CommState
 from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import JointState
 
@@ -12,6 +14,21 @@ from baxter_pivoting.msg import EndEffectorState, PivotAction, PivotFeedback, Pi
 
 TERMINAL = {GoalStatus.SUCCEEDED: "succeeded", GoalStatus.ABORTED: "aborted", GoalStatus.PREEMPTED: "preempted",
             GoalStatus.REJECTED: "rejected", GoalStatus.RECALLED: "recalled"}
+
+
+def wait_done(client, timeout):
+    """SimpleActionClient.wait_for_result without its race (ros/actionlib#206): a transition that
+    arrives before send_goal has stored the goal handle, as an immediate rejection can, is dropped
+    by the simple client and its wait never ends; the goal handle's own state still says DONE."""
+    deadline = time.time() + timeout
+    while not rospy.is_shutdown():
+        if client.wait_for_result(rospy.Duration(0.05)):
+            return True
+        if client.gh is not None and client.gh.get_comm_state() == CommState.DONE:
+            return True
+        if time.time() > deadline:
+            return False
+    return False
 
 
 class PivotClient:
@@ -37,9 +54,9 @@ class PivotClient:
 
     def wait(self, timeout):
         """(state, result); state None when no result came within `timeout` (the goal is cancelled)."""
-        if not self.client.wait_for_result(rospy.Duration(timeout)):
+        if not wait_done(self.client, timeout):
             self.client.cancel_goal()
-            self.client.wait_for_result(rospy.Duration(10.0))
+            wait_done(self.client, 10.0)
             return None, None
         return self.client.get_state(), self.client.get_result()
 

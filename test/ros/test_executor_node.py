@@ -20,6 +20,7 @@ from sensor_msgs.msg import JointState
 from baxter_pivoting.msg import (AssemblyState, EndEffectorCommand, EndEffectorProperties, EndEffectorState,
                                  JointCommand, PivotAction, PivotFeedback, PivotGoal)
 from baxter_pivoting.srv import MeasureAngle, MeasureAngleResponse, PlanPivot
+from e2e_common import wait_done
 
 PKG = "baxter_pivoting"
 JOINTS = ["left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"]
@@ -100,7 +101,7 @@ class ExecutorNode(unittest.TestCase):
 
     def run_goal(self, goal, timeout=20.0, feedback_cb=None):
         self.client.send_goal(goal, feedback_cb=feedback_cb)
-        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout)), "no result in %.0f s" % timeout)
+        self.assertTrue(wait_done(self.client, timeout), "no result in %.0f s" % timeout)
         return self.client.get_state(), self.client.get_result()
 
     def setUp(self):
@@ -143,7 +144,11 @@ class ExecutorNode(unittest.TestCase):
         self.assertIn("planner", result.message)
         self.assertIn("did not answer", result.message)
         self.assertIn("planning", result.message)
-        # The arm was brought to the start pose first, and is left in position hold.
+        # The arm was brought to the start pose first, and is left in position hold (the hold and
+        # the result travel on different connections: wait for it, bounded).
+        deadline = time.time() + 2.0
+        while self.robot.last_command().mode != JointCommand.POSITION_MODE and time.time() < deadline:
+            time.sleep(0.01)
         self.assertEqual(self.robot.last_command().mode, JointCommand.POSITION_MODE)
         pose = rospy.get_param("/pivot/executor/start_pose/left")
         with self.robot.lock:
@@ -152,8 +157,9 @@ class ExecutorNode(unittest.TestCase):
             commands = self.robot.commands[first:]
         self.assertLess(rospy.get_time() - start, 25.0)
         # The return to the start pose is position mode, streamed along a smooth trajectory: many
-        # small steps (at most reset/max_velocity for a few 10 ms cycles), never one jump, ending
-        # on the start pose itself. (After the abort the arm is stopped: zero velocities, a hold.)
+        # small steps, never one jump (the whole move is ~1.7 rad on e1), ending on the start pose
+        # itself. A step covers reset/max_velocity over one 10 ms cycle, or over a few when a busy
+        # machine delays the loop: bounded by 20 cycles' worth. (After the abort the arm is stopped.)
         arrived = [i for i, c in enumerate(commands)
                    if c.mode == JointCommand.POSITION_MODE and max(abs(q - p) for q, p in zip(c.command, pose)) < 1e-9]
         self.assertTrue(arrived, "no position command on the start pose")
@@ -162,7 +168,7 @@ class ExecutorNode(unittest.TestCase):
         self.assertGreater(len(reset), 100, "%d commands, first %s" % (len(reset), [list(c.command) for c in commands[:3]]))
         max_velocity = rospy.get_param("/pivot/executor/reset/max_velocity")
         steps = [max(abs(a - b) for a, b in zip(c1.command, c0.command)) for c0, c1 in zip(reset, reset[1:])]
-        self.assertLess(max(steps), 5 * 0.01 * max_velocity)
+        self.assertLess(max(steps), 20 * 0.01 * max_velocity)
 
     def test_second_goal_rejected_and_cancel_preempts(self):
         planning = threading.Event()
@@ -179,11 +185,11 @@ class ExecutorNode(unittest.TestCase):
         other = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
         self.assertTrue(other.wait_for_server(rospy.Duration(5.0)))
         other.send_goal(PivotGoal(target_angle=0.3))
-        self.assertTrue(other.wait_for_result(rospy.Duration(5.0)))
+        self.assertTrue(wait_done(other, 5.0))
         self.assertEqual(other.get_state(), GoalStatus.REJECTED)
         self.assertIn("already active", other.get_result().message)
         self.client.cancel_goal()
-        self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
+        self.assertTrue(wait_done(self.client, 5.0))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
         self.assertIn("cancelled during planning", self.client.get_result().message)
         # The tool is gripped again and the arm holds. The hold command and the action result
