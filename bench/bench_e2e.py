@@ -26,6 +26,7 @@ RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
 ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
 TRUE_MU, TRUE_XI = 0.00568, 11.976
 # m: the simulator's default, then the stress case (BENCH_E2E_FINGER_SIGMAS="0.0001" for one)
+DEFAULT_FINGER_SIGMA = 0.0001  # m, config/sim.yaml's gripper/finger_sigma
 FINGER_SIGMAS = tuple(float(x) for x in os.environ.get("BENCH_E2E_FINGER_SIGMAS", "0.0001 0.0005").split())
 
 
@@ -60,7 +61,7 @@ def measure(finger_sigma, out):
     os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     os.environ["ROS_IP"] = "127.0.0.1"
     log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_e2e_%d.log" % port), "w")
-    default = finger_sigma == 0.0001
+    default = finger_sigma == DEFAULT_FINGER_SIGMA
     csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
         os.remove(csv)
@@ -72,7 +73,7 @@ def measure(finger_sigma, out):
                                "finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        result = run(port)
+        result = run()
         # Figures like the paper's Figs. 6-9 from every attempt of the bench (bench/out/*.png).
         plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "plot_attempts")
         if default and os.path.exists(csv):
@@ -86,7 +87,7 @@ def measure(finger_sigma, out):
             os.killpg(launch.pid, signal.SIGKILL)
 
 
-def run(port):
+def run():
     import actionlib
     import rospy
     from actionlib_msgs.msg import GoalStatus
@@ -145,9 +146,7 @@ def report(measured):
     print("\n| Fig. 9 case | %s |\n|---|%s" % (" | ".join("finger sd %.1f mm" % (m["finger_sigma"] * 1000) for m in ok),
                                             "---|" * len(ok)))
     rows = {}
-    for m in measured:
-        if m is None:
-            continue
+    for m in ok:
         fig9 = m["fig9"]
         reached = [o for o in fig9 if o["succeeded"]]
         attempts = [o["attempts"] for o in reached]

@@ -53,8 +53,9 @@ horizontal_threshold: 0.05    # m/s^2: less in-plane gravity than this counts as
 plan_method: ""               # empty: the planner's default
 identification:               # paper Eq. 10 needs attempts that tell viscous (mu) from Coulomb (xi) apart
   vary_finger_distance: true  # while the estimate leaves a direction unconstrained (FrictionEstimate
-                              # identified = false), plan at the finger distance farthest from this
-                              # goal's earlier ones, if that is as few steps and ...
+                              # identified = false), plan at the widest grip first, then at the finger
+                              # distance farthest from this goal's earlier ones (the next farthest when
+                              # one is refused), if that is as few steps and ...
   max_probability_loss: 0.2   # ... at most this much less likely to succeed (planner's noise model)
 timeouts:                     # s; every wait is bounded
   joint_states: 0.5           # without a complete joint state, abort
