@@ -41,8 +41,24 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ---- The ROS-free core: dynamics, planner, estimator, kinematics, tag geometry. -------------------
-# Every src/core/*.cpp belongs to it; the core never includes a ROS header.
-file(GLOB PIVOT_CORE_SOURCES ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+# Listed explicitly, one line per source file, grouped by domain; the core never includes a ROS header.
+set(PIVOT_CORE_SOURCES
+  src/core/dynamics/pivot_dynamics.cpp
+  src/core/estimator/friction_estimator.cpp
+  src/core/estimator/friction_observation_store.cpp
+  src/core/execution/pivot_execution.cpp
+  src/core/kinematics/arm_kinematics.cpp
+  src/core/planner/pivot_mdp.cpp
+  src/core/planner/pivot_planner.cpp
+  src/core/planner/pivot_planner_solvers.cpp
+  src/core/sim/flat_json.cpp
+  src/core/sim/sim_arm.cpp
+  src/core/sim/sim_gripper.cpp
+  src/core/sim/sim_tool.cpp
+  src/core/tag/tag_detector.cpp
+  src/core/tag/tag_family.cpp
+  src/core/tag/tag_geometry.cpp
+  src/core/tag/tag_renderer.cpp)
 add_library(baxter_pivoting_core ${PIVOT_CORE_SOURCES})
 target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(baxter_pivoting_core PUBLIC
@@ -59,12 +75,28 @@ foreach(area_file ${PIVOT_AREA_FILES})
   include(${area_file})
 endforeach()
 
-# ---- Core unit tests: every test/core/test_*.cpp is one gtest executable. ------------------------
+# ---- Core unit tests: one gtest per core source file, test/core/<domain>/test_<file>.cpp. -------
 if(CATKIN_ENABLE_TESTING)
-  file(GLOB PIVOT_CORE_TESTS ${PROJECT_SOURCE_DIR}/test/core/test_*.cpp)
-  foreach(test_source ${PIVOT_CORE_TESTS})
-    get_filename_component(test_name ${test_source} NAME_WE)
-    catkin_add_gtest(${PROJECT_NAME}_${test_name} ${test_source})
+  set(PIVOT_CORE_TESTS
+    dynamics/test_pivot_dynamics
+    dynamics/test_pivot_dynamics_impl
+    estimator/test_friction_estimator
+    estimator/test_friction_observation_store
+    execution/test_pivot_execution
+    kinematics/test_arm_kinematics
+    planner/test_pivot_mdp
+    planner/test_pivot_planner
+    planner/test_pivot_planner_solvers
+    sim/test_flat_json
+    sim/test_sim_arm
+    sim/test_sim_gripper
+    sim/test_sim_tool
+    tag/test_tag_detector
+    tag/test_tag_geometry
+    tag/test_tag_renderer)
+  foreach(test_path ${PIVOT_CORE_TESTS})
+    get_filename_component(test_name ${test_path} NAME)
+    catkin_add_gtest(${PROJECT_NAME}_${test_name} test/core/${test_path}.cpp)
     # Debian's catkin links gtest without its main().
     target_link_libraries(${PROJECT_NAME}_${test_name} baxter_pivoting_core gtest_main)
   endforeach()

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "baxter_pivoting/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
 
 using namespace baxter_pivoting;
 

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "baxter_pivoting/estimator_loop_sim.h"
-#include "baxter_pivoting/friction_estimator.h"
+#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/estimator/friction_estimator.h"
 
 using namespace baxter_pivoting;
 

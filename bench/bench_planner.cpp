@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "baxter_pivoting/pivot_planner.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
 
 using namespace baxter_pivoting;
 

@@ -9,11 +9,11 @@
 
 #include <opencv2/core.hpp>
 
-#include "baxter_pivoting/arm_kinematics.h"
-#include "baxter_pivoting/sim_arm.h"
-#include "baxter_pivoting/sim_gripper.h"
-#include "baxter_pivoting/sim_tool.h"
-#include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/sim/sim_arm.h"
+#include "baxter_pivoting/sim/sim_gripper.h"
+#include "baxter_pivoting/sim/sim_tool.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
 
 using namespace baxter_pivoting;
 using Clock = std::chrono::steady_clock;

@@ -10,9 +10,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "baxter_pivoting/tag_detector.h"
-#include "baxter_pivoting/tag_geometry.h"
-#include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/tag/tag_detector.h"
+#include "baxter_pivoting/tag/tag_geometry.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
 #include "baxter_pivoting/testing/tag_scene.h"
 
 using namespace baxter_pivoting;

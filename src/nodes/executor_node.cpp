@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "baxter_pivoting/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "executor/executor_settings.h"
 #include "executor/pivot_executor.h"
 

@@ -20,8 +20,8 @@
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PivotObservation.h"
 #include "baxter_pivoting/ResetFriction.h"
-#include "baxter_pivoting/friction_estimator.h"
-#include "baxter_pivoting/friction_observation_store.h"
+#include "baxter_pivoting/estimator/friction_estimator.h"
+#include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/ros/params.h"
 
 namespace baxter_pivoting {

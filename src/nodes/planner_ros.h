@@ -8,7 +8,7 @@
 
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PlanPivot.h"
-#include "baxter_pivoting/pivot_planner.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
 
 namespace baxter_pivoting {
 

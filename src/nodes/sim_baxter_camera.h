@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
 
 namespace baxter_pivoting {
 

@@ -21,10 +21,10 @@
 #include "baxter_pivoting/EndEffectorCommand.h"
 #include "baxter_pivoting/JointCommand.h"
 #include "baxter_pivoting/SetToolAngle.h"
-#include "baxter_pivoting/arm_kinematics.h"
-#include "baxter_pivoting/sim_arm.h"
-#include "baxter_pivoting/sim_gripper.h"
-#include "baxter_pivoting/sim_tool.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/sim/sim_arm.h"
+#include "baxter_pivoting/sim/sim_gripper.h"
+#include "baxter_pivoting/sim/sim_tool.h"
 #include "sim_baxter_camera.h"
 
 namespace baxter_pivoting {

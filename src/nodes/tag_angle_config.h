@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "baxter_pivoting/ros/params.h"
-#include "baxter_pivoting/tag_detector.h"
-#include "baxter_pivoting/tag_geometry.h"
+#include "baxter_pivoting/tag/tag_detector.h"
+#include "baxter_pivoting/tag/tag_geometry.h"
 
 namespace baxter_pivoting {
 

@@ -28,8 +28,8 @@
 
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/ToolAngle.h"
-#include "baxter_pivoting/tag_detector.h"
-#include "baxter_pivoting/tag_geometry.h"
+#include "baxter_pivoting/tag/tag_detector.h"
+#include "baxter_pivoting/tag/tag_geometry.h"
 #include "tag_angle_config.h"
 
 namespace baxter_pivoting {

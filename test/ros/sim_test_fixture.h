@@ -21,7 +21,7 @@
 #include "baxter_pivoting/EndEffectorState.h"
 #include "baxter_pivoting/EndpointState.h"
 #include "baxter_pivoting/JointCommand.h"
-#include "baxter_pivoting/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
 
 namespace baxter_pivoting {
 namespace test {

@@ -22,7 +22,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
 
 namespace {
 

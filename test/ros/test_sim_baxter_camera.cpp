@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "baxter_pivoting/SetToolAngle.h"
-#include "baxter_pivoting/tag_detector.h"
+#include "baxter_pivoting/tag/tag_detector.h"
 #include "sim_test_fixture.h"
 
 using namespace baxter_pivoting;

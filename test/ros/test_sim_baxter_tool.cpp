@@ -7,7 +7,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "baxter_pivoting/SetToolAngle.h"
-#include "baxter_pivoting/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "sim_test_fixture.h"
 
 using namespace baxter_pivoting;

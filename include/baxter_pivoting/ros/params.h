@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "baxter_pivoting/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
 
 namespace baxter_pivoting {
 

@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "baxter_pivoting/tag_detector.h"
-#include "baxter_pivoting/tag_renderer.h"
+#include "baxter_pivoting/tag/tag_detector.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
 
 namespace baxter_pivoting {
 namespace testing {

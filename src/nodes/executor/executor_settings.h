@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-#include "baxter_pivoting/pivot_execution.h"
+#include "baxter_pivoting/execution/pivot_execution.h"
 
 namespace baxter_pivoting {
 

@@ -15,7 +15,7 @@
 #include "async_service_call.h"
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
-#include "baxter_pivoting/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
 
 namespace baxter_pivoting {
 

@@ -20,8 +20,8 @@
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PivotAction.h"
-#include "baxter_pivoting/arm_kinematics.h"
-#include "baxter_pivoting/pivot_execution.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/execution/pivot_execution.h"
 #include "executor_settings.h"
 
 namespace baxter_pivoting {

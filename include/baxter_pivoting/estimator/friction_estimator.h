@@ -1,0 +1,145 @@
+// On-line estimation of the pivot friction (paper §IV-C, Eq. 10): fit mu and xi to observed
+// pivots by minimising the squared difference between the predicted final angle (the dynamics
+// core, differentiated exactly with Ceres Jets) and the observed one.
+//
+// Why a prior, logarithms and a robust loss:
+// - one observation (or several of the same action) constrains only one combination of mu and
+//   xi; a weak prior on ln mu, ln xi makes every fit well posed, so the very first attempt already
+//   gives a useful update instead of a rank-deficient solve;
+// - mu and xi differ by four orders of magnitude and must stay positive; in ln mu, ln xi the
+//   problem is well scaled and a start 100x off (the paper's mu = 0.1, xi = 1) converges;
+// - a misread tag angle must not wreck the estimate: a Cauchy (or Huber) loss bounds its pull.
+//
+// ROS-free: the node (src/nodes/friction_estimator_node.cpp) only translates messages.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+
+namespace baxter_pivoting {
+
+/// One executed pivot: the commanded action and where the tool came to rest.
+struct FrictionObservation {
+  double start_angle = 0.0;       ///< rad, measured before the attempt
+  double initial_velocity = 0.0;  ///< rad/s, commanded theta_dot_0 (> 0)
+  double finger_distance = 0.0;   ///< m, commanded d, in (0, d0)
+  InPlaneGravity gravity;         ///< in-plane gravity during the attempt (g_p = 0: horizontal)
+  double observed_angle = 0.0;    ///< rad, measured after the tool stopped (NaN = not measured)
+  double weight = 1.0;            ///< relative weight of this observation (> 0)
+};
+
+/// Robust loss on the angle residuals.
+enum class LossType { kNone, kHuber, kCauchy };
+/// "none" | "huber" | "cauchy"; throws std::invalid_argument for anything else.
+LossType parseLossType(const std::string& name);
+const char* toString(LossType type);
+
+/// Where the prior residuals pull the estimate.
+enum class PriorCentre {
+  kConfigured,        ///< the configured prior (or the one set by the last reset)
+  kPreviousEstimate,  ///< the estimate before this update (a damped, step-wise update)
+};
+/// "prior" | "previous"; throws std::invalid_argument for anything else.
+PriorCentre parsePriorCentre(const std::string& name);
+
+struct FrictionEstimatorConfig {
+  ToolParameters tool;
+  double prior_mu = 0.00568;  ///< N m s/rad
+  double prior_xi = 11.976;   ///< N
+  /// Weight of the prior residuals w (ln p - ln p_prior), relative to angle residuals scaled by
+  /// 1/angle_sigma: the prior acts like a measurement of ln mu and ln xi with standard deviation
+  /// 1/prior_weight. Small (0.1 - 0.5) so that the data dominate as soon as they can.
+  double prior_weight = 0.25;
+  PriorCentre prior_centre = PriorCentre::kConfigured;
+  double mu_min = 1e-5, mu_max = 1.0;    ///< plausible bounds, N m s/rad
+  double xi_min = 0.01, xi_max = 1000.0;  ///< plausible bounds, N
+  LossType loss = LossType::kCauchy;
+  double loss_scale = 0.05;   ///< rad: residuals beyond this count as outliers
+  double angle_sigma = 0.02;  ///< rad, standard deviation of a measured angle
+  int max_iterations = 50;    ///< Ceres iterations per fit
+  double min_rotation = 0.005;  ///< rad: a smaller |observed - start| means the tool did not move
+  /// A direction of (ln mu, ln xi) counts as unconstrained when the observations alone determine
+  /// it only to a standard deviation above this (log units; 1.0 is a factor of e).
+  double identifiability_log_sigma = 1.0;
+  IntegrationOptions integration;  ///< for observations under gravity (numeric integrator)
+
+  /// Throws std::invalid_argument naming the first bad setting.
+  void validate() const;
+};
+
+/// The result of one fit.
+struct FrictionFit {
+  double mu = 0.0, xi = 0.0;
+  std::array<double, 4> covariance{{0, 0, 0, 0}};  ///< of (mu, xi), row-major; prior included
+  bool covariance_valid = false;
+  double rms = 0.0;  ///< rad, RMS of (predicted - observed) over the used observations
+  std::size_t observations_used = 0;
+  bool converged = false;  ///< Ceres reported convergence (or there was nothing to fit)
+  int iterations = 0;      ///< Ceres iterations (0 without observations)
+  /// Whether the observations alone leave a direction of (ln mu, ln xi) unconstrained (see
+  /// identifiability_log_sigma); then the prior decides along `weak_direction` (unit vector).
+  bool rank_deficient = true;
+  std::array<double, 2> weak_direction{{0, 0}};
+  double weak_direction_log_sigma = 0.0;  ///< data-only standard deviation along it (inf: none)
+  std::string message;  ///< human-readable summary, naming the unconstrained direction if any
+};
+
+/// Why the commanded part of an observation is invalid ("" = valid): NaN or infinite fields,
+/// d outside (0, d0), theta_dot_0 <= 0, |g_p| > 9.81, weight < 0.
+std::string invalidObservationReason(const FrictionObservation& obs, const ToolParameters& tool);
+/// Why a valid observation carries no usable information ("" = usable): the observed angle is
+/// NaN, the tool did not move (|observed - start| < min_rotation) or moved backwards.
+std::string rejectionReason(const FrictionObservation& obs, double min_rotation);
+
+/// One weighted least-squares fit of (mu, xi) to `observations` (all assumed usable), with prior
+/// residuals toward (centre_mu, centre_xi), starting from (start_mu, start_xi). Never returns a
+/// non-finite or non-positive coefficient: if Ceres fails, the start is returned, not converged.
+FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
+                        double centre_mu, double centre_xi, double start_mu, double start_xi);
+
+/// The stateful estimator behind the node: the accepted observations, the prior, the estimate.
+class FrictionEstimator {
+ public:
+  enum class Verdict { kAccepted, kRejected, kInvalid };
+  struct AddResult {
+    Verdict verdict;
+    std::string reason;  ///< why it was rejected or invalid; empty when accepted
+  };
+
+  /// Throws std::invalid_argument when the configuration is invalid.
+  explicit FrictionEstimator(const FrictionEstimatorConfig& config);
+
+  /// Validates `obs`; if usable, stores it and refits. An invalid observation changes nothing;
+  /// a rejected one only increments the rejected count.
+  AddResult add(const FrictionObservation& obs);
+  /// Forgets every observation; the estimate returns to the configured prior.
+  void reset();
+  /// Forgets every observation and makes (mu, xi) the new prior; throws std::invalid_argument
+  /// (state unchanged) unless both are finite and inside the configured bounds.
+  void reset(double mu, double xi);
+  /// Restores stored observations and a prior (e.g. after a restart) with one fit; invalid or
+  /// unusable ones are skipped and returned with their reasons.
+  std::vector<std::string> restore(double prior_mu, double prior_xi, const std::vector<FrictionObservation>& observations);
+
+  const FrictionFit& estimate() const { return estimate_; }
+  const std::vector<FrictionObservation>& observations() const { return observations_; }
+  std::size_t rejectedCount() const { return rejected_; }
+  double priorMu() const { return prior_mu_; }
+  double priorXi() const { return prior_xi_; }
+  const FrictionEstimatorConfig& config() const { return config_; }
+
+ private:
+  void refit();
+
+  FrictionEstimatorConfig config_;
+  double prior_mu_, prior_xi_;
+  std::vector<FrictionObservation> observations_;
+  std::size_t rejected_ = 0;
+  FrictionFit estimate_;
+};
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,78 @@
+// The "true" tool of the simulated world: its rotation relative to the gripper about the pivot
+// axis, driven through the dynamics core's stepping interface (pivot_dynamics.h, advance()) with
+// the finger distance of the moment and, as external torque, the inertial torque of the pivot's own
+// motion:
+//   J (theta_dd + psi_dd) = tau_gravity + tau_friction - c (r_hat x a_P)_z
+// a_P the pivot point's acceleration in the pivot frame, psi_dd the gripper's angular acceleration
+// about the pivot axis. The coupling c decides how much of the pivot's velocity an instantaneous
+// stop hands to the tool (see InertialCoupling).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+
+namespace baxter_pivoting {
+
+/// How the pivot point's acceleration couples into the tool's rotation.
+enum class InertialCoupling {
+  /// c = J / r: an instantaneous stop gives exactly the paper's Eq. 7, omega = v . r_perp / r
+  /// (+ the gripper's own rotation): the centre of mass keeps its velocity. The default.
+  kEq7,
+  /// c = m r: a rigid body pinned at the pivot, angular momentum about the pivot conserved,
+  /// omega = (m r / J) v . r_perp (+ the gripper's rotation) -- smaller than Eq. 7 when I > 0.
+  kRigidBody,
+};
+
+/// Acceleration of the pivot frame and gravity, expressed in the pivot frame.
+struct PivotMotion {
+  Eigen::Vector3d linear_acceleration = Eigen::Vector3d::Zero();   ///< a_P, m/s^2
+  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  ///< rad/s^2
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);          ///< m/s^2
+};
+
+/// Finite differences of the pivot frame's twist between physics steps (the integrator's joint
+/// velocities are piecewise linear, so the telescoping sum of a_P dt is exactly the velocity change:
+/// an abrupt stop hands over its whole impulse).
+class PivotMotionTracker {
+ public:
+  /// base_T_pivot and its twist [v; w] in the base frame after a step of length dt.
+  PivotMotion update(const Eigen::Isometry3d& base_T_pivot, const Eigen::Matrix<double, 6, 1>& twist, double dt,
+                     const Eigen::Vector3d& gravity_in_base = Eigen::Vector3d(0, 0, -9.81));
+  void reset() { primed_ = false; }
+
+ private:
+  Eigen::Matrix<double, 6, 1> last_twist_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool primed_ = false;
+};
+
+class SimTool {
+ public:
+  /// Throws std::invalid_argument on invalid tool or friction parameters.
+  SimTool(const ToolParameters& tool, const FrictionParameters<double>& friction, InertialCoupling coupling,
+          double theta0, const IntegrationOptions& options = {});
+
+  /// One physics step of length dt with finger distance d (m) and the pivot frame's motion.
+  void step(double dt, double d, const PivotMotion& motion);
+
+  /// The external torque of the pivot's motion at angle theta (N m).
+  double inertialTorque(double theta, const PivotMotion& motion) const;
+
+  double theta() const { return state_.theta; }
+  double omega() const { return state_.omega; }
+  bool atRest() const { return at_rest_; }
+  /// Test hook: put the tool at `theta`, at rest. Throws std::invalid_argument when not finite.
+  void setAngle(double theta);
+  const PivotModel<double>& model() const { return model_; }
+  double coupling() const { return coupling_; }
+
+ private:
+  PivotModel<double> model_;
+  double coupling_;
+  IntegrationOptions options_;
+  PivotState<double> state_;
+  bool at_rest_ = true;
+};
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,422 @@
+// The friction fit (paper Eq. 10) with Ceres: residuals, prior, bounds, robust loss, covariance,
+// identifiability, and the stateful estimator used by the node.
+#include "baxter_pivoting/estimator/friction_estimator.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace baxter_pivoting {
+
+namespace {
+
+/// (predicted - observed) * sqrt(weight) / sigma for one observation, the prediction from the
+/// dynamics core with T = ceres::Jet: exact derivatives through the closed form (horizontal plane)
+/// or through the RK4 integrator and its stop event (gravity). Parameters: p = (ln mu, ln xi).
+struct AngleResidual {
+  AngleResidual(const FrictionObservation& obs, const ToolParameters& tool, const IntegrationOptions& options,
+                double scale)
+      : obs(obs), tool(tool), options(options), scale(scale) {}
+
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    using std::exp;
+    PivotModel<T> model;
+    model.tool = tool;
+    model.friction = FrictionParameters<T>::make(exp(p[0]), exp(p[1]));
+    model.gravity = obs.gravity;
+    try {
+      const RotationResult<T> r = simulate(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance, options);
+      // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
+      // and far from any held observation, so the solver steers away from it.
+      residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));
+    } catch (const std::invalid_argument&) {
+      return false;  // outside the model's domain: Ceres rejects the step
+    }
+    return true;
+  }
+
+  FrictionObservation obs;
+  ToolParameters tool;
+  IntegrationOptions options;
+  double scale;
+};
+
+/// prior_weight * (p - ln centre): a weak Gaussian prior on ln mu and ln xi.
+struct PriorResidual {
+  PriorResidual(double log_mu, double log_xi, double weight) : log_mu(log_mu), log_xi(log_xi), weight(weight) {}
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    residual[0] = T(weight) * (p[0] - T(log_mu));
+    residual[1] = T(weight) * (p[1] - T(log_xi));
+    return true;
+  }
+  double log_mu, log_xi, weight;
+};
+
+ceres::LossFunction* makeLoss(LossType type, double scale_rad, double sigma) {
+  // The residuals are in units of sigma, so the loss scale is too.
+  const double a = scale_rad / sigma;
+  switch (type) {
+    case LossType::kHuber:
+      return new ceres::HuberLoss(a);
+    case LossType::kCauchy:
+      return new ceres::CauchyLoss(a);
+    case LossType::kNone:
+      break;
+  }
+  return nullptr;
+}
+
+double residualScale(const FrictionObservation& obs, const FrictionEstimatorConfig& c) {
+  return std::sqrt(obs.weight > 0.0 ? obs.weight : 1.0) / c.angle_sigma;
+}
+
+void requireFinitePositive(double x, const char* name) {
+  if (!std::isfinite(x) || x <= 0.0) {
+    std::ostringstream os;
+    os << name << " must be finite and > 0 (got " << x << ")";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+std::string describeDirection(const std::array<double, 2>& v) {
+  std::ostringstream os;
+  os.precision(2);
+  if (std::abs(v[0]) >= 0.9) {
+    os << "mu (xi is determined)";
+  } else if (std::abs(v[1]) >= 0.9) {
+    os << "xi (mu is determined)";
+  } else {
+    os << "the combination (d ln mu, d ln xi) = (" << v[0] << ", " << v[1]
+       << "): the data fix only a trade-off between mu and xi";
+  }
+  return os.str();
+}
+
+/// Data-only information about (ln mu, ln xi): J^T J of the scaled angle residuals at p, and its
+/// weakest direction. Without observations both directions are unconstrained.
+void assessIdentifiability(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                           const double* p, FrictionFit* fit) {
+  Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+  for (const auto& obs : observations) {
+    ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
+        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c)));
+    double r = 0.0, jac[2] = {0.0, 0.0};
+    const double* params[] = {p};
+    double* jacobians[] = {jac};
+    if (!cost.Evaluate(params, &r, jacobians)) continue;
+    const Eigen::Vector2d g(jac[0], jac[1]);
+    info += g * g.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+  const double lambda_min = std::max(eig.eigenvalues()(0), 0.0);
+  Eigen::Vector2d v = eig.eigenvectors().col(0);
+  if (v(0) < 0 || (v(0) == 0 && v(1) < 0)) v = -v;
+  fit->weak_direction = {v(0), v(1)};
+  fit->weak_direction_log_sigma =
+      lambda_min > 0.0 ? 1.0 / std::sqrt(lambda_min) : std::numeric_limits<double>::infinity();
+  fit->rank_deficient = !(fit->weak_direction_log_sigma <= c.identifiability_log_sigma);
+}
+
+/// Covariance of (mu, xi) from Ceres (in ln space, prior included), mapped by diag(mu, xi).
+void computeCovariance(ceres::Problem& problem, double* p, FrictionFit* fit) {
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{p, p}};
+  double c_log[4];
+  fit->covariance_valid = covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlock(p, p, c_log);
+  if (!fit->covariance_valid) return;
+  const double s[2] = {fit->mu, fit->xi};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) fit->covariance[2 * i + j] = s[i] * s[j] * c_log[2 * i + j];
+  for (double x : fit->covariance) fit->covariance_valid = fit->covariance_valid && std::isfinite(x);
+}
+
+struct SolveOutcome {
+  bool usable = false, converged = false;
+  int iterations = 0;
+};
+
+/// Builds the problem (angle residuals with `loss`, prior residuals) over p and solves it in place.
+SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, double* p) {
+  problem.SetParameterLowerBound(p, 0, std::log(c.mu_min));
+  problem.SetParameterUpperBound(p, 0, std::log(c.mu_max));
+  problem.SetParameterLowerBound(p, 1, std::log(c.xi_min));
+  problem.SetParameterUpperBound(p, 1, std::log(c.xi_max));
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = c.max_iterations;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  SolveOutcome out;
+  out.usable = summary.IsSolutionUsable() && std::isfinite(p[0]) && std::isfinite(p[1]);
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  return out;
+}
+
+std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservation>& observations,
+                                             const FrictionEstimatorConfig& c, double centre_mu, double centre_xi,
+                                             LossType loss, double loss_scale, double* p) {
+  auto problem = std::make_unique<ceres::Problem>();
+  ceres::LossFunction* loss_function = makeLoss(loss, loss_scale, c.angle_sigma);  // shared; owned once
+  for (const auto& obs : observations) {
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(
+                                  new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c))),
+                              loss_function, p);
+  }
+  problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 2, 2>(
+                                new PriorResidual(std::log(centre_mu), std::log(centre_xi), c.prior_weight)),
+                            nullptr, p);
+  return problem;
+}
+
+double clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+}  // namespace
+
+LossType parseLossType(const std::string& name) {
+  if (name == "none") return LossType::kNone;
+  if (name == "huber") return LossType::kHuber;
+  if (name == "cauchy") return LossType::kCauchy;
+  throw std::invalid_argument("loss type must be none, huber or cauchy (got \"" + name + "\")");
+}
+
+const char* toString(LossType type) {
+  switch (type) {
+    case LossType::kNone:
+      return "none";
+    case LossType::kHuber:
+      return "huber";
+    case LossType::kCauchy:
+      return "cauchy";
+  }
+  return "?";
+}
+
+PriorCentre parsePriorCentre(const std::string& name) {
+  if (name == "prior") return PriorCentre::kConfigured;
+  if (name == "previous") return PriorCentre::kPreviousEstimate;
+  throw std::invalid_argument("prior centre must be prior or previous (got \"" + name + "\")");
+}
+
+void FrictionEstimatorConfig::validate() const {
+  tool.validate();
+  requireFinitePositive(mu_min, "mu lower bound");
+  requireFinitePositive(xi_min, "xi lower bound");
+  requireFinitePositive(mu_max, "mu upper bound");
+  requireFinitePositive(xi_max, "xi upper bound");
+  if (!(mu_min < mu_max)) throw std::invalid_argument("mu bounds must satisfy min < max");
+  if (!(xi_min < xi_max)) throw std::invalid_argument("xi bounds must satisfy min < max");
+  requireFinitePositive(prior_mu, "prior mu");
+  requireFinitePositive(prior_xi, "prior xi");
+  if (prior_mu < mu_min || prior_mu > mu_max) throw std::invalid_argument("prior mu must lie inside the mu bounds");
+  if (prior_xi < xi_min || prior_xi > xi_max) throw std::invalid_argument("prior xi must lie inside the xi bounds");
+  requireFinitePositive(prior_weight, "prior weight");
+  requireFinitePositive(loss_scale, "loss scale");
+  requireFinitePositive(angle_sigma, "angle sigma");
+  if (max_iterations < 1) throw std::invalid_argument("max iterations must be >= 1");
+  if (!std::isfinite(min_rotation) || min_rotation < 0.0) throw std::invalid_argument("min rotation must be >= 0");
+  requireFinitePositive(identifiability_log_sigma, "identifiability log sigma");
+}
+
+std::string invalidObservationReason(const FrictionObservation& o, const ToolParameters& tool) {
+  std::ostringstream os;
+  auto finite = [&](double x, const char* name) {
+    if (std::isfinite(x)) return true;
+    os << name << " must be finite (got " << x << ")";
+    return false;
+  };
+  if (!finite(o.start_angle, "start angle") || !finite(o.initial_velocity, "initial velocity") ||
+      !finite(o.finger_distance, "finger distance") || !finite(o.gravity.g_p, "gravity") ||
+      !finite(o.gravity.direction, "gravity direction") || !finite(o.weight, "weight"))
+    return os.str();
+  // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.
+  if (std::isinf(o.observed_angle)) return "observed angle must not be infinite";
+  if (!(o.initial_velocity > 0.0)) {
+    os << "initial velocity must be > 0 rad/s (got " << o.initial_velocity << ")";
+    return os.str();
+  }
+  if (!(o.finger_distance > 0.0 && o.finger_distance < tool.d0)) {
+    os << "finger distance must lie in (0, d0 = " << tool.d0 << ") m (got " << o.finger_distance << ")";
+    return os.str();
+  }
+  if (std::abs(o.gravity.g_p) > 9.81 + 1e-6) {
+    os << "in-plane gravity must satisfy |g_p| <= 9.81 m/s^2 (got " << o.gravity.g_p << ")";
+    return os.str();
+  }
+  if (o.weight < 0.0) {
+    os << "weight must be >= 0 (0 means 1; got " << o.weight << ")";
+    return os.str();
+  }
+  return "";
+}
+
+std::string rejectionReason(const FrictionObservation& o, double min_rotation) {
+  std::ostringstream os;
+  if (std::isnan(o.observed_angle)) return "the observed angle is NaN (not measured)";
+  const double turned = o.observed_angle - o.start_angle;
+  if (std::abs(turned) < min_rotation) {
+    os << "the tool did not move (turned " << turned << " rad, less than " << min_rotation << ")";
+    return os.str();
+  }
+  if (turned < 0.0) {
+    os << "the tool moved backwards (turned " << turned << " rad for a positive initial velocity)";
+    return os.str();
+  }
+  return "";
+}
+
+FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                        double centre_mu, double centre_xi, double start_mu, double start_xi) {
+  FrictionFit fit;
+  fit.observations_used = observations.size();
+  double p[2] = {std::log(clamp(start_mu, c.mu_min, c.mu_max)), std::log(clamp(start_xi, c.xi_min, c.xi_max))};
+  const double start[2] = {p[0], p[1]};
+  if (observations.empty()) {
+    p[0] = std::log(centre_mu);
+    p[1] = std::log(centre_xi);
+    fit.converged = true;
+  } else {
+    // Graduated robustness: far from the solution every residual looks like an outlier to a
+    // Cauchy loss of a few centiradians, which flattens the cost and stalls the solver. A first
+    // solve with a 10x wider scale finds the basin; the configured loss then down-weights the
+    // observations that still disagree.
+    SolveOutcome outcome;
+    if (c.loss != LossType::kNone) {
+      auto wide = buildProblem(observations, c, centre_mu, centre_xi, c.loss, 10.0 * c.loss_scale, p);
+      outcome = solve(*wide, c, p);
+      fit.iterations += outcome.iterations;
+      if (!outcome.usable) {
+        p[0] = start[0];
+        p[1] = start[1];
+      }
+    }
+    auto problem = buildProblem(observations, c, centre_mu, centre_xi, c.loss, c.loss_scale, p);
+    outcome = solve(*problem, c, p);
+    fit.iterations += outcome.iterations;
+    if (!outcome.usable) {
+      p[0] = start[0];
+      p[1] = start[1];
+    }
+    fit.converged = outcome.usable && outcome.converged;
+    fit.mu = std::exp(p[0]);
+    fit.xi = std::exp(p[1]);
+    computeCovariance(*problem, p, &fit);
+  }
+  fit.mu = std::exp(p[0]);
+  fit.xi = std::exp(p[1]);
+  if (observations.empty()) {
+    // Prior only: ln mu and ln xi independent with standard deviation 1/prior_weight.
+    const double v = 1.0 / (c.prior_weight * c.prior_weight);
+    fit.covariance = {fit.mu * fit.mu * v, 0.0, 0.0, fit.xi * fit.xi * v};
+    fit.covariance_valid = true;
+  }
+
+  double sum_sq = 0.0;
+  for (const auto& obs : observations) {
+    PivotModel<double> model;
+    model.tool = c.tool;
+    model.friction = FrictionParameters<double>::make(fit.mu, fit.xi);
+    model.gravity = obs.gravity;
+    const double e = simulate(model, obs.start_angle, obs.initial_velocity, obs.finger_distance, c.integration)
+                         .final_angle -
+                     obs.observed_angle;
+    sum_sq += e * e;
+  }
+  fit.rms = observations.empty() ? 0.0 : std::sqrt(sum_sq / observations.size());
+  assessIdentifiability(observations, c, p, &fit);
+
+  std::ostringstream os;
+  os.precision(4);
+  if (observations.empty()) {
+    os << "no observations: the prior";
+  } else {
+    os << "fit of " << observations.size() << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms "
+       << fit.rms << " rad" << (fit.converged ? "" : " (not converged)");
+  }
+  if (fit.rank_deficient) {
+    os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
+       << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
+  }
+  fit.message = os.str();
+  return fit;
+}
+
+FrictionEstimator::FrictionEstimator(const FrictionEstimatorConfig& config)
+    : config_(config), prior_mu_(config.prior_mu), prior_xi_(config.prior_xi) {
+  config_.validate();
+  refit();
+}
+
+FrictionEstimator::AddResult FrictionEstimator::add(const FrictionObservation& obs) {
+  std::string reason = invalidObservationReason(obs, config_.tool);
+  if (!reason.empty()) return {Verdict::kInvalid, reason};
+  reason = rejectionReason(obs, config_.min_rotation);
+  if (!reason.empty()) {
+    ++rejected_;
+    return {Verdict::kRejected, reason};
+  }
+  observations_.push_back(obs);
+  refit();
+  return {Verdict::kAccepted, ""};
+}
+
+void FrictionEstimator::reset() { reset(config_.prior_mu, config_.prior_xi); }
+
+void FrictionEstimator::reset(double mu, double xi) {
+  if (!std::isfinite(mu) || !std::isfinite(xi) || mu < config_.mu_min || mu > config_.mu_max || xi < config_.xi_min ||
+      xi > config_.xi_max) {
+    std::ostringstream os;
+    os << "the prior (mu " << mu << ", xi " << xi << ") must be finite and inside the bounds mu in [" << config_.mu_min
+       << ", " << config_.mu_max << "], xi in [" << config_.xi_min << ", " << config_.xi_max << "]";
+    throw std::invalid_argument(os.str());
+  }
+  prior_mu_ = mu;
+  prior_xi_ = xi;
+  observations_.clear();
+  rejected_ = 0;
+  estimate_ = FrictionFit{};
+  refit();
+}
+
+std::vector<std::string> FrictionEstimator::restore(double prior_mu, double prior_xi,
+                                                    const std::vector<FrictionObservation>& observations) {
+  reset(prior_mu, prior_xi);
+  std::vector<std::string> skipped;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    std::string reason = invalidObservationReason(observations[i], config_.tool);
+    if (reason.empty()) reason = rejectionReason(observations[i], config_.min_rotation);
+    if (reason.empty()) {
+      observations_.push_back(observations[i]);
+    } else {
+      skipped.push_back("observation " + std::to_string(i) + ": " + reason);
+    }
+  }
+  refit();
+  return skipped;
+}
+
+void FrictionEstimator::refit() {
+  const bool have_previous = estimate_.mu > 0.0 && estimate_.xi > 0.0;
+  const double start_mu = have_previous ? estimate_.mu : prior_mu_;
+  const double start_xi = have_previous ? estimate_.xi : prior_xi_;
+  const bool previous_centre = config_.prior_centre == PriorCentre::kPreviousEstimate && have_previous;
+  estimate_ = fitFriction(observations_, config_, previous_centre ? start_mu : prior_mu_,
+                          previous_centre ? start_xi : prior_xi_, start_mu, start_xi);
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,156 @@
+// Simulated limb joint controller (see sim_arm.h).
+#include "baxter_pivoting/sim/sim_arm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace baxter_pivoting {
+
+void SimArmConfig::validate() const {
+  if (names.empty()) throw std::invalid_argument("arm: no joints");
+  if (limits.size() != names.size() || max_acceleration.size() != names.size())
+    throw std::invalid_argument("arm: names, limits and max_acceleration must have the same length");
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!std::isfinite(max_acceleration[i]) || max_acceleration[i] <= 0.0)
+      throw std::invalid_argument("arm: max_acceleration of " + names[i] + " must be finite and > 0");
+  if (!std::isfinite(command_timeout) || command_timeout <= 0.0)
+    throw std::invalid_argument("arm: command_timeout must be > 0");
+  if (!(speed_ratio >= 0.0 && speed_ratio <= 1.0)) throw std::invalid_argument("arm: speed_ratio must be in [0, 1]");
+  if (!std::isfinite(position_acceleration) || position_acceleration <= 0.0)
+    throw std::invalid_argument("arm: position_acceleration must be finite and > 0");
+  if (!std::isfinite(velocity_error_sigma) || velocity_error_sigma < 0.0)
+    throw std::invalid_argument("arm: velocity_error_sigma must be >= 0");
+}
+
+SimArm::SimArm(const SimArmConfig& config, const Eigen::VectorXd& q0) : config_(config), rng_(config.seed) {
+  config_.validate();
+  const int n = static_cast<int>(config_.names.size());
+  if (q0.size() != n) throw std::invalid_argument("arm: start position has the wrong length");
+  if (!q0.allFinite()) throw std::invalid_argument("arm: start position is not finite");
+  q_ = q0;
+  for (int i = 0; i < n; ++i) q_[i] = std::min(std::max(q_[i], config_.limits[i].lower), config_.limits[i].upper);
+  qd_ = qdd_ = Eigen::VectorXd::Zero(n);
+  target_ = q_;
+}
+
+void SimArm::holdHere() {
+  mode_ = kPositionMode;
+  raw_ = false;
+  stopping_ = false;
+  target_ = q_;
+}
+
+std::string SimArm::command(int mode, const std::vector<std::string>& names, const std::vector<double>& values,
+                            double now) {
+  if (mode == kTorqueMode) return "TORQUE_MODE is not simulated";
+  if (mode != kPositionMode && mode != kVelocityMode && mode != kRawPositionMode)
+    return "unknown mode " + std::to_string(mode);
+  if (names.empty()) return "no joint names";
+  if (names.size() != values.size())
+    return std::to_string(names.size()) + " names but " + std::to_string(values.size()) + " values";
+  std::vector<int> index;
+  std::set<std::string> seen;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto it = std::find(config_.names.begin(), config_.names.end(), names[k]);
+    if (it == config_.names.end()) return "unknown joint '" + names[k] + "' for this limb";
+    if (!seen.insert(names[k]).second) return "joint '" + names[k] + "' named twice";
+    if (!std::isfinite(values[k])) return "value for '" + names[k] + "' is not finite";
+    index.push_back(static_cast<int>(it - config_.names.begin()));
+  }
+  const bool velocity = mode == kVelocityMode;
+  const bool was_velocity = mode_ == kVelocityMode && !stopping_;
+  if (velocity) {
+    if (!was_velocity) {
+      // A new velocity session: its actuation error is drawn once, like a miscalibrated speed.
+      std::normal_distribution<double> noise(0.0, 1.0);
+      velocity_scale_ = config_.velocity_error_sigma > 0.0 ? 1.0 + config_.velocity_error_sigma * noise(rng_) : 1.0;
+    }
+    // Joints not named stop; named ones take the new velocity.
+    target_.setZero();
+    for (std::size_t k = 0; k < index.size(); ++k) target_[index[k]] = values[k];
+  } else {
+    // Joints not named keep their target (or hold where they are after a mode change).
+    if (mode_ != kPositionMode || stopping_) target_ = q_;
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const JointLimits& lim = config_.limits[index[k]];
+      target_[index[k]] = std::min(std::max(values[k], lim.lower), lim.upper);
+    }
+  }
+  mode_ = velocity ? kVelocityMode : kPositionMode;
+  raw_ = mode == kRawPositionMode;
+  stopping_ = false;
+  last_command_ = now;
+  return "";
+}
+
+bool SimArm::setCommandTimeout(double seconds) {
+  if (!std::isfinite(seconds) || seconds <= 0.0) return false;
+  config_.command_timeout = seconds;
+  return true;
+}
+
+bool SimArm::setSpeedRatio(double ratio) {
+  if (!(ratio >= 0.0 && ratio <= 1.0)) return false;
+  config_.speed_ratio = ratio;
+  return true;
+}
+
+void SimArm::step(double dt, double now, bool enabled) {
+  if (!enabled) {
+    qd_.setZero();
+    qdd_.setZero();
+    holdHere();  // no lunge back to an old goal after re-enabling
+    return;
+  }
+  if (velocityCommandStale(now)) stopping_ = true;
+  const int n = static_cast<int>(q_.size());
+  bool at_rest = true;
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& lim = config_.limits[i];
+    // Position mode moves smoothly (a gentle interpolation); velocity mode, raw position mode and
+    // the stop after a timeout use what the joint can do.
+    const bool smoothed = mode_ == kPositionMode && !raw_ && !stopping_;
+    const double a_max = smoothed ? std::min(config_.max_acceleration[i], config_.position_acceleration)
+                                  : config_.max_acceleration[i];
+    double v_des = 0.0;
+    if (stopping_) {
+      v_des = 0.0;
+    } else if (mode_ == kVelocityMode) {
+      v_des = std::min(std::max(target_[i] * velocity_scale_, -lim.velocity), lim.velocity);
+    } else {
+      // Near time-optimal approach under the acceleration limit, capped by the speed ratio. The
+      // braking curve uses 80 % of the limit so that the discrete steps never overshoot.
+      const double e = target_[i] - q_[i];
+      const double v_cap = lim.velocity * config_.speed_ratio;
+      v_des = std::copysign(std::min({v_cap, std::sqrt(2.0 * 0.8 * a_max * std::abs(e)), std::abs(e) / dt}), e);
+    }
+    const double dv = std::min(std::max(v_des - qd_[i], -a_max * dt), a_max * dt);
+    const double v_new = qd_[i] + dv;
+    double q_new = q_[i] + 0.5 * (qd_[i] + v_new) * dt;
+    double v_end = v_new;
+    if (mode_ == kPositionMode && !stopping_) {
+      const double e = target_[i] - q_[i];
+      // Arrived (or stepped across the target): settle exactly there.
+      if ((target_[i] - q_new) * e <= 0.0 && std::abs(v_new) <= a_max * dt * 2.0 + 1e-12) {
+        q_new = target_[i];
+        v_end = 0.0;
+      }
+    }
+    if (q_new > lim.upper) {
+      q_new = lim.upper;
+      v_end = std::min(v_end, 0.0);
+    } else if (q_new < lim.lower) {
+      q_new = lim.lower;
+      v_end = std::max(v_end, 0.0);
+    }
+    qdd_[i] = (v_end - qd_[i]) / dt;
+    qd_[i] = v_end;
+    q_[i] = q_new;
+    at_rest = at_rest && v_end == 0.0;
+  }
+  if (stopping_ && at_rest) holdHere();  // as on the robot: back to position mode, holding here
+}
+
+}  // namespace baxter_pivoting

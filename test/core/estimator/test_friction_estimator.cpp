@@ -1,0 +1,530 @@
+// Unit tests for the friction fit: recovery of the paper's friction from the paper's wrong start,
+// a simulated Algorithm 1 run, robustness to an outlier, rank-deficient data, the covariance,
+// observations under gravity (Jets through the numeric integrator).
+#include <gtest/gtest.h>
+#include <limits>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "baxter_pivoting/estimator/friction_estimator.h"
+#include "baxter_pivoting/testing/estimator_loop_sim.h"
+
+using namespace baxter_pivoting;
+using estimator_sim::GridAction;
+
+namespace {
+constexpr double kTrueMu = 0.00568, kTrueXi = 11.976;  // the paper's pre-estimated friction
+constexpr double kWrongMu = 0.1, kWrongXi = 1.0;       // the paper's wrong initial guess
+constexpr double kNoise = 0.02;                        // rad
+
+/// The paper's wrong guess as both prior and start: the worst case the issue asks for.
+FrictionEstimatorConfig wrongPriorConfig() {
+  FrictionEstimatorConfig c;
+  c.prior_mu = kWrongMu;
+  c.prior_xi = kWrongXi;
+  return c;
+}
+
+FrictionObservation observe(const GridAction& a, std::mt19937& rng, double start = 0.0, double noise = kNoise,
+                            const InPlaneGravity& gravity = {}) {
+  std::normal_distribution<double> n(0.0, noise);
+  FrictionObservation o;
+  o.start_angle = start;
+  o.initial_velocity = a.velocity;
+  o.finger_distance = a.distance;
+  o.gravity = gravity;
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, gravity);
+  o.observed_angle = simulate(truth, start, a.velocity, a.distance).final_angle + n(rng);
+  return o;
+}
+
+/// Eight actions spread over the paper's grid: every finger distance, the upper half of the
+/// velocities. With this tool the final angle depends on xi only weakly (d theta / d ln xi is at
+/// most 0.16 rad over the whole grid, against 0.72 rad for ln mu), and slow pivots turn the tool
+/// by less than the 0.02 rad noise says anything about; fast ones carry the information.
+std::vector<GridAction> spreadActions() {
+  return {{21.0, 0.0171}, {16.8, 0.0171}, {21.0, 0.0175}, {21.0, 0.0179},
+          {21.0, 0.0183}, {16.8, 0.0183}, {21.0, 0.0187}, {12.6, 0.0187}};
+}
+
+std::vector<FrictionObservation> spreadObservations(unsigned seed, double noise = kNoise) {
+  std::mt19937 rng(seed);
+  std::vector<FrictionObservation> obs;
+  for (const auto& a : spreadActions()) obs.push_back(observe(a, rng, 0.0, noise));
+  return obs;
+}
+
+double relativeError(double x, double truth) { return std::abs(x - truth) / truth; }
+}  // namespace
+
+TEST(FrictionFit, SpreadActionsTurnTheToolMeasurably) {
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi);
+  for (const auto& a : spreadActions()) {
+    const double turned = simulate(truth, 0.0, a.velocity, a.distance).final_angle;
+    EXPECT_GT(turned, 0.4) << a.velocity << " " << a.distance;
+    EXPECT_LT(turned, 0.8) << a.velocity << " " << a.distance;
+  }
+}
+
+TEST(FrictionFit, EightNoiseFreeSpreadObservationsRecoverThePapersFrictionFromTheWrongStart) {
+  const auto fit = fitFriction(spreadObservations(1, 0.0), wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << fit.message;
+  EXPECT_LT(fit.rms, 1e-3) << fit.message;
+}
+
+TEST(FrictionFit, EightNoisySpreadObservationsFromTheWrongStart) {
+  // 0.02 rad of angle noise, 20 seeds. mu must be within 10 % every time. For xi, 10 % is below
+  // what 8 observations of this tool can tell at this noise (Cramer-Rao: sd of ln xi >= 0.089
+  // for the best 8-action design on the grid, 0.12 for this one), so the test asks what an
+  // efficient estimator delivers: the median error under 15 %, every error inside 3.5 of the
+  // fit's own standard deviations, and those standard deviations honest on average.
+  const auto config = wrongPriorConfig();
+  std::vector<double> xi_errors;
+  double sum_z2 = 0.0;
+  const int seeds = 20;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
+    const auto fit = fitFriction(spreadObservations(seed), config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(fit.converged) << "seed " << seed << ": " << fit.message;
+    EXPECT_FALSE(fit.rank_deficient) << fit.message;
+    EXPECT_EQ(fit.observations_used, 8u);
+    EXPECT_LT(fit.rms, 2 * kNoise) << fit.message;
+    EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.10) << "seed " << seed << ": " << fit.message;
+    ASSERT_TRUE(fit.covariance_valid);
+    const double sd_ln_xi = std::sqrt(fit.covariance[3]) / fit.xi;
+    const double z = std::log(fit.xi / kTrueXi) / sd_ln_xi;
+    EXPECT_LT(std::abs(z), 3.5) << "seed " << seed << ": " << fit.message;
+    sum_z2 += z * z;
+    xi_errors.push_back(relativeError(fit.xi, kTrueXi));
+  }
+  std::sort(xi_errors.begin(), xi_errors.end());
+  EXPECT_LT(0.5 * (xi_errors[seeds / 2 - 1] + xi_errors[seeds / 2]), 0.15);
+  EXPECT_GT(sum_z2 / seeds, 0.3);
+  EXPECT_LT(sum_z2 / seeds, 3.0);
+}
+
+TEST(FrictionFit, EightNoisySpreadObservationsPredictTheWholeGrid) {
+  // What the planner needs: the fitted model predicts every grid action from theta0 = 0 about as
+  // well as the angles can be measured, even where xi is uncertain.
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi);
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto fit = fitFriction(spreadObservations(seed), wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    const auto fitted = estimator_sim::modelWith(ToolParameters{}, fit.mu, fit.xi);
+    double worst = 0.0;
+    for (const auto& a : estimator_sim::paperActionGrid())
+      worst = std::max(worst, std::abs(simulate(fitted, 0.0, a.velocity, a.distance).final_angle -
+                                       simulate(truth, 0.0, a.velocity, a.distance).final_angle));
+    EXPECT_LT(worst, 0.05) << "seed " << seed << ": " << fit.message;
+  }
+}
+
+TEST(FrictionFit, EveryLossConvergesFromTheWrongStart) {
+  for (const char* loss : {"none", "huber", "cauchy"}) {
+    auto config = wrongPriorConfig();
+    config.loss = parseLossType(loss);
+    const auto fit = fitFriction(spreadObservations(7, 0.0), config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(fit.converged) << loss << ": " << fit.message;
+    EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << loss << ": " << fit.message;
+    EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << loss << ": " << fit.message;
+  }
+}
+
+TEST(FrictionFit, ThreeAttemptsOfAlgorithm1ThenTheNextPlannedActionReachesTheGoal) {
+  // Plan (one-step grid search standing in for the planner) -> observe (true friction + noise)
+  // -> refit, three times from theta0 = 0; the fourth planned action must land within delta.
+  // 0.79 rad is the paper's goal; 0.52 and 0.35 rad (its other goals) are added because there
+  // the wrong prior's first action misses (see the next test).
+  for (double goal : {0.79, 0.52, 0.35}) {
+    estimator_sim::LoopSettings s;
+    s.goal = goal;
+    s.restart_each_attempt = true;
+    s.stop_at_goal = false;
+    s.max_attempts = 3;
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      FrictionEstimator estimator(wrongPriorConfig());
+      std::mt19937 rng(seed);
+      const auto run = estimator_sim::runAlgorithm1(estimator, s, rng);
+      ASSERT_EQ(run.attempts, 3);
+      ASSERT_EQ(estimator.observations().size(), 3u);
+      const auto& est = estimator.estimate();
+      const GridAction next = estimator_sim::bestOneStepAction(ToolParameters{}, est.mu, est.xi, 0.0, s.goal);
+      const double landed = estimator_sim::trueFinalAngle(ToolParameters{}, kTrueMu, kTrueXi, 0.0, next);
+      EXPECT_NEAR(landed, s.goal, s.tolerance) << "goal " << goal << " seed " << seed << ": " << est.message;
+    }
+  }
+}
+
+TEST(FrictionFit, TheWrongPriorAloneMissesTheShorterGoals) {
+  // The premise of the test above. (For 0.79 rad the wrong prior, which believes no action
+  // reaches it, picks the farthest-reaching one, and with the true friction that one happens to
+  // land within delta: the one-step search needs no estimate there.)
+  for (double goal : {0.52, 0.35}) {
+    const GridAction first = estimator_sim::bestOneStepAction(ToolParameters{}, kWrongMu, kWrongXi, 0.0, goal);
+    const double landed = estimator_sim::trueFinalAngle(ToolParameters{}, kTrueMu, kTrueXi, 0.0, first);
+    EXPECT_GT(std::abs(landed - goal), 0.1) << goal;
+  }
+}
+
+TEST(FrictionFit, AGrossOutlierMovesTheRobustEstimateByLessThanFivePercent) {
+  auto obs = spreadObservations(3);
+  auto moved = [&](LossType loss) {
+    auto config = wrongPriorConfig();
+    config.loss = loss;
+    auto dirty_obs = obs;
+    dirty_obs[4].observed_angle += 1.0;  // one misread angle
+    const auto clean = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    const auto dirty = fitFriction(dirty_obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(std::isfinite(dirty.mu) && dirty.mu > 0 && std::isfinite(dirty.xi) && dirty.xi > 0);
+    return std::max(relativeError(dirty.mu, clean.mu), relativeError(dirty.xi, clean.xi));
+  };
+  const double cauchy = moved(LossType::kCauchy), huber = moved(LossType::kHuber), none = moved(LossType::kNone);
+  EXPECT_LT(cauchy, 0.05);
+  // Huber bounds the outlier's pull but does not remove it; it must still do better than none,
+  // and none must be hurt (or this test would not test the loss).
+  EXPECT_LT(huber, 0.5 * none);
+  EXPECT_GT(none, 0.05);
+}
+
+TEST(FrictionFit, OneObservationIsRankDeficientButGivesAFinitePositiveUsefulUpdate) {
+  std::mt19937 rng(11);
+  const auto config = wrongPriorConfig();
+  const auto obs = observe({21.0, 0.0171}, rng);
+  const auto fit = fitFriction({obs}, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(std::isfinite(fit.mu) && fit.mu > 0.0);
+  EXPECT_TRUE(std::isfinite(fit.xi) && fit.xi > 0.0);
+  EXPECT_TRUE(fit.rank_deficient);
+  EXPECT_TRUE(std::isinf(fit.weak_direction_log_sigma) || fit.weak_direction_log_sigma > 1.0);
+  EXPECT_NE(fit.message.find("unconstrained"), std::string::npos) << fit.message;
+  EXPECT_NEAR(std::hypot(fit.weak_direction[0], fit.weak_direction[1]), 1.0, 1e-9);
+  // Useful: the fit explains the one observation.
+  EXPECT_LT(fit.rms, kNoise) << fit.message;
+  // The weak direction is the one along which the prediction does not change (to first order).
+  const auto predict = [&](double mu, double xi) {
+    return simulate(estimator_sim::modelWith(ToolParameters{}, mu, xi), 0.0, 21.0, 0.0171).final_angle;
+  };
+  const double h = 1e-3;
+  const double along = predict(fit.mu * std::exp(h * fit.weak_direction[0]), fit.xi * std::exp(h * fit.weak_direction[1])) -
+                       predict(fit.mu, fit.xi);
+  const double across = predict(fit.mu * std::exp(-h * fit.weak_direction[1]), fit.xi * std::exp(h * fit.weak_direction[0])) -
+                        predict(fit.mu, fit.xi);
+  EXPECT_LT(std::abs(along), 1e-3 * std::abs(across));
+}
+
+TEST(FrictionFit, RepeatingOneActionIsRankDeficient) {
+  std::mt19937 rng(5);
+  std::vector<FrictionObservation> obs;
+  for (int i = 0; i < 6; ++i) obs.push_back(observe({14.0, 0.0179}, rng));
+  const auto fit = fitFriction(obs, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(std::isfinite(fit.mu) && fit.mu > 0.0);
+  EXPECT_TRUE(std::isfinite(fit.xi) && fit.xi > 0.0);
+  EXPECT_TRUE(fit.rank_deficient) << fit.message;
+  EXPECT_NE(fit.message.find("unconstrained"), std::string::npos) << fit.message;
+}
+
+TEST(FrictionFit, OneFingerDistanceLeavesXiPoorlyDetermined) {
+  // xi enters only through c = xi (d0 - d), and with several velocities at one d the shape of
+  // theta(omega0) still separates mu from c, so one distance is not exactly rank-deficient; but
+  // the data then pin down the xi-like direction about 3x worse than with spread distances.
+  const auto spread = fitFriction(spreadObservations(1, 0.0), wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  ASSERT_FALSE(spread.rank_deficient) << spread.message;
+  for (double d : {0.0171, 0.0175, 0.0179, 0.0183, 0.0187}) {
+    std::vector<FrictionObservation> obs;
+    std::mt19937 rng(1);
+    for (double w : {5.6, 8.4, 11.2, 14.0, 16.8, 21.0}) obs.push_back(observe({w, d}, rng, 0.0, 0.0));
+    const auto fit = fitFriction(obs, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(std::isfinite(fit.mu) && fit.mu > 0.0 && std::isfinite(fit.xi) && fit.xi > 0.0);
+    EXPECT_GT(fit.weak_direction_log_sigma, 2.5 * spread.weak_direction_log_sigma) << "d " << d << ": " << fit.message;
+    EXPECT_GT(std::abs(fit.weak_direction[1]), 0.9) << "d " << d;
+  }
+}
+
+TEST(FrictionFit, NoObservationsGiveThePrior) {
+  const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
+  EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
+  EXPECT_DOUBLE_EQ(fit.xi, kWrongXi);
+  EXPECT_TRUE(fit.rank_deficient);
+  EXPECT_TRUE(fit.covariance_valid);
+  EXPECT_GT(fit.covariance[0], 0.0);
+  EXPECT_GT(fit.covariance[3], 0.0);
+}
+
+TEST(FrictionFit, CovarianceShrinksAsObservationsAreAdded) {
+  // The uncertainty area, det of the covariance of (ln mu, ln xi), must shrink with every
+  // observation (single variances may trade off while the linearisation point moves).
+  FrictionEstimator estimator(wrongPriorConfig());
+  auto logDet = [](const FrictionFit& f) {
+    const double det = f.covariance[0] * f.covariance[3] - f.covariance[1] * f.covariance[2];
+    return std::log(det / (f.mu * f.mu * f.xi * f.xi));
+  };
+  const FrictionFit prior = estimator.estimate();
+  double previous = logDet(prior);
+  for (const auto& o : spreadObservations(9)) {
+    ASSERT_EQ(estimator.add(o).verdict, FrictionEstimator::Verdict::kAccepted);
+    ASSERT_TRUE(estimator.estimate().covariance_valid);
+    const double now = logDet(estimator.estimate());
+    EXPECT_LT(now, previous) << estimator.estimate().message;
+    previous = now;
+  }
+  const auto& f = estimator.estimate();
+  EXPECT_LT(f.covariance[0] / (f.mu * f.mu), 0.01 * prior.covariance[0] / (prior.mu * prior.mu));
+  EXPECT_LT(f.covariance[3] / (f.xi * f.xi), 0.01 * prior.covariance[3] / (prior.xi * prior.xi));
+}
+
+TEST(FrictionFit, ObservationsUnderGravityGoThroughTheNumericIntegrator) {
+  // A vertical plane (g_p = -9.81 m/s^2, the tool hanging at theta = 0): the prediction is the RK4
+  // integrator with its stop event, differentiated with Jets.
+  const InPlaneGravity gravity{-9.81, 0.0};
+  std::mt19937 rng(21);
+  std::vector<FrictionObservation> obs;
+  for (const auto& a : spreadActions()) obs.push_back(observe(a, rng, 0.0, 0.0, gravity));
+  const auto fit = fitFriction(obs, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << fit.message;
+  // And the gravity changes the prediction, so this really is not the horizontal closed form.
+  const auto flat = simulate(estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi), 0.0, 21.0, 0.0171);
+  EXPECT_GT(std::abs(flat.final_angle - obs[0].observed_angle), 0.02);
+}
+
+TEST(FrictionFit, BoundsHoldEvenWhenTheDataAskForMore) {
+  auto config = wrongPriorConfig();
+  config.xi_min = 0.5;
+  config.xi_max = 5.0;  // the truth (12) is outside
+  const auto fit = fitFriction(spreadObservations(2), config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_LE(fit.xi, 5.0 * (1 + 1e-9));
+  EXPECT_GE(fit.xi, 0.5 * (1 - 1e-9));
+  EXPECT_GE(fit.mu, config.mu_min * (1 - 1e-9));
+  EXPECT_LE(fit.mu, config.mu_max * (1 + 1e-9));
+}
+
+TEST(FrictionFit, PreviousEstimateAsCentreAlsoConverges) {
+  auto config = wrongPriorConfig();
+  config.prior_centre = PriorCentre::kPreviousEstimate;
+  FrictionEstimator estimator(config);
+  for (const auto& o : spreadObservations(4, 0.0)) estimator.add(o);
+  EXPECT_LT(relativeError(estimator.estimate().mu, kTrueMu), 0.02) << estimator.estimate().message;
+  EXPECT_LT(relativeError(estimator.estimate().xi, kTrueXi), 0.02) << estimator.estimate().message;
+}
+
+// ---- input validation and bookkeeping: invalid observations (clear error, nothing changes),
+// rejected ones (counted, with a reason), resets, restore, configuration checks.
+namespace input_checks {
+using Verdict = FrictionEstimator::Verdict;
+
+namespace {
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+FrictionObservation goodObservation() {
+  FrictionObservation o;
+  o.start_angle = 0.0;
+  o.initial_velocity = 21.0;
+  o.finger_distance = 0.0171;
+  // The paper's friction would give 0.554 rad.
+  o.observed_angle = 0.55;
+  return o;
+}
+
+FrictionEstimatorConfig config() {
+  FrictionEstimatorConfig c;
+  c.prior_mu = 0.1;
+  c.prior_xi = 1.0;
+  return c;
+}
+
+/// Adds `bad` to an estimator holding one good observation; checks nothing changed.
+void expectInvalid(const FrictionObservation& bad, const std::string& fragment) {
+  FrictionEstimator e(config());
+  ASSERT_EQ(e.add(goodObservation()).verdict, Verdict::kAccepted);
+  const FrictionFit before = e.estimate();
+  const auto r = e.add(bad);
+  EXPECT_EQ(r.verdict, Verdict::kInvalid) << r.reason;
+  EXPECT_NE(r.reason.find(fragment), std::string::npos) << r.reason;
+  EXPECT_EQ(e.observations().size(), 1u);
+  EXPECT_EQ(e.rejectedCount(), 0u);
+  EXPECT_EQ(e.estimate().mu, before.mu);
+  EXPECT_EQ(e.estimate().xi, before.xi);
+}
+}  // namespace
+
+TEST(FrictionEstimatorInput, NonFiniteCommandedFieldsAreInvalid) {
+  auto o = goodObservation();
+  o.start_angle = kNaN;
+  expectInvalid(o, "start angle");
+  o = goodObservation();
+  o.initial_velocity = kInf;
+  expectInvalid(o, "initial velocity");
+  o = goodObservation();
+  o.finger_distance = kNaN;
+  expectInvalid(o, "finger distance");
+  o = goodObservation();
+  o.gravity.g_p = kNaN;
+  expectInvalid(o, "gravity");
+  o = goodObservation();
+  o.gravity.direction = -kInf;
+  expectInvalid(o, "gravity direction");
+  o = goodObservation();
+  o.weight = kNaN;
+  expectInvalid(o, "weight");
+  o = goodObservation();
+  o.observed_angle = kInf;
+  expectInvalid(o, "observed angle");
+}
+
+TEST(FrictionEstimatorInput, OutOfRangeCommandsAreInvalid) {
+  auto o = goodObservation();
+  o.finger_distance = 0.0189;  // = d0: no contact
+  expectInvalid(o, "finger distance must lie in (0, d0");
+  o.finger_distance = 0.0;
+  expectInvalid(o, "finger distance must lie in (0, d0");
+  o.finger_distance = -0.01;
+  expectInvalid(o, "finger distance must lie in (0, d0");
+  o = goodObservation();
+  o.initial_velocity = 0.0;
+  expectInvalid(o, "initial velocity must be > 0");
+  o.initial_velocity = -3.0;
+  expectInvalid(o, "initial velocity must be > 0");
+  o = goodObservation();
+  o.gravity.g_p = -12.0;
+  expectInvalid(o, "9.81");
+  o = goodObservation();
+  o.weight = -1.0;
+  expectInvalid(o, "weight must be >= 0");
+}
+
+TEST(FrictionEstimatorInput, UninformativeObservationsAreRejectedWithAReasonAndCounted) {
+  FrictionEstimator e(config());
+  ASSERT_EQ(e.add(goodObservation()).verdict, Verdict::kAccepted);
+  const FrictionFit before = e.estimate();
+  struct Case {
+    double start, observed;
+    const char* fragment;
+  };
+  const Case cases[] = {{0.0, kNaN, "NaN"}, {0.3, 0.301, "did not move"}, {0.3, 0.2, "moved backwards"}};
+  std::size_t rejected = 0;
+  for (const auto& c : cases) {
+    auto o = goodObservation();
+    o.start_angle = c.start;
+    o.observed_angle = c.observed;
+    const auto r = e.add(o);
+    EXPECT_EQ(r.verdict, Verdict::kRejected);
+    EXPECT_NE(r.reason.find(c.fragment), std::string::npos) << r.reason;
+    EXPECT_EQ(e.rejectedCount(), ++rejected);
+    EXPECT_EQ(e.observations().size(), 1u);
+    EXPECT_EQ(e.estimate().mu, before.mu);
+    EXPECT_EQ(e.estimate().xi, before.xi);
+  }
+}
+
+TEST(FrictionEstimatorInput, ZeroWeightMeansOne) {
+  auto a = goodObservation();
+  auto b = goodObservation();
+  b.weight = 0.0;
+  a.weight = 1.0;
+  const auto c = config();
+  const auto fa = fitFriction({a}, c, c.prior_mu, c.prior_xi, c.prior_mu, c.prior_xi);
+  const auto fb = fitFriction({b}, c, c.prior_mu, c.prior_xi, c.prior_mu, c.prior_xi);
+  EXPECT_DOUBLE_EQ(fa.mu, fb.mu);
+  EXPECT_DOUBLE_EQ(fa.xi, fb.xi);
+}
+
+TEST(FrictionEstimatorInput, AHeavierWeightPullsTheFitTowardThatObservation) {
+  // Two observations of one action that disagree: the weighted one wins.
+  auto a = goodObservation();
+  auto b = goodObservation();
+  a.observed_angle = 0.50;
+  b.observed_angle = 0.60;
+  b.weight = 9.0;
+  auto c = config();
+  c.loss = LossType::kNone;
+  const auto fit = fitFriction({a, b}, c, c.prior_mu, c.prior_xi, c.prior_mu, c.prior_xi);
+  PivotModel<double> m;
+  m.friction = FrictionParameters<double>::make(fit.mu, fit.xi);
+  EXPECT_NEAR(simulate(m, 0.0, 21.0, 0.0171).final_angle, 0.59, 0.005);
+}
+
+TEST(FrictionEstimatorState, ResetReturnsToThePrior) {
+  FrictionEstimator e(config());
+  e.add(goodObservation());
+  auto o = goodObservation();
+  o.observed_angle = kNaN;
+  e.add(o);
+  ASSERT_NE(e.estimate().mu, 0.1);
+  e.reset();
+  EXPECT_EQ(e.observations().size(), 0u);
+  EXPECT_EQ(e.rejectedCount(), 0u);
+  EXPECT_DOUBLE_EQ(e.estimate().mu, 0.1);
+  EXPECT_DOUBLE_EQ(e.estimate().xi, 1.0);
+}
+
+TEST(FrictionEstimatorState, ResetWithANewPriorUsesItAndABadOneChangesNothing) {
+  FrictionEstimator e(config());
+  e.reset(0.006, 12.0);
+  EXPECT_DOUBLE_EQ(e.estimate().mu, 0.006);
+  EXPECT_DOUBLE_EQ(e.estimate().xi, 12.0);
+  EXPECT_DOUBLE_EQ(e.priorMu(), 0.006);
+  e.add(goodObservation());
+  const FrictionFit before = e.estimate();
+  for (auto bad : {std::pair<double, double>{kNaN, 12.0}, {0.006, -1.0}, {0.0, 12.0}, {0.006, 1e6}, {2.0, 12.0}}) {
+    EXPECT_THROW(e.reset(bad.first, bad.second), std::invalid_argument);
+    EXPECT_EQ(e.observations().size(), 1u);
+    EXPECT_EQ(e.estimate().mu, before.mu);
+    EXPECT_DOUBLE_EQ(e.priorMu(), 0.006);
+  }
+}
+
+TEST(FrictionEstimatorState, RestoreRefitsAndReportsSkippedObservations) {
+  FrictionEstimator live(config());
+  live.add(goodObservation());
+  auto second = goodObservation();
+  second.finger_distance = 0.0187;
+  second.observed_angle = 0.77;
+  live.add(second);
+
+  auto bad = goodObservation();
+  bad.finger_distance = 0.03;
+  FrictionEstimator restored(config());
+  const auto skipped = restored.restore(0.1, 1.0, {goodObservation(), bad, second});
+  ASSERT_EQ(skipped.size(), 1u);
+  EXPECT_NE(skipped[0].find("observation 1"), std::string::npos) << skipped[0];
+  EXPECT_EQ(restored.observations().size(), 2u);
+  EXPECT_NEAR(restored.estimate().mu, live.estimate().mu, 1e-6 * live.estimate().mu);
+  EXPECT_NEAR(restored.estimate().xi, live.estimate().xi, 1e-4 * live.estimate().xi);
+}
+
+TEST(FrictionEstimatorConfig, InvalidSettingsAreNamed) {
+  auto expectBad = [](FrictionEstimatorConfig c, const std::string& fragment) {
+    try {
+      FrictionEstimator e(c);
+      ADD_FAILURE() << "accepted a config that should fail with " << fragment;
+    } catch (const std::invalid_argument& ex) {
+      EXPECT_NE(std::string(ex.what()).find(fragment), std::string::npos) << ex.what();
+    }
+  };
+  auto c = config();
+  c.prior_mu = 5.0;
+  expectBad(c, "prior mu");
+  c = config();
+  c.mu_min = 0.0;
+  expectBad(c, "mu lower bound");
+  c = config();
+  c.xi_min = 20;
+  c.xi_max = 10;
+  expectBad(c, "xi bounds");
+  c = config();
+  c.angle_sigma = 0.0;
+  expectBad(c, "angle sigma");
+  c = config();
+  c.loss_scale = kNaN;
+  expectBad(c, "loss scale");
+  c = config();
+  c.prior_weight = -1;
+  expectBad(c, "prior weight");
+  EXPECT_THROW(parseLossType("tukey"), std::invalid_argument);
+  EXPECT_EQ(parseLossType("huber"), LossType::kHuber);
+  EXPECT_THROW(parsePriorCentre("last"), std::invalid_argument);
+}
+}  // namespace input_checks

@@ -1,0 +1,69 @@
+// Unit tests for the observations file: exact round trip, malformed files rejected with the line.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "baxter_pivoting/estimator/friction_observation_store.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+std::string tempPath(const char* name) { return ::testing::TempDir() + name; }
+
+FrictionObservation goodObservation() {
+  FrictionObservation o;
+  o.initial_velocity = 21.0;
+  o.finger_distance = 0.0171;
+  o.observed_angle = 0.55;
+  return o;
+}
+}  // namespace
+
+TEST(FrictionObservationStore, RoundTripsExactly) {
+  StoredFriction data;
+  data.prior_mu = 0.1;
+  data.prior_xi = 1.0 / 3.0;
+  auto o = goodObservation();
+  o.start_angle = 0.1234567890123;
+  o.gravity = {-1.7, 0.25};
+  o.weight = 2.5;
+  data.observations = {goodObservation(), o};
+  const std::string path = tempPath("friction_roundtrip.yaml");
+  saveFrictionObservations(path, data);
+  const auto back = loadFrictionObservations(path);
+  EXPECT_EQ(back.prior_mu, data.prior_mu);
+  EXPECT_EQ(back.prior_xi, data.prior_xi);
+  ASSERT_EQ(back.observations.size(), 2u);
+  EXPECT_EQ(back.observations[1].start_angle, o.start_angle);
+  EXPECT_EQ(back.observations[1].gravity.g_p, -1.7);
+  EXPECT_EQ(back.observations[1].gravity.direction, 0.25);
+  EXPECT_EQ(back.observations[1].observed_angle, o.observed_angle);
+  EXPECT_EQ(back.observations[1].weight, 2.5);
+  data.observations.clear();
+  saveFrictionObservations(path, data);
+  EXPECT_TRUE(loadFrictionObservations(path).observations.empty());
+  std::remove(path.c_str());
+}
+
+TEST(FrictionObservationStore, MalformedFilesNameTheLine) {
+  const std::string path = tempPath("friction_bad.yaml");
+  {
+    std::ofstream out(path);
+    out << "prior: {mu: 0.1, xi: 1}\nobservations:\n  - {start_angle: zero, initial_velocity: 21}\n";
+  }
+  try {
+    loadFrictionObservations(path);
+    ADD_FAILURE() << "accepted a malformed file";
+  } catch (const ObservationStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "observations: []\n";
+  }
+  EXPECT_THROW(loadFrictionObservations(path), ObservationStoreError);
+  std::remove(path.c_str());
+  EXPECT_THROW(loadFrictionObservations(path), ObservationStoreError);
+  EXPECT_THROW(saveFrictionObservations("/nonexistent-dir/x.yaml", StoredFriction{}), ObservationStoreError);
+}

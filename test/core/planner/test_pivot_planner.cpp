@@ -1,0 +1,257 @@
+// PivotPlanner::plan: caching (table per model, policy per goal), a friction change, gravity,
+// and every kind of bad request answered with success = false and a message naming it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "baxter_pivoting/planner/pivot_planner.h"
+#include "planner_test_helpers.h"
+
+using namespace baxter_pivoting;
+using namespace baxter_pivoting::testing;
+
+namespace {
+PlanRequest request(double current, double target) {
+  PlanRequest r;
+  r.current_angle = current;
+  r.target_angle = target;
+  return r;
+}
+
+void expectSame(const PlanAnswer& a, const PlanAnswer& b) {
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.initial_velocity, b.initial_velocity);
+  EXPECT_EQ(a.finger_distance, b.finger_distance);
+  EXPECT_EQ(a.predicted_angle, b.predicted_angle);
+  EXPECT_EQ(a.steps_to_goal, b.steps_to_goal);
+  EXPECT_EQ(a.success_probability, b.success_probability);
+}
+
+PivotPlanner paperPlanner() {
+  const auto m = paperModel();
+  return PivotPlanner(paperConfig(), m.tool, m.friction);
+}
+}  // namespace
+
+TEST(PlannerPlan, CachingReturnsIdenticalAnswersAndSharesTheTable) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer first = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(first.success) << first.message;
+  EXPECT_EQ(p.stats().tables_built, 1u);
+  EXPECT_EQ(p.stats().dp_solves, 1u);
+  expectSame(p.plan(request(0.0, 0.52)), first);
+  EXPECT_EQ(p.stats().answer_cache_hits, 1u);
+  // Another start, same goal: same policy; another goal: same table, a new policy.
+  ASSERT_TRUE(p.plan(request(0.1, 0.52)).success);
+  EXPECT_EQ(p.stats().dp_solves, 1u);
+  ASSERT_TRUE(p.plan(request(0.0, 1.0)).success);
+  ASSERT_TRUE(p.plan(request(0.3, 1.0)).success);
+  EXPECT_EQ(p.stats().tables_built, 1u);
+  EXPECT_EQ(p.stats().dp_solves, 2u);
+  // A fresh planner (nothing cached) gives the very same answer.
+  PivotPlanner fresh = paperPlanner();
+  expectSame(fresh.plan(request(0.0, 0.52)), first);
+}
+
+TEST(PlannerPlan, NewFrictionRebuildsAndChangesTheAnswer) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer before = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(before.success);
+  p.setFriction(FrictionParameters<double>::make(0.00568, 11.976));  // the same estimate: nothing to do
+  p.plan(request(0.0, 0.52));
+  EXPECT_EQ(p.stats().tables_built, 1u);
+  p.setFriction(FrictionParameters<double>::make(0.004, 8.0));
+  const PlanAnswer after = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(after.success) << after.message;
+  EXPECT_EQ(p.stats().tables_built, 2u);
+  EXPECT_EQ(p.stats().dp_solves, 2u);
+  EXPECT_DOUBLE_EQ(after.mu, 0.004);
+  EXPECT_DOUBLE_EQ(after.xi, 8.0);
+  EXPECT_TRUE(after.initial_velocity != before.initial_velocity || after.finger_distance != before.finger_distance);
+  // The new answer is right for the new model.
+  PivotModel<double> m = paperModel();
+  m.friction = FrictionParameters<double>::make(0.004, 8.0);
+  EXPECT_NEAR(simulate(m, 0.0, after.initial_velocity, after.finger_distance).final_angle, 0.52, 0.1);
+  // A bad estimate is refused and the old one kept.
+  EXPECT_THROW(p.setFriction(FrictionParameters<double>::make(-1.0, 8.0)), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(p.friction().mu, 0.004);
+}
+
+TEST(PlannerPlan, GravityFromTheRequestOrTheConfig) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.gravity = {-9.81, 0.0};
+  PivotPlanner p(c, m.tool, m.friction);
+  PlanRequest r = request(0.0, 0.79);
+  const PlanAnswer configured = p.plan(r);  // NaN gravity: the configured -9.81
+  ASSERT_TRUE(configured.success) << configured.message;
+  const PivotModel<double> vertical = paperModel(-9.81);
+  const auto outcome = simulate(vertical, 0.0, configured.initial_velocity, configured.finger_distance);
+  EXPECT_NEAR(outcome.final_angle, configured.predicted_angle, 1e-9);  // reported with the core's default step
+  EXPECT_EQ(configured.held_at_stop, outcome.outcome == PivotOutcome::kHeld);
+  if (configured.steps_to_goal == 1) {
+    EXPECT_NEAR(outcome.final_angle, 0.79, 0.1);
+  }
+  r.gravity = 0.0;
+  const PlanAnswer horizontal = p.plan(r);
+  ASSERT_TRUE(horizontal.success);
+  EXPECT_EQ(p.stats().tables_built, 2u);
+  EXPECT_TRUE(horizontal.held_at_stop);
+  // The request's gravity was used: the same plan in the horizontal plane predicts another angle.
+  EXPECT_NEAR(horizontal.predicted_angle,
+              simulate(paperModel(), 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle, 1e-12);
+  EXPECT_GT(std::abs(horizontal.predicted_angle -
+                     simulate(vertical, 0.0, horizontal.initial_velocity, horizontal.finger_distance).final_angle), 1e-3);
+}
+
+TEST(PlannerPlan, AlreadyThereIsZeroSteps) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer a = p.plan(request(0.5, 0.52));
+  ASSERT_TRUE(a.success);
+  EXPECT_EQ(a.steps_to_goal, 0);
+  EXPECT_EQ(a.initial_velocity, 0.0);
+  EXPECT_DOUBLE_EQ(a.predicted_angle, 0.5);
+}
+
+TEST(PlannerPlan, OffGridCurrentAngleIsPredictedExactly) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer a = p.plan(request(0.123, 0.9));
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_NEAR(simulatedFinalAngle(paperModel(), 0.123, a.initial_velocity, a.finger_distance), a.predicted_angle, 1e-9);
+  if (a.steps_to_goal == 1) {
+    EXPECT_NEAR(a.predicted_angle, 0.9, 0.1);
+  }
+}
+
+TEST(PlannerPlan, BadRequestsNameTheProblemAndLeaveThePlannerServing) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer good = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(good.success);
+  struct Case {
+    PlanRequest r;
+    const char* expect;
+  };
+  std::vector<Case> cases;
+  cases.push_back({request(std::nan(""), 0.52), "current_angle must be finite"});
+  cases.push_back({request(0.0, std::numeric_limits<double>::infinity()), "target_angle must be finite"});
+  cases.push_back({request(-0.3, 0.52), "current_angle -0.3 rad is outside the state range"});
+  cases.push_back({request(0.0, 2.0), "target_angle 2 rad is outside the state range"});
+  Case c{request(0.0, 0.52), "tolerance must be >= 0"};
+  c.r.tolerance = -0.1;
+  cases.push_back(c);
+  c = {request(0.0, 0.52), "wider than the state range"};
+  c.r.tolerance = 2.0;
+  cases.push_back(c);
+  c = {request(0.0, 0.52), "unknown method 'sarsa'"};
+  c.r.method = "sarsa";
+  cases.push_back(c);
+  c = {request(0.0, 0.52), "g_p"};
+  c.r.gravity = 20.0;
+  cases.push_back(c);
+  c = {request(0.0, 0.52), "direction"};
+  c.r.gravity = 1.0;
+  c.r.gravity_direction = std::nan("");
+  cases.push_back(c);
+  cases.push_back({request(1.0, 0.3), "unreachable"});
+  c = {request(1.0, 0.3), "unreachable"};
+  c.r.method = "q_learning";
+  cases.push_back(c);
+  for (const Case& k : cases) {
+    const PlanAnswer a = p.plan(k.r);
+    EXPECT_FALSE(a.success) << k.expect;
+    EXPECT_NE(a.message.find(k.expect), std::string::npos) << "message: " << a.message << " expected: " << k.expect;
+  }
+  expectSame(p.plan(request(0.0, 0.52)), good);
+}
+
+TEST(PlannerPlan, UnderTrainedQLearningSaysSo) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.q_learning.max_episodes = 1;
+  c.q_learning.epsilon = 0.0;  // pure greedy from an all-zero table: action 0 forever
+  PivotPlanner p(c, m.tool, m.friction);
+  PlanRequest r = request(0.0, 0.52);
+  r.method = "q_learning";
+  const PlanAnswer a = p.plan(r);
+  EXPECT_FALSE(a.success);
+  EXPECT_NE(a.message.find("max_episodes"), std::string::npos) << a.message;
+}
+
+TEST(PlannerPlan, InvalidConfigurationIsRejected) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.method = "sarsa";
+  EXPECT_THROW(PivotPlanner(c, m.tool, m.friction), std::invalid_argument);
+  c = paperConfig();
+  c.q_learning.gamma = 1.0;
+  EXPECT_THROW(PivotPlanner(c, m.tool, m.friction), std::invalid_argument);
+  c = paperConfig();
+  c.noise.samples = 0;
+  EXPECT_THROW(PivotPlanner(c, m.tool, m.friction), std::invalid_argument);
+}
+
+TEST(PlannerPlan, NegativeVelocitiesInTheConfigReachLowerTargets) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.mdp.velocities = {-15.0, 15.0, 0.5};
+  PivotPlanner p(c, m.tool, m.friction);
+  for (const char* method : {"dp", "q_learning"}) {
+    PlanRequest r = request(1.0, 0.3);
+    r.method = method;
+    const PlanAnswer a = p.plan(r);
+    ASSERT_TRUE(a.success) << method << ": " << a.message;
+    EXPECT_LT(a.initial_velocity, 0.0) << method;
+    if (a.steps_to_goal == 1) {
+      EXPECT_NEAR(simulatedFinalAngle(m, 1.0, a.initial_velocity, a.finger_distance), 0.3, 0.1) << method;
+    }
+  }
+}
+
+TEST(PlannerPlan, FarthestFingerDistanceIsMaximinWithTiesToTheFirmest) {
+  const std::vector<double> d{0.0171, 0.0175, 0.0179, 0.0183, 0.0187};
+  EXPECT_EQ(farthestFingerDistance(d, {0.0171}), 0.0187);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0187}), 0.0171);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0171, 0.0187}), 0.0179);
+  EXPECT_EQ(farthestFingerDistance(d, {0.0179}), 0.0171);  // 0.0171 and 0.0187 tie: the firmest
+  EXPECT_EQ(farthestFingerDistance(d, {}), 0.0171);
+  EXPECT_TRUE(std::isnan(farthestFingerDistance({}, {0.0171})));
+}
+
+TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
+  PivotPlanner p = paperPlanner();
+  const PlanAnswer free = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(free.success) << free.message;
+  ASSERT_EQ(free.steps_to_goal, 1);
+  ASSERT_EQ(free.finger_distance, 0.0187);  // the only distance reaching 0.52 rad in one step
+  PlanRequest away = request(0.0, 0.52);
+  away.explore_away_from = {free.finger_distance};
+  const PlanAnswer a = p.plan(away);
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_EQ(a.finger_distance, 0.0171);
+  EXPECT_EQ(a.steps_to_goal, 2);  // the firmest grip cannot reach 0.52 rad in one step at 15 rad/s
+  EXPECT_NE(a.message.find("for identification"), std::string::npos) << a.message;
+  // The answer is the model's prediction for that action, and leaves the unrestricted one alone.
+  const auto m = paperModel();
+  EXPECT_NEAR(a.predicted_angle, simulate(m, 0.0, a.initial_velocity, a.finger_distance).final_angle, 1e-9);
+  EXPECT_LT(a.predicted_angle, 0.52 - 0.1);
+  expectSame(p.plan(request(0.0, 0.52)), free);
+  // Both ends tried: the middle.
+  away.explore_away_from = {0.0171, 0.0187};
+  EXPECT_EQ(p.plan(away).finger_distance, 0.0179);
+}
+
+TEST(PlannerPlan, BadExploreAwayFromIsRefused) {
+  PivotPlanner p = paperPlanner();
+  PlanRequest r = request(0.0, 0.52);
+  r.explore_away_from = {std::numeric_limits<double>::quiet_NaN()};
+  PlanAnswer a = p.plan(r);
+  EXPECT_FALSE(a.success);
+  EXPECT_NE(a.message.find("explore_away_from"), std::string::npos) << a.message;
+  r.explore_away_from = {0.0187};
+  r.method = "q_learning";
+  a = p.plan(r);
+  EXPECT_FALSE(a.success);
+  EXPECT_NE(a.message.find("dp only"), std::string::npos) << a.message;
+  EXPECT_TRUE(p.plan(request(0.0, 0.52)).success);
+}

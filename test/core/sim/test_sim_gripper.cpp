@@ -1,0 +1,135 @@
+// The simulated gripper: protocol, calibration, latency, finger motion and error (sim/sim_gripper.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "baxter_pivoting/sim/sim_gripper.h"
+
+using namespace baxter_pivoting;
+
+// ---- gripper ----------------------------------------------------------------------------------
+namespace {
+SimGripperConfig quietGripper() {
+  SimGripperConfig c;
+  c.finger_sigma = 0.0;
+  c.latency = 0.05;
+  c.max_speed = 200.0;  // 100 %/s at the default velocity 50
+  c.calibration_time = 0.5;
+  return c;
+}
+// Steps the gripper from t0 to t1 at 1 kHz.
+void run(SimGripper& g, double t0, double t1) {
+  for (double t = t0; t <= t1 + 1e-9; t += 1e-3) g.step(t, true);
+}
+}  // namespace
+
+TEST(SimGripper, GoBeforeCalibrationIsIgnored) {
+  SimGripper g(quietGripper());
+  g.step(0.0, true);
+  const auto r = g.handle(65538, "go", "{\"position\": 50}", 0.0);
+  EXPECT_EQ(r.status, GripperCommandStatus::kIgnored);
+  run(g, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  EXPECT_FALSE(g.moving());
+}
+
+TEST(SimGripper, CalibrateThenGoMovesWithFiniteSpeed) {
+  SimGripper g(quietGripper());
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(65538, "calibrate", "", 0.0).status, GripperCommandStatus::kAccepted);
+  EXPECT_FALSE(g.calibrated());
+  EXPECT_TRUE(g.moving());
+  run(g, 0.0, 0.6);
+  EXPECT_TRUE(g.calibrated());
+  EXPECT_TRUE(g.ready());
+  ASSERT_EQ(g.handle(65538, "go", "{\"position\": 50.0}", 0.6).status, GripperCommandStatus::kAccepted);
+  EXPECT_TRUE(g.moving());
+  EXPECT_FALSE(g.ready());
+  run(g, 0.6, 0.64);  // inside the latency: not moved yet
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  run(g, 0.641, 0.9);  // 0.25 s of motion at 100 %/s
+  EXPECT_NEAR(g.position(), 25.0, 0.5);
+  EXPECT_TRUE(g.moving());
+  run(g, 0.901, 1.3);
+  EXPECT_DOUBLE_EQ(g.position(), 50.0);
+  EXPECT_FALSE(g.moving());
+  EXPECT_NEAR(g.fingerDistance(), 0.016 + 50 * 0.0004167, 1e-12);
+}
+
+TEST(SimGripper, WrongIdAndBadArgsChangeNothing) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  EXPECT_EQ(g.handle(131073, "go", "{\"position\": 50}", 0.0).status, GripperCommandStatus::kIgnored);
+  EXPECT_EQ(g.handle(65538, "go", "not json", 0.0).status, GripperCommandStatus::kRejected);
+  EXPECT_EQ(g.handle(65538, "go", "{\"position\": 101}", 0.0).status, GripperCommandStatus::kRejected);
+  EXPECT_EQ(g.handle(65538, "go", "{\"position\": -1}", 0.0).status, GripperCommandStatus::kRejected);
+  EXPECT_EQ(g.handle(65538, "go", "{\"speed\": 10}", 0.0).status, GripperCommandStatus::kRejected);
+  EXPECT_EQ(g.handle(65538, "configure", "{\"velocity\": 150}", 0.0).status, GripperCommandStatus::kRejected);
+  EXPECT_EQ(g.handle(65538, "configure", "{\"velocity\": 20, \"bogus\": 1}", 0.0).status,
+            GripperCommandStatus::kRejected);
+  EXPECT_DOUBLE_EQ(g.velocity(), 50.0) << "a rejected configure changes nothing";
+  run(g, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  EXPECT_FALSE(g.moving());
+}
+
+TEST(SimGripper, ConfigureVelocityAndStop) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  cfg.latency = 0.0;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(65538, "configure", "{\"velocity\": 100.0, \"dead_zone\": 2.0}", 0.0).status,
+            GripperCommandStatus::kAccepted);
+  EXPECT_DOUBLE_EQ(g.deadZone(), 2.0);
+  ASSERT_EQ(g.handle(65538, "go", "{\"position\": 100}", 0.0).status, GripperCommandStatus::kAccepted);
+  run(g, 0.001, 0.1);  // 200 %/s
+  EXPECT_NEAR(g.position(), 20.0, 0.5);
+  ASSERT_EQ(g.handle(65538, "stop", "", 0.1).status, GripperCommandStatus::kAccepted);
+  const double stopped_at = g.position();
+  EXPECT_FALSE(g.moving());
+  run(g, 0.101, 0.5);
+  EXPECT_DOUBLE_EQ(g.position(), stopped_at);
+}
+
+TEST(SimGripper, DisabledRobotFreezesTheFingers) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  cfg.latency = 0.0;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(65538, "go", "{\"position\": 100}", 0.0).status, GripperCommandStatus::kAccepted);
+  for (double t = 0.001; t < 0.5; t += 1e-3) g.step(t, false);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+}
+
+TEST(SimGripper, FingerErrorHasTheConfiguredSpread) {
+  auto cfg = quietGripper();
+  cfg.finger_sigma = 0.0005;
+  cfg.start_calibrated = true;
+  cfg.latency = 0.0;
+  cfg.max_speed = 1e6;  // every go arrives within one step
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  const int n = 4000;
+  double sum = 0.0, sum2 = 0.0, t = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double p = (k % 2) ? 5.0 : 6.0;
+    ASSERT_EQ(g.handle(65538, "go", "{\"position\": " + std::to_string(p) + "}", t).status,
+              GripperCommandStatus::kAccepted);
+    t += 1e-3;
+    g.step(t, true);
+    ASSERT_DOUBLE_EQ(g.position(), p);
+    const double e = g.fingerDistance() - g.nominalDistance();
+    sum += e;
+    sum2 += e * e;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 3.0 * 0.0005 / std::sqrt(n) * 1.5);
+  EXPECT_NEAR(sd, 0.0005, 0.0005 * 0.06);
+}
