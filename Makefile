@@ -17,11 +17,14 @@ CATKIN := cd $(WS) && catkin_make -j$(JOBS) -DPYTHON_EXECUTABLE=/usr/bin/python3
 deps:
 	@$(REPO)/scripts/install_deps
 
-# The workspace lives in the git-ignored .ws/; its src/ links back to this repository. The python
-# dist-packages folder must exist before the first configure, or catkin caches PYTHONPATH=''.
+# The repository is a catkin stack (PACKAGES). The workspace lives in the git-ignored .ws/; its src/
+# links to each package folder, never to the repository itself (which holds .ws: a link to it would
+# be a loop that rosrun and find walk into). The python dist-packages folder must exist before the
+# first configure, or catkin caches PYTHONPATH=''.
+PACKAGES := baxter_core_msgs baxter_pivoting
 workspace: deps
 	@mkdir -p $(WS)/src $(WS)/devel/lib/python3/dist-packages
-	@[ -L $(WS)/src/baxter_pivoting ] || ln -s $(REPO) $(WS)/src/baxter_pivoting
+	@for p in $(PACKAGES); do ln -sfn $(REPO)/$$p $(WS)/src/$$p; done
 
 build: workspace
 	$(CATKIN)

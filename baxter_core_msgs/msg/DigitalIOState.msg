@@ -1,0 +1,7 @@
+int8 state
+bool isInputOnly
+
+int8 OFF = 0
+int8 ON = 1
+int8 PRESSED = 1
+int8 UNPRESSED = 0

@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.10)
+project(baxter_pivoting)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  # The planner and the simulator run tight numeric loops; debug builds make benches meaningless.
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+set(PIVOT_CATKIN_COMPONENTS
+  roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
+  tf2 tf2_ros tf2_eigen tf2_geometry_msgs cv_bridge image_transport urdf
+  message_generation baxter_core_msgs)
+find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
+find_package(Eigen3 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(apriltag REQUIRED)
+# The arm kinematics parse whatever URDF text /robot_description holds.
+find_package(urdfdom REQUIRED)
+
+# ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
+file(GLOB PIVOT_MSG_FILES RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
+file(GLOB PIVOT_SRV_FILES RELATIVE ${PROJECT_SOURCE_DIR}/srv ${PROJECT_SOURCE_DIR}/srv/*.srv)
+file(GLOB PIVOT_ACTION_FILES RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOURCE_DIR}/action/*.action)
+add_message_files(FILES ${PIVOT_MSG_FILES})
+add_service_files(FILES ${PIVOT_SRV_FILES})
+add_action_files(FILES ${PIVOT_ACTION_FILES})
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+
+# catkin_package cannot export imported targets (apriltag::, Ceres::): export plain variables.
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES baxter_pivoting_core
+  CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
+                 tf2 tf2_ros cv_bridge image_transport urdf message_runtime baxter_core_msgs
+  DEPENDS EIGEN3)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ---- The ROS-free core: dynamics, planner, estimator, kinematics, tag geometry. -------------------
+# Listed explicitly, one line per source file, grouped by domain; the core never includes a ROS header.
+set(PIVOT_CORE_SOURCES
+  src/core/dynamics/pivot_dynamics.cpp
+  src/core/estimator/friction_estimator.cpp
+  src/core/estimator/friction_observation_store.cpp
+  src/core/execution/pivot_execution.cpp
+  src/core/kinematics/arm_kinematics.cpp
+  src/core/planner/pivot_mdp.cpp
+  src/core/planner/pivot_planner.cpp
+  src/core/planner/pivot_planner_solvers.cpp
+  src/core/sim/flat_json.cpp
+  src/core/sim/sim_arm.cpp
+  src/core/sim/sim_gripper.cpp
+  src/core/sim/sim_tool.cpp
+  src/core/tag/tag_detector.cpp
+  src/core/tag/tag_family.cpp
+  src/core/tag/tag_geometry.cpp
+  src/core/tag/tag_renderer.cpp)
+add_library(baxter_pivoting_core ${PIVOT_CORE_SOURCES})
+target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(baxter_pivoting_core PUBLIC
+  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES})
+
+# ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+endif()
+include(cmake/pivot_functions.cmake)
+foreach(area dynamics planner estimator sim_baxter tag_angle executor)
+  include(cmake/areas/${area}.cmake)
+endforeach()
+
+# ---- Core unit tests: one gtest per core source file, test/core/<domain>/test_<file>.cpp. -------
+if(CATKIN_ENABLE_TESTING)
+  set(PIVOT_CORE_TESTS
+    dynamics/test_pivot_dynamics
+    dynamics/test_pivot_dynamics_impl
+    estimator/test_friction_estimator
+    estimator/test_friction_observation_store
+    execution/test_pivot_execution
+    kinematics/test_arm_kinematics
+    planner/test_pivot_mdp
+    planner/test_pivot_planner
+    planner/test_pivot_planner_solvers
+    sim/test_flat_json
+    sim/test_sim_arm
+    sim/test_sim_gripper
+    sim/test_sim_tool
+    tag/test_tag_detector
+    tag/test_tag_geometry
+    tag/test_tag_renderer)
+  foreach(test_path ${PIVOT_CORE_TESTS})
+    get_filename_component(test_name ${test_path} NAME)
+    catkin_add_gtest(${PROJECT_NAME}_core_${test_name} test/core/${test_path}.cpp)
+    # Debian's catkin links gtest without its main().
+    target_link_libraries(${PROJECT_NAME}_core_${test_name} baxter_pivoting_core gtest_main)
+  endforeach()
+endif()
+
+# ---- Install ---------------------------------------------------------------------------------------
+install(TARGETS baxter_pivoting_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+if(EXISTS ${PROJECT_SOURCE_DIR}/urdf)
+  install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endif()

@@ -1,0 +1,31 @@
+# Executor: node `executor` (the /pivot/pivot action server), the client and plotting scripts, the
+# executor's own rostest, the end-to-end rostests on the simulated Baxter.
+pivot_add_node(executor
+  src/nodes/executor/executor_node.cpp
+  src/nodes/executor/baxter_arm.cpp
+  src/nodes/executor/executor_settings.cpp
+  src/nodes/executor/executor_ros.cpp)
+
+catkin_install_python(PROGRAMS scripts/pivot_client scripts/plot_attempts
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # The executor alone against a scripted robot: rejections, aborts, bad parameters.
+  add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
+  # End to end: every node of the package on the simulated Baxter.
+  set(PIVOT_E2E_NODES)
+  foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
+    list(APPEND PIVOT_E2E_NODES ${PROJECT_NAME}_${node})
+  endforeach()
+  foreach(e2e_test
+      e2e_camera_fault e2e_fig9 e2e_gravity e2e_known_friction e2e_multi_step e2e_safety)
+    add_rostest(test/ros/${e2e_test}.test DEPENDENCIES ${PIVOT_E2E_NODES})
+  endforeach()
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # Every core header with every generated header in one translation unit: a name clash fails to build.
+  catkin_add_gtest(${PROJECT_NAME}_test_header_names test/ros/test_header_names.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_header_names baxter_pivoting_core ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(${PROJECT_NAME}_test_header_names ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+endif()

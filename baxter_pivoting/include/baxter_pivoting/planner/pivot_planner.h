@@ -1,0 +1,252 @@
+// The pivot planner (paper Sec. IV-B): which initial angular velocity and finger distance take the
+// tool from its current angle to the target?
+//
+// Two solvers work on the same transition table (pivot_mdp.h):
+//  - exact dynamic programming (the default): the fewest actions from every grid state, and among
+//    the equally short actions the most robust one under the actuation noise of Sec. III-D;
+//  - tabular Q-learning as in the paper (PyBrain's Q learner and epsilon-greedy explorer),
+//    learned from the model only.
+// `PivotPlanner::plan` is the public entry: it validates the request, caches the table per model
+// and the policies per goal, and never throws for bad input (success = false with a message).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <list>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "baxter_pivoting/planner/pivot_mdp.h"
+
+namespace baxter_pivoting {
+
+/// Steps to the goal of a state (or a request) from which the goal cannot be reached.
+constexpr int kUnreachable = -1;
+
+/// PyBrain's Q(alpha, gamma) with EpsilonGreedyExplorer(epsilon, decay) defaults, the paper's
+/// 50 iterations per episode.
+struct QLearningConfig {
+  double alpha = 0.5;
+  double gamma = 0.99;
+  double epsilon = 0.3;
+  double epsilon_decay = 0.9999;  ///< epsilon is multiplied by this after every action
+  int iterations_per_episode = 50;
+  int max_episodes = 1000;        ///< the planner trains this many episodes per goal
+  /// Every Q entry before learning. 1 (the largest return) as PyBrain's own examples do
+  /// (`controller.initialize(1.)`): optimistic values make the greedy policy try every action.
+  double initial_value = 1.0;
+  std::uint64_t seed = 1;
+  void validate() const;
+};
+
+/// Actuation noise (Sec. III-D): the executed velocity is alpha * commanded, alpha ~ N(1,
+/// velocity_sigma); the finger distance is off by N(0, finger_sigma). Evaluated on `samples`
+/// Gauss-Hermite nodes per dimension (samples^2 model evaluations per action).
+struct NoiseConfig {
+  double velocity_sigma = 0.05;
+  double finger_sigma = 0.0005;  ///< m, the gripper accuracy the paper measured
+  int samples = 5;
+  void validate() const;
+};
+
+struct PlannerConfig {
+  MdpConfig mdp;
+  QLearningConfig q_learning;
+  NoiseConfig noise;
+  InPlaneGravity gravity;      ///< used when a request's gravity is NaN
+  std::string method = "dp";   ///< "dp" | "q_learning"
+  std::size_t max_cached_models = 8;  ///< transition tables kept (one per gravity in use)
+  /// Throws std::invalid_argument naming the bad setting.
+  void validate(const ToolParameters& tool) const;
+};
+
+// ---- Dynamic programming ----------------------------------------------------------------------
+
+/// Fewest steps to the goal from every grid state (kUnreachable when none). A step that lands
+/// (exactly) inside the goal counts 1; otherwise the snapped next state's count plus 1.
+struct StepsToGoal {
+  std::vector<int> steps;
+  /// The steps taking transition `t` first needs (kUnreachable when it leads nowhere).
+  int via(const Transition& t, const GoalRegion& goal) const {
+    if (t.failed()) return kUnreachable;
+    if (goal.contains(t.final_angle)) return 1;
+    const int rest = steps[static_cast<std::size_t>(t.next_state)];
+    return rest == kUnreachable ? kUnreachable : rest + 1;
+  }
+};
+
+/// Shortest path (unit-cost value iteration) over the table: sweep k = 1, 2, ... assigns k to the
+/// states with an action whose outcome needs k - 1 more; stops when a sweep assigns nothing.
+StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& goal);
+
+// ---- Q-learning -------------------------------------------------------------------------------
+
+/// Tabular Q-learning on the table, episodes starting at `start_state`.
+class QLearner {
+ public:
+  QLearner(const TransitionTable& table, const GoalRegion& goal, int start_state, const QLearningConfig& config);
+
+  /// One episode of `iterations_per_episode` actions from the start state; the goal (reward 1)
+  /// and a failure (reward 0) are terminal, after which the tool is reset to the start.
+  void runEpisode();
+  /// Runs episodes until the greedy policy reaches the goal from the start (checked after each
+  /// episode) or `max_episodes` have run. Returns the episodes run.
+  int trainUntilGreedyReaches(int max_episodes);
+
+  /// The greedy action (ties to the lowest index, as the issue asks).
+  std::size_t greedyAction(std::size_t state) const;
+  /// Steps the greedy policy takes from `state` to the goal on the table, kUnreachable when it
+  /// fails, leaves the range or loops.
+  int greedySteps(std::size_t state) const;
+  /// greedySteps for every state.
+  StepsToGoal greedyStepsToGoal() const;
+
+  int episodes() const { return episodes_; }
+  long actionsTaken() const { return actions_taken_; }
+  double epsilon() const { return epsilon_; }
+  double q(std::size_t s, std::size_t a) const { return q_[s * actions_ + a]; }
+
+ private:
+  double maxQ(std::size_t s) const;
+  const TransitionTable& table_;
+  GoalRegion goal_;
+  std::size_t start_, actions_;
+  QLearningConfig config_;
+  std::vector<double> q_;
+  std::mt19937_64 rng_;
+  double epsilon_;
+  int episodes_ = 0;
+  long actions_taken_ = 0;
+};
+
+// ---- Robustness under actuation noise ---------------------------------------------------------
+
+/// Deterministic samples of (alpha, finger-distance error) with probability weights summing to 1:
+/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions,
+/// heaviest first.
+class NoiseSamples {
+ public:
+  struct Sample {
+    double alpha, finger_error, weight;
+  };
+  explicit NoiseSamples(const NoiseConfig& config);
+  const std::vector<Sample>& samples() const { return samples_; }
+
+ private:
+  std::vector<Sample> samples_;
+};
+
+/// Probability that `action` from `theta` succeeds under the noise: lands inside the goal, or,
+/// when the plan allows `budget` > 1 steps, in a state from which `rest` needs at most budget - 1.
+/// With `at_least` > 0 it may stop early, returning some value below `at_least`, once the samples
+/// left (heaviest first) cannot lift it to `at_least` — for comparing candidates cheaply.
+double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
+                          int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least = 0.0);
+
+// ---- The planner --------------------------------------------------------------------------------
+
+struct PlanRequest {
+  double current_angle = 0.0;  ///< rad
+  double target_angle = 0.0;   ///< rad
+  double tolerance = 0.0;      ///< rad; 0 = the configured delta
+  double gravity = std::numeric_limits<double>::quiet_NaN();  ///< g_p, m/s^2; NaN = configured
+  double gravity_direction = 0.0;                              ///< rad (used with a finite gravity)
+  std::string method;          ///< "dp" | "q_learning"; empty = configured
+  /// Identification (finger distances already tried, m): when not empty, the first step may use
+  /// only the configured finger distance farthest from all of these, so that successive attempts
+  /// tell the viscous (mu) and Coulomb (xi) friction apart. Method dp only.
+  std::vector<double> explore_away_from;
+};
+
+struct PlanAnswer {
+  bool success = false;
+  std::string message;
+  double initial_velocity = 0.0;     ///< rad/s
+  double finger_distance = 0.0;      ///< m
+  double predicted_angle = 0.0;      ///< rad (exact model, not snapped)
+  double predicted_stop_time = 0.0;  ///< s after release
+  bool held_at_stop = true;          ///< false: gravity pulls the tool back, close at the stop time
+  int steps_to_goal = kUnreachable;  ///< 0 = already there, 1 = this action reaches the goal
+  double success_probability = 0.0;
+  double mu = 0.0, xi = 0.0;         ///< friction used
+};
+
+/// The entry of `distances` farthest from every value of `tried` (maximin; ties to the firmest,
+/// i.e. the first). NaN when `distances` is empty.
+double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried);
+
+class PivotPlanner {
+ public:
+  /// Throws std::invalid_argument when the configuration, tool or friction is invalid.
+  PivotPlanner(const PlannerConfig& config, const ToolParameters& tool, const FrictionParameters<double>& friction);
+
+  /// Never throws for bad requests: success = false with a message naming the problem.
+  PlanAnswer plan(const PlanRequest& request);
+
+  /// A new friction estimate: used from the next plan; drops every table, policy and answer when
+  /// it differs from the current one. Throws std::invalid_argument (and keeps the old one) when
+  /// invalid.
+  void setFriction(const FrictionParameters<double>& friction);
+  const FrictionParameters<double>& friction() const { return friction_; }
+  const PlannerConfig& config() const { return config_; }
+
+  struct Stats {
+    std::size_t tables_built = 0;
+    std::size_t dp_solves = 0;
+    std::size_t q_trainings = 0;
+    std::size_t answer_cache_hits = 0;
+  };
+  const Stats& stats() const { return stats_; }
+
+  /// The full transition table for a gravity (built on first use) — for tests and benches.
+  const TransitionTable& table(const InPlaneGravity& gravity) {
+    ModelCache& m = model(gravity);
+    m.table.ensureAll();
+    return m.table;
+  }
+
+ private:
+  struct QPolicy {
+    std::size_t first_action;
+    StepsToGoal steps;
+    int episodes;
+  };
+  struct ModelCache {
+    ModelCache(const MdpConfig& config, const PivotModel<double>& model) : mdp(config, model), table(mdp, true) {}
+    PivotMdp mdp;
+    TransitionTable table;
+    std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
+    std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
+  };
+  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double>;
+
+  ModelCache& model(const InPlaneGravity& gravity);
+  /// `only_distance`: NaN = any finger distance, else the first step must use this one.
+  PlanAnswer solve(const std::string& method, double current, const GoalRegion& goal, const InPlaneGravity& gravity,
+                   double only_distance);
+  PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance);
+  PlanAnswer planQLearning(ModelCache& m, double current, const GoalRegion& goal);
+  std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
+  /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds
+  /// (the goal, or grid states needing at most budget - 1 more), rad; negative outside.
+  double successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,
+                       const StepsToGoal& steps) const;
+  PlanAnswer answerFor(const ModelCache& m, double current, const Transition& t, const PivotCommand& a, int steps,
+                       double probability) const;
+  std::string unreachableMessage(const ModelCache& m, double current, const GoalRegion& goal) const;
+
+  PlannerConfig config_;
+  ToolParameters tool_;
+  FrictionParameters<double> friction_;
+  NoiseSamples noise_;
+  std::map<std::pair<double, double>, std::unique_ptr<ModelCache>> models_;  // by (g_p, direction)
+  std::list<std::pair<double, double>> model_use_;  // least recently used first
+  std::map<AnswerKey, PlanAnswer> answers_;
+  Stats stats_;
+};
+
+}  // namespace baxter_pivoting

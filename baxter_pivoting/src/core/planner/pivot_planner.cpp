@@ -1,0 +1,321 @@
+// The planner's public entry: request validation, caches (table per model, policy per goal,
+// answer per request) and the choice of the action to return.
+#include "baxter_pivoting/planner/pivot_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "baxter_pivoting/util/format.h"
+
+namespace baxter_pivoting {
+
+namespace {
+PlanAnswer failure(const std::string& message) {
+  PlanAnswer a;
+  a.success = false;
+  a.message = message;
+  return a;
+}
+
+// The tolerance on "inside the state range" and "is a grid value": rounding of YAML decimals.
+constexpr double kAngleSlack = 1e-9;
+constexpr std::size_t kMaxCachedAnswers = 4096;
+}  // namespace
+
+void PlannerConfig::validate(const ToolParameters& tool) const {
+  mdp.validate(tool);
+  q_learning.validate();
+  noise.validate();
+  gravity.validate();
+  if (method != "dp" && method != "q_learning") throw std::invalid_argument("method must be dp or q_learning (got '" + method + "')");
+  if (max_cached_models < 1) throw std::invalid_argument("max_cached_models must be >= 1");
+}
+
+PivotPlanner::PivotPlanner(const PlannerConfig& config, const ToolParameters& tool,
+                           const FrictionParameters<double>& friction)
+    : config_(config), tool_(tool), friction_(friction), noise_(config.noise) {
+  tool_.validate();
+  config_.validate(tool_);
+  friction_.validate();
+}
+
+void PivotPlanner::setFriction(const FrictionParameters<double>& friction) {
+  friction.validate();
+  if (friction.mu == friction_.mu && friction.xi == friction_.xi && friction.gamma == friction_.gamma) return;
+  friction_ = friction;
+  models_.clear();
+  model_use_.clear();
+  answers_.clear();
+}
+
+PivotPlanner::ModelCache& PivotPlanner::model(const InPlaneGravity& gravity) {
+  const auto key = std::make_pair(gravity.g_p, gravity.g_p == 0.0 ? 0.0 : gravity.direction);
+  auto it = models_.find(key);
+  if (it != models_.end()) {
+    model_use_.remove(key);
+    model_use_.push_back(key);
+    return *it->second;
+  }
+  if (models_.size() >= config_.max_cached_models) {
+    // Dropping a table drops its policies; cached answers for it would still be right, but
+    // keeping them unbounded is not worth it.
+    models_.erase(model_use_.front());
+    model_use_.pop_front();
+    answers_.clear();
+  }
+  PivotModel<double> m;
+  m.tool = tool_;
+  m.friction = friction_;
+  m.gravity = {key.first, key.second};
+  auto cache = std::make_unique<ModelCache>(config_.mdp, m);
+  ++stats_.tables_built;
+  ModelCache& ref = *cache;
+  models_.emplace(key, std::move(cache));
+  model_use_.push_back(key);
+  return ref;
+}
+
+PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
+  const UniformGrid states(config_.mdp.states, "states");
+  const double lo = states.min(), hi = states.max();
+  const std::string range = "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] rad";
+  if (!std::isfinite(request.current_angle)) return failure("current_angle must be finite (got " + formatNumber(request.current_angle) + ")");
+  if (!std::isfinite(request.target_angle)) return failure("target_angle must be finite (got " + formatNumber(request.target_angle) + ")");
+  if (request.current_angle < lo - kAngleSlack || request.current_angle > hi + kAngleSlack)
+    return failure("current_angle " + formatNumber(request.current_angle) + " rad is outside the state range " + range);
+  if (request.target_angle < lo - kAngleSlack || request.target_angle > hi + kAngleSlack)
+    return failure("target_angle " + formatNumber(request.target_angle) + " rad is outside the state range " + range);
+  if (!std::isfinite(request.tolerance) || request.tolerance < 0.0)
+    return failure("tolerance must be >= 0 (got " + formatNumber(request.tolerance) + "; 0 = the configured " + formatNumber(config_.mdp.tolerance) + ")");
+  if (request.tolerance > hi - lo)
+    return failure("tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range);
+  const std::string method = request.method.empty() ? config_.method : request.method;
+  if (method != "dp" && method != "q_learning") return failure("unknown method '" + request.method + "' (dp | q_learning)");
+  InPlaneGravity gravity = config_.gravity;
+  if (!std::isnan(request.gravity)) {
+    gravity = {request.gravity, request.gravity_direction};
+    try {
+      gravity.validate();
+    } catch (const std::invalid_argument& e) {
+      return failure(e.what());
+    }
+  }
+  const GoalRegion goal{request.target_angle, request.tolerance > 0.0 ? request.tolerance : config_.mdp.tolerance};
+  for (double d : request.explore_away_from)
+    if (!std::isfinite(d)) return failure("explore_away_from must hold finite finger distances (got " + formatNumber(d) + ")");
+  double only_distance = std::numeric_limits<double>::quiet_NaN();
+  if (!request.explore_away_from.empty()) {
+    if (method != "dp") return failure("explore_away_from is supported by method dp only (got " + method + ")");
+    only_distance = farthestFingerDistance(config_.mdp.finger_distances, request.explore_away_from);
+  }
+
+  // NaN never compares equal: key "any distance" as -1.
+  const AnswerKey key{method, request.current_angle, goal.target, goal.tolerance, gravity.g_p,
+                      gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance};
+  const auto cached = answers_.find(key);
+  if (cached != answers_.end()) {
+    ++stats_.answer_cache_hits;
+    return cached->second;
+  }
+  PlanAnswer answer;
+  try {
+    answer = solve(method, request.current_angle, goal, gravity, only_distance);
+  } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
+    return failure(std::string("planning failed: ") + e.what());
+  }
+  // Measured angles rarely repeat exactly: bound the cache instead of letting it grow.
+  if (answers_.size() >= kMaxCachedAnswers) answers_.clear();
+  answers_.emplace(key, answer);
+  return answer;
+}
+
+PlanAnswer PivotPlanner::solve(const std::string& method, double current, const GoalRegion& goal,
+                               const InPlaneGravity& gravity, double only_distance) {
+  ModelCache& m = model(gravity);
+  if (goal.contains(current)) {
+    // Nothing to do: report the firmest grip holding the tool where it is.
+    const PivotCommand hold{0.0, config_.mdp.finger_distances.front()};
+    PlanAnswer a = answerFor(m, current, m.mdp.evaluate(current, hold), hold, 0, 1.0);
+    a.message = "already within tolerance of the target";
+    return a;
+  }
+  return method == "dp" ? planDp(m, current, goal, only_distance) : planQLearning(m, current, goal);
+}
+
+double PivotPlanner::successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,
+                                   const StepsToGoal& steps) const {
+  // Inside the goal: the distance to its edges.
+  double margin = goal.contains(angle) ? goal.tolerance - std::abs(angle - goal.target) : -1e300;
+  if (budget > 1) {
+    // Or inside the run of grid states from which the rest of the plan is short enough.
+    const UniformGrid& g = m.mdp.states();
+    const int j = g.nearest(angle);
+    auto good = [&](int i) {
+      return i >= 0 && i < static_cast<int>(g.size()) && steps.steps[i] != kUnreachable && steps.steps[i] <= budget - 1;
+    };
+    if (good(j)) {
+      int lo = j, hi = j;
+      while (good(lo - 1)) --lo;
+      while (good(hi + 1)) ++hi;
+      const double left = g.value(lo) - 0.5 * g.step(), right = g.value(hi) + 0.5 * g.step();
+      margin = std::max(margin, std::min(angle - left, right - angle));
+    }
+  }
+  return margin;
+}
+
+std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double current, double limit) const {
+  const int s = m.mdp.states().nearest(current);
+  if (s >= 0 && std::abs(m.mdp.states().value(static_cast<std::size_t>(s)) - current) <= kAngleSlack) {
+    std::vector<Transition> row(m.table.actions());
+    for (std::size_t a = 0; a < row.size(); ++a) row[a] = m.table.at(static_cast<std::size_t>(s), a);
+    return row;
+  }
+  return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
+}
+
+PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance) {
+  // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
+  // compute the table only that far (the rows of the states up to the goal).
+  const double upper = goal.target + goal.tolerance;
+  const double limit = m.table.forwardOnly() ? m.table.limitFor(upper) : std::numeric_limits<double>::infinity();
+  const auto policy_key = std::make_pair(goal.target, goal.tolerance);
+  auto it = m.dp.find(policy_key);
+  if (it == m.dp.end()) {
+    if (m.table.forwardOnly()) {
+      for (std::size_t s = 0; s < m.table.states() && m.mdp.states().value(s) <= upper + kAngleSlack; ++s)
+        m.table.ensure(s, limit);
+    } else {
+      m.table.ensureAll();
+    }
+    it = m.dp.emplace(policy_key, solveShortestPath(m.table, goal)).first;
+    ++stats_.dp_solves;
+  }
+  const StepsToGoal& steps = it->second;
+  const std::vector<Transition> row = rowFrom(m, current, limit);
+  // Identification restricts the first step's finger distance (the rest of the plan is free).
+  const bool restricted = !std::isnan(only_distance);
+  auto allowed = [&](std::size_t a) { return !restricted || m.mdp.actions()[a].finger_distance == only_distance; };
+  int best = kUnreachable;
+  for (std::size_t a = 0; a < row.size(); ++a) {
+    if (!allowed(a)) continue;
+    const int k = steps.via(row[a], goal);
+    if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
+  }
+  if (best == kUnreachable) {
+    std::string why = unreachableMessage(m, current, goal);
+    if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
+    return failure(why);
+  }
+  // Among the equally short actions: the most likely to succeed under the noise, then the one whose
+  // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
+  // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
+  // few noise samples (the result does not depend on the order).
+  std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
+  for (std::size_t a = 0; a < row.size(); ++a)
+    if (allowed(a) && steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::size_t chosen = row.size();
+  double chosen_p = -1.0, chosen_margin = 0.0;
+  for (const auto& [margin, a] : candidates) {
+    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_, chosen_p);
+    const bool better = p > chosen_p + 1e-12 ||
+                        (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
+    if (better) {
+      chosen = a;
+      chosen_p = p;
+      chosen_margin = margin;
+    }
+  }
+  PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
+  answer.message = best == 1 ? "reaches the target in one step"
+                             : "first of " + std::to_string(best) + " steps: the target is not reachable in one";
+  if (restricted) answer.message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
+  return answer;
+}
+
+PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const GoalRegion& goal) {
+  const std::size_t start = static_cast<std::size_t>(m.mdp.states().nearest(current));
+  const auto key = std::make_tuple(goal.target, goal.tolerance, start);
+  auto it = m.q.find(key);
+  if (it == m.q.end()) {
+    m.table.ensureAll();  // exploration may try any action
+    QLearner learner(m.table, goal, static_cast<int>(start), config_.q_learning);
+    for (int e = 0; e < config_.q_learning.max_episodes; ++e) learner.runEpisode();
+    ++stats_.q_trainings;
+    it = m.q.emplace(key, QPolicy{learner.greedyAction(start), learner.greedyStepsToGoal(), learner.episodes()}).first;
+  }
+  const QPolicy& policy = it->second;
+  const int steps = policy.steps.steps[start];
+  if (steps == kUnreachable) {
+    // Unreachable for DP too? Then say so; otherwise Q-learning is under-trained.
+    const StepsToGoal exact = solveShortestPath(m.table, goal);
+    if (exact.steps[start] == kUnreachable) return failure(unreachableMessage(m, current, goal));
+    return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
+                   std::to_string(policy.episodes) + " episodes (dp reaches it in " + std::to_string(exact.steps[start]) +
+                   " steps; raise q_learning/max_episodes or use method dp)");
+  }
+  const PivotCommand action = m.mdp.actions()[policy.first_action];
+  const Transition t = m.mdp.evaluate(current, action);
+  const double p = successProbability(m.mdp, current, action, goal, steps, policy.steps, noise_);
+  PlanAnswer answer = answerFor(m, current, t, action, steps, p);
+  answer.message = (steps == 1 ? std::string("reaches the target in one step")
+                               : "first of " + std::to_string(steps) + " steps") +
+                   " (Q-learning, " + std::to_string(policy.episodes) + " episodes, greedy from the grid state " +
+                   formatNumber(m.mdp.states().value(start)) + " rad)";
+  return answer;
+}
+
+double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried) {
+  double chosen = std::numeric_limits<double>::quiet_NaN(), chosen_gap = -1.0;
+  for (double d : distances) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (double t : tried) gap = std::min(gap, std::abs(d - t));
+    if (gap > chosen_gap + 1e-12) {  // grid values are not exact: 0.0187 - 0.0179 != 0.0179 - 0.0171
+      chosen = d;
+      chosen_gap = gap;
+    }
+  }
+  return chosen;
+}
+
+PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Transition& t, const PivotCommand& a,
+                                   int steps, double probability) const {
+  PlanAnswer answer;
+  answer.success = true;
+  answer.initial_velocity = a.velocity;
+  answer.finger_distance = a.finger_distance;
+  answer.predicted_angle = t.final_angle;
+  answer.predicted_stop_time = t.stop_time;
+  answer.held_at_stop = t.heldAtStop();
+  // The table's transitions use a coarse step with gravity; the reported prediction (and the
+  // stop time the executor closes the fingers at) uses the core's default step.
+  if (!m.mdp.model().gravity.isZero() && a.velocity != 0.0) {
+    IntegrationOptions fine;
+    fine.max_time = config_.mdp.integration.max_time;
+    const RotationResult<double> r = simulate(m.mdp.model(), current, a.velocity, a.finger_distance, fine);
+    answer.predicted_angle = r.final_angle;
+    answer.predicted_stop_time = r.stop_time;
+    answer.held_at_stop = r.outcome == PivotOutcome::kHeld;
+  }
+  answer.steps_to_goal = steps;
+  answer.success_probability = probability;
+  answer.mu = friction_.mu;
+  answer.xi = friction_.xi;
+  return answer;
+}
+
+std::string PivotPlanner::unreachableMessage(const ModelCache& m, double current, const GoalRegion& goal) const {
+  const UniformGrid& v = m.mdp.actions().velocities();
+  std::string why = "target " + formatNumber(goal.target) + " rad (tolerance " + formatNumber(goal.tolerance) +
+                    ") is unreachable from " + formatNumber(current) + " rad with velocities " + formatNumber(v.min()) + ".." +
+                    formatNumber(v.max()) + " rad/s and the configured finger distances";
+  if (goal.target < current && v.min() >= 0.0) why += " (the actions turn the tool only towards larger angles)";
+  return why;
+}
+
+}  // namespace baxter_pivoting

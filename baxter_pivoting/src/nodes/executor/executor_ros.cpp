@@ -1,0 +1,639 @@
+// Algorithm 1 on the robot. Every wait is a loop of command cycles that checks for a cancel and
+// for faults, so a goal ends (preempted or aborted, arm stopped, tool gripped) within a bounded time
+// whatever fails.
+#include "executor_ros.h"
+
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "async_service_call.h"
+#include "baxter_pivoting/AddObservation.h"
+#include "baxter_pivoting/MeasureAngle.h"
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+
+namespace baxter_pivoting {
+
+namespace {
+const char* stageName(uint8_t stage) {
+  switch (stage) {
+    case PivotFeedback::STAGE_MEASURING: return "measuring";
+    case PivotFeedback::STAGE_PLANNING: return "planning";
+    case PivotFeedback::STAGE_ACCELERATING: return "stage 1 accelerating";
+    case PivotFeedback::STAGE_RELEASING: return "stage 2 releasing";
+    case PivotFeedback::STAGE_ROTATING: return "stage 3 rotating";
+    case PivotFeedback::STAGE_OBSERVING: return "observing";
+    case PivotFeedback::STAGE_ESTIMATING: return "estimating";
+    case PivotFeedback::STAGE_RESETTING: return "resetting";
+  }
+  return "unknown";
+}
+std::string fmt(double x, int precision = 4) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << x;
+  return os.str();
+}
+}  // namespace
+
+PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settings, ArmKinematics kinematics)
+    : nh_(nh),
+      settings_(settings),
+      kinematics_(std::move(kinematics)),
+      arm_(nh_, settings.side, kinematics_.jointNames()),
+      tf_listener_(tf_buffer_),
+      server_(nh_, "pivot", false) {
+  measure_client_ = nh_.serviceClient<MeasureAngle>("measure_angle");
+  plan_client_ = nh_.serviceClient<PlanPivot>("plan");
+  observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
+  friction_sub_ = nh_.subscribe("friction", 1, &PivotExecutor::onFriction, this);
+  server_.registerGoalCallback([this](GoalHandle gh) { onGoal(gh); });
+  server_.registerCancelCallback([this](GoalHandle gh) { onCancel(gh); });
+  server_.start();
+  ROS_INFO("executor: action server %s ready (side %s)", nh_.resolveName("pivot").c_str(), settings_.side.c_str());
+}
+
+PivotExecutor::~PivotExecutor() {
+  cancel_requested_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+// ---- Action callbacks (spinner threads) --------------------------------------------------------
+void PivotExecutor::onGoal(GoalHandle gh) {
+  std::lock_guard<std::mutex> lock(goal_mutex_);
+  PivotResult rejected;
+  if (busy_) {
+    rejected.message = "rejected: a goal is already active (" + active_status_ + "); cancel it first";
+    ROS_WARN("executor: %s", rejected.message.c_str());
+    gh.setRejected(rejected, rejected.message);
+    return;
+  }
+  const auto& g = *gh.getGoal();
+  PivotGoalRequest request{g.target_angle, g.tolerance, g.max_attempts, g.side};
+  const ResolvedGoal goal =
+      resolveGoal(request, settings_.limits, settings_.default_tolerance, settings_.default_max_attempts);
+  if (!goal.valid) {
+    rejected.message = "rejected: " + goal.reason;
+    ROS_WARN("executor: %s", rejected.message.c_str());
+    gh.setRejected(rejected, rejected.message);
+    return;
+  }
+  if (worker_.joinable()) worker_.join();  // the previous goal's thread has already sent its result
+  busy_ = true;
+  cancel_requested_ = false;
+  active_ = gh;
+  active_status_ = "attempt 1, start-up checks";
+  gh.setAccepted("accepted");
+  worker_ = std::thread(&PivotExecutor::runGoal, this, gh, goal);
+}
+
+void PivotExecutor::onCancel(GoalHandle gh) {
+  std::lock_guard<std::mutex> lock(goal_mutex_);
+  if (busy_ && gh == active_) cancel_requested_ = true;  // the goal thread stops the arm next cycle
+}
+
+void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(friction_mutex_);
+  mu_ = msg->mu;
+  xi_ = msg->xi;
+  identified_ = msg->identified;
+}
+
+// ---- One goal (its own thread) -----------------------------------------------------------------
+void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
+  PivotResult result;
+  std::ostringstream label;
+  label << "g" << std::fixed << std::setprecision(3) << ros::WallTime::now().toSec();
+  AttemptLog log(label.str());
+  feedback_ = PivotFeedback();
+  feedback_.stage_name = "start-up checks";
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    feedback_.mu = mu_;
+    feedback_.xi = xi_;
+  }
+  ROS_INFO("executor: goal %.4f rad (tolerance %.4f, up to %u attempts)", goal.target_angle, goal.tolerance,
+           goal.max_attempts);
+  enum class End { kSucceeded, kAborted, kPreempted } end = End::kAborted;
+  std::string message;
+  try {
+    // The robot must be enabled and reporting before anything moves.
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.robot_state);
+    std::string why;
+    while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown()) {
+      if (cancel_requested_) throw Preempted{};
+      if (ros::WallTime::now() > deadline) {
+        if (!arm_.enabled(&why)) throw Aborted{why};
+        if (!arm_.gripperKnown())
+          throw Aborted{"no state or properties from /robot/end_effector/" + settings_.side + "_gripper"};
+        throw Aborted{"no joint states on /robot/joint_states for the " + settings_.side + " arm"};
+      }
+      ros::WallDuration(0.01).sleep();
+    }
+    if (!arm_.gripperCalibrated()) {
+      // Position commands are ignored until the gripper is calibrated (Baxter SDK).
+      arm_.gripperCalibrate();
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
+      while (!arm_.gripperCalibrated()) {
+        checkCancelAndFaults();
+        if (ros::WallTime::now() > until) throw Aborted{"the gripper did not report calibrated after calibrate"};
+        ros::WallDuration(0.01).sleep();
+      }
+    }
+    // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
+    arm_.gripperConfigureVelocity(settings_.gripper_velocity);
+    feedback_.attempt = 1;
+    returnToStart();
+    double angle = NAN;
+    bool reached = false;
+    unsigned attempts = 0;
+    std::vector<double> tried;  // finger distances of this goal's attempts
+    for (unsigned attempt = 1; attempt <= goal.max_attempts; ++attempt) {
+      feedback_.attempt = attempt;
+      setStage(PivotFeedback::STAGE_MEASURING);
+      angle = measureAngle();
+      feedback_.current_angle = angle;
+      publishFeedback();
+      if (withinTolerance(angle, goal.target_angle, goal.tolerance)) {
+        reached = true;
+        break;
+      }
+      const PlaneGravity gravity = gravityInPivotFrame();
+      setStage(PivotFeedback::STAGE_PLANNING);
+      const PlanPivot::Response action = plan(angle, goal, gravity, tried);
+      tried.push_back(action.finger_distance);
+      feedback_.initial_velocity = action.initial_velocity;
+      feedback_.finger_distance = action.finger_distance;
+      // The observation carries the velocity the arm delivered (the limits may have scaled it).
+      PlanPivot::Response executed = action;
+      executed.initial_velocity = executePivot(angle, action);
+      setStage(PivotFeedback::STAGE_OBSERVING);
+      const double observed = measureAngle();
+      attempts = attempt;
+      feedback_.current_angle = observed;
+      grip();  // the observation is taken: hold the tool for the estimate and the reset
+      setStage(PivotFeedback::STAGE_ESTIMATING);
+      const FrictionEstimate estimate = addObservation(angle, executed, gravity, observed);
+      feedback_.mu = estimate.mu;
+      feedback_.xi = estimate.xi;
+      {
+        std::lock_guard<std::mutex> lock(friction_mutex_);
+        identified_ = estimate.identified;
+      }
+      publishFeedback();
+
+      AttemptEntry entry;
+      entry.attempt = attempt;
+      entry.target_angle = goal.target_angle;
+      entry.tolerance = goal.tolerance;
+      entry.start_angle = angle;
+      entry.initial_velocity = executed.initial_velocity;
+      entry.finger_distance = action.finger_distance;
+      entry.gravity = gravity.g_p;
+      entry.predicted_angle = action.predicted_angle;
+      entry.observed_angle = observed;
+      entry.mu = estimate.mu;
+      entry.xi = estimate.xi;
+      entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
+      log.add(entry);
+      AttemptRecord record;
+      record.attempt = entry.attempt;
+      record.start_angle = entry.start_angle;
+      record.initial_velocity = entry.initial_velocity;
+      record.finger_distance = entry.finger_distance;
+      record.gravity = entry.gravity;
+      record.predicted_angle = entry.predicted_angle;
+      record.observed_angle = entry.observed_angle;
+      record.mu = entry.mu;
+      record.xi = entry.xi;
+      record.reached = entry.reached;
+      result.records.push_back(record);
+      ROS_INFO("executor: attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
+               attempt, angle, observed, action.predicted_angle, action.initial_velocity, action.finger_distance,
+               estimate.mu, estimate.xi);
+      angle = observed;
+      if (entry.reached) {
+        reached = true;
+        break;
+      }
+      if (attempt < goal.max_attempts) returnToStart();
+    }
+    result.final_angle = angle;
+    result.attempts = attempts;
+    result.success = reached;
+    if (reached) {
+      end = End::kSucceeded;
+      message = "reached " + fmt(angle) + " rad (target " + fmt(goal.target_angle) + " +- " + fmt(goal.tolerance) +
+                ") in " + std::to_string(attempts) + " attempt(s)";
+    } else {
+      end = End::kAborted;
+      message = "not within " + fmt(goal.tolerance) + " rad of " + fmt(goal.target_angle) + " after " +
+                std::to_string(attempts) + " attempt(s); final angle " + fmt(angle) + " rad";
+    }
+  } catch (const Preempted&) {
+    end = End::kPreempted;
+    message = "cancelled during " + feedback_.stage_name + "; arm stopped, tool gripped";
+  } catch (const Aborted& a) {
+    end = End::kAborted;
+    message = "aborted during " + feedback_.stage_name + ": " + a.message;
+  } catch (const std::exception& e) {
+    end = End::kAborted;
+    message = "aborted during " + feedback_.stage_name + ": " + e.what();
+  }
+  if (end != End::kSucceeded) {
+    stopArm();
+    try {
+      arm_.gripperGo(settings_.grip_percent);
+    } catch (...) {
+    }
+    result.success = false;
+    result.attempts = static_cast<uint32_t>(log.entries().size());
+    result.final_angle = log.entries().empty() ? feedback_.current_angle : log.entries().back().observed_angle;
+  }
+  result.message = message;
+  if (!settings_.csv_path.empty() && !log.entries().empty()) {
+    std::string error;
+    if (!log.appendCsv(settings_.csv_path, &error)) ROS_WARN("executor: attempt records not written: %s", error.c_str());
+  }
+  ROS_INFO("executor: %s", message.c_str());
+  {
+    std::lock_guard<std::mutex> lock(goal_mutex_);
+    busy_ = false;
+  }
+  switch (end) {
+    case End::kSucceeded: gh.setSucceeded(result, message); break;
+    case End::kPreempted: gh.setCanceled(result, message); break;
+    case End::kAborted: gh.setAborted(result, message); break;
+  }
+}
+
+// ---- Stages ------------------------------------------------------------------------------------
+double PivotExecutor::measureAngle() {
+  MeasureAngle srv;
+  srv.request.timeout = settings_.timeouts.measure;
+  // The tag node bounds its own wait; a margin on top covers a node that does not answer at all.
+  const MeasureAngle out =
+      callService(measure_client_, srv, settings_.timeouts.measure + 2.0, "the tag angle node (measure_angle)");
+  if (!out.response.success) throw Aborted{"the tool angle could not be measured: " + out.response.message};
+  if (!std::isfinite(out.response.angle)) throw Aborted{"measure_angle returned a non-finite angle"};
+  return out.response.angle;
+}
+
+PlaneGravity PivotExecutor::gravityInPivotFrame() {
+  const Eigen::Isometry3d base_T_pivot = lookup(settings_.base_frame, settings_.pivot_frame);
+  const Eigen::Vector3d g = base_T_pivot.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
+  return planeGravityFromPivotFrame(g.x(), g.y(), settings_.horizontal_threshold);
+}
+
+PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                                               const std::vector<double>& explore_away_from) {
+  PlanPivot srv;
+  // The planner's states start at the lowest target (0: the tool along the approach axis); a
+  // measurement a hair below it (tag noise around a tool at rest at 0) is planned from there.
+  srv.request.current_angle =
+      angle < settings_.limits.min_target && angle > settings_.limits.min_target - goal.tolerance
+          ? settings_.limits.min_target
+          : angle;
+  srv.request.target_angle = goal.target_angle;
+  srv.request.tolerance = goal.tolerance;
+  srv.request.gravity = gravity.g_p;
+  srv.request.gravity_direction = gravity.direction;
+  srv.request.method = settings_.plan_method;
+  srv.request.explore_away_from = explore_away_from;
+  return callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)").response;
+}
+
+PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+                                        const std::vector<double>& tried) {
+  PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
+  if (!a.success) throw Aborted{"the planner found no action: " + a.message};
+  bool identified;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    identified = identified_;
+  }
+  // Identification (paper Eq. 10 needs data that separate mu from xi): a pivot at another finger
+  // distance, when it is as short a plan and nearly as likely to succeed. Q-learning has no such
+  // choice (the planner refuses it); then the plain answer stands.
+  if (settings_.vary_finger_distance && !identified) {
+    // Nothing tried yet: away from the closed gripper, i.e. the widest grip, whose outcome depends
+    // on mu almost alone (least squeeze); then the distance farthest from those tried pins xi. A
+    // candidate that costs a step or too much success probability is set aside and the next
+    // farthest is asked for, until the planner repeats one (each distance is asked at most once).
+    std::vector<double> away =
+        tried.empty() ? std::vector<double>{settings_.gripper_mapping.closed_distance} : tried;
+    constexpr int kMaxProbes = 16;  // more than any finger-distance grid has entries
+    for (int asked = 0; asked < kMaxProbes; ++asked) {
+      const PlanPivot::Response probe = requestPlan(angle, goal, gravity, away);
+      if (!probe.success || std::find(away.begin(), away.end(), probe.finger_distance) != away.end()) break;
+      if (probe.finger_distance == a.finger_distance) break;  // the plain answer is that distance already
+      if (probe.steps_to_goal == a.steps_to_goal &&
+          probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
+        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
+                 a.finger_distance, probe.message.c_str());
+        a = probe;
+        break;
+      }
+      away.push_back(probe.finger_distance);
+    }
+  }
+  if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))
+    throw Aborted{"the planner returned a non-finite action"};
+  if (a.initial_velocity == 0.0)
+    throw Aborted{"the planner's best action does not move the tool (theta_dot_0 = 0, steps_to_goal " +
+                  std::to_string(a.steps_to_goal) + "): " + a.message};
+  if (std::abs(a.initial_velocity) > settings_.max_initial_velocity)
+    throw Aborted{"the planner asked for theta_dot_0 = " + fmt(a.initial_velocity) +
+                  " rad/s but the arm delivers at most " + fmt(settings_.max_initial_velocity) +
+                  " rad/s from the start pose (executor stage1/max_initial_velocity binds: lower the planner's "
+                  "velocity limit to match)"};
+  if (a.finger_distance <= settings_.gripper_mapping.closed_distance ||
+      a.finger_distance >= settings_.gripper_mapping.open_distance)
+    throw Aborted{"the planner's finger distance " + fmt(a.finger_distance, 6) + " m is outside the gripper's range (" +
+                  fmt(settings_.gripper_mapping.closed_distance, 6) + ", " +
+                  fmt(settings_.gripper_mapping.open_distance, 6) + ") m"};
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    mu_ = a.mu;
+    xi_ = a.xi;
+  }
+  feedback_.mu = a.mu;
+  feedback_.xi = a.xi;
+  return a;
+}
+
+double PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
+  // ---- Stage 1: the tool gripped, the pivot point driven along r_perp (and/or the gripper turned
+  // about the pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
+  const PivotPointVelocity velocity =
+      stage1Velocity(action.initial_velocity, angle, settings_.tool_radius, settings_.rotation_fraction);
+  Stage1Profile profile = makeStage1Profile(velocity, settings_.max_linear_acceleration,
+                                            settings_.max_angular_acceleration, settings_.cruise_time);
+  const double d_now = fingerDistanceNow();
+  // Relative to the stop command; negative: before it (the fingers open while the arm cruises).
+  const double release_at =
+      releaseCommandTime(settings_.gripper_timing, d_now, action.finger_distance, settings_.release_sync_offset);
+  // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
+  profile.cruise_time = std::max(profile.cruise_time, -release_at + 1.0 / settings_.command_rate);
+  const double travel = profile.distance(velocity.linearSpeed());
+  if (travel > settings_.max_stage1_distance)
+    throw Aborted{"stage 1 needs " + fmt(travel) + " m of travel at " + fmt(velocity.linearSpeed()) +
+                  " m/s but the start pose leaves " + fmt(settings_.max_stage1_distance) +
+                  " m (executor stage1/max_distance binds)"};
+  const Eigen::Isometry3d tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  // The velocity is the pivot point's in the pivot frame *as it turns with the gripper*: Eq. 7 takes
+  // v . r_perp at the stop, and r_perp turns with the gripper's rotation (omega_z), so a velocity
+  // fixed in the base frame would have lost cos(omega_z t) of it by then (~3 % at 15 rad/s).
+  const Eigen::Vector3d v_pivot(velocity.v_x, velocity.v_y, 0.0), w_pivot(0.0, 0.0, velocity.omega_z);
+  const double release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
+
+  setStage(PivotFeedback::STAGE_ACCELERATING);
+  ros::Rate rate(settings_.command_rate);
+  const ros::Time start = ros::Time::now();
+  bool released = false;
+  double delivered = 1.0;  // smallest fraction of the twist the limits allowed at full speed
+  while (true) {
+    checkCancelAndFaults();
+    const double t = (ros::Time::now() - start).toSec();
+    if (!released && t >= profile.stopTime() + release_at) {
+      arm_.gripperGo(release_percent);
+      released = true;
+    }
+    if (t >= profile.stopTime()) break;
+    const Eigen::VectorXd q = currentJoints();
+    const double s = profile.scaleAt(t);
+    const Eigen::Isometry3d base_T_tip = kinematics_.forward(q);
+    const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
+    const Eigen::Vector3d pivot_point = base_T_pivot.translation();
+    const Eigen::Vector3d w = s * (base_T_pivot.linear() * w_pivot);
+    // The commanded twist is the pivot point's; the kinematics takes the tip origin's.
+    Eigen::Matrix<double, 6, 1> twist;
+    twist.head<3>() = s * (base_T_pivot.linear() * v_pivot) + w.cross(base_T_tip.translation() - pivot_point);
+    twist.tail<3>() = w;
+    double scale = 1.0;
+    const Eigen::VectorXd qdot = kinematics_.twistToJointVelocities(
+        q, twist, settings_.kinematics_damping, settings_.kinematics_horizon, &scale);
+    if (t >= profile.ramp_time) delivered = std::min(delivered, scale);
+    if (s > 0.0 && scale < settings_.min_twist_scale)
+      throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of " +
+                    fmt(velocity.linearSpeed()) + " m/s is deliverable from the start pose (lower the planner's "
+                    "velocity limit or choose a start pose with more room)"};
+    arm_.commandVelocities(qdot);
+    rate.sleep();
+  }
+  // What the stop hands the tool (Eq. 7) from the joints' own velocities at full speed: the arm's
+  // velocity error (paper Sec. III-D) is then measured instead of being folded into mu.
+  const double measured = measuredInitialVelocity(angle, tip_T_pivot, start + ros::Duration(profile.ramp_time));
+
+  // ---- Stage 2: stop as abruptly as the arm allows; the fingers reach d* at the sync point.
+  setStage(PivotFeedback::STAGE_RELEASING);
+  const ros::Time stop = ros::Time::now();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(kinematics_.jointNames().size()));
+  const double zero_until = std::max(settings_.stop_hold_time, release_at);
+  while (true) {
+    checkCancelAndFaults();
+    const double t = (ros::Time::now() - stop).toSec();
+    if (!released && t >= release_at) {
+      arm_.gripperGo(release_percent);
+      released = true;
+    }
+    if (t >= zero_until) break;
+    arm_.commandVelocities(zero);
+    rate.sleep();
+  }
+  const Eigen::VectorXd hold = currentJoints();
+  arm_.commandPositions(hold);
+
+  // ---- Stage 3: the tool turns freely. Where gravity would pull it back once it stops, close the
+  // fingers at the predicted stop time (paper Sec. IV-A.3).
+  setStage(PivotFeedback::STAGE_ROTATING);
+  const double grip_distance = settings_.gripper_mapping.distanceFromPercent(settings_.grip_percent);
+  const double stop_time = std::max(0.0, action.predicted_stop_time);
+  if (!action.held_at_stop) {
+    const double regrip_at = regripCommandTime(settings_.gripper_timing, action.finger_distance, grip_distance,
+                                               settings_.arm_stop_duration, stop_time);
+    const double wait = regrip_at - (ros::Time::now() - stop).toSec();
+    if (wait > 0.0) holdFor(hold, wait);
+    arm_.gripperGo(settings_.grip_percent);
+  }
+  const double settle = settings_.arm_stop_duration + stop_time + settings_.timeouts.settle -
+                        (ros::Time::now() - stop).toSec();
+  if (settle > 0.0) holdFor(hold, settle);
+  const double commanded = delivered * action.initial_velocity;
+  // A joint state far off the command (a glitch, or none from the cruise) is not trusted.
+  if (std::isfinite(measured) && std::abs(measured - commanded) <= 0.25 * std::abs(commanded)) {
+    ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", measured, commanded);
+    return measured;
+  }
+  ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
+           "%.3f rad/s", measured, commanded);
+  return commanded;
+}
+
+double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
+                                              const ros::Time& cruise_start) const {
+  const BaxterArm::JointSnapshot joints = arm_.joints();
+  if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Matrix<double, 6, 1> twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
+  const Eigen::Matrix3d pivot_R_base = (kinematics_.forward(joints.position) * tip_T_pivot).linear().transpose();
+  const Eigen::Vector3d v = pivot_R_base * twist.head<3>(), w = pivot_R_base * twist.tail<3>();
+  return angularVelocityFromGripper(v.x(), v.y(), w.z(), angle, settings_.tool_radius);
+}
+
+FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,
+                                               const PlaneGravity& gravity, double observed) {
+  AddObservation srv;
+  auto& o = srv.request.observation;
+  o.header.stamp = ros::Time::now();
+  o.header.frame_id = settings_.pivot_frame;
+  o.start_angle = start;
+  o.initial_velocity = action.initial_velocity;
+  o.finger_distance = action.finger_distance;
+  o.gravity = gravity.g_p;
+  o.gravity_direction = gravity.direction;
+  o.observed_angle = observed;
+  o.weight = 1.0;
+  const AddObservation out =
+      callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
+  if (!out.response.success) throw Aborted{"the estimator refused the observation: " + out.response.message};
+  return out.response.estimate;
+}
+
+void PivotExecutor::grip() {
+  const double from = fingerDistanceNow();
+  const double to = settings_.gripper_mapping.distanceFromPercent(settings_.grip_percent);
+  arm_.gripperGo(settings_.grip_percent);
+  const Eigen::VectorXd hold = currentJoints();
+  // The fingers stop on the tool (not at the commanded percent), so wait the travel time.
+  holdFor(hold, settings_.gripper_timing.travelTime(from, to) + 0.05);
+}
+
+void PivotExecutor::returnToStart() {
+  setStage(PivotFeedback::STAGE_RESETTING);
+  grip();
+  arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
+  const Eigen::VectorXd q0 = currentJoints();
+  const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
+                       std::vector<double>(settings_.start_pose.data(),
+                                           settings_.start_pose.data() + settings_.start_pose.size()),
+                       settings_.reset_max_velocity, settings_.reset_max_acceleration);
+  if (move.duration() > settings_.timeouts.reset)
+    throw Aborted{"the return to the start pose would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
+  const ros::WallTime start = ros::WallTime::now();
+  ros::Rate rate(100.0);
+  while (true) {
+    checkCancelAndFaults();
+    const double t = (ros::WallTime::now() - start).toSec();
+    const BaxterArm::JointSnapshot now = arm_.joints();
+    const double error = (now.position - settings_.start_pose).cwiseAbs().maxCoeff();
+    const double speed = now.velocity.cwiseAbs().maxCoeff();
+    if (t >= move.duration() && error < settings_.start_pose_tolerance && speed < 0.05) break;
+    if (t > settings_.timeouts.reset)
+      throw Aborted{"the arm did not reach the start pose within " + fmt(settings_.timeouts.reset) +
+                    " s (largest joint error " + fmt(error) + " rad)"};
+    // Position mode along the smooth trajectory, one waypoint per cycle (as baxter_interface's
+    // move_to_joint_positions streams filtered targets): the tool is held by friction only, so the
+    // arm must never lunge at a distant target. The last waypoint is the start pose itself.
+    const std::vector<double> q_ref = move.at(std::min(t, move.duration()));
+    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q_ref.data(), static_cast<Eigen::Index>(q_ref.size())));
+    rate.sleep();
+  }
+  arm_.commandPositions(settings_.start_pose);
+}
+
+// ---- Helpers -----------------------------------------------------------------------------------
+void PivotExecutor::checkCancelAndFaults() {
+  if (cancel_requested_) throw Preempted{};
+  std::string why;
+  if (!arm_.enabled(&why)) throw Aborted{why};
+  const double age = arm_.jointStateAge();
+  if (age > settings_.timeouts.joint_states)
+    throw Aborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
+}
+
+void PivotExecutor::holdFor(const Eigen::VectorXd& hold, double seconds) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(std::max(0.0, seconds));
+  ros::Rate rate(settings_.command_rate);
+  int cycle = 0;
+  while (ros::WallTime::now() < until) {
+    checkCancelAndFaults();
+    // Position mode never times out on Baxter; resending at 20 Hz keeps a late subscriber informed.
+    if (cycle++ % std::max(1, static_cast<int>(settings_.command_rate / 20.0)) == 0) arm_.commandPositions(hold);
+    rate.sleep();
+  }
+}
+
+template <typename Service>
+Service PivotExecutor::callService(ros::ServiceClient& client, const Service& request, double timeout,
+                                   const std::string& what) {
+  auto future = startServiceCall(client, request);
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(timeout);
+  const BaxterArm::JointSnapshot now = arm_.joints();
+  int cycle = 0;
+  while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
+    checkCancelAndFaults();
+    if (ros::WallTime::now() > until) throw Aborted{what + " did not answer within " + fmt(timeout) + " s"};
+    if (cycle++ % 5 == 0 && !now.stamp.isZero()) arm_.commandPositions(now.position);
+  }
+  const ServiceOutcome<Service> outcome = future.get();
+  if (!outcome.called) throw Aborted{what + " is not available (" + client.getService() + ")"};
+  return outcome.service;
+}
+
+Eigen::VectorXd PivotExecutor::currentJoints() {
+  const double age = arm_.jointStateAge();
+  if (age > settings_.timeouts.joint_states)
+    throw Aborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
+  return arm_.joints().position;
+}
+
+void PivotExecutor::stopArm() {
+  // Zero velocities first (takes effect at once in velocity mode), then hold where the arm is.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(kinematics_.jointNames().size()));
+  ros::Rate rate(settings_.command_rate);
+  const int cycles = std::max(2, static_cast<int>(settings_.stop_hold_time * settings_.command_rate));
+  for (int i = 0; i < cycles; ++i) {
+    arm_.commandVelocities(zero);
+    rate.sleep();
+  }
+  const BaxterArm::JointSnapshot now = arm_.joints();
+  if (!now.stamp.isZero()) arm_.commandPositions(now.position);
+}
+
+Eigen::Isometry3d PivotExecutor::lookup(const std::string& target, const std::string& source) {
+  try {
+    return tf2::transformToEigen(tf_buffer_.lookupTransform(target, source, ros::Time(0), ros::Duration(0.5)));
+  } catch (const tf2::TransformException& e) {
+    throw Aborted{"no transform " + target + " -> " + source + ": " + e.what()};
+  }
+}
+
+void PivotExecutor::setStage(uint8_t stage) {
+  feedback_.stage = stage;
+  feedback_.stage_name = stageName(stage);
+  {
+    std::lock_guard<std::mutex> lock(goal_mutex_);
+    active_status_ = "attempt " + std::to_string(feedback_.attempt) + ", " + feedback_.stage_name;
+  }
+  publishFeedback();
+}
+
+void PivotExecutor::publishFeedback() {
+  GoalHandle gh;
+  {
+    std::lock_guard<std::mutex> lock(goal_mutex_);
+    gh = active_;
+  }
+  gh.publishFeedback(feedback_);
+}
+
+double PivotExecutor::fingerDistanceNow() const {
+  const double percent = arm_.gripperPercent();
+  return settings_.gripper_mapping.distanceFromPercent(std::isfinite(percent) ? percent : settings_.grip_percent);
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,437 @@
+// The simulated Baxter node (see sim_baxter_node.h).
+#include "sim_baxter_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "baxter_pivoting/ros/baxter_msgs.h"
+#include "baxter_pivoting/ros/params.h"
+
+namespace baxter_pivoting {
+
+namespace {
+
+// Monotonic seconds: command timeouts must not jump with the wall clock.
+double monotonicNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Stroke of one electric-gripper finger joint at 100 % (rethink_electric_gripper.xacro).
+constexpr double kFingerStroke = 0.020833;
+
+std::vector<double> requireVector(const ros::NodeHandle& nh, const std::string& name, std::size_t n) {
+  const auto v = requireParam<std::vector<double>>(nh, name);
+  if (v.size() != n || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    throw ParameterError("parameter " + nh.resolveName(name) + " must be " + std::to_string(n) + " finite numbers");
+  return v;
+}
+
+geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const std::string& parent,
+                                            const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped msg = tf2::eigenToTransform(t);
+  msg.header.frame_id = parent;
+  msg.header.stamp = stamp;
+  msg.child_frame_id = child;
+  return msg;
+}
+
+}  // namespace
+
+SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  readParameters(nh, pnh);
+  const SimCameraConfig camera = loadSimCameraConfig(pnh, static_cast<unsigned>(requireParam<int>(pnh, "seed")) + 7);
+  lookUpPivot(nh, pnh);
+  camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot_, [this] { return cameraSnapshot(); });
+  // The camera's frame rides with the tool's gripper.
+  static_tf_.sendTransform(
+      toTransform(camera.gripper_T_camera, tool_side_ + "_gripper", camera.frame, ros::Time::now()));
+  advertise(nh);
+}
+
+SimBaxterNode::~SimBaxterNode() {
+  running_ = false;
+  if (physics_thread_.joinable()) physics_thread_.join();
+  camera_.reset();
+}
+
+void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  physics_rate_ = requireParamInRange(pnh, "physics_rate", 500.0, 10000.0);
+  publish_rate_ = requireParamInRange(pnh, "publish_rate", 1.0, physics_rate_);
+  state_rate_ = requireParamInRange(pnh, "state_rate", 0.1, publish_rate_);
+  const int seed = requireParam<int>(pnh, "seed");
+  const bool noise = requireParam<bool>(pnh, "noise");
+  enabled_ = requireParam<bool>(pnh, "start_enabled");
+
+  tool_side_ = requireParam<std::string>(nh, "side");
+  if (tool_side_ != "left" && tool_side_ != "right")
+    throw ParameterError("parameter " + nh.resolveName("side") + " must be left or right (got " + tool_side_ + ")");
+  base_frame_ = requireParam<std::string>(nh, "base_frame");
+  pivot_frame_ = requireParam<std::string>(nh, "pivot_frame");
+  tool_params_ = loadToolParameters(nh);
+
+  // Tool truth.
+  const double mu = requireParamInRange(pnh, "true_friction/mu", 0.0, 10.0);
+  const double xi = requireParamInRange(pnh, "true_friction/xi", 0.0, 1e4);
+  const double gamma = requireParamInRange(pnh, "true_friction/static", 0.0, 1e4);
+  const std::string coupling = requireParam<std::string>(pnh, "inertial_coupling");
+  if (coupling != "eq7" && coupling != "rigid_body")
+    throw ParameterError("parameter " + pnh.resolveName("inertial_coupling") + " must be eq7 or rigid_body");
+  const double theta0 = requireParamInRange(pnh, "tool_start_angle", -M_PI, M_PI);
+  tool_ = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::make(mu, xi, gamma > 0.0 ? gamma : xi),
+                                    coupling == "eq7" ? InertialCoupling::kEq7 : InertialCoupling::kRigidBody, theta0);
+
+  // Gripper mapping shared with the executor, simulator-only gripper behaviour.
+  SimGripperConfig gripper;
+  gripper.closed_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
+  gripper.metres_per_percent = requireParamInRange(nh, "gripper/metres_per_percent", 1e-7, 0.01);
+  gripper.hardware_id = static_cast<std::uint32_t>(requireParamInRange(pnh, "gripper/hardware_id", 0, 4294967295.0));
+  gripper.max_speed = requireParamInRange(pnh, "gripper/max_speed", 1e-3, 1e6);
+  gripper.latency = requireParamInRange(pnh, "gripper/latency", 0.0, 10.0);
+  gripper.calibration_time = requireParamInRange(pnh, "gripper/calibration_time", 0.0, 60.0);
+  gripper.finger_sigma = noise ? requireParamInRange(pnh, "gripper/finger_sigma", 0.0, 0.01) : 0.0;
+  gripper.start_calibrated = requireParam<bool>(pnh, "gripper/start_calibrated");
+  gripper.start_position = requireParamInRange(pnh, "gripper/start_position", 0.0, 100.0);
+  gripper.object_width = tool_params_.d0;
+
+  // Arms from whatever /robot_description holds.
+  const std::string urdf = requireParam<std::string>(nh, "/robot_description");
+  SimArmConfig arm;
+  arm.command_timeout = requireParamInRange(pnh, "arm/command_timeout", 1e-3, 1e3);
+  arm.speed_ratio = requireParamInRange(pnh, "arm/speed_ratio", 0.0, 1.0);
+  arm.position_acceleration = requireParamInRange(pnh, "arm/position_acceleration", 1e-3, 1e4);
+  arm.velocity_error_sigma = noise ? requireParamInRange(pnh, "arm/velocity_error_sigma", 0.0, 1.0) : 0.0;
+  const std::vector<double> accel = requireVector(pnh, "arm/max_acceleration", 7);
+  for (std::size_t i = 0; i < 7; ++i)
+    if (accel[i] <= 0.0) throw ParameterError("parameter " + pnh.resolveName("arm/max_acceleration") + " must be > 0");
+
+  for (const std::string side : {"left", "right"}) {
+    Limb limb;
+    limb.side = side;
+    limb.finger_joint = side.substr(0, 1) + "_gripper_l_finger_joint";
+    try {
+      limb.kinematics = std::make_unique<ArmKinematics>(ArmKinematics::fromUrdf(urdf, base_frame_, side + "_gripper"));
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError("parameter /robot_description: " + std::string(e.what()));
+    }
+    if (limb.kinematics->dof() != 7)
+      throw ParameterError("parameter /robot_description: the " + side + " arm has " +
+                           std::to_string(limb.kinematics->dof()) + " joints, expected 7");
+    arm.names = limb.kinematics->jointNames();
+    arm.limits = limb.kinematics->limits();
+    arm.max_acceleration = accel;
+    arm.seed = static_cast<unsigned>(seed) + (side == "left" ? 1 : 2);
+    const std::vector<double> q0 = requireVector(pnh, "arm/start_positions/" + side, 7);
+    limb.arm = std::make_unique<SimArm>(arm, Eigen::Map<const Eigen::VectorXd>(q0.data(), 7));
+    gripper.seed = static_cast<unsigned>(seed) + (side == "left" ? 3 : 4);
+    try {
+      limb.gripper = std::make_unique<SimGripper>(gripper);
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError(std::string("parameter ") + pnh.resolveName("gripper") + ": " + e.what());
+    }
+    limbs_.push_back(std::move(limb));
+  }
+  tool_limb_ = tool_side_ == "left" ? 0 : 1;
+}
+
+void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  // The pivot frame's one definition is launch/pivot_frames.launch (a static transform); wait for it.
+  const double timeout = optionalParam<double>(pnh, "pivot_lookup_timeout", 10.0);
+  if (!std::isfinite(timeout) || timeout <= 0.0)
+    throw ParameterError("parameter " + pnh.resolveName("pivot_lookup_timeout") + " must be > 0");
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer, nh);
+  const std::string gripper = tool_side_ + "_gripper";
+  try {
+    gripper_T_pivot_ = tf2::transformToEigen(
+        buffer.lookupTransform(gripper, pivot_frame_, ros::Time(0), ros::Duration(timeout)).transform);
+  } catch (const tf2::TransformException& e) {
+    throw ParameterError("no transform " + gripper + " -> " + pivot_frame_ + " within " + std::to_string(timeout) +
+                         " s (is launch/pivot_frames.launch running?): " + e.what());
+  }
+}
+
+void SimBaxterNode::advertise(ros::NodeHandle& nh) {
+  joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("/robot/joint_states", 10);
+  robot_state_pub_ = nh.advertise<AssemblyState>("/robot/state", 1, true);
+  true_angle_pub_ = nh.advertise<std_msgs::Float64>("sim/true_angle", 10);
+  enable_sub_ = nh.subscribe("/robot/set_super_enable", 10, &SimBaxterNode::onEnable, this);
+  reset_sub_ = nh.subscribe("/robot/set_super_reset", 10, &SimBaxterNode::onReset, this);
+  stop_sub_ = nh.subscribe("/robot/set_super_stop", 10, &SimBaxterNode::onStop, this);
+  publish_rate_sub_ = nh.subscribe("/robot/joint_state_publish_rate", 10, &SimBaxterNode::onPublishRate, this);
+  set_angle_srv_ = nh.advertiseService("sim/set_tool_angle", &SimBaxterNode::onSetToolAngle, this);
+  for (Limb& limb : limbs_) {
+    Limb* l = &limb;
+    const std::string arm = "/robot/limb/" + limb.side + "/";
+    const std::string ee = "/robot/end_effector/" + limb.side + "_gripper/";
+    limb.command_sub = nh.subscribe<JointCommand>(arm + "joint_command", 10,
+                                                  [this, l](const JointCommand::ConstPtr& m) { onJointCommand(l, m); },
+                                                  ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+    limb.timeout_sub = nh.subscribe<std_msgs::Float64>(
+        arm + "joint_command_timeout", 10, [this, l](const std_msgs::Float64::ConstPtr& m) { onCommandTimeout(l, m); });
+    limb.speed_sub = nh.subscribe<std_msgs::Float64>(
+        arm + "set_speed_ratio", 10, [this, l](const std_msgs::Float64::ConstPtr& m) { onSpeedRatio(l, m); });
+    limb.gripper_sub = nh.subscribe<EndEffectorCommand>(
+        ee + "command", 10, [this, l](const EndEffectorCommand::ConstPtr& m) { onGripperCommand(l, m); });
+    limb.endpoint_pub = nh.advertise<EndpointState>(arm + "endpoint_state", 10);
+    limb.gripper_state_pub = nh.advertise<EndEffectorState>(ee + "state", 10);
+    limb.gripper_properties_pub = nh.advertise<EndEffectorProperties>(ee + "properties", 1, true);
+  }
+}
+
+void SimBaxterNode::start() {
+  running_ = true;
+  physics_thread_ = std::thread(&SimBaxterNode::physicsLoop, this);
+  camera_->start();
+}
+
+// ---- physics ------------------------------------------------------------------------------------
+
+void SimBaxterNode::physicsLoop() {
+  using clock = std::chrono::steady_clock;
+  const double dt = 1.0 / physics_rate_;
+  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(dt));
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / publish_rate_)));
+  const int state_every = std::max(1, static_cast<int>(std::lround(physics_rate_ / state_rate_)));
+  auto next = clock::now();
+  for (long step = 0; running_ && ros::ok(); ++step) {
+    next += period;
+    std::this_thread::sleep_until(next);
+    // Fixed steps keep the integration exact; after a long stall (a starved CPU) skip ahead rather
+    // than replaying the stall in a burst.
+    if (clock::now() - next > std::chrono::milliseconds(100)) {
+      ROS_WARN_THROTTLE(5.0, "sim_baxter: physics fell behind real time; skipping ahead");
+      next = clock::now();
+    }
+    Snapshot snap;
+    const bool fast = step % publish_every_.load() == 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stepPhysics(dt, monotonicNow());
+      if (fast) {
+        for (const Limb& limb : limbs_) {
+          snap.q.push_back(limb.arm->q());
+          snap.qd.push_back(limb.arm->qd());
+          snap.gripper_position.push_back(limb.gripper->position());
+        }
+        snap.theta = tool_->theta();
+        snap.omega = tool_->omega();
+      }
+    }
+    const ros::Time stamp = ros::Time::now();
+    if (fast) publishFast(snap, stamp);
+    if (step % state_every == 0) publishSlow(stamp);
+  }
+}
+
+void SimBaxterNode::stepPhysics(double dt, double now) {
+  const bool moving_allowed = enabled_ && !stopped_;
+  for (Limb& limb : limbs_) {
+    limb.arm->step(dt, now, moving_allowed);
+    limb.gripper->step(now, moving_allowed);
+  }
+  // The tool feels the pivot frame's motion and the fingers of the moment.
+  const Limb& limb = limbs_[tool_limb_];
+  const Eigen::Isometry3d base_T_pivot = limb.kinematics->forward(limb.arm->q()) * gripper_T_pivot_;
+  const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobianAt(limb.arm->q(), gripper_T_pivot_) * limb.arm->qd();
+  const PivotMotion motion = tracker_.update(base_T_pivot, twist, dt);
+  tool_->step(dt, limb.gripper->fingerDistance(), motion);
+}
+
+CameraSnapshot SimBaxterNode::cameraSnapshot() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return {tool_->theta(), tool_->omega()};
+}
+
+// ---- publishing ---------------------------------------------------------------------------------
+
+void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  for (std::size_t k = 0; k < limbs_.size(); ++k) {
+    const Limb& limb = limbs_[k];
+    const auto& names = limb.kinematics->jointNames();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      js.name.push_back(names[i]);
+      js.position.push_back(s.q[k][i]);
+      js.velocity.push_back(s.qd[k][i]);
+      js.effort.push_back(0.0);
+    }
+    js.name.push_back(limb.finger_joint);
+    js.position.push_back(s.gripper_position[k] / 100.0 * kFingerStroke);
+    js.velocity.push_back(0.0);
+    js.effort.push_back(0.0);
+
+    EndpointState ep;
+    ep.header.stamp = stamp;
+    ep.header.frame_id = base_frame_;
+    const Eigen::Isometry3d pose = limb.kinematics->forward(s.q[k]);
+    const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobian(s.q[k]) * s.qd[k];
+    ep.pose = tf2::toMsg(pose);
+    ep.twist.linear.x = twist[0];
+    ep.twist.linear.y = twist[1];
+    ep.twist.linear.z = twist[2];
+    ep.twist.angular.x = twist[3];
+    ep.twist.angular.y = twist[4];
+    ep.twist.angular.z = twist[5];
+    limb.endpoint_pub.publish(ep);
+  }
+  joint_state_pub_.publish(js);
+
+  std_msgs::Float64 angle;
+  angle.data = s.theta;
+  true_angle_pub_.publish(angle);
+  Eigen::Isometry3d pivot_T_tool = Eigen::Isometry3d::Identity();
+  pivot_T_tool.rotate(Eigen::AngleAxisd(s.theta, Eigen::Vector3d::UnitZ()));
+  tf_.sendTransform(toTransform(pivot_T_tool, pivot_frame_, "sim_tool", stamp));
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (Limb& limb : limbs_) {
+    const SimGripper& g = *limb.gripper;
+    EndEffectorState st;
+    st.timestamp = stamp;
+    st.id = g.id();
+    st.enabled = enabled_ && !stopped_ ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
+    st.calibrated = g.calibrated() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
+    st.ready = g.ready() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
+    st.moving = g.moving() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
+    st.gripping = limbs_[tool_limb_].gripper.get() == &g && g.gripping() ? EndEffectorState::STATE_TRUE
+                                                                         : EndEffectorState::STATE_FALSE;
+    st.missed = EndEffectorState::STATE_FALSE;
+    st.error = EndEffectorState::STATE_FALSE;
+    st.reverse = EndEffectorState::STATE_FALSE;
+    st.position = static_cast<float>(g.position());
+    st.force = static_cast<float>(st.gripping ? g.holdingForce() : 0.0);
+    st.state = "{}";
+    st.command = limb.last_command;
+    st.command_sender = limb.last_sender;
+    st.command_sequence = limb.last_sequence;
+    limb.gripper_state_pub.publish(st);
+  }
+}
+
+void SimBaxterNode::publishSlow(const ros::Time&) {
+  AssemblyState state;
+  std::lock_guard<std::mutex> lock(mutex_);
+  state.ready = !stopped_;
+  state.enabled = enabled_ && !stopped_;
+  state.stopped = stopped_;
+  state.error = false;
+  state.estop_button = AssemblyState::ESTOP_BUTTON_UNPRESSED;
+  state.estop_source = stopped_ ? AssemblyState::ESTOP_SOURCE_USER : AssemblyState::ESTOP_SOURCE_NONE;
+  robot_state_pub_.publish(state);
+  for (Limb& limb : limbs_) {
+    EndEffectorProperties p;
+    p.id = limb.gripper->id();
+    p.ui_type = EndEffectorProperties::ELECTRIC_GRIPPER;
+    p.manufacturer = "Rethink Research Robot";
+    p.product = "Electric Parallel Gripper";
+    p.serial_number = "sim-" + limb.side;
+    p.hardware_rev = "1";
+    p.firmware_rev = "1";
+    p.firmware_date = "2014/7/24 18:30:00";  // passes baxter_interface's firmware check
+    p.has_calibration = true;
+    p.controls_grip = true;
+    p.senses_grip = true;
+    p.reverses_grip = false;
+    p.controls_force = true;
+    p.senses_force = true;
+    p.controls_position = true;
+    p.senses_position = true;
+    p.properties = "{}";
+    limb.gripper_properties_pub.publish(p);
+  }
+}
+
+// ---- callbacks ----------------------------------------------------------------------------------
+
+void SimBaxterNode::onJointCommand(Limb* limb, const JointCommand::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string error = limb->arm->command(msg->mode, msg->names, msg->command, monotonicNow());
+  if (!error.empty())
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: /robot/limb/%s/joint_command dropped: %s", limb->side.c_str(), error.c_str());
+}
+
+void SimBaxterNode::onCommandTimeout(Limb* limb, const std_msgs::Float64::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!limb->arm->setCommandTimeout(msg->data))
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: joint_command_timeout %f for %s dropped: must be finite and > 0", msg->data,
+                       limb->side.c_str());
+}
+
+void SimBaxterNode::onSpeedRatio(Limb* limb, const std_msgs::Float64::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!limb->arm->setSpeedRatio(msg->data))
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: set_speed_ratio %f for %s dropped: must be in [0, 1]", msg->data,
+                       limb->side.c_str());
+}
+
+void SimBaxterNode::onGripperCommand(Limb* limb, const EndEffectorCommand::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const GripperCommandResult r = limb->gripper->handle(msg->id, msg->command, msg->args, monotonicNow());
+  switch (r.status) {
+    case GripperCommandStatus::kAccepted:
+      limb->last_command = msg->command;
+      limb->last_sender = msg->sender;
+      limb->last_sequence = msg->sequence;
+      break;
+    case GripperCommandStatus::kIgnored:
+      ROS_WARN_THROTTLE(1.0, "sim_baxter: %s_gripper: %s", limb->side.c_str(), r.message.c_str());
+      break;
+    case GripperCommandStatus::kRejected:
+      ROS_ERROR_THROTTLE(1.0, "sim_baxter: %s_gripper command dropped: %s", limb->side.c_str(), r.message.c_str());
+      break;
+  }
+}
+
+void SimBaxterNode::onEnable(const std_msgs::Bool::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg->data && stopped_) {
+    ROS_WARN_THROTTLE(1.0, "sim_baxter: cannot enable while stopped; reset first (/robot/set_super_reset)");
+    return;
+  }
+  enabled_ = msg->data;
+}
+
+void SimBaxterNode::onReset(const std_msgs::Empty::ConstPtr&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopped_ = false;
+  enabled_ = false;  // as on the robot: reset clears errors and leaves it disabled
+}
+
+void SimBaxterNode::onStop(const std_msgs::Empty::ConstPtr&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopped_ = true;
+  enabled_ = false;
+}
+
+void SimBaxterNode::onPublishRate(const std_msgs::UInt16::ConstPtr& msg) {
+  // As on the robot (joint_velocity_wobbler raises it to 500 Hz): the joint_states/endpoint rate.
+  if (msg->data < 1 || msg->data > physics_rate_) {
+    ROS_ERROR_THROTTLE(1.0, "sim_baxter: joint_state_publish_rate %u Hz dropped: must be in [1, %.0f]", msg->data,
+                       physics_rate_);
+    return;
+  }
+  publish_every_ = std::max(1, static_cast<int>(std::lround(physics_rate_ / msg->data)));
+}
+
+bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(req.angle)) {
+    res.success = false;
+    res.message = "angle must be finite";
+    return true;
+  }
+  tool_->setAngle(req.angle);
+  res.success = true;
+  res.message = "tool set to " + std::to_string(req.angle) + " rad, at rest";
+  return true;
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,231 @@
+// The solvers on the paper's grid: DP against a brute-force search, Q-learning against DP, the
+// paper's two targets, and the noise model's samples.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "baxter_pivoting/planner/pivot_planner.h"
+#include "planner_test_helpers.h"
+
+using namespace baxter_pivoting;
+using namespace baxter_pivoting::testing;
+
+namespace {
+/// Fewest steps by enumerating every action sequence up to `depth`, with every transition
+/// computed afresh by the dynamics core (independent of TransitionTable and of the sweeps).
+int bruteForceSteps(const PivotMdp& mdp, double theta, const GoalRegion& goal, int depth) {
+  if (depth == 0) return kUnreachable;
+  int best = kUnreachable;
+  for (std::size_t a = 0; a < mdp.actions().size(); ++a) {
+    const auto r = simulate(mdp.model(), theta, mdp.actions()[a].velocity, mdp.actions()[a].finger_distance,
+                            mdp.config().integration);
+    const bool stopped = r.outcome == PivotOutcome::kHeld || r.outcome == PivotOutcome::kSlipsBack;
+    const int next = stopped ? mdp.states().nearest(r.final_angle) : -1;
+    if (next < 0) continue;
+    if (goal.contains(r.final_angle)) return 1;
+    const int rest = bruteForceSteps(mdp, mdp.states().value(next), goal, depth - 1);
+    if (rest != kUnreachable && (best == kUnreachable || rest + 1 < best)) best = rest + 1;
+  }
+  return best;
+}
+
+MdpConfig smallGrid() {
+  MdpConfig c;
+  c.states = {0.0, 1.0, 0.2};        // 6 states
+  c.velocities = {1.0, 6.0, 2.5};    // 3 velocities
+  c.finger_distances = {0.0171, 0.0183};
+  c.tolerance = 0.05;
+  return c;
+}
+}  // namespace
+
+TEST(PlannerSolvers, DpStepsEqualBruteForceOnSmallGrids) {
+  int multi_step = 0, unreachable = 0;
+  MdpConfig both_ways = smallGrid();
+  both_ways.velocities = {-4.0, 4.0, 8.0};  // -4 and 4 rad/s: the tool may turn back
+  for (const MdpConfig& config : {smallGrid(), both_ways})
+  for (double g : {0.0, -9.81, 5.0}) {
+    const PivotMdp mdp(config, paperModel(g));
+    const TransitionTable table(mdp);
+    for (double target : {0.2, 0.6, 1.0, 0.0}) {
+      const GoalRegion goal{target, 0.05};
+      const StepsToGoal dp = solveShortestPath(table, goal);
+      for (std::size_t s = 0; s < table.states(); ++s) {
+        const int brute = bruteForceSteps(mdp, mdp.states().value(s), goal, 6);
+        EXPECT_EQ(dp.steps[s], brute) << "g " << g << " target " << target << " state " << s << " v_min "
+                                      << config.velocities.min;
+        multi_step += brute > 1;
+        unreachable += brute == kUnreachable;
+      }
+    }
+  }
+  // The comparison covers all three kinds of answer.
+  EXPECT_GT(multi_step, 0);
+  EXPECT_GT(unreachable, 0);
+}
+
+TEST(PlannerSolvers, BothMethodsReachPaperTarget052InOneStep) {
+  const auto model = paperModel();
+  PivotPlanner planner(paperConfig(15.0), model.tool, model.friction);
+  double dp_probability = 0.0;
+  for (const char* method : {"dp", "q_learning"}) {
+    PlanRequest r;
+    r.current_angle = 0.0;
+    r.target_angle = 0.52;
+    r.method = method;
+    const PlanAnswer a = planner.plan(r);
+    ASSERT_TRUE(a.success) << method << ": " << a.message;
+    EXPECT_EQ(a.steps_to_goal, 1) << method;
+    const double outcome = simulatedFinalAngle(model, 0.0, a.initial_velocity, a.finger_distance);
+    EXPECT_NEAR(outcome, 0.52, 0.1) << method;
+    EXPECT_NEAR(a.predicted_angle, outcome, 1e-9) << method;
+    EXPECT_GT(a.success_probability, 0.0) << method;
+    // DP picks the most robust one-step action; Q-learning any one-step action.
+    if (std::string(method) == "dp") {
+      dp_probability = a.success_probability;
+    } else {
+      EXPECT_LE(a.success_probability, dp_probability);
+    }
+  }
+}
+
+TEST(PlannerSolvers, Target079IsOneStepAtVmax21AndMoreAtVmax15) {
+  const auto model = paperModel();
+  PlanRequest r;
+  r.current_angle = 0.0;
+  r.target_angle = 0.79;
+  PivotPlanner p21(paperConfig(21.0), model.tool, model.friction);
+  const PlanAnswer a21 = p21.plan(r);
+  ASSERT_TRUE(a21.success) << a21.message;
+  EXPECT_EQ(a21.steps_to_goal, 1);
+  EXPECT_NEAR(simulatedFinalAngle(model, 0.0, a21.initial_velocity, a21.finger_distance), 0.79, 0.1);
+
+  PivotPlanner p15(paperConfig(15.0), model.tool, model.friction);
+  const PlanAnswer a15 = p15.plan(r);
+  ASSERT_TRUE(a15.success) << a15.message;
+  EXPECT_GT(a15.steps_to_goal, 1);
+  EXPECT_NE(a15.message.find("steps"), std::string::npos) << a15.message;
+  // The first step must leave the tool where the remaining plan starts: re-plan from there.
+  r.current_angle = a15.predicted_angle;
+  const PlanAnswer second = p15.plan(r);
+  ASSERT_TRUE(second.success) << second.message;
+  EXPECT_EQ(second.steps_to_goal, a15.steps_to_goal - 1);
+}
+
+TEST(PlannerSolvers, QLearningTrainedLongEnoughMatchesDpStepsOnPaperGrid) {
+  const auto model = paperModel();
+  const PivotMdp mdp(paperConfig(15.0).mdp, model);
+  const TransitionTable table(mdp);
+  for (double target : {0.52, 0.79, 1.2}) {
+    const GoalRegion goal{target, 0.1};
+    const int dp = solveShortestPath(table, goal).steps[0];
+    ASSERT_NE(dp, kUnreachable);
+    QLearningConfig q;
+    QLearner learner(table, goal, 0, q);
+    for (int e = 0; e < 3000; ++e) learner.runEpisode();
+    EXPECT_EQ(learner.greedySteps(0), dp) << "target " << target;
+    EXPECT_EQ(learner.actionsTaken(), 3000L * q.iterations_per_episode);
+    EXPECT_NEAR(learner.epsilon(), 0.3 * std::pow(0.9999, 3000.0 * 50), 1e-12);
+  }
+}
+
+TEST(PlannerSolvers, QLearningIsReproducibleForASeed) {
+  const PivotMdp mdp(paperConfig(15.0).mdp, paperModel());
+  const TransitionTable table(mdp);
+  const GoalRegion goal{0.79, 0.1};
+  QLearningConfig c;
+  QLearner a(table, goal, 0, c), b(table, goal, 0, c);
+  c.seed = 7;
+  QLearner other(table, goal, 0, c);
+  for (int e = 0; e < 200; ++e) {
+    a.runEpisode();
+    b.runEpisode();
+    other.runEpisode();
+  }
+  bool differs = false;
+  for (std::size_t s = 0; s < table.states(); ++s)
+    for (std::size_t act = 0; act < table.actions(); ++act) {
+      ASSERT_EQ(a.q(s, act), b.q(s, act));
+      differs = differs || a.q(s, act) != other.q(s, act);
+    }
+  EXPECT_TRUE(differs) << "the seed has no effect";
+}
+
+TEST(PlannerSolvers, QLearningUntrainedGreedyTiesToLowestAction) {
+  const PivotMdp mdp(paperConfig(15.0).mdp, paperModel());
+  const TransitionTable table(mdp);
+  QLearningConfig c;
+  c.initial_value = 0.25;
+  QLearner learner(table, GoalRegion{0.52, 0.1}, 0, c);
+  EXPECT_EQ(learner.greedyAction(0), 0u);
+  EXPECT_EQ(learner.q(3, 17), 0.25);
+  // Action 0 does not move the tool: the untrained greedy policy loops, never reaches the goal.
+  EXPECT_EQ(learner.greedySteps(0), kUnreachable);
+  EXPECT_GE(learner.trainUntilGreedyReaches(5000), 1);
+  EXPECT_NE(learner.greedySteps(0), kUnreachable);
+}
+
+TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
+  NoiseConfig c;
+  c.velocity_sigma = 0.07;
+  c.finger_sigma = 0.0005;
+  c.samples = 5;
+  const NoiseSamples n(c);
+  ASSERT_EQ(n.samples().size(), 25u);
+  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0, m4_d = 0;
+  for (const auto& s : n.samples()) {
+    w += s.weight;
+    m_alpha += s.weight * s.alpha;
+    m_d += s.weight * s.finger_error;
+  }
+  for (const auto& s : n.samples()) {
+    v_alpha += s.weight * (s.alpha - 1) * (s.alpha - 1);
+    v_d += s.weight * s.finger_error * s.finger_error;
+    m4_d += s.weight * std::pow(s.finger_error / 0.0005, 4);
+  }
+  EXPECT_NEAR(w, 1.0, 1e-12);
+  EXPECT_NEAR(m_alpha, 1.0, 1e-12);
+  EXPECT_NEAR(m_d, 0.0, 1e-15);
+  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);
+  EXPECT_NEAR(v_d, 0.0005 * 0.0005, 1e-15);
+  EXPECT_NEAR(m4_d, 3.0, 1e-9);  // the normal's kurtosis: the rule is exact to degree 9
+  c.velocity_sigma = 0.0;
+  c.finger_sigma = 0.0;
+  EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
+}
+
+// The DP's choice among equally short actions is the one most likely to succeed (one step: land
+// in the goal; two steps: land where one more step suffices), whatever the early exits skip.
+TEST(PlannerSolvers, DpPicksTheMostRobustOfTheShortestActions) {
+  const auto model = paperModel();
+  const PlannerConfig config = paperConfig(15.0);
+  PivotPlanner planner(config, model.tool, model.friction);
+  const PivotMdp mdp(config.mdp, model);
+  const TransitionTable table(mdp);
+  const NoiseSamples noise(config.noise);
+  for (const double target : {0.52, 0.79}) {
+    PlanRequest r;
+    r.current_angle = 0.0;
+    r.target_angle = target;
+    const PlanAnswer a = planner.plan(r);
+    ASSERT_TRUE(a.success);
+    const GoalRegion goal{target, 0.1};
+    const StepsToGoal steps = solveShortestPath(table, goal);
+    const int budget = steps.steps[0];
+    EXPECT_EQ(a.steps_to_goal, budget);
+    int candidates = 0;
+    double best_p = 0.0, lowest_p = 1.0;
+    for (std::size_t act = 0; act < table.actions(); ++act) {
+      if (steps.via(table.at(0, act), goal) != budget) continue;
+      ++candidates;
+      const double p = successProbability(mdp, 0.0, mdp.actions()[act], goal, budget, steps, noise);
+      best_p = std::max(best_p, p);
+      lowest_p = std::min(lowest_p, p);
+    }
+    EXPECT_GT(candidates, 10) << target;
+    EXPECT_NEAR(a.success_probability, best_p, 1e-12) << target;
+    EXPECT_LT(lowest_p, best_p) << target;  // the choice matters
+    std::printf("target %.2f: %d candidates of %d steps, chosen p = %.3f, worst candidate p = %.3f\n", target,
+                candidates, budget, best_p, lowest_p);
+  }
+}

@@ -1,0 +1,64 @@
+// Every core header together with every generated message, service and action header in one
+// translation unit. The core and the generated code share the namespace baxter_pivoting, so a core
+// type named like a generated one (PivotGoal, PivotAction, PivotResult<T> all did once) stops this
+// file from compiling, and CI fails. When adding a header or an interface file, add it here.
+#include <gtest/gtest.h>
+
+#include <type_traits>
+
+// The ROS-free core.
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/estimator/friction_estimator.h"
+#include "baxter_pivoting/estimator/friction_observation_store.h"
+#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/planner/pivot_mdp.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/sim/flat_json.h"
+#include "baxter_pivoting/sim/sim_arm.h"
+#include "baxter_pivoting/sim/sim_gripper.h"
+#include "baxter_pivoting/sim/sim_tool.h"
+#include "baxter_pivoting/tag/tag_detector.h"
+#include "baxter_pivoting/tag/tag_family.h"
+#include "baxter_pivoting/tag/tag_geometry.h"
+#include "baxter_pivoting/tag/tag_renderer.h"
+#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/tag_scene.h"
+#include "baxter_pivoting/util/format.h"
+
+// The node-side helpers.
+#include "baxter_pivoting/ros/baxter_msgs.h"
+#include "baxter_pivoting/ros/params.h"
+
+// Generated from msg/, srv/ and action/.
+#include "baxter_pivoting/AttemptRecord.h"
+#include "baxter_pivoting/FrictionEstimate.h"
+#include "baxter_pivoting/PivotObservation.h"
+#include "baxter_pivoting/ToolAngle.h"
+#include "baxter_pivoting/AddObservation.h"
+#include "baxter_pivoting/MeasureAngle.h"
+#include "baxter_pivoting/PlanPivot.h"
+#include "baxter_pivoting/ResetFriction.h"
+#include "baxter_pivoting/SetToolAngle.h"
+#include "baxter_pivoting/PivotAction.h"
+
+// Baxter's messages.
+#include "baxter_core_msgs/AssemblyState.h"
+#include "baxter_core_msgs/DigitalIOState.h"
+#include "baxter_core_msgs/EndEffectorCommand.h"
+#include "baxter_core_msgs/EndEffectorProperties.h"
+#include "baxter_core_msgs/EndEffectorState.h"
+#include "baxter_core_msgs/EndpointState.h"
+#include "baxter_core_msgs/JointCommand.h"
+
+namespace baxter_pivoting {
+namespace {
+// The names both sides use for the same idea stay distinct types.
+TEST(HeaderNames, CoreAndGeneratedTypesAreDistinct) {
+  EXPECT_FALSE((std::is_same<GoalRegion, PivotGoal>::value));
+  EXPECT_FALSE((std::is_same<PivotCommand, PivotAction>::value));
+  EXPECT_FALSE((std::is_same<FrictionObservation, PivotObservation>::value));
+  EXPECT_FALSE((std::is_same<JointCommand, PivotCommand>::value));
+}
+}  // namespace
+}  // namespace baxter_pivoting
