@@ -18,6 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "baxter_pivoting/util/format.h"
+#include "baxter_pivoting/util/validation.h"
+
 namespace baxter_pivoting {
 
 namespace detail {
@@ -26,13 +29,7 @@ inline double value(double x) { return x; }
 template <typename T>
 auto value(const T& x) -> decltype(double(x.a)) { return x.a; }
 
-inline void requireFinite(double x, const char* name) {
-  if (!std::isfinite(x)) {
-    std::ostringstream os;
-    os << name << " must be finite (got " << x << ")";
-    throw std::invalid_argument(os.str());
-  }
-}
+inline void requireFinite(double x, const char* name) { validation::requireFinite(x, name); }
 }  // namespace detail
 
 /// Lets the scalar type be deduced from the model alone, so that plain double arguments
@@ -65,13 +62,18 @@ struct FrictionParameters {
   /// mu and xi with the static coefficient equal to xi (the default).
   static FrictionParameters make(const T& mu, const T& xi) { return {mu, xi, xi}; }
   static FrictionParameters make(const T& mu, const T& xi, const T& gamma) { return {mu, xi, gamma}; }
+  /// The configuration's convention for the static coefficient: a configured value <= 0 (the
+  /// default 0) means "equal to xi" (tool/static_friction, sim true_friction/static).
+  static FrictionParameters withStaticOrXi(const T& mu, const T& xi, double static_coefficient) {
+    return {mu, xi, static_coefficient > 0.0 ? T(static_coefficient) : xi};
+  }
   void validate() const {
     detail::requireFinite(detail::value(mu), "mu");
     detail::requireFinite(detail::value(xi), "xi");
     detail::requireFinite(detail::value(gamma), "static friction coefficient");
-    if (detail::value(mu) < 0) throw std::invalid_argument("mu must be >= 0 (got " + std::to_string(detail::value(mu)) + ")");
-    if (detail::value(xi) < 0) throw std::invalid_argument("xi must be >= 0 (got " + std::to_string(detail::value(xi)) + ")");
-    if (detail::value(gamma) < 0) throw std::invalid_argument("static friction coefficient must be >= 0 (got " + std::to_string(detail::value(gamma)) + ")");
+    if (detail::value(mu) < 0) throw std::invalid_argument("mu must be >= 0 (got " + formatNumber(detail::value(mu)) + ")");
+    if (detail::value(xi) < 0) throw std::invalid_argument("xi must be >= 0 (got " + formatNumber(detail::value(xi)) + ")");
+    if (detail::value(gamma) < 0) throw std::invalid_argument("static friction coefficient must be >= 0 (got " + formatNumber(detail::value(gamma)) + ")");
   }
 };
 
@@ -92,7 +94,7 @@ struct InPlaneGravity {
   void validate() const {
     detail::requireFinite(g_p, "in-plane gravity g_p");
     detail::requireFinite(direction, "in-plane gravity direction");
-    if (std::abs(g_p) > 9.81 + 1e-6) throw std::invalid_argument("in-plane gravity |g_p| must be <= 9.81 m/s^2 (got " + std::to_string(g_p) + ")");
+    if (std::abs(g_p) > 9.81 + 1e-6) throw std::invalid_argument("in-plane gravity |g_p| must be <= 9.81 m/s^2 (got " + formatNumber(g_p) + ")");
   }
   bool isZero() const { return g_p == 0.0; }
 };

@@ -3,16 +3,7 @@
 
 namespace baxter_pivoting {
 
-namespace {
-void requirePositive(double x, const char* name) {
-  detail::requireFinite(x, name);
-  if (x <= 0.0) {
-    std::ostringstream os;
-    os << name << " must be > 0 (got " << x << ")";
-    throw std::invalid_argument(os.str());
-  }
-}
-}  // namespace
+using validation::requirePositive;
 
 void ToolParameters::validate() const {
   requirePositive(inertia, "tool inertia I");

@@ -6,35 +6,33 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "baxter_pivoting/util/format.h"
+#include "baxter_pivoting/util/validation.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "baxter_pivoting/tag/tag_family.h"
 
 namespace baxter_pivoting {
+using validation::require;
 namespace {
-
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
 
 }  // namespace
 
 void CameraIntrinsics::validate() const {
-  require(width > 0 && height > 0, "camera size must be positive, got " + std::to_string(width) + "x" +
-                                       std::to_string(height));
-  require(positiveFinite(fx) && positiveFinite(fy), "camera focal lengths must be positive");
+  require(width > 0 && height > 0, "camera size must be positive, got " + formatNumber(width) + "x" +
+                                       formatNumber(height));
+  require(validation::isPositiveFinite(fx) && validation::isPositiveFinite(fy), "camera focal lengths must be positive");
   require(std::isfinite(cx) && std::isfinite(cy), "camera principal point must be finite");
   for (double d : distortion) require(std::isfinite(d), "camera distortion coefficients must be finite");
   const size_t n = distortion.size();
   require(n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14,
-          "camera distortion must have 0, 4, 5, 8, 12 or 14 coefficients, got " + std::to_string(n));
+          "camera distortion must have 0, 4, 5, 8, 12 or 14 coefficients, got " + formatNumber(n));
 }
 
 void TagDetectorConfig::validate() const {
-  require(positiveFinite(edge_size), "tag edge_size must be a positive length in m");
+  require(validation::isPositiveFinite(edge_size), "tag edge_size must be a positive length in m");
   require(std::isfinite(decimation) && decimation >= 1.0, "detector decimation must be >= 1");
   require(threads >= 1, "detector threads must be >= 1");
   require(std::isfinite(sharpening) && sharpening >= 0.0, "detector sharpening must be >= 0");
@@ -42,7 +40,7 @@ void TagDetectorConfig::validate() const {
   require(max_hamming >= 0 && max_hamming <= 2, "detector max_hamming must be in 0..2");
   require(std::isfinite(min_decision_margin) && min_decision_margin >= 0.0, "detector min_decision_margin must be >= 0");
   require(std::isfinite(edge_margin) && edge_margin >= 0.0, "detector edge_margin must be >= 0");
-  require(positiveFinite(max_reprojection_error), "detector max_reprojection_error must be positive");
+  require(validation::isPositiveFinite(max_reprojection_error), "detector max_reprojection_error must be positive");
 }
 
 std::array<Eigen::Vector3d, 4> tagCornerPoints(double edge_size) {
@@ -64,8 +62,8 @@ TagDetector::TagDetector(const TagDetectorConfig& config) : config_(config), imp
   config_.validate();
   impl_->family = createTagFamily(config_.family);
   if (config_.id < 0 || static_cast<uint32_t>(config_.id) >= impl_->family->ncodes)
-    throw std::invalid_argument("tag id " + std::to_string(config_.id) + " is outside family " + config_.family +
-                                " (ids 0.." + std::to_string(impl_->family->ncodes - 1) + ")");
+    throw std::invalid_argument("tag id " + formatNumber(config_.id) + " is outside family " + config_.family +
+                                " (ids 0.." + formatNumber(impl_->family->ncodes - 1) + ")");
   impl_->outer_scale = static_cast<double>(impl_->family->total_width) / impl_->family->width_at_border;
   impl_->detector = apriltag_detector_create();
   apriltag_detector_add_family_bits(impl_->detector, impl_->family.get(), config_.max_hamming);
@@ -82,9 +80,9 @@ TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics&
   camera.validate();
   if (mono8.type() != CV_8UC1) throw std::invalid_argument("TagDetector::detect needs a mono8 image");
   if (mono8.cols != camera.width || mono8.rows != camera.height)
-    throw std::invalid_argument("image size " + std::to_string(mono8.cols) + "x" + std::to_string(mono8.rows) +
-                                " differs from the camera's " + std::to_string(camera.width) + "x" +
-                                std::to_string(camera.height));
+    throw std::invalid_argument("image size " + formatNumber(mono8.cols) + "x" + formatNumber(mono8.rows) +
+                                " differs from the camera's " + formatNumber(camera.width) + "x" +
+                                formatNumber(camera.height));
   TagObservation obs;
 
   image_u8_t im{mono8.cols, mono8.rows, static_cast<int32_t>(mono8.step), mono8.data};
@@ -106,16 +104,16 @@ TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics&
   apriltag_detections_destroy(detections);
 
   if (matches == 0) {
-    obs.reason = "tag " + std::to_string(config_.id) + " not seen" +
-                 (other_ids > 0 ? " (" + std::to_string(other_ids) + " other tag(s) ignored)" : "");
+    obs.reason = "tag " + formatNumber(config_.id) + " not seen" +
+                 (other_ids > 0 ? " (" + formatNumber(other_ids) + " other tag(s) ignored)" : "");
     return obs;
   }
   if (matches > 1) {
-    obs.reason = "tag " + std::to_string(config_.id) + " seen " + std::to_string(matches) + " times";
+    obs.reason = "tag " + formatNumber(config_.id) + " seen " + formatNumber(matches) + " times";
     return obs;
   }
   if (obs.decision_margin < config_.min_decision_margin) {
-    obs.reason = "tag decoded with a low decision margin " + std::to_string(obs.decision_margin) +
+    obs.reason = "tag decoded with a low decision margin " + formatNumber(obs.decision_margin) +
                  " (partly covered or blurred?)";
     return obs;
   }
@@ -170,7 +168,7 @@ TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics&
   }
   if (!(obs.poses.front().reprojection_error <= config_.max_reprojection_error)) {
     obs.reason = "tag corners do not fit a square (reprojection error " +
-                 std::to_string(obs.poses.front().reprojection_error) + " px)";
+                 formatNumber(obs.poses.front().reprojection_error) + " px)";
     obs.poses.clear();
     return obs;
   }

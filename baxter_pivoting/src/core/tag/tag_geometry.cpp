@@ -4,15 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "baxter_pivoting/util/format.h"
+#include "baxter_pivoting/util/validation.h"
+
 namespace baxter_pivoting {
-namespace {
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
-}
-
-}  // namespace
-
+using validation::require;
 double wrapAngle(double angle) {
   double a = std::remainder(angle, 2.0 * M_PI);  // in [-pi, pi]
   if (a <= -M_PI) a += 2.0 * M_PI;
@@ -68,8 +64,8 @@ ToolAngleEstimate toolAngleFromTag(const std::vector<Eigen::Isometry3d>& hypothe
     }
   }
   if (best.tilt > config.max_tilt) {
-    best.reason = "tag plane tilted " + std::to_string(best.tilt) + " rad from the pivot axis (max " +
-                  std::to_string(config.max_tilt) + "): not the tool's tag, or a wrong camera transform";
+    best.reason = "tag plane tilted " + formatNumber(best.tilt) + " rad from the pivot axis (max " +
+                  formatNumber(config.max_tilt) + "): not the tool's tag, or a wrong camera transform";
     return best;
   }
   best.valid = true;

@@ -1,5 +1,7 @@
 #include "baxter_pivoting/tag/tag_renderer.h"
 
+#include "baxter_pivoting/util/format.h"
+
 #include <apriltag/apriltag.h>
 #include <apriltag/common/image_u8.h>
 
@@ -28,11 +30,11 @@ constexpr double kNearPlane = 1e-3;
 TagRenderer::TagRenderer(const TagAppearance& appearance) : appearance_(appearance) {
   if (!(appearance.edge_size > 0.0) || !std::isfinite(appearance.edge_size))
     throw std::invalid_argument("tag edge_size must be a positive length in m, got " +
-                                std::to_string(appearance.edge_size));
+                                formatNumber(appearance.edge_size));
   TagFamilyPtr family = createTagFamily(appearance.family);
   if (appearance.id < 0 || static_cast<uint32_t>(appearance.id) >= family->ncodes)
-    throw std::invalid_argument("tag id " + std::to_string(appearance.id) + " is outside family " +
-                                appearance.family + " (ids 0.." + std::to_string(family->ncodes - 1) + ")");
+    throw std::invalid_argument("tag id " + formatNumber(appearance.id) + " is outside family " +
+                                appearance.family + " (ids 0.." + formatNumber(family->ncodes - 1) + ")");
 
   std::unique_ptr<image_u8_t, void (*)(image_u8_t*)> cells(apriltag_to_image(family.get(), appearance.id),
                                                            image_u8_destroy);
