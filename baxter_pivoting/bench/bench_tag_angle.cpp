@@ -1,6 +1,6 @@
 // Tag angle accuracy and speed on rendered still frames (the core TagRenderer, the same geometry
 // as the rostests: a 3 cm tag36h11 6 cm along the tool, a 960x540 camera 0.35 m above the pivot).
-// Goals (issue): mean |error| < 0.005 rad, max < 0.02 rad over 0..1.75 rad; >= 30 frames/s for
+// Targets: mean |error| < 0.005 rad, max < 0.02 rad over 0..1.75 rad; >= 30 frames/s for
 // detection + pose + angle on one core.
 #include <chrono>
 #include <cmath>
