@@ -46,6 +46,7 @@ set(PIVOT_CORE_SOURCES
   src/core/dynamics/pivot_dynamics.cpp
   src/core/estimator/friction_estimator.cpp
   src/core/estimator/friction_observation_store.cpp
+  src/core/execution/algorithm1.cpp
   src/core/execution/pivot_execution.cpp
   src/core/kinematics/arm_kinematics.cpp
   src/core/planner/pivot_mdp.cpp
@@ -80,6 +81,7 @@ if(CATKIN_ENABLE_TESTING)
     dynamics/test_pivot_dynamics_impl
     estimator/test_friction_estimator
     estimator/test_friction_observation_store
+    execution/test_algorithm1
     execution/test_pivot_execution
     kinematics/test_arm_kinematics
     planner/test_pivot_mdp

@@ -10,6 +10,7 @@
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
 #include "baxter_pivoting/estimator/friction_observation_store.h"
+#include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/planner/pivot_mdp.h"

@@ -103,12 +103,11 @@ void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
   identified_ = msg->identified;
 }
 
-// ---- One goal (its own thread) -----------------------------------------------------------------
+// ---- One goal (its own thread): Algorithm 1 ------------------------------------------------------
 void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
-  PivotResult result;
   std::ostringstream label;
   label << "g" << std::fixed << std::setprecision(3) << ros::WallTime::now().toSec();
-  AttemptLog log(label.str());
+  GoalRun run(goal, label.str());
   feedback_ = PivotFeedback();
   feedback_.stage_name = "start-up checks";
   {
@@ -118,146 +117,141 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
   }
   ROS_INFO("executor: goal %.4f rad (tolerance %.4f, up to %u attempts)", goal.target_angle, goal.tolerance,
            goal.max_attempts);
-  enum class End { kSucceeded, kAborted, kPreempted } end = End::kAborted;
+  End end = End::kAborted;
   std::string message;
   try {
-    // The robot must be enabled and reporting before anything moves.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.robot_state);
-    std::string why;
-    while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown()) {
-      if (cancel_requested_) throw Preempted{};
-      if (ros::WallTime::now() > deadline) {
-        if (!arm_.enabled(&why)) throw Aborted{why};
-        if (!arm_.gripperKnown())
-          throw Aborted{"no state or properties from /robot/end_effector/" + settings_.side + "_gripper"};
-        throw Aborted{"no joint states on /robot/joint_states for the " + settings_.side + " arm"};
-      }
-      ros::WallDuration(0.01).sleep();
-    }
-    if (!arm_.gripperCalibrated()) {
-      // Position commands are ignored until the gripper is calibrated (Baxter SDK).
-      arm_.gripperCalibrate();
-      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
-      while (!arm_.gripperCalibrated()) {
-        checkCancelAndFaults();
-        if (ros::WallTime::now() > until) throw Aborted{"the gripper did not report calibrated after calibrate"};
-        ros::WallDuration(0.01).sleep();
-      }
-    }
-    // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
-    arm_.gripperConfigureVelocity(settings_.gripper_velocity);
+    waitForRobot();
     feedback_.attempt = 1;
     returnToStart();
-    double angle = NAN;
     bool reached = false;
-    unsigned attempts = 0;
-    std::vector<double> tried;  // finger distances of this goal's attempts
-    for (unsigned attempt = 1; attempt <= goal.max_attempts; ++attempt) {
-      feedback_.attempt = attempt;
-      setStage(PivotFeedback::STAGE_MEASURING);
-      angle = measureAngle();
-      feedback_.current_angle = angle;
-      publishFeedback();
-      if (withinTolerance(angle, goal.target_angle, goal.tolerance)) {
-        reached = true;
-        break;
-      }
-      const PlaneGravity gravity = gravityInPivotFrame();
-      setStage(PivotFeedback::STAGE_PLANNING);
-      const PlanPivot::Response action = plan(angle, goal, gravity, tried);
-      tried.push_back(action.finger_distance);
-      feedback_.initial_velocity = action.initial_velocity;
-      feedback_.finger_distance = action.finger_distance;
-      // The observation carries the velocity the arm delivered (the limits may have scaled it).
-      PlanPivot::Response executed = action;
-      executed.initial_velocity = executePivot(angle, action);
-      setStage(PivotFeedback::STAGE_OBSERVING);
-      const double observed = measureAngle();
-      attempts = attempt;
-      feedback_.current_angle = observed;
-      grip();  // the observation is taken: hold the tool for the estimate and the reset
-      setStage(PivotFeedback::STAGE_ESTIMATING);
-      const FrictionEstimate estimate = addObservation(angle, executed, gravity, observed);
-      feedback_.mu = estimate.mu;
-      feedback_.xi = estimate.xi;
-      {
-        std::lock_guard<std::mutex> lock(friction_mutex_);
-        identified_ = estimate.identified;
-      }
-      publishFeedback();
-
-      AttemptEntry entry;
-      entry.attempt = attempt;
-      entry.target_angle = goal.target_angle;
-      entry.tolerance = goal.tolerance;
-      entry.start_angle = angle;
-      entry.initial_velocity = executed.initial_velocity;
-      entry.finger_distance = action.finger_distance;
-      entry.gravity = gravity.g_p;
-      entry.predicted_angle = action.predicted_angle;
-      entry.observed_angle = observed;
-      entry.mu = estimate.mu;
-      entry.xi = estimate.xi;
-      entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
-      log.add(entry);
-      AttemptRecord record;
-      record.attempt = entry.attempt;
-      record.start_angle = entry.start_angle;
-      record.initial_velocity = entry.initial_velocity;
-      record.finger_distance = entry.finger_distance;
-      record.gravity = entry.gravity;
-      record.predicted_angle = entry.predicted_angle;
-      record.observed_angle = entry.observed_angle;
-      record.mu = entry.mu;
-      record.xi = entry.xi;
-      record.reached = entry.reached;
-      result.records.push_back(record);
-      ROS_INFO("executor: attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
-               attempt, angle, observed, action.predicted_angle, action.initial_velocity, action.finger_distance,
-               estimate.mu, estimate.xi);
-      angle = observed;
-      if (entry.reached) {
-        reached = true;
-        break;
-      }
-      if (attempt < goal.max_attempts) returnToStart();
+    for (unsigned attempt = 1; attempt <= goal.max_attempts && !reached; ++attempt) {
+      reached = runAttempt(attempt, run);
+      if (!reached && attempt < goal.max_attempts) returnToStart();
     }
-    result.final_angle = angle;
-    result.attempts = attempts;
-    result.success = reached;
+    const std::string attempts = std::to_string(run.log.entries().size()) + " attempt(s)";
     if (reached) {
       end = End::kSucceeded;
-      message = "reached " + fmt(angle) + " rad (target " + fmt(goal.target_angle) + " +- " + fmt(goal.tolerance) +
-                ") in " + std::to_string(attempts) + " attempt(s)";
+      message = "reached " + fmt(run.angle) + " rad (target " + fmt(goal.target_angle) + " +- " + fmt(goal.tolerance) +
+                ") in " + attempts;
     } else {
-      end = End::kAborted;
-      message = "not within " + fmt(goal.tolerance) + " rad of " + fmt(goal.target_angle) + " after " +
-                std::to_string(attempts) + " attempt(s); final angle " + fmt(angle) + " rad";
+      message = "not within " + fmt(goal.tolerance) + " rad of " + fmt(goal.target_angle) + " after " + attempts +
+                "; final angle " + fmt(run.angle) + " rad";
     }
   } catch (const Preempted&) {
     end = End::kPreempted;
     message = "cancelled during " + feedback_.stage_name + "; arm stopped, tool gripped";
   } catch (const Aborted& a) {
-    end = End::kAborted;
     message = "aborted during " + feedback_.stage_name + ": " + a.message;
   } catch (const std::exception& e) {
-    end = End::kAborted;
     message = "aborted during " + feedback_.stage_name + ": " + e.what();
   }
+  finishGoal(gh, end, message, run);
+}
+
+void PivotExecutor::waitForRobot() {
+  // The robot must be enabled and reporting before anything moves.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.robot_state);
+  std::string why;
+  while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown()) {
+    if (cancel_requested_) throw Preempted{};
+    if (ros::WallTime::now() > deadline) {
+      if (!arm_.enabled(&why)) throw Aborted{why};
+      if (!arm_.gripperKnown())
+        throw Aborted{"no state or properties from /robot/end_effector/" + settings_.side + "_gripper"};
+      throw Aborted{"no joint states on /robot/joint_states for the " + settings_.side + " arm"};
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  if (!arm_.gripperCalibrated()) {
+    // Position commands are ignored until the gripper is calibrated (Baxter SDK).
+    arm_.gripperCalibrate();
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
+    while (!arm_.gripperCalibrated()) {
+      checkCancelAndFaults();
+      if (ros::WallTime::now() > until) throw Aborted{"the gripper did not report calibrated after calibrate"};
+      ros::WallDuration(0.01).sleep();
+    }
+  }
+  // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
+  arm_.gripperConfigureVelocity(settings_.gripper_velocity);
+}
+
+bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
+  const ResolvedGoal& goal = run.goal;
+  feedback_.attempt = attempt;
+  // Measure theta (the tool still); done when it is there already.
+  setStage(PivotFeedback::STAGE_MEASURING);
+  const double start = measureAngle();
+  run.angle = start;
+  feedback_.current_angle = start;
+  publishFeedback();
+  if (withinTolerance(start, goal.target_angle, goal.tolerance)) return true;
+  // Plan (theta_dot_0*, d*) under the latest estimate.
+  const PlaneGravity gravity = gravityInPivotFrame();
+  setStage(PivotFeedback::STAGE_PLANNING);
+  const PlanPivot::Response action = plan(start, goal, gravity, run.tried);
+  run.tried.push_back(action.finger_distance);
+  feedback_.initial_velocity = action.initial_velocity;
+  feedback_.finger_distance = action.finger_distance;
+  // Stages 1-3. The observation carries the velocity the arm delivered (the limits may have scaled it).
+  PlanPivot::Response executed = action;
+  executed.initial_velocity = executePivot(start, action);
+  // Measure where the tool stopped, then hold it for the estimate and the reset.
+  setStage(PivotFeedback::STAGE_OBSERVING);
+  const double observed = measureAngle();
+  feedback_.current_angle = observed;
+  grip();
+  // Refit mu, xi: the planner uses the new estimate from its next call.
+  setStage(PivotFeedback::STAGE_ESTIMATING);
+  const FrictionEstimate estimate = addObservation(start, executed, gravity, observed);
+  feedback_.mu = estimate.mu;
+  feedback_.xi = estimate.xi;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    identified_ = estimate.identified;
+  }
+  publishFeedback();
+
+  AttemptEntry entry;
+  entry.attempt = attempt;
+  entry.target_angle = goal.target_angle;
+  entry.tolerance = goal.tolerance;
+  entry.start_angle = start;
+  entry.initial_velocity = executed.initial_velocity;
+  entry.finger_distance = action.finger_distance;
+  entry.gravity = gravity.g_p;
+  entry.predicted_angle = action.predicted_angle;
+  entry.observed_angle = observed;
+  entry.mu = estimate.mu;
+  entry.xi = estimate.xi;
+  entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
+  run.log.add(entry);
+  run.result.records.push_back(toAttemptRecord<AttemptRecord>(entry));
+  ROS_INFO("executor: attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
+           attempt, start, observed, action.predicted_angle, action.initial_velocity, action.finger_distance,
+           estimate.mu, estimate.xi);
+  run.angle = observed;
+  return entry.reached;
+}
+
+void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& message, GoalRun& run) {
+  PivotResult& result = run.result;
+  result.attempts = static_cast<uint32_t>(run.log.entries().size());
+  result.success = end == End::kSucceeded;
+  result.final_angle = run.angle;
   if (end != End::kSucceeded) {
     stopArm();
     try {
       arm_.gripperGo(settings_.grip_percent);
     } catch (...) {
     }
-    result.success = false;
-    result.attempts = static_cast<uint32_t>(log.entries().size());
-    result.final_angle = log.entries().empty() ? feedback_.current_angle : log.entries().back().observed_angle;
+    result.final_angle = run.log.entries().empty() ? feedback_.current_angle : run.log.entries().back().observed_angle;
   }
   result.message = message;
-  if (!settings_.csv_path.empty() && !log.entries().empty()) {
+  if (!settings_.csv_path.empty() && !run.log.entries().empty()) {
     std::string error;
-    if (!log.appendCsv(settings_.csv_path, &error)) ROS_WARN("executor: attempt records not written: %s", error.c_str());
+    if (!run.log.appendCsv(settings_.csv_path, &error))
+      ROS_WARN("executor: attempt records not written: %s", error.c_str());
   }
   ROS_INFO("executor: %s", message.c_str());
   {
@@ -292,12 +286,7 @@ PlaneGravity PivotExecutor::gravityInPivotFrame() {
 PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                                const std::vector<double>& explore_away_from) {
   PlanPivot srv;
-  // The planner's states start at the lowest target (0: the tool along the approach axis); a
-  // measurement a hair below it (tag noise around a tool at rest at 0) is planned from there.
-  srv.request.current_angle =
-      angle < settings_.limits.min_target && angle > settings_.limits.min_target - goal.tolerance
-          ? settings_.limits.min_target
-          : angle;
+  srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance);
   srv.request.target_angle = goal.target_angle;
   srv.request.tolerance = goal.tolerance;
   srv.request.gravity = gravity.g_p;
@@ -306,6 +295,20 @@ PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal&
   srv.request.explore_away_from = explore_away_from;
   return callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)").response;
 }
+
+namespace {
+PlannedPivot plannedPivot(const PlanPivot::Response& a) {
+  PlannedPivot p;
+  p.success = a.success;
+  p.message = a.message;
+  p.initial_velocity = a.initial_velocity;
+  p.finger_distance = a.finger_distance;
+  p.predicted_stop_time = a.predicted_stop_time;
+  p.steps_to_goal = a.steps_to_goal;
+  p.success_probability = a.success_probability;
+  return p;
+}
+}  // namespace
 
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                         const std::vector<double>& tried) {
@@ -316,46 +319,24 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
     std::lock_guard<std::mutex> lock(friction_mutex_);
     identified = identified_;
   }
-  // Identification (paper Eq. 10 needs data that separate mu from xi): a pivot at another finger
-  // distance, when it is as short a plan and nearly as likely to succeed. Q-learning has no such
-  // choice (the planner refuses it); then the plain answer stands.
-  if (settings_.vary_finger_distance && !identified) {
-    // Nothing tried yet: away from the closed gripper, i.e. the widest grip, whose outcome depends
-    // on mu almost alone (least squeeze); then the distance farthest from those tried pins xi. A
-    // candidate that costs a step or too much success probability is set aside and the next
-    // farthest is asked for, until the planner repeats one (each distance is asked at most once).
-    std::vector<double> away =
-        tried.empty() ? std::vector<double>{settings_.gripper_mapping.closed_distance} : tried;
-    constexpr int kMaxProbes = 16;  // more than any finger-distance grid has entries
-    for (int asked = 0; asked < kMaxProbes; ++asked) {
-      const PlanPivot::Response probe = requestPlan(angle, goal, gravity, away);
-      if (!probe.success || std::find(away.begin(), away.end(), probe.finger_distance) != away.end()) break;
-      if (probe.finger_distance == a.finger_distance) break;  // the plain answer is that distance already
-      if (probe.steps_to_goal == a.steps_to_goal &&
-          probe.success_probability >= a.success_probability - settings_.max_probability_loss) {
-        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", probe.finger_distance,
-                 a.finger_distance, probe.message.c_str());
-        a = probe;
-        break;
+  // Identification: a pivot at another finger distance, when it is as short a plan and nearly as
+  // likely to succeed (the order: algorithm1.h). Q-learning has no such choice (the planner
+  // refuses explore_away_from); then the plain answer stands.
+  if (needsIdentification(settings_.vary_finger_distance, identified)) {
+    IdentificationProbe probe(plannedPivot(a), tried, settings_.gripper_mapping.closed_distance,
+                              settings_.max_probability_loss);
+    while (!probe.finished()) {
+      const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom());
+      if (probe.offer(plannedPivot(candidate))) {
+        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", candidate.finger_distance,
+                 a.finger_distance, candidate.message.c_str());
+        a = candidate;
       }
-      away.push_back(probe.finger_distance);
     }
   }
-  if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))
-    throw Aborted{"the planner returned a non-finite action"};
-  if (a.initial_velocity == 0.0)
-    throw Aborted{"the planner's best action does not move the tool (theta_dot_0 = 0, steps_to_goal " +
-                  std::to_string(a.steps_to_goal) + "): " + a.message};
-  if (std::abs(a.initial_velocity) > settings_.max_initial_velocity)
-    throw Aborted{"the planner asked for theta_dot_0 = " + fmt(a.initial_velocity) +
-                  " rad/s but the arm delivers at most " + fmt(settings_.max_initial_velocity) +
-                  " rad/s from the start pose (executor stage1/max_initial_velocity binds: lower the planner's "
-                  "velocity limit to match)"};
-  if (a.finger_distance <= settings_.gripper_mapping.closed_distance ||
-      a.finger_distance >= settings_.gripper_mapping.open_distance)
-    throw Aborted{"the planner's finger distance " + fmt(a.finger_distance, 6) + " m is outside the gripper's range (" +
-                  fmt(settings_.gripper_mapping.closed_distance, 6) + ", " +
-                  fmt(settings_.gripper_mapping.open_distance, 6) + ") m"};
+  const std::string problem =
+      plannedPivotProblem(plannedPivot(a), settings_.max_initial_velocity, settings_.gripper_mapping);
+  if (!problem.empty()) throw Aborted{problem};
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     mu_ = a.mu;
@@ -367,88 +348,103 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
 }
 
 double PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
-  // ---- Stage 1: the tool gripped, the pivot point driven along r_perp (and/or the gripper turned
-  // about the pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
-  const PivotPointVelocity velocity =
-      stage1Velocity(action.initial_velocity, angle, settings_.tool_radius, settings_.rotation_fraction);
-  Stage1Profile profile = makeStage1Profile(velocity, settings_.max_linear_acceleration,
-                                            settings_.max_angular_acceleration, settings_.cruise_time);
-  const double d_now = fingerDistanceNow();
+  const PivotMotion motion = preparePivot(angle, action);
+  const Stage1Outcome accelerated = stage1Accelerate(motion);
+  const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
+  stage3Rotate(action, stopped);
+  const DeliveredVelocity delivered =
+      deliveredInitialVelocity(accelerated.measured, action.initial_velocity, accelerated.twist_scale);
+  if (delivered.measured)
+    ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value, delivered.commanded);
+  else
+    ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
+             "%.3f rad/s", accelerated.measured, delivered.commanded);
+  return delivered.value;
+}
+
+PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanPivot::Response& action) {
+  PivotMotion m;
+  m.angle = angle;
+  // The tool gripped, the pivot point driven along r_perp (and/or the gripper turned about the
+  // pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
+  m.velocity = stage1Velocity(action.initial_velocity, angle, settings_.tool_radius, settings_.rotation_fraction);
+  m.profile = makeStage1Profile(m.velocity, settings_.max_linear_acceleration, settings_.max_angular_acceleration,
+                                settings_.cruise_time);
   // Relative to the stop command; negative: before it (the fingers open while the arm cruises).
-  const double release_at =
-      releaseCommandTime(settings_.gripper_timing, d_now, action.finger_distance, settings_.release_sync_offset);
+  m.release_at = releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(), action.finger_distance,
+                                    settings_.release_sync_offset);
   // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
-  profile.cruise_time = std::max(profile.cruise_time, -release_at + 1.0 / settings_.command_rate);
-  const double travel = profile.distance(velocity.linearSpeed());
+  m.profile.cruise_time = std::max(m.profile.cruise_time, -m.release_at + 1.0 / settings_.command_rate);
+  const double travel = m.profile.distance(m.velocity.linearSpeed());
   if (travel > settings_.max_stage1_distance)
-    throw Aborted{"stage 1 needs " + fmt(travel) + " m of travel at " + fmt(velocity.linearSpeed()) +
+    throw Aborted{"stage 1 needs " + fmt(travel) + " m of travel at " + fmt(m.velocity.linearSpeed()) +
                   " m/s but the start pose leaves " + fmt(settings_.max_stage1_distance) +
                   " m (executor stage1/max_distance binds)"};
-  const Eigen::Isometry3d tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  // The velocity is the pivot point's in the pivot frame *as it turns with the gripper*: Eq. 7 takes
-  // v . r_perp at the stop, and r_perp turns with the gripper's rotation (omega_z), so a velocity
-  // fixed in the base frame would have lost cos(omega_z t) of it by then (~3 % at 15 rad/s).
-  const Eigen::Vector3d v_pivot(velocity.v_x, velocity.v_y, 0.0), w_pivot(0.0, 0.0, velocity.omega_z);
-  const double release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
+  m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
+  return m;
+}
 
+PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& m) {
+  // Stage 1: ramp up to the planned velocity and cruise; the fingers start opening during the
+  // cruise when they need longer than the stop to reach d*.
   setStage(PivotFeedback::STAGE_ACCELERATING);
   ros::Rate rate(settings_.command_rate);
   const ros::Time start = ros::Time::now();
-  bool released = false;
-  double delivered = 1.0;  // smallest fraction of the twist the limits allowed at full speed
+  Stage1Outcome out;
   while (true) {
     checkCancelAndFaults();
     const double t = (ros::Time::now() - start).toSec();
-    if (!released && t >= profile.stopTime() + release_at) {
-      arm_.gripperGo(release_percent);
-      released = true;
+    if (!out.released && t >= m.profile.stopTime() + m.release_at) {
+      arm_.gripperGo(m.release_percent);
+      out.released = true;
     }
-    if (t >= profile.stopTime()) break;
+    if (t >= m.profile.stopTime()) break;
     const Eigen::VectorXd q = currentJoints();
-    const double s = profile.scaleAt(t);
-    const Eigen::Isometry3d base_T_tip = kinematics_.forward(q);
-    const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
-    const Eigen::Vector3d pivot_point = base_T_pivot.translation();
-    const Eigen::Vector3d w = s * (base_T_pivot.linear() * w_pivot);
-    // The commanded twist is the pivot point's; the kinematics takes the tip origin's.
-    Eigen::Matrix<double, 6, 1> twist;
-    twist.head<3>() = s * (base_T_pivot.linear() * v_pivot) + w.cross(base_T_tip.translation() - pivot_point);
-    twist.tail<3>() = w;
+    const Twist twist = tipTwistForPivotVelocity(kinematics_.forward(q), m.tip_T_pivot, m.velocity,
+                                                 m.profile.scaleAt(t));
     double scale = 1.0;
     const Eigen::VectorXd qdot = kinematics_.twistToJointVelocities(
         q, twist, settings_.kinematics_damping, settings_.kinematics_horizon, &scale);
-    if (t >= profile.ramp_time) delivered = std::min(delivered, scale);
-    if (s > 0.0 && scale < settings_.min_twist_scale)
+    if (t >= m.profile.ramp_time) out.twist_scale = std::min(out.twist_scale, scale);
+    if (m.profile.scaleAt(t) > 0.0 && scale < settings_.min_twist_scale)
       throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of " +
-                    fmt(velocity.linearSpeed()) + " m/s is deliverable from the start pose (lower the planner's "
+                    fmt(m.velocity.linearSpeed()) + " m/s is deliverable from the start pose (lower the planner's "
                     "velocity limit or choose a start pose with more room)"};
     arm_.commandVelocities(qdot);
     rate.sleep();
   }
-  // What the stop hands the tool (Eq. 7) from the joints' own velocities at full speed: the arm's
-  // velocity error (paper Sec. III-D) is then measured instead of being folded into mu.
-  const double measured = measuredInitialVelocity(angle, tip_T_pivot, start + ros::Duration(profile.ramp_time));
+  // What the stop hands the tool, from the joints' own velocities at full speed.
+  out.measured = measuredInitialVelocity(m.angle, m.tip_T_pivot, start + ros::Duration(m.profile.ramp_time));
+  return out;
+}
 
-  // ---- Stage 2: stop as abruptly as the arm allows; the fingers reach d* at the sync point.
+PivotExecutor::Stage2Outcome PivotExecutor::stage2Release(const PivotMotion& m, bool released) {
+  // Stage 2: stop as abruptly as the arm allows; the fingers reach d* at the sync point.
   setStage(PivotFeedback::STAGE_RELEASING);
-  const ros::Time stop = ros::Time::now();
+  ros::Rate rate(settings_.command_rate);
+  Stage2Outcome out;
+  out.stop = ros::Time::now();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(kinematics_.jointNames().size()));
-  const double zero_until = std::max(settings_.stop_hold_time, release_at);
+  const double zero_until = std::max(settings_.stop_hold_time, m.release_at);
   while (true) {
     checkCancelAndFaults();
-    const double t = (ros::Time::now() - stop).toSec();
-    if (!released && t >= release_at) {
-      arm_.gripperGo(release_percent);
+    const double t = (ros::Time::now() - out.stop).toSec();
+    if (!released && t >= m.release_at) {
+      arm_.gripperGo(m.release_percent);
       released = true;
     }
     if (t >= zero_until) break;
     arm_.commandVelocities(zero);
     rate.sleep();
   }
-  const Eigen::VectorXd hold = currentJoints();
-  arm_.commandPositions(hold);
+  out.hold = currentJoints();
+  arm_.commandPositions(out.hold);
+  return out;
+}
 
-  // ---- Stage 3: the tool turns freely. Where gravity would pull it back once it stops, close the
+void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped) {
+  // Stage 3: the tool turns freely. Where gravity would pull it back once it stops, close the
   // fingers at the predicted stop time (paper Sec. IV-A.3).
   setStage(PivotFeedback::STAGE_ROTATING);
   const double grip_distance = settings_.gripper_mapping.distanceFromPercent(settings_.grip_percent);
@@ -456,32 +452,22 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
   if (!action.held_at_stop) {
     const double regrip_at = regripCommandTime(settings_.gripper_timing, action.finger_distance, grip_distance,
                                                settings_.arm_stop_duration, stop_time);
-    const double wait = regrip_at - (ros::Time::now() - stop).toSec();
-    if (wait > 0.0) holdFor(hold, wait);
+    const double wait = regrip_at - (ros::Time::now() - stopped.stop).toSec();
+    if (wait > 0.0) holdFor(stopped.hold, wait);
     arm_.gripperGo(settings_.grip_percent);
   }
   const double settle = settings_.arm_stop_duration + stop_time + settings_.timeouts.settle -
-                        (ros::Time::now() - stop).toSec();
-  if (settle > 0.0) holdFor(hold, settle);
-  const double commanded = delivered * action.initial_velocity;
-  // A joint state far off the command (a glitch, or none from the cruise) is not trusted.
-  if (std::isfinite(measured) && std::abs(measured - commanded) <= 0.25 * std::abs(commanded)) {
-    ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", measured, commanded);
-    return measured;
-  }
-  ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
-           "%.3f rad/s", measured, commanded);
-  return commanded;
+                        (ros::Time::now() - stopped.stop).toSec();
+  if (settle > 0.0) holdFor(stopped.hold, settle);
 }
 
 double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                               const ros::Time& cruise_start) const {
   const BaxterArm::JointSnapshot joints = arm_.joints();
   if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  const Eigen::Matrix<double, 6, 1> twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
-  const Eigen::Matrix3d pivot_R_base = (kinematics_.forward(joints.position) * tip_T_pivot).linear().transpose();
-  const Eigen::Vector3d v = pivot_R_base * twist.head<3>(), w = pivot_R_base * twist.tail<3>();
-  return angularVelocityFromGripper(v.x(), v.y(), w.z(), angle, settings_.tool_radius);
+  const Twist pivot_twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
+  const Eigen::Matrix3d base_R_pivot = (kinematics_.forward(joints.position) * tip_T_pivot).linear();
+  return initialVelocityFromPivotTwist(base_R_pivot, pivot_twist, angle, settings_.tool_radius);
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,

@@ -11,16 +11,19 @@
 
 #include <Eigen/Geometry>
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "baxter_arm.h"
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PivotAction.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
 #include "executor_settings.h"
 
@@ -41,12 +44,49 @@ class PivotExecutor {
     std::string message;
   };
 
+  /// One goal's bookkeeping, owned by its thread.
+  struct GoalRun {
+    GoalRun(ResolvedGoal g, std::string label) : goal(std::move(g)), log(std::move(label)) {}
+    ResolvedGoal goal;
+    AttemptLog log;
+    PivotResult result;
+    double angle = std::numeric_limits<double>::quiet_NaN();  ///< latest measured tool angle, rad
+    std::vector<double> tried;  ///< finger distances of this goal's attempts (identification)
+  };
+  enum class End { kSucceeded, kAborted, kPreempted };
+  /// One pivot's motion, fixed before stage 1 starts.
+  struct PivotMotion {
+    double angle = 0.0;  ///< rad, the tool's at the start
+    PivotPointVelocity velocity;
+    Stage1Profile profile;
+    double release_at = 0.0;  ///< s relative to the stop command
+    double release_percent = 0.0;
+    Eigen::Isometry3d tip_T_pivot = Eigen::Isometry3d::Identity();
+  };
+  struct Stage1Outcome {
+    bool released = false;   ///< the release command went out during the cruise
+    double twist_scale = 1.0;  ///< smallest fraction of the twist the limits allowed at full speed
+    double measured = 0.0;   ///< rad/s from the joint velocities before the stop (NaN: none)
+  };
+  struct Stage2Outcome {
+    ros::Time stop;  ///< when the stop command went out
+    Eigen::VectorXd hold;  ///< joints the arm holds while the tool turns
+  };
+
   void onGoal(GoalHandle gh);
   void onCancel(GoalHandle gh);
   void onFriction(const FrictionEstimate::ConstPtr& msg);
-  void runGoal(GoalHandle gh, ResolvedGoal goal);
 
-  // One attempt's stages; each throws Preempted or Aborted.
+  // Algorithm 1: wait for the robot, return to the start pose, attempts until the target is
+  // reached or none are left, then the result. Each throws Preempted or Aborted.
+  void runGoal(GoalHandle gh, ResolvedGoal goal);
+  /// The robot enabled and reporting, the gripper calibrated and configured.
+  void waitForRobot();
+  /// Measure, plan, pivot (stages 1-3), observe, estimate; true when the target is reached.
+  bool runAttempt(unsigned attempt, GoalRun& run);
+  /// The arm made safe unless the goal succeeded; the records written; the goal's end sent.
+  void finishGoal(GoalHandle& gh, End end, const std::string& message, GoalRun& run);
+
   double measureAngle();
   PlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
@@ -55,9 +95,12 @@ class PivotExecutor {
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
-  /// Stages 1-3; returns the initial angular velocity delivered at full speed (rad/s): measured
-  /// from the joint velocities before the stop, else the commanded one.
+  /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity).
   double executePivot(double angle, const PlanPivot::Response& action);
+  PivotMotion preparePivot(double angle, const PlanPivot::Response& action);
+  Stage1Outcome stage1Accelerate(const PivotMotion& motion);
+  Stage2Outcome stage2Release(const PivotMotion& motion, bool released);
+  void stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped);
   /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
   double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                  const ros::Time& cruise_start) const;

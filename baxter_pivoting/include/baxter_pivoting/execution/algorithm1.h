@@ -1,0 +1,130 @@
+// The decisions of one attempt of Algorithm 1 (Cruciani & Smith) that do not depend on ROS: which
+// finger distances the identification probe asks the planner for, whether the executor can carry a
+// plan out, where the plan starts from, the tip twist that drives the pivot point in stage 1 and
+// the theta_dot_0 the stop handed the tool, and the per-attempt record. The executor node calls
+// these between its service calls and joint commands; the stage timing lives in pivot_execution.h.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/execution/pivot_execution.h"
+
+namespace baxter_pivoting {
+
+/// The part of a planner answer (PlanPivot's response) the executor decides on.
+struct PlannedPivot {
+  bool success = false;
+  std::string message;
+  double initial_velocity = 0.0;     ///< rad/s, theta_dot_0*
+  double finger_distance = 0.0;      ///< m, d*
+  double predicted_stop_time = 0.0;  ///< s after the release
+  int steps_to_goal = -1;            ///< 1 = this action reaches the goal
+  double success_probability = 0.0;
+};
+
+// ---- Planning -------------------------------------------------------------------------------------
+
+/// Whether this attempt looks for a finger distance that tells mu from xi (paper Eq. 10 needs
+/// attempts at different distances): only while the estimate leaves a direction unconstrained.
+bool needsIdentification(bool vary_finger_distance, bool identified);
+
+/// The identification probe order. Nothing tried yet: ask for the distance farthest from the closed
+/// gripper, i.e. the widest grip, whose outcome depends on mu almost alone (least squeeze); after
+/// that, the distance farthest from those this goal tried, which pins xi. A candidate that costs a
+/// step, or more than `max_probability_loss` of success probability, is set aside and the next
+/// farthest is asked for, until the planner repeats one or the plain answer's distance comes up.
+/// Use: while (!finished()) offer(plan(awayFrom())).
+class IdentificationProbe {
+ public:
+  /// More than any finger-distance grid has entries: each distance is asked at most once.
+  static constexpr int kMaxRequests = 16;
+
+  IdentificationProbe(PlannedPivot plain, const std::vector<double>& tried, double closed_distance,
+                      double max_probability_loss);
+  bool finished() const { return finished_; }
+  /// explore_away_from for the next request.
+  const std::vector<double>& awayFrom() const { return away_; }
+  /// Takes the planner's answer to awayFrom(). True when it replaces the plain answer.
+  bool offer(const PlannedPivot& probe);
+  /// The plan to execute: the accepted probe, else the plain answer.
+  const PlannedPivot& chosen() const { return plain_; }
+
+ private:
+  PlannedPivot plain_;
+  std::vector<double> away_;
+  double max_probability_loss_;
+  int requests_ = 0;
+  bool finished_ = false;
+};
+
+/// True when |value| exceeds `limit` by more than rounding (a relative 1e-9): a plan at exactly
+/// the configured velocity limit, which a planner's grid may hold as 21.000000000000004, is
+/// within it.
+bool exceedsLimit(double value, double limit);
+
+/// Why the executor cannot carry `plan` out (empty when it can): non-finite numbers, an action that
+/// does not move the tool, theta_dot_0 above `max_initial_velocity` (what the arm delivers from the
+/// start pose), a finger distance outside the gripper's open range.
+std::string plannedPivotProblem(const PlannedPivot& plan, double max_initial_velocity, const GripperMapping& gripper);
+
+/// The angle to plan from: the planner's states start at the lowest target `min_target`, so a
+/// measurement a hair below it (tag noise around a tool at rest there), within `tolerance`, is
+/// planned from `min_target`; anything else is planned from where it is.
+double planningStartAngle(double measured, double min_target, double tolerance);
+
+// ---- Stage 1 --------------------------------------------------------------------------------------
+
+using Twist = Eigen::Matrix<double, 6, 1>;  ///< linear (m/s) then angular (rad/s), base frame
+
+/// The twist of the tip link's origin (what the arm's kinematics takes) that moves the pivot point
+/// at `scale` times `velocity`. The velocity is the pivot point's in the pivot frame *as it turns
+/// with the gripper*: Eq. 7 takes v . r_perp at the stop, and r_perp turns with the gripper's
+/// rotation (omega_z), so a velocity fixed in the base frame would have lost cos(omega_z t) of it
+/// by then (~3 % at 15 rad/s).
+Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
+                               const PivotPointVelocity& velocity, double scale);
+
+/// theta_dot_0 an instantaneous stop hands the tool (Eq. 7) when the pivot point moves with
+/// `pivot_twist` (base frame) and the pivot frame has orientation `base_R_pivot`, the tool at
+/// `theta` (rad) with its centre of mass at `radius` (m).
+double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const Twist& pivot_twist, double theta,
+                                     double radius);
+
+/// The initial velocity an attempt reports to the estimator.
+struct DeliveredVelocity {
+  double value = 0.0;     ///< rad/s
+  bool measured = false;  ///< from the joints' velocities (else the command)
+  double commanded = 0.0; ///< rad/s the arm was commanded: the plan's, times the limits' scale
+};
+/// A measured velocity further than this fraction of the command from it is not trusted.
+constexpr double kMeasuredVelocityTrust = 0.25;
+/// What the stop handed the tool: the measured theta_dot_0 (the arm's own velocity error, paper
+/// Sec. III-D, then is measured instead of being folded into mu) when it is finite and within
+/// kMeasuredVelocityTrust of the command (a glitch, or a joint state from before the cruise, is
+/// not), else the command: `planned` times `twist_scale`, the smallest fraction of the twist the
+/// joint limits allowed at full speed.
+DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale);
+
+// ---- Records --------------------------------------------------------------------------------------
+
+/// The attempt as the action's result reports it, for any message type with AttemptRecord's fields
+/// (the core never sees the generated type; the gtest checks every field with a look-alike).
+template <typename Record>
+Record toAttemptRecord(const AttemptEntry& e) {
+  Record r;
+  r.attempt = e.attempt;
+  r.start_angle = e.start_angle;
+  r.initial_velocity = e.initial_velocity;
+  r.finger_distance = e.finger_distance;
+  r.gravity = e.gravity;
+  r.predicted_angle = e.predicted_angle;
+  r.observed_angle = e.observed_angle;
+  r.mu = e.mu;
+  r.xi = e.xi;
+  r.reached = e.reached;
+  return r;
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,97 @@
+// Algorithm 1's per-attempt decisions: identification probes, plan checks, the stage-1 twist and
+// the delivered initial velocity.
+#include "baxter_pivoting/execution/algorithm1.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/util/format.h"
+
+namespace baxter_pivoting {
+
+// ---- Planning -------------------------------------------------------------------------------------
+bool needsIdentification(bool vary_finger_distance, bool identified) { return vary_finger_distance && !identified; }
+
+IdentificationProbe::IdentificationProbe(PlannedPivot plain, const std::vector<double>& tried, double closed_distance,
+                                         double max_probability_loss)
+    : plain_(std::move(plain)),
+      away_(tried.empty() ? std::vector<double>{closed_distance} : tried),
+      max_probability_loss_(max_probability_loss) {}
+
+bool IdentificationProbe::offer(const PlannedPivot& probe) {
+  if (finished_) return false;
+  ++requests_;
+  const bool repeated = std::find(away_.begin(), away_.end(), probe.finger_distance) != away_.end();
+  // No candidate left, or the plain answer is that distance already: the plain answer stands.
+  if (!probe.success || repeated || probe.finger_distance == plain_.finger_distance) {
+    finished_ = true;
+    return false;
+  }
+  if (probe.steps_to_goal == plain_.steps_to_goal &&
+      probe.success_probability >= plain_.success_probability - max_probability_loss_) {
+    plain_ = probe;
+    finished_ = true;
+    return true;
+  }
+  away_.push_back(probe.finger_distance);
+  if (requests_ >= kMaxRequests) finished_ = true;
+  return false;
+}
+
+bool exceedsLimit(double value, double limit) {
+  return std::abs(value) > limit + 1e-9 * std::max(1.0, std::abs(limit));
+}
+
+std::string plannedPivotProblem(const PlannedPivot& a, double max_initial_velocity, const GripperMapping& gripper) {
+  if (!std::isfinite(a.initial_velocity) || !std::isfinite(a.finger_distance) || !std::isfinite(a.predicted_stop_time))
+    return "the planner returned a non-finite action";
+  if (a.initial_velocity == 0.0)
+    return "the planner's best action does not move the tool (theta_dot_0 = 0, steps_to_goal " +
+           std::to_string(a.steps_to_goal) + "): " + a.message;
+  if (exceedsLimit(a.initial_velocity, max_initial_velocity))
+    return "the planner asked for theta_dot_0 = " + formatNumber(a.initial_velocity) +
+           " rad/s but the arm delivers at most " + formatNumber(max_initial_velocity) +
+           " rad/s from the start pose (executor stage1/max_initial_velocity binds: lower the planner's "
+           "velocity limit to match)";
+  if (a.finger_distance <= gripper.closed_distance || a.finger_distance >= gripper.open_distance)
+    return "the planner's finger distance " + formatNumber(a.finger_distance) + " m is outside the gripper's range (" +
+           formatNumber(gripper.closed_distance) + ", " + formatNumber(gripper.open_distance) + ") m";
+  return "";
+}
+
+double planningStartAngle(double measured, double min_target, double tolerance) {
+  return measured < min_target && measured > min_target - tolerance ? min_target : measured;
+}
+
+// ---- Stage 1 --------------------------------------------------------------------------------------
+Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
+                               const PivotPointVelocity& velocity, double scale) {
+  const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
+  const Eigen::Matrix3d& base_R_pivot = base_T_pivot.linear();
+  const Eigen::Vector3d w = scale * (base_R_pivot * Eigen::Vector3d(0.0, 0.0, velocity.omega_z));
+  const Eigen::Vector3d v_pivot = scale * (base_R_pivot * Eigen::Vector3d(velocity.v_x, velocity.v_y, 0.0));
+  // A rigid body's point velocities: v_tip = v_pivot + w x (p_tip - p_pivot).
+  Twist twist;
+  twist.head<3>() = v_pivot + w.cross(base_T_tip.translation() - base_T_pivot.translation());
+  twist.tail<3>() = w;
+  return twist;
+}
+
+double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const Twist& pivot_twist, double theta,
+                                     double radius) {
+  const Eigen::Matrix3d pivot_R_base = base_R_pivot.transpose();
+  const Eigen::Vector3d v = pivot_R_base * pivot_twist.head<3>(), w = pivot_R_base * pivot_twist.tail<3>();
+  return angularVelocityFromGripper(v.x(), v.y(), w.z(), theta, radius);
+}
+
+DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale) {
+  DeliveredVelocity out;
+  out.commanded = twist_scale * planned;
+  out.measured = std::isfinite(measured) && std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
+  out.value = out.measured ? measured : out.commanded;
+  return out;
+}
+
+}  // namespace baxter_pivoting

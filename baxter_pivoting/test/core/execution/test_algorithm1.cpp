@@ -1,0 +1,254 @@
+// Unit tests for Algorithm 1's per-attempt decisions (algorithm1.h): the identification probe
+// order, the plan checks, the start-angle clamp, the stage-1 tip twist and its inverse, the rule
+// for trusting a measured initial velocity, and the record copy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/execution/algorithm1.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+PlannedPivot plan(double d, int steps, double probability, double velocity = 10.0) {
+  PlannedPivot p;
+  p.success = true;
+  p.finger_distance = d;
+  p.steps_to_goal = steps;
+  p.success_probability = probability;
+  p.initial_velocity = velocity;
+  p.predicted_stop_time = 0.2;
+  return p;
+}
+const GripperMapping kGripper{0.016, 0.057666};
+}  // namespace
+
+TEST(NeedsIdentification, OnlyWhileUnidentifiedAndEnabled) {
+  EXPECT_TRUE(needsIdentification(true, false));
+  EXPECT_FALSE(needsIdentification(true, true));
+  EXPECT_FALSE(needsIdentification(false, false));
+  EXPECT_FALSE(needsIdentification(false, true));
+}
+
+TEST(IdentificationProbe, FirstAsksAwayFromTheClosedGripperAndTakesAnEquallyGoodWideGrip) {
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  ASSERT_FALSE(probe.finished());
+  ASSERT_EQ(probe.awayFrom().size(), 1u);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[0], 0.016);
+  EXPECT_TRUE(probe.offer(plan(0.0190, 1, 0.80)));  // 0.15 less likely: within the allowed 0.2
+  EXPECT_TRUE(probe.finished());
+  EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0190);
+}
+
+TEST(IdentificationProbe, LaterAsksAwayFromEveryDistanceTried) {
+  IdentificationProbe probe(plan(0.0180, 2, 0.9), {0.0190, 0.0175}, 0.016, 0.2);
+  ASSERT_EQ(probe.awayFrom().size(), 2u);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[0], 0.0190);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[1], 0.0175);
+}
+
+TEST(IdentificationProbe, SetsAsideACostlyCandidateAndAsksForTheNextFarthest) {
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  EXPECT_FALSE(probe.offer(plan(0.0195, 2, 0.95)));  // one step more
+  ASSERT_FALSE(probe.finished());
+  EXPECT_FALSE(probe.offer(plan(0.0190, 1, 0.70)));  // 0.25 less likely
+  ASSERT_FALSE(probe.finished());
+  ASSERT_EQ(probe.awayFrom().size(), 3u);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[1], 0.0195);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[2], 0.0190);
+  EXPECT_TRUE(probe.offer(plan(0.0185, 1, 0.94)));
+  EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0185);
+}
+
+TEST(IdentificationProbe, ThePlainAnswerStandsWhenTheCandidatesRunOut) {
+  {  // the planner repeats a distance it was told to avoid
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    EXPECT_FALSE(probe.offer(plan(0.0195, 3, 0.95)));
+    EXPECT_FALSE(probe.offer(plan(0.0195, 1, 0.95)));
+    EXPECT_TRUE(probe.finished());
+    EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0180);
+  }
+  {  // the candidate is the plain answer's distance
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    EXPECT_FALSE(probe.offer(plan(0.0180, 1, 0.95)));
+    EXPECT_TRUE(probe.finished());
+  }
+  {  // the planner has no answer away from those
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    PlannedPivot none = plan(0.0190, 1, 0.95);
+    none.success = false;
+    EXPECT_FALSE(probe.offer(none));
+    EXPECT_TRUE(probe.finished());
+    EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0180);
+  }
+}
+
+TEST(IdentificationProbe, AsksAtMostItsBound) {
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  int requests = 0;
+  while (!probe.finished()) {
+    probe.offer(plan(0.02 + 0.001 * requests, 5, 0.95));  // always a step more: never taken
+    ++requests;
+  }
+  EXPECT_EQ(requests, IdentificationProbe::kMaxRequests);
+  EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0180);
+  EXPECT_FALSE(probe.offer(plan(0.05, 1, 1.0)));  // finished: nothing more is taken
+}
+
+TEST(ExceedsLimit, APlanAtTheLimitIsWithinItBeyondRoundingItIsNot) {
+  EXPECT_FALSE(exceedsLimit(21.0, 21.0));
+  EXPECT_FALSE(exceedsLimit(std::nextafter(21.0, 100.0), 21.0));  // a grid's 21.000000000000004
+  EXPECT_FALSE(exceedsLimit(-21.0 * (1.0 + 1e-12), 21.0));
+  EXPECT_TRUE(exceedsLimit(21.001, 21.0));
+  EXPECT_TRUE(exceedsLimit(-21.001, 21.0));
+  EXPECT_FALSE(exceedsLimit(20.0, 21.0));
+}
+
+TEST(PlannedPivotProblem, NamesEachReasonAndAcceptsAPlanAtTheLimit) {
+  EXPECT_EQ(plannedPivotProblem(plan(0.02, 1, 0.9, 15.0), 15.0, kGripper), "");
+  EXPECT_EQ(plannedPivotProblem(plan(0.02, 1, 0.9, std::nextafter(15.0, 16.0)), 15.0, kGripper), "");
+  EXPECT_EQ(plannedPivotProblem(plan(0.02, 1, 0.9, -15.0), 15.0, kGripper), "");
+  const std::string fast = plannedPivotProblem(plan(0.02, 1, 0.9, 15.1), 15.0, kGripper);
+  EXPECT_NE(fast.find("delivers at most 15"), std::string::npos) << fast;
+  PlannedPivot still = plan(0.02, 1, 0.9, 0.0);
+  still.message = "already there";
+  const std::string zero = plannedPivotProblem(still, 15.0, kGripper);
+  EXPECT_NE(zero.find("does not move the tool"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("already there"), std::string::npos) << zero;
+  PlannedPivot nan = plan(0.02, 1, 0.9);
+  nan.predicted_stop_time = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(plannedPivotProblem(nan, 15.0, kGripper).find("non-finite"), std::string::npos);
+  EXPECT_NE(plannedPivotProblem(plan(0.016, 1, 0.9), 15.0, kGripper).find("outside the gripper's range"),
+            std::string::npos);
+  EXPECT_NE(plannedPivotProblem(plan(0.06, 1, 0.9), 15.0, kGripper).find("outside the gripper's range"),
+            std::string::npos);
+}
+
+TEST(PlanningStartAngle, ClampsOnlyTagNoiseJustBelowTheLowestTarget) {
+  EXPECT_DOUBLE_EQ(planningStartAngle(-0.01, 0.0, 0.05), 0.0);
+  EXPECT_DOUBLE_EQ(planningStartAngle(-0.06, 0.0, 0.05), -0.06);  // further: planned (and refused) as is
+  EXPECT_DOUBLE_EQ(planningStartAngle(0.3, 0.0, 0.05), 0.3);
+  EXPECT_DOUBLE_EQ(planningStartAngle(0.0, 0.0, 0.05), 0.0);
+}
+
+namespace {
+// A non-trivial gripper pose and pivot offset: the pivot frame turned about all three axes.
+Eigen::Isometry3d basePose() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(0.7, 0.3, 0.2));
+  t.rotate(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()));
+  return t;
+}
+Eigen::Isometry3d tipToPivot() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(0.0, 0.01, 0.045));
+  t.rotate(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitY()));
+  return t;
+}
+// The tip pose after moving with `twist` for `dt` (first order: rotation about the tip origin).
+Eigen::Isometry3d advance(const Eigen::Isometry3d& base_T_tip, const Twist& twist, double dt) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d w = twist.tail<3>();
+  const Eigen::Matrix3d r = w.norm() > 0.0 ? Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix()
+                                           : Eigen::Matrix3d::Identity();
+  out.linear() = r * base_T_tip.linear();
+  out.translation() = base_T_tip.translation() + dt * twist.head<3>();
+  return out;
+}
+}  // namespace
+
+TEST(TipTwistForPivotVelocity, MovesThePivotPointAtTheVelocityInItsOwnFrame) {
+  const Eigen::Isometry3d base_T_tip = basePose(), tip_T_pivot = tipToPivot();
+  const PivotPointVelocity v = stage1Velocity(12.0, 0.4, 0.084, 0.15);
+  ASSERT_GT(std::abs(v.omega_z), 0.0);
+  for (double scale : {1.0, 0.3}) {
+    const Twist twist = tipTwistForPivotVelocity(base_T_tip, tip_T_pivot, v, scale);
+    const double dt = 1e-6;
+    const Eigen::Isometry3d before = base_T_tip * tip_T_pivot, after = advance(base_T_tip, twist, dt) * tip_T_pivot;
+    // The pivot point's velocity, seen in the pivot frame, is the commanded one (z: none).
+    const Eigen::Vector3d v_seen = before.linear().transpose() * (after.translation() - before.translation()) / dt;
+    EXPECT_NEAR(v_seen.x(), scale * v.v_x, 1e-5);
+    EXPECT_NEAR(v_seen.y(), scale * v.v_y, 1e-5);
+    EXPECT_NEAR(v_seen.z(), 0.0, 1e-5);
+    // The gripper turns about the pivot axis only, at omega_z.
+    const Eigen::AngleAxisd turn(before.linear().transpose() * after.linear());
+    const Eigen::Vector3d w_seen = turn.angle() * turn.axis() / dt;
+    EXPECT_NEAR(w_seen.x(), 0.0, 1e-5);
+    EXPECT_NEAR(w_seen.y(), 0.0, 1e-5);
+    EXPECT_NEAR(w_seen.z(), scale * v.omega_z, 1e-5);
+  }
+}
+
+TEST(InitialVelocityFromPivotTwist, GivesBackThePlannedVelocityOfTheStage1Motion) {
+  const Eigen::Isometry3d base_T_pivot = basePose() * tipToPivot();
+  for (double theta : {0.0, 0.5, 1.3}) {
+    for (double fraction : {0.0, 0.15, 1.0}) {
+      const PivotPointVelocity v = stage1Velocity(-9.0, theta, 0.084, fraction);
+      Twist pivot_twist;
+      pivot_twist.head<3>() = base_T_pivot.linear() * Eigen::Vector3d(v.v_x, v.v_y, 0.0);
+      pivot_twist.tail<3>() = base_T_pivot.linear() * Eigen::Vector3d(0.0, 0.0, v.omega_z);
+      EXPECT_NEAR(initialVelocityFromPivotTwist(base_T_pivot.linear(), pivot_twist, theta, 0.084), -9.0, 1e-9);
+    }
+  }
+  // A motion along the tool (r's own direction) hands it nothing.
+  Twist along = Twist::Zero();
+  along.head<3>() = base_T_pivot.linear() * Eigen::Vector3d(1.0, 0.0, 0.0);
+  EXPECT_NEAR(initialVelocityFromPivotTwist(base_T_pivot.linear(), along, 0.0, 0.084), 0.0, 1e-12);
+}
+
+TEST(DeliveredInitialVelocity, TrustsAMeasurementWithinAQuarterOfTheCommand) {
+  auto used = deliveredInitialVelocity(13.0, 15.0, 0.9);  // commanded 13.5
+  EXPECT_TRUE(used.measured);
+  EXPECT_DOUBLE_EQ(used.value, 13.0);
+  EXPECT_DOUBLE_EQ(used.commanded, 13.5);
+  used = deliveredInitialVelocity(-11.0, -12.0, 1.0);
+  EXPECT_TRUE(used.measured);
+  EXPECT_DOUBLE_EQ(used.value, -11.0);
+  EXPECT_TRUE(deliveredInitialVelocity(7.5, 10.0, 1.0).measured);  // exactly a quarter off
+  for (double glitch : {7.4, 12.6, -10.0, 0.0, std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity()}) {
+    const auto d = deliveredInitialVelocity(glitch, 10.0, 1.0);
+    EXPECT_FALSE(d.measured) << glitch;
+    EXPECT_DOUBLE_EQ(d.value, 10.0) << glitch;
+  }
+  // The command the limits scaled down, not the plan, is the fallback.
+  EXPECT_DOUBLE_EQ(deliveredInitialVelocity(NAN, 10.0, 0.9).value, 9.0);
+}
+
+namespace {
+struct RecordLookAlike {  // AttemptRecord.msg's fields
+  unsigned attempt = 0;
+  double start_angle = 0, initial_velocity = 0, finger_distance = 0, gravity = 0, predicted_angle = 0,
+         observed_angle = 0, mu = 0, xi = 0;
+  bool reached = false;
+};
+}  // namespace
+
+TEST(ToAttemptRecord, CopiesEveryField) {
+  AttemptEntry e;
+  e.attempt = 3;
+  e.target_angle = 0.79;
+  e.tolerance = 0.05;
+  e.start_angle = 0.11;
+  e.initial_velocity = 12.5;
+  e.finger_distance = 0.0187;
+  e.gravity = -1.7;
+  e.predicted_angle = 0.8;
+  e.observed_angle = 0.77;
+  e.mu = 0.003;
+  e.xi = 0.9;
+  e.reached = true;
+  const auto r = toAttemptRecord<RecordLookAlike>(e);
+  EXPECT_EQ(r.attempt, 3u);
+  EXPECT_DOUBLE_EQ(r.start_angle, 0.11);
+  EXPECT_DOUBLE_EQ(r.initial_velocity, 12.5);
+  EXPECT_DOUBLE_EQ(r.finger_distance, 0.0187);
+  EXPECT_DOUBLE_EQ(r.gravity, -1.7);
+  EXPECT_DOUBLE_EQ(r.predicted_angle, 0.8);
+  EXPECT_DOUBLE_EQ(r.observed_angle, 0.77);
+  EXPECT_DOUBLE_EQ(r.mu, 0.003);
+  EXPECT_DOUBLE_EQ(r.xi, 0.9);
+  EXPECT_TRUE(r.reached);
+}
