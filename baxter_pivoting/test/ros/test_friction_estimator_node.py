@@ -20,7 +20,7 @@ import rostest
 import yaml
 
 from baxter_pivoting.msg import FrictionEstimate, PivotObservation
-from baxter_pivoting.srv import AddObservation, ResetFriction
+from baxter_pivoting.srv import AddObservation, ReplayObservations, ResetFriction
 
 PKG = 'baxter_pivoting'
 TIMEOUT = 15.0
@@ -61,7 +61,7 @@ class Latest(object):
 
 def copy_params(src, dst):
     """Copies the node's shared and private parameters into another namespace."""
-    for name in ('tool', 'initial_friction', 'side'):
+    for name in ('tool', 'initial_friction', 'side', 'gripper'):
         rospy.set_param(dst + '/' + name, rospy.get_param(src + '/' + name))
     rospy.set_param(dst + '/friction_estimator', rospy.get_param(src + '/friction_estimator'))
 
@@ -172,17 +172,96 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
 
     def test_replayed_observations_are_fitted(self):
         friction = Latest('/pivot/friction', FrictionEstimate)
-        pub = rospy.Publisher('/pivot/replay_observations', PivotObservation, queue_size=10)
-        self.wait_connected(pub)
-        pub.publish(observation())
-        pub.publish(observation(distance=0.0187, observed=0.772))
+        replay = self.replay_service()
+        r = replay([observation(), observation(distance=0.0187, observed=0.772)])
+        self.assertTrue(r.success, r.message)
+        self.assertEqual((r.used, r.refused), (2, 0), r.message)
+        self.assertEqual(r.estimate.observations_used, 2)
         m = friction.wait_for(lambda m: m.observations_used == 2)
-        self.assertIsNotNone(m, 'replayed observations not fitted')
+        self.assertIsNotNone(m, 'replayed observations not published')
         self.assertLess(m.mu, 0.02)
         # Two finger distances separate the viscous from the Coulomb friction.
         self.assertTrue(m.identified, m.message)
-        pub.unregister()
         friction.close()
+
+    def test_a_2000_observation_replay_uses_every_one_or_counts_it(self):
+        # The issue's replay: 2000 observations; a topic with a queue of 100 used 624 of them.
+        good = []
+        for i in range(2000):
+            noise = 0.01 * math.sin(1.7 * i)  # deterministic, +-0.01 rad
+            if i % 2:
+                good.append(observation(distance=0.0187, observed=0.772 + noise))
+            else:
+                good.append(observation(observed=0.554 + noise))
+        r = self.replay_service()(good)
+        self.assertTrue(r.success, r.message)
+        self.assertEqual(r.used, 2000, r.message)
+        self.assertEqual(r.refused, 0, r.reasons[:3])
+        self.assertEqual(r.estimate.observations_used, 2000)
+        self.assertLess(abs(r.estimate.mu - 0.00568) / 0.00568, 0.3, r.estimate.message)
+        # A batch with absurd entries among good ones: each refused one is counted with its index.
+        self.reset(0.0, 0.0)
+        mixed = good[:10] + [observation(velocity=1e6), observation(observed=1e300), observation(weight=1e300),
+                             observation(observed=float('nan'))]
+        r = self.replay_service()(mixed)
+        self.assertEqual((r.used, r.refused), (10, 4), r.message)
+        self.assertEqual([x.split(':')[0] for x in r.reasons], ['10', '11', '12', '13'])
+        self.assertIn('exceeds the configured limit', r.reasons[0])
+        self.assertTrue(r.success, r.message)
+
+    def test_absurd_observations_are_refused_and_change_nothing(self):
+        # Finite but physically impossible: the configured limits (estimator.yaml, robot.yaml).
+        before = self.add(observation()).estimate
+        cases = [(observation(velocity=1e6), 'exceeds the configured limit'),
+                 (observation(observed=1e300), 'outside the measurable range'),
+                 (observation(observed=1000.0), 'outside the measurable range'),
+                 (observation(start=-50.0, observed=-49.0), 'start angle'),
+                 (observation(weight=1e300), 'weight must lie in'),
+                 (observation(distance=0.0155), "gripper's range")]
+        for o, reason in cases:
+            r = self.add(o)
+            self.assertFalse(r.success, 'accepted %s' % o)
+            self.assertIn('invalid observation', r.message)
+            self.assertIn(reason, r.message)
+            self.assertEqual(r.estimate.mu, before.mu)
+            self.assertEqual(r.estimate.xi, before.xi)
+            self.assertEqual(r.estimate.rms, before.rms)
+            self.assertTrue(r.estimate.converged)
+            self.assertEqual(r.estimate.observations_used, 1)
+        # The next good observations still move the estimate, toward the paper's friction.
+        r = self.add(observation(distance=0.0187, observed=0.772))
+        self.assertTrue(r.success, r.message)
+        self.assertLess(r.estimate.mu, 0.02, r.message)
+        self.assertTrue(math.isfinite(r.estimate.rms))
+
+    def test_a_stored_absurd_observation_is_refused_at_load_naming_the_line(self):
+        ns = '/absurdfile'
+        folder = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, folder, True)
+        path = os.path.join(folder, 'friction.yaml')
+        with open(path, 'w') as f:
+            f.write('prior: {mu: 0.1, xi: 1}\nobservations:\n'
+                    '  - {start_angle: 0, initial_velocity: 21, finger_distance: 0.0171, gravity: 0, '
+                    'gravity_direction: 0, observed_angle: 0.554, weight: 1}\n'
+                    '  - {start_angle: 0, initial_velocity: 1000000, finger_distance: 0.0171, gravity: 0, '
+                    'gravity_direction: 0, observed_angle: 0.554, weight: 1}\n')
+        copy_params('/pivot', ns)
+        rospy.set_param(ns + '/friction_estimator/observations_file', path)
+        proc = start_node(ns)
+        try:
+            out, err = proc.communicate(timeout=30.0)
+        except subprocess.TimeoutExpired:
+            stop_node(proc)
+            self.fail('the node started from a file with a 1e6 rad/s observation')
+        self.assertEqual(proc.returncode, 1)
+        output = out.decode() + err.decode()
+        self.assertIn(path + ':4: observation refused: initial velocity', output)
+        with open(path) as f:
+            self.assertIn('1000000', f.read(), 'the refused file was overwritten')
+
+    def replay_service(self):
+        rospy.wait_for_service('/pivot/replay_observations', timeout=TIMEOUT)
+        return rospy.ServiceProxy('/pivot/replay_observations', ReplayObservations)
 
     def test_observations_survive_a_restart(self):
         ns = '/persist'

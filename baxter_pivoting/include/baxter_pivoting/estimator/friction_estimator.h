@@ -10,11 +10,12 @@
 //   problem is well scaled and a start 100x off (the paper's mu = 0.1, xi = 1) converges;
 // - a misread tag angle must not wreck the estimate: a Cauchy (or Huber) loss bounds its pull.
 //
-// ROS-free: the node (src/nodes/friction_estimator_node.cpp) only translates messages.
+// ROS-free: the node (src/nodes/friction_estimator/) only translates messages.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,24 @@ struct FrictionObservation {
   InPlaneGravity gravity;         ///< in-plane gravity during the attempt (g_p = 0: horizontal)
   double observed_angle = 0.0;    ///< rad, measured after the tool stopped (NaN = not measured)
   double weight = 1.0;            ///< relative weight of this observation (> 0)
+};
+
+/// What the configuration makes physically possible for an observation: anything outside is
+/// refused (an absurd but finite value would otherwise drag the fit to a bound and keep it there).
+/// The defaults check nothing beyond the tool itself; the node fills them from the shared
+/// configuration (the planner's velocity grid and state range, the gripper's range).
+struct ObservationLimits {
+  /// rad/s: the largest credible |theta_dot_0| (the fastest commanded velocity with a margin).
+  double max_initial_velocity = std::numeric_limits<double>::infinity();
+  /// m: the gripper's range; d must also lie in (0, d0).
+  double min_finger_distance = 0.0, max_finger_distance = std::numeric_limits<double>::infinity();
+  /// rad: the range an angle (start or observed) can be measured in (the state range, widened).
+  double min_angle = -std::numeric_limits<double>::infinity(), max_angle = std::numeric_limits<double>::infinity();
+  /// The largest weight (weights are relative; a huge one would make one observation the fit).
+  double max_weight = 1000.0;
+
+  /// Throws std::invalid_argument naming the first bad limit.
+  void validate() const;
 };
 
 /// Robust loss on the angle residuals.
@@ -66,6 +85,7 @@ struct FrictionEstimatorConfig {
   /// it only to a standard deviation above this (log units; 1.0 is a factor of e).
   double identifiability_log_sigma = 1.0;
   IntegrationOptions integration;  ///< for observations under gravity (numeric integrator)
+  ObservationLimits limits;        ///< observations outside them are invalid
 
   /// Throws std::invalid_argument naming the first bad setting.
   void validate() const;
@@ -78,7 +98,8 @@ struct FrictionFit {
   bool covariance_valid = false;
   double rms = 0.0;  ///< rad, RMS of (predicted - observed) over the used observations
   std::size_t observations_used = 0;
-  bool converged = false;  ///< Ceres reported convergence (or there was nothing to fit)
+  bool converged = false;  ///< Ceres reported convergence with a finite cost (or nothing to fit)
+  bool failed = false;     ///< no usable solution (non-finite cost or RMS): the start was returned
   int iterations = 0;      ///< Ceres iterations (0 without observations)
   /// Whether the observations alone leave a direction of (ln mu, ln xi) unconstrained (see
   /// identifiability_log_sigma); then the prior decides along `weak_direction` (unit vector).
@@ -91,13 +112,23 @@ struct FrictionFit {
 /// Why the commanded part of an observation is invalid ("" = valid): NaN or infinite fields,
 /// d outside (0, d0), theta_dot_0 <= 0, |g_p| > 9.81, weight < 0.
 std::string invalidObservationReason(const FrictionObservation& obs, const ToolParameters& tool);
+/// The same, and every check against what the configuration makes physically possible: theta_dot_0
+/// above limits.max_initial_velocity, d outside the gripper's range, a start or observed angle
+/// outside [limits.min_angle, limits.max_angle], an observed angle further from the start than the
+/// tool can turn with zero friction within integration.max_time (the model's horizon), a weight
+/// outside (0, limits.max_weight].
+std::string invalidObservationReason(const FrictionObservation& obs, const FrictionEstimatorConfig& config);
+/// The largest |observed - start| the model allows for `obs`: zero friction, the fastest speed
+/// energy conservation permits under its gravity, for integration.max_time.
+double maxZeroFrictionRotation(const FrictionObservation& obs, const FrictionEstimatorConfig& config);
 /// Why a valid observation carries no usable information ("" = usable): the observed angle is
 /// NaN, the tool did not move (|observed - start| < min_rotation) or moved backwards.
 std::string rejectionReason(const FrictionObservation& obs, double min_rotation);
 
 /// One weighted least-squares fit of (mu, xi) to `observations` (all assumed usable), with prior
 /// residuals toward (centre_mu, centre_xi), starting from (start_mu, start_xi). Never returns a
-/// non-finite or non-positive coefficient: if Ceres fails, the start is returned, not converged.
+/// non-finite or non-positive coefficient: if Ceres fails, or the final cost or RMS is not finite,
+/// the start is returned, with converged = false and failed = true.
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
                         double centre_mu, double centre_xi, double start_mu, double start_xi);
 
@@ -114,8 +145,14 @@ class FrictionEstimator {
   explicit FrictionEstimator(const FrictionEstimatorConfig& config);
 
   /// Validates `obs`; if usable, stores it and refits. An invalid observation changes nothing;
-  /// a rejected one only increments the rejected count.
+  /// a rejected one only increments the rejected count. A refit that fails (see
+  /// FrictionFit::failed) drops the observation again and keeps the previous estimate: kRejected.
   AddResult add(const FrictionObservation& obs);
+  /// Many observations with one refit (a replay): each is judged as by add(); the usable ones are
+  /// stored together. One verdict per observation; if the refit fails, none is kept.
+  std::vector<AddResult> addBatch(const std::vector<FrictionObservation>& observations);
+  /// Why `obs` would be invalid or rejected ("" = usable), without changing anything.
+  std::string problemWith(const FrictionObservation& obs) const;
   /// Forgets every observation; the estimate returns to the configured prior.
   void reset();
   /// Forgets every observation and makes (mu, xi) the new prior; throws std::invalid_argument
@@ -133,7 +170,8 @@ class FrictionEstimator {
   const FrictionEstimatorConfig& config() const { return config_; }
 
  private:
-  void refit();
+  /// Refits; returns false (estimate unchanged) when the fit failed.
+  bool refit();
 
   FrictionEstimatorConfig config_;
   double prior_mu_, prior_xi_;

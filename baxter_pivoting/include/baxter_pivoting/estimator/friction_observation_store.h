@@ -22,6 +22,7 @@ namespace baxter_pivoting {
 struct StoredFriction {
   double prior_mu = 0.0, prior_xi = 0.0;
   std::vector<FrictionObservation> observations;
+  std::vector<int> lines;  ///< the file line of each observation (filled by the loader)
 };
 
 struct ObservationStoreError : std::runtime_error {
@@ -35,5 +36,10 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
 /// Reads a file written by saveFrictionObservations; throws ObservationStoreError naming the file
 /// and line when it cannot be read or is malformed.
 StoredFriction loadFrictionObservations(const std::string& path);
+
+/// Throws ObservationStoreError naming the file and line of the first stored observation that
+/// `estimator` would refuse (invalid, or unusable): such a file is refused whole, never thinned
+/// silently (it holds only accepted observations, so a refused one means damage or new limits).
+void checkStoredObservations(const std::string& path, const StoredFriction& data, const FrictionEstimator& estimator);
 
 }  // namespace baxter_pivoting

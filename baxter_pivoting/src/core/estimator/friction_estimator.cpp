@@ -162,7 +162,10 @@ SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, do
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   SolveOutcome out;
-  out.usable = summary.IsSolutionUsable() && std::isfinite(p[0]) && std::isfinite(p[1]);
+  // A non-finite cost (an absurd observation) can still end in "convergence": the cost cannot
+  // change. Such a solution is never usable.
+  out.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost) && std::isfinite(p[0]) &&
+               std::isfinite(p[1]);
   out.converged = summary.termination_type == ceres::CONVERGENCE;
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   return out;
@@ -185,6 +188,28 @@ std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservati
 }
 
 double clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+/// RMS of (predicted - observed) at (mu, xi); infinite when a prediction cannot be made.
+double rmsResidual(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c, double mu,
+                   double xi) {
+  if (observations.empty()) return 0.0;
+  double sum_sq = 0.0;
+  for (const auto& obs : observations) {
+    PivotModel<double> model;
+    model.tool = c.tool;
+    model.friction = FrictionParameters<double>::make(mu, xi);
+    model.gravity = obs.gravity;
+    try {
+      const double e =
+          simulate(model, obs.start_angle, obs.initial_velocity, obs.finger_distance, c.integration).final_angle -
+          obs.observed_angle;
+      sum_sq += e * e;
+    } catch (const std::invalid_argument&) {
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  return std::sqrt(sum_sq / observations.size());
+}
 
 }  // namespace
 
@@ -231,6 +256,53 @@ void FrictionEstimatorConfig::validate() const {
   if (max_iterations < 1) throw std::invalid_argument("max iterations must be >= 1");
   if (!std::isfinite(min_rotation) || min_rotation < 0.0) throw std::invalid_argument("min rotation must be >= 0");
   requireFinitePositive(identifiability_log_sigma, "identifiability log sigma");
+  limits.validate();
+}
+
+void ObservationLimits::validate() const {
+  if (!(max_initial_velocity > 0.0)) throw std::invalid_argument("limits: max initial velocity must be > 0");
+  if (!(std::isfinite(min_finger_distance) && min_finger_distance >= 0.0 && min_finger_distance < max_finger_distance))
+    throw std::invalid_argument("limits: the gripper's range must satisfy 0 <= min finger distance < max");
+  if (!(min_angle < max_angle)) throw std::invalid_argument("limits: the angle range must satisfy min < max");
+  if (!(std::isfinite(max_weight) && max_weight > 0.0))
+    throw std::invalid_argument("limits: max weight must be finite and > 0");
+}
+
+double maxZeroFrictionRotation(const FrictionObservation& o, const FrictionEstimatorConfig& c) {
+  // Without friction only gravity changes the speed: energy conservation bounds it by a fall of
+  // the centre of mass through 2 r, and the model follows the tool for integration.max_time.
+  const ToolParameters& t = c.tool;
+  const double speed =
+      std::sqrt(o.initial_velocity * o.initial_velocity + 4.0 * t.mass * t.radius * std::abs(o.gravity.g_p) / t.pivotInertia());
+  return speed * c.integration.max_time;
+}
+
+std::string invalidObservationReason(const FrictionObservation& o, const FrictionEstimatorConfig& c) {
+  std::string reason = invalidObservationReason(o, c.tool);
+  if (!reason.empty()) return reason;
+  const ObservationLimits& l = c.limits;
+  std::ostringstream os;
+  if (o.initial_velocity > l.max_initial_velocity) {
+    os << "initial velocity " << o.initial_velocity << " rad/s exceeds the configured limit " << l.max_initial_velocity
+       << " rad/s";
+  } else if (o.finger_distance < l.min_finger_distance || o.finger_distance > l.max_finger_distance) {
+    os << "finger distance " << o.finger_distance << " m is outside the gripper's range [" << l.min_finger_distance
+       << ", " << l.max_finger_distance << "] m";
+  } else if (o.start_angle < l.min_angle || o.start_angle > l.max_angle) {
+    os << "start angle " << o.start_angle << " rad is outside the measurable range [" << l.min_angle << ", "
+       << l.max_angle << "] rad";
+  } else if (!std::isnan(o.observed_angle) && (o.observed_angle < l.min_angle || o.observed_angle > l.max_angle)) {
+    os << "observed angle " << o.observed_angle << " rad is outside the measurable range [" << l.min_angle << ", "
+       << l.max_angle << "] rad";
+  } else if (!std::isnan(o.observed_angle) &&
+             std::abs(o.observed_angle - o.start_angle) > maxZeroFrictionRotation(o, c)) {
+    os << "observed angle " << o.observed_angle << " rad is " << std::abs(o.observed_angle - o.start_angle)
+       << " rad from the start, more than the " << maxZeroFrictionRotation(o, c) << " rad the tool can turn at "
+       << o.initial_velocity << " rad/s with zero friction in " << c.integration.max_time << " s";
+  } else if (!(o.weight > 0.0 && o.weight <= l.max_weight)) {
+    os << "weight must lie in (0, " << l.max_weight << "] (got " << o.weight << ")";
+  }
+  return os.str();
 }
 
 std::string invalidObservationReason(const FrictionObservation& o, const ToolParameters& tool) {
@@ -313,9 +385,10 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
       p[1] = start[1];
     }
     fit.converged = outcome.usable && outcome.converged;
+    fit.failed = !outcome.usable;
     fit.mu = std::exp(p[0]);
     fit.xi = std::exp(p[1]);
-    computeCovariance(*problem, p, &fit);
+    if (!fit.failed) computeCovariance(*problem, p, &fit);
   }
   fit.mu = std::exp(p[0]);
   fit.xi = std::exp(p[1]);
@@ -326,29 +399,34 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
     fit.covariance_valid = true;
   }
 
-  double sum_sq = 0.0;
-  for (const auto& obs : observations) {
-    PivotModel<double> model;
-    model.tool = c.tool;
-    model.friction = FrictionParameters<double>::make(fit.mu, fit.xi);
-    model.gravity = obs.gravity;
-    const double e = simulate(model, obs.start_angle, obs.initial_velocity, obs.finger_distance, c.integration)
-                         .final_angle -
-                     obs.observed_angle;
-    sum_sq += e * e;
+  fit.rms = rmsResidual(observations, c, fit.mu, fit.xi);
+  if (!std::isfinite(fit.rms) && !fit.failed) {
+    // A solution whose residuals are not finite is no solution: back to the start.
+    fit.failed = true;
+    p[0] = start[0];
+    p[1] = start[1];
+    fit.mu = std::exp(p[0]);
+    fit.xi = std::exp(p[1]);
+    fit.rms = rmsResidual(observations, c, fit.mu, fit.xi);
   }
-  fit.rms = observations.empty() ? 0.0 : std::sqrt(sum_sq / observations.size());
+  if (fit.failed) {
+    fit.converged = false;
+    fit.covariance_valid = false;
+  }
   assessIdentifiability(observations, c, p, &fit);
 
   std::ostringstream os;
   os.precision(4);
   if (observations.empty()) {
     os << "no observations: the prior";
+  } else if (fit.failed) {
+    os << "fit of " << observations.size() << " observation(s) failed (non-finite cost or residuals): mu " << fit.mu
+       << ", xi " << fit.xi << " kept";
   } else {
     os << "fit of " << observations.size() << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms "
        << fit.rms << " rad" << (fit.converged ? "" : " (not converged)");
   }
-  if (fit.rank_deficient) {
+  if (fit.rank_deficient && !fit.failed) {
     os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
        << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
   }
@@ -362,17 +440,46 @@ FrictionEstimator::FrictionEstimator(const FrictionEstimatorConfig& config)
   refit();
 }
 
+std::string FrictionEstimator::problemWith(const FrictionObservation& obs) const {
+  const std::string reason = invalidObservationReason(obs, config_);
+  return reason.empty() ? rejectionReason(obs, config_.min_rotation) : reason;
+}
+
 FrictionEstimator::AddResult FrictionEstimator::add(const FrictionObservation& obs) {
-  std::string reason = invalidObservationReason(obs, config_.tool);
-  if (!reason.empty()) return {Verdict::kInvalid, reason};
-  reason = rejectionReason(obs, config_.min_rotation);
-  if (!reason.empty()) {
-    ++rejected_;
-    return {Verdict::kRejected, reason};
+  const auto results = addBatch({obs});
+  return results.front();
+}
+
+std::vector<FrictionEstimator::AddResult> FrictionEstimator::addBatch(
+    const std::vector<FrictionObservation>& observations) {
+  std::vector<AddResult> results;
+  results.reserve(observations.size());
+  const std::size_t before = observations_.size();
+  for (const auto& obs : observations) {
+    std::string reason = invalidObservationReason(obs, config_);
+    if (!reason.empty()) {
+      results.push_back({Verdict::kInvalid, reason});
+      continue;
+    }
+    reason = rejectionReason(obs, config_.min_rotation);
+    if (!reason.empty()) {
+      ++rejected_;
+      results.push_back({Verdict::kRejected, reason});
+      continue;
+    }
+    observations_.push_back(obs);
+    results.push_back({Verdict::kAccepted, ""});
   }
-  observations_.push_back(obs);
-  refit();
-  return {Verdict::kAccepted, ""};
+  if (observations_.size() > before && !refit()) {
+    // The fit with them failed: they go, the previous estimate stays.
+    observations_.resize(before);
+    for (auto& r : results) {
+      if (r.verdict != Verdict::kAccepted) continue;
+      r = {Verdict::kRejected, "the fit with it failed (non-finite cost); previous estimate kept"};
+      ++rejected_;
+    }
+  }
+  return results;
 }
 
 void FrictionEstimator::reset() { reset(config_.prior_mu, config_.prior_xi); }
@@ -398,25 +505,33 @@ std::vector<std::string> FrictionEstimator::restore(double prior_mu, double prio
   reset(prior_mu, prior_xi);
   std::vector<std::string> skipped;
   for (std::size_t i = 0; i < observations.size(); ++i) {
-    std::string reason = invalidObservationReason(observations[i], config_.tool);
-    if (reason.empty()) reason = rejectionReason(observations[i], config_.min_rotation);
+    const std::string reason = problemWith(observations[i]);
     if (reason.empty()) {
       observations_.push_back(observations[i]);
     } else {
       skipped.push_back("observation " + std::to_string(i) + ": " + reason);
     }
   }
-  refit();
+  if (!refit()) {
+    // Not one fit from these: keep the prior alone rather than a failed estimate.
+    skipped.push_back("the fit of the " + std::to_string(observations_.size()) +
+                      " restored observation(s) failed; starting from the prior");
+    observations_.clear();
+    refit();
+  }
   return skipped;
 }
 
-void FrictionEstimator::refit() {
+bool FrictionEstimator::refit() {
   const bool have_previous = estimate_.mu > 0.0 && estimate_.xi > 0.0;
   const double start_mu = have_previous ? estimate_.mu : prior_mu_;
   const double start_xi = have_previous ? estimate_.xi : prior_xi_;
   const bool previous_centre = config_.prior_centre == PriorCentre::kPreviousEstimate && have_previous;
-  estimate_ = fitFriction(observations_, config_, previous_centre ? start_mu : prior_mu_,
-                          previous_centre ? start_xi : prior_xi_, start_mu, start_xi);
+  FrictionFit fit = fitFriction(observations_, config_, previous_centre ? start_mu : prior_mu_,
+                                previous_centre ? start_xi : prior_xi_, start_mu, start_xi);
+  if (fit.failed && have_previous) return false;
+  estimate_ = std::move(fit);
+  return !estimate_.failed;
 }
 
 }  // namespace baxter_pivoting

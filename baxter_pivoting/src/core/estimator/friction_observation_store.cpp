@@ -106,6 +106,7 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         o.observed_angle = field(m, "observed_angle");
         o.weight = field(m, "weight");
         data.observations.push_back(o);
+        data.lines.push_back(number);
       } else {
         throw std::invalid_argument("unexpected line");
       }
@@ -115,6 +116,15 @@ StoredFriction loadFrictionObservations(const std::string& path) {
   }
   if (!have_prior || !have_list) throw ObservationStoreError(path + ": needs both a prior: and an observations: entry");
   return data;
+}
+
+void checkStoredObservations(const std::string& path, const StoredFriction& data, const FrictionEstimator& estimator) {
+  for (std::size_t i = 0; i < data.observations.size(); ++i) {
+    const std::string reason = estimator.problemWith(data.observations[i]);
+    if (reason.empty()) continue;
+    const std::string where = i < data.lines.size() ? std::to_string(data.lines[i]) : "observation " + std::to_string(i);
+    throw ObservationStoreError(path + ":" + where + ": observation refused: " + reason);
+  }
 }
 
 }  // namespace baxter_pivoting

@@ -94,6 +94,10 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
     return failure("tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range);
   const std::string method = request.method.empty() ? config_.method : request.method;
   if (method != "dp" && method != "q_learning") return failure("unknown method '" + request.method + "' (dp | q_learning)");
+  // A direction is an angle: beyond one turn either way it is garbage, not a direction (NaN
+  // passes here: it is refused below when a gravity is given, and unused otherwise).
+  if (std::abs(request.gravity_direction) > 2.0 * M_PI)
+    return failure("gravity_direction must satisfy |x| <= 2 pi rad (got " + formatNumber(request.gravity_direction) + ")");
   InPlaneGravity gravity = config_.gravity;
   if (!std::isnan(request.gravity)) {
     gravity = {request.gravity, request.gravity_direction};
@@ -104,8 +108,12 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
     }
   }
   const GoalRegion goal{request.target_angle, request.tolerance > 0.0 ? request.tolerance : config_.mdp.tolerance};
-  for (double d : request.explore_away_from)
+  for (double d : request.explore_away_from) {
     if (!std::isfinite(d)) return failure("explore_away_from must hold finite finger distances (got " + formatNumber(d) + ")");
+    if (d < 0.0 || d >= tool_.d0)
+      return failure("explore_away_from entries must be finger distances in [0, d0 = " + formatNumber(tool_.d0) +
+                     ") m (got " + formatNumber(d) + ")");
+  }
   double only_distance = std::numeric_limits<double>::quiet_NaN();
   if (!request.explore_away_from.empty()) {
     if (method != "dp") return failure("explore_away_from is supported by method dp only (got " + method + ")");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/ros/params.h"
@@ -22,6 +23,33 @@ FrictionObservation fromMsg(const PivotObservation& m) {
   o.weight = m.weight == 0.0 ? 1.0 : m.weight;
   return o;
 }
+/// What the configuration makes possible for an observation (config/estimator.yaml, limits): the
+/// fastest velocity and the state range of the planner the executor asks (its private parameters,
+/// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
+/// from the shared robot settings.
+ObservationLimits loadLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  ObservationLimits l;
+  const std::string planner = requireParam<std::string>(pnh, "limits/planner");
+  const bool from_planner = !planner.empty() && nh.hasParam(planner + "/velocities/max");
+  const ros::NodeHandle source = from_planner ? ros::NodeHandle(nh, planner) : ros::NodeHandle(pnh, "limits");
+  const std::string velocity_key = from_planner ? "velocities/max" : "max_initial_velocity";
+  const std::string min_key = from_planner ? "states/min" : "min_angle";
+  const std::string max_key = from_planner ? "states/max" : "max_angle";
+  const double fastest = requireParamInRange(source, velocity_key, 1e-6, 1e6);
+  const double margin = requireParamInRange(pnh, "limits/velocity_margin", 0.0, 10.0);
+  l.max_initial_velocity = fastest * (1.0 + margin);
+  const double angle_margin = requireParamInRange(pnh, "limits/angle_margin", 0.0, 100.0);
+  l.min_angle = requireParamInRange(source, min_key, -1e3, 1e3) - angle_margin;
+  l.max_angle = requireParamInRange(source, max_key, -1e3, 1e3) + angle_margin;
+  l.max_weight = requireParamInRange(pnh, "limits/max_weight", 1e-9, 1e12);
+  if (nh.hasParam("gripper/closed_distance")) {
+    l.min_finger_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 1.0);
+    l.max_finger_distance =
+        l.min_finger_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-9, 1.0);
+  }
+  return l;
+}
+
 }  // namespace
 
 FrictionEstimatorConfig FrictionEstimatorRos::loadConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
@@ -59,6 +87,7 @@ FrictionEstimatorConfig FrictionEstimatorRos::loadConfig(const ros::NodeHandle& 
     throw ParameterError("parameter " + pnh.resolveName("max_iterations") + " must be in [1, 10000]");
   c.min_rotation = requireParamInRange(pnh, "min_rotation", 0.0, 1.0);
   c.identifiability_log_sigma = optionalParam<double>(pnh, "identifiability_log_sigma", c.identifiability_log_sigma);
+  c.limits = loadLimits(nh, pnh);
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them
   } catch (const std::invalid_argument& e) {
@@ -70,21 +99,28 @@ FrictionEstimatorConfig FrictionEstimatorRos::loadConfig(const ros::NodeHandle& 
 FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), estimator_(loadConfig(nh, pnh)), file_(optionalParam<std::string>(pnh, "observations_file", "")) {
   if (!file_.empty()) restoreFromFile(pnh);
+  const ObservationLimits& l = estimator_.config().limits;
+  ROS_INFO("friction_estimator: refusing observations beyond %g rad/s, d outside [%g, %g] m, angles outside "
+           "[%g, %g] rad, weights above %g",
+           l.max_initial_velocity, l.min_finger_distance, l.max_finger_distance, l.min_angle, l.max_angle,
+           l.max_weight);
   friction_pub_ = nh_.advertise<FrictionEstimate>("friction", 1, /*latch=*/true);
   observations_pub_ = nh_.advertise<PivotObservation>("observations", 100);
-  replay_sub_ = nh_.subscribe("replay_observations", 100, &FrictionEstimatorRos::onReplay, this);
+  replay_srv_ = nh_.advertiseService("replay_observations", &FrictionEstimatorRos::onReplay, this);
   add_srv_ = nh_.advertiseService("add_observation", &FrictionEstimatorRos::onAdd, this);
   reset_srv_ = nh_.advertiseService("reset_friction", &FrictionEstimatorRos::onReset, this);
   publish();
   ROS_INFO_STREAM("friction_estimator: " << estimator_.estimate().message);
 }
 
-/// Loads the observations file if it exists (a malformed one stops the node: better than
-/// overwriting a tool's data), or creates it, so that a bad path fails now and not later.
+/// Loads the observations file if it exists (a malformed one, or one holding an observation the
+/// limits refuse, stops the node naming the line: better than overwriting a tool's data), or
+/// creates it, so that a bad path fails now and not later.
 void FrictionEstimatorRos::restoreFromFile(const ros::NodeHandle& pnh) {
   try {
     if (std::ifstream(file_).good()) {
       const StoredFriction stored = loadFrictionObservations(file_);
+      checkStoredObservations(file_, stored, estimator_);
       for (const auto& skipped : estimator_.restore(stored.prior_mu, stored.prior_xi, stored.observations))
         ROS_WARN_STREAM("friction_estimator: " << file_ << ": skipped " << skipped);
       ROS_INFO_STREAM("friction_estimator: restored " << estimator_.observations().size() << " observation(s) from "
@@ -129,7 +165,7 @@ FrictionEstimate FrictionEstimatorRos::toMsg() const {
 
 void FrictionEstimatorRos::publish() { friction_pub_.publish(toMsg()); }
 
-/// Shared by the service and the replay topic. Returns success and sets `message`.
+/// One observation (add_observation). Returns success and sets `message`.
 bool FrictionEstimatorRos::handle(const PivotObservation& msg, std::string* message) {
   const auto result = estimator_.add(fromMsg(msg));
   switch (result.verdict) {
@@ -161,14 +197,35 @@ bool FrictionEstimatorRos::onAdd(AddObservation::Request& req, AddObservation::R
   return true;
 }
 
-void FrictionEstimatorRos::onReplay(const PivotObservation::ConstPtr& msg) {
-  std::string message;
-  const bool ok = handle(*msg, &message);
-  if (ok) {
-    ROS_INFO_STREAM("friction_estimator (replay): " << message);
-  } else {
-    ROS_WARN_STREAM("friction_estimator (replay): " << message);
+bool FrictionEstimatorRos::onReplay(ReplayObservations::Request& req, ReplayObservations::Response& res) {
+  std::vector<FrictionObservation> batch;
+  batch.reserve(req.observations.size());
+  for (const auto& m : req.observations) batch.push_back(fromMsg(m));
+  const auto results = estimator_.addBatch(batch);
+  res.used = 0;
+  res.refused = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (results[i].verdict == FrictionEstimator::Verdict::kAccepted) {
+      ++res.used;
+      observations_pub_.publish(req.observations[i]);
+    } else {
+      ++res.refused;
+      res.reasons.push_back(std::to_string(i) + ": " + results[i].reason);
+    }
   }
+  res.success = res.used > 0 || req.observations.empty();
+  res.message = "replay of " + std::to_string(req.observations.size()) + " observation(s): " +
+                std::to_string(res.used) + " used, " + std::to_string(res.refused) + " refused; " +
+                estimator_.estimate().message;
+  if (res.used > 0) saveReporting(&res.message);
+  publish();
+  res.estimate = toMsg();
+  if (res.refused > 0) {
+    ROS_WARN_STREAM("friction_estimator: " << res.message << " (first refused: " << res.reasons.front() << ")");
+  } else {
+    ROS_INFO_STREAM("friction_estimator: " << res.message);
+  }
+  return true;
 }
 
 bool FrictionEstimatorRos::onReset(ResetFriction::Request& req, ResetFriction::Response& res) {

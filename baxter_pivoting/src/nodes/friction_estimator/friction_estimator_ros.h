@@ -1,15 +1,19 @@
-// The friction_estimator node's wrapper: parameters in, observations (service and replay topic)
+// The friction_estimator node's wrapper: parameters in, observations (one, or a replayed batch)
 // into the core FrictionEstimator, estimates out on /pivot/friction, persisted to a file.
 //
 //   services   add_observation (AddObservation)   one observation in, the new estimate out
 //              reset_friction (ResetFriction)     forget the observations; mu = xi = 0: the
 //                                                 configured prior, both > 0: a new prior
-//   subscribes replay_observations (PivotObservation)  the same as add_observation (logs, replays)
+//              replay_observations (ReplayObservations)  a batch (a log, a bag read back), each
+//                                                 judged as by add_observation, one refit; the
+//                                                 answer counts the used and the refused ones
 //   publishes  friction (FrictionEstimate, latched)    at start-up and after every change
 //              observations (PivotObservation)         every accepted observation, for logging
 //
-// Replays come in on a different topic than the accepted ones go out on, so that a recorder
-// replaying `observations` into `replay_observations` can never feed the node its own output.
+// Replays are a service, not a topic: a topic's queue drops a fast replay unseen (a 2000-message
+// replay at 2 kHz lost 70 % through a queue of 100), a service answers for every entry.
+// Observations the configuration makes physically impossible (limits in config/estimator.yaml)
+// are refused with a reason; the estimate never moves for them.
 #pragma once
 
 #include <ros/ros.h>
@@ -19,6 +23,7 @@
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PivotObservation.h"
+#include "baxter_pivoting/ReplayObservations.h"
 #include "baxter_pivoting/ResetFriction.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
 
@@ -39,15 +44,14 @@ class FrictionEstimatorRos {
   void publish();
   bool handle(const PivotObservation& msg, std::string* message);
   bool onAdd(AddObservation::Request& req, AddObservation::Response& res);
-  void onReplay(const PivotObservation::ConstPtr& msg);
+  bool onReplay(ReplayObservations::Request& req, ReplayObservations::Response& res);
   bool onReset(ResetFriction::Request& req, ResetFriction::Response& res);
 
   ros::NodeHandle nh_;
   FrictionEstimator estimator_;
   std::string file_;
   ros::Publisher friction_pub_, observations_pub_;
-  ros::Subscriber replay_sub_;
-  ros::ServiceServer add_srv_, reset_srv_;
+  ros::ServiceServer add_srv_, reset_srv_, replay_srv_;
 };
 
 }  // namespace baxter_pivoting

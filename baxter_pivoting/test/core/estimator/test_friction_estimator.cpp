@@ -527,4 +527,164 @@ TEST(FrictionEstimatorConfig, InvalidSettingsAreNamed) {
   EXPECT_EQ(parseLossType("huber"), LossType::kHuber);
   EXPECT_THROW(parsePriorCentre("last"), std::invalid_argument);
 }
+// ---- physically impossible observations (finite but absurd): refused with a reason against the
+// configured limits, and the estimate does not move.
+namespace {
+/// The node's limits for the paper's set-up: the planner's 15 rad/s grid with a margin, the
+/// gripper's 16 mm closed separation, the 0..1.75 rad state range widened by 1 rad.
+FrictionEstimatorConfig limitedConfig() {
+  FrictionEstimatorConfig c = config();
+  c.limits.max_initial_velocity = 22.5;
+  c.limits.min_finger_distance = 0.016;
+  c.limits.max_finger_distance = 0.0577;
+  c.limits.min_angle = -1.0;
+  c.limits.max_angle = 2.75;
+  c.limits.max_weight = 100.0;
+  return c;
+}
+
+void expectRefused(FrictionEstimatorConfig c, const FrictionObservation& bad, const std::string& fragment) {
+  FrictionEstimator e(c);
+  ASSERT_EQ(e.add(goodObservation()).verdict, Verdict::kAccepted);
+  const FrictionFit before = e.estimate();
+  const auto r = e.add(bad);
+  EXPECT_EQ(r.verdict, Verdict::kInvalid) << fragment;
+  EXPECT_NE(r.reason.find(fragment), std::string::npos) << r.reason;
+  EXPECT_EQ(e.observations().size(), 1u);
+  EXPECT_EQ(e.estimate().mu, before.mu);
+  EXPECT_EQ(e.estimate().xi, before.xi);
+  EXPECT_EQ(e.estimate().rms, before.rms);
+}
+}  // namespace
+
+TEST(FrictionEstimatorLimits, AVelocityAboveTheConfiguredLimitIsRefused) {
+  auto o = goodObservation();
+  o.initial_velocity = 1e6;
+  expectRefused(limitedConfig(), o, "exceeds the configured limit 22.5 rad/s");
+  o.initial_velocity = 22.6;
+  expectRefused(limitedConfig(), o, "exceeds the configured limit");
+}
+
+TEST(FrictionEstimatorLimits, AFingerDistanceOutsideTheGrippersRangeIsRefused) {
+  auto o = goodObservation();
+  o.finger_distance = 0.0155;  // inside (0, d0) but narrower than the closed gripper
+  expectRefused(limitedConfig(), o, "outside the gripper's range");
+}
+
+TEST(FrictionEstimatorLimits, AnglesOutsideTheStateRangeAreRefused) {
+  auto o = goodObservation();
+  o.observed_angle = 1e300;
+  expectRefused(limitedConfig(), o, "observed angle 1e+300 rad is outside the measurable range");
+  o.observed_angle = 1000.0;
+  expectRefused(limitedConfig(), o, "outside the measurable range");
+  o = goodObservation();
+  o.start_angle = -3.0;
+  expectRefused(limitedConfig(), o, "start angle -3 rad is outside");
+}
+
+TEST(FrictionEstimatorLimits, AnAngleFurtherThanZeroFrictionAllowsIsRefusedEvenWithoutAnAngleRange) {
+  auto c = config();  // no angle range configured: the physics bound alone
+  auto o = goodObservation();
+  o.initial_velocity = 0.05;  // 0.05 rad/s for at most 10 s: 0.5 rad at zero friction
+  o.observed_angle = 0.6;
+  EXPECT_NEAR(maxZeroFrictionRotation(o, c), 0.5, 1e-12);
+  expectRefused(c, o, "with zero friction");
+  o.initial_velocity = 21.0;
+  o.observed_angle = 1000.0;  // the case: 1000 rad after a 21 rad/s pivot
+  expectRefused(c, o, "with zero friction");
+  // Under gravity the tool may gain speed: the bound grows, so a swing is not refused.
+  o.gravity.g_p = -9.81;
+  o.initial_velocity = 0.05;
+  o.observed_angle = 0.6;
+  EXPECT_GT(maxZeroFrictionRotation(o, c), 0.6);
+  EXPECT_EQ(invalidObservationReason(o, c), "");
+}
+
+TEST(FrictionEstimatorLimits, AWeightOutsideZeroToMaxIsRefused) {
+  auto o = goodObservation();
+  o.weight = 1e300;
+  expectRefused(limitedConfig(), o, "weight must lie in (0, 100]");
+  o.weight = 0.0;  // the core takes weights as given; only the node's message maps 0 to 1
+  expectRefused(limitedConfig(), o, "weight must lie in (0, 100]");
+  o.weight = 100.0;
+  FrictionEstimator e(limitedConfig());
+  EXPECT_EQ(e.add(o).verdict, Verdict::kAccepted);
+}
+
+TEST(FrictionEstimatorLimits, InvalidLimitsAreNamed) {
+  auto c = config();
+  c.limits.max_initial_velocity = 0.0;
+  EXPECT_THROW(FrictionEstimator{c}, std::invalid_argument);
+  c = config();
+  c.limits.min_angle = 2.0;
+  c.limits.max_angle = 1.0;
+  EXPECT_THROW(FrictionEstimator{c}, std::invalid_argument);
+  c = config();
+  c.limits.max_weight = kInf;
+  EXPECT_THROW(FrictionEstimator{c}, std::invalid_argument);
+}
+
+// ---- a fit that cannot give a finite cost: never "converged", and the old estimate stays.
+TEST(FrictionFitFailure, ANonFiniteCostIsNotConvergedAndReturnsTheStart) {
+  auto o = goodObservation();
+  o.observed_angle = 1e300;  // residual 5e301 sigma: the squared cost overflows
+  const auto c = config();
+  const FrictionFit fit = fitFriction({o}, c, c.prior_mu, c.prior_xi, 0.006, 12.0);
+  EXPECT_FALSE(fit.converged) << fit.message;
+  EXPECT_TRUE(fit.failed) << fit.message;
+  EXPECT_FALSE(fit.covariance_valid);
+  EXPECT_DOUBLE_EQ(fit.mu, 0.006);
+  EXPECT_DOUBLE_EQ(fit.xi, 12.0);
+  EXPECT_NE(fit.message.find("failed"), std::string::npos) << fit.message;
+}
+
+TEST(FrictionFitFailure, AFailedRefitLeavesThePreviousEstimateAndDropsTheObservation) {
+  // Limits so wide that the absurd observation gets past validation to the fit itself.
+  auto c = config();
+  c.integration.max_time = 1e300;
+  FrictionEstimator e(c);
+  ASSERT_EQ(e.add(goodObservation()).verdict, Verdict::kAccepted);
+  const FrictionFit before = e.estimate();
+  ASSERT_TRUE(before.converged);
+  auto o = goodObservation();
+  o.observed_angle = 1e300;
+  ASSERT_EQ(invalidObservationReason(o, c), "");
+  const auto r = e.add(o);
+  EXPECT_EQ(r.verdict, Verdict::kRejected);
+  EXPECT_NE(r.reason.find("fit with it failed"), std::string::npos) << r.reason;
+  EXPECT_EQ(e.observations().size(), 1u);
+  EXPECT_EQ(e.estimate().mu, before.mu);
+  EXPECT_EQ(e.estimate().xi, before.xi);
+  EXPECT_TRUE(e.estimate().converged);
+  EXPECT_TRUE(std::isfinite(e.estimate().rms));
+  // The next good observation still refits normally.
+  auto next = goodObservation();
+  next.finger_distance = 0.0187;
+  next.observed_angle = 0.77;
+  EXPECT_EQ(e.add(next).verdict, Verdict::kAccepted);
+  EXPECT_EQ(e.observations().size(), 2u);
+}
+
+TEST(FrictionEstimatorBatch, OneRefitForABatchWithAVerdictEach) {
+  FrictionEstimator batch(limitedConfig()), single(limitedConfig());
+  auto second = goodObservation();
+  second.finger_distance = 0.0187;
+  second.observed_angle = 0.77;
+  auto absurd = goodObservation();
+  absurd.initial_velocity = 1e6;
+  auto still = goodObservation();
+  still.observed_angle = 0.001;
+  const auto results = batch.addBatch({goodObservation(), absurd, second, still});
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[0].verdict, Verdict::kAccepted);
+  EXPECT_EQ(results[1].verdict, Verdict::kInvalid);
+  EXPECT_EQ(results[2].verdict, Verdict::kAccepted);
+  EXPECT_EQ(results[3].verdict, Verdict::kRejected);
+  EXPECT_EQ(batch.observations().size(), 2u);
+  EXPECT_EQ(batch.rejectedCount(), 1u);
+  single.add(goodObservation());
+  single.add(second);
+  EXPECT_NEAR(batch.estimate().mu, single.estimate().mu, 1e-6 * single.estimate().mu);
+  EXPECT_NEAR(batch.estimate().xi, single.estimate().xi, 1e-4 * single.estimate().xi);
+}
 }  // namespace input_checks

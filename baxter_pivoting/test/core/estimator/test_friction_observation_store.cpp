@@ -67,3 +67,32 @@ TEST(FrictionObservationStore, MalformedFilesNameTheLine) {
   EXPECT_THROW(loadFrictionObservations(path), ObservationStoreError);
   EXPECT_THROW(saveFrictionObservations("/nonexistent-dir/x.yaml", StoredFriction{}), ObservationStoreError);
 }
+
+TEST(FrictionObservationStore, AFileWithAnAbsurdObservationIsRefusedNamingItsLine) {
+  const std::string path = tempPath("friction_absurd.yaml");
+  {
+    std::ofstream out(path);
+    out << "# comment\nprior: {mu: 0.1, xi: 1}\nobservations:\n"
+           "  - {start_angle: 0, initial_velocity: 21, finger_distance: 0.0171, gravity: 0, gravity_direction: 0, "
+           "observed_angle: 0.55, weight: 1}\n"
+           "  - {start_angle: 0, initial_velocity: 1000000, finger_distance: 0.0171, gravity: 0, gravity_direction: 0, "
+           "observed_angle: 0.55, weight: 1}\n";
+  }
+  const StoredFriction data = loadFrictionObservations(path);
+  ASSERT_EQ(data.lines, (std::vector<int>{4, 5}));
+  FrictionEstimatorConfig c;
+  c.limits.max_initial_velocity = 22.5;
+  const FrictionEstimator estimator(c);
+  try {
+    checkStoredObservations(path, data, estimator);
+    ADD_FAILURE() << "accepted a file with a 1e6 rad/s observation";
+  } catch (const ObservationStoreError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":5: observation refused: initial velocity"), std::string::npos)
+        << e.what();
+  }
+  // Without that line the same file passes.
+  StoredFriction good = data;
+  good.observations.pop_back();
+  EXPECT_NO_THROW(checkStoredObservations(path, good, estimator));
+  std::remove(path.c_str());
+}

@@ -153,6 +153,15 @@ TEST(PlannerPlan, BadRequestsNameTheProblemAndLeaveThePlannerServing) {
   c.r.gravity = 1.0;
   c.r.gravity_direction = std::nan("");
   cases.push_back(c);
+  for (double direction : {7.0, -6.3, 1e300, -std::numeric_limits<double>::infinity()}) {
+    c = {request(0.0, 0.52), "gravity_direction must satisfy |x| <= 2 pi"};
+    c.r.gravity = -9.81;
+    c.r.gravity_direction = direction;
+    cases.push_back(c);
+  }
+  c = {request(0.0, 0.52), "gravity_direction must satisfy |x| <= 2 pi"};  // even when the gravity is unused
+  c.r.gravity_direction = 100.0;
+  cases.push_back(c);
   cases.push_back({request(1.0, 0.3), "unreachable"});
   c = {request(1.0, 0.3), "unreachable"};
   c.r.method = "q_learning";
@@ -248,6 +257,16 @@ TEST(PlannerPlan, BadExploreAwayFromIsRefused) {
   PlanAnswer a = p.plan(r);
   EXPECT_FALSE(a.success);
   EXPECT_NE(a.message.find("explore_away_from"), std::string::npos) << a.message;
+  for (double outside : {-0.001, 0.0189, 0.02, 1e9}) {  // d0 = 0.0189: no contact, not a finger distance
+    r.explore_away_from = {0.0171, outside};
+    a = p.plan(r);
+    EXPECT_FALSE(a.success) << outside;
+    EXPECT_NE(a.message.find("explore_away_from entries must be finger distances in [0, d0 = 0.0189)"),
+              std::string::npos)
+        << a.message;
+  }
+  r.explore_away_from = {0.0, 0.016};  // the closed gripper is a valid "away from"
+  EXPECT_TRUE(p.plan(r).success);
   r.explore_away_from = {0.0187};
   r.method = "q_learning";
   a = p.plan(r);
