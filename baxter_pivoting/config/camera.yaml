@@ -34,3 +34,5 @@ tag_frame: tool_tag         # the measured tag broadcast as a child of the camer
 transform_timeout: 0.05     # s to wait for the camera -> pivot transform at an image's stamp
 measure_timeout: 5.0        # s, measure_angle's wait when the request says 0
 camera_info_timeout: 2.0    # s without camera_info before it is reported missing
+max_image_pixels: 2400000   # width x height above this is refused unprocessed (1920x1200 fits): one
+                            # 4000x3000 frame would leave tens of MB in the detector's buffers

@@ -7,7 +7,8 @@ if(CATKIN_ENABLE_TESTING)
   # The rostests' camera: renders the tag with the core TagRenderer, like the simulator's camera.
   pivot_add_test_node(tag_test_camera test/ros/tag_test_camera.cpp)
   add_rostest(test/ros/tag_angle.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
-  add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
+  add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera
+              ${PROJECT_NAME}_static_frame_publisher)
   set(PIVOT_TAG_SIM_TARGETS ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
   add_rostest(test/ros/tag_angle_sim.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})
   add_rostest(test/ros/tag_angle_sim_out_of_view.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})

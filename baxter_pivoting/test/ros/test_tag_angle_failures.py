@@ -3,11 +3,18 @@
 publishes an angle then; and it exits at start-up naming a bad parameter."""
 import math
 import subprocess
+import threading
+import time
 import unittest
+import xmlrpc.client
+
+import rosgraph
 
 import roslib.packages
 import rospy
 import rostest
+
+from sensor_msgs.msg import CameraInfo, Image
 
 from baxter_pivoting.msg import ToolAngle
 from baxter_pivoting.srv import MeasureAngle
@@ -18,6 +25,14 @@ WAIT = 20.0
 def measure(ns, timeout=1.0):
     rospy.wait_for_service("/%s/measure_angle" % ns, timeout=WAIT)
     return rospy.ServiceProxy("/%s/measure_angle" % ns, MeasureAngle)(timeout)
+
+
+def rss_kb(pid):
+    with open("/proc/%d/status" % pid) as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise RuntimeError("no VmRSS for pid %d" % pid)
 
 
 class TagAngleFailureTest(unittest.TestCase):
@@ -45,6 +60,50 @@ class TagAngleFailureTest(unittest.TestCase):
         self.assertFalse(res.success)
         self.assertIn("camera_info", res.message)
         self.assertIn("/noinfo/camera/camera_info", res.message)
+
+    def test_an_oversized_frame_is_refused_and_its_memory_released(self):
+        # The issue's case: one 4000x3000 frame left tag_angle 54 MB larger for good.
+        image_pub = rospy.Publisher("/big/camera/image_raw", Image, queue_size=1)
+        info_pub = rospy.Publisher("/big/camera/camera_info", CameraInfo, queue_size=1)
+        angles = []
+        sub = rospy.Subscriber("/big/tool_angle", ToolAngle, angles.append)
+        deadline = time.time() + WAIT
+        while (image_pub.get_num_connections() == 0 or info_pub.get_num_connections() == 0) and time.time() < deadline:
+            time.sleep(0.05)
+        rospy.wait_for_service("/big/measure_angle", timeout=WAIT)
+        uri = rosgraph.Master("/test_tag_angle_failures").lookupNode("/big/tag_angle")
+        pid = xmlrpc.client.ServerProxy(uri).getPid("/test_tag_angle_failures")[2]
+        before = rss_kb(pid)
+        width, height = 4000, 3000
+
+        def publish_frames(count):
+            for _ in range(count):
+                stamp = rospy.Time.now()
+                info = CameraInfo(width=width, height=height, distortion_model="plumb_bob", D=[0.0] * 5)
+                info.header.stamp, info.header.frame_id = stamp, "big_camera"
+                info.K = [2000.0, 0, 2000.0, 0, 2000.0, 1500.0, 0, 0, 1]
+                info.P = [2000.0, 0, 2000.0, 0, 0, 2000.0, 1500.0, 0, 0, 0, 1, 0]
+                img = Image(width=width, height=height, encoding="mono8", step=width, data=bytes(width * height))
+                img.header = info.header
+                info_pub.publish(info)
+                image_pub.publish(img)
+                time.sleep(0.4)
+
+        # measure_angle answers from frames taken after the request: publish while it waits.
+        publisher = threading.Thread(target=publish_frames, args=(6,))
+        publisher.start()
+        res = measure("big", timeout=2.0)
+        publisher.join()
+        sub.unregister()
+        self.assertGreaterEqual(len(angles), 1, "the oversized frames were never answered")
+        self.assertFalse(angles[-1].detected)
+        self.assertFalse(res.success)
+        self.assertIn("exceeds max_image_pixels", res.message)
+        self.assertIn("4000x3000", res.message)
+        time.sleep(2.5)  # the 1 Hz health timer trims the heap after an oversized frame
+        grown_mb = (rss_kb(pid) - before) / 1024.0
+        # Before: +54 MB after one frame. A 12 MB frame may stay queued in the subscriber.
+        self.assertLess(grown_mb, 30.0, "tag_angle grew by %.1f MB after 3 oversized frames" % grown_mb)
 
     def run_node(self, name):
         binary = roslib.packages.find_node("baxter_pivoting", "tag_angle")[0]

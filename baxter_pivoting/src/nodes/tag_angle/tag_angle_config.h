@@ -23,6 +23,7 @@ struct TagAngleNodeConfig {
   double transform_timeout = 0.05;  // s to wait for the camera -> pivot transform at an image stamp
   double measure_timeout = 5.0;     // s, measure_angle's default wait
   double camera_info_timeout = 2.0;  // s without camera_info before it counts as missing
+  int max_image_pixels = 2400000;    // larger frames are refused before any processing
 };
 
 inline int requireIntInRange(const ros::NodeHandle& nh, const std::string& name, int lo, int hi) {
@@ -77,6 +78,7 @@ inline TagAngleNodeConfig loadTagAngleConfig(const ros::NodeHandle& pnh) {
   c.transform_timeout = requireParamInRange(pnh, "transform_timeout", 0.0, 5.0);
   c.measure_timeout = requireParamInRange(pnh, "measure_timeout", 0.01, 600.0);
   c.camera_info_timeout = requireParamInRange(pnh, "camera_info_timeout", 0.1, 60.0);
+  c.max_image_pixels = requireIntInRange(pnh, "max_image_pixels", 1, 100000000);
 
   // The core re-checks what it needs (e.g. the family name and the id's range).
   try {

@@ -5,6 +5,8 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <malloc.h>
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -82,6 +84,9 @@ void TagAngleRos::onCameraInfo(const sensor_msgs::CameraInfoConstPtr&) {
 }
 
 void TagAngleRos::checkCamera(const ros::WallTimerEvent&) {
+  // An oversized frame's buffers, freed by now, go back to the system instead of staying in the
+  // heap for the node's lifetime.
+  if (trim_pending_.exchange(false)) malloc_trim(0);
   std::lock_guard<std::mutex> lock(mutex_);
   if (camera_sub_.getNumPublishers() > 0 && infoMissing())
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: images on %s but no camera_info on %s: cannot measure",
@@ -93,6 +98,8 @@ bool TagAngleRos::infoMissing() const {
 }
 
 void TagAngleRos::onFrame(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfoConstPtr& info) {
+  const bool oversized =
+      static_cast<std::uint64_t>(image->width) * image->height > static_cast<std::uint64_t>(config_.max_image_pixels);
   ToolAngle out;
   out.header = image->header;
   out.angle = std::numeric_limits<double>::quiet_NaN();
@@ -114,10 +121,21 @@ void TagAngleRos::onFrame(const sensor_msgs::ImageConstPtr& image, const sensor_
   last_reason_ = reason;
   last_stationary_ = out.stationary;
   angle_pub_.publish(out);
+  if (oversized) trim_pending_ = true;  // the frame is freed after this callback returns
 }
 
-TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConstPtr& image, const sensor_msgs::CameraInfo& info, ToolAngle* out,
-                         std::string* reason) {
+TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConstPtr& image,
+                                                  const sensor_msgs::CameraInfo& info, ToolAngle* out,
+                                                  std::string* reason) {
+  const std::uint64_t pixels = static_cast<std::uint64_t>(image->width) * image->height;
+  if (pixels > static_cast<std::uint64_t>(config_.max_image_pixels)) {
+    // Refused before conversion or detection: nothing the size of the frame is allocated here.
+    *reason = "image " + std::to_string(image->width) + "x" + std::to_string(image->height) + " (" +
+              std::to_string(pixels) + " pixels) exceeds max_image_pixels " + std::to_string(config_.max_image_pixels) +
+              ": frame refused";
+    ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
+    return FrameStatus::kBadImage;
+  }
   std::string why;
   const std::optional<CameraIntrinsics> camera = intrinsicsFrom(info, &why);
   if (!camera) {

@@ -20,6 +20,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -66,6 +67,7 @@ class TagAngleRos {
   std::string last_reason_;
   bool last_stationary_ = false;
   ros::WallTime last_info_;
+  std::atomic<bool> trim_pending_{false};  // an oversized frame was refused: release its memory
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
