@@ -15,6 +15,15 @@
   <arg name="csv_path" default=""/>
   <arg name="executor_overrides" default=""/>
 
+  <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
+       - required: the executor (executor.launch): it commands the arm, and a respawned executor
+         would not know what the arm was doing when its predecessor died;
+       - respawn: the planner and the friction estimator (they restart cleanly: the planner takes
+         the latched /pivot/friction, the estimator restores its observations file) and tag_angle.
+         A goal in flight while one is down aborts with a message naming it (the executor's calls
+         fail at once, or time out); the next goal finds it back. -->
+  <arg name="respawn_delay" default="1.0"/>  <!-- s before a dead planner, estimator or tag_angle restarts -->
+
   <!-- Baxter publishes tf itself; start a second state publisher only for a robot that does not. -->
   <arg name="state_publisher" default="false"/>
   <node if="$(arg state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
@@ -26,11 +35,16 @@
   <node if="$(eval camera_pose != '')" pkg="tf2_ros" type="static_transform_publisher" name="camera_pose_publisher"
         args="$(arg camera_pose) $(arg camera_parent) $(arg camera_frame)"/>
   <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
     <arg name="image" value="$(arg image)"/>
     <arg name="info" value="$(arg info)"/>
   </include>
-  <include file="$(find baxter_pivoting)/launch/planner.launch"/>
-  <include file="$(find baxter_pivoting)/launch/friction_estimator.launch"/>
+  <include file="$(find baxter_pivoting)/launch/planner.launch">
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
+  </include>
+  <include file="$(find baxter_pivoting)/launch/friction_estimator.launch">
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
+  </include>
   <include file="$(find baxter_pivoting)/launch/executor.launch">
     <arg name="side" value="$(arg side)"/>
     <arg name="csv_path" value="$(arg csv_path)"/>

@@ -26,18 +26,33 @@
   <arg name="joint_acceleration" default="[400.0, 400.0, 400.0, 400.0, 800.0, 800.0, 800.0]"/>
   <arg name="finger_sigma" default="0.0001"/>
 
+  <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
+       - required: the simulator (sim_baxter, in sim_baxter.launch): it is the robot; without it
+         nothing is left to drive or to watch, and a respawned one would not be the same world;
+       the executor (executor.launch): it commands the arm, and a respawned executor
+         would not know what the arm was doing when its predecessor died;
+       - respawn: the planner and the friction estimator (they restart cleanly: the planner takes
+         the latched /pivot/friction, the estimator restores its observations file) and tag_angle.
+         A goal in flight while one is down aborts with a message naming it (the executor's calls
+         fail at once, or time out); the next goal finds it back. -->
+  <arg name="respawn_delay" default="1.0"/>  <!-- s before a dead planner, estimator or tag_angle restarts -->
+
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>
     <arg name="output" value="log"/>
   </include>
   <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
     <arg name="image" value="$(arg camera)/image_raw"/>
     <arg name="info" value="$(arg camera)/camera_info"/>
   </include>
   <include file="$(find baxter_pivoting)/launch/planner.launch">
     <arg name="overrides" value="$(arg planner_overrides)"/>
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>
-  <include file="$(find baxter_pivoting)/launch/friction_estimator.launch"/>
+  <include file="$(find baxter_pivoting)/launch/friction_estimator.launch">
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
+  </include>
   <include file="$(find baxter_pivoting)/launch/executor.launch">
     <arg name="side" value="$(arg side)"/>
     <arg name="csv_path" value="$(arg csv_path)"/>

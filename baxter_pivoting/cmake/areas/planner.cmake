@@ -10,7 +10,14 @@ target_link_libraries(${PROJECT_NAME}_planner_roundtrip_client baxter_pivoting_c
 add_dependencies(${PROJECT_NAME}_planner_roundtrip_client ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 add_dependencies(${PROJECT_NAME}_benches ${PROJECT_NAME}_planner ${PROJECT_NAME}_planner_roundtrip_client)
 
+# The launch-prefix of the single-node launch files (planner, friction_estimator, tag_angle): fills
+# in the shared parameters only where absent. They name it by $(find baxter_pivoting)/scripts/.
+install(PROGRAMS scripts/load_absent_params DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner.test DEPENDENCIES ${PROJECT_NAME}_planner)
   add_rostest(test/ros/planner_v21.test DEPENDENCIES ${PROJECT_NAME}_planner)
+  # The single-node launch files against a running stack's shared parameters.
+  add_rostest(test/ros/planner_shared_params.test
+              DEPENDENCIES ${PROJECT_NAME}_planner ${PROJECT_NAME}_friction_estimator ${PROJECT_NAME}_tag_angle)
 endif()
