@@ -5,4 +5,10 @@ pivot_add_bench(estimator bench/bench_estimator.cpp)
 
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/friction_estimator.test DEPENDENCIES ${PROJECT_NAME}_friction_estimator)
+  # Killed mid-goal on pivot_demo.launch: the goal aborts naming it, it respawns with its observations.
+  set(PIVOT_FAULT_NODES)
+  foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
+    list(APPEND PIVOT_FAULT_NODES ${PROJECT_NAME}_${node})
+  endforeach()
+  add_rostest(test/ros/e2e_fault_estimator.test DEPENDENCIES ${PIVOT_FAULT_NODES})
 endif()

@@ -17,6 +17,12 @@ install(PROGRAMS scripts/load_absent_params DESTINATION ${CATKIN_PACKAGE_SHARE_D
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner.test DEPENDENCIES ${PROJECT_NAME}_planner)
   add_rostest(test/ros/planner_v21.test DEPENDENCIES ${PROJECT_NAME}_planner)
+  # Killed mid-goal on pivot_demo.launch: the goal aborts naming it, it respawns, the next goal works.
+  set(PIVOT_FAULT_NODES)
+  foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
+    list(APPEND PIVOT_FAULT_NODES ${PROJECT_NAME}_${node})
+  endforeach()
+  add_rostest(test/ros/e2e_fault_planner.test DEPENDENCIES ${PIVOT_FAULT_NODES})
   # The single-node launch files against a running stack's shared parameters.
   add_rostest(test/ros/planner_shared_params.test
               DEPENDENCIES ${PROJECT_NAME}_planner ${PROJECT_NAME}_friction_estimator ${PROJECT_NAME}_tag_angle)
