@@ -23,6 +23,8 @@ if(CATKIN_ENABLE_TESTING)
     list(APPEND PIVOT_FAULT_NODES ${PROJECT_NAME}_${node})
   endforeach()
   add_rostest(test/ros/e2e_fault_planner.test DEPENDENCIES ${PIVOT_FAULT_NODES})
+  # scripts/pivot_client notices an action server killed mid-goal and exits 3.
+  add_rostest(test/ros/e2e_fault_client.test)
   # The single-node launch files against a running stack's shared parameters.
   add_rostest(test/ros/planner_shared_params.test
               DEPENDENCIES ${PROJECT_NAME}_planner ${PROJECT_NAME}_friction_estimator ${PROJECT_NAME}_tag_angle)
