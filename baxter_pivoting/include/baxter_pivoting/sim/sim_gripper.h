@@ -1,5 +1,6 @@
 // Baxter's electric gripper as the simulated robot models it: the EndEffectorCommand protocol
-// (id check, calibrate before go, configure, stop), finite finger speed after a command latency,
+// (id check, calibrate before go, configure, stop, a repeated (sender, sequence) taken as the same
+// command, the echo of the last command handled), finite finger speed after a command latency,
 // and the finger distance the tool actually feels, which carries an actuation error drawn once per
 // `go` (the paper's gripper accuracy). ROS-free; the node translates messages.
 #pragma once
@@ -33,13 +34,27 @@ enum class GripperCommandStatus { kAccepted, kIgnored, kRejected };
 struct GripperCommandResult {
   GripperCommandStatus status;
   std::string message;
+  bool repeat = false;  ///< a copy of the last accepted command: acknowledged, nothing restarted
+};
+
+/// One EndEffectorCommand's fields.
+struct GripperCommand {
+  std::uint32_t id = 0;
+  std::string command, args;
+  std::string sender;          ///< optional; echoed back once handled
+  std::uint32_t sequence = 0;  ///< optional; echoed back once handled
 };
 
 class SimGripper {
  public:
   explicit SimGripper(const SimGripperConfig& config);
 
-  /// One EndEffectorCommand received at time `now` (s, monotonic).
+  /// One EndEffectorCommand received at time `now` (s, monotonic). Baxter's SDK re-sends the
+  /// identical message (same sender and sequence) at up to 100 Hz while a blocking call waits: a
+  /// copy of the last accepted command (same sender, sequence, command and args, with a sender or a
+  /// sequence set) is acknowledged without restarting calibration, the latency or the motion.
+  GripperCommandResult handle(const GripperCommand& cmd, double now);
+  /// The same without sender and sequence: never a repeat.
   GripperCommandResult handle(std::uint32_t id, const std::string& command, const std::string& args, double now);
   /// Advances the fingers to time `now`; nothing moves while `enabled` is false.
   void step(double now, bool enabled);
@@ -51,16 +66,23 @@ class SimGripper {
   bool calibrated() const { return calibrated_; }
   bool moving() const;
   bool ready() const { return !moving(); }
-  bool gripping() const { return fingerDistance() < config_.object_width; }
+  /// Squeezing the object: the fingers are narrower than it and not opening. An accepted opening
+  /// go clears it at once (baxter_interface's open(block=True) would otherwise succeed at once).
+  bool gripping() const { return position_ >= target_ && fingerDistance() < config_.object_width; }
   double velocity() const { return velocity_; }        ///< configure parameters, %
   double movingForce() const { return moving_force_; }
   double holdingForce() const { return holding_force_; }
   double deadZone() const { return dead_zone_; }
   std::uint32_t id() const { return config_.hardware_id; }
+  /// The echo of the last accepted command (EndEffectorState.command, command_sender, command_sequence).
+  const std::string& lastCommand() const { return last_.command; }
+  const std::string& lastSender() const { return last_.sender; }
+  std::uint32_t lastSequence() const { return last_.sequence; }
   const SimGripperConfig& config() const { return config_; }
 
  private:
   double distanceAt(double percent) const { return config_.closed_distance + percent * config_.metres_per_percent; }
+  GripperCommandResult dispatch(std::uint32_t id, const std::string& command, const std::string& args, double now);
   GripperCommandResult go(const std::string& args, double now);
   GripperCommandResult configure(const std::string& args);
   /// Stops any move where the fingers are now, keeping the current finger error.
@@ -77,6 +99,8 @@ class SimGripper {
   double velocity_ = 50.0, moving_force_ = 40.0, holding_force_ = 30.0, dead_zone_ = 5.0;
   double last_step_ = 0.0;
   bool stepped_ = false;
+  GripperCommand last_;  ///< the last accepted command
+  bool have_last_ = false;
 };
 
 }  // namespace baxter_pivoting

@@ -50,8 +50,33 @@ bool SimGripper::moving() const {
   return calibration_done_ >= 0.0 || position_ != target_;
 }
 
+GripperCommandResult SimGripper::handle(const GripperCommand& cmd, double now) {
+  const bool identified = !cmd.sender.empty() || cmd.sequence != 0;
+  if (identified && have_last_ && cmd.id == last_.id && cmd.sender == last_.sender && cmd.sequence == last_.sequence &&
+      cmd.command == last_.command && cmd.args == last_.args) {
+    GripperCommandResult r{GripperCommandStatus::kAccepted, ""};
+    r.repeat = true;
+    return r;
+  }
+  const GripperCommandResult r = dispatch(cmd.id, cmd.command, cmd.args, now);
+  if (r.status == GripperCommandStatus::kAccepted) {
+    last_ = cmd;
+    have_last_ = true;
+  }
+  return r;
+}
+
 GripperCommandResult SimGripper::handle(std::uint32_t id, const std::string& command, const std::string& args,
                                         double now) {
+  GripperCommand cmd;
+  cmd.id = id;
+  cmd.command = command;
+  cmd.args = args;
+  return handle(cmd, now);
+}
+
+GripperCommandResult SimGripper::dispatch(std::uint32_t id, const std::string& command, const std::string& args,
+                                          double now) {
   if (id != config_.hardware_id)
     return {GripperCommandStatus::kIgnored, "command '" + command + "' for id " + std::to_string(id) +
                                                 " ignored: this gripper's id is " + std::to_string(config_.hardware_id)};

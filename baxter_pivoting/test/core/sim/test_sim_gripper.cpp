@@ -133,3 +133,86 @@ TEST(SimGripper, FingerErrorHasTheConfiguredSpread) {
   EXPECT_NEAR(mean, 0.0, 3.0 * 0.0005 / std::sqrt(n) * 1.5);
   EXPECT_NEAR(sd, 0.0005, 0.0005 * 0.06);
 }
+
+// ---- what Baxter's SDK relies on (baxter_interface 1.2 re-sends a blocking command at 100 Hz) ----
+namespace {
+GripperCommand sdk(const std::string& command, const std::string& args, std::uint32_t sequence) {
+  GripperCommand c;
+  c.id = 65538;
+  c.command = command;
+  c.args = args;
+  c.sender = "/sdk_client_" + command;
+  c.sequence = sequence;
+  return c;
+}
+// Steps at 1 kHz from t0 to t1, re-sending `cmd` every 10 ms as Gripper.command(block=True) does.
+void runResending(SimGripper& g, const GripperCommand& cmd, double t0, double t1) {
+  int k = 0;
+  for (double t = t0; t <= t1 + 1e-9; t += 1e-3, ++k) {
+    if (k % 10 == 0) EXPECT_EQ(g.handle(cmd, t).status, GripperCommandStatus::kAccepted);
+    g.step(t, true);
+  }
+}
+}  // namespace
+
+TEST(SimGripper, RepeatedCalibrateDoesNotRestart) {
+  SimGripper g(quietGripper());  // calibration 0.5 s
+  g.step(0.0, true);
+  const GripperCommand cal = sdk("calibrate", "", 7);
+  ASSERT_EQ(g.handle(cal, 0.0).status, GripperCommandStatus::kAccepted);
+  EXPECT_TRUE(g.handle(cal, 0.01).repeat);
+  runResending(g, cal, 0.0, 0.51);
+  EXPECT_TRUE(g.calibrated()) << "100 Hz copies restarted the calibration";
+  EXPECT_TRUE(g.ready());
+  EXPECT_EQ(g.lastSender(), "/sdk_client_calibrate");
+  EXPECT_EQ(g.lastSequence(), 7u);
+  EXPECT_EQ(g.lastCommand(), "calibrate");
+  // A new sequence is a new calibrate: it starts over.
+  ASSERT_FALSE(g.handle(sdk("calibrate", "", 8), 0.52).repeat);
+  EXPECT_FALSE(g.calibrated());
+}
+
+TEST(SimGripper, RepeatedGoKeepsMovingAfterOneLatency) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);  // 100 %/s at velocity 50, latency 0.05 s
+  g.step(0.0, true);
+  const GripperCommand go = sdk("go", "{\"position\": 50.0}", 3);
+  // 0.05 s latency + 0.5 s of travel: there by 0.56 s although copies arrive every 10 ms.
+  runResending(g, go, 0.0, 0.56);
+  EXPECT_DOUBLE_EQ(g.position(), 50.0);
+  EXPECT_FALSE(g.moving());
+}
+
+TEST(SimGripper, SameSequenceWithOtherArgsIsANewCommand) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 50.0}", 3), 0.0).status, GripperCommandStatus::kAccepted);
+  const auto r = g.handle(sdk("go", "{\"position\": 20.0}", 3), 0.01);
+  EXPECT_FALSE(r.repeat);
+  EXPECT_DOUBLE_EQ(g.target(), 20.0);
+  // Without sender and sequence nothing is taken for a copy: each calibrate restarts.
+  ASSERT_EQ(g.handle(65538, "calibrate", "", 0.02).status, GripperCommandStatus::kAccepted);
+  EXPECT_FALSE(g.handle(65538, "calibrate", "", 0.03).repeat);
+}
+
+TEST(SimGripper, AnOpeningGoClearsGrippingAtOnce) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  cfg.start_position = 0.0;  // 16 mm: squeezing the 18.9 mm tool
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_TRUE(g.gripping());
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 100.0}", 1), 0.0).status, GripperCommandStatus::kAccepted);
+  EXPECT_FALSE(g.gripping()) << "still inside the latency, the fingers have not moved, yet it is opening";
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  // Closing again onto the tool grips once the fingers are narrower than it.
+  run(g, 0.0, 1.2);
+  ASSERT_DOUBLE_EQ(g.position(), 100.0);
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 0.0}", 2), 1.2).status, GripperCommandStatus::kAccepted);
+  EXPECT_FALSE(g.gripping());
+  run(g, 1.2, 2.4);
+  EXPECT_TRUE(g.gripping());
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""sim_baxter's gripper against a client that behaves like baxter_interface 1.2: blocking calls
+re-send the identical command at 100 Hz. Calibrate completes within calibration_time + latency +
+0.5 s, go 50 reaches 50 % within the expected travel time, and an opening go on a gripping gripper
+clears `gripping` at once. Durations are taken from the state messages' own stamps (the simulator's
+clock), so they measure the simulated gripper, not how busy the test machine is."""
+import unittest
+
+import rospy
+import rostest
+
+from sdk_client import SdkLikeGripper, acked
+
+PKG = 'baxter_pivoting'
+MARGIN = 0.5  # s, the issue's allowance on top of the gripper's own times
+
+
+def stamp(s):
+    return s.timestamp.to_sec()
+
+
+class SdkGripper(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        side = rospy.get_param('/pivot/side', 'left')
+        cls.gripper = SdkLikeGripper(side)
+        if not cls.gripper.wait_for_state(20.0):
+            raise AssertionError('no gripper state from sim_baxter')
+        cls.cal_time = rospy.get_param('/pivot/sim_baxter/gripper/calibration_time')
+        cls.latency = rospy.get_param('/pivot/sim_baxter/gripper/latency')
+        cls.max_speed = rospy.get_param('/pivot/sim_baxter/gripper/max_speed')
+
+    def calibrate(self):
+        """Gripper.calibrate(): clear_calibration, then calibrate until calibrated and ready."""
+        g = self.gripper
+        ok, _, _ = g.command('clear_calibration', test=lambda s: s.calibrated == 0, timeout=2.0)
+        self.assertTrue(ok, 'clear_calibration was not taken')
+        ok, states, msg = g.command('calibrate', test=lambda s: s.calibrated == 1 and s.ready == 1, timeout=5.0)
+        return ok, states, msg
+
+    def test_1_calibrate_completes_while_resent(self):
+        ok, states, msg = self.calibrate()
+        self.assertTrue(ok, 'calibrate() with 100 Hz re-sends did not complete within 5 s')
+        echoed = acked(states, msg)
+        self.assertTrue(echoed, 'the state never echoed the calibrate command')
+        done = [s for s in echoed if s.calibrated == 1 and s.ready == 1]
+        self.assertTrue(done)
+        took = stamp(done[0]) - stamp(echoed[0])
+        self.assertLessEqual(took, self.cal_time + self.latency + MARGIN,
+                             'calibration took %.2f s (calibration_time %.2f s)' % (took, self.cal_time))
+        self.assertGreaterEqual(took, self.cal_time - 0.1, 'calibrated before calibration_time: not simulated?')
+
+    def test_2_go_50_reaches_50_percent(self):
+        g = self.gripper
+        if g.latest().calibrated != 1:
+            self.assertTrue(self.calibrate()[0])
+        # The SDK's defaults (configure velocity 50 %) as Gripper() sends them at construction.
+        ok, _, _ = g.command('configure', '{"velocity": 50.0, "moving_force": 40.0, "holding_force": 30.0, '
+                             '"dead_zone": 5.0}', timeout=2.0)
+        self.assertTrue(ok)
+        start = g.latest().position
+        ok, states, msg = g.command('go', '{"position": 50.0}',
+                                    test=lambda s: abs(s.position - 50.0) < 5.0 or s.gripping == 1, timeout=5.0)
+        self.assertTrue(ok, 'command_position(50, block=True) failed with 100 Hz re-sends')
+        echoed = acked(states, msg)
+        self.assertTrue(echoed)
+        # Wait for the fingers to settle, then look at where they ended.
+        rospy.sleep(0.3)
+        self.assertAlmostEqual(g.latest().position, 50.0, delta=0.5)
+        arrived = [s for s in echoed if abs(s.position - 50.0) < 0.5]
+        self.assertTrue(arrived, 'the fingers never reached 50 % while the command was re-sent')
+        expected = self.latency + abs(50.0 - start) / (self.max_speed * 0.5)
+        took = stamp(arrived[0]) - stamp(echoed[0])
+        self.assertLessEqual(took, expected + MARGIN, 'go 50 took %.2f s, expected %.2f s' % (took, expected))
+
+    def test_3_opening_go_clears_gripping(self):
+        g = self.gripper
+        if g.latest().calibrated != 1:
+            self.assertTrue(self.calibrate()[0])
+        ok, _, _ = g.command('go', '{"position": 0.0}', test=lambda s: s.gripping == 1 and s.moving == 0,
+                             timeout=5.0)
+        self.assertTrue(ok, 'closing on the tool did not report gripping')
+        ok, states, msg = g.command('go', '{"position": 100.0}',
+                                    test=lambda s: abs(s.position - 100.0) < 5.0 or s.gripping == 1, timeout=5.0)
+        echoed = acked(states, msg)
+        self.assertTrue(echoed)
+        self.assertEqual(echoed[0].gripping, 0, 'the first state after the opening go still reports gripping')
+        self.assertTrue(ok)
+        self.assertGreater(g.latest().position, 95.0, 'open(block=True) returned before the fingers opened')
+        # Leave the tool held for whatever runs next.
+        g.command('go', '{"position": 0.0}', test=lambda s: s.moving == 0, timeout=5.0)
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_sdk_gripper')
+    rostest.rosrun(PKG, 'sdk_gripper', SdkGripper)
