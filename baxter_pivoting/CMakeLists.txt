@@ -47,7 +47,9 @@ set(PIVOT_CORE_SOURCES
   src/core/estimator/friction_estimator.cpp
   src/core/estimator/friction_observation_store.cpp
   src/core/execution/pivot_execution.cpp
+  src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
+  src/core/kinematics/urdf_joints.cpp
   src/core/planner/pivot_mdp.cpp
   src/core/planner/pivot_planner.cpp
   src/core/planner/pivot_planner_solvers.cpp
@@ -55,6 +57,7 @@ set(PIVOT_CORE_SOURCES
   src/core/sim/sim_arm.cpp
   src/core/sim/sim_gripper.cpp
   src/core/sim/sim_tool.cpp
+  src/core/sim/sim_world.cpp
   src/core/tag/tag_detector.cpp
   src/core/tag/tag_family.cpp
   src/core/tag/tag_geometry.cpp
@@ -81,7 +84,9 @@ if(CATKIN_ENABLE_TESTING)
     estimator/test_friction_estimator
     estimator/test_friction_observation_store
     execution/test_pivot_execution
+    kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
+    kinematics/test_urdf_joints
     planner/test_pivot_mdp
     planner/test_pivot_planner
     planner/test_pivot_planner_solvers
@@ -89,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     sim/test_sim_arm
     sim/test_sim_gripper
     sim/test_sim_tool
+    sim/test_sim_world
     tag/test_tag_detector
     tag/test_tag_geometry
     tag/test_tag_renderer)

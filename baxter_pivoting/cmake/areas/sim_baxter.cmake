@@ -26,4 +26,7 @@ if(CATKIN_ENABLE_TESTING)
   sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
+  add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})
 endif()

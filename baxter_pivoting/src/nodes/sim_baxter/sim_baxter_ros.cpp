@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 
+#include "baxter_pivoting/kinematics/urdf_joints.h"
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/ros/params.h"
 
@@ -25,6 +27,11 @@ double monotonicNow() {
 
 // Stroke of one electric-gripper finger joint at 100 % (rethink_electric_gripper.xacro).
 constexpr double kFingerStroke = 0.020833;
+
+// The digital inputs of each arm that SDK 1.2 programs wait for at start-up: the joint trajectory
+// action server needs <side>_lower_cuff (it aborts without it), the cuff examples the two cuff
+// buttons. All input-only and released: the sim has no cuff to squeeze.
+const char* const kDigitalInputs[] = {"lower_cuff", "upper_button", "lower_button", "shoulder_button"};
 
 std::vector<double> requireVector(const ros::NodeHandle& nh, const std::string& name, std::size_t n) {
   const auto v = requireParam<std::vector<double>>(nh, name);
@@ -45,10 +52,33 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const st
 }  // namespace
 
 SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  readParameters(nh, pnh);
+  std::vector<SimLimb> limbs;
+  std::unique_ptr<SimTool> tool;
+  readParameters(nh, pnh, &limbs, &tool);
   const SimCameraConfig camera = loadSimCameraConfig(pnh, static_cast<unsigned>(requireParam<int>(pnh, "seed")) + 7);
-  lookUpPivot(nh, pnh);
-  camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot_, [this] { return cameraSnapshot(); });
+  const Eigen::Isometry3d gripper_T_pivot = lookUpPivot(nh, pnh);
+  // A finger joint is reported only when the URDF has it (Rethink's static baxter.urdf has none).
+  std::set<std::string> urdf_joints;
+  try {
+    urdf_joints = urdfJointNames(requireParam<std::string>(nh, "/robot_description"));
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter /robot_description: " + std::string(e.what()));
+  }
+  for (std::size_t k = 0; k < limbs.size(); ++k) {
+    Limb limb;
+    limb.index = k;
+    limb.side = limbs[k].side;
+    const std::string finger = limb.side.substr(0, 1) + "_gripper_l_finger_joint";
+    if (urdf_joints.count(finger)) limb.finger_joint = finger;
+    limbs_.push_back(limb);
+  }
+  try {
+    world_ = std::make_unique<SimWorld>(std::move(limbs), tool_side_ == "left" ? 0 : 1, std::move(tool),
+                                        gripper_T_pivot, start_enabled_);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(e.what());
+  }
+  camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot, [this] { return cameraSnapshot(); });
   // The camera's frame rides with the tool's gripper.
   static_tf_.sendTransform(
       toTransform(camera.gripper_T_camera, tool_side_ + "_gripper", camera.frame, ros::Time::now()));
@@ -61,13 +91,14 @@ SimBaxterNode::~SimBaxterNode() {
   camera_.reset();
 }
 
-void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::vector<SimLimb>* limbs,
+                                   std::unique_ptr<SimTool>* tool) {
   physics_rate_ = requireParamInRange(pnh, "physics_rate", 500.0, 10000.0);
   publish_rate_ = requireParamInRange(pnh, "publish_rate", 1.0, physics_rate_);
   state_rate_ = requireParamInRange(pnh, "state_rate", 0.1, publish_rate_);
   const int seed = requireParam<int>(pnh, "seed");
   const bool noise = requireParam<bool>(pnh, "noise");
-  enabled_ = requireParam<bool>(pnh, "start_enabled");
+  start_enabled_ = requireParam<bool>(pnh, "start_enabled");
 
   tool_side_ = requireParam<std::string>(nh, "side");
   if (tool_side_ != "left" && tool_side_ != "right")
@@ -84,7 +115,7 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (coupling != "eq7" && coupling != "rigid_body")
     throw ParameterError("parameter " + pnh.resolveName("inertial_coupling") + " must be eq7 or rigid_body");
   const double theta0 = requireParamInRange(pnh, "tool_start_angle", -M_PI, M_PI);
-  tool_ = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::make(mu, xi, gamma > 0.0 ? gamma : xi),
+  *tool = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::make(mu, xi, gamma > 0.0 ? gamma : xi),
                                     coupling == "eq7" ? InertialCoupling::kEq7 : InertialCoupling::kRigidBody, theta0);
 
   // Gripper mapping shared with the executor, simulator-only gripper behaviour.
@@ -112,11 +143,11 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (accel[i] <= 0.0) throw ParameterError("parameter " + pnh.resolveName("arm/max_acceleration") + " must be > 0");
 
   for (const std::string side : {"left", "right"}) {
-    Limb limb;
+    SimLimb limb;
     limb.side = side;
-    limb.finger_joint = side.substr(0, 1) + "_gripper_l_finger_joint";
     try {
       limb.kinematics = std::make_unique<ArmKinematics>(ArmKinematics::fromUrdf(urdf, base_frame_, side + "_gripper"));
+      limb.dynamics = std::make_unique<ArmDynamics>(ArmDynamics::fromUrdf(urdf, base_frame_, side + "_gripper"));
     } catch (const std::invalid_argument& e) {
       throw ParameterError("parameter /robot_description: " + std::string(e.what()));
     }
@@ -135,12 +166,11 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     } catch (const std::invalid_argument& e) {
       throw ParameterError(std::string("parameter ") + pnh.resolveName("gripper") + ": " + e.what());
     }
-    limbs_.push_back(std::move(limb));
+    limbs->push_back(std::move(limb));
   }
-  tool_limb_ = tool_side_ == "left" ? 0 : 1;
 }
 
-void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+Eigen::Isometry3d SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // The pivot frame's one definition is launch/pivot_frames.launch (a static transform); wait for it.
   const double timeout = optionalParam<double>(pnh, "pivot_lookup_timeout", 10.0);
   if (!std::isfinite(timeout) || timeout <= 0.0)
@@ -149,7 +179,7 @@ void SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   tf2_ros::TransformListener listener(buffer, nh);
   const std::string gripper = tool_side_ + "_gripper";
   try {
-    gripper_T_pivot_ = tf2::transformToEigen(
+    return tf2::transformToEigen(
         buffer.lookupTransform(gripper, pivot_frame_, ros::Time(0), ros::Duration(timeout)).transform);
   } catch (const tf2::TransformException& e) {
     throw ParameterError("no transform " + gripper + " -> " + pivot_frame_ + " within " + std::to_string(timeout) +
@@ -182,6 +212,9 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
     limb.endpoint_pub = nh.advertise<EndpointState>(arm + "endpoint_state", 10);
     limb.gripper_state_pub = nh.advertise<EndEffectorState>(ee + "state", 10);
     limb.gripper_properties_pub = nh.advertise<EndEffectorProperties>(ee + "properties", 1, true);
+    for (const char* io : kDigitalInputs)
+      limb.digital_io_pubs.push_back(
+          nh.advertise<DigitalIOState>("/robot/digital_io/" + limb.side + "_" + io + "/state", 1, true));
   }
 }
 
@@ -213,15 +246,17 @@ void SimBaxterNode::physicsLoop() {
     const bool fast = step % publish_every_.load() == 0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stepPhysics(dt, monotonicNow());
+      world_->step(dt, monotonicNow());
       if (fast) {
-        for (const Limb& limb : limbs_) {
+        for (std::size_t k = 0; k < world_->limbCount(); ++k) {
+          const SimLimb& limb = world_->limb(k);
           snap.q.push_back(limb.arm->q());
           snap.qd.push_back(limb.arm->qd());
           snap.gripper_position.push_back(limb.gripper->position());
+          snap.effort.push_back(world_->jointEfforts(k));
+          snap.wrench.push_back(world_->endpointWrench(k));
         }
-        snap.theta = tool_->theta();
-        snap.omega = tool_->omega();
+        snap.tool = world_->snapshotTool();
       }
     }
     const ros::Time stamp = ros::Time::now();
@@ -230,23 +265,10 @@ void SimBaxterNode::physicsLoop() {
   }
 }
 
-void SimBaxterNode::stepPhysics(double dt, double now) {
-  const bool moving_allowed = enabled_ && !stopped_;
-  for (Limb& limb : limbs_) {
-    limb.arm->step(dt, now, moving_allowed);
-    limb.gripper->step(now, moving_allowed);
-  }
-  // The tool feels the pivot frame's motion and the fingers of the moment.
-  const Limb& limb = limbs_[tool_limb_];
-  const Eigen::Isometry3d base_T_pivot = limb.kinematics->forward(limb.arm->q()) * gripper_T_pivot_;
-  const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobianAt(limb.arm->q(), gripper_T_pivot_) * limb.arm->qd();
-  const PivotMotion motion = tracker_.update(base_T_pivot, twist, dt);
-  tool_->step(dt, limb.gripper->fingerDistance(), motion);
-}
-
 CameraSnapshot SimBaxterNode::cameraSnapshot() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return {tool_->theta(), tool_->omega()};
+  const ToolSnapshot t = world_->snapshotTool();
+  return {t.theta, t.omega};
 }
 
 // ---- publishing ---------------------------------------------------------------------------------
@@ -256,23 +278,26 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
   js.header.stamp = stamp;
   for (std::size_t k = 0; k < limbs_.size(); ++k) {
     const Limb& limb = limbs_[k];
-    const auto& names = limb.kinematics->jointNames();
+    const ArmKinematics& kinematics = *world_->limb(k).kinematics;  // immutable after start-up
+    const auto& names = kinematics.jointNames();
     for (std::size_t i = 0; i < names.size(); ++i) {
       js.name.push_back(names[i]);
       js.position.push_back(s.q[k][i]);
       js.velocity.push_back(s.qd[k][i]);
+      js.effort.push_back(s.effort[k][i]);
+    }
+    if (!limb.finger_joint.empty()) {
+      js.name.push_back(limb.finger_joint);
+      js.position.push_back(s.gripper_position[k] / 100.0 * kFingerStroke);
+      js.velocity.push_back(0.0);
       js.effort.push_back(0.0);
     }
-    js.name.push_back(limb.finger_joint);
-    js.position.push_back(s.gripper_position[k] / 100.0 * kFingerStroke);
-    js.velocity.push_back(0.0);
-    js.effort.push_back(0.0);
 
     EndpointState ep;
     ep.header.stamp = stamp;
     ep.header.frame_id = base_frame_;
-    const Eigen::Isometry3d pose = limb.kinematics->forward(s.q[k]);
-    const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobian(s.q[k]) * s.qd[k];
+    const Eigen::Isometry3d pose = kinematics.forward(s.q[k]);
+    const Eigen::Matrix<double, 6, 1> twist = kinematics.jacobian(s.q[k]) * s.qd[k];
     ep.pose = tf2::toMsg(pose);
     ep.twist.linear.x = twist[0];
     ep.twist.linear.y = twist[1];
@@ -280,38 +305,43 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
     ep.twist.angular.x = twist[3];
     ep.twist.angular.y = twist[4];
     ep.twist.angular.z = twist[5];
+    ep.wrench.force.x = s.wrench[k][0];
+    ep.wrench.force.y = s.wrench[k][1];
+    ep.wrench.force.z = s.wrench[k][2];
+    ep.wrench.torque.x = s.wrench[k][3];
+    ep.wrench.torque.y = s.wrench[k][4];
+    ep.wrench.torque.z = s.wrench[k][5];
     limb.endpoint_pub.publish(ep);
   }
   joint_state_pub_.publish(js);
 
   std_msgs::Float64 angle;
-  angle.data = s.theta;
+  angle.data = s.tool.theta;
   true_angle_pub_.publish(angle);
   Eigen::Isometry3d pivot_T_tool = Eigen::Isometry3d::Identity();
-  pivot_T_tool.rotate(Eigen::AngleAxisd(s.theta, Eigen::Vector3d::UnitZ()));
+  pivot_T_tool.rotate(Eigen::AngleAxisd(s.tool.theta, Eigen::Vector3d::UnitZ()));
   tf_.sendTransform(toTransform(pivot_T_tool, pivot_frame_, "sim_tool", stamp));
 
   std::lock_guard<std::mutex> lock(mutex_);
   for (Limb& limb : limbs_) {
-    const SimGripper& g = *limb.gripper;
+    const SimGripper& g = *world_->limb(limb.index).gripper;
     EndEffectorState st;
     st.timestamp = stamp;
     st.id = g.id();
-    st.enabled = enabled_ && !stopped_ ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
+    st.enabled = world_->enabled() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
     st.calibrated = g.calibrated() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
     st.ready = g.ready() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
     st.moving = g.moving() ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
-    st.gripping = limbs_[tool_limb_].gripper.get() == &g && g.gripping() ? EndEffectorState::STATE_TRUE
-                                                                         : EndEffectorState::STATE_FALSE;
+    st.gripping = world_->gripping(limb.index) ? EndEffectorState::STATE_TRUE : EndEffectorState::STATE_FALSE;
     st.missed = EndEffectorState::STATE_FALSE;
     st.error = EndEffectorState::STATE_FALSE;
     st.reverse = EndEffectorState::STATE_FALSE;
     st.position = static_cast<float>(g.position());
     st.force = static_cast<float>(st.gripping ? g.holdingForce() : 0.0);
     st.state = "{}";
-    st.command = limb.last_command;
-    st.command_sender = limb.last_sender;
-    st.command_sequence = limb.last_sequence;
+    st.command = g.lastCommand();
+    st.command_sender = g.lastSender();
+    st.command_sequence = g.lastSequence();
     limb.gripper_state_pub.publish(st);
   }
 }
@@ -319,16 +349,16 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
 void SimBaxterNode::publishSlow(const ros::Time&) {
   AssemblyState state;
   std::lock_guard<std::mutex> lock(mutex_);
-  state.ready = !stopped_;
-  state.enabled = enabled_ && !stopped_;
-  state.stopped = stopped_;
+  state.ready = !world_->stopped();
+  state.enabled = world_->enabled();
+  state.stopped = world_->stopped();
   state.error = false;
   state.estop_button = AssemblyState::ESTOP_BUTTON_UNPRESSED;
-  state.estop_source = stopped_ ? AssemblyState::ESTOP_SOURCE_USER : AssemblyState::ESTOP_SOURCE_NONE;
+  state.estop_source = world_->stopped() ? AssemblyState::ESTOP_SOURCE_USER : AssemblyState::ESTOP_SOURCE_NONE;
   robot_state_pub_.publish(state);
   for (Limb& limb : limbs_) {
     EndEffectorProperties p;
-    p.id = limb.gripper->id();
+    p.id = world_->limb(limb.index).gripper->id();
     p.ui_type = EndEffectorProperties::ELECTRIC_GRIPPER;
     p.manufacturer = "Rethink Research Robot";
     p.product = "Electric Parallel Gripper";
@@ -347,39 +377,51 @@ void SimBaxterNode::publishSlow(const ros::Time&) {
     p.properties = "{}";
     limb.gripper_properties_pub.publish(p);
   }
+  publishDigitalIo();
+}
+
+void SimBaxterNode::publishDigitalIo() {
+  DigitalIOState released;
+  released.state = DigitalIOState::UNPRESSED;
+  released.isInputOnly = true;
+  for (Limb& limb : limbs_)
+    for (ros::Publisher& pub : limb.digital_io_pubs) pub.publish(released);
 }
 
 // ---- callbacks ----------------------------------------------------------------------------------
 
 void SimBaxterNode::onJointCommand(Limb* limb, const JointCommand::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const std::string error = limb->arm->command(msg->mode, msg->names, msg->command, monotonicNow());
+  const std::string error = world_->limb(limb->index).arm->command(msg->mode, msg->names, msg->command, monotonicNow());
   if (!error.empty())
     ROS_ERROR_THROTTLE(1.0, "sim_baxter: /robot/limb/%s/joint_command dropped: %s", limb->side.c_str(), error.c_str());
 }
 
 void SimBaxterNode::onCommandTimeout(Limb* limb, const std_msgs::Float64::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!limb->arm->setCommandTimeout(msg->data))
+  if (!world_->limb(limb->index).arm->setCommandTimeout(msg->data))
     ROS_ERROR_THROTTLE(1.0, "sim_baxter: joint_command_timeout %f for %s dropped: must be finite and > 0", msg->data,
                        limb->side.c_str());
 }
 
 void SimBaxterNode::onSpeedRatio(Limb* limb, const std_msgs::Float64::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!limb->arm->setSpeedRatio(msg->data))
+  if (!world_->limb(limb->index).arm->setSpeedRatio(msg->data))
     ROS_ERROR_THROTTLE(1.0, "sim_baxter: set_speed_ratio %f for %s dropped: must be in [0, 1]", msg->data,
                        limb->side.c_str());
 }
 
 void SimBaxterNode::onGripperCommand(Limb* limb, const EndEffectorCommand::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const GripperCommandResult r = limb->gripper->handle(msg->id, msg->command, msg->args, monotonicNow());
+  GripperCommand cmd;
+  cmd.id = msg->id;
+  cmd.command = msg->command;
+  cmd.args = msg->args;
+  cmd.sender = msg->sender;
+  cmd.sequence = msg->sequence;
+  const GripperCommandResult r = world_->limb(limb->index).gripper->handle(cmd, monotonicNow());
   switch (r.status) {
     case GripperCommandStatus::kAccepted:
-      limb->last_command = msg->command;
-      limb->last_sender = msg->sender;
-      limb->last_sequence = msg->sequence;
       break;
     case GripperCommandStatus::kIgnored:
       ROS_WARN_THROTTLE(1.0, "sim_baxter: %s_gripper: %s", limb->side.c_str(), r.message.c_str());
@@ -392,23 +434,18 @@ void SimBaxterNode::onGripperCommand(Limb* limb, const EndEffectorCommand::Const
 
 void SimBaxterNode::onEnable(const std_msgs::Bool::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (msg->data && stopped_) {
+  if (!world_->setEnabled(msg->data))
     ROS_WARN_THROTTLE(1.0, "sim_baxter: cannot enable while stopped; reset first (/robot/set_super_reset)");
-    return;
-  }
-  enabled_ = msg->data;
 }
 
 void SimBaxterNode::onReset(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  stopped_ = false;
-  enabled_ = false;  // as on the robot: reset clears errors and leaves it disabled
+  world_->reset();  // as on the robot: reset clears errors and leaves it disabled
 }
 
 void SimBaxterNode::onStop(const std_msgs::Empty::ConstPtr&) {
   std::lock_guard<std::mutex> lock(mutex_);
-  stopped_ = true;
-  enabled_ = false;
+  world_->stop();
 }
 
 void SimBaxterNode::onPublishRate(const std_msgs::UInt16::ConstPtr& msg) {
@@ -428,7 +465,7 @@ bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Res
     res.message = "angle must be finite";
     return true;
   }
-  tool_->setAngle(req.angle);
+  world_->tool().setAngle(req.angle);
   res.success = true;
   res.message = "tool set to " + std::to_string(req.angle) + " rad, at rest";
   return true;

@@ -1,5 +1,5 @@
 // The simulated Baxter node: Baxter's own ROS interface (joint commands, joint/endpoint/gripper
-// state, enable) over the ROS-free models sim_arm.h, sim_gripper.h and sim_tool.h, plus the
+// state, enable) over the ROS-free world sim_world.h (arms, grippers, tool), plus the
 // simulator-only truth (/pivot/sim/true_angle, the sim_tool frame) and the tag camera.
 #pragma once
 
@@ -20,10 +20,7 @@
 
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/SetToolAngle.h"
-#include "baxter_pivoting/kinematics/arm_kinematics.h"
-#include "baxter_pivoting/sim/sim_arm.h"
-#include "baxter_pivoting/sim/sim_gripper.h"
-#include "baxter_pivoting/sim/sim_tool.h"
+#include "baxter_pivoting/sim/sim_world.h"
 #include "sim_baxter_camera.h"
 
 namespace baxter_pivoting {
@@ -37,32 +34,32 @@ class SimBaxterNode {
   void start();
 
  private:
-  /// One arm with its gripper and Baxter topics.
+  /// One arm's Baxter topics (its models live in world_->limb(k), same index).
   struct Limb {
+    std::size_t index = 0;
     std::string side;               // left | right
-    std::string finger_joint;       // l_gripper_l_finger_joint | r_gripper_l_finger_joint
-    std::unique_ptr<ArmKinematics> kinematics;
-    std::unique_ptr<SimArm> arm;
-    std::unique_ptr<SimGripper> gripper;
-    std::string last_command, last_sender;  // gripper command echo
-    std::uint32_t last_sequence = 0;
+    std::string finger_joint;       // l_gripper_l_finger_joint | r_gripper_l_finger_joint; empty when the URDF has none
     ros::Subscriber command_sub, timeout_sub, speed_sub, gripper_sub;
     ros::Publisher endpoint_pub, gripper_state_pub, gripper_properties_pub;
+    std::vector<ros::Publisher> digital_io_pubs;  // /robot/digital_io/<side>_<component>/state
   };
   /// What the publishers need, copied under the lock.
   struct Snapshot {
-    std::vector<Eigen::VectorXd> q, qd;
+    std::vector<Eigen::VectorXd> q, qd, effort;
+    std::vector<Eigen::Matrix<double, 6, 1>> wrench;
     std::vector<double> gripper_position;
-    double theta = 0.0, omega = 0.0;
+    ToolSnapshot tool;
   };
 
-  void readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh);
-  void lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  /// Reads every parameter and builds the limbs' models into *limbs and the tool into *tool.
+  void readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::vector<SimLimb>* limbs,
+                      std::unique_ptr<SimTool>* tool);
+  Eigen::Isometry3d lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   void advertise(ros::NodeHandle& nh);
   void physicsLoop();
-  void stepPhysics(double dt, double now);
   void publishFast(const Snapshot& s, const ros::Time& stamp);
   void publishSlow(const ros::Time& stamp);
+  void publishDigitalIo();
   CameraSnapshot cameraSnapshot();
 
   void onJointCommand(Limb* limb, const JointCommand::ConstPtr& msg);
@@ -80,14 +77,12 @@ class SimBaxterNode {
   std::string base_frame_, pivot_frame_, tool_side_;
   ToolParameters tool_params_;
 
+  bool start_enabled_ = true;
+
   // World state, guarded by mutex_
   std::mutex mutex_;
+  std::unique_ptr<SimWorld> world_;
   std::vector<Limb> limbs_;
-  std::size_t tool_limb_ = 0;
-  std::unique_ptr<SimTool> tool_;
-  PivotMotionTracker tracker_;
-  Eigen::Isometry3d gripper_T_pivot_ = Eigen::Isometry3d::Identity();
-  bool enabled_ = true, stopped_ = false;
 
   // ROS side
   ros::Publisher joint_state_pub_, robot_state_pub_, true_angle_pub_;
