@@ -69,7 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 endif()
 include(cmake/pivot_functions.cmake)
-foreach(area dynamics planner estimator sim_baxter tag_angle executor)
+foreach(area dynamics planner estimator sim_baxter tag_angle executor envelope)
   include(cmake/areas/${area}.cmake)
 endforeach()
 

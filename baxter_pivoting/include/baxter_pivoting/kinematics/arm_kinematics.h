@@ -21,6 +21,21 @@ struct JointLimits {
   double lower, upper, velocity;
 };
 
+/// Mass, centre of mass and rotational inertia of a rigid body, all in one frame (a URDF
+/// <inertial>). Used for the joint-space inertia and gravity torques (arm_dynamics.h).
+struct RigidBodyInertia {
+  double mass = 0.0;                                    ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< m, centre of mass in the frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< kg m^2 about the com, frame axes
+
+  /// The same body expressed in a parent frame, `parent_T_frame` being this frame in the parent.
+  RigidBodyInertia transformed(const Eigen::Isometry3d& parent_T_frame) const;
+  /// This body and `other` (same frame) as one rigid body (parallel-axis theorem).
+  RigidBodyInertia combined(const RigidBodyInertia& other) const;
+  /// Inertia about the line through `point` along the unit vector `axis` (both in the frame).
+  double inertiaAbout(const Eigen::Vector3d& point, const Eigen::Vector3d& axis) const;
+};
+
 class ArmKinematics {
  public:
   /// Chain from base_link to tip_link of a URDF XML string; throws std::invalid_argument on error
@@ -54,6 +69,24 @@ class ArmKinematics {
   /// Clamps q into the position limits (helper for integrators).
   Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
 
+  // ---- Inertial data (for arm_dynamics.h; the kinematics above do not use it) -------------------
+
+  /// Effort limit of each joint (N m or N) from the URDF's <limit effort>; infinity when absent or 0.
+  const std::vector<double>& efforts() const { return efforts_; }
+  /// The rigid body each joint moves, expressed in that joint's moving frame (movingFrames()): the
+  /// joint's child link and every link fixed to it up to the next movable joint of the chain, plus
+  /// every link hanging off it outside the chain (e.g. the fingers below the tip), taken rigid at
+  /// their zero joint positions. Links without an <inertial> contribute nothing.
+  const std::vector<RigidBodyInertia>& segmentInertias() const { return segment_inertias_; }
+  /// base -> the frame of each movable joint after its motion (the child link's frame before any
+  /// fixed joint); the joint's axis in it is jointAxis(i). Throws like forward().
+  std::vector<Eigen::Isometry3d> movingFrames(const Eigen::VectorXd& q) const;
+  /// The joint's unit axis in its own frame (the same before and after its motion).
+  Eigen::Vector3d jointAxis(int i) const { return segments_.at(static_cast<std::size_t>(i)).axis; }
+  bool isPrismatic(int i) const { return segments_.at(static_cast<std::size_t>(i)).prismatic; }
+  /// The tip in the last joint's moving frame.
+  const Eigen::Isometry3d& tipOffset() const { return tip_offset_; }
+
  private:
   /// One movable joint: the fixed transform from the previous joint's moving frame to this joint's
   /// frame (all fixed joints in between folded in), then motion along/about `axis`.
@@ -70,6 +103,8 @@ class ArmKinematics {
   Eigen::Isometry3d tip_offset_ = Eigen::Isometry3d::Identity();  ///< last movable joint -> tip
   std::vector<std::string> joint_names_;
   std::vector<JointLimits> limits_;
+  std::vector<double> efforts_;
+  std::vector<RigidBodyInertia> segment_inertias_;
 };
 
 }  // namespace baxter_pivoting

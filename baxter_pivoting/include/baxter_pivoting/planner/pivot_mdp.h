@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
 
 namespace baxter_pivoting {
 
@@ -61,6 +62,10 @@ struct MdpConfig {
   /// Integration for tables with gravity (the horizontal plane uses the closed form). Coarser than
   /// the core's default: test_pivot_mdp measures the difference.
   IntegrationOptions integration = coarseIntegration();
+  /// The arm's deliverable |theta_dot_0| per tool angle and direction (velocity_envelope.h): an
+  /// action beyond it at a state is not in that state's action set (a failed transition), so the
+  /// planner plans within what the executor can deliver. Empty: every grid velocity is allowed.
+  VelocityEnvelope envelope;
 
   static IntegrationOptions coarseIntegration() {
     IntegrationOptions o;

@@ -25,7 +25,63 @@ Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
 
 std::string invalid(const std::string& what) { return "ArmKinematics: " + what; }
 
+/// A link's <inertial> in the link frame (zero mass when it has none).
+RigidBodyInertia linkInertia(const urdf::Link& link) {
+  RigidBodyInertia b;
+  if (!link.inertial) return b;
+  const urdf::Inertial& in = *link.inertial;
+  const Eigen::Isometry3d t = toEigen(in.origin);
+  Eigen::Matrix3d i;
+  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  b.mass = in.mass;
+  b.com = Eigen::Vector3d::Zero();
+  b.inertia = i;
+  return b.transformed(t);
+}
+
+/// `link` and everything below it, rigid at zero joint positions, in the frame where `link` sits at
+/// `frame_T_link`; links in `skip` (the chain) and their subtrees are left out.
+void addSubtree(const urdf::Link& link, const Eigen::Isometry3d& frame_T_link, const std::vector<std::string>& skip,
+                RigidBodyInertia* body) {
+  *body = body->combined(linkInertia(link).transformed(frame_T_link));
+  for (const auto& joint : link.child_joints) {
+    if (std::find(skip.begin(), skip.end(), joint->child_link_name) != skip.end()) continue;
+    for (const auto& child : link.child_links)
+      if (child->name == joint->child_link_name)
+        addSubtree(*child, frame_T_link * toEigen(joint->parent_to_joint_origin_transform), skip, body);
+  }
+}
+
 }  // namespace
+
+RigidBodyInertia RigidBodyInertia::transformed(const Eigen::Isometry3d& parent_T_frame) const {
+  RigidBodyInertia out;
+  out.mass = mass;
+  out.com = parent_T_frame * com;
+  out.inertia = parent_T_frame.linear() * inertia * parent_T_frame.linear().transpose();
+  return out;
+}
+
+RigidBodyInertia RigidBodyInertia::combined(const RigidBodyInertia& other) const {
+  const double m = mass + other.mass;
+  if (!(m > 0.0)) return RigidBodyInertia{};
+  RigidBodyInertia out;
+  out.mass = m;
+  out.com = (mass * com + other.mass * other.com) / m;
+  // Each inertia moved from its own com to the common one: I + m (|d|^2 E - d d^T).
+  auto shifted = [&out](const RigidBodyInertia& b) {
+    const Eigen::Vector3d d = b.com - out.com;
+    return Eigen::Matrix3d(b.inertia + b.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  out.inertia = shifted(*this) + shifted(other);
+  return out;
+}
+
+double RigidBodyInertia::inertiaAbout(const Eigen::Vector3d& point, const Eigen::Vector3d& axis) const {
+  const Eigen::Vector3d d = com - point;
+  const Eigen::Vector3d perpendicular = d - d.dot(axis) * axis;
+  return axis.dot(inertia * axis) + mass * perpendicular.squaredNorm();
+}
 
 ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
                                       const std::string& tip_link) {
@@ -45,6 +101,8 @@ ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::st
     link = link->getParent();
   }
   std::reverse(joints.begin(), joints.end());
+  std::vector<std::string> chain_links{base_link};
+  for (const auto& joint : joints) chain_links.push_back(joint->child_link_name);
 
   ArmKinematics chain;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed transforms not yet attached
@@ -72,8 +130,27 @@ ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::st
     }
     chain.joint_names_.push_back(joint->name);
     chain.limits_.push_back(lim);
+    chain.efforts_.push_back(joint->limits && joint->limits->effort > 0.0 ? joint->limits->effort
+                                                                          : std::numeric_limits<double>::infinity());
+    chain.segment_inertias_.emplace_back();
   }
   chain.tip_offset_ = pending;
+
+  // Second pass for the inertials: every chain link (and what hangs off it outside the chain)
+  // belongs to the last movable joint above it, at the fixed transforms folded in since then.
+  int segment = -1;
+  Eigen::Isometry3d segment_T_link = Eigen::Isometry3d::Identity();
+  for (const auto& joint : joints) {
+    if (joint->type == urdf::Joint::FIXED) {
+      segment_T_link = segment_T_link * toEigen(joint->parent_to_joint_origin_transform);
+    } else {
+      ++segment;
+      segment_T_link = Eigen::Isometry3d::Identity();
+    }
+    if (segment < 0) continue;  // fixed links before the first joint do not move
+    const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
+    addSubtree(*child, segment_T_link, chain_links, &chain.segment_inertias_[static_cast<std::size_t>(segment)]);
+  }
   return chain;
 }
 
@@ -101,6 +178,21 @@ void ArmKinematics::jointFrames(const Eigen::VectorXd& q, std::vector<Eigen::Iso
     }
   }
   *tip = t * tip_offset_;
+}
+
+std::vector<Eigen::Isometry3d> ArmKinematics::movingFrames(const Eigen::VectorXd& q) const {
+  checkJointVector(q, "q");
+  std::vector<Eigen::Isometry3d> frames;
+  Eigen::Isometry3d tip;
+  jointFrames(q, &frames, &tip);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (segments_[i].prismatic) {
+      frames[i].translate(segments_[i].axis * q[static_cast<Eigen::Index>(i)]);
+    } else {
+      frames[i].rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(i)], segments_[i].axis));
+    }
+  }
+  return frames;
 }
 
 Eigen::Isometry3d ArmKinematics::forward(const Eigen::VectorXd& q) const {

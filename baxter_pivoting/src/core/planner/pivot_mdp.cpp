@@ -78,6 +78,11 @@ Transition PivotMdp::evaluate(double theta, const PivotCommand& action) const {
 }
 
 namespace {
+/// An action the arm cannot deliver from `theta` (the configured envelope) is no action there.
+bool beyondEnvelope(const PivotMdp& mdp, double theta, double velocity) {
+  return !mdp.config().envelope.allows(theta, velocity);
+}
+
 std::size_t firstNonNegative(const UniformGrid& v) {
   std::size_t i = 0;
   while (i < v.size() && v.value(i) < 0.0) ++i;
@@ -113,6 +118,10 @@ std::size_t TransitionTable::extend(const PivotMdp& mdp, double theta, std::size
     // Negative velocities (only when configured) are filled whole, walking away from zero.
     for (long iv = static_cast<long>(first) - 1; iv >= 0; --iv) {
       Transition& t = row[static_cast<std::size_t>(iv) * nd + id];
+      if (beyondEnvelope(mdp, theta, v.value(static_cast<std::size_t>(iv)))) {
+        failRest(iv, -1, -1, -1.0);  // every faster one is beyond it too
+        break;
+      }
       t = mdp.evaluate(theta, actions[static_cast<std::size_t>(iv) * nd + id]);
       ++simulations;
       if (t.final_angle < lo) {  // NaN compares false: only a position past the start end counts
@@ -129,6 +138,11 @@ std::size_t TransitionTable::extend(const PivotMdp& mdp, double theta, std::size
       break;
     }
     Transition& t = row[iv * nd + id];
+    if (beyondEnvelope(mdp, theta, v.value(iv))) {
+      failRest(static_cast<long>(iv), static_cast<long>(v.size()), 1, 1.0);  // and every faster one
+      f->done = true;
+      break;
+    }
     t = mdp.evaluate(theta, actions[iv * nd + id]);
     ++simulations;
     ++f->next;

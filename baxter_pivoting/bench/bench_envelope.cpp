@@ -1,0 +1,234 @@
+// Bench: the velocity envelope (issue 13). Prints Markdown for bench/RESULTS.md:
+//  1. the joint acceleration budget at the start pose from the URDF's efforts and inertials
+//     (gripper and tool included): the numbers config/robot.yaml and config/sim.yaml use;
+//  2. the envelope table theta_dot_0_max(theta, direction) at the configured start pose for the
+//     paper's tool and for the longer, heavier tool, with the binding joint limit;
+//  3. a search over the rotation fraction and over start poses (pivot axis kept vertical) that
+//     makes the most of the joints parallel to the pivot axis (s0, e1, w1 in suitable poses).
+//
+// Usage: bench_envelope [urdf] [--no-search]. Without a path it reads the package's urdf/.
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/kinematics/arm_dynamics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+
+struct Tool {
+  const char* name;
+  double mass, radius, inertia;
+};
+// config/tool.yaml (the paper's Table I) and issue 13's longer, heavier tool.
+const Tool kTools[] = {{"paper tool (m 0.024 kg, r 0.084 m)", 0.024, 0.084, 0.000057248},
+                       {"long tool (m 0.05 kg, r 0.12 m)", 0.05, 0.12, 0.00015}};
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// launch/pivot_frames.launch: 15 mm behind the fingertips, z = finger-closing axis, x = approach.
+Eigen::Isometry3d tipToPivot() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.0, 0.0, -0.015);
+  t.linear() = Eigen::Quaterniond(0.5, -0.5, -0.5, -0.5).toRotationMatrix();
+  return t;
+}
+
+// config/executor.yaml start_pose/left and stage1/kinematics settings.
+Eigen::VectorXd executorStartPose() {
+  Eigen::VectorXd q(7);
+  q << 0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0;
+  return q;
+}
+
+Stage1Settings executorStage1(const std::vector<double>& joint_accelerations) {
+  Stage1Settings s;
+  s.rotation_fraction = 0.15;
+  s.damping = 0.005;
+  s.horizon = 0.1;
+  s.cruise_time = 0.05;
+  s.max_linear_acceleration = 8.0;
+  s.max_angular_acceleration = 30.0;
+  s.max_distance = 0.4;
+  s.joint_accelerations = joint_accelerations;
+  return s;
+}
+
+std::string bindingText(const ArmKinematics& arm, const EnvelopePoint& p) {
+  if (p.binding.limit == Stage1Limit::kNone) return "(search cap)";
+  std::string s = toString(p.binding.limit);
+  if (p.binding.joint >= 0) s += " " + arm.jointNames()[static_cast<std::size_t>(p.binding.joint)];
+  return s;
+}
+
+/// The smallest theta_dot_0_max over `angles` and both directions.
+double worstCase(const ArmKinematics& arm, const Stage1Setup& setup, const std::vector<double>& angles) {
+  double worst = 1e9;
+  for (double th : angles)
+    for (int dir : {1, -1}) worst = std::min(worst, maxInitialVelocity(arm, setup, th, dir, 40.0, 0.02).max_velocity);
+  return worst;
+}
+
+/// Pulls q back so that the pivot axis is parallel to base z again (Gauss-Newton on the angular rows).
+Eigen::VectorXd keepAxisVertical(const ArmKinematics& arm, Eigen::VectorXd q, const Eigen::Isometry3d& tip_T_pivot, double sign) {
+  for (int it = 0; it < 20; ++it) {
+    const Eigen::Vector3d z = pivotAxis(arm, q, tip_T_pivot);
+    const Eigen::Vector3d err = z.cross(Eigen::Vector3d(0, 0, sign));
+    if (err.norm() < 1e-10) break;
+    const Eigen::MatrixXd jw = arm.jacobian(q).bottomRows<3>();
+    const Eigen::MatrixXd jjt = jw * jw.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+    q += jw.transpose() * jjt.ldlt().solve(err);
+    q = arm.clampToLimits(q);
+  }
+  return q;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string urdf_path = std::string(__FILE__).substr(0, std::string(__FILE__).rfind("/bench/")) + "/urdf/baxter_arms.urdf";
+  bool search = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-search") search = false; else urdf_path = a;
+  }
+  const std::string urdf = readFile(urdf_path);
+  const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, "base", "left_gripper");
+  const Eigen::Isometry3d tip_T_pivot = tipToPivot();
+  const Eigen::VectorXd q0 = executorStartPose();
+  const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
+  const auto started = std::chrono::steady_clock::now();
+
+  std::printf("## Velocity envelope (bench_envelope)\n\n");
+  std::printf("URDF %s, chain base -> left_gripper, start pose config/executor.yaml (left).\n\n", urdf_path.c_str());
+
+  // ---- 1. Joint acceleration budget --------------------------------------------------------------
+  std::vector<double> accel_limits;
+  for (const Tool& tool : kTools) {
+    const RigidBodyInertia payload = toolPayload(tip_T_pivot, 0.0, tool.mass, tool.radius, tool.inertia);
+    const std::vector<JointAccelerationBudget> b = jointAccelerationLimits(arm, q0, gravity, payload);
+    std::printf("### Joint acceleration budget at the start pose, %s, theta 0\n\n", tool.name);
+    std::printf("| joint | effort N m | inertia beyond kg m^2 | gravity torque N m | a_max rad/s^2 |\n|---|---|---|---|---|\n");
+    for (const auto& j : b)
+      std::printf("| %s | %.0f | %.4f | %.2f | %.1f |\n", j.joint.c_str(), j.effort, j.inertia, j.gravity_torque, j.acceleration);
+    std::printf("\n");
+    if (accel_limits.empty())
+      for (const auto& j : b) accel_limits.push_back(j.acceleration);
+  }
+  // The configured limits: the paper tool's budget, rounded down to 5 rad/s^2 (robot.yaml).
+  std::vector<double> configured;
+  for (double a : accel_limits) configured.push_back(std::max(5.0, 5.0 * std::floor(a / 5.0)));
+  std::printf("Configured (config/robot.yaml joint_acceleration_limits, rounded down to 5): [");
+  for (std::size_t i = 0; i < configured.size(); ++i) std::printf("%s%.0f", i ? ", " : "", configured[i]);
+  std::printf("] rad/s^2\n\n");
+
+  // ---- 2. The envelope table ---------------------------------------------------------------------
+  std::vector<double> table_angles;
+  for (int i = 0; i <= 35; ++i) table_angles.push_back(0.05 * i);
+  for (const Tool& tool : kTools) {
+    Stage1Setup setup;
+    setup.start_pose = q0;
+    setup.tip_T_pivot = tip_T_pivot;
+    setup.tool_radius = tool.radius;
+    setup.stage1 = executorStage1(configured);
+    std::vector<EnvelopePoint> points;
+    const VelocityEnvelope env = computeVelocityEnvelope(arm, setup, table_angles, 40.0, &points);
+    std::printf("### Envelope, %s, executor stage 1 (rotation fraction %.2f)\n\n", tool.name, setup.stage1.rotation_fraction);
+    std::printf("| theta rad | +theta max rad/s | binds | ramp s | stop s | -theta max rad/s | binds |\n|---|---|---|---|---|---|---|\n");
+    for (std::size_t i = 0; i < table_angles.size(); i += 2) {
+      const EnvelopePoint& up = points[2 * i];
+      const EnvelopePoint& down = points[2 * i + 1];
+      std::printf("| %.2f | %.2f | %s | %.3f | %.4f | %.2f | %s |\n", table_angles[i], up.max_velocity, bindingText(arm, up).c_str(),
+                  up.at_limit.ramp_time, up.at_limit.stop_time, down.max_velocity, bindingText(arm, down).c_str());
+    }
+    std::printf("\nSmallest over 0..1.75 rad: +theta %.2f rad/s, -theta %.2f rad/s.\n\n", env.minimum(1), env.minimum(-1));
+  }
+
+  // ---- 3. Searches ------------------------------------------------------------------------------
+  if (search) {
+    std::vector<double> angles;
+    for (int i = 0; i <= 6; ++i) angles.push_back(0.2 * i);  // the session's targets, 0..1.2 rad
+    const Tool& tool = kTools[0];
+    Stage1Setup setup;
+    setup.start_pose = q0;
+    setup.tip_T_pivot = tip_T_pivot;
+    setup.tool_radius = tool.radius;
+    setup.stage1 = executorStage1(configured);
+    std::printf("### Rotation fraction at the configured pose (%s, worst over theta 0..1.2, both directions)\n\n", tool.name);
+    std::printf("| rotation fraction | worst theta_dot_0_max rad/s |\n|---|---|\n");
+    double best_f = 0.15, best_v = -1.0;
+    for (int i = 0; i <= 10; ++i) {
+      setup.stage1.rotation_fraction = 0.05 * i;
+      const double v = worstCase(arm, setup, angles);
+      std::printf("| %.2f | %.2f |\n", setup.stage1.rotation_fraction, v);
+      if (v > best_v) best_v = v, best_f = setup.stage1.rotation_fraction;
+    }
+    std::printf("\n");
+
+    // Hill climbing over start poses: random joint perturbations, the pivot axis pulled back to
+    // vertical, the rotation fraction perturbed with them.
+    std::mt19937_64 rng(13);
+    std::normal_distribution<double> step(0.0, 1.0);
+    const double axis_sign = pivotAxis(arm, q0, tip_T_pivot).z() >= 0.0 ? 1.0 : -1.0;
+    Eigen::VectorXd best_q = keepAxisVertical(arm, q0, tip_T_pivot, axis_sign);
+    setup.start_pose = best_q;
+    setup.stage1.rotation_fraction = best_f;
+    best_v = worstCase(arm, setup, angles);
+    const double start_v = best_v;
+    double sigma = 0.15;
+    for (int it = 0; it < 250; ++it) {
+      Eigen::VectorXd q = best_q;
+      for (int j = 0; j < q.size(); ++j) q[j] += sigma * step(rng);
+      q = keepAxisVertical(arm, arm.clampToLimits(q), tip_T_pivot, axis_sign);
+      if (std::abs(pivotAxis(arm, q, tip_T_pivot).z()) < 0.9999) continue;
+      Stage1Setup trial = setup;
+      trial.start_pose = q;
+      trial.stage1.rotation_fraction = std::clamp(best_f + 0.03 * step(rng), 0.0, 1.0);
+      const double v = worstCase(arm, trial, angles);
+      if (v > best_v) {
+        best_v = v;
+        best_q = q;
+        best_f = trial.stage1.rotation_fraction;
+      }
+      if (it % 50 == 49) sigma *= 0.6;
+    }
+    setup.start_pose = best_q;
+    setup.stage1.rotation_fraction = best_f;
+    const Eigen::Vector3d p = (arm.forward(best_q) * tip_T_pivot).translation();
+    std::printf("### Start-pose search (%s; pivot axis vertical; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
+    std::printf("From the configured pose (rotation fraction searched): %.2f rad/s; best found: %.2f rad/s at\n\n", start_v, best_v);
+    std::printf("    start_pose left: [");
+    for (int j = 0; j < best_q.size(); ++j) std::printf("%s%.4f", j ? ", " : "", best_q[j]);
+    std::printf("]\n    rotation_fraction: %.3f\n    pivot point (%.3f, %.3f, %.3f) m in base\n\n", best_f, p.x(), p.y(), p.z());
+    std::vector<EnvelopePoint> points;
+    computeVelocityEnvelope(arm, setup, angles, 40.0, &points);
+    std::printf("| theta rad | +theta max rad/s | binds | -theta max rad/s | binds |\n|---|---|---|---|---|\n");
+    for (std::size_t i = 0; i < angles.size(); ++i)
+      std::printf("| %.2f | %.2f | %s | %.2f | %s |\n", angles[i], points[2 * i].max_velocity, bindingText(arm, points[2 * i]).c_str(),
+                  points[2 * i + 1].max_velocity, bindingText(arm, points[2 * i + 1]).c_str());
+    for (const Tool& t : kTools) {
+      Stage1Setup other = setup;
+      other.tool_radius = t.radius;
+      std::printf("\nWorst case at that pose, %s: %.2f rad/s", t.name, worstCase(arm, other, angles));
+    }
+    std::printf("\n\n");
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf("(bench_envelope ran %.1f s)\n", secs);
+  return 0;
+}

@@ -1,0 +1,132 @@
+// The velocity envelope: the largest initial angular velocity theta_dot_0 (paper Eq. 7) the arm
+// delivers from its start pose, per tool angle and pivot direction, within the URDF's joint velocity
+// and position limits and the joints' acceleration limits (arm_dynamics.h). ROS-free.
+//
+// Two parts:
+//  - VelocityEnvelope: the table (tool angle -> max |theta_dot_0| towards +theta and towards
+//    -theta). Plain data, shared by the planner (it plans within it: mdp config `envelope`) and the
+//    executor (it checks a plan against it with a tolerance, so a plan exactly at the limit passes).
+//  - checkStage1 / maxInitialVelocity / computeVelocityEnvelope: the table from the kinematics, by
+//    running the executor's stage-1 law (a pivot-frame twist turned into joint velocities by damped
+//    least squares, a cosine ramp, a cruise) on the kinematic model, and the stage-2 stop at the
+//    joints' acceleration limits.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+
+namespace baxter_pivoting {
+
+/// Relative tolerance of VelocityEnvelope::allows: a plan at the limit, or a rounding error above
+/// it, is deliverable.
+constexpr double kEnvelopeTolerance = 1e-6;
+
+class VelocityEnvelope {
+ public:
+  /// Empty: no limit (allows() is always true).
+  VelocityEnvelope() = default;
+  /// `angles` strictly increasing (rad), `max_positive` / `max_negative` the deliverable
+  /// |theta_dot_0| (rad/s, >= 0) towards larger / smaller angles at each. Throws
+  /// std::invalid_argument naming the problem.
+  VelocityEnvelope(std::vector<double> angles, std::vector<double> max_positive, std::vector<double> max_negative);
+
+  bool empty() const { return angles_.empty(); }
+  const std::vector<double>& angles() const { return angles_; }
+  const std::vector<double>& maxPositive() const { return max_positive_; }
+  const std::vector<double>& maxNegative() const { return max_negative_; }
+
+  /// The deliverable |theta_dot_0| at `theta` in the direction of `direction`'s sign (>= 0: towards
+  /// larger angles): between two table angles the smaller of their values (conservative), beyond
+  /// the ends the end value. Infinity when empty.
+  double limit(double theta, double direction) const;
+  /// |velocity| <= limit(theta, velocity) * (1 + tolerance) (+ tolerance absolute).
+  bool allows(double theta, double velocity, double tolerance = kEnvelopeTolerance) const;
+  /// The smallest limit over the table in one direction (the velocity grid's largest safe value).
+  double minimum(double direction) const;
+
+ private:
+  std::vector<double> angles_, max_positive_, max_negative_;
+};
+
+/// The executor's stage-1 law and the limits it must respect (config/executor.yaml stage1/*,
+/// kinematics/*; config/robot.yaml joint_acceleration_limits).
+struct Stage1Settings {
+  double rotation_fraction = 0.15;  ///< of theta_dot_0 from turning the gripper about the pivot axis
+  double damping = 0.005;           ///< damped least squares lambda
+  double horizon = 0.1;             ///< s: a joint must not reach a position limit within it
+  double cruise_time = 0.05;        ///< s at full speed before the stop
+  double max_linear_acceleration = std::numeric_limits<double>::infinity();   ///< m/s^2, pivot point
+  double max_angular_acceleration = std::numeric_limits<double>::infinity();  ///< rad/s^2, gripper
+  std::vector<double> joint_accelerations;  ///< rad/s^2 per joint (empty: unlimited)
+  double max_distance = std::numeric_limits<double>::infinity();  ///< m of pivot-point travel
+  double min_twist_scale = 1.0;     ///< fraction of the twist the joints must deliver at every instant
+  double max_tracking_error = 0.02; ///< relative theta_dot_0 error at the stop (damping near singularities)
+  double time_step = 0.002;         ///< s, integration of the simulated motion
+  /// Throws std::invalid_argument naming the bad setting (dof: the chain's joint count).
+  void validate(int dof) const;
+};
+
+/// Where stage 1 starts and what it moves.
+struct Stage1Setup {
+  Eigen::VectorXd start_pose;                                       ///< rad, chain order
+  Eigen::Isometry3d tip_T_pivot = Eigen::Isometry3d::Identity();    ///< the pivot frame in the tip frame
+  double tool_radius = 0.084;                                       ///< m, pivot to centre of mass
+  Stage1Settings stage1;
+};
+
+/// What limits stage 1 first.
+enum class Stage1Limit {
+  kNone,           ///< deliverable
+  kJointVelocity,  ///< a joint would exceed its URDF velocity limit
+  kJointPosition,  ///< a joint would reach a position limit (during stage 1, or in the stop)
+  kTravel,         ///< the pivot point would travel more than max_distance
+  kTracking,       ///< the delivered theta_dot_0 is off by more than max_tracking_error
+};
+std::string toString(Stage1Limit limit);
+
+struct Stage1Check {
+  bool feasible = false;
+  Stage1Limit limit = Stage1Limit::kNone;
+  int joint = -1;               ///< the binding joint (velocity / position), -1 otherwise
+  double ramp_time = 0.0;       ///< s, from the joint / pivot accelerations
+  double stop_time = 0.0;       ///< s the stage-2 stop takes at the joint accelerations (0: unlimited)
+  double travel = 0.0;          ///< m of pivot-point travel until the stop command
+  double min_scale = 1.0;       ///< smallest fraction of the twist the limits allowed
+  double delivered = 0.0;       ///< rad/s, theta_dot_0 an instantaneous stop would give at the end
+  Eigen::VectorXd peak_velocity;  ///< rad/s per joint at the stop command
+};
+
+/// Runs stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` on the model:
+/// feasible when every instant delivers the full twist and the stop stays inside the joint limits.
+/// Throws std::invalid_argument on bad input.
+Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0);
+
+struct EnvelopePoint {
+  double theta = 0.0;
+  int direction = 1;           ///< +1 towards larger angles, -1 towards smaller
+  double max_velocity = 0.0;   ///< rad/s, the largest deliverable |theta_dot_0| (<= the search cap)
+  Stage1Check binding;         ///< the check just above max_velocity: which limit binds (kNone at the cap)
+  Stage1Check at_limit;        ///< the check at max_velocity (stop time, ramp, joint speeds)
+};
+
+/// The largest deliverable |theta_dot_0| in `direction` (+1 / -1) at `theta`, by bisection on
+/// checkStage1 to `resolution` rad/s, searching no higher than `cap` rad/s.
+EnvelopePoint maxInitialVelocity(const ArmKinematics& arm, const Stage1Setup& setup, double theta, int direction,
+                                 double cap = 40.0, double resolution = 0.005);
+
+/// maxInitialVelocity at every angle of `angles` in both directions; the points (both directions
+/// per angle, + first) in *points when not null.
+VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
+                                         const std::vector<double>& angles, double cap = 40.0,
+                                         std::vector<EnvelopePoint>* points = nullptr);
+
+/// The pivot frame's z axis in the base frame at q (for keeping the pivot plane horizontal).
+Eigen::Vector3d pivotAxis(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_T_pivot);
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,280 @@
+// The velocity envelope: the table (conservative between angles, a plan exactly at the limit
+// passes), theta_dot_0_max against a one-joint arm whose answer is known in closed form, against
+// Baxter's kinematics (the binding joint really is at its URDF limit, the tool radius shrinks the
+// envelope), and the planner planning within it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+
+std::string readUrdf() {
+  std::string here = __FILE__;
+  const std::string root = here.substr(0, here.rfind("/test/core/"));
+  std::ifstream in(root + "/urdf/baxter_arms.urdf");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string& baxterUrdf() {
+  static const std::string text = readUrdf();
+  return text;
+}
+
+// One revolute joint about base z (velocity limit 2 rad/s, position +-`limit`), the tip 0.4 m
+// along the link's x: the pivot frame is the tip frame, so the tool at theta = 0 points along the
+// lever and a pure joint rotation is exactly a stage-1 motion with rotation fraction r / (L + r).
+std::string lever(double upper) {
+  return R"(<?xml version="1.0"?><robot name="lever"><link name="base"/><link name="arm"/><link name="tip"/>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper=")" + std::to_string(upper) + R"(" velocity="2" effort="10"/></joint>
+  <joint name="t" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="0.4 0 0"/></joint></robot>)";
+}
+
+constexpr double kLever = 0.4, kRadius = 0.1, kJointSpeed = 2.0;
+
+Stage1Setup leverSetup() {
+  Stage1Setup s;
+  s.start_pose = Eigen::VectorXd::Zero(1);
+  s.tool_radius = kRadius;
+  s.stage1.rotation_fraction = kRadius / (kLever + kRadius);
+  s.stage1.damping = 1e-4;
+  s.stage1.joint_accelerations = {50.0};
+  return s;
+}
+
+Eigen::Isometry3d baxterTipToPivot() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.0, 0.0, -0.015);
+  t.linear() = Eigen::Quaterniond(0.5, -0.5, -0.5, -0.5).toRotationMatrix();
+  return t;
+}
+
+Stage1Setup baxterSetup(double radius) {
+  Stage1Setup s;
+  s.start_pose.resize(7);
+  s.start_pose << 0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0;  // config/executor.yaml
+  s.tip_T_pivot = baxterTipToPivot();
+  s.tool_radius = radius;
+  s.stage1.rotation_fraction = 0.15;
+  s.stage1.max_linear_acceleration = 8.0;
+  s.stage1.max_angular_acceleration = 30.0;
+  s.stage1.max_distance = 0.4;
+  s.stage1.joint_accelerations = {20, 60, 30, 50, 450, 245, 450};  // config/robot.yaml
+  return s;
+}
+
+}  // namespace
+
+// ---- The table ------------------------------------------------------------------------------------
+TEST(VelocityEnvelopeTable, ConservativeBetweenAnglesAndEndValuesBeyond) {
+  const VelocityEnvelope e({0.0, 0.5, 1.0}, {20.0, 15.0, 10.0}, {12.0, 14.0, 9.0});
+  EXPECT_DOUBLE_EQ(e.limit(0.0, 1.0), 20.0);
+  EXPECT_DOUBLE_EQ(e.limit(0.5, 1.0), 15.0);
+  EXPECT_DOUBLE_EQ(e.limit(0.25, 1.0), 15.0);   // the smaller neighbour
+  EXPECT_DOUBLE_EQ(e.limit(0.25, -1.0), 12.0);  // the other direction's table
+  EXPECT_DOUBLE_EQ(e.limit(-0.3, 1.0), 20.0);
+  EXPECT_DOUBLE_EQ(e.limit(1.7, -1.0), 9.0);
+  EXPECT_DOUBLE_EQ(e.minimum(1.0), 10.0);
+  EXPECT_DOUBLE_EQ(e.minimum(-1.0), 9.0);
+}
+
+TEST(VelocityEnvelopeTable, APlanExactlyAtTheLimitIsDeliverable) {
+  // Issue 13: "asked for 21 rad/s but the arm delivers at most 21 rad/s".
+  const VelocityEnvelope e({0.0, 1.0}, {21.0, 21.0}, {21.0, 21.0});
+  EXPECT_TRUE(e.allows(0.3, 21.0));
+  EXPECT_TRUE(e.allows(0.3, -21.0));
+  EXPECT_TRUE(e.allows(0.3, 21.0 * (1.0 + 1e-9)));  // a rounding error above it
+  EXPECT_FALSE(e.allows(0.3, 21.01));
+  EXPECT_FALSE(e.allows(0.3, -21.01));
+  EXPECT_TRUE(VelocityEnvelope().allows(0.3, 1e6));  // empty: no limit
+}
+
+TEST(VelocityEnvelopeTable, BadTablesAreRejected) {
+  EXPECT_THROW(VelocityEnvelope({}, {}, {}), std::invalid_argument);
+  EXPECT_THROW(VelocityEnvelope({0.0, 0.0}, {1, 1}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(VelocityEnvelope({0.0, 1.0}, {1}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(VelocityEnvelope({0.0, 1.0}, {1, -1}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(VelocityEnvelope({0.0, NAN}, {1, 1}, {1, 1}), std::invalid_argument);
+}
+
+// ---- Against a one-joint arm ----------------------------------------------------------------------
+TEST(VelocityEnvelopeLever, WristFlickLimitIsTheJointSpeedTimesLeverOverRadius) {
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  const Stage1Setup setup = leverSetup();
+  // A pure rotation at w gives the pivot point w L along r_perp and the gripper w: Eq. 7 then
+  // gives theta_dot_0 = w (L + r) / r, so the joint's 2 rad/s allow 10 rad/s either way.
+  const double expected = kJointSpeed * (kLever + kRadius) / kRadius;
+  for (int dir : {1, -1}) {
+    const EnvelopePoint p = maxInitialVelocity(arm, setup, 0.0, dir, 40.0, 0.001);
+    EXPECT_NEAR(p.max_velocity, expected, 0.01) << dir;
+    EXPECT_EQ(p.binding.limit, Stage1Limit::kJointVelocity);
+    EXPECT_EQ(p.binding.joint, 0);
+    // At the limit: the joint at its URDF speed, the stop at 50 rad/s^2, Eq. 7 delivered.
+    EXPECT_NEAR(std::abs(p.at_limit.peak_velocity[0]), kJointSpeed, 0.01);
+    EXPECT_NEAR(p.at_limit.stop_time, kJointSpeed / 50.0, 0.001);
+    EXPECT_NEAR(p.at_limit.delivered, dir * p.max_velocity, 0.01 * expected);
+    // The ramp is the joint's: a cosine ramp to 2 rad/s peaking at 50 rad/s^2.
+    EXPECT_NEAR(p.at_limit.ramp_time, 0.5 * M_PI * kJointSpeed / 50.0, 0.002);
+  }
+}
+
+TEST(VelocityEnvelopeLever, PositionLimitBindsInItsDirectionOnly) {
+  // The joint may turn only 0.12 rad positive: towards +theta the travel (and the horizon)
+  // binds long before the speed; towards -theta (joint negative) the speed still does.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(0.12), "base", "tip");
+  const Stage1Setup setup = leverSetup();
+  const EnvelopePoint up = maxInitialVelocity(arm, setup, 0.0, 1);
+  const EnvelopePoint down = maxInitialVelocity(arm, setup, 0.0, -1);
+  EXPECT_EQ(up.binding.limit, Stage1Limit::kJointPosition);
+  EXPECT_LT(up.max_velocity, 0.9 * down.max_velocity);
+  EXPECT_EQ(down.binding.limit, Stage1Limit::kJointVelocity);
+  // At up's limit the motion really fits: stage 1 plus the stop end inside the joint's range.
+  EXPECT_TRUE(checkStage1(arm, setup, 0.0, up.max_velocity).feasible);
+  EXPECT_FALSE(checkStage1(arm, setup, 0.0, up.max_velocity + 0.05).feasible);
+}
+
+TEST(VelocityEnvelopeLever, ATwistTheArmCannotMakeIsNotDeliverable) {
+  // At theta = 1 the tool is across the lever: a one-joint arm cannot move the pivot point along
+  // r_perp with the gripper's rotation in the fixed ratio, so nothing but a crawl is deliverable.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  const EnvelopePoint p = maxInitialVelocity(arm, leverSetup(), 1.0, 1);
+  EXPECT_EQ(p.binding.limit, Stage1Limit::kTracking);
+}
+
+TEST(VelocityEnvelopeLever, BadInputThrows) {
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  Stage1Setup s = leverSetup();
+  EXPECT_THROW(maxInitialVelocity(arm, s, 0.0, 0), std::invalid_argument);
+  EXPECT_THROW(checkStage1(arm, s, NAN, 1.0), std::invalid_argument);
+  s.stage1.joint_accelerations = {50.0, 50.0};
+  EXPECT_THROW(checkStage1(arm, s, 0.0, 1.0), std::invalid_argument);
+  s = leverSetup();
+  s.start_pose = Eigen::VectorXd::Zero(2);
+  EXPECT_THROW(checkStage1(arm, s, 0.0, 1.0), std::invalid_argument);
+}
+
+// ---- Against Baxter's kinematics ------------------------------------------------------------------
+TEST(VelocityEnvelopeBaxter, TheBindingJointIsAtItsUrdfLimitAndTheToolGetsEq7) {
+  ASSERT_FALSE(baxterUrdf().empty());
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  const Stage1Setup setup = baxterSetup(0.084);
+  for (double theta : {0.3, 0.8}) {
+    for (int dir : {1, -1}) {
+      const EnvelopePoint p = maxInitialVelocity(arm, setup, theta, dir);
+      ASSERT_GT(p.max_velocity, 1.0) << theta << " " << dir;
+      EXPECT_TRUE(checkStage1(arm, setup, theta, dir * p.max_velocity).feasible);
+      EXPECT_FALSE(checkStage1(arm, setup, theta, dir * (p.max_velocity + 0.1)).feasible);
+      // What the joints do at the limit, mapped back through the Jacobian, is Eq. 7's theta_dot_0.
+      EXPECT_NEAR(p.at_limit.delivered, dir * p.max_velocity, 0.02 * p.max_velocity);
+      if (p.binding.limit == Stage1Limit::kJointVelocity) {
+        const int j = p.binding.joint;
+        ASSERT_GE(j, 0);
+        EXPECT_NEAR(std::abs(p.at_limit.peak_velocity[j]), arm.limits()[static_cast<std::size_t>(j)].velocity,
+                    0.02 * arm.limits()[static_cast<std::size_t>(j)].velocity)
+            << arm.jointNames()[static_cast<std::size_t>(j)];
+      }
+      // No joint is over its limit at the edge of the envelope.
+      for (int i = 0; i < 7; ++i)
+        EXPECT_LE(std::abs(p.at_limit.peak_velocity[i]), arm.limits()[static_cast<std::size_t>(i)].velocity * (1 + 1e-9));
+    }
+  }
+}
+
+TEST(VelocityEnvelopeBaxter, ALongerToolGetsLessThetaDot) {
+  // theta_dot_0 = v / r: the same joint speeds give a longer tool less angular velocity.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  const std::vector<double> angles{0.0, 0.4, 0.8};
+  const VelocityEnvelope paper = computeVelocityEnvelope(arm, baxterSetup(0.084), angles);
+  const VelocityEnvelope longer = computeVelocityEnvelope(arm, baxterSetup(0.12), angles);
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    EXPECT_LT(longer.maxPositive()[i], paper.maxPositive()[i]) << angles[i];
+    EXPECT_LT(longer.maxNegative()[i], paper.maxNegative()[i]) << angles[i];
+  }
+}
+
+TEST(VelocityEnvelopeBaxter, SlowerJointAccelerationsShrinkTheEnvelope) {
+  // The old simulator's 10-20 rad/s^2: the ramp takes so long that the pivot point runs out of
+  // room (max_distance) or a joint out of range well before its speed limit.
+  // The executor's pivot-point ramp limits are left out, so that the joints set the ramp.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  Stage1Setup fast = baxterSetup(0.084);
+  fast.stage1.max_linear_acceleration = fast.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  Stage1Setup slow = fast;
+  slow.stage1.joint_accelerations = {10, 10, 10, 10, 20, 20, 20};
+  const EnvelopePoint fast_p = maxInitialVelocity(arm, fast, 0.4, 1);
+  const EnvelopePoint slow_p = maxInitialVelocity(arm, slow, 0.4, 1);
+  EXPECT_LT(slow_p.max_velocity, fast_p.max_velocity);
+  EXPECT_GT(slow_p.at_limit.ramp_time, fast_p.at_limit.ramp_time * slow_p.max_velocity / fast_p.max_velocity);
+}
+
+// ---- The planner plans within it ------------------------------------------------------------------
+TEST(VelocityEnvelopePlanner, ActionsBeyondTheEnvelopeAreNotInTheStatesActionSet) {
+  PivotModel<double> model;
+  model.friction = FrictionParameters<double>::make(0.00568, 11.976);
+  MdpConfig config;
+  config.velocities = {0.0, 21.0, 0.28};
+  // 12 rad/s towards +theta below 0.5 rad, 6 above.
+  config.envelope = VelocityEnvelope({0.0, 0.45, 0.5, 1.75}, {12.0, 12.0, 6.0, 6.0}, {12.0, 12.0, 6.0, 6.0});
+  const PivotMdp mdp(config, model);
+  const TransitionTable table(mdp);
+  for (std::size_t s = 0; s < table.states(); ++s) {
+    const double theta = mdp.states().value(s);
+    for (std::size_t a = 0; a < table.actions(); ++a) {
+      const double v = mdp.actions()[a].velocity;
+      if (!config.envelope.allows(theta, v)) {
+        EXPECT_TRUE(table.at(s, a).failed()) << theta << " " << v;
+      }
+    }
+  }
+  // Without the envelope a fast action from 0 that stays in range succeeds; with it, it fails.
+  MdpConfig open = config;
+  open.envelope = VelocityEnvelope();
+  const PivotMdp open_mdp(open, model);
+  const TransitionTable open_table(open_mdp);
+  const std::size_t fast = 50 * config.finger_distances.size() + 4;  // 14 rad/s, widest grip
+  ASSERT_GT(mdp.actions()[fast].velocity, 12.0);
+  EXPECT_FALSE(open_table.at(0, fast).failed());
+  EXPECT_TRUE(table.at(0, fast).failed());
+}
+
+TEST(VelocityEnvelopePlanner, ThePlannerAnswersWithinTheEnvelopeOrSaysItCannot) {
+  PivotModel<double> model;
+  model.friction = FrictionParameters<double>::make(0.00568, 11.976);
+  PlannerConfig config;
+  config.mdp.velocities = {0.0, 21.0, 0.28};
+  config.mdp.envelope = VelocityEnvelope({0.0, 1.75}, {9.0, 9.0}, {9.0, 9.0});
+  PivotPlanner planner(config, model.tool, model.friction);
+  PlanRequest r;
+  r.current_angle = 0.0;
+  r.target_angle = 0.79;
+  const PlanAnswer a = planner.plan(r);
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_LE(a.initial_velocity, 9.0 + 1e-9);
+  // The same goal without the envelope takes a faster single step.
+  PlannerConfig open = config;
+  open.mdp.envelope = VelocityEnvelope();
+  PivotPlanner open_planner(open, model.tool, model.friction);
+  const PlanAnswer b = open_planner.plan(r);
+  ASSERT_TRUE(b.success) << b.message;
+  EXPECT_GT(b.initial_velocity, 9.0);
+  EXPECT_LE(b.steps_to_goal, a.steps_to_goal);
+  // An envelope too small for any move from here: no action, with a reason.
+  PlannerConfig tiny = config;
+  tiny.mdp.envelope = VelocityEnvelope({0.0, 1.75}, {0.1, 0.1}, {0.1, 0.1});
+  PivotPlanner tiny_planner(tiny, model.tool, model.friction);
+  const PlanAnswer c = tiny_planner.plan(r);
+  EXPECT_FALSE(c.success);
+  EXPECT_NE(c.message.find("unreachable"), std::string::npos) << c.message;
+}
