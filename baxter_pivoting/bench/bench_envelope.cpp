@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -66,6 +67,21 @@ Stage1Settings executorStage1(const std::vector<double>& joint_accelerations) {
   s.max_angular_acceleration = 30.0;
   s.max_distance = 0.4;
   s.joint_accelerations = joint_accelerations;
+  return s;
+}
+
+// The executor's grip budget: its pivot-point limits (8 m/s^2, 30 rad/s^2) were chosen so that
+// (J / r) a + J alpha stays below the grip torque; for the paper tool that is 0.028 N m.
+constexpr double kGripTorque = 0.028;
+
+// Law kEq7: the same limits, the ramp set by the grip torque and the joints instead of a fixed
+// pivot-point acceleration (the split between translation and rotation is free).
+Stage1Settings eq7Stage1(const std::vector<double>& joint_accelerations) {
+  Stage1Settings s = executorStage1(joint_accelerations);
+  s.law = Stage1Law::kEq7;
+  s.max_linear_acceleration = std::numeric_limits<double>::infinity();
+  s.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  s.max_grip_torque = kGripTorque;
   return s;
 }
 
@@ -140,23 +156,53 @@ int main(int argc, char** argv) {
   // ---- 2. The envelope table ---------------------------------------------------------------------
   std::vector<double> table_angles;
   for (int i = 0; i <= 35; ++i) table_angles.push_back(0.05 * i);
+  std::vector<double> fractions;
+  for (int i = 0; i <= 20; ++i) fractions.push_back(0.025 * i);
+  struct Variant {
+    const char* name;
+    Stage1Law law;
+    bool per_angle_fraction;
+  };
+  const Variant variants[] = {{"executor today: fixed twist, rotation fraction 0.15", Stage1Law::kFixedTwist, false},
+                              {"fixed twist, best rotation fraction per angle", Stage1Law::kFixedTwist, true},
+                              {"law kEq7 (Eq. 7 and the plane only, limit-weighted)", Stage1Law::kEq7, false}};
   for (const Tool& tool : kTools) {
     Stage1Setup setup;
     setup.start_pose = q0;
     setup.tip_T_pivot = tip_T_pivot;
     setup.tool_radius = tool.radius;
+    setup.tool_mass = tool.mass;
+    setup.tool_inertia = tool.inertia;
     setup.stage1 = executorStage1(configured);
-    std::vector<EnvelopePoint> points;
-    const VelocityEnvelope env = computeVelocityEnvelope(arm, setup, table_angles, 40.0, &points);
-    std::printf("### Envelope, %s, executor stage 1 (rotation fraction %.2f)\n\n", tool.name, setup.stage1.rotation_fraction);
-    std::printf("| theta rad | +theta max rad/s | binds | ramp s | stop s | -theta max rad/s | binds |\n|---|---|---|---|---|---|---|\n");
-    for (std::size_t i = 0; i < table_angles.size(); i += 2) {
-      const EnvelopePoint& up = points[2 * i];
-      const EnvelopePoint& down = points[2 * i + 1];
-      std::printf("| %.2f | %.2f | %s | %.3f | %.4f | %.2f | %s |\n", table_angles[i], up.max_velocity, bindingText(arm, up).c_str(),
-                  up.at_limit.ramp_time, up.at_limit.stop_time, down.max_velocity, bindingText(arm, down).c_str());
+    std::printf("### Envelope, %s, configured start pose: the stage-1 variants (min over 0..1.2 rad / 0..1.75 rad)\n\n", tool.name);
+    std::printf("| stage 1 | +theta min 0..1.2 | -theta min 0..1.2 | +theta min 0..1.75 | -theta min 0..1.75 |\n|---|---|---|---|---|\n");
+    std::vector<EnvelopePoint> best_points;
+    for (const Variant& var : variants) {
+      Stage1Setup vs = setup;
+      if (var.law == Stage1Law::kEq7) vs.stage1 = eq7Stage1(configured);
+      std::vector<EnvelopePoint> points;
+      computeVelocityEnvelope(arm, vs, table_angles, 40.0, &points, var.per_angle_fraction ? fractions : std::vector<double>{});
+      double m[4] = {1e9, 1e9, 1e9, 1e9};
+      for (std::size_t i = 0; i < table_angles.size(); ++i)
+        for (int d = 0; d < 2; ++d) {
+          const double v = points[2 * i + d].max_velocity;
+          m[2 + d] = std::min(m[2 + d], v);
+          if (table_angles[i] <= 1.2 + 1e-9) m[d] = std::min(m[d], v);
+        }
+      std::printf("| %s | %.2f | %.2f | %.2f | %.2f |\n", var.name, m[0], m[1], m[2], m[3]);
+      best_points = points;  // the last variant is the recommended one
     }
-    std::printf("\nSmallest over 0..1.75 rad: +theta %.2f rad/s, -theta %.2f rad/s.\n\n", env.minimum(1), env.minimum(-1));
+    std::printf("\n#### %s, %s\n\n", tool.name, variants[2].name);
+    std::printf("| theta rad | +theta max rad/s | binds | ramp s | stop s | -theta max rad/s | binds | ramp s | stop s |\n|---|---|---|---|---|---|---|---|---|\n");
+    // The rotation fraction column only means something for the fixed-twist law.
+    for (std::size_t i = 0; i < table_angles.size(); i += 2) {
+      const EnvelopePoint& up = best_points[2 * i];
+      const EnvelopePoint& down = best_points[2 * i + 1];
+      std::printf("| %.2f | %.2f | %s | %.3f | %.3f | %.2f | %s | %.3f | %.3f |\n", table_angles[i], up.max_velocity,
+                  bindingText(arm, up).c_str(), up.at_limit.ramp_time, up.at_limit.stop_time, down.max_velocity,
+                  bindingText(arm, down).c_str(), down.at_limit.ramp_time, down.at_limit.stop_time);
+    }
+    std::printf("\n");
   }
 
   // ---- 3. Searches ------------------------------------------------------------------------------
@@ -171,23 +217,25 @@ int main(int argc, char** argv) {
     setup.stage1 = executorStage1(configured);
     std::printf("### Rotation fraction at the configured pose (%s, worst over theta 0..1.2, both directions)\n\n", tool.name);
     std::printf("| rotation fraction | worst theta_dot_0_max rad/s |\n|---|---|\n");
-    double best_f = 0.15, best_v = -1.0;
+    double best_v = -1.0;
     for (int i = 0; i <= 10; ++i) {
       setup.stage1.rotation_fraction = 0.05 * i;
       const double v = worstCase(arm, setup, angles);
       std::printf("| %.2f | %.2f |\n", setup.stage1.rotation_fraction, v);
-      if (v > best_v) best_v = v, best_f = setup.stage1.rotation_fraction;
+      best_v = std::max(best_v, v);
     }
     std::printf("\n");
 
-    // Hill climbing over start poses: random joint perturbations, the pivot axis pulled back to
-    // vertical, the rotation fraction perturbed with them.
+    // Hill climbing over start poses for law kEq7: random joint perturbations, the pivot axis
+    // pulled back to vertical.
+    setup.stage1 = eq7Stage1(configured);
+    setup.tool_mass = tool.mass;
+    setup.tool_inertia = tool.inertia;
     std::mt19937_64 rng(13);
     std::normal_distribution<double> step(0.0, 1.0);
     const double axis_sign = pivotAxis(arm, q0, tip_T_pivot).z() >= 0.0 ? 1.0 : -1.0;
     Eigen::VectorXd best_q = keepAxisVertical(arm, q0, tip_T_pivot, axis_sign);
     setup.start_pose = best_q;
-    setup.stage1.rotation_fraction = best_f;
     best_v = worstCase(arm, setup, angles);
     const double start_v = best_v;
     double sigma = 0.15;
@@ -198,23 +246,20 @@ int main(int argc, char** argv) {
       if (std::abs(pivotAxis(arm, q, tip_T_pivot).z()) < 0.9999) continue;
       Stage1Setup trial = setup;
       trial.start_pose = q;
-      trial.stage1.rotation_fraction = std::clamp(best_f + 0.03 * step(rng), 0.0, 1.0);
       const double v = worstCase(arm, trial, angles);
       if (v > best_v) {
         best_v = v;
         best_q = q;
-        best_f = trial.stage1.rotation_fraction;
       }
       if (it % 50 == 49) sigma *= 0.6;
     }
     setup.start_pose = best_q;
-    setup.stage1.rotation_fraction = best_f;
     const Eigen::Vector3d p = (arm.forward(best_q) * tip_T_pivot).translation();
-    std::printf("### Start-pose search (%s; pivot axis vertical; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
-    std::printf("From the configured pose (rotation fraction searched): %.2f rad/s; best found: %.2f rad/s at\n\n", start_v, best_v);
+    std::printf("### Start-pose search, law kEq7 (%s; pivot axis vertical; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
+    std::printf("From the configured pose: %.2f rad/s; best found: %.2f rad/s at\n\n", start_v, best_v);
     std::printf("    start_pose left: [");
     for (int j = 0; j < best_q.size(); ++j) std::printf("%s%.4f", j ? ", " : "", best_q[j]);
-    std::printf("]\n    rotation_fraction: %.3f\n    pivot point (%.3f, %.3f, %.3f) m in base\n\n", best_f, p.x(), p.y(), p.z());
+    std::printf("]\n    pivot point (%.3f, %.3f, %.3f) m in base\n\n", p.x(), p.y(), p.z());
     std::vector<EnvelopePoint> points;
     computeVelocityEnvelope(arm, setup, angles, 40.0, &points);
     std::printf("| theta rad | +theta max rad/s | binds | -theta max rad/s | binds |\n|---|---|---|---|---|\n");
@@ -224,6 +269,8 @@ int main(int argc, char** argv) {
     for (const Tool& t : kTools) {
       Stage1Setup other = setup;
       other.tool_radius = t.radius;
+      other.tool_mass = t.mass;
+      other.tool_inertia = t.inertia;
       std::printf("\nWorst case at that pose, %s: %.2f rad/s", t.name, worstCase(arm, other, angles));
     }
     std::printf("\n\n");

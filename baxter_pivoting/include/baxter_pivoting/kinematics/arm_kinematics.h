@@ -66,6 +66,10 @@ class ArmKinematics {
   Eigen::VectorXd twistToJointVelocities(const Eigen::VectorXd& q, const Eigen::Matrix<double, 6, 1>& twist,
                                          double damping, double horizon, double* scale) const;
 
+  /// Each joint's velocity limit (1 for a joint without one): weights that share a motion among the
+  /// joints by how fast each may go (velocity_envelope.h, law kEq7).
+  Eigen::VectorXd velocityLimitWeights() const;
+
   /// Clamps q into the position limits (helper for integrators).
   Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
 

@@ -50,14 +50,38 @@ class VelocityEnvelope {
   /// The smallest limit over the table in one direction (the velocity grid's largest safe value).
   double minimum(double direction) const;
 
+  /// The stage-1 rotation fraction each entry was computed with (one per angle and direction, in
+  /// [0, 1]); the executor must drive stage 1 with it for the limit to hold. Throws
+  /// std::invalid_argument on wrong sizes or values.
+  void setRotationFractions(std::vector<double> positive, std::vector<double> negative);
+  bool hasRotationFractions() const { return !fraction_positive_.empty(); }
+  /// The fraction of the table angle nearest to `theta` in `direction`'s sign; `fallback` when the
+  /// table has none.
+  double rotationFraction(double theta, double direction, double fallback) const;
+
  private:
   std::vector<double> angles_, max_positive_, max_negative_;
+  std::vector<double> fraction_positive_, fraction_negative_;
+};
+
+/// How stage 1 turns theta_dot_0 into joint velocities.
+enum class Stage1Law {
+  /// The executor's law today: the pivot point moves along r_perp and the gripper turns about the
+  /// pivot axis by `rotation_fraction` of theta_dot_0 (a fixed six-dimensional twist).
+  kFixedTwist,
+  /// Only what Eq. 7 and the plane need: v . r_perp / r + omega_z = theta_dot_0, no velocity along
+  /// the pivot axis, no tilt of the pivot plane (four equations). The pivot point's motion along
+  /// the tool and the split between translation and rotation are left to the joints, shared by
+  /// their velocity limits (weighted least norm): a wrist flick uses w1 at any tool angle, the
+  /// slow shoulder and elbow only as much as they must.
+  kEq7,
 };
 
 /// The executor's stage-1 law and the limits it must respect (config/executor.yaml stage1/*,
 /// kinematics/*; config/robot.yaml joint_acceleration_limits).
 struct Stage1Settings {
-  double rotation_fraction = 0.15;  ///< of theta_dot_0 from turning the gripper about the pivot axis
+  Stage1Law law = Stage1Law::kFixedTwist;
+  double rotation_fraction = 0.15;  ///< kFixedTwist: of theta_dot_0 from turning the gripper about the pivot axis
   double damping = 0.005;           ///< damped least squares lambda
   double horizon = 0.1;             ///< s: a joint must not reach a position limit within it
   double cruise_time = 0.05;        ///< s at full speed before the stop
@@ -65,6 +89,9 @@ struct Stage1Settings {
   double max_angular_acceleration = std::numeric_limits<double>::infinity();  ///< rad/s^2, gripper
   std::vector<double> joint_accelerations;  ///< rad/s^2 per joint (empty: unlimited)
   double max_distance = std::numeric_limits<double>::infinity();  ///< m of pivot-point travel
+  /// N m the grip may transmit to the tool during the ramp (J alpha + m r a . r_perp about the
+  /// pivot); infinity: unlimited. Sets a ramp time like the two accelerations above, for any law.
+  double max_grip_torque = std::numeric_limits<double>::infinity();
   double min_twist_scale = 1.0;     ///< fraction of the twist the joints must deliver at every instant
   double max_tracking_error = 0.02; ///< relative theta_dot_0 error at the stop (damping near singularities)
   double time_step = 0.002;         ///< s, integration of the simulated motion
@@ -77,8 +104,21 @@ struct Stage1Setup {
   Eigen::VectorXd start_pose;                                       ///< rad, chain order
   Eigen::Isometry3d tip_T_pivot = Eigen::Isometry3d::Identity();    ///< the pivot frame in the tip frame
   double tool_radius = 0.084;                                       ///< m, pivot to centre of mass
+  double tool_mass = 0.024;                                         ///< kg (the grip torque)
+  double tool_inertia = 0.000057248;                                ///< kg m^2 about the com
   Stage1Settings stage1;
 };
+
+/// The joint velocities stage 1 commands at q for `theta_dot0` (rad/s, sign = direction) with the
+/// tool at `theta`, at `ramp_scale` in [0, 1] of the full speed (the ramp): the executor's call in
+/// every control cycle. Scaled down uniformly (as ArmKinematics::twistToJointVelocities does) when
+/// a joint's velocity or position limit would be passed; the fraction left in *scale.
+Eigen::VectorXd stage1JointVelocities(const ArmKinematics& arm, const Eigen::VectorXd& q, const Stage1Setup& setup,
+                                      double theta, double theta_dot0, double ramp_scale, double* scale);
+
+/// The stage-1 ramp time (s) for `theta_dot0` from the joint velocities it needs at the start pose
+/// and the settings' joint, pivot-point and grip limits (a cosine ramp peaks at pi/2 its mean).
+double stage1RampTime(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0);
 
 /// What limits stage 1 first.
 enum class Stage1Limit {
@@ -109,6 +149,7 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
 
 struct EnvelopePoint {
   double theta = 0.0;
+  double rotation_fraction = 0.0;  ///< the stage-1 rotation fraction this point was found with
   int direction = 1;           ///< +1 towards larger angles, -1 towards smaller
   double max_velocity = 0.0;   ///< rad/s, the largest deliverable |theta_dot_0| (<= the search cap)
   Stage1Check binding;         ///< the check just above max_velocity: which limit binds (kNone at the cap)
@@ -120,11 +161,18 @@ struct EnvelopePoint {
 EnvelopePoint maxInitialVelocity(const ArmKinematics& arm, const Stage1Setup& setup, double theta, int direction,
                                  double cap = 40.0, double resolution = 0.005);
 
-/// maxInitialVelocity at every angle of `angles` in both directions; the points (both directions
-/// per angle, + first) in *points when not null.
+/// maxInitialVelocity for each rotation fraction of `fractions` (the setup's own when empty): the
+/// point with the largest theta_dot_0_max (the first of equals).
+EnvelopePoint bestInitialVelocity(const ArmKinematics& arm, const Stage1Setup& setup, double theta, int direction,
+                                  const std::vector<double>& fractions, double cap = 40.0, double resolution = 0.005);
+
+/// bestInitialVelocity at every angle of `angles` in both directions; the points (both directions
+/// per angle, + first) in *points when not null, and each point's rotation fraction in the table
+/// (VelocityEnvelope::rotationFraction) when `fractions` is not empty.
 VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
                                          const std::vector<double>& angles, double cap = 40.0,
-                                         std::vector<EnvelopePoint>* points = nullptr);
+                                         std::vector<EnvelopePoint>* points = nullptr,
+                                         const std::vector<double>& fractions = {});
 
 /// The pivot frame's z axis in the base frame at q (for keeping the pivot plane horizontal).
 Eigen::Vector3d pivotAxis(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_T_pivot);

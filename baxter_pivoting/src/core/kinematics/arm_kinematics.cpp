@@ -254,6 +254,12 @@ Eigen::VectorXd ArmKinematics::twistToJointVelocities(const Eigen::VectorXd& q, 
   return qd * s;
 }
 
+Eigen::VectorXd ArmKinematics::velocityLimitWeights() const {
+  Eigen::VectorXd w(dof());
+  for (int i = 0; i < dof(); ++i) w[i] = std::isfinite(limits_[i].velocity) ? limits_[i].velocity : 1.0;
+  return w;
+}
+
 Eigen::VectorXd ArmKinematics::clampToLimits(const Eigen::VectorXd& q) const {
   checkJointVector(q, "q");
   Eigen::VectorXd out = q;

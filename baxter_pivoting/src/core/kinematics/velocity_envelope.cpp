@@ -57,6 +57,25 @@ double VelocityEnvelope::minimum(double direction) const {
   return *std::min_element(v.begin(), v.end());
 }
 
+void VelocityEnvelope::setRotationFractions(std::vector<double> positive, std::vector<double> negative) {
+  if (positive.size() != angles_.size() || negative.size() != angles_.size())
+    fail("rotation fractions: " + std::to_string(positive.size()) + " and " + std::to_string(negative.size()) + " for " +
+         std::to_string(angles_.size()) + " angles");
+  for (const auto* v : {&positive, &negative})
+    for (double f : *v)
+      if (!(f >= 0.0 && f <= 1.0)) fail("rotation fractions must be in [0, 1] (got " + formatNumber(f) + ")");
+  fraction_positive_ = std::move(positive);
+  fraction_negative_ = std::move(negative);
+}
+
+double VelocityEnvelope::rotationFraction(double theta, double direction, double fallback) const {
+  if (fraction_positive_.empty() || !std::isfinite(theta)) return fallback;
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < angles_.size(); ++i)
+    if (std::abs(angles_[i] - theta) < std::abs(angles_[best] - theta)) best = i;
+  return direction >= 0.0 ? fraction_positive_[best] : fraction_negative_[best];
+}
+
 // ---- Stage 1 on the model -------------------------------------------------------------------------
 void Stage1Settings::validate(int dof) const {
   auto finiteIn = [](double x, double lo, double hi, const char* name) {
@@ -107,86 +126,174 @@ Eigen::Matrix<double, 6, 1> tipTwist(const ArmKinematics& arm, const Eigen::Vect
   return twist;
 }
 
+/// The pivot frame's twist per joint velocity, both halves in the pivot frame (rows v_x v_y v_z
+/// w_x w_y w_z).
+Eigen::Matrix<double, 6, Eigen::Dynamic> pivotJacobian(const ArmKinematics& arm, const Eigen::VectorXd& q,
+                                                       const Eigen::Isometry3d& tip_T_pivot) {
+  const Eigen::Matrix3d pivot_R_base = (arm.forward(q) * tip_T_pivot).linear().transpose();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> j = arm.jacobianAt(q, tip_T_pivot);
+  j.topRows<3>() = pivot_R_base * j.topRows<3>();
+  j.bottomRows<3>() = pivot_R_base * j.bottomRows<3>();
+  return j;
+}
+
 /// theta_dot_0 an instantaneous stop gives from joint velocities qd at q (Eq. 7 generalised).
 double deliveredVelocity(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::Isometry3d& tip_T_pivot, double theta, double radius) {
-  const Eigen::Matrix<double, 6, 1> twist = arm.jacobianAt(q, tip_T_pivot) * qd;
-  const Eigen::Matrix3d pivot_R_base = (arm.forward(q) * tip_T_pivot).linear().transpose();
-  const Eigen::Vector3d v = pivot_R_base * twist.head<3>(), w = pivot_R_base * twist.tail<3>();
-  return angularVelocityFromGripper(v.x(), v.y(), w.z(), theta, radius);
+  const Eigen::Matrix<double, 6, 1> t = pivotJacobian(arm, q, tip_T_pivot) * qd;
+  return angularVelocityFromGripper(t[0], t[1], t[5], theta, radius);
 }
 
-/// Why the damped least-squares map scaled the twist down: the joint with the largest velocity
-/// ratio when a velocity limit binds, else the one closest to a position limit within the horizon.
-void bindingJoint(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Matrix<double, 6, 1>& twist,
+/// One uniform factor so that no joint passes its velocity limit, nor reaches a position limit
+/// within `horizon` s (the same rule as ArmKinematics::twistToJointVelocities).
+double limitScale(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double horizon) {
+  double s = 1.0;
+  for (int i = 0; i < arm.dof(); ++i) {
+    const JointLimits& l = arm.limits()[static_cast<std::size_t>(i)];
+    const double v = std::abs(qd[i]);
+    if (v > l.velocity) s = std::min(s, l.velocity / v);
+    if (horizon > 0.0 && qd[i] != 0.0) {
+      const double room = qd[i] > 0.0 ? l.upper - q[i] : q[i] - l.lower;
+      if (v * horizon > room) s = std::min(s, std::max(0.0, room) / (v * horizon));
+    }
+  }
+  return s;
+}
+
+/// Law kEq7 before any limit: the velocity-limit-weighted damped least-norm joint velocities with
+/// v . r_perp / r + w_z = theta_dot_0 and v_z = w_x = w_y = 0 in the pivot frame.
+Eigen::VectorXd eq7JointVelocities(const ArmKinematics& arm, const Eigen::VectorXd& q, const Stage1Setup& setup,
+                                   double theta, double theta_dot0) {
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> j = pivotJacobian(arm, q, setup.tip_T_pivot);
+  Eigen::Matrix<double, 4, Eigen::Dynamic> a(4, arm.dof());
+  a.row(0) = (-std::sin(theta) * j.row(0) + std::cos(theta) * j.row(1)) / setup.tool_radius + j.row(5);
+  a.row(1) = j.row(2);
+  a.row(2) = j.row(3);
+  a.row(3) = j.row(4);
+  const Eigen::VectorXd w = arm.velocityLimitWeights();
+  const Eigen::Matrix<double, 4, Eigen::Dynamic> aw = a * w.asDiagonal();
+  Eigen::Matrix4d aat = aw * aw.transpose();
+  aat.diagonal().array() += setup.stage1.damping * setup.stage1.damping;
+  const Eigen::Vector4d b(theta_dot0, 0.0, 0.0, 0.0);
+  return w.asDiagonal() * (aw.transpose() * aat.ldlt().solve(b));
+}
+
+/// Unlimited joint velocities for the full theta_dot_0 (or a ramp fraction of it).
+Eigen::VectorXd rawJointVelocities(const ArmKinematics& arm, const Eigen::VectorXd& q, const Stage1Setup& setup,
+                                   double theta, double theta_dot0, double ramp_scale) {
+  const Stage1Settings& s = setup.stage1;
+  if (s.law == Stage1Law::kEq7) return eq7JointVelocities(arm, q, setup, theta, ramp_scale * theta_dot0);
+  const PivotPointVelocity v = stage1Velocity(theta_dot0, theta, setup.tool_radius, s.rotation_fraction);
+  const Eigen::Matrix<double, 6, 1> twist = tipTwist(arm, q, setup.tip_T_pivot, v, ramp_scale);
+  // ArmKinematics::twistToJointVelocities's damped least squares, before its scaling (which
+  // limitScale applies with the binding joint known).
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobian(q);
+  Eigen::Matrix<double, 6, 6> jjt = jac * jac.transpose();
+  jjt.diagonal().array() += s.damping * s.damping;
+  return jac.transpose() * jjt.ldlt().solve(twist);
+}
+
+/// Which limit made the scale drop: the joint with the largest velocity ratio when a velocity
+/// limit binds, else the one closest (in time) to a position limit.
+void bindingJoint(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& raw,
                   const Stage1Settings& s, Stage1Check* check) {
-  double scale = 1.0;
-  const Eigen::VectorXd qd = arm.twistToJointVelocities(q, twist, s.damping, 0.0, &scale);
   const std::vector<JointLimits>& lim = arm.limits();
-  if (scale < s.min_twist_scale) {
+  if (limitScale(arm, q, raw, 0.0) < s.min_twist_scale - 1e-9) {
     check->limit = Stage1Limit::kJointVelocity;
     double worst = 0.0;
     for (int i = 0; i < arm.dof(); ++i) {
-      const double r = std::abs(qd[i]) / lim[static_cast<std::size_t>(i)].velocity;
-      if (r > worst) worst = r, check->joint = i;
+      const double r = std::abs(raw[i]) / lim[static_cast<std::size_t>(i)].velocity;
+      if (r > worst) {
+        worst = r;
+        check->joint = i;
+      }
     }
     return;
   }
   check->limit = Stage1Limit::kJointPosition;
   double worst = std::numeric_limits<double>::infinity();
   for (int i = 0; i < arm.dof(); ++i) {
-    if (qd[i] == 0.0) continue;
+    if (raw[i] == 0.0) continue;
     const JointLimits& l = lim[static_cast<std::size_t>(i)];
-    const double room = (qd[i] > 0.0 ? l.upper - q[i] : q[i] - l.lower) / std::abs(qd[i]);
-    if (room < worst) worst = room, check->joint = i;
+    const double room = (raw[i] > 0.0 ? l.upper - q[i] : q[i] - l.lower) / std::abs(raw[i]);
+    if (room < worst) {
+      worst = room;
+      check->joint = i;
+    }
   }
 }
 
 }  // namespace
+
+Eigen::VectorXd stage1JointVelocities(const ArmKinematics& arm, const Eigen::VectorXd& q, const Stage1Setup& setup,
+                                      double theta, double theta_dot0, double ramp_scale, double* scale) {
+  if (!std::isfinite(theta) || !std::isfinite(theta_dot0) || !std::isfinite(ramp_scale))
+    fail("theta, theta_dot_0 and the ramp scale must be finite");
+  const Eigen::VectorXd raw = rawJointVelocities(arm, q, setup, theta, theta_dot0, ramp_scale);
+  const double s = limitScale(arm, q, raw, setup.stage1.horizon);
+  if (scale) *scale = s;
+  return raw * s;
+}
+
+double stage1RampTime(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
+  const Stage1Settings& s = setup.stage1;
+  const Eigen::VectorXd qd = rawJointVelocities(arm, setup.start_pose, setup, theta, theta_dot0, 1.0);
+  const Eigen::Matrix<double, 6, 1> t = pivotJacobian(arm, setup.start_pose, setup.tip_T_pivot) * qd;
+  const double linear = std::hypot(t[0], t[1]), omega = t[5];
+  const double half_pi = 0.5 * kPi;
+  double ramp = 0.0;
+  if (std::isfinite(s.max_linear_acceleration)) ramp = std::max(ramp, half_pi * linear / s.max_linear_acceleration);
+  if (std::isfinite(s.max_angular_acceleration)) ramp = std::max(ramp, half_pi * std::abs(omega) / s.max_angular_acceleration);
+  for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i)
+    ramp = std::max(ramp, half_pi * std::abs(qd[static_cast<Eigen::Index>(i)]) / s.joint_accelerations[i]);
+  if (std::isfinite(s.max_grip_torque)) {
+    // The gripped tool turns with the gripper: about the accelerating pivot it needs
+    // J alpha + m r (a . r_perp), i.e. the ramp rate times J omega_z + m r (v . r_perp).
+    const double r = setup.tool_radius;
+    const double v_perp = -std::sin(theta) * t[0] + std::cos(theta) * t[1];
+    const double j = setup.tool_inertia + setup.tool_mass * r * r;
+    ramp = std::max(ramp, half_pi * std::abs(j * omega + setup.tool_mass * r * v_perp) / s.max_grip_torque);
+  }
+  return ramp;
+}
 
 Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
   const Stage1Settings& s = setup.stage1;
   s.validate(arm.dof());
   if (setup.start_pose.size() != arm.dof()) fail("the start pose has " + std::to_string(setup.start_pose.size()) + " joints");
   if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
-  const PivotPointVelocity v = stage1Velocity(theta_dot0, theta, setup.tool_radius, s.rotation_fraction);
+  if (!(setup.tool_radius > 0.0) || !(setup.tool_mass >= 0.0) || !(setup.tool_inertia >= 0.0))
+    fail("the tool radius must be > 0, its mass and inertia >= 0");
+  if (s.law == Stage1Law::kEq7 && !(s.max_grip_torque < std::numeric_limits<double>::infinity()) &&
+      !std::isfinite(s.max_linear_acceleration) && s.joint_accelerations.empty())
+    fail("law kEq7 needs a ramp limit (joint accelerations, grip torque or pivot acceleration)");
 
   Stage1Check check;
-  Eigen::VectorXd q = setup.start_pose;
-  // Ramp: the executor's pivot-point limits, and every joint's acceleration for the joint
-  // velocities the full twist needs at the start pose (a cosine ramp peaks at pi/2 its mean).
-  double ramp = 0.0;
-  if (std::isfinite(s.max_linear_acceleration)) ramp = std::max(ramp, 0.5 * kPi * v.linearSpeed() / s.max_linear_acceleration);
-  if (std::isfinite(s.max_angular_acceleration)) ramp = std::max(ramp, 0.5 * kPi * std::abs(v.omega_z) / s.max_angular_acceleration);
-  if (!s.joint_accelerations.empty()) {
-    const Eigen::VectorXd qd0 = arm.twistToJointVelocities(q, tipTwist(arm, q, setup.tip_T_pivot, v, 1.0), s.damping, 0.0, nullptr);
-    for (int i = 0; i < arm.dof(); ++i) ramp = std::max(ramp, 0.5 * kPi * std::abs(qd0[i]) / s.joint_accelerations[static_cast<std::size_t>(i)]);
-  }
   Stage1Profile profile;
-  profile.ramp_time = ramp;
+  profile.ramp_time = stage1RampTime(arm, setup, theta, theta_dot0);
   profile.cruise_time = s.cruise_time;
-  check.ramp_time = ramp;
+  check.ramp_time = profile.ramp_time;
 
-  const double end = profile.stopTime();
+  Eigen::VectorXd q = setup.start_pose;
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(arm.dof());
+  const double end = profile.stopTime();
   // Steps of at most time_step, ending exactly at the stop command.
   const int steps = std::max(1, static_cast<int>(std::ceil(end / s.time_step)));
   const double dt = end / steps;
   for (int k = 0; k <= steps; ++k) {
-    const double t = k * dt;
-    const double scale_t = profile.scaleAt(t);
-    if (scale_t <= 0.0) continue;
-    const Eigen::Matrix<double, 6, 1> twist = tipTwist(arm, q, setup.tip_T_pivot, v, scale_t);
+    const double ramp_scale = profile.scaleAt(k * dt);
+    if (ramp_scale <= 0.0) continue;
     double scale = 1.0;
-    qd = arm.twistToJointVelocities(q, twist, s.damping, s.horizon, &scale);
+    qd = stage1JointVelocities(arm, q, setup, theta, theta_dot0, ramp_scale, &scale);
     check.min_scale = std::min(check.min_scale, scale);
     if (scale < s.min_twist_scale - 1e-9) {
-      bindingJoint(arm, q, twist, s, &check);
+      bindingJoint(arm, q, rawJointVelocities(arm, q, setup, theta, theta_dot0, ramp_scale), s, &check);
       return check;
     }
     if (k < steps) {
+      // The pivot point's whole speed (along the tool too, with law kEq7) uses up the room.
+      check.travel += (pivotJacobian(arm, q, setup.tip_T_pivot).topRows<3>() * qd).norm() * dt;
       q += qd * dt;
-      check.travel += scale_t * v.linearSpeed() * dt;
     }
   }
   check.peak_velocity = qd;
@@ -200,17 +307,16 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     return check;
   }
   // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits.
-  if (!s.joint_accelerations.empty()) {
-    for (int i = 0; i < arm.dof(); ++i) {
-      const double a = s.joint_accelerations[static_cast<std::size_t>(i)];
-      check.stop_time = std::max(check.stop_time, std::abs(qd[i]) / a);
-      const double stop_at = q[i] + qd[i] * std::abs(qd[i]) / (2.0 * a);
-      const JointLimits& l = arm.limits()[static_cast<std::size_t>(i)];
-      if (stop_at > l.upper || stop_at < l.lower) {
-        check.limit = Stage1Limit::kJointPosition;
-        check.joint = i;
-        return check;
-      }
+  for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double a = s.joint_accelerations[i];
+    check.stop_time = std::max(check.stop_time, std::abs(qd[k]) / a);
+    const double stop_at = q[k] + qd[k] * std::abs(qd[k]) / (2.0 * a);
+    const JointLimits& l = arm.limits()[i];
+    if (stop_at > l.upper || stop_at < l.lower) {
+      check.limit = Stage1Limit::kJointPosition;
+      check.joint = static_cast<int>(i);
+      return check;
     }
   }
   check.feasible = true;
@@ -225,6 +331,7 @@ EnvelopePoint maxInitialVelocity(const ArmKinematics& arm, const Stage1Setup& se
   EnvelopePoint p;
   p.theta = theta;
   p.direction = direction;
+  p.rotation_fraction = setup.stage1.rotation_fraction;
   const Stage1Check top = checkStage1(arm, setup, theta, direction * cap);
   if (top.feasible) {
     p.max_velocity = cap;
@@ -254,22 +361,40 @@ EnvelopePoint maxInitialVelocity(const ArmKinematics& arm, const Stage1Setup& se
   return p;
 }
 
+EnvelopePoint bestInitialVelocity(const ArmKinematics& arm, const Stage1Setup& setup, double theta, int direction,
+                                  const std::vector<double>& fractions, double cap, double resolution) {
+  if (fractions.empty()) return maxInitialVelocity(arm, setup, theta, direction, cap, resolution);
+  EnvelopePoint best;
+  best.max_velocity = -1.0;
+  Stage1Setup trial = setup;
+  for (double f : fractions) {
+    trial.stage1.rotation_fraction = f;
+    const EnvelopePoint p = maxInitialVelocity(arm, trial, theta, direction, cap, resolution);
+    if (p.max_velocity > best.max_velocity) best = p;
+  }
+  return best;
+}
+
 VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
                                          const std::vector<double>& angles, double cap,
-                                         std::vector<EnvelopePoint>* points) {
-  std::vector<double> pos, neg;
+                                         std::vector<EnvelopePoint>* points, const std::vector<double>& fractions) {
+  std::vector<double> pos, neg, f_pos, f_neg;
   if (points) points->clear();
   for (double theta : angles) {
-    const EnvelopePoint up = maxInitialVelocity(arm, setup, theta, 1, cap);
-    const EnvelopePoint down = maxInitialVelocity(arm, setup, theta, -1, cap);
+    const EnvelopePoint up = bestInitialVelocity(arm, setup, theta, 1, fractions, cap);
+    const EnvelopePoint down = bestInitialVelocity(arm, setup, theta, -1, fractions, cap);
     pos.push_back(up.max_velocity);
     neg.push_back(down.max_velocity);
+    f_pos.push_back(up.rotation_fraction);
+    f_neg.push_back(down.rotation_fraction);
     if (points) {
       points->push_back(up);
       points->push_back(down);
     }
   }
-  return VelocityEnvelope(angles, pos, neg);
+  VelocityEnvelope envelope(angles, pos, neg);
+  if (!fractions.empty()) envelope.setRotationFractions(f_pos, f_neg);
+  return envelope;
 }
 
 Eigen::Vector3d pivotAxis(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_T_pivot) {
