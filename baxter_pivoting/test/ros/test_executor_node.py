@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """The executor node against a scripted Baxter: this test publishes /robot/state, the left arm's
-joint states and gripper state, follows position and velocity commands instantly, answers
-/pivot/measure_angle, and offers a /pivot/plan that never answers."""
+joint states and gripper state (calibrating on command, or losing the first calibrate as a
+not-yet-connected topic does), follows position and velocity commands instantly, and plays the tag
+node (/pivot/measure_angle), the planner (/pivot/plan: by default it never answers) and the
+estimator (/pivot/add_observation)."""
+import math
 import os
 import subprocess
 import sys
@@ -19,12 +22,40 @@ from sensor_msgs.msg import JointState
 
 from baxter_core_msgs.msg import (AssemblyState, EndEffectorCommand, EndEffectorProperties, EndEffectorState,
                                   JointCommand)
-from baxter_pivoting.msg import PivotAction, PivotFeedback, PivotGoal
-from baxter_pivoting.srv import MeasureAngle, MeasureAngleResponse, PlanPivot
+from baxter_pivoting.msg import FrictionEstimate, PivotAction, PivotFeedback, PivotGoal
+from baxter_pivoting.srv import (AddObservation, AddObservationResponse, MeasureAngle, MeasureAngleResponse, PlanPivot,
+                                 PlanPivotResponse)
 from e2e_common import wait_done
 
 PKG = "baxter_pivoting"
 JOINTS = ["left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"]
+# launch/pivot_frames.launch's left_gripper -> pivot transform (translation, quaternion x y z w).
+GRIPPER_T_PIVOT = ((0.0, 0.0, -0.015), (-0.5, -0.5, -0.5, 0.5))
+
+
+def rotate(q, v):
+    """v turned by the unit quaternion q = (x, y, z, w)."""
+    x, y, z, w = q
+    # v + 2 w (u x v) + 2 u x (u x v), u = (x, y, z)
+    ux = (y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0])
+    uux = (y * ux[2] - z * ux[1], z * ux[0] - x * ux[2], x * ux[1] - y * ux[0])
+    return tuple(v[i] + 2.0 * w * ux[i] + 2.0 * uux[i] for i in range(3))
+
+
+def transform(parent, child, translation, rotation):
+    t = TransformStamped()
+    t.header.stamp = rospy.Time.now()
+    t.header.frame_id, t.child_frame_id = parent, child
+    t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = translation
+    (t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z,
+     t.transform.rotation.w) = rotation
+    return t
+
+
+def plan_response(velocity, distance=0.0175, steps=1):
+    return PlanPivotResponse(success=True, message="scripted", initial_velocity=velocity, finger_distance=distance,
+                             predicted_angle=0.5, predicted_stop_time=0.2, held_at_stop=True, steps_to_goal=steps,
+                             success_probability=0.9, mu=0.01, xi=1.0)
 
 
 class ScriptedBaxter:
@@ -36,6 +67,14 @@ class ScriptedBaxter:
         self.publish_joints = True
         self.commands = []
         self.gripper_commands = []
+        self.calibrated = True
+        self.calibrate_losses = 0   # calibrate commands to lose (as a topic not yet connected does)
+        self.calibrated_at = None   # when the calibration in progress ends
+        self.echo = ("", "", 0)     # the last command handled: command, sender, sequence
+        self.plan = None            # None: /pivot/plan never answers; else req -> PlanPivotResponse
+        self.measure = None         # None: the tool at rest at 0; else () -> MeasureAngleResponse
+        self.observations = []
+        self.tip_published = False
         self.state_pub = rospy.Publisher("/robot/state", AssemblyState, queue_size=1)
         self.joint_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=1)
         self.gripper_pub = rospy.Publisher("/robot/end_effector/left_gripper/state", EndEffectorState, queue_size=1)
@@ -45,24 +84,50 @@ class ScriptedBaxter:
         rospy.Subscriber("/robot/limb/left/joint_command", JointCommand, self.on_command, queue_size=100)
         rospy.Subscriber("/robot/end_effector/left_gripper/command", EndEffectorCommand, self.on_gripper,
                          queue_size=100)
-        rospy.Service("/pivot/measure_angle", MeasureAngle, lambda req: MeasureAngleResponse(
-            success=True, message="", angle=0.0, spread=0.001, samples=10))
-        rospy.Service("/pivot/plan", PlanPivot, self.never_answer)
+        rospy.Service("/pivot/measure_angle", MeasureAngle, self.on_measure)
+        rospy.Service("/pivot/plan", PlanPivot, self.on_plan)
+        rospy.Service("/pivot/add_observation", AddObservation, self.on_observation)
         # The pivot frame level with the base: the horizontal plane (Debian ships no
-        # static_transform_publisher binary, so the test broadcasts it).
+        # static_transform_publisher binary, so the test broadcasts it). The gripper hangs off the
+        # pivot frame (publish_tip), so that a test can make it appear late.
         self.tf = tf2_ros.StaticTransformBroadcaster()
-        t = TransformStamped()
-        t.header.stamp = rospy.Time.now()
-        t.header.frame_id = "base"
-        t.child_frame_id = "pivot"
-        t.transform.translation.x, t.transform.translation.y = 0.75, 0.45
-        t.transform.rotation.w = 1.0
-        self.tf.sendTransform(t)
+        self.frames = [transform("base", "pivot", (0.75, 0.45, 0.0), (0.0, 0.0, 0.0, 1.0))]
+        self.tf.sendTransform(self.frames)
         self.timer = rospy.Timer(rospy.Duration(0.01), self.tick)
 
-    def never_answer(self, req):
-        while not rospy.is_shutdown():
-            time.sleep(0.1)
+    def publish_tip(self):
+        """left_gripper -> pivot as launch/pivot_frames.launch sets it (published as its inverse)."""
+        with self.lock:
+            if self.tip_published:
+                return
+            self.tip_published = True
+        t, q = GRIPPER_T_PIVOT
+        q_inv = (-q[0], -q[1], -q[2], q[3])
+        t_inv = tuple(-c for c in rotate(q_inv, t))
+        self.frames.append(transform("pivot", "left_gripper", t_inv, q_inv))
+        self.tf.sendTransform(self.frames)
+
+    def on_plan(self, req):
+        with self.lock:
+            plan = self.plan
+        if plan is None:
+            while not rospy.is_shutdown():
+                time.sleep(0.1)
+            return PlanPivotResponse(success=False, message="shutting down")
+        return plan(req)
+
+    def on_measure(self, req):
+        with self.lock:
+            measure = self.measure
+        if measure is None:
+            return MeasureAngleResponse(success=True, message="", angle=0.0, spread=0.001, samples=10)
+        return measure()
+
+    def on_observation(self, req):
+        with self.lock:
+            self.observations.append(req.observation)
+        return AddObservationResponse(success=True, message="scripted",
+                                      estimate=FrictionEstimate(mu=0.01, xi=1.0, converged=True, identified=False))
 
     def on_command(self, msg):
         with self.lock:
@@ -77,16 +142,27 @@ class ScriptedBaxter:
     def on_gripper(self, msg):
         with self.lock:
             self.gripper_commands.append(msg)
+            if msg.command == EndEffectorCommand.CMD_CALIBRATE and self.calibrate_losses > 0:
+                self.calibrate_losses -= 1
+                return
+            self.echo = (msg.command, msg.sender, msg.sequence)
+            if msg.command == EndEffectorCommand.CMD_CALIBRATE:
+                self.calibrated, self.calibrated_at = False, time.time() + 0.5
 
     def tick(self, _):
         with self.lock:
             self.q = [q + 0.01 * qd for q, qd in zip(self.q, self.qd)]
             enabled, joints = self.enabled, self.publish_joints
             q, qd = list(self.q), list(self.qd)
+            if self.calibrated_at is not None and time.time() >= self.calibrated_at:
+                self.calibrated, self.calibrated_at = True, None
+            calibrated, echo = self.calibrated, self.echo
         self.state_pub.publish(AssemblyState(ready=True, enabled=enabled))
         if joints:
             self.joint_pub.publish(JointState(name=JOINTS, position=q, velocity=qd, effort=[0.0] * 7))
-        self.gripper_pub.publish(EndEffectorState(id=65538, enabled=1, calibrated=1, ready=1, position=0.0))
+        self.gripper_pub.publish(EndEffectorState(id=65538, enabled=1, calibrated=int(calibrated), ready=int(calibrated),
+                                                  position=0.0, command=echo[0], command_sender=echo[1],
+                                                  command_sequence=echo[2]))
 
     def last_command(self):
         with self.lock:
@@ -109,7 +185,18 @@ class ExecutorNode(unittest.TestCase):
         with self.robot.lock:
             self.robot.enabled = True
             self.robot.publish_joints = True
+            self.robot.calibrated, self.robot.calibrate_losses, self.robot.calibrated_at = True, 0, None
+            self.robot.plan = None
+            self.robot.measure = None
         rospy.sleep(0.3)
+
+    def wait_for_hold(self):
+        """The hold command and the action result travel on different connections, so the result may
+        arrive first: wait for the position hold, bounded."""
+        deadline = time.time() + 2.0
+        while self.robot.last_command().mode != JointCommand.POSITION_MODE and time.time() < deadline:
+            time.sleep(0.01)
+        self.assertEqual(self.robot.last_command().mode, JointCommand.POSITION_MODE)
 
     def test_bad_goals_rejected_with_reason(self):
         for goal, words in ((PivotGoal(target_angle=float("nan")), ["target_angle", "finite"]),
@@ -212,6 +299,117 @@ class ExecutorNode(unittest.TestCase):
         state, result = self.run_goal(PivotGoal(target_angle=0.5), 20.0, stop_joints_when_planning)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("joint states stopped", result.message)
+
+    def test_long_echoed_string_is_cut(self):
+        state, result = self.run_goal(PivotGoal(target_angle=0.5, side="x" * 10000), 10.0)
+        self.assertEqual(state, GoalStatus.REJECTED)
+        self.assertIn("side", result.message)
+        self.assertIn("10000 characters", result.message)
+        self.assertLess(len(result.message), 400, result.message[:500])
+
+    def test_goal_waits_for_a_calibration_whose_first_command_was_lost(self):
+        # A goal sent right after start-up: the first calibrate goes out before the gripper's
+        # command topic is connected and is lost. The executor must see it unanswered, send it
+        # again, and wait for the calibration (0.5 s here) within timeouts/gripper.
+        with self.robot.lock:
+            self.robot.calibrated, self.robot.calibrate_losses = False, 1
+        rospy.sleep(0.3)  # the executor has seen the uncalibrated state
+        planning = threading.Event()
+
+        def fb(f):
+            if f.stage == PivotFeedback.STAGE_PLANNING:
+                planning.set()
+
+        self.client.send_goal(PivotGoal(target_angle=0.5), feedback_cb=fb)
+        deadline = time.time() + 15.0
+        while not planning.is_set() and time.time() < deadline and not wait_done(self.client, 0.0):
+            time.sleep(0.02)
+        if not planning.is_set():
+            self.fail("the goal ended before planning: %s" % (self.client.get_result() or "no result").message)
+        self.client.cancel_goal()
+        self.assertTrue(wait_done(self.client, 5.0))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        with self.robot.lock:
+            calibrates = [c for c in self.robot.gripper_commands if c.command == EndEffectorCommand.CMD_CALIBRATE]
+            self.assertTrue(self.robot.calibrated)
+        self.assertGreaterEqual(len(calibrates), 2)
+
+    def test_cancel_arriving_while_planning_names_planning(self):
+        # The cancel arrives after the planner's answer, while the goal thread still prepares the
+        # pivot (here: waits for the gripper's tf, which appears 0.3 s later); the stage that
+        # starts next must not be named as the one cancelled.
+        self.assertFalse(self.robot.tip_published, "this test needs the gripper frame to appear late")
+        velocity = rospy.get_param("/pivot/executor/stage1/max_initial_velocity") / 2.0
+
+        def plan(req):
+            if req.explore_away_from:  # the identification probe, the last request: cancel after it
+                threading.Timer(0.05, self.client.cancel_goal).start()
+                threading.Timer(0.3, self.robot.publish_tip).start()
+            return plan_response(velocity)
+
+        with self.robot.lock:
+            self.robot.plan = plan
+            first = len(self.robot.commands)
+        state, result = self.run_goal(PivotGoal(target_angle=0.5), 30.0)
+        self.assertEqual(state, GoalStatus.PREEMPTED, result.message)
+        self.assertIn("cancelled during planning", result.message)
+        self.wait_for_hold()
+        with self.robot.lock:  # stage 1 never started: no velocity but the stop's zeros
+            moving = [c for c in self.robot.commands[first:]
+                      if c.mode == JointCommand.VELOCITY_MODE and any(v != 0.0 for v in c.command)]
+        self.assertEqual(moving, [])
+
+    def scripted_pivot(self, velocity, after):
+        """The planner answers `velocity`; measurements give 0 until a velocity command was seen,
+        then `after()`."""
+        self.robot.publish_tip()
+        with self.robot.lock:
+            first = len(self.robot.commands)
+
+        def measure():
+            with self.robot.lock:
+                moved = any(c.mode == JointCommand.VELOCITY_MODE for c in self.robot.commands[first:])
+            if not moved:
+                return MeasureAngleResponse(success=True, message="", angle=0.0, spread=0.001, samples=10)
+            return after()
+
+        with self.robot.lock:
+            self.robot.plan = lambda req: plan_response(velocity)
+            self.robot.measure = measure
+
+    def test_lost_tool_is_counted_and_named(self):
+        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        self.scripted_pivot(limit / 2.0, lambda: MeasureAngleResponse(
+            success=False, message="tag not seen: no detection in 40 frames within 1 s"))
+        state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=3), 60.0)
+        self.assertEqual(state, GoalStatus.ABORTED, result.message)
+        self.assertIn("tool lost: no tag after the pivot", result.message)
+        self.assertIn("tag not seen", result.message)
+        # The pivot was executed: it counts, and its record says what was commanded.
+        self.assertEqual(result.attempts, 1)
+        self.assertEqual(len(result.records), 1)
+        record = result.records[0]
+        self.assertEqual(record.attempt, 1)
+        self.assertAlmostEqual(record.finger_distance, 0.0175)
+        self.assertGreater(record.initial_velocity, 0.5 * limit / 2.0)
+        self.assertTrue(math.isnan(record.observed_angle))
+        self.assertFalse(record.reached)
+        self.wait_for_hold()
+
+    def test_plan_at_the_velocity_limit_is_accepted(self):
+        # The planner's grid may hold the limit as 15.000000000000002: that is the limit.
+        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        with self.robot.lock:
+            seen = len(self.robot.observations)
+        self.scripted_pivot(math.nextafter(limit, math.inf), lambda: MeasureAngleResponse(
+            success=True, message="", angle=0.5, spread=0.001, samples=10))
+        state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=1), 60.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        self.assertEqual(result.attempts, 1)
+        with self.robot.lock:
+            observations = self.robot.observations[seen:]
+        self.assertEqual(len(observations), 1)
+        self.assertGreater(observations[0].initial_velocity, 0.8 * limit)
 
     def test_bad_parameter_stops_the_node_naming_it(self):
         rospy.set_param("/pivot/bad_executor", rospy.get_param("/pivot/executor"))

@@ -107,6 +107,14 @@ constexpr double kMeasuredVelocityTrust = 0.25;
 /// joint limits allowed at full speed.
 DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale);
 
+// ---- Observation --------------------------------------------------------------------------------
+
+/// Whether a failed measurement right after a pivot means the tool left the fingers, judged from
+/// the tag node's reason: frames arrive but show no tag ("tag not seen"), or the tool never comes
+/// to rest ("tool never still": spinning freely). Other failures (no camera, no transform, an
+/// unusable image) are faults of the measurement, not of the grip.
+bool failedObservationMeansLostTool(const std::string& tag_node_message);
+
 // ---- Records --------------------------------------------------------------------------------------
 
 /// The attempt as the action's result reports it, for any message type with AttemptRecord's fields

@@ -117,6 +117,10 @@ struct PlaneGravity {
 /// InPlaneGravity::fromPivotFrame with that threshold applied.
 PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold);
 
+/// `text` as a message may quote it: at most `max_chars` characters of it, then "... (N characters)",
+/// so that a 10 kB string sent by a client or another node is not echoed whole.
+std::string clipEchoed(const std::string& text, size_t max_chars = 40);
+
 /// A goal as the action receives it, checked before it is accepted.
 struct PivotGoalRequest {
   double target_angle = 0.0;  ///< rad

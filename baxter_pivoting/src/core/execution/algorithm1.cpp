@@ -94,4 +94,11 @@ DeliveredVelocity deliveredInitialVelocity(double measured, double planned, doub
   return out;
 }
 
+// ---- Observation --------------------------------------------------------------------------------
+bool failedObservationMeansLostTool(const std::string& message) {
+  for (const char* prefix : {"tag not seen", "tool never still"})
+    if (message.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
 }  // namespace baxter_pivoting

@@ -157,6 +157,11 @@ PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizonta
 }
 
 // ---- Goals ----------------------------------------------------------------------------------------
+std::string clipEchoed(const std::string& text, size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& limits, double default_tolerance,
                          unsigned default_max_attempts) {
   ResolvedGoal out;
@@ -177,7 +182,8 @@ ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& li
     return reject("max_attempts " + std::to_string(goal.max_attempts) + " exceeds the limit " +
                   std::to_string(limits.max_attempts));
   const std::string side = goal.side.empty() ? limits.configured_side : goal.side;
-  if (side != "left" && side != "right") return reject("side must be \"left\", \"right\" or empty (got \"" + side + "\")");
+  if (side != "left" && side != "right")
+    return reject("side must be \"left\", \"right\" or empty (got \"" + clipEchoed(side) + "\")");
   if (side != limits.configured_side)
     return reject("side \"" + side + "\" is not the arm this executor was started for (\"" + limits.configured_side +
                   "\": the tool, camera and frames are configured for it)");

@@ -123,7 +123,9 @@ void BaxterArm::publishCommand(int mode, const Eigen::VectorXd& values) {
   joint_pub_.publish(cmd);
 }
 
-void BaxterArm::sendGripper(const std::string& command, const std::string& args) {
+std::string BaxterArm::senderFor(const std::string& command) { return ros::this_node::getName() + "_" + command; }
+
+uint32_t BaxterArm::sendGripper(const std::string& command, const std::string& args) {
   EndEffectorCommand cmd;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -133,8 +135,9 @@ void BaxterArm::sendGripper(const std::string& command, const std::string& args)
   }
   cmd.command = command;
   cmd.args = args;
-  cmd.sender = ros::this_node::getName() + "_" + command;
+  cmd.sender = senderFor(command);
   gripper_pub_.publish(cmd);
+  return cmd.sequence;
 }
 
 void BaxterArm::gripperGo(double percent) {
@@ -149,7 +152,16 @@ void BaxterArm::gripperConfigureVelocity(double percent) {
   sendGripper(EndEffectorCommand::CMD_CONFIGURE, args.str());
 }
 
-void BaxterArm::gripperCalibrate() { sendGripper(EndEffectorCommand::CMD_CALIBRATE, ""); }
+uint32_t BaxterArm::gripperCalibrate() { return sendGripper(EndEffectorCommand::CMD_CALIBRATE, ""); }
+
+bool BaxterArm::gripperHandled(const std::string& command, uint32_t sequence) const {
+  // The state echoes the last command handled (command, command_sender, command_sequence).
+  std::lock_guard<std::mutex> lock(mutex_);
+  return have_gripper_state_ && gripper_state_.command_sender == senderFor(command) &&
+         (gripper_state_.command_sequence == sequence || gripper_state_.command_sequence == 0);
+}
+
+bool BaxterArm::gripperCommandConnected() const { return gripper_pub_.getNumSubscribers() > 0; }
 
 void BaxterArm::setPositionSpeedRatio(double ratio) {
   std_msgs::Float64 msg;

@@ -42,7 +42,13 @@ class BaxterArm {
   void commandPositions(const Eigen::VectorXd& q);
   /// `go` to a position in percent (clipped to [0, 100]).
   void gripperGo(double percent);
-  void gripperCalibrate();
+  /// Sends `calibrate`; returns the command's sequence number.
+  uint32_t gripperCalibrate();
+  /// Whether the gripper's state echoes our `command` with `sequence` (it handled it), as
+  /// baxter_interface's acknowledgement test reads it: our sender, and that sequence or 0.
+  bool gripperHandled(const std::string& command, uint32_t sequence) const;
+  /// Whether the gripper's command topic has a subscriber: before that, a command is lost.
+  bool gripperCommandConnected() const;
   /// `configure` the speed of position moves (percent of the maximum).
   void gripperConfigureVelocity(double percent);
   /// Position-mode speed ratio (0..1) for the return to the start pose.
@@ -57,7 +63,9 @@ class BaxterArm {
   void onRobotState(const AssemblyState::ConstPtr& msg);
   void onGripperState(const EndEffectorState::ConstPtr& msg);
   void onGripperProperties(const EndEffectorProperties::ConstPtr& msg);
-  void sendGripper(const std::string& command, const std::string& args);
+  static std::string senderFor(const std::string& command);
+  /// Returns the command's sequence number.
+  uint32_t sendGripper(const std::string& command, const std::string& args);
 
   std::vector<std::string> names_;
   ros::Subscriber joint_sub_, state_sub_, gripper_state_sub_, gripper_props_sub_;

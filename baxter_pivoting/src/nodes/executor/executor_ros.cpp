@@ -33,6 +33,8 @@ const char* stageName(uint8_t stage) {
   }
   return "unknown";
 }
+// Longest quote of another node's message in a result.
+constexpr size_t kEchoedMessage = 300;
 std::string fmt(double x, int precision = 4) {
   std::ostringstream os;
   os << std::setprecision(precision) << x;
@@ -87,13 +89,19 @@ void PivotExecutor::onGoal(GoalHandle gh) {
   cancel_requested_ = false;
   active_ = gh;
   active_status_ = "attempt 1, start-up checks";
+  active_stage_ = "start-up checks";
+  cancelled_during_.clear();
   gh.setAccepted("accepted");
   worker_ = std::thread(&PivotExecutor::runGoal, this, gh, goal);
 }
 
 void PivotExecutor::onCancel(GoalHandle gh) {
   std::lock_guard<std::mutex> lock(goal_mutex_);
-  if (busy_ && gh == active_) cancel_requested_ = true;  // the goal thread stops the arm next cycle
+  if (!busy_ || !(gh == active_)) return;
+  // The goal thread stops the arm at its next check, which may fall in the next stage: the
+  // result names the stage the cancel arrived in.
+  if (!cancel_requested_) cancelled_during_ = active_stage_;
+  cancel_requested_ = true;
 }
 
 void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
@@ -139,7 +147,12 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
     }
   } catch (const Preempted&) {
     end = End::kPreempted;
-    message = "cancelled during " + feedback_.stage_name + "; arm stopped, tool gripped";
+    std::string stage;
+    {
+      std::lock_guard<std::mutex> lock(goal_mutex_);
+      stage = cancelled_during_.empty() ? feedback_.stage_name : cancelled_during_;
+    }
+    message = "cancelled during " + stage + "; arm stopped, tool gripped";
   } catch (const Aborted& a) {
     message = "aborted during " + feedback_.stage_name + ": " + a.message;
   } catch (const std::exception& e) {
@@ -162,18 +175,40 @@ void PivotExecutor::waitForRobot() {
     }
     ros::WallDuration(0.01).sleep();
   }
-  if (!arm_.gripperCalibrated()) {
-    // Position commands are ignored until the gripper is calibrated (Baxter SDK).
-    arm_.gripperCalibrate();
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
-    while (!arm_.gripperCalibrated()) {
-      checkCancelAndFaults();
-      if (ros::WallTime::now() > until) throw Aborted{"the gripper did not report calibrated after calibrate"};
-      ros::WallDuration(0.01).sleep();
-    }
-  }
+  calibrateGripper();
   // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
   arm_.gripperConfigureVelocity(settings_.gripper_velocity);
+}
+
+void PivotExecutor::calibrateGripper() {
+  // Position commands are ignored until the gripper is calibrated (Baxter SDK). A goal that comes
+  // right after start-up may find the command topic not yet connected, and a command sent then is
+  // lost: wait for the connection, and send calibrate again while the gripper's state does not
+  // echo it (baxter_interface's acknowledgement), all within timeouts/gripper.
+  constexpr double kResendAfter = 0.5;  // s without an echo; a calibration, once echoed, is not restarted
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
+  uint32_t sequence = 0;
+  int sent = 0;
+  ros::WallTime sent_at;
+  while (!arm_.gripperCalibrated()) {
+    checkCancelAndFaults();
+    const ros::WallTime now = ros::WallTime::now();
+    const bool echoed = sent > 0 && arm_.gripperHandled(EndEffectorCommand::CMD_CALIBRATE, sequence);
+    if (now > until) {
+      if (!arm_.gripperCommandConnected())
+        throw Aborted{"nothing subscribes to /robot/end_effector/" + settings_.side + "_gripper/command within " +
+                      fmt(settings_.timeouts.gripper) + " s (timeouts/gripper)"};
+      throw Aborted{"the gripper did not report calibrated within " + fmt(settings_.timeouts.gripper) +
+                    " s (timeouts/gripper) of calibrate, sent " + std::to_string(sent) + " time(s); " +
+                    (echoed ? "its state echoed the command" : "its state never echoed the command")};
+    }
+    if (arm_.gripperCommandConnected() && (sent == 0 || (!echoed && (now - sent_at).toSec() > kResendAfter))) {
+      sequence = arm_.gripperCalibrate();
+      sent_at = now;
+      ++sent;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
 }
 
 bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
@@ -196,22 +231,8 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   // Stages 1-3. The observation carries the velocity the arm delivered (the limits may have scaled it).
   PlanPivot::Response executed = action;
   executed.initial_velocity = executePivot(start, action);
-  // Measure where the tool stopped, then hold it for the estimate and the reset.
-  setStage(PivotFeedback::STAGE_OBSERVING);
-  const double observed = measureAngle();
-  feedback_.current_angle = observed;
-  grip();
-  // Refit mu, xi: the planner uses the new estimate from its next call.
-  setStage(PivotFeedback::STAGE_ESTIMATING);
-  const FrictionEstimate estimate = addObservation(start, executed, gravity, observed);
-  feedback_.mu = estimate.mu;
-  feedback_.xi = estimate.xi;
-  {
-    std::lock_guard<std::mutex> lock(friction_mutex_);
-    identified_ = estimate.identified;
-  }
-  publishFeedback();
-
+  // The pivot is executed: it counts, and is recorded, whatever happens to its observation (the
+  // observed angle stays NaN and the estimate the plan's until they are known).
   AttemptEntry entry;
   entry.attempt = attempt;
   entry.target_angle = goal.target_angle;
@@ -221,17 +242,42 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   entry.finger_distance = action.finger_distance;
   entry.gravity = gravity.g_p;
   entry.predicted_angle = action.predicted_angle;
-  entry.observed_angle = observed;
-  entry.mu = estimate.mu;
-  entry.xi = estimate.xi;
-  entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
+  entry.observed_angle = std::numeric_limits<double>::quiet_NaN();
+  entry.mu = action.mu;
+  entry.xi = action.xi;
+  try {
+    // Measure where the tool stopped, then hold it for the estimate and the reset.
+    setStage(PivotFeedback::STAGE_OBSERVING);
+    const double observed = observeAfterPivot();
+    entry.observed_angle = observed;
+    entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
+    run.angle = observed;
+    feedback_.current_angle = observed;
+    grip();
+    // Refit mu, xi: the planner uses the new estimate from its next call.
+    setStage(PivotFeedback::STAGE_ESTIMATING);
+    const FrictionEstimate estimate = addObservation(start, executed, gravity, observed);
+    entry.mu = feedback_.mu = estimate.mu;
+    entry.xi = feedback_.xi = estimate.xi;
+    {
+      std::lock_guard<std::mutex> lock(friction_mutex_);
+      identified_ = estimate.identified;
+    }
+    publishFeedback();
+  } catch (...) {
+    recordAttempt(entry, run);
+    throw;
+  }
+  recordAttempt(entry, run);
+  ROS_INFO("executor: attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
+           attempt, start, entry.observed_angle, action.predicted_angle, action.initial_velocity,
+           action.finger_distance, entry.mu, entry.xi);
+  return entry.reached;
+}
+
+void PivotExecutor::recordAttempt(const AttemptEntry& entry, GoalRun& run) {
   run.log.add(entry);
   run.result.records.push_back(toAttemptRecord<AttemptRecord>(entry));
-  ROS_INFO("executor: attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
-           attempt, start, observed, action.predicted_angle, action.initial_velocity, action.finger_distance,
-           estimate.mu, estimate.xi);
-  run.angle = observed;
-  return entry.reached;
 }
 
 void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& message, GoalRun& run) {
@@ -245,6 +291,7 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
       arm_.gripperGo(settings_.grip_percent);
     } catch (...) {
     }
+    // After a lost tool the angle is unknown (NaN), not the attempt's start.
     result.final_angle = run.log.entries().empty() ? feedback_.current_angle : run.log.entries().back().observed_angle;
   }
   result.message = message;
@@ -266,15 +313,30 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
 }
 
 // ---- Stages ------------------------------------------------------------------------------------
-double PivotExecutor::measureAngle() {
+MeasureAngle::Response PivotExecutor::requestMeasurement() {
   MeasureAngle srv;
   srv.request.timeout = settings_.timeouts.measure;
   // The tag node bounds its own wait; a margin on top covers a node that does not answer at all.
   const MeasureAngle out =
       callService(measure_client_, srv, settings_.timeouts.measure + 2.0, "the tag angle node (measure_angle)");
-  if (!out.response.success) throw Aborted{"the tool angle could not be measured: " + out.response.message};
-  if (!std::isfinite(out.response.angle)) throw Aborted{"measure_angle returned a non-finite angle"};
-  return out.response.angle;
+  if (out.response.success && !std::isfinite(out.response.angle))
+    throw Aborted{"measure_angle returned a non-finite angle"};
+  return out.response;
+}
+
+double PivotExecutor::measureAngle() {
+  const MeasureAngle::Response r = requestMeasurement();
+  if (!r.success) throw Aborted{"the tool angle could not be measured: " + clipEchoed(r.message, kEchoedMessage)};
+  return r.angle;
+}
+
+double PivotExecutor::observeAfterPivot() {
+  const MeasureAngle::Response r = requestMeasurement();
+  if (r.success) return r.angle;
+  // The camera works but the tool is not where the fingers hold it: a lost tool, not a camera fault.
+  if (failedObservationMeansLostTool(r.message))
+    throw Aborted{"tool lost: no tag after the pivot (" + clipEchoed(r.message, kEchoedMessage) + ")"};
+  throw Aborted{"the tool angle could not be measured after the pivot: " + clipEchoed(r.message, kEchoedMessage)};
 }
 
 PlaneGravity PivotExecutor::gravityInPivotFrame() {
@@ -313,7 +375,7 @@ PlannedPivot plannedPivot(const PlanPivot::Response& a) {
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                         const std::vector<double>& tried) {
   PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
-  if (!a.success) throw Aborted{"the planner found no action: " + a.message};
+  if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
   bool identified;
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
@@ -485,7 +547,8 @@ FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Re
   o.weight = 1.0;
   const AddObservation out =
       callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
-  if (!out.response.success) throw Aborted{"the estimator refused the observation: " + out.response.message};
+  if (!out.response.success)
+    throw Aborted{"the estimator refused the observation: " + clipEchoed(out.response.message, kEchoedMessage)};
   return out.response.estimate;
 }
 
@@ -604,6 +667,7 @@ void PivotExecutor::setStage(uint8_t stage) {
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
     active_status_ = "attempt " + std::to_string(feedback_.attempt) + ", " + feedback_.stage_name;
+    active_stage_ = feedback_.stage_name;
   }
   publishFeedback();
 }

@@ -20,6 +20,7 @@
 
 #include "baxter_arm.h"
 #include "baxter_pivoting/FrictionEstimate.h"
+#include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PivotAction.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
@@ -82,12 +83,20 @@ class PivotExecutor {
   void runGoal(GoalHandle gh, ResolvedGoal goal);
   /// The robot enabled and reporting, the gripper calibrated and configured.
   void waitForRobot();
+  /// Calibrates the gripper unless it reports calibrated, within timeouts/gripper.
+  void calibrateGripper();
   /// Measure, plan, pivot (stages 1-3), observe, estimate; true when the target is reached.
   bool runAttempt(unsigned attempt, GoalRun& run);
   /// The arm made safe unless the goal succeeded; the records written; the goal's end sent.
   void finishGoal(GoalHandle& gh, End end, const std::string& message, GoalRun& run);
 
+  /// One measure_angle call (throws only when the tag node does not answer).
+  MeasureAngle::Response requestMeasurement();
+  /// The tool's angle before a pivot (throws Aborted when it cannot be measured).
   double measureAngle();
+  /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
+  double observeAfterPivot();
+  void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   PlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
   PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
@@ -142,6 +151,8 @@ class PivotExecutor {
   std::atomic<bool> cancel_requested_{false};
   GoalHandle active_;
   std::string active_status_;  ///< "attempt N, <stage>", for the rejection of a second goal
+  std::string active_stage_;   ///< the stage's name, under goal_mutex_
+  std::string cancelled_during_;  ///< the stage a cancel arrived in (empty: none)
 
   // Feedback state, owned by the goal thread.
   PivotFeedback feedback_;

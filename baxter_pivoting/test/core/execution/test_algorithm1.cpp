@@ -217,6 +217,16 @@ TEST(DeliveredInitialVelocity, TrustsAMeasurementWithinAQuarterOfTheCommand) {
   EXPECT_DOUBLE_EQ(deliveredInitialVelocity(NAN, 10.0, 0.9).value, 9.0);
 }
 
+TEST(FailedObservationMeansLostTool, OnlyWhenTheCameraWorksButTheToolIsGoneOrSpinning) {
+  EXPECT_TRUE(failedObservationMeansLostTool("tag not seen: no detection"));
+  EXPECT_TRUE(failedObservationMeansLostTool("tool never still within 5 s: spread 3.1 rad over 40 samples"));
+  EXPECT_FALSE(failedObservationMeansLostTool("no camera: nothing publishes /cameras/left_hand_camera/image"));
+  EXPECT_FALSE(failedObservationMeansLostTool("camera unusable: empty image"));
+  EXPECT_FALSE(failedObservationMeansLostTool("no transform: pivot -> camera"));
+  EXPECT_FALSE(failedObservationMeansLostTool("a message that mentions tag not seen later"));
+  EXPECT_FALSE(failedObservationMeansLostTool(""));
+}
+
 namespace {
 struct RecordLookAlike {  // AttemptRecord.msg's fields
   unsigned attempt = 0;

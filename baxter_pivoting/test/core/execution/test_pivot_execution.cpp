@@ -150,6 +150,23 @@ TEST(Goal, BadGoalsAreRejectedWithAReason) {
   EXPECT_NE(reason(g).find("right"), std::string::npos);
 }
 
+TEST(Goal, AHugeSideIsQuotedCut) {
+  PivotGoalRequest g;
+  g.target_angle = 0.5;
+  g.side = std::string(10000, 'x');
+  const auto r = resolveGoal(g, PivotGoalLimits{}, 0.05, 8);
+  EXPECT_FALSE(r.valid);
+  EXPECT_LT(r.reason.size(), 200u) << r.reason.substr(0, 300);
+  EXPECT_NE(r.reason.find("10000 characters"), std::string::npos) << r.reason;
+}
+
+TEST(ClipEchoed, KeepsShortTextAndCutsLongText) {
+  EXPECT_EQ(clipEchoed("left"), "left");
+  EXPECT_EQ(clipEchoed(std::string(40, 'a')), std::string(40, 'a'));
+  EXPECT_EQ(clipEchoed(std::string(41, 'a')), std::string(40, 'a') + "... (41 characters)");
+  EXPECT_EQ(clipEchoed("abcdef", 3), "abc... (6 characters)");
+}
+
 TEST(Goal, ToleranceTest) {
   EXPECT_TRUE(withinTolerance(0.80, 0.79, 0.05));
   EXPECT_TRUE(withinTolerance(0.745, 0.79, 0.05));
