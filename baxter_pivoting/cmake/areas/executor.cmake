@@ -12,6 +12,11 @@ catkin_install_python(PROGRAMS scripts/pivot_client scripts/plot_attempts
 if(CATKIN_ENABLE_TESTING)
   # The executor alone against a scripted robot: rejections, aborts, bad parameters.
   add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
+  # config/executor.yaml against the loader: every key read, every key read there.
+  pivot_add_test_node(test_executor_node_params
+    test/ros/test_executor_node_params.cpp
+    src/nodes/executor/executor_settings.cpp)
+  add_rostest(test/ros/executor_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_executor_node_params)
   # End to end: every node of the package on the simulated Baxter.
   set(PIVOT_E2E_NODES)
   foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)

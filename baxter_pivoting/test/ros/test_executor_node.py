@@ -411,15 +411,26 @@ class ExecutorNode(unittest.TestCase):
         self.assertEqual(len(observations), 1)
         self.assertGreater(observations[0].initial_velocity, 0.8 * limit)
 
-    def test_bad_parameter_stops_the_node_naming_it(self):
-        rospy.set_param("/pivot/bad_executor", rospy.get_param("/pivot/executor"))
-        rospy.set_param("/pivot/bad_executor/command_rate", 20.0)
+    def start_executor_with(self, name, key, value):
+        """Runs a second executor whose private parameters are the first one's plus key: value."""
+        rospy.set_param("/pivot/" + name, rospy.get_param("/pivot/executor"))
+        rospy.set_param("/pivot/%s/%s" % (name, key), value)
         exe = subprocess.check_output(["catkin_find", "--first-only", "--libexec", PKG, "executor"]).decode().strip()
-        env = dict(os.environ)
-        proc = subprocess.run([exe, "__name:=bad_executor", "__ns:=/pivot"], env=env, capture_output=True,
+        proc = subprocess.run([exe, "__name:=" + name, "__ns:=/pivot"], env=dict(os.environ), capture_output=True,
                               timeout=30)
-        self.assertEqual(proc.returncode, 1)
-        self.assertIn("command_rate", (proc.stdout + proc.stderr).decode())
+        rospy.delete_param("/pivot/" + name)
+        return proc.returncode, (proc.stdout + proc.stderr).decode()
+
+    def test_bad_parameter_stops_the_node_naming_it(self):
+        code, output = self.start_executor_with("bad_executor", "command_rate", 20.0)
+        self.assertEqual(code, 1)
+        self.assertIn("command_rate", output)
+
+    def test_unknown_parameter_stops_the_node_naming_it(self):
+        # A misspelt key would otherwise leave the yaml's value in force without a word.
+        code, output = self.start_executor_with("typo_executor", "stage1/max_inital_velocity", 21.0)
+        self.assertEqual(code, 1, output[-2000:])
+        self.assertIn("unknown parameter(s) /pivot/typo_executor/stage1/max_inital_velocity", output)
 
 
 if __name__ == "__main__":

@@ -5,9 +5,12 @@
 
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 
@@ -40,6 +43,92 @@ inline double requireParamInRange(const ros::NodeHandle& nh, const std::string& 
                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
+
+/// A node's parameters, read through one object that remembers every key it was asked for, so that
+/// config/<node>.yaml stays the single source of their meanings and defaults:
+/// - after loading, `refuseUnknownKeys()` stops the node at start-up naming any key set under its
+///   namespace that nothing read (a misspelt key would otherwise be ignored in silence);
+/// - a test loads the yaml alone, runs the node's loader and checks `unknownKeys()` (every yaml key
+///   is read) and `fallbacksUsed()` (every key read is in the yaml) are both empty.
+/// Ranges stay in the loader, one call per key: `reader.inRange("stage1/cruise_time", 0.0, 2.0)`.
+/// Use one reader per namespace (a node's private one; shared /pivot keys are not checked).
+class ParamReader {
+ public:
+  explicit ParamReader(const ros::NodeHandle& nh) : nh_(nh) {}
+  const ros::NodeHandle& handle() const { return nh_; }
+  /// The full name of `name`, for messages.
+  std::string resolve(const std::string& name) const { return nh_.resolveName(name); }
+
+  /// The parameter `name`, which must exist.
+  template <typename T>
+  T require(const std::string& name) {
+    read_.insert(name);
+    return requireParam<T>(nh_, name);
+  }
+  /// The parameter `name`, or `fallback` when it is not set (recorded in fallbacksUsed()).
+  template <typename T>
+  T optional(const std::string& name, const T& fallback) {
+    read_.insert(name);
+    T value;
+    if (nh_.getParam(name, value)) return value;
+    fallbacks_.insert(name);
+    return fallback;
+  }
+  /// A finite double inside [lo, hi].
+  double inRange(const std::string& name, double lo, double hi) {
+    read_.insert(name);
+    return requireParamInRange(nh_, name, lo, hi);
+  }
+  /// An integer inside [lo, hi].
+  int intInRange(const std::string& name, int lo, int hi) {
+    const int v = require<int>(name);
+    if (v < lo || v > hi)
+      throw ParameterError("parameter " + resolve(name) + " = " + std::to_string(v) + " is outside [" +
+                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  /// Declares `name` (and everything under it) a known key that this node does not read, e.g. the
+  /// other arm's start pose in a file that configures both.
+  void allow(const std::string& name) { allowed_.insert(name); }
+
+  /// Every key read so far, relative to the handle.
+  const std::set<std::string>& keysRead() const { return read_; }
+  /// Keys read with optional() that were not set, so that their fallback was used.
+  const std::set<std::string>& fallbacksUsed() const { return fallbacks_; }
+  /// Keys set on the parameter server under the handle's namespace that were neither read nor
+  /// allowed (relative, sorted). A read or allowed key covers the keys below it.
+  std::vector<std::string> unknownKeys() const {
+    std::vector<std::string> names, unknown;
+    if (!ros::param::getParamNames(names)) throw ParameterError("cannot list the parameter server's keys");
+    std::string prefix = nh_.getNamespace();
+    if (prefix.empty() || prefix.back() != '/') prefix += '/';
+    for (const std::string& full : names) {
+      if (full.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string key = full.substr(prefix.size());
+      if (!covered(key, read_) && !covered(key, allowed_)) unknown.push_back(key);
+    }
+    std::sort(unknown.begin(), unknown.end());
+    return unknown;
+  }
+  /// Throws ParameterError naming every unknown key (see unknownKeys()).
+  void refuseUnknownKeys() const {
+    const std::vector<std::string> unknown = unknownKeys();
+    if (unknown.empty()) return;
+    std::string list;
+    for (const std::string& k : unknown) list += (list.empty() ? "" : ", ") + resolve(k);
+    throw ParameterError("unknown parameter(s) " + list + " (not read by this node: misspelt, or not in its config yaml)");
+  }
+
+ private:
+  static bool covered(const std::string& key, const std::set<std::string>& known) {
+    for (const std::string& k : known)
+      if (key == k || (key.size() > k.size() && key.compare(0, k.size(), k) == 0 && key[k.size()] == '/')) return true;
+    return false;
+  }
+
+  ros::NodeHandle nh_;
+  std::set<std::string> read_, allowed_, fallbacks_;
+};
 
 /// The shared tool description, `tool/{inertia,mass,radius,d0}` under `nh` (config/tool.yaml,
 /// loaded into /pivot), validated by the core.

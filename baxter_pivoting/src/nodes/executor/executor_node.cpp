@@ -1,17 +1,16 @@
 // executor: the /pivot/pivot action server (Algorithm 1 on Baxter's interface).
-// Reads its settings once (config/executor.yaml as private parameters, the shared tool in
-// /pivot), builds the arm's kinematics from /robot_description and serves goals until shutdown.
+// Reads its settings once (config/executor.yaml as private parameters, refusing keys it does not
+// know; the shared tool in /pivot), builds the arm's kinematics from /robot_description and serves goals until shutdown.
 #include <ros/ros.h>
 
 #include <stdexcept>
 
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
-#include "executor_settings.h"
+#include "baxter_pivoting/ros/params.h"
 #include "executor_ros.h"
+#include "executor_settings.h"
 
 namespace {
-// The settings' ParameterError lives with params.h, which this file cannot include (see
-// pivot_executor.cpp); it derives from std::runtime_error.
 baxter_pivoting::ArmKinematics loadKinematics(const ros::NodeHandle& nh, const baxter_pivoting::ExecutorSettings& s) {
   std::string urdf;
   const double wait = 10.0;
@@ -42,7 +41,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   try {
-    const auto settings = baxter_pivoting::loadExecutorSettings(nh, pnh);
+    baxter_pivoting::ParamReader private_params(pnh);
+    const auto settings = baxter_pivoting::loadExecutorSettings(nh, private_params);
+    // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
+    private_params.refuseUnknownKeys();
     auto kinematics = loadKinematics(nh, settings);
     // Callbacks (joint states, cancel, the second goal's rejection) must run while a goal's
     // thread waits or commands.

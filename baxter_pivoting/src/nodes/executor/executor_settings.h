@@ -1,77 +1,88 @@
 // The executor's configuration (config/executor.yaml, private parameters) and the shared tool
-// radius, read once at start-up; a missing or invalid parameter throws ParameterError naming it.
+// radius, read once at start-up; a missing, invalid or unknown parameter throws ParameterError
+// naming it.
 #pragma once
 
 #include <ros/ros.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 
 #include "baxter_pivoting/execution/pivot_execution.h"
 
 namespace baxter_pivoting {
 
-struct ExecutorTimeouts {
-  double joint_states = 0.5;   ///< s without a complete joint state before a goal aborts
-  double robot_state = 1.0;    ///< s to wait for the first /robot/state
-  double measure = 5.0;        ///< s the tag node may take to find the tool still (its request timeout)
-  double plan = 10.0;          ///< s for the planner's answer
-  double estimate = 10.0;      ///< s for the estimator's answer
-  double reset = 10.0;         ///< s to return to the start pose
-  double gripper = 2.0;        ///< s for the gripper to reach a grip or report its id
-  double settle = 0.3;         ///< s after the predicted stop before measuring
+class ParamReader;
+
+// No defaults here: config/executor.yaml is the one source of every private parameter's meaning
+// and default value, and the loader (executor_settings.cpp) holds each one's valid range. A field
+// the loader never sets stays NaN (or zero), so a forgotten one fails loudly instead of running
+// on a number nobody chose.
+constexpr double kFromYaml = std::numeric_limits<double>::quiet_NaN();
+
+struct ExecutorTimeouts {  // s; yaml: timeouts/*
+  double joint_states = kFromYaml;
+  double robot_state = kFromYaml;
+  double measure = kFromYaml;
+  double plan = kFromYaml;
+  double estimate = kFromYaml;
+  double reset = kFromYaml;
+  double gripper = kFromYaml;
+  double settle = kFromYaml;
 };
 
 struct ExecutorSettings {
+  // Shared with the other nodes (in /pivot: config/tool.yaml, config/robot.yaml, the launch's side).
   std::string side;
   std::string base_frame, pivot_frame, tip_link;
-  double tool_radius = 0.084;  ///< m, /pivot/tool/radius
+  double tool_radius = kFromYaml;  ///< m, /pivot/tool/radius
 
-  double default_tolerance = 0.05;
-  unsigned default_max_attempts = 8;
-  PivotGoalLimits limits;
+  // Private (config/executor.yaml), in the yaml's order and under its names.
+  double default_tolerance = kFromYaml;
+  unsigned default_max_attempts = 0;
+  PivotGoalLimits limits;  ///< limits/*; configured_side = side
 
-  Eigen::VectorXd start_pose;          ///< rad, chain order
-  double start_pose_tolerance = 0.01;  ///< rad, per joint, to count as arrived
-  double position_speed_ratio = 0.5;
-  double reset_max_velocity = 0.5;      ///< rad/s per joint of the return to the start pose
-  double reset_max_acceleration = 1.0;  ///< rad/s^2 per joint (the tool is held only by friction)
+  Eigen::VectorXd start_pose;  ///< start_pose/<side>, chain order
+  double start_pose_tolerance = kFromYaml;
+  double position_speed_ratio = kFromYaml;
+  double reset_max_velocity = kFromYaml;      ///< reset/max_velocity
+  double reset_max_acceleration = kFromYaml;  ///< reset/max_acceleration
 
-  double command_rate = 200.0;  ///< Hz, velocity commands in stage 1/2 (>= 100)
-  double kinematics_damping = 0.01;
-  double kinematics_horizon = 0.1;
-  double min_twist_scale = 0.98;  ///< below this the joint limits bind: abort rather than under-deliver
+  double command_rate = kFromYaml;
+  double kinematics_damping = kFromYaml;  ///< kinematics/damping
+  double kinematics_horizon = kFromYaml;  ///< kinematics/horizon
+  double min_twist_scale = kFromYaml;     ///< kinematics/min_twist_scale
 
-  double rotation_fraction = 0.0;         ///< of theta_dot_0 from turning the gripper about the pivot axis
-  double max_linear_acceleration = 3.0;   ///< m/s^2, stage-1 ramp
-  double max_angular_acceleration = 20.0; ///< rad/s^2
-  double cruise_time = 0.08;              ///< s at full speed before the stop
-  double max_initial_velocity = 6.0;      ///< rad/s the arm delivers from the start pose
-  double max_stage1_distance = 0.15;      ///< m of room in front of the start pose
+  double rotation_fraction = kFromYaml;         ///< stage1/rotation_fraction
+  double max_linear_acceleration = kFromYaml;   ///< stage1/max_linear_acceleration
+  double max_angular_acceleration = kFromYaml;  ///< stage1/max_angular_acceleration
+  double cruise_time = kFromYaml;               ///< stage1/cruise_time
+  double max_initial_velocity = kFromYaml;      ///< stage1/max_initial_velocity
+  double max_stage1_distance = kFromYaml;       ///< stage1/max_distance
 
-  double arm_stop_duration = 0.03;  ///< s the arm takes to stop from a zero-velocity command
-  double stop_hold_time = 0.1;      ///< s of zero velocities before switching to position hold
-  double release_sync_offset = 0.0; ///< s after the stop command at which the fingers reach d*
+  double arm_stop_duration = kFromYaml;    ///< stage2/arm_stop_duration
+  double stop_hold_time = kFromYaml;       ///< stage2/stop_hold_time
+  double release_sync_offset = kFromYaml;  ///< stage2/release_sync_offset
 
-  GripperMapping gripper_mapping;
-  GripperTiming gripper_timing;
-  double grip_percent = 0.0;
-  double gripper_velocity = 100.0;  ///< configure velocity, % (gripper_timing.speed must match it)
+  GripperMapping gripper_mapping;  ///< /pivot/gripper/* (shared)
+  GripperTiming gripper_timing;    ///< gripper/latency, gripper/speed
+  double grip_percent = kFromYaml;      ///< gripper/grip_percent
+  double gripper_velocity = kFromYaml;  ///< gripper/configure_velocity
 
-  double gravity = 9.81;               ///< m/s^2, along -z of the base frame
-  double horizontal_threshold = 0.05;  ///< m/s^2: smaller in-plane gravity counts as horizontal
-  std::string plan_method;             ///< empty: the planner's default
-  /// While the estimate leaves a friction direction unconstrained, try a finger distance far from
-  /// those of this goal's earlier attempts, if that costs no extra step and at most this much
-  /// success probability (one finger distance cannot tell viscous from Coulomb friction apart).
-  bool vary_finger_distance = true;
-  double max_probability_loss = 0.2;
+  double gravity = kFromYaml;
+  double horizontal_threshold = kFromYaml;
+  std::string plan_method;
+  bool vary_finger_distance = false;       ///< identification/vary_finger_distance
+  double max_probability_loss = kFromYaml; ///< identification/max_probability_loss
 
   ExecutorTimeouts timeouts;
-  std::string csv_path;  ///< empty: no CSV
+  std::string csv_path;
 };
 
-/// Reads every setting once; throws ParameterError naming the first bad one.
-ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+/// Reads every setting once: the shared ones from `nh` (/pivot), the private ones through
+/// `private_reader` (which then knows every key the executor reads). Throws ParameterError naming
+/// the first missing or invalid one.
+ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& private_reader);
 
 }  // namespace baxter_pivoting
