@@ -165,12 +165,17 @@ void PivotExecutor::waitForRobot() {
   // The robot must be enabled and reporting before anything moves.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.robot_state);
   std::string why;
-  while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown()) {
+  // A goal right after start-up may come before the gripper's command topic is connected: a
+  // command sent then would be lost.
+  while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown() ||
+         !arm_.gripperCommandConnected()) {
     if (cancel_requested_) throw Preempted{};
     if (ros::WallTime::now() > deadline) {
       if (!arm_.enabled(&why)) throw Aborted{why};
       if (!arm_.gripperKnown())
         throw Aborted{"no state or properties from /robot/end_effector/" + settings_.side + "_gripper"};
+      if (!arm_.gripperCommandConnected())
+        throw Aborted{"nothing subscribes to /robot/end_effector/" + settings_.side + "_gripper/command"};
       throw Aborted{"no joint states on /robot/joint_states for the " + settings_.side + " arm"};
     }
     ros::WallDuration(0.01).sleep();
@@ -181,10 +186,10 @@ void PivotExecutor::waitForRobot() {
 }
 
 void PivotExecutor::calibrateGripper() {
-  // Position commands are ignored until the gripper is calibrated (Baxter SDK). A goal that comes
-  // right after start-up may find the command topic not yet connected, and a command sent then is
-  // lost: wait for the connection, and send calibrate again while the gripper's state does not
-  // echo it (baxter_interface's acknowledgement), all within timeouts/gripper.
+  // Position commands are ignored until the gripper is calibrated (Baxter SDK). A command can
+  // still be lost or ignored (a wrong id before the state arrived): send calibrate again while
+  // the gripper's state does not echo it (baxter_interface's acknowledgement), within
+  // timeouts/gripper.
   constexpr double kResendAfter = 0.5;  // s without an echo; a calibration, once echoed, is not restarted
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
   uint32_t sequence = 0;
@@ -195,14 +200,11 @@ void PivotExecutor::calibrateGripper() {
     const ros::WallTime now = ros::WallTime::now();
     const bool echoed = sent > 0 && arm_.gripperHandled(EndEffectorCommand::CMD_CALIBRATE, sequence);
     if (now > until) {
-      if (!arm_.gripperCommandConnected())
-        throw Aborted{"nothing subscribes to /robot/end_effector/" + settings_.side + "_gripper/command within " +
-                      fmt(settings_.timeouts.gripper) + " s (timeouts/gripper)"};
       throw Aborted{"the gripper did not report calibrated within " + fmt(settings_.timeouts.gripper) +
                     " s (timeouts/gripper) of calibrate, sent " + std::to_string(sent) + " time(s); " +
                     (echoed ? "its state echoed the command" : "its state never echoed the command")};
     }
-    if (arm_.gripperCommandConnected() && (sent == 0 || (!echoed && (now - sent_at).toSec() > kResendAfter))) {
+    if (sent == 0 || (!echoed && (now - sent_at).toSec() > kResendAfter)) {
       sequence = arm_.gripperCalibrate();
       sent_at = now;
       ++sent;
