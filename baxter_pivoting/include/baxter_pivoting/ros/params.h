@@ -116,7 +116,8 @@ class ParamReader {
     if (unknown.empty()) return;
     std::string list;
     for (const std::string& k : unknown) list += (list.empty() ? "" : ", ") + resolve(k);
-    throw ParameterError("unknown parameter(s) " + list + " (not read by this node: misspelt, or not in its config yaml)");
+    throw ParameterError("unknown parameter(s) " + list +
+                         " (not read by this node: misspelt, or not in its config yaml)");
   }
 
  private:

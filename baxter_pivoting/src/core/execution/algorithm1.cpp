@@ -89,7 +89,8 @@ double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const 
 DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale) {
   DeliveredVelocity out;
   out.commanded = twist_scale * planned;
-  out.measured = std::isfinite(measured) && std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
+  out.measured = std::isfinite(measured) &&
+                 std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
   out.value = out.measured ? measured : out.commanded;
   return out;
 }

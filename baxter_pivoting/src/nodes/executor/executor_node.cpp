@@ -1,6 +1,7 @@
 // executor: the /pivot/pivot action server (Algorithm 1 on Baxter's interface).
 // Reads its settings once (config/executor.yaml as private parameters, refusing keys it does not
-// know; the shared tool in /pivot), builds the arm's kinematics from /robot_description and serves goals until shutdown.
+// know; the shared tool in /pivot), builds the arm's kinematics from /robot_description and
+// serves goals until shutdown.
 #include <ros/ros.h>
 
 #include <stdexcept>

@@ -248,24 +248,7 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   entry.mu = action.mu;
   entry.xi = action.xi;
   try {
-    // Measure where the tool stopped, then hold it for the estimate and the reset.
-    setStage(PivotFeedback::STAGE_OBSERVING);
-    const double observed = observeAfterPivot();
-    entry.observed_angle = observed;
-    entry.reached = withinTolerance(observed, goal.target_angle, goal.tolerance);
-    run.angle = observed;
-    feedback_.current_angle = observed;
-    grip();
-    // Refit mu, xi: the planner uses the new estimate from its next call.
-    setStage(PivotFeedback::STAGE_ESTIMATING);
-    const FrictionEstimate estimate = addObservation(start, executed, gravity, observed);
-    entry.mu = feedback_.mu = estimate.mu;
-    entry.xi = feedback_.xi = estimate.xi;
-    {
-      std::lock_guard<std::mutex> lock(friction_mutex_);
-      identified_ = estimate.identified;
-    }
-    publishFeedback();
+    observeAndEstimate(executed, gravity, entry, run);
   } catch (...) {
     recordAttempt(entry, run);
     throw;
@@ -275,6 +258,28 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
            attempt, start, entry.observed_angle, action.predicted_angle, action.initial_velocity,
            action.finger_distance, entry.mu, entry.xi);
   return entry.reached;
+}
+
+void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity,
+                                       AttemptEntry& entry, GoalRun& run) {
+  // Measure where the tool stopped, then hold it for the estimate and the reset.
+  setStage(PivotFeedback::STAGE_OBSERVING);
+  const double observed = observeAfterPivot();
+  entry.observed_angle = observed;
+  entry.reached = withinTolerance(observed, entry.target_angle, entry.tolerance);
+  run.angle = observed;
+  feedback_.current_angle = observed;
+  grip();
+  // Refit mu, xi: the planner uses the new estimate from its next call.
+  setStage(PivotFeedback::STAGE_ESTIMATING);
+  const FrictionEstimate estimate = addObservation(entry.start_angle, executed, gravity, observed);
+  entry.mu = feedback_.mu = estimate.mu;
+  entry.xi = feedback_.xi = estimate.xi;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    identified_ = estimate.identified;
+  }
+  publishFeedback();
 }
 
 void PivotExecutor::recordAttempt(const AttemptEntry& entry, GoalRun& run) {
@@ -294,7 +299,8 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
     } catch (...) {
     }
     // After a lost tool the angle is unknown (NaN), not the attempt's start.
-    result.final_angle = run.log.entries().empty() ? feedback_.current_angle : run.log.entries().back().observed_angle;
+    result.final_angle =
+        run.log.entries().empty() ? feedback_.current_angle : run.log.entries().back().observed_angle;
   }
   result.message = message;
   if (!settings_.csv_path.empty() && !run.log.entries().empty()) {

@@ -96,6 +96,9 @@ class PivotExecutor {
   double measureAngle();
   /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
   double observeAfterPivot();
+  /// Observing and estimating: fills the entry's observed angle, reached, mu and xi.
+  void observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity, AttemptEntry& entry,
+                          GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   PlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
