@@ -89,9 +89,17 @@ double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const 
 DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale) {
   DeliveredVelocity out;
   out.commanded = twist_scale * planned;
-  out.measured = std::isfinite(measured) && std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
+  out.measured = std::isfinite(measured) &&
+                 std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
   out.value = out.measured ? measured : out.commanded;
   return out;
+}
+
+// ---- Observation --------------------------------------------------------------------------------
+bool failedObservationMeansLostTool(const std::string& message) {
+  for (const char* prefix : {"tag not seen", "tool never still"})
+    if (message.rfind(prefix, 0) == 0) return true;
+  return false;
 }
 
 }  // namespace baxter_pivoting
