@@ -28,7 +28,10 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
   velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
   finger_sigma: 0.0001      # m, finger distance error ~ N(0, finger_sigma): the gripper's repeatability
                             # (config/sim.yaml explains why not the paper's 0.5 mm accuracy)
-  samples: 5                # Gauss-Hermite nodes per dimension (samples^2 model evaluations per action)
+  samples: 5                # Gauss-Hermite nodes for the velocity x 4 samples strata of the finger error
+                            # (up to 4 samples^2 model evaluations per action)
+  max_contact_loss: 0.01    # avoid actions (and identification probes) likelier than this to lose the
+                            # tool, P(d + finger error >= d0), when an equally short one is not
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)

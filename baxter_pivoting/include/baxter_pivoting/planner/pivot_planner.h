@@ -45,11 +45,19 @@ struct QLearningConfig {
 
 /// Actuation noise (Sec. III-D): the executed velocity is alpha * commanded, alpha ~ N(1,
 /// velocity_sigma); the finger distance is off by N(0, finger_sigma). Evaluated on `samples`
-/// Gauss-Hermite nodes per dimension (samples^2 model evaluations per action).
+/// Gauss-Hermite nodes for alpha times 4 x `samples` equal-probability strata of the finger error
+/// (4 samples^2 model evaluations per action at most). Strata, not Gauss-Hermite nodes, for the
+/// fingers: success is a step function of d (the tool lands in the goal or not, the fingers touch
+/// it or not), and a 5-node rule puts all the mass beyond 1.36 sigma on one node at 2.86 sigma: at
+/// d0 - d = 2 sigma it counted a 1.1 % loss of contact for a true 2.3 %. The loss of contact
+/// itself, d + error >= d0, is counted exactly (the normal tail), never sampled.
 struct NoiseConfig {
   double velocity_sigma = 0.05;
   double finger_sigma = 0.0005;  ///< m, the gripper accuracy the paper measured
   int samples = 5;
+  /// The robust choice avoids actions (and identification probes) whose probability of losing the
+  /// tool, P(d + error >= d0), exceeds this, whenever an equally short action stays below it.
+  double max_contact_loss = 0.01;
   void validate() const;
 };
 
@@ -126,22 +134,40 @@ class QLearner {
 // ---- Robustness under actuation noise ---------------------------------------------------------
 
 /// Deterministic samples of (alpha, finger-distance error) with probability weights summing to 1:
-/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions,
-/// heaviest first.
+/// a Gauss-Hermite rule (Golub-Welsch) for alpha times equal-probability strata of the finger
+/// error (each at its median), heaviest first.
 class NoiseSamples {
  public:
   struct Sample {
     double alpha, finger_error, weight;
   };
   explicit NoiseSamples(const NoiseConfig& config);
+  /// Every sample, for an action far from d0 (no stratum cut by the loss of contact).
   const std::vector<Sample>& samples() const { return samples_; }
+  /// The samples that keep contact for an action `margin` = d0 - d from first contact: strata
+  /// entirely beyond the margin are dropped, the one it cuts keeps only its part below (at that
+  /// part's median). Their weights sum to 1 - contactLoss(margin). Heaviest first.
+  std::vector<Sample> samplesKeepingContact(double margin) const;
+  /// P(finger error >= margin): the probability that the fingers lose the tool, exactly.
+  double contactLoss(double margin) const;
 
  private:
+  struct Node {
+    double alpha, weight;
+  };
+  double finger_sigma_;
+  std::vector<Node> velocity_;       ///< Gauss-Hermite nodes of alpha
+  std::vector<double> strata_;       ///< stratum edges in units of sigma: -inf, ..., +inf
   std::vector<Sample> samples_;
 };
 
-/// Probability that `action` from `theta` succeeds under the noise: lands inside the goal, or,
-/// when the plan allows `budget` > 1 steps, in a state from which `rest` needs at most budget - 1.
+/// The standard normal's cumulative distribution and its inverse (p in (0, 1)).
+double normalCdf(double z);
+double normalQuantile(double p);
+
+/// Probability that `action` from `theta` succeeds under the noise: keeps contact, and lands inside
+/// the goal, or, when the plan allows `budget` > 1 steps, in a state from which `rest` needs at
+/// most budget - 1.
 /// With `at_least` > 0 it may stop early, returning some value below `at_least`, once the samples
 /// left (heaviest first) cannot lift it to `at_least` — for comparing candidates cheaply.
 double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
@@ -171,7 +197,8 @@ struct PlanAnswer {
   double predicted_stop_time = 0.0;  ///< s after release
   bool held_at_stop = true;          ///< false: gravity pulls the tool back, close at the stop time
   int steps_to_goal = kUnreachable;  ///< 0 = already there, 1 = this action reaches the goal
-  double success_probability = 0.0;
+  double success_probability = 0.0;  ///< under the noise, the loss of contact counted
+  double contact_loss_probability = 0.0;  ///< P(d + finger error >= d0): the fingers lose the tool
   double mu = 0.0, xi = 0.0;         ///< friction used
 };
 

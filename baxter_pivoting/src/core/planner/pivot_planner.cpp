@@ -117,7 +117,12 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   double only_distance = std::numeric_limits<double>::quiet_NaN();
   if (!request.explore_away_from.empty()) {
     if (method != "dp") return failure("explore_away_from is supported by method dp only (got " + method + ")");
-    only_distance = farthestFingerDistance(config_.mdp.finger_distances, request.explore_away_from);
+    // The probe is the distance farthest from those tried among the ones that keep the tool (the
+    // widest grip is the likeliest to lose it); all of them if none does.
+    std::vector<double> safe;
+    for (double d : config_.mdp.finger_distances)
+      if (noise_.contactLoss(tool_.d0 - d) <= config_.noise.max_contact_loss) safe.push_back(d);
+    only_distance = farthestFingerDistance(safe.empty() ? config_.mdp.finger_distances : safe, request.explore_away_from);
   }
 
   // NaN never compares equal: key "any distance" as -1.
@@ -227,16 +232,24 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
     if (allowed(a) && steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
+  // An action likelier than max_contact_loss to lose the tool is taken only when every equally
+  // short one is.
   std::size_t chosen = row.size();
   double chosen_p = -1.0, chosen_margin = 0.0;
+  bool chosen_safe = false;
   for (const auto& [margin, a] : candidates) {
-    const double p = successProbability(m.mdp, current, m.mdp.actions()[a], goal, best, steps, noise_, chosen_p);
-    const bool better = p > chosen_p + 1e-12 ||
+    const PivotCommand& action = m.mdp.actions()[a];
+    const bool safe = noise_.contactLoss(tool_.d0 - action.finger_distance) <= config_.noise.max_contact_loss;
+    if (chosen_safe && !safe) continue;
+    const bool safer = safe && !chosen_safe;
+    const double p = successProbability(m.mdp, current, action, goal, best, steps, noise_, safer ? 0.0 : chosen_p);
+    const bool better = safer || p > chosen_p + 1e-12 ||
                         (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
     if (better) {
       chosen = a;
       chosen_p = p;
       chosen_margin = margin;
+      chosen_safe = safe;
     }
   }
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
@@ -312,6 +325,7 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
   }
   answer.steps_to_goal = steps;
   answer.success_probability = probability;
+  answer.contact_loss_probability = noise_.contactLoss(tool_.d0 - a.finger_distance);
   answer.mu = friction_.mu;
   answer.xi = friction_.xi;
   return answer;

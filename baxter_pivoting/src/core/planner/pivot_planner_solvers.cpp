@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -39,6 +40,8 @@ void NoiseConfig::validate() const {
   if (!(finger_sigma >= 0.0) || !std::isfinite(finger_sigma))
     fail("noise/finger_sigma must be >= 0 (got " + str(finger_sigma) + ")");
   if (samples < 1 || samples > 20) fail("noise/samples must be in [1, 20] (got " + str(samples) + ")");
+  if (!(max_contact_loss >= 0.0 && max_contact_loss <= 1.0))
+    fail("noise/max_contact_loss must be in [0, 1] (got " + str(max_contact_loss) + ")");
 }
 
 // ---- Dynamic programming ----------------------------------------------------------------------
@@ -166,25 +169,88 @@ void gaussHermite(int n, std::vector<double>* nodes, std::vector<double>* weight
 }
 }  // namespace
 
-NoiseSamples::NoiseSamples(const NoiseConfig& config) {
+double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+double normalQuantile(double p) {
+  // Acklam's rational approximation (relative error < 1.2e-9), then one Halley step on normalCdf.
+  if (!(p > 0.0 && p < 1.0)) return p <= 0.0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  const double lo = 0.02425;
+  double x;
+  if (p < lo) {
+    const double q = std::sqrt(-2.0 * std::log(p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  } else if (p <= 1.0 - lo) {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+  } else {
+    const double q = std::sqrt(-2.0 * std::log(1.0 - p));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  }
+  const double e = normalCdf(x) - p;
+  const double u = e * std::sqrt(2.0 * M_PI) * std::exp(x * x / 2.0);
+  return x - u / (1.0 + x * u / 2.0);
+}
+
+NoiseSamples::NoiseSamples(const NoiseConfig& config) : finger_sigma_(config.finger_sigma) {
   config.validate();
-  std::vector<double> xv{0.0}, wv{1.0}, xd{0.0}, wd{1.0};
+  std::vector<double> xv{0.0}, wv{1.0};
   if (config.velocity_sigma > 0.0) gaussHermite(config.samples, &xv, &wv);
-  if (config.finger_sigma > 0.0) gaussHermite(config.samples, &xd, &wd);
-  for (std::size_t i = 0; i < xv.size(); ++i)
-    for (std::size_t j = 0; j < xd.size(); ++j)
-      samples_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), config.finger_sigma * xd[j], wv[i] * wd[j]});
-  std::stable_sort(samples_.begin(), samples_.end(), [](const Sample& a, const Sample& b) { return a.weight > b.weight; });
+  for (std::size_t i = 0; i < xv.size(); ++i) velocity_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), wv[i]});
+  const int strata = config.finger_sigma > 0.0 ? 4 * config.samples : 1;
+  strata_.push_back(-std::numeric_limits<double>::infinity());
+  for (int k = 1; k < strata; ++k) strata_.push_back(normalQuantile(static_cast<double>(k) / strata));
+  strata_.push_back(std::numeric_limits<double>::infinity());
+  samples_ = samplesKeepingContact(std::numeric_limits<double>::infinity());
+}
+
+double NoiseSamples::contactLoss(double margin) const {
+  if (finger_sigma_ == 0.0) return margin <= 0.0 ? 1.0 : 0.0;
+  return normalCdf(-margin / finger_sigma_);
+}
+
+std::vector<NoiseSamples::Sample> NoiseSamples::samplesKeepingContact(double margin) const {
+  std::vector<Sample> out;
+  const double z_cut = finger_sigma_ > 0.0 ? margin / finger_sigma_ : (margin > 0.0 ? 0.0 : -1.0);
+  for (std::size_t k = 0; k + 1 < strata_.size(); ++k) {
+    double lo = strata_[k], hi = strata_[k + 1];
+    if (finger_sigma_ == 0.0) {
+      if (margin <= 0.0) break;  // no contact at all
+      for (const Node& v : velocity_) out.push_back({v.alpha, 0.0, v.weight});
+      break;
+    }
+    if (lo >= z_cut) break;  // this stratum and every one above lose the tool
+    hi = std::min(hi, z_cut);
+    const double p_lo = normalCdf(lo), p_hi = normalCdf(hi), mass = p_hi - p_lo;
+    if (!(mass > 0.0)) continue;
+    const double median = finger_sigma_ * normalQuantile(0.5 * (p_lo + p_hi));
+    for (const Node& v : velocity_) out.push_back({v.alpha, median, v.weight * mass});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Sample& a, const Sample& b) { return a.weight > b.weight; });
+  return out;
 }
 
 double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
                           int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least) {
-  double p = 0.0, left = 1.0;
-  for (const NoiseSamples::Sample& n : noise.samples()) {
+  const double d0 = mdp.model().tool.d0;
+  const double margin = d0 - action.finger_distance;
+  // The mass that loses the tool is known to fail: it never enters `left`.
+  double p = 0.0, left = 1.0 - noise.contactLoss(margin);
+  for (const NoiseSamples::Sample& n : noise.samplesKeepingContact(margin)) {
     if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
     left -= n.weight;
     const double d = action.finger_distance + n.finger_error;
-    if (d <= 0.0 || d >= mdp.model().tool.d0) continue;  // the fingers lose the tool: a failure
+    if (d <= 0.0 || d >= d0) continue;  // (a stratum's median keeps contact; rounding aside)
     const Transition t = mdp.evaluate(theta, {action.velocity * n.alpha, d});
     if (t.failed()) continue;
     if (goal.contains(t.final_angle)) {

@@ -228,11 +228,18 @@ TEST(PlannerPlan, FarthestFingerDistanceIsMaximinWithTiesToTheFirmest) {
 }
 
 TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
-  PivotPlanner p = paperPlanner();
+  // Every distance may be a probe here (the loss-of-contact limit is the next test's subject).
+  PlannerConfig c = paperConfig();
+  c.noise.max_contact_loss = 1.0;
+  const auto model = paperModel();
+  PivotPlanner p(c, model.tool, model.friction);
   const PlanAnswer free = p.plan(request(0.0, 0.52));
   ASSERT_TRUE(free.success) << free.message;
   ASSERT_EQ(free.steps_to_goal, 1);
-  ASSERT_EQ(free.finger_distance, 0.0187);  // the only distance reaching 0.52 rad in one step
+  // 18.3 and 18.7 mm reach 0.52 rad in one step; with the 0.5 mm finger error 18.7 mm loses the
+  // tool 34 % of the time (18.3 mm: 11.5 %), which makes 18.3 mm the likelier to succeed.
+  ASSERT_EQ(free.finger_distance, 0.0183);
+  EXPECT_NEAR(free.contact_loss_probability, 0.1150697, 1e-6);
   PlanRequest away = request(0.0, 0.52);
   away.explore_away_from = {free.finger_distance};
   const PlanAnswer a = p.plan(away);
@@ -248,6 +255,49 @@ TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
   // Both ends tried: the middle.
   away.explore_away_from = {0.0171, 0.0187};
   EXPECT_EQ(p.plan(away).finger_distance, 0.0179);
+}
+
+TEST(PlannerPlan, TheIdentificationProbeIsTheWidestGripThatKeepsTheTool) {
+  const auto m = paperModel();
+  for (const double sigma : {0.0001, 0.0005}) {
+    PlannerConfig c = paperConfig();
+    c.noise.finger_sigma = sigma;
+    PivotPlanner p(c, m.tool, m.friction);
+    PlanRequest probe = request(0.0, 0.52);
+    probe.explore_away_from = {0.016};  // the closed gripper: the executor's first probe asks for the widest grip
+    const PlanAnswer a = p.plan(probe);
+    ASSERT_TRUE(a.success) << a.message;
+    // 0.1 mm: 18.7 mm loses the tool 2.3 % of the time, over the 1 % limit; 18.3 mm never does.
+    // 0.5 mm: only 17.1 and 17.5 mm stay under 1 % (17.9 mm: 2.3 %).
+    EXPECT_EQ(a.finger_distance, sigma == 0.0001 ? 0.0183 : 0.0175) << sigma;
+    EXPECT_LE(a.contact_loss_probability, 0.01) << sigma;
+    // Without the limit it is the widest grip, as before.
+    c.noise.max_contact_loss = 1.0;
+    PivotPlanner unlimited(c, m.tool, m.friction);
+    EXPECT_EQ(unlimited.plan(probe).finger_distance, 0.0187) << sigma;
+  }
+}
+
+TEST(PlannerPlan, TheRobustChoiceAvoidsALikelyLossOfContact) {
+  // 0.1 mm: 0.52 rad in one step from 18.3 mm (v 15: 95.5 % within delta, no loss) or 18.7 mm (a
+  // 2.3 % loss): the likelier is chosen, and its loss of contact reported.
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig();
+  c.noise.finger_sigma = 0.0001;
+  PivotPlanner p(c, m.tool, m.friction);
+  const PlanAnswer a = p.plan(request(0.0, 0.52));
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_LE(a.contact_loss_probability, 0.01);
+  EXPECT_LE(a.success_probability, 1.0 - a.contact_loss_probability + 1e-12);
+  // Forced to the widest grip (q_learning has no robust choice), the loss is counted in full.
+  PlanRequest q = request(0.0, 0.52);
+  q.explore_away_from = {0.0171};
+  c.noise.max_contact_loss = 1.0;
+  PivotPlanner unlimited(c, m.tool, m.friction);
+  const PlanAnswer wide = unlimited.plan(q);
+  ASSERT_EQ(wide.finger_distance, 0.0187);
+  EXPECT_NEAR(wide.contact_loss_probability, 0.0227501, 1e-6);
+  EXPECT_LE(wide.success_probability, 1.0 - 0.0227501 + 1e-9);
 }
 
 TEST(PlannerPlan, BadExploreAwayFromIsRefused) {

@@ -2,7 +2,10 @@
 // paper's two targets, and the noise model's samples.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <functional>
+#include <random>
 
 #include "baxter_pivoting/planner/pivot_planner.h"
 #include "planner_test_helpers.h"
@@ -165,14 +168,14 @@ TEST(PlannerSolvers, QLearningUntrainedGreedyTiesToLowestAction) {
   EXPECT_NE(learner.greedySteps(0), kUnreachable);
 }
 
-TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
+TEST(PlannerSolvers, NoiseSamplesMatchTheNoiseMoments) {
   NoiseConfig c;
   c.velocity_sigma = 0.07;
   c.finger_sigma = 0.0005;
   c.samples = 5;
   const NoiseSamples n(c);
-  ASSERT_EQ(n.samples().size(), 25u);
-  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0, m4_d = 0;
+  ASSERT_EQ(n.samples().size(), 5u * 20u);  // 5 Gauss-Hermite nodes x 20 finger strata
+  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0;
   for (const auto& s : n.samples()) {
     w += s.weight;
     m_alpha += s.weight * s.alpha;
@@ -181,17 +184,100 @@ TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
   for (const auto& s : n.samples()) {
     v_alpha += s.weight * (s.alpha - 1) * (s.alpha - 1);
     v_d += s.weight * s.finger_error * s.finger_error;
-    m4_d += s.weight * std::pow(s.finger_error / 0.0005, 4);
   }
   EXPECT_NEAR(w, 1.0, 1e-12);
   EXPECT_NEAR(m_alpha, 1.0, 1e-12);
-  EXPECT_NEAR(m_d, 0.0, 1e-15);
-  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);
-  EXPECT_NEAR(v_d, 0.0005 * 0.0005, 1e-15);
-  EXPECT_NEAR(m4_d, 3.0, 1e-9);  // the normal's kurtosis: the rule is exact to degree 9
+  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);  // Gauss-Hermite: exact
+  EXPECT_NEAR(m_d, 0.0, 1e-15);              // symmetric strata
+  // Medians of 20 equal strata understate the spread a little (the tails sit at their medians).
+  EXPECT_NEAR(std::sqrt(v_d) / 0.0005, 1.0, 0.08);
   c.velocity_sigma = 0.0;
   c.finger_sigma = 0.0;
   EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
+}
+
+TEST(PlannerSolvers, NormalQuantileInvertsTheCdf) {
+  for (double p : {1e-9, 0.001, 0.02425, 0.1, 0.5, 0.77, 0.99, 1 - 1e-7})
+    EXPECT_NEAR(normalCdf(normalQuantile(p)), p, 1e-12 + 1e-9 * p) << p;
+  EXPECT_NEAR(normalQuantile(0.975), 1.959963984540054, 1e-12);
+}
+
+TEST(PlannerSolvers, TheLossOfContactIsCountedExactly) {
+  NoiseConfig c;
+  c.finger_sigma = 0.0001;
+  const NoiseSamples n(c);
+  // d = 18.7 mm, d0 = 18.9 mm: 2 sigma from first contact, P(Z >= 2) = 2.275 %. (The 5-node
+  // Gauss-Hermite rule counted 1.13 %: only its node at 2.86 sigma lost the tool.)
+  EXPECT_NEAR(n.contactLoss(0.0002), 0.0227501319, 1e-9);
+  EXPECT_NEAR(n.contactLoss(0.0), 0.5, 1e-15);
+  EXPECT_NEAR(n.contactLoss(-0.0001), 0.8413447461, 1e-9);  // already past d0: likelier lost than not
+  double kept = 0.0;
+  for (const auto& s : n.samplesKeepingContact(0.0002)) {
+    kept += s.weight;
+    EXPECT_LT(s.finger_error, 0.0002);
+  }
+  EXPECT_NEAR(kept, 1.0 - 0.0227501319, 1e-9);
+  c.finger_sigma = 0.0;
+  const NoiseSamples exact(c);
+  EXPECT_EQ(exact.contactLoss(0.0002), 0.0);
+  EXPECT_EQ(exact.contactLoss(0.0), 1.0);
+  EXPECT_TRUE(exact.samplesKeepingContact(0.0).empty());
+}
+
+// The predicted success and loss-of-contact rates against Monte Carlo draws of the same noise
+// model, per action class (one per finger distance, the velocity closest to the goal), at the
+// gripper's repeatability (0.1 mm) and the paper's accuracy (0.5 mm): they must agree within the
+// sampling error plus the quadrature's own (a twentieth of the finger distribution per edge).
+TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
+  const auto model = paperModel();
+  for (const double sigma : {0.0001, 0.0005}) {
+    PlannerConfig config = paperConfig(15.0);
+    config.noise.finger_sigma = sigma;
+    const PivotMdp mdp(config.mdp, model);
+    const TransitionTable table(mdp);
+    const NoiseSamples noise(config.noise);
+    const GoalRegion goal{0.52, 0.1};
+    const StepsToGoal steps = solveShortestPath(table, goal);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> z(0.0, 1.0);
+    for (const double d : config.mdp.finger_distances) {
+      PivotCommand best{0.0, d};
+      double best_error = 1e9;
+      for (std::size_t k = 0; k < mdp.actions().size(); ++k) {
+        const PivotCommand a = mdp.actions()[k];
+        if (a.finger_distance == d && std::abs(mdp.evaluate(0.0, a).final_angle - goal.target) < best_error) {
+          best_error = std::abs(mdp.evaluate(0.0, a).final_angle - goal.target);
+          best = a;
+        }
+      }
+      const double predicted = successProbability(mdp, 0.0, best, goal, 1, steps, noise);
+      const double predicted_loss = noise.contactLoss(model.tool.d0 - d);
+      const int n = 20000;
+      int lost = 0, within = 0;
+      for (int i = 0; i < n; ++i) {
+        const double alpha = std::max(0.0, 1.0 + config.noise.velocity_sigma * z(rng));
+        const double dd = d + sigma * z(rng);
+        if (dd >= model.tool.d0) {
+          ++lost;
+          continue;
+        }
+        if (dd <= 0.0) continue;
+        const Transition t = mdp.evaluate(0.0, {best.velocity * alpha, dd});
+        if (!t.failed() && goal.contains(t.final_angle)) ++within;
+      }
+      const double measured = static_cast<double>(within) / n, measured_loss = static_cast<double>(lost) / n;
+      const double se = std::sqrt(std::max(predicted * (1 - predicted), 1e-4) / n);
+      const double se_loss = std::sqrt(std::max(predicted_loss * (1 - predicted_loss), 1e-4) / n);
+      std::printf("sigma %.1f mm, d %.4f m, v %.1f rad/s: within-delta predicted %.4f measured %.4f; "
+                  "lost contact predicted %.4f measured %.4f\n",
+                  sigma * 1e3, d, best.velocity, predicted, measured, predicted_loss, measured_loss);
+      EXPECT_NEAR(measured_loss, predicted_loss, 4.0 * se_loss) << "sigma " << sigma << " d " << d;
+      // A lost tool never succeeds: the success probability cannot exceed the chance of keeping it
+      // (the 5-node rule said 0.986 at d = 18.7 mm, sigma 0.1 mm, where 2.3 % lose the tool).
+      EXPECT_LE(predicted, 1.0 - measured_loss + 4.0 * se_loss) << "sigma " << sigma << " d " << d;
+      EXPECT_NEAR(measured, predicted, 4.0 * se + 2.0 / 40.0) << "sigma " << sigma << " d " << d;
+    }
+  }
 }
 
 // The DP's choice among equally short actions is the one most likely to succeed (one step: land
