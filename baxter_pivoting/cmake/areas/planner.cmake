@@ -1,6 +1,7 @@
 # Planner: node `planner` (service /pivot/plan), its rostests and benches.
 pivot_add_node(planner src/nodes/planner/planner_node.cpp src/nodes/planner/planner_ros.cpp)
 pivot_add_bench(planner bench/bench_planner.cpp)
+pivot_add_bench(planner_noise bench/bench_planner_noise.cpp)
 
 # The round-trip client the service bench (bench/bench_planner_service.py) runs against a live
 # node; not named bench_* because it needs a master and the planner running.

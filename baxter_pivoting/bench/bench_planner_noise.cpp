@@ -1,0 +1,86 @@
+// Benchmark: the planner's predicted rates against Monte Carlo draws, per action class. For each
+// finger distance of the paper's grid, the one-step action whose prediction lands closest to
+// 0.52 rad from theta0 = 0; for finger errors of 0.1 mm (the gripper's repeatability) and 0.5 mm
+// (the paper's accuracy), the predicted probability of ending within delta and of losing the tool
+// (d + error >= d0) against the rates over N draws of (alpha, finger error) through the dynamics
+// core. This checks the planner's quadrature against its own noise model (it is not a test of
+// the simulator's physics); the old 5-node Gauss-Hermite count of the loss is shown beside it.
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "baxter_pivoting/planner/pivot_mdp.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+/// What the 5-node Gauss-Hermite rule in the finger error counted as lost before.
+double gaussHermite5Loss(double margin, double sigma) {
+  const double nodes[] = {-2.856970013872806, -1.355626179974266, 0.0, 1.355626179974266, 2.856970013872806};
+  const double weights[] = {0.011257411327721, 0.222075922005613, 0.533333333333333, 0.222075922005613,
+                            0.011257411327721};
+  double lost = 0.0;
+  for (int i = 0; i < 5; ++i)
+    if (sigma * nodes[i] >= margin) lost += weights[i];
+  return lost;
+}
+}  // namespace
+
+int main() {
+  const int draws = 2000;
+  PivotModel<double> model;  // the paper's tool and friction
+  std::printf("## Planner: predicted vs measured within-delta and lost-contact rates\n\n"
+              "Per action class (one-step action to 0.52 rad from theta0 = 0 at each finger distance, delta 0.1 rad, "
+              "paper tool and friction, velocity error sd 5 %%), the planner's success probability and its exact "
+              "P(d + error >= d0) against the rates over %d Monte Carlo draws of its own noise model through the "
+              "dynamics core (binomial sd in brackets). \"GH-5 lost\" is what the former 5-node Gauss-Hermite rule "
+              "counted as a loss of contact.\n\n",
+              draws);
+  std::printf("| finger sd (mm) | d (mm) | theta_dot_0 (rad/s) | within delta: predicted | measured | lost contact: "
+              "predicted | measured | GH-5 lost |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const double sigma : {0.0001, 0.0005}) {
+    PlannerConfig config;
+    config.mdp.velocities = {0.0, 15.0, 0.2};
+    config.noise.finger_sigma = sigma;
+    const PivotMdp mdp(config.mdp, model);
+    const TransitionTable table(mdp);
+    const NoiseSamples noise(config.noise);
+    const GoalRegion goal{0.52, 0.1};
+    const StepsToGoal steps = solveShortestPath(table, goal);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> z(0.0, 1.0);
+    for (const double d : config.mdp.finger_distances) {
+      PivotCommand best{0.0, d};
+      double best_error = 1e9;
+      for (std::size_t k = 0; k < mdp.actions().size(); ++k) {
+        const PivotCommand a = mdp.actions()[k];
+        const double e = std::abs(mdp.evaluate(0.0, a).final_angle - goal.target);
+        if (a.finger_distance == d && e < best_error) {
+          best_error = e;
+          best = a;
+        }
+      }
+      const double p = successProbability(mdp, 0.0, best, goal, 1, steps, noise);
+      const double loss = noise.contactLoss(model.tool.d0 - d);
+      int within = 0, lost = 0;
+      for (int i = 0; i < draws; ++i) {
+        const double alpha = std::max(0.0, 1.0 + config.noise.velocity_sigma * z(rng));
+        const double dd = d + sigma * z(rng);
+        if (dd >= model.tool.d0) {
+          ++lost;
+          continue;
+        }
+        const Transition t = mdp.evaluate(0.0, {best.velocity * alpha, dd});
+        if (!t.failed() && goal.contains(t.final_angle)) ++within;
+      }
+      const double pw = static_cast<double>(within) / draws, pl = static_cast<double>(lost) / draws;
+      std::printf("| %.1f | %.1f | %.1f | %.3f | %.3f (%.3f) | %.4f | %.4f (%.4f) | %.4f |\n", sigma * 1e3, d * 1e3,
+                  best.velocity, p, pw, std::sqrt(pw * (1 - pw) / draws), loss, pl, std::sqrt(pl * (1 - pl) / draws),
+                  gaussHermite5Loss(model.tool.d0 - d, sigma));
+    }
+  }
+  std::printf("\n");
+  return 0;
+}
