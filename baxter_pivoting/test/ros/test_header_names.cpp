@@ -38,6 +38,7 @@
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/PlanPivot.h"
+#include "baxter_pivoting/ReplayObservations.h"
 #include "baxter_pivoting/ResetFriction.h"
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/PivotAction.h"
