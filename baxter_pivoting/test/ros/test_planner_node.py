@@ -11,9 +11,10 @@ from baxter_pivoting.srv import PlanPivot, PlanPivotRequest
 NAN = float('nan')
 
 
-def request(current, target, tolerance=0.0, gravity=NAN, direction=0.0, method=''):
+def request(current, target, tolerance=0.0, gravity=NAN, direction=0.0, method='', away=()):
     return PlanPivotRequest(current_angle=current, target_angle=target, tolerance=tolerance,
-                            gravity=gravity, gravity_direction=direction, method=method)
+                            gravity=gravity, gravity_direction=direction, method=method,
+                            explore_away_from=list(away))
 
 
 class PlannerNodeTest(unittest.TestCase):
@@ -64,6 +65,10 @@ class PlannerNodeTest(unittest.TestCase):
             (request(0.0, 0.52, gravity=30.0), 'g_p'),
             (request(0.0, 0.52, gravity=1.0, direction=NAN), 'direction'),
             (request(1.2, 0.3), 'unreachable'),
+            (request(0.0, 0.52, gravity=-9.81, direction=7.0), 'gravity_direction must satisfy |x| <= 2 pi'),
+            (request(0.0, 0.52, direction=1e300), 'gravity_direction must satisfy |x| <= 2 pi'),
+            (request(0.0, 0.52, away=[0.0171, 0.0189]), 'explore_away_from entries must be finger distances in [0, d0'),
+            (request(0.0, 0.52, away=[-0.001]), 'explore_away_from entries must be finger distances in [0, d0'),
         ]
         for req, expected in cases:
             r = self.plan(req)
