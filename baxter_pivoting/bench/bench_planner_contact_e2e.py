@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Bench (make bench): the planner's predicted rates against pivots on the simulated Baxter.
+
+For finger errors of 0.1 mm (the simulator's default) and 0.5 mm (the paper's accuracy), one
+launch of pivot_demo.launch with the planner's noise model set to match; N goals (default 50,
+BENCH_CONTACT_RUNS) to 0.52 rad from theta0 = 0 with the known friction and one attempt each. Per
+action class (the planned (theta_dot_0, d)): the planner's predicted success probability and its
+P(d + error >= d0) against the measured rate of one-attempt successes and of lost contact. A lost
+tool is read from the simulator's ground truth (/pivot/sim/true_angle beyond 3 rad: no pivot to
+0.52 rad turns it that far), which the executor never sees.
+"""
+import collections
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+RUNS = int(os.environ.get("BENCH_CONTACT_RUNS", "50"))
+FINGER_SIGMAS = (0.0001, 0.0005)
+TRUE_MU, TRUE_XI, D0 = 0.00568, 11.976, 0.0189
+TARGET = 0.52
+LOST_ANGLE = 3.0  # rad
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--measure":
+        print(json.dumps(measure(float(sys.argv[2]))))
+        return 0
+    measured = []
+    for sigma in FINGER_SIGMAS:  # one child per launch: rospy joins one master per process
+        child = subprocess.run([sys.executable, os.path.abspath(__file__), "--measure", repr(sigma)],
+                               stdout=subprocess.PIPE, check=False, timeout=3600)
+        lines = child.stdout.decode().strip().splitlines()
+        measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
+    report(measured)
+    return 0 if all(m is not None for m in measured) else 1
+
+
+def measure(sigma):
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    os.environ["ROS_IP"] = "127.0.0.1"
+    tmp = os.environ.get("TMPDIR", "/tmp")
+    log = open(os.path.join(tmp, "bench_planner_contact_%d.log" % port), "w")
+    overrides = os.path.join(tmp, "bench_planner_contact_%d.yaml" % port)
+    with open(overrides, "w") as f:
+        f.write("noise:\n  finger_sigma: %r\n" % sigma)
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch",
+                               "finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides],
+                              stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        return run(sigma)
+    finally:
+        launch.send_signal(signal.SIGINT)
+        try:
+            launch.wait(30)
+        except subprocess.TimeoutExpired:
+            os.killpg(launch.pid, signal.SIGKILL)
+
+
+def run(sigma):
+    import actionlib
+    import rospy
+    from std_msgs.msg import Float64
+
+    from baxter_pivoting.msg import PivotAction, PivotGoal
+    from baxter_pivoting.srv import PlanPivot, ResetFriction, SetToolAngle
+
+    rospy.init_node("bench_planner_contact", anonymous=True, disable_signals=True)
+    client = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
+    if not client.wait_for_server(rospy.Duration(120.0)):
+        return None
+    for name in ("/pivot/reset_friction", "/pivot/sim/set_tool_angle", "/pivot/plan"):
+        rospy.wait_for_service(name, 30.0)
+    reset_friction = rospy.ServiceProxy("/pivot/reset_friction", ResetFriction)
+    set_angle = rospy.ServiceProxy("/pivot/sim/set_tool_angle", SetToolAngle)
+    plan = rospy.ServiceProxy("/pivot/plan", PlanPivot)
+    farthest = [0.0]
+    rospy.Subscriber("/pivot/sim/true_angle", Float64,
+                     lambda m: farthest.__setitem__(0, max(farthest[0], abs(m.data))), queue_size=100)
+    classes = collections.OrderedDict()
+    for _ in range(RUNS):
+        reset_friction(mu=TRUE_MU, xi=TRUE_XI)
+        set_angle(angle=0.0)
+        rospy.sleep(1.0)  # the planner takes the estimate from the latched /pivot/friction
+        predicted = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
+        farthest[0] = 0.0
+        client.send_goal(PivotGoal(target_angle=TARGET, max_attempts=1))
+        if not client.wait_for_result(rospy.Duration(120.0)):
+            client.cancel_goal()
+            client.wait_for_result(rospy.Duration(10.0))
+        rospy.sleep(0.5)
+        r = client.get_result()
+        key = "%.2f rad/s, d %.1f mm" % (predicted.initial_velocity, predicted.finger_distance * 1e3)
+        c = classes.setdefault(key, dict(p=predicted.success_probability, d=predicted.finger_distance,
+                                         runs=0, reached=0, lost=0, other=0))
+        c["runs"] += 1
+        if farthest[0] > LOST_ANGLE:
+            c["lost"] += 1
+        elif r is not None and r.records and r.records[0].reached:
+            c["reached"] += 1
+        elif r is None or not r.records:
+            c["other"] += 1
+    return dict(sigma=sigma, classes=classes)
+
+
+def report(measured):
+    print("## Planner: predicted vs measured rates on the simulated Baxter (bench_planner_contact_e2e.py)\n")
+    print("pivot_demo.launch, known friction, %d goals to %.2f rad from theta0 = 0, one attempt each, the planner's "
+          "finger sd set to the simulator's. A lost tool: the simulator's true angle beyond %.0f rad. Binomial sd "
+          "in brackets.\n" % (RUNS, TARGET, LOST_ANGLE))
+    print("| finger sd (mm) | planned action | runs | within delta: predicted | measured | lost contact: predicted "
+          "| measured | other aborts |\n|---:|---|---:|---:|---:|---:|---:|---:|")
+    for m in measured:
+        if m is None:
+            print("| - | no /pivot/pivot server within 120 s: not measured | | | | | | |")
+            continue
+        s = m["sigma"]
+        for key, c in m["classes"].items():
+            n = c["runs"]
+            pw, pl = c["reached"] / n, c["lost"] / n
+            loss = 0.5 * math.erfc((D0 - c["d"]) / s / math.sqrt(2.0))
+            print("| %.1f | %s | %d | %.3f | %.3f (%.3f) | %.4f | %.3f (%.3f) | %d |"
+                  % (s * 1e3, key, n, c["p"], pw, math.sqrt(pw * (1 - pw) / n), loss, pl, math.sqrt(pl * (1 - pl) / n),
+                     c["other"]))
+    print()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
