@@ -23,6 +23,7 @@ FrictionObservation fromMsg(const PivotObservation& m) {
   o.weight = m.weight == 0.0 ? 1.0 : m.weight;
   return o;
 }
+
 /// What the configuration makes possible for an observation (config/estimator.yaml, limits): the
 /// fastest velocity and the state range of the planner the executor asks (its private parameters,
 /// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
