@@ -49,6 +49,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/pivot_execution.cpp
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
+  src/core/kinematics/finger_geometry.cpp
   src/core/kinematics/urdf_joints.cpp
   src/core/planner/pivot_mdp.cpp
   src/core/planner/pivot_planner.cpp
@@ -86,6 +87,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_pivot_execution
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
+    kinematics/test_finger_geometry
     kinematics/test_urdf_joints
     planner/test_pivot_mdp
     planner/test_pivot_planner

@@ -1,13 +1,16 @@
 <!-- The simulated Baxter, standing where a real one would: /robot_description (the arms URDF),
      robot_state_publisher on /robot/joint_states (tf), the pivot frame, and the sim_baxter node
      (Baxter's /robot/... interface, the tool's physics, the tag camera on /pivot/camera/...).
-     roslaunch baxter_pivoting sim_baxter.launch [side:=left] [sim_config:=...] -->
+     roslaunch baxter_pivoting sim_baxter.launch [side:=left] [sim_config:=...] [urdf:=...]
+     urdf: what /robot_description holds; urdf/baxter_arms_no_fingers.urdf is Rethink's static
+     baxter.urdf's layout (no fingers): the pivot stays where config/gripper.yaml puts it. -->
 <launch>
   <arg name="side" default="left"/>
   <arg name="sim_config" default="$(find baxter_pivoting)/config/sim.yaml"/>
   <arg name="output" default="screen"/>
+  <arg name="urdf" default="$(find baxter_pivoting)/urdf/baxter_arms.urdf"/>
 
-  <param name="/robot_description" textfile="$(find baxter_pivoting)/urdf/baxter_arms.urdf"/>
+  <param name="/robot_description" textfile="$(arg urdf)"/>
   <!-- baxter_interface's version check reads this on the robot. -->
   <param name="/rethink/software_version" value="1.2.0"/>
   <rosparam command="load" ns="/pivot" file="$(find baxter_pivoting)/config/tool.yaml"/>

@@ -5,6 +5,8 @@ pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_camera.cpp)
 # tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
 pivot_add_node(static_frame_publisher src/nodes/static_frame_publisher/static_frame_publisher_node.cpp)
+# The pivot frame from config/gripper.yaml's finger geometry (launch/pivot_frames.launch).
+pivot_add_node(pivot_frame_publisher src/nodes/static_frame_publisher/pivot_frame_publisher_node.cpp)
 pivot_add_bench(sim_baxter bench/bench_sim_baxter.cpp)
 
 if(CATKIN_ENABLE_TESTING)
@@ -13,7 +15,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_sim_message_md5 ${catkin_LIBRARIES} gtest_main)
   add_dependencies(${PROJECT_NAME}_test_sim_message_md5 ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
-  set(PIVOT_SIM_NODES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
+  set(PIVOT_SIM_NODES ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher
+      ${PROJECT_NAME}_pivot_frame_publisher)
   # The node against gtest test nodes (test/ros/test_sim_baxter_*.cpp).
   function(sim_baxter_rostest name launch_file)
     pivot_add_test_node(test_${name} ${ARGN})
@@ -29,4 +32,7 @@ if(CATKIN_ENABLE_TESTING)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # Either URDF (with our extended fingers, or fingerless like Rethink's baxter.urdf).
+  add_rostest(test/ros/sim_urdf_fingers.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  add_rostest(test/ros/sim_urdf_no_fingers.test DEPENDENCIES ${PIVOT_SIM_NODES})
 endif()

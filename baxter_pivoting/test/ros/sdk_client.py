@@ -37,8 +37,9 @@ class SdkLikeGripper(object):
             rospy.sleep(0.01)
         return False
 
-    def command(self, cmd, args='', test=lambda s: True, timeout=5.0, block=True):
-        """Gripper.command(): returns (test result, the states seen meanwhile, the message sent)."""
+    def command(self, cmd, args='', test=lambda s: True, timeout=5.0, block=True, linger=0.0):
+        """Gripper.command(): returns (test result, the states seen meanwhile and for `linger` s
+        after it returned, the message sent)."""
         self.sequence = (self.sequence + 1) % 0x7FFFFFFF
         msg = EndEffectorCommand(id=self.latest().id, command=cmd, args=args,
                                  sender='/%s_%s' % (self.name, cmd), sequence=self.sequence)
@@ -61,6 +62,8 @@ class SdkLikeGripper(object):
                     break
                 self.pub.publish(msg)  # the identical message, as the SDK does
                 rate.sleep()
+        if linger > 0.0:
+            rospy.sleep(linger)
         with self.lock:
             self.recording = False
             seen = list(self.history)

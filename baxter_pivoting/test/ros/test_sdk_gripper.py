@@ -59,16 +59,16 @@ class SdkGripper(unittest.TestCase):
                              '"dead_zone": 5.0}', timeout=2.0)
         self.assertTrue(ok)
         start = g.latest().position
+        # The SDK's test holds within the 5 % dead zone; the states of the next 0.6 s show the rest.
         ok, states, msg = g.command('go', '{"position": 50.0}',
-                                    test=lambda s: abs(s.position - 50.0) < 5.0 or s.gripping == 1, timeout=5.0)
+                                    test=lambda s: abs(s.position - 50.0) < 5.0 or s.gripping == 1, timeout=5.0,
+                                    linger=0.6)
         self.assertTrue(ok, 'command_position(50, block=True) failed with 100 Hz re-sends')
         echoed = acked(states, msg)
         self.assertTrue(echoed)
-        # Wait for the fingers to settle, then look at where they ended.
-        rospy.sleep(0.3)
         self.assertAlmostEqual(g.latest().position, 50.0, delta=0.5)
         arrived = [s for s in echoed if abs(s.position - 50.0) < 0.5]
-        self.assertTrue(arrived, 'the fingers never reached 50 % while the command was re-sent')
+        self.assertTrue(arrived, 'the fingers never reached 50 %')
         expected = self.latency + abs(50.0 - start) / (self.max_speed * 0.5)
         took = stamp(arrived[0]) - stamp(echoed[0])
         self.assertLessEqual(took, expected + MARGIN, 'go 50 took %.2f s, expected %.2f s' % (took, expected))
