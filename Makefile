@@ -1,6 +1,7 @@
 # Set-up and entry points for a fresh Debian 12 machine (see README.md).
 #   make build  - install missing apt packages, build the catkin workspace in .ws/
-#   make test   - build, then every gtest and rostest; fails when any fails or none ran
+#   make test   - build, then every gtest and rostest; fails when any fails or none ran; then
+#                 catkin_lint and the install-space check (scripts/check_install)
 #   make bench  - build, run the benchmarks, append the figures to bench/RESULTS.md
 #   make demo   - build, run the simulated pivot demo headless and print its outcome
 REPO := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
@@ -31,6 +32,7 @@ build: workspace
 
 test: build
 	@$(REPO)/scripts/run_tests $(WS) $(JOBS)
+	@$(REPO)/scripts/check_install $(WS)
 
 bench: build
 	@$(REPO)/scripts/run_bench $(WS)

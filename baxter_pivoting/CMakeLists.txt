@@ -10,9 +10,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(PIVOT_CATKIN_COMPONENTS
-  roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
-  tf2 tf2_ros tf2_eigen tf2_geometry_msgs cv_bridge image_transport urdf
-  message_generation baxter_core_msgs)
+  actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport message_generation
+  roscpp sensor_msgs std_msgs std_srvs tf2 tf2_eigen tf2_geometry_msgs tf2_ros urdf)
 find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
@@ -28,14 +27,14 @@ file(GLOB PIVOT_ACTION_FILES RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOU
 add_message_files(FILES ${PIVOT_MSG_FILES})
 add_service_files(FILES ${PIVOT_SRV_FILES})
 add_action_files(FILES ${PIVOT_ACTION_FILES})
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 
 # catkin_package cannot export imported targets (apriltag::, Ceres::): export plain variables.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES baxter_pivoting_core
-  CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs sensor_msgs actionlib actionlib_msgs
-                 tf2 tf2_ros cv_bridge image_transport urdf message_runtime baxter_core_msgs
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport
+                 message_runtime roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros urdf
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -63,9 +62,10 @@ set(PIVOT_CORE_SOURCES
   src/core/tag/tag_family.cpp
   src/core/tag/tag_geometry.cpp
   src/core/tag/tag_renderer.cpp)
-add_library(baxter_pivoting_core ${PIVOT_CORE_SOURCES})
-target_include_directories(baxter_pivoting_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(baxter_pivoting_core PUBLIC
+add_library(${PROJECT_NAME}_core ${PIVOT_CORE_SOURCES})
+# Eigen reaches every target through include_directories() above; urdfdom only the core's sources.
+target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC
   Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES})
 
 # ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
@@ -104,16 +104,21 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(test_name ${test_path} NAME)
     catkin_add_gtest(${PROJECT_NAME}_core_${test_name} test/core/${test_path}.cpp)
     # Debian's catkin links gtest without its main().
-    target_link_libraries(${PROJECT_NAME}_core_${test_name} baxter_pivoting_core gtest_main)
+    target_link_libraries(${PROJECT_NAME}_core_${test_name} ${PROJECT_NAME}_core gtest_main)
   endforeach()
 endif()
 
 # ---- Install ---------------------------------------------------------------------------------------
-install(TARGETS baxter_pivoting_core
+install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-if(EXISTS ${PROJECT_SOURCE_DIR}/urdf)
-  install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-endif()
+install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# scripts/pivot_client and plot_attempts: cmake/areas/executor.cmake installs them.
+# The benchmarks (make bench runs them from the source tree) also work from an install space:
+# in share/, not bin/, so that scripts/run_bench does not meet their devel-space relays twice
+# (catkin_lint would have them in bin/: deliberately not).
+#catkin_lint: ignore_once wrong_bin_install_destination
+catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_planner_service.py
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(TARGETS ${PROJECT_NAME}_planner_roundtrip_client RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

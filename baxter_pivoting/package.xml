@@ -33,7 +33,7 @@
   <depend>ceres-solver</depend>
   <depend>libopencv-dev</depend>
   <depend>apriltag</depend>
-  <depend>liburdfdom-dev</depend>
+  <depend>urdfdom</depend>
 
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>

@@ -26,6 +26,6 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   # Every core header with every generated header in one translation unit: a name clash fails to build.
   catkin_add_gtest(${PROJECT_NAME}_test_header_names test/ros/test_header_names.cpp)
-  target_link_libraries(${PROJECT_NAME}_test_header_names baxter_pivoting_core ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test_header_names ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
   add_dependencies(${PROJECT_NAME}_test_header_names ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endif()

@@ -6,7 +6,7 @@ pivot_add_bench(planner bench/bench_planner.cpp)
 # node; not named bench_* because it needs a master and the planner running.
 add_executable(${PROJECT_NAME}_planner_roundtrip_client bench/planner_roundtrip_client.cpp)
 set_target_properties(${PROJECT_NAME}_planner_roundtrip_client PROPERTIES OUTPUT_NAME planner_roundtrip_client)
-target_link_libraries(${PROJECT_NAME}_planner_roundtrip_client baxter_pivoting_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_planner_roundtrip_client ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_planner_roundtrip_client ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 add_dependencies(${PROJECT_NAME}_benches ${PROJECT_NAME}_planner ${PROJECT_NAME}_planner_roundtrip_client)
 
