@@ -46,6 +46,7 @@ class SdkGripper(unittest.TestCase):
         done = [s for s in echoed if s.calibrated == 1 and s.ready == 1]
         self.assertTrue(done)
         took = stamp(done[0]) - stamp(echoed[0])
+        print('sdk_gripper: calibrate took %.3f s (calibration_time %.2f s)' % (took, self.cal_time))
         self.assertLessEqual(took, self.cal_time + self.latency + MARGIN,
                              'calibration took %.2f s (calibration_time %.2f s)' % (took, self.cal_time))
         self.assertGreaterEqual(took, self.cal_time - 0.1, 'calibrated before calibration_time: not simulated?')
@@ -71,6 +72,7 @@ class SdkGripper(unittest.TestCase):
         self.assertTrue(arrived, 'the fingers never reached 50 %')
         expected = self.latency + abs(50.0 - start) / (self.max_speed * 0.5)
         took = stamp(arrived[0]) - stamp(echoed[0])
+        print('sdk_gripper: go 50 took %.3f s (expected %.3f s)' % (took, expected))
         self.assertLessEqual(took, expected + MARGIN, 'go 50 took %.2f s, expected %.2f s' % (took, expected))
 
     def test_3_opening_go_clears_gripping(self):
