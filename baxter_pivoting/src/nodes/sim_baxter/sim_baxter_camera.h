@@ -16,14 +16,13 @@
 #include <string>
 #include <thread>
 
+#include "baxter_pivoting/sim/sim_world.h"
 #include "baxter_pivoting/tag/tag_renderer.h"
 
 namespace baxter_pivoting {
 
 /// The tool's true state at the moment of a frame.
-struct CameraSnapshot {
-  double theta = 0.0, omega = 0.0;
-};
+using CameraSnapshot = ToolSnapshot;
 
 struct SimCameraConfig {
   PinholeCamera camera;

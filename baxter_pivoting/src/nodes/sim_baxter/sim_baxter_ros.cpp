@@ -1,4 +1,4 @@
-// The simulated Baxter node (see sim_baxter_node.h).
+// The simulated Baxter node (see sim_baxter_ros.h).
 #include "sim_baxter_ros.h"
 
 #include <geometry_msgs/TransformStamped.h>
@@ -267,8 +267,7 @@ void SimBaxterNode::physicsLoop() {
 
 CameraSnapshot SimBaxterNode::cameraSnapshot() {
   std::lock_guard<std::mutex> lock(mutex_);
-  const ToolSnapshot t = world_->snapshotTool();
-  return {t.theta, t.omega};
+  return world_->snapshotTool();
 }
 
 // ---- publishing ---------------------------------------------------------------------------------
