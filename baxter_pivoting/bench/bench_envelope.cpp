@@ -244,6 +244,10 @@ int main(int argc, char** argv) {
       for (int j = 0; j < q.size(); ++j) q[j] += sigma * step(rng);
       q = keepAxisVertical(arm, arm.clampToLimits(q), tip_T_pivot, axis_sign);
       if (std::abs(pivotAxis(arm, q, tip_T_pivot).z()) < 0.9999) continue;
+      // Stay in the configured pose's workspace: in front of the body, above the base (no
+      // collision model here), at least 0.6 m forward and 0.05 m up.
+      const Eigen::Vector3d at = (arm.forward(q) * tip_T_pivot).translation();
+      if (at.x() < 0.6 || at.z() < 0.05) continue;
       Stage1Setup trial = setup;
       trial.start_pose = q;
       const double v = worstCase(arm, trial, angles);
@@ -255,7 +259,7 @@ int main(int argc, char** argv) {
     }
     setup.start_pose = best_q;
     const Eigen::Vector3d p = (arm.forward(best_q) * tip_T_pivot).translation();
-    std::printf("### Start-pose search, law kEq7 (%s; pivot axis vertical; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
+    std::printf("### Start-pose search, law kEq7 (%s; pivot axis vertical, pivot point >= 0.6 m forward and >= 0.05 m up; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
     std::printf("From the configured pose: %.2f rad/s; best found: %.2f rad/s at\n\n", start_v, best_v);
     std::printf("    start_pose left: [");
     for (int j = 0; j < best_q.size(); ++j) std::printf("%s%.4f", j ? ", " : "", best_q[j]);

@@ -9,3 +9,36 @@ gripper:
   metres_per_percent: 0.0004167
 base_frame: base              # root of /robot_description
 pivot_frame: pivot            # fixed to <side>_gripper at the finger contact point (launch/pivot_frames.launch)
+
+# Joint acceleration limits, rad/s^2, chain order s0 s1 e0 e1 w0 w1 w2: what each joint can do at
+# the executor's start pose with the gripper and the paper's tool, (effort - |gravity torque|) / M_ii
+# from the URDF's effort limits and inertials (kinematics/arm_dynamics.h; bench_envelope prints the
+# budget: s0 22.1, s1 64.3, e0 31.0, e1 54.5, w0 450.7, w1 247.3, w2 17164), rounded down to 5.
+# w2 is capped at w0's 450: it moves only the gripper about its own axis (0.0009 kg m^2), where the
+# motor's own rotor inertia, absent from the URDF, is what really limits it. The motors' reflected
+# rotor inertias would lower every value: these are upper bounds, not guarantees. The simulator's
+# arm/max_acceleration (config/sim.yaml) should be these numbers.
+joint_acceleration_limits: [20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]
+
+# The velocity envelope (kinematics/velocity_envelope.h): the largest theta_dot_0 the arm delivers
+# from the start pose, per tool angle and direction, for the configured tool. Read by the planner
+# (it plans within it) and the executor (it checks plans against it and drives stage 1 by the same
+# law) through ros/envelope_params.h. bench_envelope prints the table.
+envelope:
+  enabled: true
+  law: eq7                    # eq7: only Eq. 7 and the pivot plane are prescribed, the joints share the
+                              # motion by their velocity limits (a wrist flick with w1 at any tool angle);
+                              # fixed_twist: the pivot point along r_perp, rotation_fraction of it turning
+  rotation_fraction: 0.15     # fixed_twist only
+  damping: 0.005              # damped least squares lambda (executor kinematics/damping)
+  horizon: 0.1                # s: no joint may reach a position limit within it (executor kinematics/horizon)
+  cruise_time: 0.05           # s at full speed before the stop (executor stage1/cruise_time)
+  max_distance: 0.4           # m of pivot-point travel in front of the start pose (executor stage1/max_distance)
+  max_grip_torque: 0.028      # N m the closed grip may pass to the tool while stage 1 accelerates it: the
+                              # executor's 8 m/s^2 and 30 rad/s^2 for the paper tool, (J/r) a + J alpha
+  max_velocity: 40.0          # rad/s, the search's cap
+  angles: {min: 0.0, max: 1.75, step: 0.05}   # rad: the planner's state grid
+  # tip (<side>_gripper) -> pivot frame, as launch/pivot_frames.launch's defaults publish it
+  pivot_offset:
+    position: [0.0, 0.0, -0.015]
+    orientation: [-0.5, -0.5, -0.5, 0.5]     # x y z w

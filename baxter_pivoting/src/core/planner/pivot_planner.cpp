@@ -309,12 +309,23 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
   return answer;
 }
 
+namespace {
+/// What the arm's velocity envelope leaves of the grid at `current` (empty without an envelope).
+std::string envelopeNote(const VelocityEnvelope& envelope, double current) {
+  if (envelope.empty()) return "";
+  return " within the arm's velocity envelope (from " + formatNumber(current) + " rad at most " +
+         formatNumber(envelope.limit(current, 1.0)) + " rad/s towards larger and " + formatNumber(envelope.limit(current, -1.0)) +
+         " rad/s towards smaller angles)";
+}
+}  // namespace
+
 std::string PivotPlanner::unreachableMessage(const ModelCache& m, double current, const GoalRegion& goal) const {
   const UniformGrid& v = m.mdp.actions().velocities();
   std::string why = "target " + formatNumber(goal.target) + " rad (tolerance " + formatNumber(goal.tolerance) +
                     ") is unreachable from " + formatNumber(current) + " rad with velocities " + formatNumber(v.min()) + ".." +
                     formatNumber(v.max()) + " rad/s and the configured finger distances";
   if (goal.target < current && v.min() >= 0.0) why += " (the actions turn the tool only towards larger angles)";
+  why += envelopeNote(m.mdp.config().envelope, current);
   return why;
 }
 

@@ -339,4 +339,5 @@ TEST(VelocityEnvelopePlanner, ThePlannerAnswersWithinTheEnvelopeOrSaysItCannot) 
   const PlanAnswer c = tiny_planner.plan(r);
   EXPECT_FALSE(c.success);
   EXPECT_NE(c.message.find("unreachable"), std::string::npos) << c.message;
+  EXPECT_NE(c.message.find("velocity envelope"), std::string::npos) << c.message;
 }

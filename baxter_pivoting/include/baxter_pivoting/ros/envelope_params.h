@@ -1,0 +1,86 @@
+// The velocity envelope from the parameter server (ROS side only): the one reader the planner and
+// the executor share, so that both use the same table for the configured arm, start pose and tool.
+//
+// Reads, under `nh` (the /pivot namespace): side, base_frame, tool/{mass,radius,inertia},
+// joint_acceleration_limits and envelope/* (config/robot.yaml), and /robot_description. The start
+// pose is the caller's (the executor's own start_pose/<side>; the planner reads the executor's).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/ros/params.h"
+
+namespace baxter_pivoting {
+
+/// Whether the configuration asks for an envelope (envelope/enabled, false when absent: the
+/// planner on its own, with only its velocity grid).
+inline bool envelopeEnabled(const ros::NodeHandle& nh) { return optionalParam<bool>(nh, "envelope/enabled", false); }
+
+/// envelope/law: "eq7" | "fixed_twist".
+inline Stage1Law loadStage1Law(const ros::NodeHandle& nh) {
+  const std::string law = requireParam<std::string>(nh, "envelope/law");
+  if (law == "eq7") return Stage1Law::kEq7;
+  if (law == "fixed_twist") return Stage1Law::kFixedTwist;
+  throw ParameterError("parameter " + nh.resolveName("envelope/law") + " must be \"eq7\" or \"fixed_twist\" (got \"" + law +
+                       "\")");
+}
+
+/// The stage-1 set-up for `start_pose` (rad, chain order) from the parameters above.
+inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<double>& start_pose) {
+  Stage1Setup s;
+  s.start_pose = Eigen::Map<const Eigen::VectorXd>(start_pose.data(), static_cast<Eigen::Index>(start_pose.size()));
+  const std::vector<double> p = requireParam<std::vector<double>>(nh, "envelope/pivot_offset/position");
+  const std::vector<double> o = requireParam<std::vector<double>>(nh, "envelope/pivot_offset/orientation");
+  if (p.size() != 3 || o.size() != 4)
+    throw ParameterError("parameter " + nh.resolveName("envelope/pivot_offset") + " needs position [x, y, z] and orientation [x, y, z, w]");
+  s.tip_T_pivot = Eigen::Isometry3d::Identity();
+  s.tip_T_pivot.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  s.tip_T_pivot.linear() = Eigen::Quaterniond(o[3], o[0], o[1], o[2]).normalized().toRotationMatrix();
+  s.tool_radius = requireParam<double>(nh, "tool/radius");
+  s.tool_mass = requireParam<double>(nh, "tool/mass");
+  s.tool_inertia = requireParam<double>(nh, "tool/inertia");
+  Stage1Settings& st = s.stage1;
+  st.law = loadStage1Law(nh);
+  st.rotation_fraction = requireParamInRange(nh, "envelope/rotation_fraction", 0.0, 1.0);
+  st.damping = requireParamInRange(nh, "envelope/damping", 0.0, 1.0);
+  st.horizon = requireParamInRange(nh, "envelope/horizon", 0.0, 10.0);
+  st.cruise_time = requireParamInRange(nh, "envelope/cruise_time", 0.0, 10.0);
+  st.max_distance = requireParamInRange(nh, "envelope/max_distance", 1e-3, 10.0);
+  st.max_grip_torque = requireParamInRange(nh, "envelope/max_grip_torque", 1e-6, 100.0);
+  st.joint_accelerations = requireParam<std::vector<double>>(nh, "joint_acceleration_limits");
+  return s;
+}
+
+/// The envelope over the angles envelope/angles/{min,max,step} (rad) for the configured arm and
+/// tool, or an empty one when !envelopeEnabled(nh). Throws ParameterError naming the problem.
+inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const std::vector<double>& start_pose) {
+  if (!envelopeEnabled(nh)) return VelocityEnvelope();
+  std::string urdf;
+  if (!ros::param::get("/robot_description", urdf))
+    throw ParameterError("envelope/enabled is true but /robot_description is not set");
+  const std::string side = requireParam<std::string>(nh, "side");
+  const std::string base = optionalParam<std::string>(nh, "base_frame", "base");
+  const double lo = requireParam<double>(nh, "envelope/angles/min"), hi = requireParam<double>(nh, "envelope/angles/max"),
+               step = requireParam<double>(nh, "envelope/angles/step");
+  if (!(step > 0.0) || !(hi >= lo) || (hi - lo) / step > 1000.0)
+    throw ParameterError("parameter " + nh.resolveName("envelope/angles") + " needs min <= max and 0 < step, at most 1000 steps");
+  std::vector<double> angles;
+  for (int i = 0; lo + i * step <= hi + 1e-9; ++i) angles.push_back(lo + i * step);
+  const double cap = requireParamInRange(nh, "envelope/max_velocity", 0.1, 100.0);
+  try {
+    const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, base, side + "_gripper");
+    return computeVelocityEnvelope(arm, loadStage1Setup(nh, start_pose), angles, cap);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(std::string("the velocity envelope (parameters under ") + nh.resolveName("envelope") + "): " + e.what());
+  }
+}
+
+}  // namespace baxter_pivoting
