@@ -1,8 +1,10 @@
 // The planner node's wrapper (see planner_ros.h).
 #include "planner_ros.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/params.h"
 
 namespace baxter_pivoting {
@@ -45,11 +47,25 @@ PlannerConfig PlannerRos::loadConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
+VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh) {
+  if (!envelopeEnabled(nh)) return VelocityEnvelope();
+  const std::string side = requireParam<std::string>(nh, "side");
+  const std::vector<double> start = requireParam<std::vector<double>>(nh, "executor/start_pose/" + side);
+  const VelocityEnvelope envelope = loadVelocityEnvelope(nh, start);
+  ROS_INFO("planner: velocity envelope over %zu tool angles: theta_dot_0 at most %.2f..%.2f rad/s towards larger, "
+           "%.2f..%.2f towards smaller angles",
+           envelope.angles().size(), envelope.minimum(1.0),
+           *std::max_element(envelope.maxPositive().begin(), envelope.maxPositive().end()), envelope.minimum(-1.0),
+           *std::max_element(envelope.maxNegative().begin(), envelope.maxNegative().end()));
+  return envelope;
+}
+
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const ToolParameters tool = loadToolParameters(nh);
   const FrictionParameters<double> friction = loadFriction(nh, "initial_friction");
   static_friction_ = optionalParam<double>(nh, "tool/static_friction", 0.0);
-  const PlannerConfig config = loadConfig(pnh);
+  PlannerConfig config = loadConfig(pnh);
+  config.mdp.envelope = loadEnvelope(nh);
   try {
     planner_ = std::make_unique<PivotPlanner>(config, tool, friction);
   } catch (const std::invalid_argument& e) {
