@@ -82,6 +82,7 @@ Stage1Settings eq7Stage1(const std::vector<double>& joint_accelerations) {
   s.max_linear_acceleration = std::numeric_limits<double>::infinity();
   s.max_angular_acceleration = std::numeric_limits<double>::infinity();
   s.max_grip_torque = kGripTorque;
+  s.max_stop_time = 0.03;  // config/robot.yaml envelope/max_stop_time
   return s;
 }
 

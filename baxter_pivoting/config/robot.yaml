@@ -36,6 +36,10 @@ envelope:
   max_distance: 0.4           # m of pivot-point travel in front of the start pose (executor stage1/max_distance)
   max_grip_torque: 0.028      # N m the closed grip may pass to the tool while stage 1 accelerates it: the
                               # executor's 8 m/s^2 and 30 rad/s^2 for the paper tool, (J/r) a + J alpha
+  max_stop_time: 0.03         # s the stage-2 stop may take at joint_acceleration_limits: Eq. 7 assumes an
+                              # instant stop, and friction slows the released tool meanwhile (by up to
+                              # ~95 rad/s^2 at the firmest grip: 0.03 s costs up to ~1.4 rad/s). w1 alone
+                              # stops from 4 rad/s in 0.016 s, s0 from 1.5 rad/s in 0.075 s.
   max_velocity: 40.0          # rad/s, the search's cap
   angles: {min: 0.0, max: 1.75, step: 0.05}   # rad: the planner's state grid
   # tip (<side>_gripper) -> pivot frame, as launch/pivot_frames.launch's defaults publish it

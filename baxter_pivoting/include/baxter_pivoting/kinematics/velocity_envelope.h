@@ -94,6 +94,10 @@ struct Stage1Settings {
   double max_grip_torque = std::numeric_limits<double>::infinity();
   double min_twist_scale = 1.0;     ///< fraction of the twist the joints must deliver at every instant
   double max_tracking_error = 0.02; ///< relative theta_dot_0 error at the stop (damping near singularities)
+  /// s the stage-2 stop may take at the joint accelerations: Eq. 7 assumes an instantaneous stop,
+  /// and while the arm decelerates friction already slows the released tool (by up to c / J ~ 95
+  /// rad/s^2 at the firmest grip, so about 95 * t_stop / 2 rad/s are lost). Infinity: unlimited.
+  double max_stop_time = std::numeric_limits<double>::infinity();
   double time_step = 0.002;         ///< s, integration of the simulated motion
   /// Throws std::invalid_argument naming the bad setting (dof: the chain's joint count).
   void validate(int dof) const;
@@ -127,6 +131,7 @@ enum class Stage1Limit {
   kJointPosition,  ///< a joint would reach a position limit (during stage 1, or in the stop)
   kTravel,         ///< the pivot point would travel more than max_distance
   kTracking,       ///< the delivered theta_dot_0 is off by more than max_tracking_error
+  kStopTime,       ///< the stop would take longer than max_stop_time (the binding joint: the slowest)
 };
 std::string toString(Stage1Limit limit);
 

@@ -55,6 +55,7 @@ inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<
   st.cruise_time = requireParamInRange(nh, "envelope/cruise_time", 0.0, 10.0);
   st.max_distance = requireParamInRange(nh, "envelope/max_distance", 1e-3, 10.0);
   st.max_grip_torque = requireParamInRange(nh, "envelope/max_grip_torque", 1e-6, 100.0);
+  st.max_stop_time = requireParamInRange(nh, "envelope/max_stop_time", 1e-4, 10.0);
   st.joint_accelerations = requireParam<std::vector<double>>(nh, "joint_acceleration_limits");
   return s;
 }

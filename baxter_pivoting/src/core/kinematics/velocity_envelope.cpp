@@ -92,6 +92,7 @@ void Stage1Settings::validate(int dof) const {
   if (!(max_linear_acceleration > 0.0)) fail("max_linear_acceleration must be > 0");
   if (!(max_angular_acceleration > 0.0)) fail("max_angular_acceleration must be > 0");
   if (!(max_distance > 0.0)) fail("max_distance must be > 0");
+  if (!(max_stop_time > 0.0)) fail("max_stop_time must be > 0");
   if (!joint_accelerations.empty()) {
     if (static_cast<int>(joint_accelerations.size()) != dof)
       fail(std::to_string(joint_accelerations.size()) + " joint accelerations for " + std::to_string(dof) + " joints");
@@ -107,6 +108,7 @@ std::string toString(Stage1Limit limit) {
     case Stage1Limit::kJointPosition: return "position";
     case Stage1Limit::kTravel: return "travel";
     case Stage1Limit::kTracking: return "tracking";
+    case Stage1Limit::kStopTime: return "stop time";
   }
   return "?";
 }
@@ -306,11 +308,16 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     check.limit = Stage1Limit::kTracking;
     return check;
   }
-  // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits.
+  // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits
+  // and be quick enough for Eq. 7.
+  int slowest = -1;
   for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     const double a = s.joint_accelerations[i];
-    check.stop_time = std::max(check.stop_time, std::abs(qd[k]) / a);
+    if (std::abs(qd[k]) / a > check.stop_time) {
+      check.stop_time = std::abs(qd[k]) / a;
+      slowest = static_cast<int>(i);
+    }
     const double stop_at = q[k] + qd[k] * std::abs(qd[k]) / (2.0 * a);
     const JointLimits& l = arm.limits()[i];
     if (stop_at > l.upper || stop_at < l.lower) {
@@ -318,6 +325,11 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
       check.joint = static_cast<int>(i);
       return check;
     }
+  }
+  if (check.stop_time > s.max_stop_time) {
+    check.limit = Stage1Limit::kStopTime;
+    check.joint = slowest;
+    return check;
   }
   check.feasible = true;
   return check;

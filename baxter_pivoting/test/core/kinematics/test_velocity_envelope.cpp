@@ -185,6 +185,19 @@ TEST(VelocityEnvelopeLever, GripTorqueSetsTheRampOfTheGrippedTool) {
   EXPECT_NEAR(stage1RampTime(arm, setup, 0.0, theta_dot0), 0.5 * M_PI * w * (j + 0.05 * kRadius * kLever) / 0.02, 1e-4);
 }
 
+TEST(VelocityEnvelopeLever, ASlowStopBindsBeforeTheJointSpeed) {
+  // At 50 rad/s^2 the joint needs w / 50 s to stop: a 0.02 s budget allows w = 1 rad/s, half its
+  // speed limit, so theta_dot_0 = 1 (L + r) / r = 5 rad/s.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  Stage1Setup setup = leverSetup();
+  setup.stage1.max_stop_time = 0.02;
+  const EnvelopePoint p = maxInitialVelocity(arm, setup, 0.0, 1, 40.0, 0.001);
+  EXPECT_NEAR(p.max_velocity, 1.0 * (kLever + kRadius) / kRadius, 0.01);
+  EXPECT_EQ(p.binding.limit, Stage1Limit::kStopTime);
+  EXPECT_EQ(p.binding.joint, 0);
+  EXPECT_LE(p.at_limit.stop_time, 0.02);
+}
+
 TEST(VelocityEnvelopeLever, BadInputThrows) {
   const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
   Stage1Setup s = leverSetup();
