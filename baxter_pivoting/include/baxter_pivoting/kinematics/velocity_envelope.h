@@ -72,8 +72,9 @@ enum class Stage1Law {
   /// Only what Eq. 7 and the plane need: v . r_perp / r + omega_z = theta_dot_0, no velocity along
   /// the pivot axis, no tilt of the pivot plane (four equations). The pivot point's motion along
   /// the tool and the split between translation and rotation are left to the joints, shared by
-  /// their velocity limits (weighted least norm): a wrist flick uses w1 at any tool angle, the
-  /// slow shoulder and elbow only as much as they must.
+  /// their velocity limits (weighted least norm; a joint that could not stop from its limit within
+  /// max_stop_time is weighted by the speed it can stop from): a wrist flick uses w1 at any tool
+  /// angle, the slow shoulder and elbow only as much as they must.
   kEq7,
 };
 

@@ -172,7 +172,15 @@ Eigen::VectorXd eq7JointVelocities(const ArmKinematics& arm, const Eigen::Vector
   a.row(1) = j.row(2);
   a.row(2) = j.row(3);
   a.row(3) = j.row(4);
-  const Eigen::VectorXd w = arm.velocityLimitWeights();
+  // Each joint weighted by the speed it may really use: its velocity limit, or less when it could
+  // not stop from that within max_stop_time (the shoulder's 1.5 rad/s at 20 rad/s^2 takes 0.075 s).
+  Eigen::VectorXd w = arm.velocityLimitWeights();
+  const Stage1Settings& st = setup.stage1;
+  if (std::isfinite(st.max_stop_time))
+    for (std::size_t i = 0; i < st.joint_accelerations.size(); ++i) {
+      const Eigen::Index k = static_cast<Eigen::Index>(i);
+      w[k] = std::min(w[k], st.joint_accelerations[i] * st.max_stop_time);
+    }
   const Eigen::Matrix<double, 4, Eigen::Dynamic> aw = a * w.asDiagonal();
   Eigen::Matrix4d aat = aw * aw.transpose();
   aat.diagonal().array() += setup.stage1.damping * setup.stage1.damping;
