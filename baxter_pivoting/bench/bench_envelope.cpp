@@ -150,7 +150,10 @@ int main(int argc, char** argv) {
   // The configured limits: the paper tool's budget, rounded down to 5 rad/s^2 (robot.yaml).
   std::vector<double> configured;
   for (double a : accel_limits) configured.push_back(std::max(5.0, 5.0 * std::floor(a / 5.0)));
-  std::printf("Configured (config/robot.yaml joint_acceleration_limits, rounded down to 5): [");
+  // w2 turns only the gripper about its own axis: its computed budget reflects the gripper's tiny
+  // inertia, not the motor's rotor (absent from the URDF); robot.yaml caps it at w0's, the same motor.
+  if (configured.size() == 7) configured[6] = std::min(configured[6], configured[4]);
+  std::printf("Configured (config/robot.yaml joint_acceleration_limits, rounded down to 5, w2 capped at w0): [");
   for (std::size_t i = 0; i < configured.size(); ++i) std::printf("%s%.0f", i ? ", " : "", configured[i]);
   std::printf("] rad/s^2\n\n");
 

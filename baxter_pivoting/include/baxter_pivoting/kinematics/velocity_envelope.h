@@ -27,6 +27,10 @@ namespace baxter_pivoting {
 /// it, is deliverable.
 constexpr double kEnvelopeTolerance = 1e-6;
 
+/// |velocity| <= limit with kEnvelopeTolerance's slack: the one comparison of a planned velocity
+/// against a limit (a plan exactly at the limit, or a rounding error above it, passes).
+bool withinVelocityLimit(double velocity, double limit, double tolerance = kEnvelopeTolerance);
+
 class VelocityEnvelope {
  public:
   /// Empty: no limit (allows() is always true).

@@ -45,10 +45,13 @@ double VelocityEnvelope::limit(double theta, double direction) const {
   return std::min(v[j - 1], v[j]);
 }
 
+bool withinVelocityLimit(double velocity, double limit, double tolerance) {
+  return std::isfinite(velocity) && std::abs(velocity) <= limit * (1.0 + tolerance) + tolerance;
+}
+
 bool VelocityEnvelope::allows(double theta, double velocity, double tolerance) const {
-  if (empty()) return true;
-  const double lim = limit(theta, velocity);
-  return std::abs(velocity) <= lim * (1.0 + tolerance) + tolerance;
+  if (empty()) return std::isfinite(velocity);
+  return withinVelocityLimit(velocity, limit(theta, velocity), tolerance);
 }
 
 double VelocityEnvelope::minimum(double direction) const {

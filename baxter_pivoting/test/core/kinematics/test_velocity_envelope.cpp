@@ -99,6 +99,12 @@ TEST(VelocityEnvelopeTable, APlanExactlyAtTheLimitIsDeliverable) {
   EXPECT_FALSE(e.allows(0.3, 21.01));
   EXPECT_FALSE(e.allows(0.3, -21.01));
   EXPECT_TRUE(VelocityEnvelope().allows(0.3, 1e6));  // empty: no limit
+  EXPECT_FALSE(VelocityEnvelope().allows(0.3, NAN));
+  // The same comparison for a plain limit (the executor's stage1/max_initial_velocity).
+  EXPECT_TRUE(withinVelocityLimit(21.0, 21.0));
+  EXPECT_TRUE(withinVelocityLimit(-21.0, 21.0));
+  EXPECT_FALSE(withinVelocityLimit(21.001, 21.0));
+  EXPECT_FALSE(withinVelocityLimit(NAN, 21.0));
 }
 
 TEST(VelocityEnvelopeTable, BadTablesAreRejected) {
