@@ -37,7 +37,8 @@ VelocityEnvelope::VelocityEnvelope(std::vector<double> angles, std::vector<doubl
 double VelocityEnvelope::limit(double theta, double direction) const {
   if (empty()) return std::numeric_limits<double>::infinity();
   const std::vector<double>& v = direction >= 0.0 ? max_positive_ : max_negative_;
-  if (!(theta > angles_.front())) return v.front();  // NaN lands here too: the end value
+  if (std::isnan(theta)) return 0.0;  // nowhere: nothing is deliverable
+  if (theta <= angles_.front()) return v.front();
   if (theta >= angles_.back()) return v.back();
   const auto hi = std::upper_bound(angles_.begin(), angles_.end(), theta);
   const std::size_t j = static_cast<std::size_t>(hi - angles_.begin());
@@ -96,6 +97,7 @@ void Stage1Settings::validate(int dof) const {
   if (!(max_angular_acceleration > 0.0)) fail("max_angular_acceleration must be > 0");
   if (!(max_distance > 0.0)) fail("max_distance must be > 0");
   if (!(max_stop_time > 0.0)) fail("max_stop_time must be > 0");
+  if (!(max_grip_torque > 0.0)) fail("max_grip_torque must be > 0");
   if (!joint_accelerations.empty()) {
     if (static_cast<int>(joint_accelerations.size()) != dof)
       fail(std::to_string(joint_accelerations.size()) + " joint accelerations for " + std::to_string(dof) + " joints");

@@ -100,6 +100,7 @@ TEST(VelocityEnvelopeTable, APlanExactlyAtTheLimitIsDeliverable) {
   EXPECT_FALSE(e.allows(0.3, -21.01));
   EXPECT_TRUE(VelocityEnvelope().allows(0.3, 1e6));  // empty: no limit
   EXPECT_FALSE(VelocityEnvelope().allows(0.3, NAN));
+  EXPECT_FALSE(e.allows(NAN, 1.0));
   // The same comparison for a plain limit (the executor's stage1/max_initial_velocity).
   EXPECT_TRUE(withinVelocityLimit(21.0, 21.0));
   EXPECT_TRUE(withinVelocityLimit(-21.0, 21.0));
@@ -202,6 +203,20 @@ TEST(VelocityEnvelopeLever, ASlowStopBindsBeforeTheJointSpeed) {
   EXPECT_EQ(p.binding.limit, Stage1Limit::kStopTime);
   EXPECT_EQ(p.binding.joint, 0);
   EXPECT_LE(p.at_limit.stop_time, 0.02);
+}
+
+TEST(VelocityEnvelopeLever, TheTableKeepsTheRotationFractionThatDelivers) {
+  // Only the fraction r / (L + r) = 0.2 is a pure rotation of the one joint; the others need a
+  // pivot-point motion it cannot make (tracking), so the table's best is 0.2 at theta = 0.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  std::vector<EnvelopePoint> points;
+  const VelocityEnvelope e = computeVelocityEnvelope(arm, leverSetup(), {0.0}, 40.0, &points, {0.1, 0.2, 0.3});
+  ASSERT_TRUE(e.hasRotationFractions());
+  EXPECT_DOUBLE_EQ(e.rotationFraction(0.0, 1.0, -1.0), 0.2);
+  EXPECT_DOUBLE_EQ(e.rotationFraction(0.0, -1.0, -1.0), 0.2);
+  EXPECT_NEAR(e.limit(0.0, 1.0), kJointSpeed * (kLever + kRadius) / kRadius, 0.01);
+  EXPECT_DOUBLE_EQ(VelocityEnvelope({0.0}, {1.0}, {1.0}).rotationFraction(0.0, 1.0, 0.15), 0.15);  // none: fallback
+  EXPECT_THROW(VelocityEnvelope({0.0}, {1.0}, {1.0}).setRotationFractions({1.5}, {0.1}), std::invalid_argument);
 }
 
 TEST(VelocityEnvelopeLever, BadInputThrows) {
