@@ -15,3 +15,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${PROJECT_NAME}_core_${test_name} baxter_pivoting_core gtest_main)
   endforeach()
 endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # The planner node with the envelope enabled (config/robot.yaml) against the URDF.
+  add_rostest(test/ros/planner_envelope.test DEPENDENCIES ${PROJECT_NAME}_planner)
+endif()
