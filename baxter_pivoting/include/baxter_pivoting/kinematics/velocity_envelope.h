@@ -152,6 +152,10 @@ struct Stage1Check {
   Eigen::VectorXd peak_velocity;  ///< rad/s per joint at the stop command
 };
 
+/// Why a check failed, for an abort message: e.g. "the velocity limit of left_w1 binds" or "the
+/// stop would take 0.045 s (left_s0), more than max_stop_time"; "deliverable" when it passed.
+std::string describe(const Stage1Check& check, const ArmKinematics& arm);
+
 /// Runs stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` on the model:
 /// feasible when every instant delivers the full twist and the stop stays inside the joint limits.
 /// Throws std::invalid_argument on bad input.

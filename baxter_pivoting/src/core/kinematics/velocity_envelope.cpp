@@ -118,6 +118,25 @@ std::string toString(Stage1Limit limit) {
   return "?";
 }
 
+std::string describe(const Stage1Check& check, const ArmKinematics& arm) {
+  if (check.feasible) return "deliverable";
+  const std::string joint = check.joint >= 0 && check.joint < arm.dof()
+                                ? arm.jointNames()[static_cast<std::size_t>(check.joint)]
+                                : std::string("?");
+  switch (check.limit) {
+    case Stage1Limit::kJointVelocity: return "the velocity limit of " + joint + " binds";
+    case Stage1Limit::kJointPosition: return "the position limit of " + joint + " binds";
+    case Stage1Limit::kTravel:
+      return "the pivot point would travel " + formatNumber(check.travel) + " m, more than max_distance";
+    case Stage1Limit::kTracking:
+      return "the joints deliver only " + formatNumber(check.delivered) + " rad/s (the arm cannot make this motion here)";
+    case Stage1Limit::kStopTime:
+      return "the stop would take " + formatNumber(check.stop_time) + " s (" + joint + "), more than max_stop_time";
+    case Stage1Limit::kNone: break;
+  }
+  return "not deliverable";
+}
+
 namespace {
 
 /// The tip twist (base frame) that moves the pivot frame by `v` / `omega` given in the pivot frame.

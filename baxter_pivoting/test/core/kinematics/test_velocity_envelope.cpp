@@ -128,6 +128,7 @@ TEST(VelocityEnvelopeLever, WristFlickLimitIsTheJointSpeedTimesLeverOverRadius) 
     EXPECT_NEAR(p.max_velocity, expected, 0.01) << dir;
     EXPECT_EQ(p.binding.limit, Stage1Limit::kJointVelocity);
     EXPECT_EQ(p.binding.joint, 0);
+    EXPECT_EQ(describe(p.binding, arm), "the velocity limit of j binds");
     // At the limit: the joint at its URDF speed, the stop at 50 rad/s^2, Eq. 7 delivered.
     EXPECT_NEAR(std::abs(p.at_limit.peak_velocity[0]), kJointSpeed, 0.01);
     EXPECT_NEAR(p.at_limit.stop_time, kJointSpeed / 50.0, 0.001);
@@ -202,6 +203,8 @@ TEST(VelocityEnvelopeLever, ASlowStopBindsBeforeTheJointSpeed) {
   EXPECT_NEAR(p.max_velocity, 1.0 * (kLever + kRadius) / kRadius, 0.01);
   EXPECT_EQ(p.binding.limit, Stage1Limit::kStopTime);
   EXPECT_EQ(p.binding.joint, 0);
+  EXPECT_NE(describe(p.binding, arm).find("stop would take"), std::string::npos) << describe(p.binding, arm);
+  EXPECT_EQ(describe(p.at_limit, arm), "deliverable");
   EXPECT_LE(p.at_limit.stop_time, 0.02);
 }
 
