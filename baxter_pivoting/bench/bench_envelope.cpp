@@ -82,6 +82,7 @@ Stage1Settings eq7Stage1(const std::vector<double>& joint_accelerations) {
   s.max_linear_acceleration = std::numeric_limits<double>::infinity();
   s.max_angular_acceleration = std::numeric_limits<double>::infinity();
   s.max_grip_torque = kGripTorque;
+  s.max_stop_time = 0.03;  // config/robot.yaml envelope/max_stop_time
   return s;
 }
 
@@ -149,7 +150,10 @@ int main(int argc, char** argv) {
   // The configured limits: the paper tool's budget, rounded down to 5 rad/s^2 (robot.yaml).
   std::vector<double> configured;
   for (double a : accel_limits) configured.push_back(std::max(5.0, 5.0 * std::floor(a / 5.0)));
-  std::printf("Configured (config/robot.yaml joint_acceleration_limits, rounded down to 5): [");
+  // w2 turns only the gripper about its own axis: its computed budget reflects the gripper's tiny
+  // inertia, not the motor's rotor (absent from the URDF); robot.yaml caps it at w0's, the same motor.
+  if (configured.size() == 7) configured[6] = std::min(configured[6], configured[4]);
+  std::printf("Configured (config/robot.yaml joint_acceleration_limits, rounded down to 5, w2 capped at w0): [");
   for (std::size_t i = 0; i < configured.size(); ++i) std::printf("%s%.0f", i ? ", " : "", configured[i]);
   std::printf("] rad/s^2\n\n");
 
@@ -244,6 +248,10 @@ int main(int argc, char** argv) {
       for (int j = 0; j < q.size(); ++j) q[j] += sigma * step(rng);
       q = keepAxisVertical(arm, arm.clampToLimits(q), tip_T_pivot, axis_sign);
       if (std::abs(pivotAxis(arm, q, tip_T_pivot).z()) < 0.9999) continue;
+      // Stay in the configured pose's workspace: in front of the body, above the base (no
+      // collision model here), at least 0.6 m forward and 0.05 m up.
+      const Eigen::Vector3d at = (arm.forward(q) * tip_T_pivot).translation();
+      if (at.x() < 0.6 || at.z() < 0.05) continue;
       Stage1Setup trial = setup;
       trial.start_pose = q;
       const double v = worstCase(arm, trial, angles);
@@ -255,7 +263,7 @@ int main(int argc, char** argv) {
     }
     setup.start_pose = best_q;
     const Eigen::Vector3d p = (arm.forward(best_q) * tip_T_pivot).translation();
-    std::printf("### Start-pose search, law kEq7 (%s; pivot axis vertical; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
+    std::printf("### Start-pose search, law kEq7 (%s; pivot axis vertical, pivot point >= 0.6 m forward and >= 0.05 m up; worst over theta 0..1.2 rad, both directions)\n\n", tool.name);
     std::printf("From the configured pose: %.2f rad/s; best found: %.2f rad/s at\n\n", start_v, best_v);
     std::printf("    start_pose left: [");
     for (int j = 0; j < best_q.size(); ++j) std::printf("%s%.4f", j ? ", " : "", best_q[j]);

@@ -27,6 +27,10 @@ namespace baxter_pivoting {
 /// it, is deliverable.
 constexpr double kEnvelopeTolerance = 1e-6;
 
+/// |velocity| <= limit with kEnvelopeTolerance's slack: the one comparison of a planned velocity
+/// against a limit (a plan exactly at the limit, or a rounding error above it, passes).
+bool withinVelocityLimit(double velocity, double limit, double tolerance = kEnvelopeTolerance);
+
 class VelocityEnvelope {
  public:
   /// Empty: no limit (allows() is always true).
@@ -72,8 +76,9 @@ enum class Stage1Law {
   /// Only what Eq. 7 and the plane need: v . r_perp / r + omega_z = theta_dot_0, no velocity along
   /// the pivot axis, no tilt of the pivot plane (four equations). The pivot point's motion along
   /// the tool and the split between translation and rotation are left to the joints, shared by
-  /// their velocity limits (weighted least norm): a wrist flick uses w1 at any tool angle, the
-  /// slow shoulder and elbow only as much as they must.
+  /// their velocity limits (weighted least norm; a joint that could not stop from its limit within
+  /// max_stop_time is weighted by the speed it can stop from): a wrist flick uses w1 at any tool
+  /// angle, the slow shoulder and elbow only as much as they must.
   kEq7,
 };
 
@@ -94,6 +99,10 @@ struct Stage1Settings {
   double max_grip_torque = std::numeric_limits<double>::infinity();
   double min_twist_scale = 1.0;     ///< fraction of the twist the joints must deliver at every instant
   double max_tracking_error = 0.02; ///< relative theta_dot_0 error at the stop (damping near singularities)
+  /// s the stage-2 stop may take at the joint accelerations: Eq. 7 assumes an instantaneous stop,
+  /// and while the arm decelerates friction already slows the released tool (by up to c / J ~ 95
+  /// rad/s^2 at the firmest grip, so about 95 * t_stop / 2 rad/s are lost). Infinity: unlimited.
+  double max_stop_time = std::numeric_limits<double>::infinity();
   double time_step = 0.002;         ///< s, integration of the simulated motion
   /// Throws std::invalid_argument naming the bad setting (dof: the chain's joint count).
   void validate(int dof) const;
@@ -127,6 +136,7 @@ enum class Stage1Limit {
   kJointPosition,  ///< a joint would reach a position limit (during stage 1, or in the stop)
   kTravel,         ///< the pivot point would travel more than max_distance
   kTracking,       ///< the delivered theta_dot_0 is off by more than max_tracking_error
+  kStopTime,       ///< the stop would take longer than max_stop_time (the binding joint: the slowest)
 };
 std::string toString(Stage1Limit limit);
 
@@ -141,6 +151,10 @@ struct Stage1Check {
   double delivered = 0.0;       ///< rad/s, theta_dot_0 an instantaneous stop would give at the end
   Eigen::VectorXd peak_velocity;  ///< rad/s per joint at the stop command
 };
+
+/// Why a check failed, for an abort message: e.g. "the velocity limit of left_w1 binds" or "the
+/// stop would take 0.045 s (left_s0), more than max_stop_time"; "deliverable" when it passed.
+std::string describe(const Stage1Check& check, const ArmKinematics& arm);
 
 /// Runs stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` on the model:
 /// feasible when every instant delivers the full twist and the stop stays inside the joint limits.

@@ -37,7 +37,8 @@ VelocityEnvelope::VelocityEnvelope(std::vector<double> angles, std::vector<doubl
 double VelocityEnvelope::limit(double theta, double direction) const {
   if (empty()) return std::numeric_limits<double>::infinity();
   const std::vector<double>& v = direction >= 0.0 ? max_positive_ : max_negative_;
-  if (!(theta > angles_.front())) return v.front();  // NaN lands here too: the end value
+  if (std::isnan(theta)) return 0.0;  // nowhere: nothing is deliverable
+  if (theta <= angles_.front()) return v.front();
   if (theta >= angles_.back()) return v.back();
   const auto hi = std::upper_bound(angles_.begin(), angles_.end(), theta);
   const std::size_t j = static_cast<std::size_t>(hi - angles_.begin());
@@ -45,10 +46,13 @@ double VelocityEnvelope::limit(double theta, double direction) const {
   return std::min(v[j - 1], v[j]);
 }
 
+bool withinVelocityLimit(double velocity, double limit, double tolerance) {
+  return std::isfinite(velocity) && std::abs(velocity) <= limit * (1.0 + tolerance) + tolerance;
+}
+
 bool VelocityEnvelope::allows(double theta, double velocity, double tolerance) const {
-  if (empty()) return true;
-  const double lim = limit(theta, velocity);
-  return std::abs(velocity) <= lim * (1.0 + tolerance) + tolerance;
+  if (empty()) return std::isfinite(velocity);
+  return withinVelocityLimit(velocity, limit(theta, velocity), tolerance);
 }
 
 double VelocityEnvelope::minimum(double direction) const {
@@ -92,6 +96,8 @@ void Stage1Settings::validate(int dof) const {
   if (!(max_linear_acceleration > 0.0)) fail("max_linear_acceleration must be > 0");
   if (!(max_angular_acceleration > 0.0)) fail("max_angular_acceleration must be > 0");
   if (!(max_distance > 0.0)) fail("max_distance must be > 0");
+  if (!(max_stop_time > 0.0)) fail("max_stop_time must be > 0");
+  if (!(max_grip_torque > 0.0)) fail("max_grip_torque must be > 0");
   if (!joint_accelerations.empty()) {
     if (static_cast<int>(joint_accelerations.size()) != dof)
       fail(std::to_string(joint_accelerations.size()) + " joint accelerations for " + std::to_string(dof) + " joints");
@@ -107,8 +113,28 @@ std::string toString(Stage1Limit limit) {
     case Stage1Limit::kJointPosition: return "position";
     case Stage1Limit::kTravel: return "travel";
     case Stage1Limit::kTracking: return "tracking";
+    case Stage1Limit::kStopTime: return "stop time";
   }
   return "?";
+}
+
+std::string describe(const Stage1Check& check, const ArmKinematics& arm) {
+  if (check.feasible) return "deliverable";
+  const std::string joint = check.joint >= 0 && check.joint < arm.dof()
+                                ? arm.jointNames()[static_cast<std::size_t>(check.joint)]
+                                : std::string("?");
+  switch (check.limit) {
+    case Stage1Limit::kJointVelocity: return "the velocity limit of " + joint + " binds";
+    case Stage1Limit::kJointPosition: return "the position limit of " + joint + " binds";
+    case Stage1Limit::kTravel:
+      return "the pivot point would travel " + formatNumber(check.travel) + " m, more than max_distance";
+    case Stage1Limit::kTracking:
+      return "the joints deliver only " + formatNumber(check.delivered) + " rad/s (the arm cannot make this motion here)";
+    case Stage1Limit::kStopTime:
+      return "the stop would take " + formatNumber(check.stop_time) + " s (" + joint + "), more than max_stop_time";
+    case Stage1Limit::kNone: break;
+  }
+  return "not deliverable";
 }
 
 namespace {
@@ -170,7 +196,15 @@ Eigen::VectorXd eq7JointVelocities(const ArmKinematics& arm, const Eigen::Vector
   a.row(1) = j.row(2);
   a.row(2) = j.row(3);
   a.row(3) = j.row(4);
-  const Eigen::VectorXd w = arm.velocityLimitWeights();
+  // Each joint weighted by the speed it may really use: its velocity limit, or less when it could
+  // not stop from that within max_stop_time (the shoulder's 1.5 rad/s at 20 rad/s^2 takes 0.075 s).
+  Eigen::VectorXd w = arm.velocityLimitWeights();
+  const Stage1Settings& st = setup.stage1;
+  if (std::isfinite(st.max_stop_time))
+    for (std::size_t i = 0; i < st.joint_accelerations.size(); ++i) {
+      const Eigen::Index k = static_cast<Eigen::Index>(i);
+      w[k] = std::min(w[k], st.joint_accelerations[i] * st.max_stop_time);
+    }
   const Eigen::Matrix<double, 4, Eigen::Dynamic> aw = a * w.asDiagonal();
   Eigen::Matrix4d aat = aw * aw.transpose();
   aat.diagonal().array() += setup.stage1.damping * setup.stage1.damping;
@@ -306,11 +340,16 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     check.limit = Stage1Limit::kTracking;
     return check;
   }
-  // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits.
+  // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits
+  // and be quick enough for Eq. 7.
+  int slowest = -1;
   for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     const double a = s.joint_accelerations[i];
-    check.stop_time = std::max(check.stop_time, std::abs(qd[k]) / a);
+    if (std::abs(qd[k]) / a > check.stop_time) {
+      check.stop_time = std::abs(qd[k]) / a;
+      slowest = static_cast<int>(i);
+    }
     const double stop_at = q[k] + qd[k] * std::abs(qd[k]) / (2.0 * a);
     const JointLimits& l = arm.limits()[i];
     if (stop_at > l.upper || stop_at < l.lower) {
@@ -318,6 +357,11 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
       check.joint = static_cast<int>(i);
       return check;
     }
+  }
+  if (check.stop_time > s.max_stop_time) {
+    check.limit = Stage1Limit::kStopTime;
+    check.joint = slowest;
+    return check;
   }
   check.feasible = true;
   return check;

@@ -99,6 +99,13 @@ TEST(VelocityEnvelopeTable, APlanExactlyAtTheLimitIsDeliverable) {
   EXPECT_FALSE(e.allows(0.3, 21.01));
   EXPECT_FALSE(e.allows(0.3, -21.01));
   EXPECT_TRUE(VelocityEnvelope().allows(0.3, 1e6));  // empty: no limit
+  EXPECT_FALSE(VelocityEnvelope().allows(0.3, NAN));
+  EXPECT_FALSE(e.allows(NAN, 1.0));
+  // The same comparison for a plain limit (the executor's stage1/max_initial_velocity).
+  EXPECT_TRUE(withinVelocityLimit(21.0, 21.0));
+  EXPECT_TRUE(withinVelocityLimit(-21.0, 21.0));
+  EXPECT_FALSE(withinVelocityLimit(21.001, 21.0));
+  EXPECT_FALSE(withinVelocityLimit(NAN, 21.0));
 }
 
 TEST(VelocityEnvelopeTable, BadTablesAreRejected) {
@@ -121,6 +128,7 @@ TEST(VelocityEnvelopeLever, WristFlickLimitIsTheJointSpeedTimesLeverOverRadius) 
     EXPECT_NEAR(p.max_velocity, expected, 0.01) << dir;
     EXPECT_EQ(p.binding.limit, Stage1Limit::kJointVelocity);
     EXPECT_EQ(p.binding.joint, 0);
+    EXPECT_EQ(describe(p.binding, arm), "the velocity limit of j binds");
     // At the limit: the joint at its URDF speed, the stop at 50 rad/s^2, Eq. 7 delivered.
     EXPECT_NEAR(std::abs(p.at_limit.peak_velocity[0]), kJointSpeed, 0.01);
     EXPECT_NEAR(p.at_limit.stop_time, kJointSpeed / 50.0, 0.001);
@@ -183,6 +191,35 @@ TEST(VelocityEnvelopeLever, GripTorqueSetsTheRampOfTheGrippedTool) {
   const double theta_dot0 = 8.0, w = kRadius * theta_dot0 / (kLever + kRadius);
   const double j = 0.0001 + 0.05 * kRadius * kRadius;
   EXPECT_NEAR(stage1RampTime(arm, setup, 0.0, theta_dot0), 0.5 * M_PI * w * (j + 0.05 * kRadius * kLever) / 0.02, 1e-4);
+}
+
+TEST(VelocityEnvelopeLever, ASlowStopBindsBeforeTheJointSpeed) {
+  // At 50 rad/s^2 the joint needs w / 50 s to stop: a 0.02 s budget allows w = 1 rad/s, half its
+  // speed limit, so theta_dot_0 = 1 (L + r) / r = 5 rad/s.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  Stage1Setup setup = leverSetup();
+  setup.stage1.max_stop_time = 0.02;
+  const EnvelopePoint p = maxInitialVelocity(arm, setup, 0.0, 1, 40.0, 0.001);
+  EXPECT_NEAR(p.max_velocity, 1.0 * (kLever + kRadius) / kRadius, 0.01);
+  EXPECT_EQ(p.binding.limit, Stage1Limit::kStopTime);
+  EXPECT_EQ(p.binding.joint, 0);
+  EXPECT_NE(describe(p.binding, arm).find("stop would take"), std::string::npos) << describe(p.binding, arm);
+  EXPECT_EQ(describe(p.at_limit, arm), "deliverable");
+  EXPECT_LE(p.at_limit.stop_time, 0.02);
+}
+
+TEST(VelocityEnvelopeLever, TheTableKeepsTheRotationFractionThatDelivers) {
+  // Only the fraction r / (L + r) = 0.2 is a pure rotation of the one joint; the others need a
+  // pivot-point motion it cannot make (tracking), so the table's best is 0.2 at theta = 0.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  std::vector<EnvelopePoint> points;
+  const VelocityEnvelope e = computeVelocityEnvelope(arm, leverSetup(), {0.0}, 40.0, &points, {0.1, 0.2, 0.3});
+  ASSERT_TRUE(e.hasRotationFractions());
+  EXPECT_DOUBLE_EQ(e.rotationFraction(0.0, 1.0, -1.0), 0.2);
+  EXPECT_DOUBLE_EQ(e.rotationFraction(0.0, -1.0, -1.0), 0.2);
+  EXPECT_NEAR(e.limit(0.0, 1.0), kJointSpeed * (kLever + kRadius) / kRadius, 0.01);
+  EXPECT_DOUBLE_EQ(VelocityEnvelope({0.0}, {1.0}, {1.0}).rotationFraction(0.0, 1.0, 0.15), 0.15);  // none: fallback
+  EXPECT_THROW(VelocityEnvelope({0.0}, {1.0}, {1.0}).setRotationFractions({1.5}, {0.1}), std::invalid_argument);
 }
 
 TEST(VelocityEnvelopeLever, BadInputThrows) {
@@ -339,4 +376,5 @@ TEST(VelocityEnvelopePlanner, ThePlannerAnswersWithinTheEnvelopeOrSaysItCannot) 
   const PlanAnswer c = tiny_planner.plan(r);
   EXPECT_FALSE(c.success);
   EXPECT_NE(c.message.find("unreachable"), std::string::npos) << c.message;
+  EXPECT_NE(c.message.find("velocity envelope"), std::string::npos) << c.message;
 }
