@@ -7,9 +7,11 @@
 //    -theta). Plain data, shared by the planner (it plans within it: mdp config `envelope`) and the
 //    executor (it checks a plan against it with a tolerance, so a plan exactly at the limit passes).
 //  - checkStage1 / maxInitialVelocity / computeVelocityEnvelope: the table from the kinematics, by
-//    running the executor's stage-1 law (a pivot-frame twist turned into joint velocities by damped
-//    least squares, a cosine ramp, a cruise) on the kinematic model, and the stage-2 stop at the
-//    joints' acceleration limits.
+//    running a stage-1 law (Stage1Law: the executor's fixed pivot-frame twist, or kEq7, which
+//    prescribes only Eq. 7 and the pivot plane) with a cosine ramp and a cruise on the kinematic
+//    model, then the stage-2 stop at the joints' acceleration limits.
+//  - stage1JointVelocities / stage1RampTime: the same law for the executor's control loop, so that
+//    what it commands is what the table promised.
 #pragma once
 
 #include <Eigen/Core>
