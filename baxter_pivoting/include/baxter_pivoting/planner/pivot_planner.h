@@ -55,9 +55,13 @@ struct NoiseConfig {
   double velocity_sigma = 0.05;
   double finger_sigma = 0.0005;  ///< m, the gripper accuracy the paper measured
   int samples = 5;
-  /// The robust choice avoids actions (and identification probes) whose probability of losing the
-  /// tool, P(d + error >= d0), exceeds this, whenever an equally short action stays below it.
+  /// The robust choice avoids actions whose probability of losing the tool, P(d + error >= d0),
+  /// exceeds this, whenever an equally short action stays below it.
   double max_contact_loss = 0.01;
+  /// The identification probe (explore_away_from) is chosen among the finger distances whose
+  /// P(d + error >= d0) stays below this (all of them if none does). Looser than the robust
+  /// choice's limit: a probe far from the distances tried is what separates mu from xi.
+  double max_probe_contact_loss = 0.05;
   void validate() const;
 };
 

@@ -121,7 +121,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
     // widest grip is the likeliest to lose it); all of them if none does.
     std::vector<double> safe;
     for (double d : config_.mdp.finger_distances)
-      if (noise_.contactLoss(tool_.d0 - d) <= config_.noise.max_contact_loss) safe.push_back(d);
+      if (noise_.contactLoss(tool_.d0 - d) <= config_.noise.max_probe_contact_loss) safe.push_back(d);
     only_distance = farthestFingerDistance(safe.empty() ? config_.mdp.finger_distances : safe, request.explore_away_from);
   }
 

@@ -42,6 +42,8 @@ void NoiseConfig::validate() const {
   if (samples < 1 || samples > 20) fail("noise/samples must be in [1, 20] (got " + str(samples) + ")");
   if (!(max_contact_loss >= 0.0 && max_contact_loss <= 1.0))
     fail("noise/max_contact_loss must be in [0, 1] (got " + str(max_contact_loss) + ")");
+  if (!(max_probe_contact_loss >= 0.0 && max_probe_contact_loss <= 1.0))
+    fail("noise/max_probe_contact_loss must be in [0, 1] (got " + str(max_probe_contact_loss) + ")");
 }
 
 // ---- Dynamic programming ----------------------------------------------------------------------

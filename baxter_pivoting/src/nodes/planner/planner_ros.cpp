@@ -38,6 +38,7 @@ PlannerConfig PlannerRos::loadConfig(const ros::NodeHandle& pnh) {
   c.noise.finger_sigma = requireParam<double>(pnh, "noise/finger_sigma");
   c.noise.samples = requireParam<int>(pnh, "noise/samples");
   c.noise.max_contact_loss = requireParam<double>(pnh, "noise/max_contact_loss");
+  c.noise.max_probe_contact_loss = requireParam<double>(pnh, "noise/max_probe_contact_loss");
   c.gravity.g_p = requireParam<double>(pnh, "gravity/g_p");
   c.gravity.direction = requireParam<double>(pnh, "gravity/direction");
   const int cached = optionalParam<int>(pnh, "max_cached_models", 8);

@@ -231,6 +231,7 @@ TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
   // Every distance may be a probe here (the loss-of-contact limit is the next test's subject).
   PlannerConfig c = paperConfig();
   c.noise.max_contact_loss = 1.0;
+  c.noise.max_probe_contact_loss = 1.0;
   const auto model = paperModel();
   PivotPlanner p(c, model.tool, model.friction);
   const PlanAnswer free = p.plan(request(0.0, 0.52));
@@ -259,22 +260,24 @@ TEST(PlannerPlan, ExploreAwayFromRestrictsTheFirstStepsFingerDistance) {
 
 TEST(PlannerPlan, TheIdentificationProbeIsTheWidestGripThatKeepsTheTool) {
   const auto m = paperModel();
-  for (const double sigma : {0.0001, 0.0005}) {
+  struct Case {
+    double sigma, limit, expected;
+  };
+  // The loss of contact per distance: 0.1 mm: 18.7 mm 2.3 %, 18.3 mm ~0. 0.5 mm: 18.7 mm 34 %,
+  // 18.3 mm 11.5 %, 17.9 mm 2.3 %, 17.5 mm 0.26 %, 17.1 mm 0.02 %.
+  const Case cases[] = {{0.0001, 0.05, 0.0187}, {0.0001, 0.01, 0.0183}, {0.0005, 0.05, 0.0179},
+                        {0.0005, 0.01, 0.0175}, {0.0005, 1.0, 0.0187}};
+  for (const Case& k : cases) {
     PlannerConfig c = paperConfig();
-    c.noise.finger_sigma = sigma;
+    c.noise.finger_sigma = k.sigma;
+    c.noise.max_probe_contact_loss = k.limit;
     PivotPlanner p(c, m.tool, m.friction);
     PlanRequest probe = request(0.0, 0.52);
     probe.explore_away_from = {0.016};  // the closed gripper: the executor's first probe asks for the widest grip
     const PlanAnswer a = p.plan(probe);
     ASSERT_TRUE(a.success) << a.message;
-    // 0.1 mm: 18.7 mm loses the tool 2.3 % of the time, over the 1 % limit; 18.3 mm never does.
-    // 0.5 mm: only 17.1 and 17.5 mm stay under 1 % (17.9 mm: 2.3 %).
-    EXPECT_EQ(a.finger_distance, sigma == 0.0001 ? 0.0183 : 0.0175) << sigma;
-    EXPECT_LE(a.contact_loss_probability, 0.01) << sigma;
-    // Without the limit it is the widest grip, as before.
-    c.noise.max_contact_loss = 1.0;
-    PivotPlanner unlimited(c, m.tool, m.friction);
-    EXPECT_EQ(unlimited.plan(probe).finger_distance, 0.0187) << sigma;
+    EXPECT_EQ(a.finger_distance, k.expected) << k.sigma << " " << k.limit;
+    EXPECT_LE(a.contact_loss_probability, k.limit) << k.sigma << " " << k.limit;
   }
 }
 
@@ -293,6 +296,7 @@ TEST(PlannerPlan, TheRobustChoiceAvoidsALikelyLossOfContact) {
   PlanRequest q = request(0.0, 0.52);
   q.explore_away_from = {0.0171};
   c.noise.max_contact_loss = 1.0;
+  c.noise.max_probe_contact_loss = 1.0;
   PivotPlanner unlimited(c, m.tool, m.friction);
   const PlanAnswer wide = unlimited.plan(q);
   ASSERT_EQ(wide.finger_distance, 0.0187);
