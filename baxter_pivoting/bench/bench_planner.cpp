@@ -98,7 +98,7 @@ int main() {
               "(config/planner.yaml); the horizontal plane uses the closed form. The paper reports 18 ms per "
               "50-iteration episode (PyBrain). \"DP: table to the goal\" is what the planner computes for a new goal: "
               "only the rows of the states up to the goal, each only up to the velocity that overshoots it. "
-              "\"first plan()\" adds the robust choice (up to 100 noise samples per candidate action: 5 velocity nodes x 20 finger-error strata).\n\n");
+              "\"first plan()\" adds the robust choice (25 noise samples per candidate action).\n\n");
   std::printf("| plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
               "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to reach the goal | "
               "Q episodes to DP's steps | "

@@ -4,7 +4,8 @@
 // (the paper's accuracy), the predicted probability of ending within delta and of losing the tool
 // (d + error >= d0) against the rates over N draws of (alpha, finger error) through the dynamics
 // core. This checks the planner's quadrature against its own noise model (it is not a test of
-// the simulator's physics); the old 5-node Gauss-Hermite count of the loss is shown beside it.
+// the simulator's physics); the former 5-node Gauss-Hermite count of the loss is shown beside it
+// (the planner now counts the loss exactly and samples only the part that keeps contact).
 #include <cmath>
 #include <cstdio>
 #include <random>

@@ -28,8 +28,8 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
   velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
   finger_sigma: 0.0001      # m, finger distance error ~ N(0, finger_sigma): the gripper's repeatability
                             # (config/sim.yaml explains why not the paper's 0.5 mm accuracy)
-  samples: 5                # Gauss-Hermite nodes for the velocity x 4 samples strata of the finger error
-                            # (up to 4 samples^2 model evaluations per action)
+  samples: 5                # Gauss-Hermite nodes per dimension (samples^2 model evaluations per action);
+                            # the loss of contact (d + error >= d0) is counted exactly, not sampled
   max_contact_loss: 0.01    # avoid actions likelier than this to lose the tool, P(d + finger error >= d0),
                             # when an equally short one is not
   max_probe_contact_loss: 0.05  # the identification probe's limit (explore_away_from): looser, since a

@@ -45,12 +45,10 @@ struct QLearningConfig {
 
 /// Actuation noise (Sec. III-D): the executed velocity is alpha * commanded, alpha ~ N(1,
 /// velocity_sigma); the finger distance is off by N(0, finger_sigma). Evaluated on `samples`
-/// Gauss-Hermite nodes for alpha times 4 x `samples` equal-probability strata of the finger error
-/// (4 samples^2 model evaluations per action at most). Strata, not Gauss-Hermite nodes, for the
-/// fingers: success is a step function of d (the tool lands in the goal or not, the fingers touch
-/// it or not), and a 5-node rule puts all the mass beyond 1.36 sigma on one node at 2.86 sigma: at
-/// d0 - d = 2 sigma it counted a 1.1 % loss of contact for a true 2.3 %. The loss of contact
-/// itself, d + error >= d0, is counted exactly (the normal tail), never sampled.
+/// Gauss-Hermite nodes per dimension (samples^2 model evaluations per action), except the loss of
+/// contact, d + error >= d0, which is counted exactly (the normal tail): the nodes that keep
+/// contact stand for the rest. A 5-node rule alone puts all the mass beyond 1.36 sigma on one
+/// node at 2.86 sigma: at d0 - d = 2 sigma it counted a 1.1 % loss of contact for a true 2.3 %.
 struct NoiseConfig {
   double velocity_sigma = 0.05;
   double finger_sigma = 0.0005;  ///< m, the gripper accuracy the paper measured
@@ -138,36 +136,34 @@ class QLearner {
 // ---- Robustness under actuation noise ---------------------------------------------------------
 
 /// Deterministic samples of (alpha, finger-distance error) with probability weights summing to 1:
-/// a Gauss-Hermite rule (Golub-Welsch) for alpha times equal-probability strata of the finger
-/// error (each at its median), heaviest first.
+/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions,
+/// heaviest first.
 class NoiseSamples {
  public:
   struct Sample {
     double alpha, finger_error, weight;
   };
   explicit NoiseSamples(const NoiseConfig& config);
-  /// Every sample, for an action far from d0 (no stratum cut by the loss of contact).
+  /// Every sample, for an action far from d0.
   const std::vector<Sample>& samples() const { return samples_; }
-  /// The samples that keep contact for an action `margin` = d0 - d from first contact: strata
-  /// entirely beyond the margin are dropped, the one it cuts keeps only its part below (at that
-  /// part's median). Their weights sum to 1 - contactLoss(margin). Heaviest first.
+  /// The samples that keep contact for an action `margin` = d0 - d from first contact, their
+  /// weights scaled to sum to 1 - contactLoss(margin). Heaviest first.
   std::vector<Sample> samplesKeepingContact(double margin) const;
   /// P(finger error >= margin): the probability that the fingers lose the tool, exactly.
   double contactLoss(double margin) const;
 
  private:
   struct Node {
-    double alpha, weight;
+    double value, weight;
   };
   double finger_sigma_;
-  std::vector<Node> velocity_;       ///< Gauss-Hermite nodes of alpha
-  std::vector<double> strata_;       ///< stratum edges in units of sigma: -inf, ..., +inf
+  std::vector<Node> velocity_;  ///< Gauss-Hermite nodes of alpha
+  std::vector<Node> finger_;    ///< Gauss-Hermite nodes of the finger error, m
   std::vector<Sample> samples_;
 };
 
-/// The standard normal's cumulative distribution and its inverse (p in (0, 1)).
+/// The standard normal's cumulative distribution.
 double normalCdf(double z);
-double normalQuantile(double p);
 
 /// Probability that `action` from `theta` succeeds under the noise: keeps contact, and lands inside
 /// the goal, or, when the plan allows `budget` > 1 steps, in a state from which `rest` needs at

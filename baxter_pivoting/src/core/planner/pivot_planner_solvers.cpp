@@ -173,46 +173,14 @@ void gaussHermite(int n, std::vector<double>* nodes, std::vector<double>* weight
 
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-double normalQuantile(double p) {
-  // Acklam's rational approximation (relative error < 1.2e-9), then one Halley step on normalCdf.
-  if (!(p > 0.0 && p < 1.0)) return p <= 0.0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
-  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                             6.680131188771972e+01, -1.328068155288572e+01};
-  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
-  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                             3.754408661907416e+00};
-  const double lo = 0.02425;
-  double x;
-  if (p < lo) {
-    const double q = std::sqrt(-2.0 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-  } else if (p <= 1.0 - lo) {
-    const double q = p - 0.5, r = q * q;
-    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
-  } else {
-    const double q = std::sqrt(-2.0 * std::log(1.0 - p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-  }
-  const double e = normalCdf(x) - p;
-  const double u = e * std::sqrt(2.0 * M_PI) * std::exp(x * x / 2.0);
-  return x - u / (1.0 + x * u / 2.0);
-}
-
 NoiseSamples::NoiseSamples(const NoiseConfig& config) : finger_sigma_(config.finger_sigma) {
   config.validate();
-  std::vector<double> xv{0.0}, wv{1.0};
+  std::vector<double> xv{0.0}, wv{1.0}, xd{0.0}, wd{1.0};
   if (config.velocity_sigma > 0.0) gaussHermite(config.samples, &xv, &wv);
-  for (std::size_t i = 0; i < xv.size(); ++i) velocity_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), wv[i]});
-  const int strata = config.finger_sigma > 0.0 ? 4 * config.samples : 1;
-  strata_.push_back(-std::numeric_limits<double>::infinity());
-  for (int k = 1; k < strata; ++k) strata_.push_back(normalQuantile(static_cast<double>(k) / strata));
-  strata_.push_back(std::numeric_limits<double>::infinity());
+  if (config.finger_sigma > 0.0) gaussHermite(config.samples, &xd, &wd);
+  for (std::size_t i = 0; i < xv.size(); ++i)
+    velocity_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), wv[i]});
+  for (std::size_t j = 0; j < xd.size(); ++j) finger_.push_back({config.finger_sigma * xd[j], wd[j]});
   samples_ = samplesKeepingContact(std::numeric_limits<double>::infinity());
 }
 
@@ -222,21 +190,17 @@ double NoiseSamples::contactLoss(double margin) const {
 }
 
 std::vector<NoiseSamples::Sample> NoiseSamples::samplesKeepingContact(double margin) const {
+  // The nodes that keep contact stand for the whole part of the distribution that does: their
+  // weights are scaled to sum to 1 - contactLoss(margin), the exact normal tail.
+  double kept = 0.0;
+  for (const Node& f : finger_)
+    if (f.value < margin) kept += f.weight;
   std::vector<Sample> out;
-  const double z_cut = finger_sigma_ > 0.0 ? margin / finger_sigma_ : (margin > 0.0 ? 0.0 : -1.0);
-  for (std::size_t k = 0; k + 1 < strata_.size(); ++k) {
-    double lo = strata_[k], hi = strata_[k + 1];
-    if (finger_sigma_ == 0.0) {
-      if (margin <= 0.0) break;  // no contact at all
-      for (const Node& v : velocity_) out.push_back({v.alpha, 0.0, v.weight});
-      break;
-    }
-    if (lo >= z_cut) break;  // this stratum and every one above lose the tool
-    hi = std::min(hi, z_cut);
-    const double p_lo = normalCdf(lo), p_hi = normalCdf(hi), mass = p_hi - p_lo;
-    if (!(mass > 0.0)) continue;
-    const double median = finger_sigma_ * normalQuantile(0.5 * (p_lo + p_hi));
-    for (const Node& v : velocity_) out.push_back({v.alpha, median, v.weight * mass});
+  const double keep = 1.0 - contactLoss(margin);
+  if (!(kept > 0.0) || !(keep > 0.0)) return out;
+  for (const Node& f : finger_) {
+    if (!(f.value < margin)) continue;
+    for (const Node& v : velocity_) out.push_back({v.value, f.value, v.weight * f.weight * keep / kept});
   }
   std::stable_sort(out.begin(), out.end(), [](const Sample& a, const Sample& b) { return a.weight > b.weight; });
   return out;

@@ -168,14 +168,14 @@ TEST(PlannerSolvers, QLearningUntrainedGreedyTiesToLowestAction) {
   EXPECT_NE(learner.greedySteps(0), kUnreachable);
 }
 
-TEST(PlannerSolvers, NoiseSamplesMatchTheNoiseMoments) {
+TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
   NoiseConfig c;
   c.velocity_sigma = 0.07;
   c.finger_sigma = 0.0005;
   c.samples = 5;
   const NoiseSamples n(c);
-  ASSERT_EQ(n.samples().size(), 5u * 20u);  // 5 Gauss-Hermite nodes x 20 finger strata
-  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0;
+  ASSERT_EQ(n.samples().size(), 25u);
+  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0, m4_d = 0;
   for (const auto& s : n.samples()) {
     w += s.weight;
     m_alpha += s.weight * s.alpha;
@@ -184,22 +184,23 @@ TEST(PlannerSolvers, NoiseSamplesMatchTheNoiseMoments) {
   for (const auto& s : n.samples()) {
     v_alpha += s.weight * (s.alpha - 1) * (s.alpha - 1);
     v_d += s.weight * s.finger_error * s.finger_error;
+    m4_d += s.weight * std::pow(s.finger_error / 0.0005, 4);
   }
   EXPECT_NEAR(w, 1.0, 1e-12);
   EXPECT_NEAR(m_alpha, 1.0, 1e-12);
-  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);  // Gauss-Hermite: exact
-  EXPECT_NEAR(m_d, 0.0, 1e-15);              // symmetric strata
-  // Medians of 20 equal strata understate the spread a little (the tails sit at their medians).
-  EXPECT_NEAR(std::sqrt(v_d) / 0.0005, 1.0, 0.08);
+  EXPECT_NEAR(m_d, 0.0, 1e-15);
+  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);
+  EXPECT_NEAR(v_d, 0.0005 * 0.0005, 1e-15);
+  EXPECT_NEAR(m4_d, 3.0, 1e-9);  // the normal's kurtosis: the rule is exact to degree 9
   c.velocity_sigma = 0.0;
   c.finger_sigma = 0.0;
   EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
 }
 
-TEST(PlannerSolvers, NormalQuantileInvertsTheCdf) {
-  for (double p : {1e-9, 0.001, 0.02425, 0.1, 0.5, 0.77, 0.99, 1 - 1e-7})
-    EXPECT_NEAR(normalCdf(normalQuantile(p)), p, 1e-12 + 1e-9 * p) << p;
-  EXPECT_NEAR(normalQuantile(0.975), 1.959963984540054, 1e-12);
+TEST(PlannerSolvers, NormalCdf) {
+  EXPECT_NEAR(normalCdf(0.0), 0.5, 1e-15);
+  EXPECT_NEAR(normalCdf(1.959963984540054), 0.975, 1e-12);
+  EXPECT_NEAR(normalCdf(-2.0), 0.0227501319481792, 1e-14);
 }
 
 TEST(PlannerSolvers, TheLossOfContactIsCountedExactly) {
@@ -226,8 +227,8 @@ TEST(PlannerSolvers, TheLossOfContactIsCountedExactly) {
 
 // The predicted success and loss-of-contact rates against Monte Carlo draws of the same noise
 // model, per action class (one per finger distance, the velocity closest to the goal), at the
-// gripper's repeatability (0.1 mm) and the paper's accuracy (0.5 mm): they must agree within the
-// sampling error plus the quadrature's own (a twentieth of the finger distribution per edge).
+// gripper's repeatability (0.1 mm) and the paper's accuracy (0.5 mm): the loss of contact within
+// the sampling error, the success rate within it plus the 5-node quadrature's own error.
 TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
   const auto model = paperModel();
   for (const double sigma : {0.0001, 0.0005}) {
@@ -275,7 +276,9 @@ TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
       // A lost tool never succeeds: the success probability cannot exceed the chance of keeping it
       // (the 5-node rule said 0.986 at d = 18.7 mm, sigma 0.1 mm, where 2.3 % lose the tool).
       EXPECT_LE(predicted, 1.0 - measured_loss + 4.0 * se_loss) << "sigma " << sigma << " d " << d;
-      EXPECT_NEAR(measured, predicted, 4.0 * se + 2.0 / 40.0) << "sigma " << sigma << " d " << d;
+      // Five Gauss-Hermite nodes per dimension integrate a step function coarsely: up to 0.12 off
+      // here (bench_planner_noise); the planner uses the figure to rank equally short actions.
+      EXPECT_NEAR(measured, predicted, 4.0 * se + 0.15) << "sigma " << sigma << " d " << d;
     }
   }
 }
