@@ -95,7 +95,14 @@ def run(sigma):
         reset_friction(mu=TRUE_MU, xi=TRUE_XI)
         set_angle(angle=0.0)
         rospy.sleep(1.0)  # the planner takes the estimate from the latched /pivot/friction
-        predicted = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
+        # The executor's first attempt after a reset is its identification probe when that is as
+        # short and nearly as likely (executor.yaml max_probability_loss): predict the same way.
+        plain = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
+        probe = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"),
+                     explore_away_from=[rospy.get_param("/pivot/gripper/closed_distance")])
+        max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss", 0.2)
+        takes_probe = (probe.success and probe.steps_to_goal == plain.steps_to_goal
+                       and probe.success_probability >= plain.success_probability - max_loss)
         farthest[0] = 0.0
         client.send_goal(PivotGoal(target_angle=TARGET, max_attempts=1))
         if not client.wait_for_result(rospy.Duration(120.0)):
@@ -103,6 +110,9 @@ def run(sigma):
             client.wait_for_result(rospy.Duration(10.0))
         rospy.sleep(0.5)
         r = client.get_result()
+        predicted = probe if takes_probe else plain
+        if r is not None and r.records:  # the action executed says which it was
+            predicted = min((plain, probe), key=lambda a: abs(a.finger_distance - r.records[0].finger_distance))
         key = "%.2f rad/s, d %.1f mm" % (predicted.initial_velocity, predicted.finger_distance * 1e3)
         c = classes.setdefault(key, dict(p=predicted.success_probability, d=predicted.finger_distance,
                                          runs=0, reached=0, lost=0, other=0))
