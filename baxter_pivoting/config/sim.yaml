@@ -39,7 +39,7 @@ gripper:
   calibration_time: 1.0       # s
   # m, finger-distance error per go (repeatability). The paper quotes the gripper's accuracy as
   # ~0.5 mm, yet all its one-step outcomes for 0.52 rad landed within 0.097 rad (Fig. 6): with a
-  # random 0.5 mm per command no action on its grid does better than ~70 % (README, "Finger
+  # random 0.5 mm per command no action on its grid does better than ~70 % (docs/model.md, "Finger
   # error"), so its command-to-command error must be far smaller; a systematic offset is what
   # Sec. III-D absorbs into xi. 0.1 mm here; the bench also runs 0.5 mm as a stress case.
   finger_sigma: 0.0001

@@ -1,4 +1,4 @@
-// sim_baxter: the simulated Baxter on Baxter's own ROS interface (see the README's sim_baxter section).
+// sim_baxter: the simulated Baxter on Baxter's own ROS interface (see docs/sim_baxter.md).
 #include <ros/ros.h>
 
 #include "baxter_pivoting/ros/params.h"

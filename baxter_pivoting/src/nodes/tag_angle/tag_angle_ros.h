@@ -4,8 +4,8 @@
 // A thin translator around the core (tag_detector.h, tag_geometry.h): camera frames in (an
 // image_transport CameraSubscriber on camera/image_raw + camera/camera_info), ToolAngle out
 // (tool_angle), the measured tag pose (tag_pose, tf camera -> tool_tag) and tool frame (tf pivot ->
-// tool) for rviz, and the measure_angle service that waits for a still tool. See the README's
-// tag_angle section.
+// tool) for rviz, and the measure_angle service that waits for a still tool. See
+// docs/tag_angle.md.
 #pragma once
 
 #include <ros/callback_queue.h>
