@@ -21,12 +21,10 @@ find_package(apriltag REQUIRED)
 find_package(urdfdom REQUIRED)
 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
-file(GLOB PIVOT_MSG_FILES RELATIVE ${PROJECT_SOURCE_DIR}/msg ${PROJECT_SOURCE_DIR}/msg/*.msg)
-file(GLOB PIVOT_SRV_FILES RELATIVE ${PROJECT_SOURCE_DIR}/srv ${PROJECT_SOURCE_DIR}/srv/*.srv)
-file(GLOB PIVOT_ACTION_FILES RELATIVE ${PROJECT_SOURCE_DIR}/action ${PROJECT_SOURCE_DIR}/action/*.action)
-add_message_files(FILES ${PIVOT_MSG_FILES})
-add_service_files(FILES ${PIVOT_SRV_FILES})
-add_action_files(FILES ${PIVOT_ACTION_FILES})
+add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg PivotObservation.msg ToolAngle.msg)
+add_service_files(FILES
+  AddObservation.srv MeasureAngle.srv PlanPivot.srv ReplayObservations.srv ResetFriction.srv SetToolAngle.srv)
+add_action_files(FILES Pivot.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 
 # catkin_package cannot export imported targets (apriltag::, Ceres::): export plain variables.
@@ -50,7 +48,9 @@ set(PIVOT_CORE_SOURCES
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
+  src/core/kinematics/joint_acceleration_limits.cpp
   src/core/kinematics/urdf_joints.cpp
+  src/core/kinematics/velocity_envelope.cpp
   src/core/planner/pivot_mdp.cpp
   src/core/planner/pivot_planner.cpp
   src/core/planner/pivot_planner_solvers.cpp
@@ -90,7 +90,9 @@ if(CATKIN_ENABLE_TESTING)
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
     kinematics/test_finger_geometry
+    kinematics/test_joint_acceleration_limits
     kinematics/test_urdf_joints
+    kinematics/test_velocity_envelope
     planner/test_pivot_mdp
     planner/test_pivot_planner
     planner/test_pivot_planner_solvers
