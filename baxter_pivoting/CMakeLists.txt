@@ -112,6 +112,12 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
+# ---- Package-wide checks ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  # Every node and test type the launch and test files name exists (after `catkin_make tests`).
+  add_rostest(test/ros/launch_executables.test)
+endif()
+
 # ---- Install ---------------------------------------------------------------------------------------
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -32,7 +32,7 @@
   <include file="$(find baxter_pivoting)/launch/pivot_frames.launch">
     <arg name="side" value="$(arg side)"/>
   </include>
-  <node if="$(eval camera_pose != '')" pkg="tf2_ros" type="static_transform_publisher" name="camera_pose_publisher"
+  <node if="$(eval camera_pose != '')" pkg="baxter_pivoting" type="static_frame_publisher" name="camera_pose_publisher"
         args="$(arg camera_pose) $(arg camera_parent) $(arg camera_frame)"/>
   <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
