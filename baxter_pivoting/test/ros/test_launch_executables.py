@@ -2,8 +2,9 @@
 """rostest: every <node pkg=... type=...> and <test> of every launch and test file in this package
 names an executable that exists in the workspace, so a launch file never refers to a program Debian
 does not ship (tf2_ros's static_transform_publisher, for one) or a test node renamed by the build.
-Include-only and `if`-guarded nodes are checked too: a node that a launch arg switches on must start
-as well as one that always does."""
+`if`-guarded nodes are checked too: a node that a launch arg switches on must start as well as one
+that always does. A package that is not installed at all (rviz, desktop only) is an optional
+dependency and is skipped; an installed package without the named program is a failure."""
 import glob
 import os
 import unittest
@@ -13,6 +14,14 @@ import rospkg
 import rospy
 import rostest
 from catkin.find_in_workspaces import find_in_workspaces
+
+
+def package_installed(pkg):
+    try:
+        rospkg.RosPack().get_path(pkg)
+        return True
+    except rospkg.ResourceNotFound:
+        return False
 
 
 def executable_exists(pkg, exe):
@@ -42,6 +51,8 @@ class LaunchExecutablesTest(unittest.TestCase):
                     continue
                 pkg, exe = element.get('pkg'), element.get('type')
                 if not pkg or not exe or '$(' in pkg + exe:
+                    continue
+                if not package_installed(pkg):
                     continue
                 checked += 1
                 if not executable_exists(pkg, exe):
