@@ -99,9 +99,10 @@ TEST(ArmDynamics, BaxterCarriesTheUrdfMasses) {
   ASSERT_FALSE(urdf().empty()) << "urdf/baxter_arms.urdf not found";
   const auto d = ArmDynamics::fromUrdf(urdf(), "base", "left_gripper");
   ASSERT_EQ(d.dof(), 7);
-  // baxter.urdf's seven arm links and hand, and the electric gripper's 0.3 kg.
+  // baxter.urdf's seven arm links and hand, the electric gripper's 0.3 kg and its two 0.03 kg fingers
+  // (off-chain joints, carried at their zero position).
   const double links = 5.70044 + 3.22698 + 4.31272 + 2.07206 + 2.24665 + 1.60979 + 0.35093 + 0.19125;
-  EXPECT_NEAR(d.carriedMass(), links + 0.3, 1e-9);
+  EXPECT_NEAR(d.carriedMass(), links + 0.3 + 2 * 0.03, 1e-9);
   const auto k = ArmKinematics::fromUrdf(urdf(), "base", "left_gripper");
   const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0).finished();
   EXPECT_LT((d.tipPose(q).matrix() - k.forward(q).matrix()).norm(), 1e-12);
