@@ -5,10 +5,10 @@ states:                     # tool-angle grid, rad: min, min + step, ..., max
   min: 0.0
   max: 1.75
   step: 0.05
-velocities:                 # initial angular velocity grid, rad/s (paper: 0..15 step 0.2 = 76 values)
-  min: 0.0
-  max: 15.0
-  step: 0.2
+velocities:                 # initial angular velocity grid, rad/s: the paper's Figs. 7-9 set (0..21 step
+  min: 0.0                  # 0.28 = 76 values); the velocity envelope (config/robot.yaml envelope/*)
+  max: 21.0                 # removes per state and direction what the arm cannot deliver
+  step: 0.28
 finger_distances: [0.0171, 0.0175, 0.0179, 0.0183, 0.0187]   # m, each < tool/d0
 tolerance: 0.1              # delta of Eq. 9, rad: the goal is |theta - target| <= delta
 integration:                # the dynamics core's RK4, used only with in-plane gravity (horizontal: closed form)

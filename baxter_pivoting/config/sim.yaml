@@ -23,8 +23,10 @@ arm:
   speed_ratio: 0.3            # position-mode speed ratio, Baxter's default
   position_acceleration: 4.0  # rad/s^2 of position mode's smoothed motion (raw position mode, velocity
                               # mode and stops use max_acceleration below)
-  # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does.
-  max_acceleration: [10.0, 10.0, 10.0, 10.0, 20.0, 20.0, 20.0]
+  # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does:
+  # the URDF's effort limits over the inertia each joint moves (config/robot.yaml
+  # joint_acceleration_limits, same numbers; bench_envelope prints the budget).
+  max_acceleration: [20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]
   velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
   # Start joint angles: gripper approach axis along base x, pivot axis vertical (the tool turns in
   # the horizontal plane), pivot point at about (0.75, +-0.35, 0.15) m.

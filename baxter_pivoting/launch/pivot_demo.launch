@@ -22,8 +22,9 @@
   <arg name="executor_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
   <arg name="tag_decimation" default="2.0"/>
-  <!-- The simulator's joint acceleration limits (s0 s1 e0 e1 w0 w1 w2) and finger-distance error. -->
-  <arg name="joint_acceleration" default="[400.0, 400.0, 400.0, 400.0, 800.0, 800.0, 800.0]"/>
+  <!-- The simulator's joint acceleration limits (s0 s1 e0 e1 w0 w1 w2: config/robot.yaml's
+       joint_acceleration_limits, from the URDF's effort limits and inertials) and finger-distance error. -->
+  <arg name="joint_acceleration" default="[20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]"/>
   <arg name="finger_sigma" default="0.0001"/>
 
   <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
@@ -75,8 +76,9 @@
     right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
   </rosparam>
   <!-- Eq. 7 hands the pivot's velocity to the tool only if the arm stops much faster than friction
-       slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at
-       400-800 rad/s^2 (about 4 ms from full speed), the abrupt stop of paper Sec. IV-A. -->
+       slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at what
+       the 15 N m wrist gives the gripper and tool (w1 245 rad/s^2: ~16 ms from w1's 4 rad/s with the
+       eq7 law's wrist flick), the envelope's max_stop_time (config/robot.yaml) bounds the rest. -->
   <rosparam param="/pivot/sim_baxter/arm/max_acceleration" subst_value="true">$(arg joint_acceleration)</rosparam>
   <param name="/pivot/sim_baxter/gripper/finger_sigma" value="$(arg finger_sigma)"/>
   <!-- The simulated camera's 960x540 frames at decimation 1 cost ~0.3 s each on a busy 2-core

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
 
 namespace baxter_pivoting {
 
@@ -68,6 +69,12 @@ bool exceedsLimit(double value, double limit);
 /// does not move the tool, theta_dot_0 above `max_initial_velocity` (what the arm delivers from the
 /// start pose), a finger distance outside the gripper's open range.
 std::string plannedPivotProblem(const PlannedPivot& plan, double max_initial_velocity, const GripperMapping& gripper);
+
+/// Why the arm cannot deliver `initial_velocity` (rad/s, sign = direction) with the tool at `angle`
+/// (rad) by the velocity `envelope` (empty when it can, or when the envelope is empty): the
+/// tolerant compare of VelocityEnvelope::allows, so a plan exactly at the limit passes. The message
+/// names the limit and the direction.
+std::string envelopeProblem(const VelocityEnvelope& envelope, double angle, double initial_velocity);
 
 /// The angle to plan from: the planner's states start at the lowest target `min_target`, so a
 /// measurement a hair below it (tag noise around a tool at rest there), within `tolerance`, is

@@ -61,6 +61,14 @@ std::string plannedPivotProblem(const PlannedPivot& a, double max_initial_veloci
   return "";
 }
 
+std::string envelopeProblem(const VelocityEnvelope& envelope, double angle, double initial_velocity) {
+  if (envelope.empty() || envelope.allows(angle, initial_velocity)) return "";
+  return "the planner asked for theta_dot_0 = " + formatNumber(initial_velocity) + " rad/s but the arm delivers at most " +
+         formatNumber(envelope.limit(angle, initial_velocity)) + " rad/s at " + formatNumber(angle) + " rad towards " +
+         (initial_velocity >= 0.0 ? "larger" : "smaller") +
+         " angles from the start pose (the velocity envelope, /pivot/envelope/*, binds: the planner should plan within it)";
+}
+
 double planningStartAngle(double measured, double min_target, double tolerance) {
   return measured < min_target && measured > min_target - tolerance ? min_target : measured;
 }

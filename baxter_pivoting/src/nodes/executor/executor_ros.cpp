@@ -16,6 +16,7 @@
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/ros/envelope_params.h"
 
 namespace baxter_pivoting {
 
@@ -49,6 +50,14 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
       arm_(nh_, settings.side, kinematics_.jointNames()),
       tf_listener_(tf_buffer_),
       server_(nh_, "pivot", false) {
+  // The same table the planner plans within (ros/envelope_params.h), for the configured start pose.
+  const std::vector<double> start(settings_.start_pose.data(), settings_.start_pose.data() + settings_.start_pose.size());
+  envelope_ = loadVelocityEnvelope(nh_, start);
+  if (!envelope_.empty()) {
+    stage1_setup_ = loadStage1Setup(nh_, start);
+    ROS_INFO("executor: velocity envelope over %zu tool angles (at least %.2f rad/s towards larger, %.2f towards "
+             "smaller angles)", envelope_.angles().size(), envelope_.minimum(1.0), envelope_.minimum(-1.0));
+  }
   measure_client_ = nh_.serviceClient<MeasureAngle>("measure_angle");
   plan_client_ = nh_.serviceClient<PlanPivot>("plan");
   observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
@@ -404,8 +413,10 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
       }
     }
   }
-  const std::string problem =
-      plannedPivotProblem(plannedPivot(a), settings_.max_initial_velocity, settings_.gripper_mapping);
+  // With the envelope, it alone bounds theta_dot_0 (per angle and direction, tolerantly).
+  const double cap = envelope_.empty() ? settings_.max_initial_velocity : std::numeric_limits<double>::infinity();
+  std::string problem = plannedPivotProblem(plannedPivot(a), cap, settings_.gripper_mapping);
+  if (problem.empty()) problem = envelopeProblem(envelope_, angle, a.initial_velocity);
   if (!problem.empty()) throw Aborted{problem};
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
@@ -421,7 +432,7 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
   const PivotMotion motion = preparePivot(angle, action);
   const Stage1Outcome accelerated = stage1Accelerate(motion);
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
-  stage3Rotate(action, stopped);
+  stage3Rotate(action, stopped, motion.arm_stop_duration);
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured, action.initial_velocity, accelerated.twist_scale);
   if (delivered.measured)
@@ -435,6 +446,7 @@ double PivotExecutor::executePivot(double angle, const PlanPivot::Response& acti
 PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanPivot::Response& action) {
   PivotMotion m;
   m.angle = angle;
+  m.initial_velocity = action.initial_velocity;
   // The tool gripped, the pivot point driven along r_perp (and/or the gripper turned about the
   // pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
   m.velocity = stage1Velocity(action.initial_velocity, angle, settings_.tool_radius, settings_.rotation_fraction);
@@ -445,14 +457,42 @@ PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanP
                                     settings_.release_sync_offset);
   // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
   m.profile.cruise_time = std::max(m.profile.cruise_time, -m.release_at + 1.0 / settings_.command_rate);
+  m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
+  m.arm_stop_duration = settings_.arm_stop_duration;
+  if (!envelope_.empty()) {
+    prepareEnvelopeStage1(m);
+    return m;
+  }
   const double travel = m.profile.distance(m.velocity.linearSpeed());
   if (travel > settings_.max_stage1_distance)
     throw Aborted{"stage 1 needs " + fmt(travel) + " m of travel at " + fmt(m.velocity.linearSpeed()) +
                   " m/s but the start pose leaves " + fmt(settings_.max_stage1_distance) +
                   " m (executor stage1/max_distance binds)"};
-  m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
   return m;
+}
+
+void PivotExecutor::prepareEnvelopeStage1(PivotMotion& m) {
+  const double initial_velocity = m.initial_velocity;
+  // The motion the planner's envelope was computed for, from where the arm is now, with the
+  // cruise the fingers need: the check gives the ramp and the stop time, or names what binds.
+  Stage1Setup setup = stage1_setup_;
+  setup.start_pose = currentJoints();
+  setup.tip_T_pivot = m.tip_T_pivot;
+  setup.stage1.cruise_time = m.profile.cruise_time;
+  Stage1Check c;
+  try {
+    c = checkStage1(kinematics_, setup, m.angle, initial_velocity);
+  } catch (const std::invalid_argument& e) {
+    throw Aborted{std::string("stage 1 cannot be checked: ") + e.what()};
+  }
+  if (!c.feasible)
+    throw Aborted{"theta_dot_0 = " + fmt(initial_velocity) + " rad/s at " + fmt(m.angle) +
+                  " rad is not deliverable from the current pose: " + describe(c, kinematics_)};
+  m.envelope_law = true;
+  m.profile.ramp_time = c.ramp_time;
+  m.arm_stop_duration = c.stop_time;
+  stage1_setup_.tip_T_pivot = m.tip_T_pivot;
 }
 
 PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& m) {
@@ -471,16 +511,24 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
     }
     if (t >= m.profile.stopTime()) break;
     const Eigen::VectorXd q = currentJoints();
-    const Twist twist = tipTwistForPivotVelocity(kinematics_.forward(q), m.tip_T_pivot, m.velocity,
-                                                 m.profile.scaleAt(t));
     double scale = 1.0;
-    const Eigen::VectorXd qdot = kinematics_.twistToJointVelocities(
-        q, twist, settings_.kinematics_damping, settings_.kinematics_horizon, &scale);
+    Eigen::VectorXd qdot;
+    if (m.envelope_law) {
+      Stage1Setup setup = stage1_setup_;
+      setup.tip_T_pivot = m.tip_T_pivot;
+      qdot = stage1JointVelocities(kinematics_, q, setup, m.angle, m.initial_velocity, m.profile.scaleAt(t), &scale);
+    } else {
+      const Twist twist = tipTwistForPivotVelocity(kinematics_.forward(q), m.tip_T_pivot, m.velocity,
+                                                   m.profile.scaleAt(t));
+      qdot = kinematics_.twistToJointVelocities(q, twist, settings_.kinematics_damping, settings_.kinematics_horizon,
+                                                &scale);
+    }
     if (t >= m.profile.ramp_time) out.twist_scale = std::min(out.twist_scale, scale);
     if (m.profile.scaleAt(t) > 0.0 && scale < settings_.min_twist_scale)
-      throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of " +
-                    fmt(m.velocity.linearSpeed()) + " m/s is deliverable from the start pose (lower the planner's "
-                    "velocity limit or choose a start pose with more room)"};
+      throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of theta_dot_0 = " +
+                    fmt(m.initial_velocity) + " rad/s (" + fmt(m.velocity.linearSpeed()) +
+                    " m/s) is deliverable from the start pose (lower the planner's velocity limit or choose a start "
+                    "pose with more room)"};
     arm_.commandVelocities(qdot);
     rate.sleep();
   }
@@ -513,7 +561,8 @@ PivotExecutor::Stage2Outcome PivotExecutor::stage2Release(const PivotMotion& m, 
   return out;
 }
 
-void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped) {
+void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped,
+                                 double arm_stop_duration) {
   // Stage 3: the tool turns freely. Where gravity would pull it back once it stops, close the
   // fingers at the predicted stop time (paper Sec. IV-A.3).
   setStage(PivotFeedback::STAGE_ROTATING);
@@ -521,12 +570,12 @@ void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2
   const double stop_time = std::max(0.0, action.predicted_stop_time);
   if (!action.held_at_stop) {
     const double regrip_at = regripCommandTime(settings_.gripper_timing, action.finger_distance, grip_distance,
-                                               settings_.arm_stop_duration, stop_time);
+                                               arm_stop_duration, stop_time);
     const double wait = regrip_at - (ros::Time::now() - stopped.stop).toSec();
     if (wait > 0.0) holdFor(stopped.hold, wait);
     arm_.gripperGo(settings_.grip_percent);
   }
-  const double settle = settings_.arm_stop_duration + stop_time + settings_.timeouts.settle -
+  const double settle = arm_stop_duration + stop_time + settings_.timeouts.settle -
                         (ros::Time::now() - stopped.stop).toSec();
   if (settle > 0.0) holdFor(stopped.hold, settle);
 }

@@ -24,6 +24,7 @@
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PivotAction.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
 #include "executor_settings.h"
@@ -58,11 +59,14 @@ class PivotExecutor {
   /// One pivot's motion, fixed before stage 1 starts.
   struct PivotMotion {
     double angle = 0.0;  ///< rad, the tool's at the start
+    double initial_velocity = 0.0;  ///< rad/s, the plan's theta_dot_0 (sign = direction)
     PivotPointVelocity velocity;
     Stage1Profile profile;
     double release_at = 0.0;  ///< s relative to the stop command
     double release_percent = 0.0;
     Eigen::Isometry3d tip_T_pivot = Eigen::Isometry3d::Identity();
+    bool envelope_law = false;  ///< stage 1 by the envelope's law (stage1JointVelocities), else the fixed twist
+    double arm_stop_duration = 0.0;  ///< s the stop takes (the envelope's check, else stage2/arm_stop_duration)
   };
   struct Stage1Outcome {
     bool released = false;   ///< the release command went out during the cruise
@@ -112,7 +116,10 @@ class PivotExecutor {
   PivotMotion preparePivot(double angle, const PlanPivot::Response& action);
   Stage1Outcome stage1Accelerate(const PivotMotion& motion);
   Stage2Outcome stage2Release(const PivotMotion& motion, bool released);
-  void stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped);
+  void stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped, double arm_stop_duration);
+  /// Stage 1 by the envelope's law: the ramp, the stop time and the cruise checked on the model
+  /// from the current joints (throws Aborted naming the binding limit).
+  void prepareEnvelopeStage1(PivotMotion& m);
   /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
   double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                  const ros::Time& cruise_start) const;
@@ -141,6 +148,10 @@ class PivotExecutor {
   ros::NodeHandle nh_;
   ExecutorSettings settings_;
   ArmKinematics kinematics_;
+  /// /pivot/envelope/* (config/robot.yaml), the planner's table; empty when disabled: then the fixed
+  /// twist and stage1/max_initial_velocity.
+  VelocityEnvelope envelope_;
+  Stage1Setup stage1_setup_;
   BaxterArm arm_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

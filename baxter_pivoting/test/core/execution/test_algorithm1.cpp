@@ -262,3 +262,18 @@ TEST(ToAttemptRecord, CopiesEveryField) {
   EXPECT_DOUBLE_EQ(r.xi, 0.9);
   EXPECT_TRUE(r.reached);
 }
+
+TEST(EnvelopeProblem, APlanAtTheEnvelopeEachDirectionPassesBeyondItIsNamed) {
+  // 21 rad/s towards larger angles and 12 towards smaller at 0.8 rad; 15 and 18 at 0.9.
+  const VelocityEnvelope env({0.8, 0.9}, {21.0, 15.0}, {12.0, 18.0});
+  EXPECT_EQ(envelopeProblem(env, 0.8, 21.0), "");  // exactly at the limit
+  EXPECT_EQ(envelopeProblem(env, 0.8, std::nextafter(21.0, 22.0)), "");
+  EXPECT_EQ(envelopeProblem(env, 0.8, -12.0), "");
+  const std::string up = envelopeProblem(env, 0.8, 21.1);
+  EXPECT_NE(up.find("at most 21 rad/s at 0.8 rad towards larger"), std::string::npos) << up;
+  const std::string down = envelopeProblem(env, 0.8, -13.0);
+  EXPECT_NE(down.find("at most 12 rad/s at 0.8 rad towards smaller"), std::string::npos) << down;
+  // Between table angles the smaller neighbour binds.
+  EXPECT_NE(envelopeProblem(env, 0.85, 16.0), "");
+  EXPECT_EQ(envelopeProblem(VelocityEnvelope(), 0.8, 100.0), "");  // no envelope: no limit
+}
