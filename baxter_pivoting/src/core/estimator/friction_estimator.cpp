@@ -282,8 +282,8 @@ std::string invalidObservationReason(const FrictionObservation& o, const Frictio
   if (!reason.empty()) return reason;
   const ObservationLimits& l = c.limits;
   std::ostringstream os;
-  if (o.initial_velocity > l.max_initial_velocity) {
-    os << "initial velocity " << o.initial_velocity << " rad/s exceeds the configured limit " << l.max_initial_velocity
+  if (std::abs(o.initial_velocity) > l.max_initial_velocity) {
+    os << "initial velocity " << o.initial_velocity << " rad/s exceeds the configured limit +-" << l.max_initial_velocity
        << " rad/s";
   } else if (o.finger_distance < l.min_finger_distance || o.finger_distance > l.max_finger_distance) {
     os << "finger distance " << o.finger_distance << " m is outside the gripper's range [" << l.min_finger_distance
@@ -318,8 +318,10 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
     return os.str();
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.
   if (std::isinf(o.observed_angle)) return "observed angle must not be infinite";
-  if (!(o.initial_velocity > 0.0)) {
-    os << "initial velocity must be > 0 rad/s (got " << o.initial_velocity << ")";
+  // Its sign is the pivot's direction (the model is mirror-symmetric; a downward pivot is as
+  // informative about mu and xi as an upward one); zero moves nothing.
+  if (o.initial_velocity == 0.0) {
+    os << "initial velocity must not be 0 rad/s (its sign is the direction; got " << o.initial_velocity << ")";
     return os.str();
   }
   if (!(o.finger_distance > 0.0 && o.finger_distance < tool.d0)) {
@@ -345,8 +347,9 @@ std::string rejectionReason(const FrictionObservation& o, double min_rotation) {
     os << "the tool did not move (turned " << turned << " rad, less than " << min_rotation << ")";
     return os.str();
   }
-  if (turned < 0.0) {
-    os << "the tool moved backwards (turned " << turned << " rad for a positive initial velocity)";
+  if (turned * o.initial_velocity < 0.0) {
+    os << "the tool moved backwards (turned " << turned << " rad for an initial velocity of " << o.initial_velocity
+       << " rad/s)";
     return os.str();
   }
   return "";

@@ -241,6 +241,27 @@ TEST(FrictionFit, OneFingerDistanceLeavesXiPoorlyDetermined) {
   }
 }
 
+TEST(FrictionFit, DownwardPivotsRecoverTheSameFrictionAsUpwardOnes) {
+  // The same spread actions mirrored: from 1.2 rad towards smaller angles (horizontal plane). The
+  // model is mirror-symmetric, so the tool turns by the same amount the other way, and a fit of
+  // mixed directions recovers the paper's friction as the upward-only fit does.
+  std::mt19937 rng(3);
+  std::vector<FrictionObservation> obs;
+  const auto up = spreadActions();
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    GridAction a = up[i];
+    const bool down = i % 2 == 0;
+    if (down) a.velocity = -a.velocity;
+    obs.push_back(observe(a, rng, down ? 1.2 : 0.0, 0.0));
+    if (down) EXPECT_LT(obs.back().observed_angle, 1.2 - 0.4) << a.velocity;
+  }
+  const auto fit = fitFriction(obs, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << fit.message;
+  for (const auto& o : obs) EXPECT_EQ(invalidObservationReason(o, wrongPriorConfig()), "");
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
@@ -384,9 +405,9 @@ TEST(FrictionEstimatorInput, OutOfRangeCommandsAreInvalid) {
   expectInvalid(o, "finger distance must lie in (0, d0");
   o = goodObservation();
   o.initial_velocity = 0.0;
-  expectInvalid(o, "initial velocity must be > 0");
-  o.initial_velocity = -3.0;
-  expectInvalid(o, "initial velocity must be > 0");
+  expectInvalid(o, "initial velocity must not be 0");
+  o.initial_velocity = -3.0;  // a downward pivot: valid (FrictionFit.DownwardPivots...)
+  EXPECT_EQ(invalidObservationReason(o, ToolParameters{}), "");
   o = goodObservation();
   o.gravity.g_p = -12.0;
   expectInvalid(o, "9.81");
@@ -403,12 +424,14 @@ TEST(FrictionEstimatorInput, UninformativeObservationsAreRejectedWithAReasonAndC
     double start, observed;
     const char* fragment;
   };
-  const Case cases[] = {{0.0, kNaN, "NaN"}, {0.3, 0.301, "did not move"}, {0.3, 0.2, "moved backwards"}};
+  const Case cases[] = {{0.0, kNaN, "NaN"}, {0.3, 0.301, "did not move"}, {0.3, 0.2, "moved backwards"},
+                        {0.3, 0.5, "moved backwards"}};  // the last for a downward pivot (below)
   std::size_t rejected = 0;
   for (const auto& c : cases) {
     auto o = goodObservation();
     o.start_angle = c.start;
     o.observed_angle = c.observed;
+    if (c.observed > c.start) o.initial_velocity = -o.initial_velocity;
     const auto r = e.add(o);
     EXPECT_EQ(r.verdict, Verdict::kRejected);
     EXPECT_NE(r.reason.find(c.fragment), std::string::npos) << r.reason;
