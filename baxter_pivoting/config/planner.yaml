@@ -6,9 +6,9 @@ states:                     # tool-angle grid, rad: min, min + step, ..., max
   max: 1.75
   step: 0.05
 velocities:                 # initial angular velocity grid, rad/s: the paper's Figs. 7-9 set (0..21 step
-  min: 0.0                  # 0.28 = 76 values); the velocity envelope (config/robot.yaml envelope/*)
-  max: 21.0                 # removes per state and direction what the arm cannot deliver
-  step: 0.28
+  min: -21.0                # 0.28) in both directions (151 values; negative: pivots towards smaller
+  max: 21.0                 # angles, the mirrored stage 1). The velocity envelope (config/robot.yaml
+  step: 0.28                # envelope/*) removes per state and direction what the arm cannot deliver.
 finger_distances: [0.0171, 0.0175, 0.0179, 0.0183, 0.0187]   # m, each < tool/d0
 tolerance: 0.1              # delta of Eq. 9, rad: the goal is |theta - target| <= delta
 integration:                # the dynamics core's RK4, used only with in-plane gravity (horizontal: closed form)
