@@ -1,8 +1,9 @@
 # The pivot planner (private parameters of node /pivot/planner; launch/planner.launch).
 # Defaults are the paper's first set-up (Sec. V-B): 36 states x 380 actions, delta 0.1 rad.
 method: dp                  # default solver: dp (exact dynamic programming) | q_learning (the paper's)
-states:                     # tool-angle grid, rad: min, min + step, ..., max
-  min: 0.0
+states:                     # tool-angle grid, rad: min, min + step, ..., max. Below the lowest target
+  min: -0.1                 # (executor limits/min_target 0): a downward pivot that overshoots a little
+                            # leaves the tool where the planner can still plan from
   max: 1.75
   step: 0.05
 velocities:                 # initial angular velocity grid, rad/s: the paper's Figs. 7-9 set (0..21 step

@@ -80,6 +80,10 @@ std::string envelopeProblem(const VelocityEnvelope& envelope, double angle, doub
 /// measurement a hair below it (tag noise around a tool at rest there), within `tolerance`, is
 /// planned from `min_target`; anything else is planned from where it is.
 double planningStartAngle(double measured, double min_target, double tolerance);
+/// As above, but never turns a miss into a hit: when the clamp would move a measurement outside the
+/// goal region (target +- tolerance) into it (a downward pivot that overshot below min_target), the
+/// measurement is planned from as it is (the planner's states reach below the lowest target).
+double planningStartAngle(double measured, double min_target, double tolerance, double target);
 
 // ---- Stage 1 --------------------------------------------------------------------------------------
 

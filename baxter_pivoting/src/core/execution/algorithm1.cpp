@@ -73,6 +73,12 @@ double planningStartAngle(double measured, double min_target, double tolerance) 
   return measured < min_target && measured > min_target - tolerance ? min_target : measured;
 }
 
+double planningStartAngle(double measured, double min_target, double tolerance, double target) {
+  const double clamped = planningStartAngle(measured, min_target, tolerance);
+  const bool was_outside = std::abs(measured - target) > tolerance;
+  return was_outside && std::abs(clamped - target) <= tolerance ? measured : clamped;
+}
+
 // ---- Stage 1 --------------------------------------------------------------------------------------
 Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
                                const PivotPointVelocity& velocity, double scale) {

@@ -365,7 +365,7 @@ PlaneGravity PivotExecutor::gravityInPivotFrame() {
 PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                                const std::vector<double>& explore_away_from) {
   PlanPivot srv;
-  srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance);
+  srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance, goal.target_angle);
   srv.request.target_angle = goal.target_angle;
   srv.request.tolerance = goal.tolerance;
   srv.request.gravity = gravity.g_p;

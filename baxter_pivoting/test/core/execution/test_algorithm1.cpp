@@ -131,6 +131,11 @@ TEST(PlanningStartAngle, ClampsOnlyTagNoiseJustBelowTheLowestTarget) {
   EXPECT_DOUBLE_EQ(planningStartAngle(-0.06, 0.0, 0.05), -0.06);  // further: planned (and refused) as is
   EXPECT_DOUBLE_EQ(planningStartAngle(0.3, 0.0, 0.05), 0.3);
   EXPECT_DOUBLE_EQ(planningStartAngle(0.0, 0.0, 0.05), 0.0);
+  // A goal at 0.05 +- 0.05 after an overshoot to -0.03: not "already there", planned from -0.03.
+  EXPECT_DOUBLE_EQ(planningStartAngle(-0.03, 0.0, 0.05, 0.05), -0.03);
+  // The same noise at rest below a goal far away: clamped as before.
+  EXPECT_DOUBLE_EQ(planningStartAngle(-0.01, 0.0, 0.05, 0.79), 0.0);
+  EXPECT_DOUBLE_EQ(planningStartAngle(-0.01, 0.0, 0.05, 0.0), 0.0);  // already within: clamped, a hit
 }
 
 namespace {
