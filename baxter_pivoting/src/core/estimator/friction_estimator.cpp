@@ -283,7 +283,7 @@ std::string invalidObservationReason(const FrictionObservation& o, const Frictio
   const ObservationLimits& l = c.limits;
   std::ostringstream os;
   if (std::abs(o.initial_velocity) > l.max_initial_velocity) {
-    os << "initial velocity " << o.initial_velocity << " rad/s exceeds the configured limit +-" << l.max_initial_velocity
+    os << "initial velocity " << o.initial_velocity << " rad/s exceeds the configured limit " << l.max_initial_velocity
        << " rad/s";
   } else if (o.finger_distance < l.min_finger_distance || o.finger_distance > l.max_finger_distance) {
     os << "finger distance " << o.finger_distance << " m is outside the gripper's range [" << l.min_finger_distance

@@ -586,6 +586,9 @@ TEST(FrictionEstimatorLimits, AVelocityAboveTheConfiguredLimitIsRefused) {
   expectRefused(limitedConfig(), o, "exceeds the configured limit 22.5 rad/s");
   o.initial_velocity = 22.6;
   expectRefused(limitedConfig(), o, "exceeds the configured limit");
+  o.initial_velocity = -22.6;  // the limit is on |theta_dot_0|: a downward pivot as fast is refused too
+  o.observed_angle = -0.55;
+  expectRefused(limitedConfig(), o, "exceeds the configured limit");
 }
 
 TEST(FrictionEstimatorLimits, AFingerDistanceOutsideTheGrippersRangeIsRefused) {
