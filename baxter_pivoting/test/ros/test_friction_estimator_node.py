@@ -126,10 +126,11 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         accepted.close()
 
     def test_bad_observations_are_refused_and_change_nothing(self):
+        # (A negative theta_dot_0 is a downward pivot, valid; beyond the velocity limit it is not.)
         before = self.add(observation()).estimate
         bad = [observation(velocity=float('nan')), observation(start=float('inf')),
                observation(distance=0.0189), observation(distance=0.0), observation(distance=-0.01),
-               observation(velocity=0.0), observation(velocity=-3.0), observation(gravity=20.0),
+               observation(velocity=0.0), observation(velocity=-1e6), observation(gravity=20.0),
                observation(weight=-1.0), observation(observed=float('inf'))]
         for o in bad:
             r = self.add(o)
