@@ -1,5 +1,6 @@
 # Planner: node `planner` (service /pivot/plan), its rostests and benches.
-pivot_add_node(planner src/nodes/planner/planner_node.cpp src/nodes/planner/planner_ros.cpp)
+pivot_add_node(planner src/nodes/planner/planner_node.cpp src/nodes/planner/planner_ros.cpp
+  src/nodes/planner/planner_settings.cpp)
 pivot_add_bench(planner bench/bench_planner.cpp)
 pivot_add_bench(planner_noise bench/bench_planner_noise.cpp)
 
@@ -18,6 +19,11 @@ install(PROGRAMS scripts/load_absent_params DESTINATION ${CATKIN_PACKAGE_SHARE_D
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner.test DEPENDENCIES ${PROJECT_NAME}_planner)
   add_rostest(test/ros/planner_v21.test DEPENDENCIES ${PROJECT_NAME}_planner)
+  # config/planner.yaml against the loader: every key read, every key read there.
+  pivot_add_test_node(test_planner_node_params
+    test/ros/test_planner_node_params.cpp
+    src/nodes/planner/planner_settings.cpp)
+  add_rostest(test/ros/planner_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_planner_node_params)
   # Killed mid-goal on pivot_demo.launch: the goal aborts naming it, it respawns, the next goal works.
   set(PIVOT_FAULT_NODES)
   foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)

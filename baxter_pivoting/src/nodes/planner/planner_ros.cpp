@@ -6,48 +6,9 @@
 
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/params.h"
+#include "planner_settings.h"
 
 namespace baxter_pivoting {
-
-namespace {
-GridSpec loadGrid(const ros::NodeHandle& pnh, const std::string& name) {
-  return {requireParam<double>(pnh, name + "/min"), requireParam<double>(pnh, name + "/max"),
-          requireParam<double>(pnh, name + "/step")};
-}
-}  // namespace
-
-PlannerConfig PlannerRos::loadConfig(const ros::NodeHandle& pnh) {
-  PlannerConfig c;
-  c.method = requireParam<std::string>(pnh, "method");
-  c.mdp.states = loadGrid(pnh, "states");
-  c.mdp.velocities = loadGrid(pnh, "velocities");
-  c.mdp.finger_distances = requireParam<std::vector<double>>(pnh, "finger_distances");
-  c.mdp.tolerance = requireParam<double>(pnh, "tolerance");
-  c.mdp.integration.max_step = requireParam<double>(pnh, "integration/max_step");
-  c.mdp.integration.relative_step = requireParam<double>(pnh, "integration/relative_step");
-  c.mdp.integration.max_time = requireParam<double>(pnh, "integration/max_time");
-  c.q_learning.alpha = requireParam<double>(pnh, "q_learning/alpha");
-  c.q_learning.gamma = requireParam<double>(pnh, "q_learning/gamma");
-  c.q_learning.epsilon = requireParam<double>(pnh, "q_learning/epsilon");
-  c.q_learning.epsilon_decay = requireParam<double>(pnh, "q_learning/epsilon_decay");
-  c.q_learning.iterations_per_episode = requireParam<int>(pnh, "q_learning/iterations_per_episode");
-  c.q_learning.max_episodes = requireParam<int>(pnh, "q_learning/max_episodes");
-  c.q_learning.initial_value = requireParam<double>(pnh, "q_learning/initial_value");
-  const int seed = requireParam<int>(pnh, "q_learning/seed");
-  if (seed < 0) throw ParameterError("parameter " + pnh.resolveName("q_learning/seed") + " must be >= 0");
-  c.q_learning.seed = static_cast<std::uint64_t>(seed);
-  c.noise.velocity_sigma = requireParam<double>(pnh, "noise/velocity_sigma");
-  c.noise.finger_sigma = requireParam<double>(pnh, "noise/finger_sigma");
-  c.noise.samples = requireParam<int>(pnh, "noise/samples");
-  c.noise.max_contact_loss = requireParam<double>(pnh, "noise/max_contact_loss");
-  c.noise.max_probe_contact_loss = requireParam<double>(pnh, "noise/max_probe_contact_loss");
-  c.gravity.g_p = requireParam<double>(pnh, "gravity/g_p");
-  c.gravity.direction = requireParam<double>(pnh, "gravity/direction");
-  const int cached = optionalParam<int>(pnh, "max_cached_models", 8);
-  if (cached < 1) throw ParameterError("parameter " + pnh.resolveName("max_cached_models") + " must be >= 1");
-  c.max_cached_models = static_cast<std::size_t>(cached);
-  return c;
-}
 
 VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh) {
   if (!envelopeEnabled(nh)) return VelocityEnvelope();
@@ -66,7 +27,10 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const ToolParameters tool = loadToolParameters(nh);
   const FrictionParameters<double> friction = loadFriction(nh, "initial_friction");
   static_friction_ = optionalParam<double>(nh, "tool/static_friction", 0.0);
-  PlannerConfig config = loadConfig(pnh);
+  ParamReader private_params(pnh);
+  PlannerConfig config = loadPlannerConfig(private_params);
+  // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
+  private_params.refuseUnknownKeys();
   config.mdp.envelope = loadEnvelope(nh);
   try {
     planner_ = std::make_unique<PivotPlanner>(config, tool, friction);

@@ -14,11 +14,10 @@ namespace baxter_pivoting {
 
 class PlannerRos {
  public:
-  /// Reads every parameter once; throws ParameterError naming a missing or invalid one.
+  /// Reads every parameter once; throws ParameterError naming a missing, invalid or unknown one.
   PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  static PlannerConfig loadConfig(const ros::NodeHandle& pnh);
   /// The arm's velocity envelope for the configured tool (ros/envelope_params.h) at the executor's
   /// start pose (/pivot/executor/start_pose/<side>); empty (the grid alone) when /pivot/envelope/enabled is
   /// not set, as for the planner on its own.
