@@ -9,6 +9,7 @@
 
 #include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/ros/params.h"
+#include "friction_estimator_settings.h"
 
 namespace baxter_pivoting {
 
@@ -24,81 +25,21 @@ FrictionObservation fromMsg(const PivotObservation& m) {
   return o;
 }
 
-/// What the configuration makes possible for an observation (config/estimator.yaml, limits): the
-/// fastest velocity and the state range of the planner the executor asks (its private parameters,
-/// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
-/// from the shared robot settings.
-ObservationLimits loadLimits(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
-  ObservationLimits l;
-  const std::string planner = requireParam<std::string>(pnh, "limits/planner");
-  const bool from_planner = !planner.empty() && nh.hasParam(planner + "/velocities/max");
-  const ros::NodeHandle source = from_planner ? ros::NodeHandle(nh, planner) : ros::NodeHandle(pnh, "limits");
-  const std::string velocity_key = from_planner ? "velocities/max" : "max_initial_velocity";
-  const std::string min_key = from_planner ? "states/min" : "min_angle";
-  const std::string max_key = from_planner ? "states/max" : "max_angle";
-  const double fastest = requireParamInRange(source, velocity_key, 1e-6, 1e6);
-  const double margin = requireParamInRange(pnh, "limits/velocity_margin", 0.0, 10.0);
-  l.max_initial_velocity = fastest * (1.0 + margin);
-  const double angle_margin = requireParamInRange(pnh, "limits/angle_margin", 0.0, 100.0);
-  l.min_angle = requireParamInRange(source, min_key, -1e3, 1e3) - angle_margin;
-  l.max_angle = requireParamInRange(source, max_key, -1e3, 1e3) + angle_margin;
-  l.max_weight = requireParamInRange(pnh, "limits/max_weight", 1e-9, 1e12);
-  if (nh.hasParam("gripper/closed_distance")) {
-    l.min_finger_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 1.0);
-    l.max_finger_distance =
-        l.min_finger_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-9, 1.0);
-  }
-  return l;
-}
-
 }  // namespace
 
-FrictionEstimatorConfig FrictionEstimatorRos::loadConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
-  FrictionEstimatorConfig c;
-  c.tool = loadToolParameters(nh);
-  if (pnh.hasParam("prior")) {
-    c.prior_mu = requireParamInRange(pnh, "prior/mu", 0.0, 1e6);
-    c.prior_xi = requireParamInRange(pnh, "prior/xi", 0.0, 1e6);
-  } else {
-    const auto shared = loadFriction(nh, "initial_friction");
-    c.prior_mu = shared.mu;
-    c.prior_xi = shared.xi;
-  }
-  c.prior_weight = requireParamInRange(pnh, "prior_weight", 1e-9, 1e9);
-  const auto centre = requireParam<std::string>(pnh, "prior_centre");
-  try {
-    c.prior_centre = parsePriorCentre(centre);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameter " + pnh.resolveName("prior_centre") + ": " + e.what());
-  }
-  c.mu_min = requireParamInRange(pnh, "bounds/mu_min", 1e-12, 1e6);
-  c.mu_max = requireParamInRange(pnh, "bounds/mu_max", 1e-12, 1e6);
-  c.xi_min = requireParamInRange(pnh, "bounds/xi_min", 1e-12, 1e9);
-  c.xi_max = requireParamInRange(pnh, "bounds/xi_max", 1e-12, 1e9);
-  const auto loss = requireParam<std::string>(pnh, "loss/type");
-  try {
-    c.loss = parseLossType(loss);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameter " + pnh.resolveName("loss/type") + ": " + e.what());
-  }
-  c.loss_scale = requireParamInRange(pnh, "loss/scale", 1e-6, 10.0);
-  c.angle_sigma = requireParamInRange(pnh, "angle_sigma", 1e-6, 1.0);
-  c.max_iterations = requireParam<int>(pnh, "max_iterations");
-  if (c.max_iterations < 1 || c.max_iterations > 10000)
-    throw ParameterError("parameter " + pnh.resolveName("max_iterations") + " must be in [1, 10000]");
-  c.min_rotation = requireParamInRange(pnh, "min_rotation", 0.0, 1.0);
-  c.identifiability_log_sigma = optionalParam<double>(pnh, "identifiability_log_sigma", c.identifiability_log_sigma);
-  c.limits = loadLimits(nh, pnh);
-  try {
-    c.validate();  // the cross-checks: bounds ordered, prior inside them
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameters of " + pnh.getNamespace() + ": " + e.what());
-  }
-  return c;
+FrictionEstimatorSettings FrictionEstimatorRos::loadSettings(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  ParamReader private_params(pnh);
+  FrictionEstimatorSettings s = loadFrictionEstimatorSettings(nh, private_params);
+  // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
+  private_params.refuseUnknownKeys();
+  return s;
 }
 
 FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), estimator_(loadConfig(nh, pnh)), file_(optionalParam<std::string>(pnh, "observations_file", "")) {
+    : FrictionEstimatorRos(nh, pnh, loadSettings(nh, pnh)) {}
+
+FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const FrictionEstimatorSettings& s)
+    : nh_(nh), estimator_(s.config), file_(s.observations_file) {
   if (!file_.empty()) restoreFromFile(pnh);
   const ObservationLimits& l = estimator_.config().limits;
   ROS_INFO("friction_estimator: refusing observations beyond %g rad/s, d outside [%g, %g] m, angles outside "

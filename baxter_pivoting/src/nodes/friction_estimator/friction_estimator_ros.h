@@ -26,17 +26,20 @@
 #include "baxter_pivoting/ReplayObservations.h"
 #include "baxter_pivoting/ResetFriction.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
+#include "friction_estimator_settings.h"
 
 namespace baxter_pivoting {
 
 class FrictionEstimatorRos {
  public:
   /// Reads every parameter once and restores the observations file; throws ParameterError naming
-  /// a missing or invalid parameter (or a malformed observations file).
+  /// a missing, invalid or unknown parameter (or a malformed observations file).
   FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  static FrictionEstimatorConfig loadConfig(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  /// friction_estimator_settings.h, then refuses private keys nothing read (naming them).
+  static FrictionEstimatorSettings loadSettings(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const FrictionEstimatorSettings& s);
   void restoreFromFile(const ros::NodeHandle& pnh);
   void save();
   void saveReporting(std::string* message);

@@ -1,0 +1,88 @@
+// The friction_estimator's loader: one line per private key, in config/estimator.yaml's order, each
+// with its valid range (the yaml holds the meaning and the default; nothing here repeats them).
+#include "friction_estimator_settings.h"
+
+#include <stdexcept>
+
+namespace baxter_pivoting {
+
+namespace {
+
+/// What the configuration makes possible for an observation (config/estimator.yaml, limits): the
+/// fastest velocity and the state range of the planner the executor asks (its private parameters,
+/// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
+/// from the shared robot settings. The yaml's own values are read (and checked) either way.
+ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p) {
+  ObservationLimits l;
+  const std::string planner = p.require<std::string>("limits/planner");
+  double fastest = p.inRange("limits/max_initial_velocity", 1e-6, 1e6);
+  double min_angle = p.inRange("limits/min_angle", -1e3, 1e3);
+  double max_angle = p.inRange("limits/max_angle", -1e3, 1e3);
+  if (!planner.empty() && nh.hasParam(planner + "/velocities/max")) {
+    const ros::NodeHandle source(nh, planner);
+    fastest = requireParamInRange(source, "velocities/max", 1e-6, 1e6);
+    min_angle = requireParamInRange(source, "states/min", -1e3, 1e3);
+    max_angle = requireParamInRange(source, "states/max", -1e3, 1e3);
+  }
+  const double margin = p.inRange("limits/velocity_margin", 0.0, 10.0);
+  l.max_initial_velocity = fastest * (1.0 + margin);
+  const double angle_margin = p.inRange("limits/angle_margin", 0.0, 100.0);
+  l.min_angle = min_angle - angle_margin;
+  l.max_angle = max_angle + angle_margin;
+  l.max_weight = p.inRange("limits/max_weight", 1e-9, 1e12);
+  if (nh.hasParam("gripper/closed_distance")) {
+    l.min_finger_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 1.0);
+    l.max_finger_distance =
+        l.min_finger_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-9, 1.0);
+  }
+  return l;
+}
+
+}  // namespace
+
+FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& nh, ParamReader& p) {
+  FrictionEstimatorSettings s;
+  FrictionEstimatorConfig& c = s.config;
+  c.tool = loadToolParameters(nh);
+  // `prior` is documented in the yaml but absent there on purpose: absent = the shared guess.
+  if (p.handle().hasParam("prior")) {
+    c.prior_mu = p.inRange("prior/mu", 0.0, 1e6);
+    c.prior_xi = p.inRange("prior/xi", 0.0, 1e6);
+  } else {
+    const auto shared = loadFriction(nh, "initial_friction");
+    c.prior_mu = shared.mu;
+    c.prior_xi = shared.xi;
+  }
+  c.prior_weight = p.inRange("prior_weight", 1e-9, 1e9);
+  const auto centre = p.require<std::string>("prior_centre");
+  try {
+    c.prior_centre = parsePriorCentre(centre);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + p.resolve("prior_centre") + ": " + e.what());
+  }
+  c.mu_min = p.inRange("bounds/mu_min", 1e-12, 1e6);
+  c.mu_max = p.inRange("bounds/mu_max", 1e-12, 1e6);
+  c.xi_min = p.inRange("bounds/xi_min", 1e-12, 1e9);
+  c.xi_max = p.inRange("bounds/xi_max", 1e-12, 1e9);
+  const auto loss = p.require<std::string>("loss/type");
+  try {
+    c.loss = parseLossType(loss);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + p.resolve("loss/type") + ": " + e.what());
+  }
+  c.loss_scale = p.inRange("loss/scale", 1e-6, 10.0);
+  c.angle_sigma = p.inRange("angle_sigma", 1e-6, 1.0);
+  c.max_iterations = p.intInRange("max_iterations", 1, 10000);
+  c.min_rotation = p.inRange("min_rotation", 0.0, 1.0);
+  c.identifiability_log_sigma = p.inRange("identifiability_log_sigma", 1e-6, 100.0);
+  c.limits = loadLimits(nh, p);
+  try {
+    c.validate();  // the cross-checks: bounds ordered, prior inside them
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameters of " + p.handle().getNamespace() + ": " + e.what());
+  }
+  s.observations_file = p.require<std::string>("observations_file");
+  return s;
+}
+
+}  // namespace baxter_pivoting

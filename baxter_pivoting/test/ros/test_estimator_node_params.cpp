@@ -1,0 +1,93 @@
+// The friction_estimator's parameters have one source: config/estimator.yaml. With that file alone
+// loaded as this node's private parameters (estimator_node_params.test), the loader must read every
+// key in it and find every key it reads there, and the configuration must carry the yaml's numbers;
+// the documented-but-absent `prior` is read when set; a misspelt key is refused naming it, a
+// missing one names itself.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <string>
+
+#include "../../src/nodes/friction_estimator/friction_estimator_settings.h"
+#include "baxter_pivoting/ros/params.h"
+
+namespace baxter_pivoting {
+namespace {
+
+double yamlValue(const std::string& key) {
+  double v = NAN;
+  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
+  return v;
+}
+
+TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
+  ros::NodeHandle shared("/pivot"), own("~");
+  ParamReader reader(own);
+  const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
+  EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
+  EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
+  EXPECT_GT(reader.keysRead().size(), 20u);
+  for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
+  EXPECT_NO_THROW(reader.refuseUnknownKeys());
+
+  // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
+  EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
+  std::string file = "unset";
+  own.getParam("observations_file", file);
+  EXPECT_EQ(s.observations_file, file);
+  EXPECT_DOUBLE_EQ(s.config.prior_weight, yamlValue("prior_weight"));
+  EXPECT_DOUBLE_EQ(s.config.xi_max, yamlValue("bounds/xi_max"));
+  // No planner grid under /pivot here: the yaml's own limits apply.
+  EXPECT_DOUBLE_EQ(s.config.limits.max_initial_velocity,
+                   yamlValue("limits/max_initial_velocity") * (1.0 + yamlValue("limits/velocity_margin")));
+  // Absent prior = the shared initial guess.
+  double mu = NAN;
+  shared.getParam("initial_friction/mu", mu);
+  EXPECT_DOUBLE_EQ(s.config.prior_mu, mu);
+}
+
+TEST(EstimatorParams, ASetPriorIsReadAndAMisspeltKeyIsRefusedNamingIt) {
+  ros::NodeHandle shared("/pivot"), own("~");
+  own.setParam("prior/mu", 0.2);
+  own.setParam("prior/xi", 2.0);
+  own.setParam("loss/scal", 0.1);
+  ParamReader reader(own);
+  const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
+  EXPECT_DOUBLE_EQ(s.config.prior_mu, 0.2);
+  EXPECT_DOUBLE_EQ(s.config.prior_xi, 2.0);
+  ASSERT_EQ(reader.unknownKeys().size(), 1u);
+  EXPECT_EQ(reader.unknownKeys()[0], "loss/scal");
+  try {
+    reader.refuseUnknownKeys();
+    ADD_FAILURE() << "no error";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find(own.resolveName("loss/scal")), std::string::npos) << e.what();
+  }
+  own.deleteParam("loss/scal");
+  own.deleteParam("prior");
+}
+
+TEST(EstimatorParams, AMissingKeyNamesItself) {
+  ros::NodeHandle shared("/pivot"), own("~");
+  const double sigma = yamlValue("identifiability_log_sigma");
+  own.deleteParam("identifiability_log_sigma");
+  ParamReader reader(own);
+  try {
+    loadFrictionEstimatorSettings(shared, reader);
+    ADD_FAILURE() << "no error";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("identifiability_log_sigma"), std::string::npos) << e.what();
+  }
+  own.setParam("identifiability_log_sigma", sigma);
+}
+
+}  // namespace
+}  // namespace baxter_pivoting
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "estimator_params");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
