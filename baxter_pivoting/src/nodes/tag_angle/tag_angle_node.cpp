@@ -9,7 +9,10 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "tag_angle");
   ros::NodeHandle nh, pnh("~");
   try {
-    const baxter_pivoting::TagAngleNodeConfig config = baxter_pivoting::loadTagAngleConfig(pnh);
+    baxter_pivoting::ParamReader private_params(pnh);
+    const baxter_pivoting::TagAngleNodeConfig config = baxter_pivoting::loadTagAngleConfig(private_params);
+    // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
+    private_params.refuseUnknownKeys();
     baxter_pivoting::TagAngleRos node(nh, pnh, config);
     ros::spin();
   } catch (const baxter_pivoting::ParameterError& e) {
