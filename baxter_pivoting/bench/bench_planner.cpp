@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/util/format.h"
 
 using namespace baxter_pivoting;
 
@@ -162,7 +163,7 @@ int main() {
       const QResult one = qLearningToDpSteps(table, goal, steps, 10, 5000, 1.0);
       const QResult zero = qLearningToDpSteps(table, goal, steps, 10, 5000, 0.0);
       std::printf("| %.2f | %d | %d, %.0f | %d, %s |\n", target, steps, one.reached, one.episodes, zero.reached,
-                  zero.reached ? std::to_string(static_cast<int>(zero.episodes)).c_str() : "-");
+                  zero.reached ? formatNumber(static_cast<int>(zero.episodes)).c_str() : "-");
     }
   }
 

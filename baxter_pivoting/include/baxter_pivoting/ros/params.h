@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
@@ -39,8 +40,8 @@ T optionalParam(const ros::NodeHandle& nh, const std::string& name, const T& fal
 inline double requireParamInRange(const ros::NodeHandle& nh, const std::string& name, double lo, double hi) {
   const double v = requireParam<double>(nh, name);
   if (!std::isfinite(v) || v < lo || v > hi)
-    throw ParameterError("parameter " + nh.resolveName(name) + " = " + std::to_string(v) + " is outside [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw ParameterError("parameter " + nh.resolveName(name) + " = " + formatNumber(v) + " is outside [" +
+                         formatNumber(lo) + ", " + formatNumber(hi) + "]");
   return v;
 }
 
@@ -83,8 +84,8 @@ class ParamReader {
   int intInRange(const std::string& name, int lo, int hi) {
     const int v = require<int>(name);
     if (v < lo || v > hi)
-      throw ParameterError("parameter " + resolve(name) + " = " + std::to_string(v) + " is outside [" +
-                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw ParameterError("parameter " + resolve(name) + " = " + formatNumber(v) + " is outside [" +
+                           formatNumber(lo) + ", " + formatNumber(hi) + "]");
     return v;
   }
   /// Declares `name` (and everything under it) a known key that this node does not read, e.g. the
@@ -153,7 +154,7 @@ inline FrictionParameters<double> loadFriction(const ros::NodeHandle& nh, const 
   const double mu = requireParam<double>(nh, prefix + "/mu");
   const double xi = requireParam<double>(nh, prefix + "/xi");
   const double gamma = optionalParam<double>(nh, "tool/static_friction", 0.0);
-  auto friction = FrictionParameters<double>::make(mu, xi, gamma > 0.0 ? gamma : xi);
+  auto friction = FrictionParameters<double>::withStaticOrXi(mu, xi, gamma);
   try {
     friction.validate();
   } catch (const std::invalid_argument& e) {

@@ -4,6 +4,7 @@
 
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace baxter_pivoting {
 
@@ -11,6 +12,12 @@ inline std::string formatNumber(double x) {
   std::ostringstream os;
   os << x;
   return os.str();
+}
+
+/// Counts, ids, indices and sizes: every digit (the double overload would round 1234567 to 1.23457e+06).
+template <typename T, typename std::enable_if<std::is_integral<T>::value, int>::type = 0>
+std::string formatNumber(T x) {
+  return std::to_string(x);
 }
 
 }  // namespace baxter_pivoting

@@ -2,6 +2,9 @@
 // identifiability, and the stateful estimator used by the node.
 #include "baxter_pivoting/estimator/friction_estimator.h"
 
+#include "baxter_pivoting/util/validation.h"
+#include "baxter_pivoting/util/format.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
@@ -77,13 +80,7 @@ double residualScale(const FrictionObservation& obs, const FrictionEstimatorConf
   return std::sqrt(obs.weight > 0.0 ? obs.weight : 1.0) / c.angle_sigma;
 }
 
-void requireFinitePositive(double x, const char* name) {
-  if (!std::isfinite(x) || x <= 0.0) {
-    std::ostringstream os;
-    os << name << " must be finite and > 0 (got " << x << ")";
-    throw std::invalid_argument(os.str());
-  }
-}
+void requireFinitePositive(double x, const char* name) { validation::requirePositive(x, name); }
 
 std::string describeDirection(const std::array<double, 2>& v) {
   std::ostringstream os;
@@ -512,12 +509,12 @@ std::vector<std::string> FrictionEstimator::restore(double prior_mu, double prio
     if (reason.empty()) {
       observations_.push_back(observations[i]);
     } else {
-      skipped.push_back("observation " + std::to_string(i) + ": " + reason);
+      skipped.push_back("observation " + formatNumber(i) + ": " + reason);
     }
   }
   if (!refit()) {
     // Not one fit from these: keep the prior alone rather than a failed estimate.
-    skipped.push_back("the fit of the " + std::to_string(observations_.size()) +
+    skipped.push_back("the fit of the " + formatNumber(observations_.size()) +
                       " restored observation(s) failed; starting from the prior");
     observations_.clear();
     refit();

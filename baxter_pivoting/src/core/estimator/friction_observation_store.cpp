@@ -1,5 +1,6 @@
 // YAML persistence of the estimator's observations (see friction_observation_store.h).
 #include "baxter_pivoting/estimator/friction_observation_store.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -111,7 +112,7 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         throw std::invalid_argument("unexpected line");
       }
     } catch (const std::invalid_argument& e) {
-      throw ObservationStoreError(path + ":" + std::to_string(number) + ": " + e.what() + ": \"" + t + "\"");
+      throw ObservationStoreError(path + ":" + formatNumber(number) + ": " + e.what() + ": \"" + t + "\"");
     }
   }
   if (!have_prior || !have_list) throw ObservationStoreError(path + ": needs both a prior: and an observations: entry");
@@ -122,7 +123,7 @@ void checkStoredObservations(const std::string& path, const StoredFriction& data
   for (std::size_t i = 0; i < data.observations.size(); ++i) {
     const std::string reason = estimator.problemWith(data.observations[i]);
     if (reason.empty()) continue;
-    const std::string where = i < data.lines.size() ? std::to_string(data.lines[i]) : "observation " + std::to_string(i);
+    const std::string where = i < data.lines.size() ? formatNumber(data.lines[i]) : "observation " + formatNumber(i);
     throw ObservationStoreError(path + ":" + where + ": observation refused: " + reason);
   }
 }

@@ -49,7 +49,7 @@ std::string plannedPivotProblem(const PlannedPivot& a, double max_initial_veloci
     return "the planner returned a non-finite action";
   if (a.initial_velocity == 0.0)
     return "the planner's best action does not move the tool (theta_dot_0 = 0, steps_to_goal " +
-           std::to_string(a.steps_to_goal) + "): " + a.message;
+           formatNumber(a.steps_to_goal) + "): " + a.message;
   if (exceedsLimit(a.initial_velocity, max_initial_velocity))
     return "the planner asked for theta_dot_0 = " + formatNumber(a.initial_velocity) +
            " rad/s but the arm delivers at most " + formatNumber(max_initial_velocity) +

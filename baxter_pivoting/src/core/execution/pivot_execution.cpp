@@ -1,6 +1,8 @@
 // Stage timing, gripper mapping, goal checks and attempt bookkeeping for the executor.
 #include "baxter_pivoting/execution/pivot_execution.h"
 
+#include "baxter_pivoting/util/validation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -15,17 +17,9 @@
 namespace baxter_pivoting {
 
 namespace {
-void requireFiniteValue(double x, const std::string& name) {
-  if (!std::isfinite(x)) throw std::invalid_argument(name + " must be finite (got " + formatNumber(x) + ")");
-}
-void requireNonNegative(double x, const std::string& name) {
-  requireFiniteValue(x, name);
-  if (x < 0.0) throw std::invalid_argument(name + " must be >= 0 (got " + formatNumber(x) + ")");
-}
-void requirePositiveValue(double x, const std::string& name) {
-  requireFiniteValue(x, name);
-  if (x <= 0.0) throw std::invalid_argument(name + " must be > 0 (got " + formatNumber(x) + ")");
-}
+using validation::requireNonNegative;
+void requireFiniteValue(double x, const std::string& name) { validation::requireFinite(x, name); }
+void requirePositiveValue(double x, const std::string& name) { validation::requirePositive(x, name); }
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
@@ -91,8 +85,8 @@ Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_l
 JointMove::JointMove(std::vector<double> from, std::vector<double> to, double max_velocity, double max_acceleration)
     : from_(std::move(from)), to_(std::move(to)) {
   if (from_.size() != to_.size())
-    throw std::invalid_argument("joint move: " + std::to_string(from_.size()) + " start and " +
-                                std::to_string(to_.size()) + " target joints");
+    throw std::invalid_argument("joint move: " + formatNumber(from_.size()) + " start and " +
+                                formatNumber(to_.size()) + " target joints");
   requirePositiveValue(max_velocity, "joint move velocity");
   requirePositiveValue(max_acceleration, "joint move acceleration");
   double largest = 0.0;
@@ -159,7 +153,7 @@ PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizonta
 // ---- Goals ----------------------------------------------------------------------------------------
 std::string clipEchoed(const std::string& text, size_t max_chars) {
   if (text.size() <= max_chars) return text;
-  return text.substr(0, max_chars) + "... (" + std::to_string(text.size()) + " characters)";
+  return text.substr(0, max_chars) + "... (" + formatNumber(text.size()) + " characters)";
 }
 
 ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& limits, double default_tolerance,
@@ -179,8 +173,8 @@ ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& li
   if (goal.tolerance > limits.max_tolerance)
     return reject("tolerance " + formatNumber(goal.tolerance) + " rad exceeds the limit " + formatNumber(limits.max_tolerance));
   if (goal.max_attempts > limits.max_attempts)
-    return reject("max_attempts " + std::to_string(goal.max_attempts) + " exceeds the limit " +
-                  std::to_string(limits.max_attempts));
+    return reject("max_attempts " + formatNumber(goal.max_attempts) + " exceeds the limit " +
+                  formatNumber(limits.max_attempts));
   const std::string side = goal.side.empty() ? limits.configured_side : goal.side;
   if (side != "left" && side != "right")
     return reject("side must be \"left\", \"right\" or empty (got \"" + clipEchoed(side) + "\")");

@@ -1,5 +1,6 @@
 // Serial-chain kinematics from a URDF (see arm_kinematics.h).
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <urdf_parser/urdf_parser.h>
 
@@ -230,9 +231,9 @@ Eigen::VectorXd ArmKinematics::twistToJointVelocities(const Eigen::VectorXd& q, 
   checkJointVector(q, "q");
   if (!twist.allFinite()) throw std::invalid_argument("ArmKinematics: twist is not finite");
   if (!std::isfinite(damping) || damping < 0.0)
-    throw std::invalid_argument("ArmKinematics: damping must be finite and >= 0 (got " + std::to_string(damping) + ")");
+    throw std::invalid_argument("ArmKinematics: damping must be finite and >= 0 (got " + formatNumber(damping) + ")");
   if (!std::isfinite(horizon) || horizon < 0.0)
-    throw std::invalid_argument("ArmKinematics: horizon must be finite and >= 0 (got " + std::to_string(horizon) + ")");
+    throw std::invalid_argument("ArmKinematics: horizon must be finite and >= 0 (got " + formatNumber(horizon) + ")");
   const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = jacobian(q);
   // qd = J^T (J J^T + lambda^2 I)^-1 twist: exact for a feasible twist away from singularities
   // (lambda small), bounded near them.

@@ -1,5 +1,6 @@
 // The pivot frame from the named finger geometry (see finger_geometry.h).
 #include "baxter_pivoting/kinematics/finger_geometry.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -26,8 +27,8 @@ void FingerGeometry::validate() const {
   if (finger_type != "custom") {
     const double expected = fingerLengthOf(finger_type);
     require(std::abs(finger_length - expected) < 1e-6,
-            "finger_length " + std::to_string(finger_length) + " m is not " + finger_type + "'s " +
-                std::to_string(expected) + " m (use finger_type custom for other fingers)");
+            "finger_length " + formatNumber(finger_length) + " m is not " + finger_type + "'s " +
+                formatNumber(expected) + " m (use finger_type custom for other fingers)");
   }
   require(std::isfinite(gripper_base) && gripper_base >= 0.0, "gripper_base must be >= 0");
   require(std::isfinite(finger_base) && finger_base >= 0.0, "finger_base must be >= 0");

@@ -24,10 +24,10 @@ VelocityEnvelope::VelocityEnvelope(std::vector<double> angles, std::vector<doubl
     : angles_(std::move(angles)), max_positive_(std::move(max_positive)), max_negative_(std::move(max_negative)) {
   if (angles_.empty()) fail("no angles");
   if (max_positive_.size() != angles_.size() || max_negative_.size() != angles_.size())
-    fail(std::to_string(angles_.size()) + " angles but " + std::to_string(max_positive_.size()) + " positive and " +
-         std::to_string(max_negative_.size()) + " negative limits");
+    fail(formatNumber(angles_.size()) + " angles but " + formatNumber(max_positive_.size()) + " positive and " +
+         formatNumber(max_negative_.size()) + " negative limits");
   for (std::size_t i = 0; i < angles_.size(); ++i) {
-    if (!std::isfinite(angles_[i])) fail("angle " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(angles_[i])) fail("angle " + formatNumber(i) + " is not finite");
     if (i > 0 && !(angles_[i] > angles_[i - 1])) fail("angles must increase strictly");
     for (double v : {max_positive_[i], max_negative_[i]})
       if (!(v >= 0.0) || std::isnan(v)) fail("limits must be >= 0 (got " + formatNumber(v) + ")");
@@ -63,8 +63,8 @@ double VelocityEnvelope::minimum(double direction) const {
 
 void VelocityEnvelope::setRotationFractions(std::vector<double> positive, std::vector<double> negative) {
   if (positive.size() != angles_.size() || negative.size() != angles_.size())
-    fail("rotation fractions: " + std::to_string(positive.size()) + " and " + std::to_string(negative.size()) + " for " +
-         std::to_string(angles_.size()) + " angles");
+    fail("rotation fractions: " + formatNumber(positive.size()) + " and " + formatNumber(negative.size()) + " for " +
+         formatNumber(angles_.size()) + " angles");
   for (const auto* v : {&positive, &negative})
     for (double f : *v)
       if (!(f >= 0.0 && f <= 1.0)) fail("rotation fractions must be in [0, 1] (got " + formatNumber(f) + ")");
@@ -100,7 +100,7 @@ void Stage1Settings::validate(int dof) const {
   if (!(max_grip_torque > 0.0)) fail("max_grip_torque must be > 0");
   if (!joint_accelerations.empty()) {
     if (static_cast<int>(joint_accelerations.size()) != dof)
-      fail(std::to_string(joint_accelerations.size()) + " joint accelerations for " + std::to_string(dof) + " joints");
+      fail(formatNumber(joint_accelerations.size()) + " joint accelerations for " + formatNumber(dof) + " joints");
     for (double a : joint_accelerations)
       if (!(a > 0.0)) fail("joint accelerations must be > 0 (got " + formatNumber(a) + ")");
   }
@@ -294,7 +294,7 @@ double stage1RampTime(const ArmKinematics& arm, const Stage1Setup& setup, double
 Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
   const Stage1Settings& s = setup.stage1;
   s.validate(arm.dof());
-  if (setup.start_pose.size() != arm.dof()) fail("the start pose has " + std::to_string(setup.start_pose.size()) + " joints");
+  if (setup.start_pose.size() != arm.dof()) fail("the start pose has " + formatNumber(setup.start_pose.size()) + " joints");
   if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
   if (!(setup.tool_radius > 0.0) || !(setup.tool_mass >= 0.0) || !(setup.tool_inertia >= 0.0))
     fail("the tool radius must be > 0, its mass and inertia >= 0");

@@ -254,7 +254,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   }
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
   answer.message = best == 1 ? "reaches the target in one step"
-                             : "first of " + std::to_string(best) + " steps: the target is not reachable in one";
+                             : "first of " + formatNumber(best) + " steps: the target is not reachable in one";
   if (restricted) answer.message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
   return answer;
 }
@@ -277,7 +277,7 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
     const StepsToGoal exact = solveShortestPath(m.table, goal);
     if (exact.steps[start] == kUnreachable) return failure(unreachableMessage(m, current, goal));
     return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
-                   std::to_string(policy.episodes) + " episodes (dp reaches it in " + std::to_string(exact.steps[start]) +
+                   formatNumber(policy.episodes) + " episodes (dp reaches it in " + formatNumber(exact.steps[start]) +
                    " steps; raise q_learning/max_episodes or use method dp)");
   }
   const PivotCommand action = m.mdp.actions()[policy.first_action];
@@ -285,8 +285,8 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
   const double p = successProbability(m.mdp, current, action, goal, steps, policy.steps, noise_);
   PlanAnswer answer = answerFor(m, current, t, action, steps, p);
   answer.message = (steps == 1 ? std::string("reaches the target in one step")
-                               : "first of " + std::to_string(steps) + " steps") +
-                   " (Q-learning, " + std::to_string(policy.episodes) + " episodes, greedy from the grid state " +
+                               : "first of " + formatNumber(steps) + " steps") +
+                   " (Q-learning, " + formatNumber(policy.episodes) + " episodes, greedy from the grid state " +
                    formatNumber(m.mdp.states().value(start)) + " rad)";
   return answer;
 }

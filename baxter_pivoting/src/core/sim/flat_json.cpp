@@ -1,5 +1,6 @@
 // Flat JSON object of numbers (see flat_json.h).
 #include "baxter_pivoting/sim/flat_json.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <cctype>
 #include <cmath>
@@ -26,7 +27,7 @@ struct Cursor {
 
 bool parseKey(Cursor& c, std::string* key, std::string* error) {
   if (!c.eat('"')) {
-    *error = "expected a quoted key at offset " + std::to_string(c.i);
+    *error = "expected a quoted key at offset " + formatNumber(c.i);
     return false;
   }
   key->clear();

@@ -1,5 +1,6 @@
 // Simulated limb joint controller (see sim_arm.h).
 #include "baxter_pivoting/sim/sim_arm.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,10 +47,10 @@ std::string SimArm::command(int mode, const std::vector<std::string>& names, con
                             double now) {
   if (mode == kTorqueMode) return "TORQUE_MODE is not simulated";
   if (mode != kPositionMode && mode != kVelocityMode && mode != kRawPositionMode)
-    return "unknown mode " + std::to_string(mode);
+    return "unknown mode " + formatNumber(mode);
   if (names.empty()) return "no joint names";
   if (names.size() != values.size())
-    return std::to_string(names.size()) + " names but " + std::to_string(values.size()) + " values";
+    return formatNumber(names.size()) + " names but " + formatNumber(values.size()) + " values";
   std::vector<int> index;
   std::set<std::string> seen;
   for (std::size_t k = 0; k < names.size(); ++k) {

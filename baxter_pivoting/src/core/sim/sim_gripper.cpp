@@ -1,19 +1,20 @@
 // Simulated electric gripper (see sim_gripper.h).
 #include "baxter_pivoting/sim/sim_gripper.h"
 
+#include "baxter_pivoting/util/validation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "baxter_pivoting/sim/flat_json.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("gripper: " + what);
-}
+void require(bool ok, const std::string& what) { validation::require(ok, what, "gripper"); }
 
 }  // namespace
 
@@ -78,8 +79,8 @@ GripperCommandResult SimGripper::handle(std::uint32_t id, const std::string& com
 GripperCommandResult SimGripper::dispatch(std::uint32_t id, const std::string& command, const std::string& args,
                                           double now) {
   if (id != config_.hardware_id)
-    return {GripperCommandStatus::kIgnored, "command '" + command + "' for id " + std::to_string(id) +
-                                                " ignored: this gripper's id is " + std::to_string(config_.hardware_id)};
+    return {GripperCommandStatus::kIgnored, "command '" + command + "' for id " + formatNumber(id) +
+                                                " ignored: this gripper's id is " + formatNumber(config_.hardware_id)};
   if (command == "no_op") return {GripperCommandStatus::kAccepted, ""};
   if (command == "calibrate") {
     if (!args.empty() && args != "{}") return {GripperCommandStatus::kRejected, "calibrate takes no arguments"};
@@ -120,7 +121,7 @@ GripperCommandResult SimGripper::go(const std::string& args, double now) {
     return {GripperCommandStatus::kRejected, "go: args must be {\"position\": 0..100} (got '" + args + "')"};
   const double p = values["position"];
   if (p < 0.0 || p > 100.0)
-    return {GripperCommandStatus::kRejected, "go: position " + std::to_string(p) + " is outside [0, 100]"};
+    return {GripperCommandStatus::kRejected, "go: position " + formatNumber(p) + " is outside [0, 100]"};
   std::normal_distribution<double> noise(0.0, 1.0);
   error_start_ = fingerDistance() - distanceAt(position_);
   error_end_ = config_.finger_sigma > 0.0 ? config_.finger_sigma * noise(rng_) : 0.0;
@@ -139,7 +140,7 @@ GripperCommandResult SimGripper::configure(const std::string& args) {
     if (kv.first != "velocity" && kv.first != "moving_force" && kv.first != "holding_force" && kv.first != "dead_zone")
       return {GripperCommandStatus::kRejected, "configure: unknown key \"" + kv.first + "\""};
     if (kv.second < 0.0 || kv.second > 100.0)
-      return {GripperCommandStatus::kRejected, "configure: " + kv.first + " = " + std::to_string(kv.second) +
+      return {GripperCommandStatus::kRejected, "configure: " + kv.first + " = " + formatNumber(kv.second) +
                                                    " is outside [0, 100]"};
   }
   if (values.count("velocity") && values["velocity"] <= 0.0)

@@ -1,5 +1,6 @@
 // The simulated tool's true rotation (see sim_tool.h).
 #include "baxter_pivoting/sim/sim_tool.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -33,7 +34,7 @@ SimTool::SimTool(const ToolParameters& tool, const FrictionParameters<double>& f
 }
 
 void SimTool::setAngle(double theta) {
-  if (!std::isfinite(theta)) throw std::invalid_argument("tool angle must be finite (got " + std::to_string(theta) + ")");
+  if (!std::isfinite(theta)) throw std::invalid_argument("tool angle must be finite (got " + formatNumber(theta) + ")");
   state_.theta = theta;
   state_.omega = 0.0;
   at_rest_ = true;

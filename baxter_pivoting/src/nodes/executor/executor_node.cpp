@@ -10,6 +10,7 @@
 #include "baxter_pivoting/ros/params.h"
 #include "executor_ros.h"
 #include "executor_settings.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace {
 baxter_pivoting::ArmKinematics loadKinematics(const ros::NodeHandle& nh, const baxter_pivoting::ExecutorSettings& s) {
@@ -24,14 +25,14 @@ baxter_pivoting::ArmKinematics loadKinematics(const ros::NodeHandle& nh, const b
   auto kinematics = baxter_pivoting::ArmKinematics::fromUrdf(urdf, s.base_frame, s.tip_link);
   if (static_cast<long>(kinematics.jointNames().size()) != s.start_pose.size())
     throw std::runtime_error("the chain " + s.base_frame + " -> " + s.tip_link + " has " +
-                             std::to_string(kinematics.jointNames().size()) + " joints but start_pose lists " +
-                             std::to_string(s.start_pose.size()));
+                             formatNumber(kinematics.jointNames().size()) + " joints but start_pose lists " +
+                             formatNumber(s.start_pose.size()));
   const auto& limits = kinematics.limits();
   for (size_t i = 0; i < limits.size(); ++i) {
     const double q = s.start_pose[static_cast<long>(i)];
     if (q < limits[i].lower || q > limits[i].upper)
       throw std::runtime_error("parameter ~start_pose/" + s.side + ": " + kinematics.jointNames()[i] + " = " +
-                               std::to_string(q) + " is outside its limits");
+                               formatNumber(q) + " is outside its limits");
   }
   return kinematics;
 }

@@ -17,6 +17,7 @@
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/ros/envelope_params.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
@@ -145,7 +146,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
       reached = runAttempt(attempt, run);
       if (!reached && attempt < goal.max_attempts) returnToStart();
     }
-    const std::string attempts = std::to_string(run.log.entries().size()) + " attempt(s)";
+    const std::string attempts = formatNumber(run.log.entries().size()) + " attempt(s)";
     if (reached) {
       end = End::kSucceeded;
       message = "reached " + fmt(run.angle) + " rad (target " + fmt(goal.target_angle) + " +- " + fmt(goal.tolerance) +
@@ -210,7 +211,7 @@ void PivotExecutor::calibrateGripper() {
     const bool echoed = sent > 0 && arm_.gripperHandled(EndEffectorCommand::CMD_CALIBRATE, sequence);
     if (now > until) {
       throw Aborted{"the gripper did not report calibrated within " + fmt(settings_.timeouts.gripper) +
-                    " s (timeouts/gripper) of calibrate, sent " + std::to_string(sent) + " time(s); " +
+                    " s (timeouts/gripper) of calibrate, sent " + formatNumber(sent) + " time(s); " +
                     (echoed ? "its state echoed the command" : "its state never echoed the command")};
     }
     if (sent == 0 || (!echoed && (now - sent_at).toSec() > kResendAfter)) {
@@ -723,7 +724,7 @@ void PivotExecutor::setStage(uint8_t stage) {
   feedback_.stage_name = stageName(stage);
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
-    active_status_ = "attempt " + std::to_string(feedback_.attempt) + ", " + feedback_.stage_name;
+    active_status_ = "attempt " + formatNumber(feedback_.attempt) + ", " + feedback_.stage_name;
     active_stage_ = feedback_.stage_name;
   }
   publishFeedback();

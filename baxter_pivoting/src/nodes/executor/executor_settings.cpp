@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
@@ -17,7 +18,7 @@ Eigen::VectorXd startPose(ParamReader& p, const std::string& side) {
   std::vector<double> pose = p.require<std::vector<double>>(name);
   if (pose.size() != 7)
     throw ParameterError("parameter " + p.resolve(name) + " must list 7 joint angles (got " +
-                         std::to_string(pose.size()) + ")");
+                         formatNumber(pose.size()) + ")");
   return Eigen::Map<Eigen::VectorXd>(pose.data(), static_cast<Eigen::Index>(pose.size()));
 }
 }  // namespace

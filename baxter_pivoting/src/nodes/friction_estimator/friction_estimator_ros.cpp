@@ -10,6 +10,7 @@
 #include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/ros/params.h"
 #include "friction_estimator_settings.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
@@ -152,12 +153,12 @@ bool FrictionEstimatorRos::onReplay(ReplayObservations::Request& req, ReplayObse
       observations_pub_.publish(req.observations[i]);
     } else {
       ++res.refused;
-      res.reasons.push_back(std::to_string(i) + ": " + results[i].reason);
+      res.reasons.push_back(formatNumber(i) + ": " + results[i].reason);
     }
   }
   res.success = res.used > 0 || req.observations.empty();
-  res.message = "replay of " + std::to_string(req.observations.size()) + " observation(s): " +
-                std::to_string(res.used) + " used, " + std::to_string(res.refused) + " refused; " +
+  res.message = "replay of " + formatNumber(req.observations.size()) + " observation(s): " +
+                formatNumber(res.used) + " used, " + formatNumber(res.refused) + " refused; " +
                 estimator_.estimate().message;
   if (res.used > 0) saveReporting(&res.message);
   publish();
@@ -179,7 +180,7 @@ bool FrictionEstimatorRos::onReset(ResetFriction::Request& req, ResetFriction::R
   } else if (!(std::isfinite(req.mu) && std::isfinite(req.xi) && req.mu > 0.0 && req.xi > 0.0)) {
     // One of the two given, or a negative/NaN value: an incomplete reset, refused.
     res.message = "reset refused: give both mu and xi > 0 for a new prior, or both 0 for the configured prior (got mu " +
-                  std::to_string(req.mu) + ", xi " + std::to_string(req.xi) + "); estimate unchanged";
+                  formatNumber(req.mu) + ", xi " + formatNumber(req.xi) + "); estimate unchanged";
   } else {
     try {
       estimator_.reset(req.mu, req.xi);

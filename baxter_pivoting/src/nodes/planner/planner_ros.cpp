@@ -75,7 +75,7 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
 
 void PlannerRos::onFriction(const FrictionEstimate::ConstPtr& msg) {
   try {
-    const auto f = FrictionParameters<double>::make(msg->mu, msg->xi, static_friction_ > 0.0 ? static_friction_ : msg->xi);
+    const auto f = FrictionParameters<double>::withStaticOrXi(msg->mu, msg->xi, static_friction_);
     planner_->setFriction(f);
     ROS_INFO("planner: friction estimate mu %g xi %g (%u observations): used from the next plan", msg->mu, msg->xi,
              msg->observations_used);

@@ -15,6 +15,7 @@
 #include "baxter_pivoting/kinematics/urdf_joints.h"
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
@@ -36,7 +37,7 @@ const char* const kDigitalInputs[] = {"lower_cuff", "upper_button", "lower_butto
 std::vector<double> requireVector(const ros::NodeHandle& nh, const std::string& name, std::size_t n) {
   const auto v = requireParam<std::vector<double>>(nh, name);
   if (v.size() != n || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
-    throw ParameterError("parameter " + nh.resolveName(name) + " must be " + std::to_string(n) + " finite numbers");
+    throw ParameterError("parameter " + nh.resolveName(name) + " must be " + formatNumber(n) + " finite numbers");
   return v;
 }
 
@@ -115,7 +116,7 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, st
   if (coupling != "eq7" && coupling != "rigid_body")
     throw ParameterError("parameter " + pnh.resolveName("inertial_coupling") + " must be eq7 or rigid_body");
   const double theta0 = requireParamInRange(pnh, "tool_start_angle", -M_PI, M_PI);
-  *tool = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::make(mu, xi, gamma > 0.0 ? gamma : xi),
+  *tool = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::withStaticOrXi(mu, xi, gamma),
                                     coupling == "eq7" ? InertialCoupling::kEq7 : InertialCoupling::kRigidBody, theta0);
 
   // Gripper mapping shared with the executor, simulator-only gripper behaviour.
@@ -153,7 +154,7 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, st
     }
     if (limb.kinematics->dof() != 7)
       throw ParameterError("parameter /robot_description: the " + side + " arm has " +
-                           std::to_string(limb.kinematics->dof()) + " joints, expected 7");
+                           formatNumber(limb.kinematics->dof()) + " joints, expected 7");
     arm.names = limb.kinematics->jointNames();
     arm.limits = limb.kinematics->limits();
     arm.max_acceleration = accel;
@@ -182,7 +183,7 @@ Eigen::Isometry3d SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandl
     return tf2::transformToEigen(
         buffer.lookupTransform(gripper, pivot_frame_, ros::Time(0), ros::Duration(timeout)).transform);
   } catch (const tf2::TransformException& e) {
-    throw ParameterError("no transform " + gripper + " -> " + pivot_frame_ + " within " + std::to_string(timeout) +
+    throw ParameterError("no transform " + gripper + " -> " + pivot_frame_ + " within " + formatNumber(timeout) +
                          " s (is launch/pivot_frames.launch running?): " + e.what());
   }
 }
@@ -466,7 +467,7 @@ bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Res
   }
   world_->tool().setAngle(req.angle);
   res.success = true;
-  res.message = "tool set to " + std::to_string(req.angle) + " rad, at rest";
+  res.message = "tool set to " + formatNumber(req.angle) + " rad, at rest";
   return true;
 }
 

@@ -1,5 +1,6 @@
 // The tag_angle node's wrapper (see tag_angle_ros.h).
 #include "tag_angle_ros.h"
+#include "baxter_pivoting/util/format.h"
 
 #include <cv_bridge/cv_bridge.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -130,8 +131,8 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
   const std::uint64_t pixels = static_cast<std::uint64_t>(image->width) * image->height;
   if (pixels > static_cast<std::uint64_t>(config_.max_image_pixels)) {
     // Refused before conversion or detection: nothing the size of the frame is allocated here.
-    *reason = "image " + std::to_string(image->width) + "x" + std::to_string(image->height) + " (" +
-              std::to_string(pixels) + " pixels) exceeds max_image_pixels " + std::to_string(config_.max_image_pixels) +
+    *reason = "image " + formatNumber(image->width) + "x" + formatNumber(image->height) + " (" +
+              formatNumber(pixels) + " pixels) exceeds max_image_pixels " + formatNumber(config_.max_image_pixels) +
               ": frame refused";
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
     return FrameStatus::kBadImage;
@@ -144,8 +145,8 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
     return FrameStatus::kBadCameraInfo;
   }
   if (image->width != info.width || image->height != info.height) {
-    *reason = "image " + std::to_string(image->width) + "x" + std::to_string(image->height) + " differs from camera_info " +
-              std::to_string(info.width) + "x" + std::to_string(info.height);
+    *reason = "image " + formatNumber(image->width) + "x" + formatNumber(image->height) + " differs from camera_info " +
+              formatNumber(info.width) + "x" + formatNumber(info.height);
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
     return FrameStatus::kBadCameraInfo;
   }
@@ -188,9 +189,9 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
     return FrameStatus::kRejected;
   }
   if (tracker_.add(image->header.stamp.toSec(), estimate.angle) == SampleVerdict::kImplausibleJump) {
-    *reason = "angle " + std::to_string(estimate.angle) + " jumped more than " +
-              std::to_string(config_.stillness.jump_threshold) + " rad from the still tool's " +
-              std::to_string(tracker_.median().value_or(NAN)) + ": frame ignored";
+    *reason = "angle " + formatNumber(estimate.angle) + " jumped more than " +
+              formatNumber(config_.stillness.jump_threshold) + " rad from the still tool's " +
+              formatNumber(tracker_.median().value_or(NAN)) + ": frame ignored";
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
     return FrameStatus::kImplausibleJump;
   }
@@ -225,7 +226,7 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
   res.spread = 0.0;
   res.samples = 0;
   if (!std::isfinite(req.timeout) || req.timeout < 0.0) {
-    res.message = "timeout must be >= 0 s (0 = the configured " + std::to_string(config_.measure_timeout) + " s)";
+    res.message = "timeout must be >= 0 s (0 = the configured " + formatNumber(config_.measure_timeout) + " s)";
     return true;
   }
   const double timeout = req.timeout > 0.0 ? req.timeout : config_.measure_timeout;
@@ -262,7 +263,7 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
 }
 
 std::string TagAngleRos::failureReason(bool frames_arrived, double timeout) const {
-  const std::string waited = " within " + std::to_string(timeout) + " s";
+  const std::string waited = " within " + formatNumber(timeout) + " s";
   if (!frames_arrived) {
     if (camera_sub_.getNumPublishers() == 0) return "no camera: nothing publishes " + camera_sub_.getTopic();
     if (infoMissing()) return "no camera_info on " + camera_sub_.getInfoTopic() + waited;
@@ -282,9 +283,9 @@ std::string TagAngleRos::failureReason(bool frames_arrived, double timeout) cons
     case FrameStatus::kMeasured:
       break;
   }
-  return "tool never still" + waited + ": spread " + std::to_string(tracker_.spread()) + " rad over " +
-         std::to_string(tracker_.size()) + " samples (threshold " + std::to_string(config_.stillness.threshold) +
-         " rad over " + std::to_string(config_.stillness.window) + " s)";
+  return "tool never still" + waited + ": spread " + formatNumber(tracker_.spread()) + " rad over " +
+         formatNumber(tracker_.size()) + " samples (threshold " + formatNumber(config_.stillness.threshold) +
+         " rad over " + formatNumber(config_.stillness.window) + " s)";
 }
 
 }  // namespace baxter_pivoting
