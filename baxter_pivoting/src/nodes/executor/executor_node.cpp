@@ -25,14 +25,14 @@ baxter_pivoting::ArmKinematics loadKinematics(const ros::NodeHandle& nh, const b
   auto kinematics = baxter_pivoting::ArmKinematics::fromUrdf(urdf, s.base_frame, s.tip_link);
   if (static_cast<long>(kinematics.jointNames().size()) != s.start_pose.size())
     throw std::runtime_error("the chain " + s.base_frame + " -> " + s.tip_link + " has " +
-                             formatNumber(kinematics.jointNames().size()) + " joints but start_pose lists " +
-                             formatNumber(s.start_pose.size()));
+                             baxter_pivoting::formatNumber(kinematics.jointNames().size()) + " joints but start_pose lists " +
+                             baxter_pivoting::formatNumber(s.start_pose.size()));
   const auto& limits = kinematics.limits();
   for (size_t i = 0; i < limits.size(); ++i) {
     const double q = s.start_pose[static_cast<long>(i)];
     if (q < limits[i].lower || q > limits[i].upper)
       throw std::runtime_error("parameter ~start_pose/" + s.side + ": " + kinematics.jointNames()[i] + " = " +
-                               formatNumber(q) + " is outside its limits");
+                               baxter_pivoting::formatNumber(q) + " is outside its limits");
   }
   return kinematics;
 }
