@@ -49,6 +49,7 @@ set(PIVOT_CORE_SOURCES
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
   src/core/kinematics/joint_acceleration_limits.cpp
+  src/core/kinematics/urdf_chain.cpp
   src/core/kinematics/urdf_joints.cpp
   src/core/kinematics/velocity_envelope.cpp
   src/core/planner/pivot_mdp.cpp

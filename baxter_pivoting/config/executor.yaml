@@ -17,7 +17,7 @@ limits:                       # goals outside these are rejected with the reason
 # swings the pivot point along r_perp and turns the gripper about the pivot axis (a wrist flick,
 # with rotation_fraction = r / (r + lever)); the gripper points 45 degrees outward, pivot point at
 # (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
-# at any tool angle 0 .. 0.9 rad (found by a search over poses; see the README's executor section).
+# at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md, "Start pose").
 start_pose:
   left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
   right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
@@ -44,7 +44,7 @@ stage1:
   max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
   max_distance: 0.4           # m of room for the pivot point in front of the start pose
 stage2:
-  arm_stop_duration: 0.005    # s from the zero-velocity command to the arm at rest (1.5 rad/s at 400 rad/s^2)
+  arm_stop_duration: 0.005    # s from the zero-velocity command to the arm at rest (used only with the envelope off; with it, the stop time of its check)
   stop_hold_time: 0.2         # s of zero velocities before position hold (the arm is at rest by then)
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:

@@ -1,5 +1,6 @@
 # The pivot planner (private parameters of node /pivot/planner; launch/planner.launch).
-# Defaults are the paper's first set-up (Sec. V-B): 36 states x 380 actions, delta 0.1 rad.
+# Defaults: both directions up to the paper's 21 rad/s (Figs. 7-9), within the arm's velocity envelope; the paper's
+# first set-up (Sec. V-B, 36 states x 380 actions, 0..15 rad/s) is config/planner_v15.yaml. delta 0.1 rad.
 method: dp                  # default solver: dp (exact dynamic programming) | q_learning (the paper's)
 states:                     # tool-angle grid, rad: min, min + step, ..., max. Below the lowest target
   min: -0.1                 # (executor limits/min_target 0): a downward pivot that overshoots a little

@@ -3,6 +3,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "urdf_chain.h"
+
 #include <algorithm>
 #include <functional>
 #include <set>
@@ -41,21 +43,9 @@ void ArmDynamics::Body::add(double m, const Eigen::Vector3d& c, const Eigen::Mat
 
 ArmDynamics ArmDynamics::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
                                   const std::string& tip_link) {
-  if (urdf_xml.empty()) throw std::invalid_argument(invalid("empty URDF"));
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model) throw std::invalid_argument(invalid("the URDF could not be parsed"));
-  if (!model->getLink(base_link)) throw std::invalid_argument(invalid("no link '" + base_link + "' in the URDF"));
-  urdf::LinkConstSharedPtr link = model->getLink(tip_link);
-  if (!link) throw std::invalid_argument(invalid("no link '" + tip_link + "' in the URDF"));
-
-  std::vector<urdf::JointConstSharedPtr> chain;
-  while (link->name != base_link) {
-    if (!link->parent_joint || !link->getParent())
-      throw std::invalid_argument(invalid("link '" + tip_link + "' is not below '" + base_link + "'"));
-    chain.push_back(link->parent_joint);
-    link = link->getParent();
-  }
-  std::reverse(chain.begin(), chain.end());
+  const UrdfChain parsed = parseUrdfChain(urdf_xml, base_link, tip_link, "ArmDynamics");
+  const urdf::ModelInterfaceSharedPtr& model = parsed.model;
+  const std::vector<urdf::JointConstSharedPtr>& chain = parsed.joints;
 
   std::set<std::string> movable;
   for (const auto& joint : chain) {

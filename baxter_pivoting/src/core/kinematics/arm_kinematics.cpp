@@ -4,6 +4,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "urdf_chain.h"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -86,22 +88,10 @@ double RigidBodyInertia::inertiaAbout(const Eigen::Vector3d& point, const Eigen:
 
 ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
                                       const std::string& tip_link) {
-  if (urdf_xml.empty()) throw std::invalid_argument(invalid("empty URDF"));
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model) throw std::invalid_argument(invalid("the URDF could not be parsed"));
-  if (!model->getLink(base_link)) throw std::invalid_argument(invalid("no link '" + base_link + "' in the URDF"));
-  urdf::LinkConstSharedPtr link = model->getLink(tip_link);
-  if (!link) throw std::invalid_argument(invalid("no link '" + tip_link + "' in the URDF"));
-
-  // Walk from the tip up to the base, collecting the joints; then build the chain base -> tip.
-  std::vector<urdf::JointConstSharedPtr> joints;
-  while (link->name != base_link) {
-    if (!link->parent_joint || !link->getParent())
-      throw std::invalid_argument(invalid("link '" + tip_link + "' is not below '" + base_link + "'"));
-    joints.push_back(link->parent_joint);
-    link = link->getParent();
-  }
-  std::reverse(joints.begin(), joints.end());
+  // The joints from the base down to the tip.
+  const UrdfChain parsed = parseUrdfChain(urdf_xml, base_link, tip_link, "ArmKinematics");
+  const urdf::ModelInterfaceSharedPtr& model = parsed.model;
+  const std::vector<urdf::JointConstSharedPtr>& joints = parsed.joints;
   std::vector<std::string> chain_links{base_link};
   for (const auto& joint : joints) chain_links.push_back(joint->child_link_name);
 

@@ -1,0 +1,24 @@
+// The serial chain base -> tip of a parsed URDF, shared by ArmKinematics and ArmDynamics (private
+// to the core: it exposes urdfdom's types, which the core's users do not see).
+#pragma once
+
+#include <urdf_model/model.h>
+#include <urdf_world/types.h>
+
+#include <string>
+#include <vector>
+
+namespace baxter_pivoting {
+
+struct UrdfChain {
+  urdf::ModelInterfaceSharedPtr model;
+  std::vector<urdf::JointConstSharedPtr> joints;  ///< base -> tip, fixed joints included
+};
+
+/// Parses `urdf_xml` and walks from `tip_link` up to `base_link`. Throws std::invalid_argument, each
+/// message prefixed by `who` ("ArmKinematics: …"), on an empty or unparsable URDF, unknown links, or
+/// a tip that is not below the base.
+UrdfChain parseUrdfChain(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
+                         const std::string& who);
+
+}  // namespace baxter_pivoting
