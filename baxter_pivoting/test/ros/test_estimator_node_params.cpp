@@ -27,7 +27,7 @@ TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
   EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
   EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
-  EXPECT_GT(reader.keysRead().size(), 20u);
+  EXPECT_GE(reader.keysRead().size(), 20u);  // the yaml's 20 keys (prior is absent there)
   for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
   EXPECT_NO_THROW(reader.refuseUnknownKeys());
 
