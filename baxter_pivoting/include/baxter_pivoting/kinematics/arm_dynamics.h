@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+
 namespace baxter_pivoting {
 
 class ArmDynamics {
@@ -44,17 +46,10 @@ class ArmDynamics {
   Eigen::Isometry3d tipPose(const Eigen::VectorXd& q) const;
 
  private:
-  /// A rigid body in a joint's moving frame: mass, centre of mass, inertia about the centre of mass.
-  struct Body {
-    double mass = 0.0;
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-    void add(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& i_c);
-  };
   struct Segment {
     Eigen::Isometry3d origin;  ///< previous joint's moving frame -> this joint's frame
     Eigen::Vector3d axis;      ///< unit, in this joint's frame
-    Body body;                 ///< everything this joint moves up to the next chain joint
+    RigidBodyInertia body;     ///< in this joint's moving frame: all it moves up to the next chain joint
   };
   void check(const Eigen::VectorXd& v, const char* what) const;
   /// Moving frames of every joint (after its motion), in base.

@@ -14,32 +14,9 @@
 namespace baxter_pivoting {
 namespace {
 
-Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return t;
-}
-
 std::string invalid(const std::string& what) { return "ArmDynamics: " + what; }
 
-// Parallel-axis term: inertia of a point mass m at offset d.
-Eigen::Matrix3d pointInertia(double m, const Eigen::Vector3d& d) {
-  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-}
-
 }  // namespace
-
-void ArmDynamics::Body::add(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& i_c) {
-  if (m <= 0.0) return;
-  const double total = mass + m;
-  const Eigen::Vector3d new_com = (mass * com + m * c) / total;
-  inertia = inertia + pointInertia(mass, com - new_com) + i_c + pointInertia(m, c - new_com);
-  com = new_com;
-  mass = total;
-}
 
 ArmDynamics ArmDynamics::fromUrdf(const std::string& urdf_xml, const std::string& base_link,
                                   const std::string& tip_link) {
@@ -58,28 +35,22 @@ ArmDynamics ArmDynamics::fromUrdf(const std::string& urdf_xml, const std::string
   ArmDynamics dyn;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();
   for (const auto& joint : chain) {
-    pending = pending * toEigen(joint->parent_to_joint_origin_transform);
+    pending = pending * poseToEigen(joint->parent_to_joint_origin_transform);
     if (joint->type == urdf::Joint::FIXED) continue;
     const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
     if (!(axis.norm() > 0.0)) throw std::invalid_argument(invalid("joint '" + joint->name + "' has a zero axis"));
-    Segment seg{pending, axis.normalized(), Body{}};
+    Segment seg{pending, axis.normalized(), RigidBodyInertia{}};
     pending = Eigen::Isometry3d::Identity();
     // Everything this joint carries rigidly: its child link and the subtree below it, up to the
     // next movable chain joint. Off-chain joints (the fingers) count at their zero position.
     const std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&)> collect =
         [&](const urdf::LinkConstSharedPtr& l, const Eigen::Isometry3d& frame_T_link) {
-          if (l->inertial && l->inertial->mass > 0.0) {
-            const auto& in = *l->inertial;
-            const Eigen::Isometry3d frame_T_inertial = frame_T_link * toEigen(in.origin);
-            Eigen::Matrix3d i;
-            i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-            const Eigen::Matrix3d r = frame_T_inertial.linear();
-            seg.body.add(in.mass, frame_T_inertial.translation(), r * i * r.transpose());
-          }
+          if (l->inertial && l->inertial->mass > 0.0)
+            seg.body = seg.body.combined(linkInertia(*l).transformed(frame_T_link));
           for (const auto& child_joint : l->child_joints) {
             if (movable.count(child_joint->name)) continue;
             const urdf::LinkConstSharedPtr child = model->getLink(child_joint->child_link_name);
-            if (child) collect(child, frame_T_link * toEigen(child_joint->parent_to_joint_origin_transform));
+            if (child) collect(child, frame_T_link * poseToEigen(child_joint->parent_to_joint_origin_transform));
           }
         };
     collect(model->getLink(joint->child_link_name), Eigen::Isometry3d::Identity());
@@ -144,7 +115,7 @@ Eigen::VectorXd ArmDynamics::inverseDynamics(const Eigen::VectorXd& q, const Eig
     const Eigen::Vector3d a_origin = a_prev + alpha_prev.cross(d) + w_prev.cross(w_prev.cross(d));
     w[i] = w_prev + z[i] * qd[i];
     alpha[i] = alpha_prev + z[i] * qdd[i] + w_prev.cross(z[i] * qd[i]);
-    const Body& b = segments_[i].body;
+    const RigidBodyInertia& b = segments_[i].body;
     com[i] = f[i] * b.com;
     const Eigen::Vector3d rc = com[i] - p[i];
     const Eigen::Vector3d a_com = a_origin + alpha[i].cross(rc) + w[i].cross(w[i].cross(rc));

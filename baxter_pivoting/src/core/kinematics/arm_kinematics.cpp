@@ -17,30 +17,7 @@
 namespace baxter_pivoting {
 namespace {
 
-Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return t;
-}
-
 std::string invalid(const std::string& what) { return "ArmKinematics: " + what; }
-
-/// A link's <inertial> in the link frame (zero mass when it has none).
-RigidBodyInertia linkInertia(const urdf::Link& link) {
-  RigidBodyInertia b;
-  if (!link.inertial) return b;
-  const urdf::Inertial& in = *link.inertial;
-  const Eigen::Isometry3d t = toEigen(in.origin);
-  Eigen::Matrix3d i;
-  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  b.mass = in.mass;
-  b.com = Eigen::Vector3d::Zero();
-  b.inertia = i;
-  return b.transformed(t);
-}
 
 /// `link` and everything below it, rigid at zero joint positions, in the frame where `link` sits at
 /// `frame_T_link`; links in `skip` (the chain) and their subtrees are left out.
@@ -51,7 +28,7 @@ void addSubtree(const urdf::Link& link, const Eigen::Isometry3d& frame_T_link, c
     if (std::find(skip.begin(), skip.end(), joint->child_link_name) != skip.end()) continue;
     for (const auto& child : link.child_links)
       if (child->name == joint->child_link_name)
-        addSubtree(*child, frame_T_link * toEigen(joint->parent_to_joint_origin_transform), skip, body);
+        addSubtree(*child, frame_T_link * poseToEigen(joint->parent_to_joint_origin_transform), skip, body);
   }
 }
 
@@ -98,7 +75,7 @@ ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::st
   ArmKinematics chain;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed transforms not yet attached
   for (const auto& joint : joints) {
-    pending = pending * toEigen(joint->parent_to_joint_origin_transform);
+    pending = pending * poseToEigen(joint->parent_to_joint_origin_transform);
     if (joint->type == urdf::Joint::FIXED) continue;
     if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
         joint->type != urdf::Joint::PRISMATIC)
@@ -133,7 +110,7 @@ ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::st
   Eigen::Isometry3d segment_T_link = Eigen::Isometry3d::Identity();
   for (const auto& joint : joints) {
     if (joint->type == urdf::Joint::FIXED) {
-      segment_T_link = segment_T_link * toEigen(joint->parent_to_joint_origin_transform);
+      segment_T_link = segment_T_link * poseToEigen(joint->parent_to_joint_origin_transform);
     } else {
       ++segment;
       segment_T_link = Eigen::Isometry3d::Identity();

@@ -8,6 +8,28 @@
 
 namespace baxter_pivoting {
 
+Eigen::Isometry3d poseToEigen(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+RigidBodyInertia linkInertia(const urdf::Link& link) {
+  RigidBodyInertia b;
+  if (!link.inertial) return b;
+  const urdf::Inertial& in = *link.inertial;
+  const Eigen::Isometry3d t = poseToEigen(in.origin);
+  Eigen::Matrix3d i;
+  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  b.mass = in.mass;
+  b.com = Eigen::Vector3d::Zero();
+  b.inertia = i;
+  return b.transformed(t);
+}
+
 UrdfChain parseUrdfChain(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
                          const std::string& who) {
   const auto invalid = [&](const std::string& what) { return std::invalid_argument(who + ": " + what); };

@@ -2,11 +2,14 @@
 // to the core: it exposes urdfdom's types, which the core's users do not see).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
 
 #include <string>
 #include <vector>
+
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
 
 namespace baxter_pivoting {
 
@@ -14,6 +17,12 @@ struct UrdfChain {
   urdf::ModelInterfaceSharedPtr model;
   std::vector<urdf::JointConstSharedPtr> joints;  ///< base -> tip, fixed joints included
 };
+
+/// A URDF origin (position and quaternion) as a transform.
+Eigen::Isometry3d poseToEigen(const urdf::Pose& pose);
+
+/// A link's <inertial> in the link frame (zero mass when it has none).
+RigidBodyInertia linkInertia(const urdf::Link& link);
 
 /// Parses `urdf_xml` and walks from `tip_link` up to `base_link`. Throws std::invalid_argument, each
 /// message prefixed by `who` ("ArmKinematics: …"), on an empty or unparsable URDF, unknown links, or
