@@ -11,25 +11,20 @@
 
 #include "../../src/nodes/friction_estimator/friction_estimator_settings.h"
 #include "baxter_pivoting/ros/params.h"
+#include "node_params_test.h"
 
 namespace baxter_pivoting {
 namespace {
-
-double yamlValue(const std::string& key) {
-  double v = NAN;
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
+using test::expectLoadRefusedNaming;
+using test::expectMisspeltKeyRefused;
+using test::expectYamlIsTheOnlySource;
+using test::yamlParam;
+using test::yamlValue;
 
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot"), own("~");
-  ParamReader reader(own);
-  const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
-  EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
-  EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
-  EXPECT_GE(reader.keysRead().size(), 20u);  // the yaml's 20 keys (prior is absent there)
-  for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
-  EXPECT_NO_THROW(reader.refuseUnknownKeys());
+  const FrictionEstimatorSettings s =
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 20u);
 
   // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
   EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
@@ -72,13 +67,7 @@ TEST(EstimatorParams, AMissingKeyNamesItself) {
   ros::NodeHandle shared("/pivot"), own("~");
   const double sigma = yamlValue("identifiability_log_sigma");
   own.deleteParam("identifiability_log_sigma");
-  ParamReader reader(own);
-  try {
-    loadFrictionEstimatorSettings(shared, reader);
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("identifiability_log_sigma"), std::string::npos) << e.what();
-  }
+  expectLoadRefusedNaming([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "identifiability_log_sigma");
   own.setParam("identifiability_log_sigma", sigma);
 }
 

@@ -11,25 +11,20 @@
 
 #include "../../src/nodes/executor/executor_settings.h"
 #include "baxter_pivoting/ros/params.h"
+#include "node_params_test.h"
 
 namespace baxter_pivoting {
 namespace {
-
-double yamlValue(const std::string& key) {
-  double v = NAN;
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
+using test::expectLoadRefusedNaming;
+using test::expectMisspeltKeyRefused;
+using test::expectYamlIsTheOnlySource;
+using test::yamlParam;
+using test::yamlValue;
 
 TEST(ExecutorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  ros::NodeHandle shared("/pivot"), own("~");
-  ParamReader reader(own);
-  const ExecutorSettings s = loadExecutorSettings(shared, reader);
-  EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
-  EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
-  EXPECT_GT(reader.keysRead().size(), 40u);
-  for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
-  EXPECT_NO_THROW(reader.refuseUnknownKeys());
+  ros::NodeHandle shared("/pivot");
+  const ExecutorSettings s =
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, 41u);
 
   EXPECT_DOUBLE_EQ(s.default_tolerance, yamlValue("default_tolerance"));
   EXPECT_DOUBLE_EQ(s.timeouts.plan, yamlValue("timeouts/plan"));
@@ -41,32 +36,15 @@ TEST(ExecutorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
 }
 
 TEST(ExecutorParams, AMisspeltKeyIsRefusedNamingIt) {
-  ros::NodeHandle shared("/pivot"), own("~");
-  own.setParam("stage1/max_inital_velocity", 21.0);
-  ParamReader reader(own);
-  loadExecutorSettings(shared, reader);
-  ASSERT_EQ(reader.unknownKeys().size(), 1u);
-  EXPECT_EQ(reader.unknownKeys()[0], "stage1/max_inital_velocity");
-  try {
-    reader.refuseUnknownKeys();
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find(own.resolveName("stage1/max_inital_velocity")), std::string::npos) << e.what();
-  }
-  own.deleteParam("stage1/max_inital_velocity");
+  ros::NodeHandle shared("/pivot");
+  expectMisspeltKeyRefused([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "stage1/max_inital_velocity", 21.0);
 }
 
 TEST(ExecutorParams, AMissingKeyNamesItself) {
   ros::NodeHandle shared("/pivot"), own("~");
   const double plan = yamlValue("timeouts/plan");
   own.deleteParam("timeouts/plan");
-  ParamReader reader(own);
-  try {
-    loadExecutorSettings(shared, reader);
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("timeouts/plan"), std::string::npos) << e.what();
-  }
+  expectLoadRefusedNaming([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "timeouts/plan");
   own.setParam("timeouts/plan", plan);
 }
 

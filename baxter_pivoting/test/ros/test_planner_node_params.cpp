@@ -10,31 +10,18 @@
 
 #include "../../src/nodes/planner/planner_settings.h"
 #include "baxter_pivoting/ros/params.h"
+#include "node_params_test.h"
 
 namespace baxter_pivoting {
 namespace {
-
-double yamlValue(const std::string& key) {
-  double v = NAN;
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
-
-int yamlInt(const std::string& key) {
-  int v = -1;
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
+using test::expectLoadRefusedNaming;
+using test::expectMisspeltKeyRefused;
+using test::expectYamlIsTheOnlySource;
+using test::yamlParam;
+using test::yamlValue;
 
 TEST(PlannerParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  ros::NodeHandle own("~");
-  ParamReader reader(own);
-  const PlannerConfig c = loadPlannerConfig(reader);
-  EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
-  EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
-  EXPECT_GT(reader.keysRead().size(), 25u);
-  for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
-  EXPECT_NO_THROW(reader.refuseUnknownKeys());
+  const PlannerConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadPlannerConfig(r); }, 26u);
 
   // The yaml's numbers arrive, including max_cached_models (whose code default once duplicated it).
   EXPECT_NO_THROW(c.validate(loadToolParameters(ros::NodeHandle("/pivot"))));
@@ -44,49 +31,21 @@ TEST(PlannerParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(c.mdp.tolerance, yamlValue("tolerance"));
   EXPECT_DOUBLE_EQ(c.noise.max_probe_contact_loss, yamlValue("noise/max_probe_contact_loss"));
   EXPECT_DOUBLE_EQ(c.gravity.g_p, yamlValue("gravity/g_p"));
-  EXPECT_EQ(static_cast<int>(c.max_cached_models), yamlInt("max_cached_models"));
-  EXPECT_EQ(static_cast<int>(c.q_learning.seed), yamlInt("q_learning/seed"));
+  EXPECT_EQ(static_cast<int>(c.max_cached_models), yamlParam<int>("max_cached_models", -1));
+  EXPECT_EQ(static_cast<int>(c.q_learning.seed), yamlParam<int>("q_learning/seed", -1));
 }
 
 TEST(PlannerParams, AMisspeltKeyIsRefusedNamingIt) {
-  ros::NodeHandle own("~");
-  own.setParam("noise/velocity_sigmaa", 0.1);
-  ParamReader reader(own);
-  loadPlannerConfig(reader);
-  ASSERT_EQ(reader.unknownKeys().size(), 1u);
-  EXPECT_EQ(reader.unknownKeys()[0], "noise/velocity_sigmaa");
-  try {
-    reader.refuseUnknownKeys();
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find(own.resolveName("noise/velocity_sigmaa")), std::string::npos) << e.what();
-  }
-  own.deleteParam("noise/velocity_sigmaa");
+  expectMisspeltKeyRefused([](ParamReader& r) { return loadPlannerConfig(r); }, "noise/velocity_sigmaa", 0.1);
 }
 
 TEST(PlannerParams, AMissingKeyNamesItselfAndAnOutOfRangeOneIsRefused) {
   ros::NodeHandle own("~");
-  const int cached = yamlInt("max_cached_models");
+  const int cached = yamlParam<int>("max_cached_models", -1);
   own.deleteParam("max_cached_models");
-  {
-    ParamReader reader(own);
-    try {
-      loadPlannerConfig(reader);
-      ADD_FAILURE() << "no error for a missing max_cached_models";
-    } catch (const ParameterError& e) {
-      EXPECT_NE(std::string(e.what()).find("max_cached_models"), std::string::npos) << e.what();
-    }
-  }
+  expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
   own.setParam("max_cached_models", 0);
-  {
-    ParamReader reader(own);
-    try {
-      loadPlannerConfig(reader);
-      ADD_FAILURE() << "no error for max_cached_models 0";
-    } catch (const ParameterError& e) {
-      EXPECT_NE(std::string(e.what()).find("max_cached_models"), std::string::npos) << e.what();
-    }
-  }
+  expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
   own.setParam("max_cached_models", cached);
 }
 

@@ -10,35 +10,22 @@
 
 #include "../../src/nodes/tag_angle/tag_angle_config.h"
 #include "baxter_pivoting/ros/params.h"
+#include "node_params_test.h"
 
 namespace baxter_pivoting {
 namespace {
-
-double yamlValue(const std::string& key) {
-  double v = NAN;
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
-
-std::string yamlString(const std::string& key) {
-  std::string v = "unset";
-  EXPECT_TRUE(ros::NodeHandle("~").getParam(key, v)) << key;
-  return v;
-}
+using test::expectLoadRefusedNaming;
+using test::expectMisspeltKeyRefused;
+using test::expectYamlIsTheOnlySource;
+using test::yamlParam;
+using test::yamlValue;
 
 TEST(TagAngleParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  ros::NodeHandle own("~");
-  ParamReader reader(own);
-  const TagAngleNodeConfig c = loadTagAngleConfig(reader);
-  EXPECT_TRUE(reader.unknownKeys().empty()) << "in the yaml, not read: " << reader.unknownKeys().front();
-  EXPECT_TRUE(reader.fallbacksUsed().empty()) << "read, not in the yaml: " << *reader.fallbacksUsed().begin();
-  EXPECT_GT(reader.keysRead().size(), 25u);
-  for (const std::string& key : reader.keysRead()) EXPECT_TRUE(own.hasParam(key)) << key;
-  EXPECT_NO_THROW(reader.refuseUnknownKeys());
+  const TagAngleNodeConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadTagAngleConfig(r); }, 26u);
 
-  EXPECT_EQ(c.pivot_frame, yamlString("pivot_frame"));
-  EXPECT_EQ(c.tool_frame, yamlString("tool_frame"));
-  EXPECT_EQ(c.tag_frame, yamlString("tag_frame"));
+  EXPECT_EQ(c.pivot_frame, yamlParam<std::string>("pivot_frame", "unset"));
+  EXPECT_EQ(c.tool_frame, yamlParam<std::string>("tool_frame", "unset"));
+  EXPECT_EQ(c.tag_frame, yamlParam<std::string>("tag_frame", "unset"));
   EXPECT_DOUBLE_EQ(c.transform_timeout, yamlValue("transform_timeout"));
   EXPECT_DOUBLE_EQ(c.measure_timeout, yamlValue("measure_timeout"));
   EXPECT_DOUBLE_EQ(c.camera_info_timeout, yamlValue("camera_info_timeout"));
@@ -48,32 +35,14 @@ TEST(TagAngleParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
 }
 
 TEST(TagAngleParams, AMisspeltKeyIsRefusedNamingIt) {
-  ros::NodeHandle own("~");
-  own.setParam("detector/treads", 2);
-  ParamReader reader(own);
-  loadTagAngleConfig(reader);
-  ASSERT_EQ(reader.unknownKeys().size(), 1u);
-  EXPECT_EQ(reader.unknownKeys()[0], "detector/treads");
-  try {
-    reader.refuseUnknownKeys();
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find(own.resolveName("detector/treads")), std::string::npos) << e.what();
-  }
-  own.deleteParam("detector/treads");
+  expectMisspeltKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r); }, "detector/treads", 2);
 }
 
 TEST(TagAngleParams, AMissingKeyNamesItself) {
   ros::NodeHandle own("~");
-  const std::string frame = yamlString("tool_frame");
+  const std::string frame = yamlParam<std::string>("tool_frame", "unset");
   own.deleteParam("tool_frame");
-  ParamReader reader(own);
-  try {
-    loadTagAngleConfig(reader);
-    ADD_FAILURE() << "no error";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("tool_frame"), std::string::npos) << e.what();
-  }
+  expectLoadRefusedNaming([](ParamReader& r) { return loadTagAngleConfig(r); }, "tool_frame");
   own.setParam("tool_frame", frame);
 }
 
