@@ -14,6 +14,8 @@ add_dependencies(${PROJECT_NAME}_benches ${PROJECT_NAME}_planner ${PROJECT_NAME}
 
 # The launch-prefix of the single-node launch files (planner, friction_estimator, tag_angle): fills
 # in the shared parameters only where absent. They name it by $(find baxter_pivoting)/scripts/.
+# In share/, where the launch files find it, not bin/ (it is no user command).
+#catkin_lint: ignore_once wrong_bin_install_destination
 install(PROGRAMS scripts/load_absent_params DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
