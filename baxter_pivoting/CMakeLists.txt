@@ -41,6 +41,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 # Listed explicitly, one line per source file, grouped by domain; the core never includes a ROS header.
 set(PIVOT_CORE_SOURCES
   src/core/dynamics/pivot_dynamics.cpp
+  src/core/dynamics/release_model.cpp
   src/core/estimator/friction_estimator.cpp
   src/core/estimator/friction_observation_store.cpp
   src/core/execution/algorithm1.cpp
@@ -84,6 +85,7 @@ if(CATKIN_ENABLE_TESTING)
   set(PIVOT_CORE_TESTS
     dynamics/test_pivot_dynamics
     dynamics/test_pivot_dynamics_impl
+    dynamics/test_release_model
     estimator/test_friction_estimator
     estimator/test_friction_observation_store
     execution/test_algorithm1

@@ -5,25 +5,17 @@
 //   J (theta_dd + psi_dd) = tau_gravity + tau_friction - c (r_hat x a_P)_z
 // a_P the pivot point's acceleration in the pivot frame, psi_dd the gripper's angular acceleration
 // about the pivot axis. The coupling c decides how much of the pivot's velocity an instantaneous
-// stop hands to the tool (see InertialCoupling).
+// stop hands to the tool (InertialCoupling, dynamics/release_model.h: rigid body c = m r, the
+// physics; eq7 c = J / r, the paper's Eq. 7).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/release_model.h"
 
 namespace baxter_pivoting {
-
-/// How the pivot point's acceleration couples into the tool's rotation.
-enum class InertialCoupling {
-  /// c = J / r: an instantaneous stop gives exactly the paper's Eq. 7, omega = v . r_perp / r
-  /// (+ the gripper's own rotation): the centre of mass keeps its velocity. The default.
-  kEq7,
-  /// c = m r: a rigid body pinned at the pivot, angular momentum about the pivot conserved,
-  /// omega = (m r / J) v . r_perp (+ the gripper's rotation) -- smaller than Eq. 7 when I > 0.
-  kRigidBody,
-};
 
 /// Acceleration of the pivot frame and gravity, expressed in the pivot frame.
 struct PivotMotion {
@@ -65,11 +57,13 @@ class SimTool {
   /// Test hook: put the tool at `theta`, at rest. Throws std::invalid_argument when not finite.
   void setAngle(double theta);
   const PivotModel<double>& model() const { return model_; }
-  double coupling() const { return coupling_; }
+  /// c of the inertial torque (J / couplingLength).
+  double coupling() const { return model_.tool.pivotInertia() / couplingLength(model_.tool, coupling_); }
+  InertialCoupling couplingKind() const { return coupling_; }
 
  private:
   PivotModel<double> model_;
-  double coupling_;
+  InertialCoupling coupling_;
   IntegrationOptions options_;
   PivotState<double> state_;
   bool at_rest_ = true;

@@ -25,11 +25,10 @@ PivotMotion PivotMotionTracker::update(const Eigen::Isometry3d& base_T_pivot, co
 
 SimTool::SimTool(const ToolParameters& tool, const FrictionParameters<double>& friction, InertialCoupling coupling,
                  double theta0, const IntegrationOptions& options)
-    : options_(options) {
+    : coupling_(coupling), options_(options) {
   model_.tool = tool;
   model_.friction = friction;
   model_.validate();
-  coupling_ = coupling == InertialCoupling::kEq7 ? tool.pivotInertia() / tool.radius : tool.mass * tool.radius;
   setAngle(theta0);
 }
 
@@ -42,9 +41,7 @@ void SimTool::setAngle(double theta) {
 
 double SimTool::inertialTorque(double theta, const PivotMotion& motion) const {
   const Eigen::Vector3d& a = motion.linear_acceleration;
-  // -c (r_hat x a_P)_z - J alpha_z: the pivot frame is not inertial.
-  return -coupling_ * (std::cos(theta) * a.y() - std::sin(theta) * a.x()) -
-         model_.tool.pivotInertia() * motion.angular_acceleration.z();
+  return baxter_pivoting::inertialTorque(model_.tool, coupling_, theta, a.x(), a.y(), motion.angular_acceleration.z());
 }
 
 void SimTool::step(double dt, double d, const PivotMotion& motion) {

@@ -1,0 +1,108 @@
+// Stage 2 as an arm performs it: how the gripper's motion becomes the released tool's rotation.
+//
+// The paper's Eq. 7 assumes the gripper stops instantly and hands the tool omega = v . r_perp / r
+// (+ the gripper's own rotation). Two things differ on a real arm, and the simulated world does both:
+// - the coupling: a rigid body pinned at the pivot keeps its angular momentum about the pivot, so
+//   an instantaneous stop gives omega = v . r_perp / L + omega_g with the lever L = J / (m r), which
+//   is longer than r (L = r only when I = 0). Eq. 7's L = r is the paper's approximation
+//   (`InertialCoupling::kEq7`, kept for the faithful reproduction).
+// - the stop takes time: the joints decelerate at their acceleration limits (~16 ms for Baxter's
+//   wrist flick), and during it friction already acts on the tool while the gripper's inertial
+//   torque speeds it up. `simulateRelease` integrates that phase with `advance()` (the stepping
+//   interface the simulator uses) and then the free rotation with `simulate()`.
+//
+// Both models are written once here and used by the planner, the friction estimator, the
+// executor's stage-1 law and the simulated world (sim/sim_tool.h).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+
+namespace baxter_pivoting {
+
+/// How the pivot point's acceleration couples into the tool's rotation.
+enum class InertialCoupling {
+  /// A rigid body pinned at the pivot: inertial torque m r (r_hat x a_P) -- the physics.
+  kRigidBody,
+  /// The paper's Eq. 7: inertial torque (J / r) (r_hat x a_P), so that an instantaneous stop gives
+  /// exactly omega = v . r_perp / r (the centre of mass keeps its velocity).
+  kEq7,
+};
+
+/// "rigid_body" or "eq7"; throws std::invalid_argument naming `what` and the accepted values.
+InertialCoupling parseInertialCoupling(const std::string& name, const std::string& what);
+const char* toString(InertialCoupling coupling);
+
+/// The lever L of the coupling: an instantaneous stop gives omega = v . r_perp / L + omega_g.
+/// kEq7: L = r; kRigidBody: L = J / (m r). This is the length the executor's stage-1 law divides
+/// by (in angularVelocityFromGripper / gripperVelocityForAngularVelocity).
+double couplingLength(const ToolParameters& tool, InertialCoupling coupling);
+
+/// The tool's torque about the pivot from the pivot frame's own acceleration (the frame is not
+/// inertial): -c (r_hat x a_P)_z - J alpha_z, c = J / L, at tool angle theta, with the pivot
+/// point's acceleration (a_x, a_y) and the gripper's angular acceleration alpha_z about the pivot
+/// axis, all in the pivot frame.
+template <typename T>
+T inertialTorque(const ToolParameters& tool, InertialCoupling coupling, const T& theta, double a_x, double a_y,
+                 double alpha_z) {
+  using std::cos;
+  using std::sin;
+  const double j = tool.pivotInertia();
+  const double c = j / couplingLength(tool, coupling);
+  return T(-c) * (cos(theta) * T(a_y) - sin(theta) * T(a_x)) - T(j * alpha_z);
+}
+
+/// The gripper's stop in stage 2: its Eq.-7-equivalent velocity v . r_perp / L + omega_g falls
+/// linearly from theta_dot_0 to 0 at `deceleration`, a translation of the pivot point along
+/// r_perp at the start angle (the paper's stage-1 direction).
+struct StopProfile {
+  /// rad/s^2 of the equivalent angular velocity; infinity: instantaneous (the paper's Eq. 7).
+  double deceleration = std::numeric_limits<double>::infinity();
+  /// s, the largest integration step inside the stop.
+  double max_step = 5e-4;
+
+  static StopProfile instantaneous() { return {}; }
+  static StopProfile finite(double deceleration) { return {deceleration, 5e-4}; }
+  bool isInstantaneous() const { return !(deceleration < std::numeric_limits<double>::infinity()); }
+  /// s the stop takes from theta_dot_0 (0 when instantaneous).
+  double duration(double theta_dot0) const { return isInstantaneous() ? 0.0 : std::abs(theta_dot0) / deceleration; }
+  /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed) and the step > 0.
+  void validate() const;
+};
+
+/// The tool's whole motion after a stage 1 that would give theta_dot_0 on an instantaneous stop:
+/// at rest relative to the gripper at theta0 when the stop begins, fingers at d, pushed by the
+/// stop's inertial torque J beta sgn(theta_dot_0) cos(theta - theta0) while it lasts (the
+/// coupling's c times the pivot's deceleration L beta, whatever the coupling), then turning freely
+/// until it first stops (`simulate`). Instantaneous: exactly simulate(model, theta0, theta_dot_0,
+/// d). stop_time counts from the start of the stop. Throws std::invalid_argument on bad input.
+template <typename T>
+RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T>& theta0,
+                                  const NonDeduced<T>& theta_dot0, double d, const StopProfile& stop,
+                                  const IntegrationOptions& options = {}) {
+  using std::cos;
+  stop.validate();
+  if (stop.isInstantaneous() || detail::value(theta_dot0) == 0.0 || model.squeeze(d) <= 0.0)
+    return simulate(model, theta0, theta_dot0, d, options);
+  validatePivotInputs(detail::value(theta0), detail::value(theta_dot0), d);
+  model.validate();
+  const double duration = stop.duration(detail::value(theta_dot0));
+  const int steps = std::max(4, static_cast<int>(std::ceil(duration / stop.max_step)));
+  const double h = duration / steps;
+  // The stop's torque is J d(theta_dot_0 - equivalent velocity)/dt: J beta, with its sign.
+  const T push = T(model.tool.pivotInertia() * stop.deceleration * (detail::value(theta_dot0) < 0 ? -1.0 : 1.0));
+  PivotState<T> state{theta0, T(0)};
+  for (int k = 0; k < steps; ++k) {
+    const T external = push * cos(state.theta - theta0);
+    advance(model, state, h, d, external, options);
+  }
+  RotationResult<T> result = simulate(model, state.theta, state.omega, d, options);
+  result.stop_time = result.stop_time + T(duration);
+  return result;
+}
+
+}  // namespace baxter_pivoting

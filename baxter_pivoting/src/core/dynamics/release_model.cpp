@@ -1,0 +1,34 @@
+// Non-template parts of the stage-2 release model (release_model.h).
+#include "baxter_pivoting/dynamics/release_model.h"
+
+#include <stdexcept>
+
+#include "baxter_pivoting/util/format.h"
+#include "baxter_pivoting/util/validation.h"
+
+namespace baxter_pivoting {
+
+InertialCoupling parseInertialCoupling(const std::string& name, const std::string& what) {
+  if (name == "rigid_body") return InertialCoupling::kRigidBody;
+  if (name == "eq7") return InertialCoupling::kEq7;
+  throw std::invalid_argument(what + " must be rigid_body or eq7 (got '" + name.substr(0, 40) + "')");
+}
+
+const char* toString(InertialCoupling coupling) {
+  return coupling == InertialCoupling::kEq7 ? "eq7" : "rigid_body";
+}
+
+double couplingLength(const ToolParameters& tool, InertialCoupling coupling) {
+  tool.validate();
+  if (coupling == InertialCoupling::kEq7) return tool.radius;
+  return tool.pivotInertia() / (tool.mass * tool.radius);
+}
+
+void StopProfile::validate() const {
+  if (!(deceleration > 0.0))
+    throw std::invalid_argument("stop deceleration must be > 0 rad/s^2 (infinity: instantaneous; got " +
+                                formatNumber(deceleration) + ")");
+  validation::requirePositive(max_step, "stop integration step");
+}
+
+}  // namespace baxter_pivoting
