@@ -46,3 +46,4 @@ envelope:
   pivot_offset:
     position: [0.0, 0.0, -0.015]
     orientation: [-0.5, -0.5, -0.5, 0.5]     # x y z w
+

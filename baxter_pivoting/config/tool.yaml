@@ -12,3 +12,18 @@ tool:
 initial_friction:
   mu: 0.00568               # viscous, N m s / rad
   xi: 11.976                # Coulomb x stiffness, N
+
+# Stage 2 as the arm performs it (dynamics/release_model.h, docs/model.md "The release"): how the
+# planner, the friction estimator and the executor believe the arm's motion becomes the released
+# tool's rotation. The simulated world has its own, config/sim.yaml world/*. The paper's model
+# (Eq. 7 and an instantaneous stop): coupling eq7, stop instantaneous.
+release:
+  coupling: rigid_body        # rigid_body: a rigid body pinned at the pivot keeps its angular momentum
+                              # about it, omega = (m r / J) v . r_perp + omega_g (the physics);
+                              # eq7: the paper's omega = v . r_perp / r + omega_g
+  stop: envelope              # envelope: the gripper decelerates at what the velocity envelope (config/robot.yaml)
+                              # computes per tool angle and direction from joint_acceleration_limits (w1 from
+                              # its 4 rad/s in ~16 ms: ~1000..1600 rad/s^2 of theta_dot_0); fixed: at
+                              # stop_deceleration everywhere; instantaneous: the paper's Eq. 7
+  stop_deceleration: 1200.0   # rad/s^2 of the tool-equivalent velocity: stop fixed; envelope off or
+                              # without a value; and observations that carry no measured deceleration

@@ -7,3 +7,6 @@ float64 gravity              # m/s^2, in-plane gravity g_p (0 = horizontal plane
 float64 gravity_direction    # rad, direction of in-plane gravity in the pivot frame (0 = Eq. 5)
 float64 observed_angle       # rad, measured after the tool stopped
 float64 weight               # 0 means 1
+float64 stop_deceleration    # rad/s^2, the gripper's stage-2 stop as measured (of the tool-equivalent
+                             # velocity, dynamics/release_model.h); inf: instantaneous (the paper's
+                             # Eq. 7); 0 means the configured /pivot/release/stop (tool.yaml)

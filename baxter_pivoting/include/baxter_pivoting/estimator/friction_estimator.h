@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/release_model.h"
 
 namespace baxter_pivoting {
 
@@ -31,6 +32,9 @@ struct FrictionObservation {
   InPlaneGravity gravity;         ///< in-plane gravity during the attempt (g_p = 0: horizontal)
   double observed_angle = 0.0;    ///< rad, measured after the tool stopped (NaN = not measured)
   double weight = 1.0;            ///< relative weight of this observation (> 0)
+  /// rad/s^2, the gripper's stop in stage 2 as the executor measured it (dynamics/release_model.h:
+  /// of the tool-equivalent velocity); infinity: an instantaneous stop (the paper's model).
+  double stop_deceleration = std::numeric_limits<double>::infinity();
 };
 
 /// What the configuration makes physically possible for an observation: anything outside is

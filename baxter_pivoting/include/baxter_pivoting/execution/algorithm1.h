@@ -118,6 +118,25 @@ constexpr double kMeasuredVelocityTrust = 0.25;
 /// joint limits allowed at full speed.
 DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale);
 
+/// One joint-state sample during the stage-2 stop: s since the stop command, and the
+/// Eq.-7-equivalent velocity the joints had then (initialVelocityFromPivotTwist).
+struct StopSample {
+  double t;
+  double velocity;
+};
+/// The stop's deceleration (rad/s^2 of the equivalent velocity, dynamics/release_model.h) from
+/// the samples and the cruise's velocity: a least-squares line through the samples on the ramp
+/// down (between 5 % and 95 % of the cruise, where the joints decelerate at their limits) when
+/// there are two or more; with one, from the stop command to it (a command latency makes that an
+/// underestimate); NaN with none (joint states slower than the stop) or a cruise of 0.
+double measuredStopDeceleration(const std::vector<StopSample>& samples, double cruise_velocity);
+/// A measured deceleration further than this factor from the expected one is not trusted.
+constexpr double kMeasuredStopTrust = 3.0;
+/// What the observation reports: the measured deceleration when finite and within
+/// kMeasuredStopTrust of `expected` (the release model's: the envelope's at that angle, or the
+/// configured one), else `expected`.
+double reportedStopDeceleration(double measured, double expected);
+
 // ---- Observation --------------------------------------------------------------------------------
 
 /// Whether a failed measurement right after a pivot means the tool left the fingers, judged from

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "baxter_pivoting/dynamics/release_model.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 
 namespace baxter_pivoting {
@@ -65,9 +66,23 @@ class VelocityEnvelope {
   /// table has none.
   double rotationFraction(double theta, double direction, double fallback) const;
 
+  /// The stage-2 stop's deceleration per angle and direction (rad/s^2 of the Eq.-7-equivalent
+  /// velocity, > 0, infinity for an instantaneous stop): theta_dot_0_max over the stop time the
+  /// joints' accelerations give at that speed. The joints' velocities scale with theta_dot_0, so
+  /// does the stop time, and the deceleration holds at any speed. Throws std::invalid_argument on
+  /// wrong sizes or values.
+  void setStopDecelerations(std::vector<double> positive, std::vector<double> negative);
+  bool hasStopDecelerations() const { return !stop_positive_.empty(); }
+  /// The deceleration of the table angle nearest to `theta` in `direction`'s sign; `fallback` when
+  /// the table has none.
+  double stopDeceleration(double theta, double direction, double fallback) const;
+
  private:
+  std::size_t nearestAngle(double theta) const;
+
   std::vector<double> angles_, max_positive_, max_negative_;
   std::vector<double> fraction_positive_, fraction_negative_;
+  std::vector<double> stop_positive_, stop_negative_;
 };
 
 /// How stage 1 turns theta_dot_0 into joint velocities.
@@ -117,7 +132,13 @@ struct Stage1Setup {
   double tool_radius = 0.084;                                       ///< m, pivot to centre of mass
   double tool_mass = 0.024;                                         ///< kg (the grip torque)
   double tool_inertia = 0.000057248;                                ///< kg m^2 about the com
+  /// How an instantaneous stop hands the pivot's velocity to the tool (dynamics/release_model.h):
+  /// Eq. 7's v . r_perp / L + omega_g with L = couplingLength().
+  InertialCoupling coupling = InertialCoupling::kEq7;
   Stage1Settings stage1;
+
+  /// The lever L of `coupling` for this tool.
+  double couplingLength() const;
 };
 
 /// The joint velocities stage 1 commands at q for `theta_dot0` (rad/s, sign = direction) with the

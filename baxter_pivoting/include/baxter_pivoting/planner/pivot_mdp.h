@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/release_model.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 
 namespace baxter_pivoting {
@@ -66,6 +67,18 @@ struct MdpConfig {
   /// action beyond it at a state is not in that state's action set (a failed transition), so the
   /// planner plans within what the executor can deliver. Empty: every grid velocity is allowed.
   VelocityEnvelope envelope;
+  /// Stage 2 as the arm performs it (dynamics/release_model.h): the gripper's stop. Instantaneous
+  /// is the paper's model; with `stop_from_envelope` the envelope's deceleration at each tool angle
+  /// and direction replaces `stop.deceleration` where the envelope has one.
+  StopProfile stop;
+  bool stop_from_envelope = false;
+
+  /// The stop an action of `velocity` from `theta` ends with.
+  StopProfile stopAt(double theta, double velocity) const {
+    StopProfile s = stop;
+    if (stop_from_envelope) s.deceleration = envelope.stopDeceleration(theta, velocity, stop.deceleration);
+    return s;
+  }
 
   static IntegrationOptions coarseIntegration() {
     IntegrationOptions o;

@@ -1,7 +1,7 @@
 // The velocity envelope from the parameter server (ROS side only): the one reader the planner and
 // the executor share, so that both use the same table for the configured arm, start pose and tool.
 //
-// Reads, under `nh` (the /pivot namespace): side, base_frame, tool/{mass,radius,inertia},
+// Reads, under `nh` (the /pivot namespace): side, base_frame, tool/{mass,radius,inertia}, release/coupling,
 // joint_acceleration_limits and envelope/* (config/robot.yaml), and /robot_description. The start
 // pose is the caller's (the executor's own start_pose/<side>; the planner reads the executor's).
 #pragma once
@@ -17,6 +17,7 @@
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/ros/release_params.h"
 
 namespace baxter_pivoting {
 
@@ -47,6 +48,7 @@ inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<
   s.tool_radius = requireParam<double>(nh, "tool/radius");
   s.tool_mass = requireParam<double>(nh, "tool/mass");
   s.tool_inertia = requireParam<double>(nh, "tool/inertia");
+  s.coupling = loadReleaseBelief(nh).coupling;  // the lever the law divides the pivot's speed by
   Stage1Settings& st = s.stage1;
   st.law = loadStage1Law(nh);
   st.rotation_fraction = requireParamInRange(nh, "envelope/rotation_fraction", 0.0, 1.0);

@@ -19,8 +19,10 @@ const char* toString(InertialCoupling coupling) {
 }
 
 double couplingLength(const ToolParameters& tool, InertialCoupling coupling) {
-  tool.validate();
+  validation::requirePositive(tool.radius, "tool radius r");
   if (coupling == InertialCoupling::kEq7) return tool.radius;
+  validation::requirePositive(tool.mass, "tool mass m");
+  validation::requireNonNegative(tool.inertia, "tool inertia I");
   return tool.pivotInertia() / (tool.mass * tool.radius);
 }
 

@@ -34,7 +34,8 @@ struct AngleResidual {
     model.friction = FrictionParameters<T>::make(exp(p[0]), exp(p[1]));
     model.gravity = obs.gravity;
     try {
-      const RotationResult<T> r = simulate(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance, options);
+      const RotationResult<T> r = simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance,
+                                                  StopProfile::finite(obs.stop_deceleration), options);
       // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
       // and far from any held observation, so the solver steers away from it.
       residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));
@@ -198,7 +199,8 @@ double rmsResidual(const std::vector<FrictionObservation>& observations, const F
     model.gravity = obs.gravity;
     try {
       const double e =
-          simulate(model, obs.start_angle, obs.initial_velocity, obs.finger_distance, c.integration).final_angle -
+          simulateRelease(model, obs.start_angle, obs.initial_velocity, obs.finger_distance,
+                          StopProfile::finite(obs.stop_deceleration), c.integration).final_angle -
           obs.observed_angle;
       sum_sq += e * e;
     } catch (const std::invalid_argument&) {
@@ -313,6 +315,10 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
       !finite(o.finger_distance, "finger distance") || !finite(o.gravity.g_p, "gravity") ||
       !finite(o.gravity.direction, "gravity direction") || !finite(o.weight, "weight"))
     return os.str();
+  if (!(o.stop_deceleration > 0.0)) {
+    os << "stop deceleration must be > 0 rad/s^2 (inf: an instantaneous stop; got " << o.stop_deceleration << ")";
+    return os.str();
+  }
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.
   if (std::isinf(o.observed_angle)) return "observed angle must not be infinite";
   // Its sign is the pivot's direction (the model is mirror-symmetric; a downward pivot is as

@@ -66,7 +66,7 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
       out << "  - {start_angle: " << o.start_angle << ", initial_velocity: " << o.initial_velocity
           << ", finger_distance: " << o.finger_distance << ", gravity: " << o.gravity.g_p
           << ", gravity_direction: " << o.gravity.direction << ", observed_angle: " << o.observed_angle
-          << ", weight: " << o.weight << "}\n";
+          << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << "}\n";
     }
     out.flush();
     if (!out) throw ObservationStoreError("cannot write " + tmp);
@@ -106,6 +106,8 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         o.gravity.direction = field(m, "gravity_direction");
         o.observed_angle = field(m, "observed_angle");
         o.weight = field(m, "weight");
+        // Files written before the release model carry none: an instantaneous stop, as then fitted.
+        if (m.count("stop_deceleration")) o.stop_deceleration = field(m, "stop_deceleration");
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

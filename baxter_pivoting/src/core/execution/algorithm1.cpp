@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
@@ -107,6 +108,33 @@ DeliveredVelocity deliveredInitialVelocity(double measured, double planned, doub
                  std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
   out.value = out.measured ? measured : out.commanded;
   return out;
+}
+
+double measuredStopDeceleration(const std::vector<StopSample>& samples, double cruise_velocity) {
+  const double v0 = std::abs(cruise_velocity);
+  if (!(v0 > 0.0) || !std::isfinite(v0)) return std::numeric_limits<double>::quiet_NaN();
+  double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
+  for (const StopSample& s : samples) {
+    const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;  // along the cruise
+    if (!std::isfinite(v) || !std::isfinite(s.t) || v < 0.05 * v0 || v > 0.95 * v0) continue;
+    n += 1;
+    st += s.t;
+    sv += v;
+    stt += s.t * s.t;
+    stv += s.t * v;
+  }
+  if (n == 1) return st > 0.0 ? (v0 - sv) / st : std::numeric_limits<double>::quiet_NaN();
+  const double det = n * stt - st * st;
+  if (n < 2 || !(det > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double slope = (n * stv - st * sv) / det;
+  return slope < 0.0 ? -slope : std::numeric_limits<double>::quiet_NaN();
+}
+
+double reportedStopDeceleration(double measured, double expected) {
+  if (std::isfinite(measured) && measured > 0.0 && std::isfinite(expected) && measured <= kMeasuredStopTrust * expected &&
+      measured >= expected / kMeasuredStopTrust)
+    return measured;
+  return expected;
 }
 
 // ---- Observation --------------------------------------------------------------------------------

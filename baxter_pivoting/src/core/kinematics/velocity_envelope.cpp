@@ -72,12 +72,42 @@ void VelocityEnvelope::setRotationFractions(std::vector<double> positive, std::v
   fraction_negative_ = std::move(negative);
 }
 
-double VelocityEnvelope::rotationFraction(double theta, double direction, double fallback) const {
-  if (fraction_positive_.empty() || !std::isfinite(theta)) return fallback;
+std::size_t VelocityEnvelope::nearestAngle(double theta) const {
   std::size_t best = 0;
   for (std::size_t i = 1; i < angles_.size(); ++i)
     if (std::abs(angles_[i] - theta) < std::abs(angles_[best] - theta)) best = i;
+  return best;
+}
+
+double VelocityEnvelope::rotationFraction(double theta, double direction, double fallback) const {
+  if (fraction_positive_.empty() || !std::isfinite(theta)) return fallback;
+  const std::size_t best = nearestAngle(theta);
   return direction >= 0.0 ? fraction_positive_[best] : fraction_negative_[best];
+}
+
+void VelocityEnvelope::setStopDecelerations(std::vector<double> positive, std::vector<double> negative) {
+  if (positive.size() != angles_.size() || negative.size() != angles_.size())
+    fail("stop decelerations: " + formatNumber(positive.size()) + " and " + formatNumber(negative.size()) + " for " +
+         formatNumber(angles_.size()) + " angles");
+  for (const auto* v : {&positive, &negative})
+    for (double b : *v)
+      if (!(b > 0.0)) fail("stop decelerations must be > 0 (got " + formatNumber(b) + ")");
+  stop_positive_ = std::move(positive);
+  stop_negative_ = std::move(negative);
+}
+
+double VelocityEnvelope::stopDeceleration(double theta, double direction, double fallback) const {
+  if (stop_positive_.empty() || !std::isfinite(theta)) return fallback;
+  const std::size_t best = nearestAngle(theta);
+  return direction >= 0.0 ? stop_positive_[best] : stop_negative_[best];
+}
+
+double Stage1Setup::couplingLength() const {
+  ToolParameters tool;
+  tool.radius = tool_radius;
+  tool.mass = tool_mass;
+  tool.inertia = tool_inertia;
+  return baxter_pivoting::couplingLength(tool, coupling);
 }
 
 // ---- Stage 1 on the model -------------------------------------------------------------------------
@@ -192,7 +222,7 @@ Eigen::VectorXd eq7JointVelocities(const ArmKinematics& arm, const Eigen::Vector
                                    double theta, double theta_dot0) {
   const Eigen::Matrix<double, 6, Eigen::Dynamic> j = pivotJacobian(arm, q, setup.tip_T_pivot);
   Eigen::Matrix<double, 4, Eigen::Dynamic> a(4, arm.dof());
-  a.row(0) = (-std::sin(theta) * j.row(0) + std::cos(theta) * j.row(1)) / setup.tool_radius + j.row(5);
+  a.row(0) = (-std::sin(theta) * j.row(0) + std::cos(theta) * j.row(1)) / setup.couplingLength() + j.row(5);
   a.row(1) = j.row(2);
   a.row(2) = j.row(3);
   a.row(3) = j.row(4);
@@ -217,7 +247,7 @@ Eigen::VectorXd rawJointVelocities(const ArmKinematics& arm, const Eigen::Vector
                                    double theta, double theta_dot0, double ramp_scale) {
   const Stage1Settings& s = setup.stage1;
   if (s.law == Stage1Law::kEq7) return eq7JointVelocities(arm, q, setup, theta, ramp_scale * theta_dot0);
-  const PivotPointVelocity v = stage1Velocity(theta_dot0, theta, setup.tool_radius, s.rotation_fraction);
+  const PivotPointVelocity v = stage1Velocity(theta_dot0, theta, setup.couplingLength(), s.rotation_fraction);
   const Eigen::Matrix<double, 6, 1> twist = tipTwist(arm, q, setup.tip_T_pivot, v, ramp_scale);
   // ArmKinematics::twistToJointVelocities's damped least squares, before its scaling (which
   // limitScale applies with the binding joint known).
@@ -335,7 +365,7 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     check.limit = Stage1Limit::kTravel;
     return check;
   }
-  check.delivered = deliveredVelocity(arm, q, qd, setup.tip_T_pivot, theta, setup.tool_radius);
+  check.delivered = deliveredVelocity(arm, q, qd, setup.tip_T_pivot, theta, setup.couplingLength());
   if (std::abs(check.delivered - theta_dot0) > s.max_tracking_error * std::abs(theta_dot0) + 1e-9) {
     check.limit = Stage1Limit::kTracking;
     return check;
@@ -422,8 +452,13 @@ EnvelopePoint bestInitialVelocity(const ArmKinematics& arm, const Stage1Setup& s
 VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
                                          const std::vector<double>& angles, double cap,
                                          std::vector<EnvelopePoint>* points, const std::vector<double>& fractions) {
-  std::vector<double> pos, neg, f_pos, f_neg;
+  std::vector<double> pos, neg, f_pos, f_neg, b_pos, b_neg;
   if (points) points->clear();
+  // An unlimited stop (no joint accelerations) or a zero speed: instantaneous.
+  auto deceleration = [](const EnvelopePoint& p) {
+    return p.at_limit.stop_time > 0.0 && p.max_velocity > 0.0 ? p.max_velocity / p.at_limit.stop_time
+                                                               : std::numeric_limits<double>::infinity();
+  };
   for (double theta : angles) {
     const EnvelopePoint up = bestInitialVelocity(arm, setup, theta, 1, fractions, cap);
     const EnvelopePoint down = bestInitialVelocity(arm, setup, theta, -1, fractions, cap);
@@ -431,6 +466,8 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
     neg.push_back(down.max_velocity);
     f_pos.push_back(up.rotation_fraction);
     f_neg.push_back(down.rotation_fraction);
+    b_pos.push_back(deceleration(up));
+    b_neg.push_back(deceleration(down));
     if (points) {
       points->push_back(up);
       points->push_back(down);
@@ -438,6 +475,7 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
   }
   VelocityEnvelope envelope(angles, pos, neg);
   if (!fractions.empty()) envelope.setRotationFractions(f_pos, f_neg);
+  envelope.setStopDecelerations(b_pos, b_neg);
   return envelope;
 }
 

@@ -45,6 +45,11 @@ void MdpConfig::validate(const ToolParameters& tool) const {
       fail("finger_distances: " + formatNumber(d) + " m does not touch the tool (d0 = " + formatNumber(tool.d0) + " m)");
   }
   if (!std::isfinite(tolerance) || tolerance <= 0.0) fail("tolerance must be > 0 (got " + formatNumber(tolerance) + ")");
+  try {
+    stop.validate();
+  } catch (const std::invalid_argument& e) {
+    fail(std::string("release/stop_deceleration: ") + e.what());
+  }
   if (!(integration.max_step > 0.0) || !std::isfinite(integration.max_step))
     fail("integration/max_step must be > 0 (got " + formatNumber(integration.max_step) + ")");
   if (!(integration.relative_step > 0.0) || !std::isfinite(integration.relative_step))
@@ -68,7 +73,8 @@ PivotMdp::PivotMdp(const MdpConfig& config, const PivotModel<double>& model)
 
 Transition PivotMdp::evaluate(double theta, const PivotCommand& action) const {
   Transition t;
-  const RotationResult<double> r = simulate(model_, theta, action.velocity, action.finger_distance, config_.integration);
+  const RotationResult<double> r = simulateRelease(model_, theta, action.velocity, action.finger_distance,
+                                                   config_.stopAt(theta, action.velocity), config_.integration);
   t.outcome = r.outcome;
   t.final_angle = r.final_angle;
   t.stop_time = static_cast<float>(r.stop_time);

@@ -318,7 +318,8 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
   if (!m.mdp.model().gravity.isZero() && a.velocity != 0.0) {
     IntegrationOptions fine;
     fine.max_time = config_.mdp.integration.max_time;
-    const RotationResult<double> r = simulate(m.mdp.model(), current, a.velocity, a.finger_distance, fine);
+    const RotationResult<double> r = simulateRelease(m.mdp.model(), current, a.velocity, a.finger_distance,
+                                                     m.mdp.config().stopAt(current, a.velocity), fine);
     answer.predicted_angle = r.final_angle;
     answer.predicted_stop_time = r.stop_time;
     answer.held_at_stop = r.outcome == PivotOutcome::kHeld;

@@ -242,7 +242,8 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   feedback_.finger_distance = action.finger_distance;
   // Stages 1-3. The observation carries the velocity the arm delivered (the limits may have scaled it).
   PlanPivot::Response executed = action;
-  executed.initial_velocity = executePivot(start, action);
+  const ExecutedPivot pivot = executePivot(start, action);
+  executed.initial_velocity = pivot.initial_velocity;
   // The pivot is executed: it counts, and is recorded, whatever happens to its observation (the
   // observed angle stays NaN and the estimate the plan's until they are known).
   AttemptEntry entry;
@@ -258,7 +259,7 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   entry.mu = action.mu;
   entry.xi = action.xi;
   try {
-    observeAndEstimate(executed, gravity, entry, run);
+    observeAndEstimate(executed, pivot.stop_deceleration, gravity, entry, run);
   } catch (...) {
     recordAttempt(entry, run);
     throw;
@@ -270,8 +271,8 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   return entry.reached;
 }
 
-void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity,
-                                       AttemptEntry& entry, GoalRun& run) {
+void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration,
+                                       const PlaneGravity& gravity, AttemptEntry& entry, GoalRun& run) {
   // Measure where the tool stopped, then hold it for the estimate and the reset.
   setStage(PivotFeedback::STAGE_OBSERVING);
   const double observed = observeAfterPivot();
@@ -282,7 +283,7 @@ void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, cons
   grip();
   // Refit mu, xi: the planner uses the new estimate from its next call.
   setStage(PivotFeedback::STAGE_ESTIMATING);
-  const FrictionEstimate estimate = addObservation(entry.start_angle, executed, gravity, observed);
+  const FrictionEstimate estimate = addObservation(entry.start_angle, executed, stop_deceleration, gravity, observed);
   entry.mu = feedback_.mu = estimate.mu;
   entry.xi = feedback_.xi = estimate.xi;
   {
@@ -429,19 +430,29 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   return a;
 }
 
-double PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
+PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
   const PivotMotion motion = preparePivot(angle, action);
   const Stage1Outcome accelerated = stage1Accelerate(motion);
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
   stage3Rotate(action, stopped, motion.arm_stop_duration);
+  ExecutedPivot out;
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured, action.initial_velocity, accelerated.twist_scale);
+  out.initial_velocity = delivered.value;
   if (delivered.measured)
     ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value, delivered.commanded);
   else
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured, delivered.commanded);
-  return delivered.value;
+  // The stop as the joints did it (the release model the estimator fits with).
+  const double expected = settings_.stop_from_envelope
+                              ? envelope_.stopDeceleration(angle, action.initial_velocity, settings_.stop_deceleration)
+                              : settings_.stop_deceleration;
+  const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
+  out.stop_deceleration = reportedStopDeceleration(measured, expected);
+  ROS_INFO("executor: stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states, expected %.0f)",
+           out.stop_deceleration, measured, stopped.samples.size(), expected);
+  return out;
 }
 
 PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanPivot::Response& action) {
@@ -450,7 +461,7 @@ PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanP
   m.initial_velocity = action.initial_velocity;
   // The tool gripped, the pivot point driven along r_perp (and/or the gripper turned about the
   // pivot axis) until an instantaneous stop would leave the tool at theta_dot_0 (Eq. 7).
-  m.velocity = stage1Velocity(action.initial_velocity, angle, settings_.tool_radius, settings_.rotation_fraction);
+  m.velocity = stage1Velocity(action.initial_velocity, angle, settings_.coupling_length, settings_.rotation_fraction);
   m.profile = makeStage1Profile(m.velocity, settings_.max_linear_acceleration, settings_.max_angular_acceleration,
                                 settings_.cruise_time);
   // Relative to the stop command; negative: before it (the fingers open while the arm cruises).
@@ -546,9 +557,15 @@ PivotExecutor::Stage2Outcome PivotExecutor::stage2Release(const PivotMotion& m, 
   out.stop = ros::Time::now();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(kinematics_.jointNames().size()));
   const double zero_until = std::max(settings_.stop_hold_time, m.release_at);
+  ros::Time last_stamp;
   while (true) {
     checkCancelAndFaults();
     const double t = (ros::Time::now() - out.stop).toSec();
+    const BaxterArm::JointSnapshot joints = arm_.joints();
+    if (joints.stamp > last_stamp && joints.velocity.allFinite()) {
+      last_stamp = joints.stamp;
+      out.samples.push_back({(joints.stamp - out.stop).toSec(), equivalentVelocity(joints, m.angle, m.tip_T_pivot)});
+    }
     if (!released && t >= m.release_at) {
       arm_.gripperGo(m.release_percent);
       released = true;
@@ -585,13 +602,18 @@ double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometr
                                               const ros::Time& cruise_start) const {
   const BaxterArm::JointSnapshot joints = arm_.joints();
   if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  return equivalentVelocity(joints, angle, tip_T_pivot);
+}
+
+double PivotExecutor::equivalentVelocity(const BaxterArm::JointSnapshot& joints, double angle,
+                                         const Eigen::Isometry3d& tip_T_pivot) const {
   const Twist pivot_twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
   const Eigen::Matrix3d base_R_pivot = (kinematics_.forward(joints.position) * tip_T_pivot).linear();
-  return initialVelocityFromPivotTwist(base_R_pivot, pivot_twist, angle, settings_.tool_radius);
+  return initialVelocityFromPivotTwist(base_R_pivot, pivot_twist, angle, settings_.coupling_length);
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,
-                                               const PlaneGravity& gravity, double observed) {
+                                               double stop_deceleration, const PlaneGravity& gravity, double observed) {
   AddObservation srv;
   auto& o = srv.request.observation;
   o.header.stamp = ros::Time::now();
@@ -603,6 +625,7 @@ FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Re
   o.gravity_direction = gravity.direction;
   o.observed_angle = observed;
   o.weight = 1.0;
+  o.stop_deceleration = stop_deceleration;
   const AddObservation out =
       callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
   if (!out.response.success)

@@ -76,6 +76,12 @@ class PivotExecutor {
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out
     Eigen::VectorXd hold;  ///< joints the arm holds while the tool turns
+    std::vector<StopSample> samples;  ///< each new joint state during the stop (the deceleration)
+  };
+  /// What stages 1-3 did, for the observation.
+  struct ExecutedPivot {
+    double initial_velocity = 0.0;   ///< rad/s the arm delivered
+    double stop_deceleration = 0.0;  ///< rad/s^2 of the stop (measured, else the release model's)
   };
 
   void onGoal(GoalHandle gh);
@@ -101,8 +107,8 @@ class PivotExecutor {
   /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
   double observeAfterPivot();
   /// Observing and estimating: fills the entry's observed angle, reached, mu and xi.
-  void observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity, AttemptEntry& entry,
-                          GoalRun& run);
+  void observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration, const PlaneGravity& gravity,
+                          AttemptEntry& entry, GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   PlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
@@ -111,8 +117,9 @@ class PivotExecutor {
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
-  /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity).
-  double executePivot(double angle, const PlanPivot::Response& action);
+  /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity) and
+  /// the stop's deceleration (reportedStopDeceleration).
+  ExecutedPivot executePivot(double angle, const PlanPivot::Response& action);
   PivotMotion preparePivot(double angle, const PlanPivot::Response& action);
   Stage1Outcome stage1Accelerate(const PivotMotion& motion);
   Stage2Outcome stage2Release(const PivotMotion& motion, bool released);
@@ -123,8 +130,11 @@ class PivotExecutor {
   /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
   double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                  const ros::Time& cruise_start) const;
-  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const PlaneGravity& gravity,
-                                  double observed);
+  /// Eq. 7's equivalent velocity of one joint state (its velocities through the pivot Jacobian).
+  double equivalentVelocity(const BaxterArm::JointSnapshot& joints, double angle,
+                            const Eigen::Isometry3d& tip_T_pivot) const;
+  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
+                                  const PlaneGravity& gravity, double observed);
   void returnToStart();
   void grip();
 

@@ -2,6 +2,8 @@
 // range (the yaml holds the meaning and the default; nothing here repeats them).
 #include "executor_settings.h"
 
+#include "baxter_pivoting/ros/release_params.h"
+
 #include <stdexcept>
 #include <vector>
 
@@ -30,6 +32,14 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   if (s.side != "left" && s.side != "right")
     throw ParameterError("parameter " + nh.resolveName("side") + " must be left or right (got " + s.side + ")");
   s.tool_radius = requireParamInRange(nh, "tool/radius", 1e-4, 1.0);
+  const ReleaseBelief release = loadReleaseBelief(nh);
+  try {
+    s.coupling_length = couplingLength(loadToolParameters(nh), release.coupling);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameters " + nh.resolveName("tool") + ": " + e.what());
+  }
+  s.stop_deceleration = release.stop.deceleration;
+  s.stop_from_envelope = release.stop_from_envelope;
   s.base_frame = requireParam<std::string>(nh, "base_frame");
   s.pivot_frame = requireParam<std::string>(nh, "pivot_frame");
   s.tip_link = s.side + "_gripper";

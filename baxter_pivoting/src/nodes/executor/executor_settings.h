@@ -37,6 +37,14 @@ struct ExecutorSettings {
   std::string side;
   std::string base_frame, pivot_frame, tip_link;
   double tool_radius = kFromYaml;  ///< m, /pivot/tool/radius
+  /// m, the lever L of /pivot/release/coupling for /pivot/tool (dynamics/release_model.h): the
+  /// stage-1 law moves the pivot point at L theta_dot_0 (r for the paper's Eq. 7).
+  double coupling_length = kFromYaml;
+  /// rad/s^2, /pivot/release/stop_deceleration (infinity for release/stop instantaneous), and
+  /// whether the envelope's deceleration at the tool's angle replaces it (release/stop envelope):
+  /// what an observation reports when the joint states cannot measure the stop.
+  double stop_deceleration = kFromYaml;
+  bool stop_from_envelope = false;
 
   // Private (config/executor.yaml), in the yaml's order and under its names.
   double default_tolerance = kFromYaml;

@@ -15,7 +15,7 @@
 namespace baxter_pivoting {
 
 namespace {
-FrictionObservation fromMsg(const PivotObservation& m) {
+FrictionObservation fromMsg(const PivotObservation& m, double default_stop_deceleration) {
   FrictionObservation o;
   o.start_angle = m.start_angle;
   o.initial_velocity = m.initial_velocity;
@@ -23,6 +23,7 @@ FrictionObservation fromMsg(const PivotObservation& m) {
   o.gravity = {m.gravity, m.gravity_direction};
   o.observed_angle = m.observed_angle;
   o.weight = m.weight == 0.0 ? 1.0 : m.weight;
+  o.stop_deceleration = m.stop_deceleration == 0.0 ? default_stop_deceleration : m.stop_deceleration;
   return o;
 }
 
@@ -40,7 +41,7 @@ FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle p
     : FrictionEstimatorRos(nh, pnh, loadSettings(nh, pnh)) {}
 
 FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const FrictionEstimatorSettings& s)
-    : nh_(nh), estimator_(s.config), file_(s.observations_file) {
+    : nh_(nh), estimator_(s.config), file_(s.observations_file), default_stop_deceleration_(s.default_stop_deceleration) {
   if (!file_.empty()) restoreFromFile(pnh);
   const ObservationLimits& l = estimator_.config().limits;
   ROS_INFO("friction_estimator: refusing observations beyond %g rad/s, d outside [%g, %g] m, angles outside "
@@ -110,7 +111,7 @@ void FrictionEstimatorRos::publish() { friction_pub_.publish(toMsg()); }
 
 /// One observation (add_observation). Returns success and sets `message`.
 bool FrictionEstimatorRos::handle(const PivotObservation& msg, std::string* message) {
-  const auto result = estimator_.add(fromMsg(msg));
+  const auto result = estimator_.add(fromMsg(msg, default_stop_deceleration_));
   switch (result.verdict) {
     case FrictionEstimator::Verdict::kInvalid:
       *message = "invalid observation: " + result.reason + "; estimate unchanged";
@@ -143,7 +144,7 @@ bool FrictionEstimatorRos::onAdd(AddObservation::Request& req, AddObservation::R
 bool FrictionEstimatorRos::onReplay(ReplayObservations::Request& req, ReplayObservations::Response& res) {
   std::vector<FrictionObservation> batch;
   batch.reserve(req.observations.size());
-  for (const auto& m : req.observations) batch.push_back(fromMsg(m));
+  for (const auto& m : req.observations) batch.push_back(fromMsg(m, default_stop_deceleration_));
   const auto results = estimator_.addBatch(batch);
   res.used = 0;
   res.refused = 0;

@@ -53,6 +53,7 @@ class FrictionEstimatorRos {
   ros::NodeHandle nh_;
   FrictionEstimator estimator_;
   std::string file_;
+  double default_stop_deceleration_;  // an observation's stop_deceleration 0 means this (release/*)
   ros::Publisher friction_pub_, observations_pub_;
   ros::ServiceServer add_srv_, reset_srv_, replay_srv_;
 };

@@ -2,6 +2,8 @@
 // with its valid range (the yaml holds the meaning and the default; nothing here repeats them).
 #include "friction_estimator_settings.h"
 
+#include "baxter_pivoting/ros/release_params.h"
+
 #include <stdexcept>
 
 namespace baxter_pivoting {
@@ -82,6 +84,8 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
     throw ParameterError("parameters of " + p.handle().getNamespace() + ": " + e.what());
   }
   s.observations_file = p.require<std::string>("observations_file");
+  const ReleaseBelief release = loadReleaseBelief(nh);
+  s.default_stop_deceleration = release.stop.deceleration;
   return s;
 }
 

@@ -3,6 +3,8 @@
 // and a test can check the yaml against the loader (test/ros/estimator_node_params.test).
 #pragma once
 
+#include <limits>
+
 #include <string>
 
 #include "baxter_pivoting/estimator/friction_estimator.h"
@@ -13,6 +15,9 @@ namespace baxter_pivoting {
 struct FrictionEstimatorSettings {
   FrictionEstimatorConfig config;
   std::string observations_file;  // "" = keep none
+  /// What an observation's stop_deceleration 0 ("not measured") stands for: /pivot/release/*
+  /// (tool.yaml), infinity when the belief is the paper's instantaneous stop.
+  double default_stop_deceleration = std::numeric_limits<double>::infinity();
 };
 
 /// Reads the shared tool (and gripper, planner grid when set) from `nh` (/pivot) and every key of

@@ -6,6 +6,7 @@
 
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/ros/release_params.h"
 #include "planner_settings.h"
 
 namespace baxter_pivoting {
@@ -32,6 +33,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
   private_params.refuseUnknownKeys();
   config.mdp.envelope = loadEnvelope(nh);
+  const ReleaseBelief release = loadReleaseBelief(nh);
+  config.mdp.stop = release.stop;
+  config.mdp.stop_from_envelope = release.stop_from_envelope && !config.mdp.envelope.empty();
   try {
     planner_ = std::make_unique<PivotPlanner>(config, tool, friction);
   } catch (const std::invalid_argument& e) {
@@ -41,6 +45,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
   friction_sub_ = nh.subscribe("friction", 1, &PlannerRos::onFriction, this);
   const UniformGrid v(config.mdp.velocities, "velocities");
+  const std::string stop = config.mdp.stop.isInstantaneous() ? "an instantaneous stop (Eq. 7)"
+                           : config.mdp.stop_from_envelope
+                               ? "the envelope's stop deceleration per tool angle and direction"
+                               : "a stop at " + formatNumber(config.mdp.stop.deceleration) + " rad/s^2";
+  ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)", stop.c_str(), toString(release.coupling));
   ROS_INFO("planner: %s by default, states %g..%g step %g, velocities %g..%g step %g x %zu finger distances, delta %g; "
            "mu %g xi %g until %s publishes",
            config.method.c_str(), config.mdp.states.min, config.mdp.states.max, config.mdp.states.step, v.min(), v.max(),

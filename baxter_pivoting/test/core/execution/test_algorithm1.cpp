@@ -3,6 +3,7 @@
 // for trusting a measured initial velocity, and the record copy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -281,4 +282,37 @@ TEST(EnvelopeProblem, APlanAtTheEnvelopeEachDirectionPassesBeyondItIsNamed) {
   // Between table angles the smaller neighbour binds.
   EXPECT_NE(envelopeProblem(env, 0.85, 16.0), "");
   EXPECT_EQ(envelopeProblem(VelocityEnvelope(), 0.8, 100.0), "");  // no envelope: no limit
+}
+
+TEST(StopDeceleration, FitsTheRampThroughTheSamplesOnIt) {
+  // 15 rad/s falling at 1200 rad/s^2 after a 2 ms latency, sampled every 4 ms: the line through
+  // the ramp's samples is latency-free; the samples at cruise and at rest are left out.
+  std::vector<StopSample> samples;
+  for (double t = -0.004; t < 0.03; t += 0.004)
+    samples.push_back({t, std::clamp(15.0 - 1200.0 * (t - 0.002), 0.0, 15.0)});
+  EXPECT_NEAR(measuredStopDeceleration(samples, 15.0), 1200.0, 1e-6);
+  // Downward pivots: the same with the signs turned.
+  for (auto& s : samples) s.velocity = -s.velocity;
+  EXPECT_NEAR(measuredStopDeceleration(samples, -15.0), 1200.0, 1e-6);
+}
+
+TEST(StopDeceleration, OneSampleOnTheRampCountsFromTheStopCommand) {
+  EXPECT_NEAR(measuredStopDeceleration({{-0.005, 15.0}, {0.005, 9.0}, {0.015, 0.0}}, 15.0), 1200.0, 1e-9);
+}
+
+TEST(StopDeceleration, NoSampleOnTheRampOrNoCruiseIsNotAMeasurement) {
+  EXPECT_TRUE(std::isnan(measuredStopDeceleration({{-0.005, 15.0}, {0.02, 0.0}}, 15.0)));
+  EXPECT_TRUE(std::isnan(measuredStopDeceleration({}, 15.0)));
+  EXPECT_TRUE(std::isnan(measuredStopDeceleration({{0.005, 1.0}}, 0.0)));
+  // Velocities that rise after the stop command are not a stop.
+  EXPECT_TRUE(std::isnan(measuredStopDeceleration({{0.002, 5.0}, {0.004, 9.0}}, 10.0)));
+}
+
+TEST(StopDeceleration, TheReportedOneIsTheMeasuredUnlessItIsImplausible) {
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1000.0, 1300.0), 1000.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(NAN, 1300.0), 1300.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1e5, 1300.0), 1300.0);  // beyond kMeasuredStopTrust
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(100.0, 1300.0), 1300.0);
+  // The paper's belief (an instantaneous stop) stays instantaneous.
+  EXPECT_TRUE(std::isinf(reportedStopDeceleration(1000.0, std::numeric_limits<double>::infinity())));
 }

@@ -378,3 +378,39 @@ TEST(VelocityEnvelopePlanner, ThePlannerAnswersWithinTheEnvelopeOrSaysItCannot) 
   EXPECT_NE(c.message.find("unreachable"), std::string::npos) << c.message;
   EXPECT_NE(c.message.find("velocity envelope"), std::string::npos) << c.message;
 }
+
+TEST(VelocityEnvelopeLever, TheTableCarriesTheStopsDecelerationAtAnySpeed) {
+  // One joint stopping at its acceleration a from the speed theta_dot_0 needs: the stop takes
+  // theta_dot_0 / (a (L + r) / r), so the equivalent deceleration a (L + r) / r is the table's.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(lever(3.0), "base", "tip");
+  Stage1Setup setup = leverSetup();
+  setup.stage1.joint_accelerations = {40.0};
+  const VelocityEnvelope e = computeVelocityEnvelope(arm, setup, {0.0, 0.2});
+  ASSERT_TRUE(e.hasStopDecelerations());
+  for (double theta : {0.0, 0.2})
+    for (double dir : {1.0, -1.0}) {
+      const double beta = e.stopDeceleration(theta, dir, -1.0);
+      const EnvelopePoint p = maxInitialVelocity(arm, setup, theta, static_cast<int>(dir));
+      EXPECT_NEAR(beta, p.max_velocity / p.at_limit.stop_time, 1e-9);
+      // At half the speed the stop takes half as long: the same deceleration.
+      const Stage1Check half = checkStage1(arm, setup, theta, dir * p.max_velocity / 2);
+      ASSERT_TRUE(half.feasible);
+      EXPECT_NEAR(p.max_velocity / 2 / half.stop_time, beta, 0.02 * beta);
+    }
+  EXPECT_DOUBLE_EQ(VelocityEnvelope({0.0}, {1.0}, {1.0}).stopDeceleration(0.0, 1.0, 7.0), 7.0);  // none: fallback
+  EXPECT_THROW(VelocityEnvelope({0.0}, {1.0}, {1.0}).setStopDecelerations({0.0}, {1.0}), std::invalid_argument);
+}
+
+TEST(VelocityEnvelopeBaxter, ARigidBodyCouplingNeedsMorePivotSpeedForTheSameThetaDot) {
+  // omega = v . r_perp / L + omega_g with L = J / (m r) > r: the law asks the joints for more, and
+  // what they then do, read back through the same coupling, is theta_dot_0.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  Stage1Setup eq7 = baxterSetup(0.084), rigid = baxterSetup(0.084);
+  eq7.stage1.law = rigid.stage1.law = Stage1Law::kEq7;
+  eq7.stage1.max_grip_torque = rigid.stage1.max_grip_torque = 0.028;
+  rigid.coupling = InertialCoupling::kRigidBody;
+  EXPECT_GT(rigid.couplingLength(), 1.3 * eq7.couplingLength());
+  const EnvelopePoint a = maxInitialVelocity(arm, eq7, 0.3, 1), b = maxInitialVelocity(arm, rigid, 0.3, 1);
+  EXPECT_LT(b.max_velocity, a.max_velocity);
+  EXPECT_NEAR(b.at_limit.delivered, b.max_velocity, 0.02 * b.max_velocity);
+}

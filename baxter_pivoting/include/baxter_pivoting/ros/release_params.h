@@ -1,0 +1,45 @@
+// The release model's belief from the parameter server (ROS side only): config/robot.yaml release/*,
+// read by the planner, the friction estimator and the executor through this one reader.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "baxter_pivoting/dynamics/release_model.h"
+#include "baxter_pivoting/ros/params.h"
+
+namespace baxter_pivoting {
+
+/// How the nodes model stage 2 (release/* under `nh`, the /pivot namespace).
+struct ReleaseBelief {
+  InertialCoupling coupling = InertialCoupling::kRigidBody;
+  StopProfile stop;                  ///< fixed, or the fallback of stop_from_envelope
+  bool stop_from_envelope = false;   ///< release/stop envelope: the envelope's deceleration per angle
+};
+
+/// Throws ParameterError naming the bad key.
+inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
+  ReleaseBelief b;
+  try {
+    b.coupling = parseInertialCoupling(requireParam<std::string>(nh, "release/coupling"),
+                                       "parameter " + nh.resolveName("release/coupling"));
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(e.what());
+  }
+  const std::string stop = requireParam<std::string>(nh, "release/stop");
+  const double deceleration = requireParamInRange(nh, "release/stop_deceleration", 1.0, 1e6);
+  if (stop == "instantaneous") {
+    b.stop = StopProfile::instantaneous();
+  } else if (stop == "fixed" || stop == "envelope") {
+    b.stop = StopProfile::finite(deceleration);
+    b.stop_from_envelope = stop == "envelope";
+  } else {
+    throw ParameterError("parameter " + nh.resolveName("release/stop") + " must be envelope, fixed or instantaneous (got \"" +
+                         stop.substr(0, 40) + "\")");
+  }
+  return b;
+}
+
+}  // namespace baxter_pivoting
