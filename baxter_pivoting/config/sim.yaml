@@ -15,7 +15,7 @@ true_friction:
   static: 0.0                 # gamma of the holding torque gamma (d0 - d); 0 = equal to xi
 # eq7: an instantaneous stop gives the paper's Eq. 7 (omega = v.r_perp / r + gripper rotation);
 # rigid_body: angular momentum of a pinned rigid body (omega = m r v.r_perp / J + gripper rotation).
-inertial_coupling: eq7
+inertial_coupling: rigid_body
 tool_start_angle: 0.0         # rad
 
 arm:
