@@ -100,9 +100,11 @@ def run(sigma):
         plain = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
         probe = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"),
                      explore_away_from=[rospy.get_param("/pivot/gripper/closed_distance")])
-        max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss", 0.2)
+        max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss")
+        max_contact_loss = rospy.get_param("/pivot/executor/identification/max_contact_loss")
         takes_probe = (probe.success and probe.steps_to_goal == plain.steps_to_goal
-                       and probe.success_probability >= plain.success_probability - max_loss)
+                       and probe.success_probability >= plain.success_probability - max_loss
+                       and probe.contact_loss_probability <= max_contact_loss)
         farthest[0] = 0.0
         client.send_goal(PivotGoal(target_angle=TARGET, max_attempts=1))
         if not client.wait_for_result(rospy.Duration(120.0)):

@@ -61,6 +61,9 @@ identification:               # paper Eq. 10 needs attempts that tell viscous (m
                               # distance farthest from this goal's earlier ones (the next farthest when
                               # one is refused), if that is as few steps and ...
   max_probability_loss: 0.2   # ... at most this much less likely to succeed (planner's noise model)
+  max_contact_loss: 0.01      # ... and at most this likely to lose the tool (PlanPivot contact_loss_probability,
+                              # P(d + finger error >= d0)): the planner's noise/max_contact_loss, the limit its
+                              # own choices keep to; the widest grip, 18.7 mm, loses it 2.3 % at 0.1 mm
 timeouts:                     # s; every wait is bounded
   joint_states: 0.5           # without a complete joint state, abort
   robot_state: 3.0            # for the first /robot/state, joint state and gripper state of a goal

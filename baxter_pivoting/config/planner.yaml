@@ -34,9 +34,9 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
                             # the loss of contact (d + error >= d0) is counted exactly, not sampled
   max_contact_loss: 0.01    # avoid actions likelier than this to lose the tool, P(d + finger error >= d0),
                             # when an equally short one is not
-  max_probe_contact_loss: 0.05  # the identification probe's limit (explore_away_from): looser, since a
-                            # probe far from the distances tried is what separates mu from xi (0.01 keeps
-                            # it off 18.7 mm at 0.1 mm, but then e2e_fig9's xi missed 20 % in 2 of 4 runs)
+  max_probe_contact_loss: 0.01  # the identification probe's limit (explore_away_from): the widest grip
+                            # within it comes first (18.3 mm at 0.1 mm; 18.7 mm would lose the tool 2.3 %).
+                            # The executor refuses a probe above its identification/max_contact_loss (0.01)
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)

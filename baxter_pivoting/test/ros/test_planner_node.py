@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """rostest for node `planner`: /pivot/plan answers good and bad requests and follows /pivot/friction."""
+import math
 import unittest
 
 import rospy
@@ -52,6 +53,27 @@ class PlannerNodeTest(unittest.TestCase):
         there = self.plan(request(0.5, 0.52))
         self.assertTrue(there.success)
         self.assertEqual(there.steps_to_goal, 0)
+
+    def test_2b_contact_loss_probability(self):
+        # The identification probe picks the distance: away from the closed gripper the widest grip
+        # (18.7 mm), away from that the firmest (17.1 mm).
+        sigma = rospy.get_param('/pivot/planner/noise/finger_sigma')
+        d0 = rospy.get_param('/pivot/tool/d0')
+        tail = lambda d: 0.5 * math.erfc((d0 - d) / sigma / math.sqrt(2.0))  # P(d + error >= d0)
+        wide = self.plan(request(0.0, 0.52, away=[0.016]))
+        firm = self.plan(request(0.0, 0.52, away=[0.0187]))
+        self.assertTrue(wide.success, wide.message)
+        self.assertTrue(firm.success, firm.message)
+        self.assertAlmostEqual(wide.finger_distance, 0.0187)
+        self.assertAlmostEqual(firm.finger_distance, 0.0171)
+        for r in (wide, firm):
+            self.assertGreaterEqual(r.contact_loss_probability, 0.0)
+            self.assertLessEqual(r.contact_loss_probability, 1.0)
+            self.assertAlmostEqual(r.contact_loss_probability, tail(r.finger_distance), delta=1e-9)
+            # The lost mass never counts as a success.
+            self.assertLessEqual(r.success_probability, 1.0 - r.contact_loss_probability + 1e-9)
+        self.assertGreater(wide.contact_loss_probability, firm.contact_loss_probability)
+        self.assertGreater(wide.contact_loss_probability, 0.01)  # 2 sigma: 2.3 % at the default 0.1 mm
 
     def test_3_bad_requests(self):
         cases = [

@@ -23,6 +23,7 @@ struct PlannedPivot {
   double predicted_stop_time = 0.0;  ///< s after the release
   int steps_to_goal = -1;            ///< 1 = this action reaches the goal
   double success_probability = 0.0;
+  double contact_loss_probability = 0.0;  ///< P(d + finger error >= d0) under the planner's noise model
 };
 
 // ---- Planning -------------------------------------------------------------------------------------
@@ -34,8 +35,10 @@ bool needsIdentification(bool vary_finger_distance, bool identified);
 /// The identification probe order. Nothing tried yet: ask for the distance farthest from the closed
 /// gripper, i.e. the widest grip, whose outcome depends on mu almost alone (least squeeze); after
 /// that, the distance farthest from those this goal tried, which pins xi. A candidate that costs a
-/// step, or more than `max_probability_loss` of success probability, is set aside and the next
-/// farthest is asked for, until the planner repeats one or the plain answer's distance comes up.
+/// step, or more than `max_probability_loss` of success probability, or whose predicted loss of
+/// contact exceeds `max_contact_loss` (the widest grips are the likeliest to lose the tool), is set
+/// aside and the next farthest is asked for, until the planner repeats one or the plain answer's
+/// distance comes up: no accepted probe is likelier than `max_contact_loss` to lose the tool.
 /// Use: while (!finished()) offer(plan(awayFrom())).
 class IdentificationProbe {
  public:
@@ -43,7 +46,7 @@ class IdentificationProbe {
   static constexpr int kMaxRequests = 16;
 
   IdentificationProbe(PlannedPivot plain, const std::vector<double>& tried, double closed_distance,
-                      double max_probability_loss);
+                      double max_probability_loss, double max_contact_loss);
   bool finished() const { return finished_; }
   /// explore_away_from for the next request.
   const std::vector<double>& awayFrom() const { return away_; }
@@ -56,6 +59,7 @@ class IdentificationProbe {
   PlannedPivot plain_;
   std::vector<double> away_;
   double max_probability_loss_;
+  double max_contact_loss_;
   int requests_ = 0;
   bool finished_ = false;
 };

@@ -15,10 +15,11 @@ namespace baxter_pivoting {
 bool needsIdentification(bool vary_finger_distance, bool identified) { return vary_finger_distance && !identified; }
 
 IdentificationProbe::IdentificationProbe(PlannedPivot plain, const std::vector<double>& tried, double closed_distance,
-                                         double max_probability_loss)
+                                         double max_probability_loss, double max_contact_loss)
     : plain_(std::move(plain)),
       away_(tried.empty() ? std::vector<double>{closed_distance} : tried),
-      max_probability_loss_(max_probability_loss) {}
+      max_probability_loss_(max_probability_loss),
+      max_contact_loss_(max_contact_loss) {}
 
 bool IdentificationProbe::offer(const PlannedPivot& probe) {
   if (finished_) return false;
@@ -29,8 +30,10 @@ bool IdentificationProbe::offer(const PlannedPivot& probe) {
     finished_ = true;
     return false;
   }
+  // A NaN contact loss is not known to keep the tool: set aside as well.
   if (probe.steps_to_goal == plain_.steps_to_goal &&
-      probe.success_probability >= plain_.success_probability - max_probability_loss_) {
+      probe.success_probability >= plain_.success_probability - max_probability_loss_ &&
+      probe.contact_loss_probability <= max_contact_loss_) {
     plain_ = probe;
     finished_ = true;
     return true;

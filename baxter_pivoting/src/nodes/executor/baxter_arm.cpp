@@ -111,6 +111,21 @@ bool BaxterArm::gripperCalibrated() const {
   return have_gripper_state_ && gripper_state_.calibrated == EndEffectorState::STATE_TRUE;
 }
 
+bool BaxterArm::gripperStateKnown() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return have_gripper_state_;
+}
+
+bool BaxterArm::gripperReady() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return have_gripper_state_ && gripper_state_.ready == EndEffectorState::STATE_TRUE;
+}
+
+bool BaxterArm::gripperError() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return have_gripper_state_ && gripper_state_.error == EndEffectorState::STATE_TRUE;
+}
+
 void BaxterArm::commandVelocities(const Eigen::VectorXd& qdot) { publishCommand(JointCommand::VELOCITY_MODE, qdot); }
 
 void BaxterArm::commandPositions(const Eigen::VectorXd& q) { publishCommand(JointCommand::POSITION_MODE, q); }
@@ -153,6 +168,8 @@ void BaxterArm::gripperConfigureVelocity(double percent) {
 }
 
 uint32_t BaxterArm::gripperCalibrate() { return sendGripper(EndEffectorCommand::CMD_CALIBRATE, ""); }
+
+void BaxterArm::gripperReset() { sendGripper(EndEffectorCommand::CMD_RESET, ""); }
 
 bool BaxterArm::gripperHandled(const std::string& command, uint32_t sequence) const {
   // The state echoes the last command handled (command, command_sender, command_sequence).

@@ -36,7 +36,12 @@ class BaxterArm {
   /// Gripper position in percent (NaN when no state has arrived) and whether it reported calibrated.
   double gripperPercent() const;
   bool gripperKnown() const;
+  /// Whether a gripper state has arrived (calibration, acknowledgements and errors are read from it).
+  bool gripperStateKnown() const;
   bool gripperCalibrated() const;
+  /// The state's `ready` (ready for another command: not calibrating or moving) and `error` flags.
+  bool gripperReady() const;
+  bool gripperError() const;
 
   void commandVelocities(const Eigen::VectorXd& qdot);
   void commandPositions(const Eigen::VectorXd& q);
@@ -44,6 +49,8 @@ class BaxterArm {
   void gripperGo(double percent);
   /// Sends `calibrate`; returns the command's sequence number.
   uint32_t gripperCalibrate();
+  /// Sends `reset` (clears the gripper's errors, as baxter_interface's Gripper.reset()).
+  void gripperReset();
   /// Whether the gripper's state echoes our `command` with `sequence` (it handled it), as
   /// baxter_interface's acknowledgement test reads it: our sender, and that sequence or 0.
   bool gripperHandled(const std::string& command, uint32_t sequence) const;

@@ -175,17 +175,18 @@ void PivotExecutor::waitForRobot() {
   // The robot must be enabled and reporting before anything moves.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.robot_state);
   std::string why;
-  // A goal right after start-up may come before the gripper's command topic is connected: a
-  // command sent then would be lost.
+  // A goal right after start-up may come before the gripper's command topic is connected (a
+  // command sent then would be lost) or before its first state (calibration and the echo of a
+  // command are read from it).
   while (!arm_.enabled(&why) || arm_.jointStateAge() > settings_.timeouts.joint_states || !arm_.gripperKnown() ||
-         !arm_.gripperCommandConnected()) {
+         !arm_.gripperStateKnown() || !arm_.gripperCommandConnected()) {
     if (cancel_requested_) throw Preempted{};
     if (ros::WallTime::now() > deadline) {
       if (!arm_.enabled(&why)) throw Aborted{why};
-      if (!arm_.gripperKnown())
-        throw Aborted{"no state or properties from /robot/end_effector/" + settings_.side + "_gripper"};
-      if (!arm_.gripperCommandConnected())
-        throw Aborted{"nothing subscribes to /robot/end_effector/" + settings_.side + "_gripper/command"};
+      const std::string gripper = "/robot/end_effector/" + settings_.side + "_gripper";
+      if (!arm_.gripperKnown()) throw Aborted{"no state or properties from " + gripper};
+      if (!arm_.gripperStateKnown()) throw Aborted{"no state from " + gripper + "/state"};
+      if (!arm_.gripperCommandConnected()) throw Aborted{"nothing subscribes to " + gripper + "/command"};
       throw Aborted{"no joint states on /robot/joint_states for the " + settings_.side + " arm"};
     }
     ros::WallDuration(0.01).sleep();
@@ -196,25 +197,37 @@ void PivotExecutor::waitForRobot() {
 }
 
 void PivotExecutor::calibrateGripper() {
-  // Position commands are ignored until the gripper is calibrated (Baxter SDK). A command can
-  // still be lost or ignored (a wrong id before the state arrived): send calibrate again while
-  // the gripper's state does not echo it (baxter_interface's acknowledgement), within
-  // timeouts/gripper.
-  constexpr double kResendAfter = 0.5;  // s without an echo; a calibration, once echoed, is not restarted
+  // Position commands are ignored until the gripper is calibrated (Baxter SDK). As
+  // baxter_interface's Gripper.calibrate(): clear an error (reset), send calibrate, and wait until
+  // the state says calibrated and ready, however long the calibration takes, within
+  // timeouts/gripper. A command can still be lost or ignored (a wrong id before the state
+  // arrived): calibrate is sent again while the state does not echo it; an echoed calibration is
+  // not restarted (each calibrate starts it over), unless the gripper then reports an error.
+  constexpr double kResendAfter = 0.5;  // s without an echo, or with an error after one
+  if (arm_.gripperCalibrated() && !arm_.gripperError()) return;
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.timeouts.gripper);
   uint32_t sequence = 0;
-  int sent = 0;
+  int sent = 0, errors = 0;
   ros::WallTime sent_at;
-  while (!arm_.gripperCalibrated()) {
+  while (!arm_.gripperCalibrated() || !arm_.gripperReady() || arm_.gripperError()) {
     checkCancelAndFaults();
     const ros::WallTime now = ros::WallTime::now();
     const bool echoed = sent > 0 && arm_.gripperHandled(EndEffectorCommand::CMD_CALIBRATE, sequence);
+    const bool error = arm_.gripperError();
     if (now > until) {
-      throw Aborted{"the gripper did not report calibrated within " + fmt(settings_.timeouts.gripper) +
+      throw Aborted{"the gripper did not report calibrated and ready within " + fmt(settings_.timeouts.gripper) +
                     " s (timeouts/gripper) of calibrate, sent " + formatNumber(sent) + " time(s); " +
-                    (echoed ? "its state echoed the command" : "its state never echoed the command")};
+                    (echoed ? "its state echoed the command" : "its state never echoed the command") +
+                    (errors > 0 ? "; it reported an error " + formatNumber(errors) + " time(s)" : std::string())};
     }
-    if (sent == 0 || (!echoed && (now - sent_at).toSec() > kResendAfter)) {
+    // Calibrated but not ready yet (finishing the calibration): only wait.
+    const bool needs_calibrate = !arm_.gripperCalibrated() || error;
+    const bool resend = sent == 0 || ((now - sent_at).toSec() > kResendAfter && (!echoed || error));
+    if (needs_calibrate && resend) {
+      if (error) {
+        arm_.gripperReset();
+        ++errors;
+      }
       sequence = arm_.gripperCalibrate();
       sent_at = now;
       ++sent;
@@ -386,6 +399,7 @@ PlannedPivot plannedPivot(const PlanPivot::Response& a) {
   p.predicted_stop_time = a.predicted_stop_time;
   p.steps_to_goal = a.steps_to_goal;
   p.success_probability = a.success_probability;
+  p.contact_loss_probability = a.contact_loss_probability;
   return p;
 }
 }  // namespace
@@ -404,12 +418,13 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   // refuses explore_away_from); then the plain answer stands.
   if (needsIdentification(settings_.vary_finger_distance, identified)) {
     IdentificationProbe probe(plannedPivot(a), tried, settings_.gripper_mapping.closed_distance,
-                              settings_.max_probability_loss);
+                              settings_.max_probability_loss, settings_.max_contact_loss);
     while (!probe.finished()) {
       const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom());
       if (probe.offer(plannedPivot(candidate))) {
-        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (%s)", candidate.finger_distance,
-                 a.finger_distance, candidate.message.c_str());
+        ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (P(contact loss) %.4f instead of "
+                 "%.4f; %s)", candidate.finger_distance, a.finger_distance, candidate.contact_loss_probability,
+                 a.contact_loss_probability, candidate.message.c_str());
         a = candidate;
       }
     }

@@ -84,6 +84,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
   s.max_probability_loss = p.inRange("identification/max_probability_loss", 0.0, 1.0);
+  s.max_contact_loss = p.inRange("identification/max_contact_loss", 0.0, 1.0);
 
   s.timeouts.joint_states = p.inRange("timeouts/joint_states", 0.01, 10.0);
   s.timeouts.robot_state = p.inRange("timeouts/robot_state", 0.01, 10.0);

@@ -75,6 +75,7 @@ struct ExecutorSettings {
   std::string plan_method;
   bool vary_finger_distance = false;       ///< identification/vary_finger_distance
   double max_probability_loss = kFromYaml; ///< identification/max_probability_loss
+  double max_contact_loss = kFromYaml;     ///< identification/max_contact_loss
 
   ExecutorTimeouts timeouts;
   std::string csv_path;

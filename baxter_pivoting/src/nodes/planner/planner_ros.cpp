@@ -67,6 +67,7 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
   res.held_at_stop = a.held_at_stop;
   res.steps_to_goal = a.steps_to_goal;
   res.success_probability = a.success_probability;
+  res.contact_loss_probability = a.contact_loss_probability;
   res.mu = planner_->friction().mu;
   res.xi = planner_->friction().xi;
   if (!a.success) ROS_WARN("planner: %.4f -> %.4f rad: %s", req.current_angle, req.target_angle, a.message.c_str());

@@ -12,8 +12,9 @@
 using namespace baxter_pivoting;
 
 namespace {
-PlannedPivot plan(double d, int steps, double probability, double velocity = 10.0) {
+PlannedPivot plan(double d, int steps, double probability, double velocity = 10.0, double contact_loss = 0.0) {
   PlannedPivot p;
+  p.contact_loss_probability = contact_loss;
   p.success = true;
   p.finger_distance = d;
   p.steps_to_goal = steps;
@@ -23,6 +24,7 @@ PlannedPivot plan(double d, int steps, double probability, double velocity = 10.
   return p;
 }
 const GripperMapping kGripper{0.016, 0.057666};
+constexpr double kMaxContactLoss = 0.01;  // config/executor.yaml identification/max_contact_loss
 }  // namespace
 
 TEST(NeedsIdentification, OnlyWhileUnidentifiedAndEnabled) {
@@ -33,7 +35,7 @@ TEST(NeedsIdentification, OnlyWhileUnidentifiedAndEnabled) {
 }
 
 TEST(IdentificationProbe, FirstAsksAwayFromTheClosedGripperAndTakesAnEquallyGoodWideGrip) {
-  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
   ASSERT_FALSE(probe.finished());
   ASSERT_EQ(probe.awayFrom().size(), 1u);
   EXPECT_DOUBLE_EQ(probe.awayFrom()[0], 0.016);
@@ -43,14 +45,14 @@ TEST(IdentificationProbe, FirstAsksAwayFromTheClosedGripperAndTakesAnEquallyGood
 }
 
 TEST(IdentificationProbe, LaterAsksAwayFromEveryDistanceTried) {
-  IdentificationProbe probe(plan(0.0180, 2, 0.9), {0.0190, 0.0175}, 0.016, 0.2);
+  IdentificationProbe probe(plan(0.0180, 2, 0.9), {0.0190, 0.0175}, 0.016, 0.2, kMaxContactLoss);
   ASSERT_EQ(probe.awayFrom().size(), 2u);
   EXPECT_DOUBLE_EQ(probe.awayFrom()[0], 0.0190);
   EXPECT_DOUBLE_EQ(probe.awayFrom()[1], 0.0175);
 }
 
 TEST(IdentificationProbe, SetsAsideACostlyCandidateAndAsksForTheNextFarthest) {
-  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
   EXPECT_FALSE(probe.offer(plan(0.0195, 2, 0.95)));  // one step more
   ASSERT_FALSE(probe.finished());
   EXPECT_FALSE(probe.offer(plan(0.0190, 1, 0.70)));  // 0.25 less likely
@@ -64,19 +66,19 @@ TEST(IdentificationProbe, SetsAsideACostlyCandidateAndAsksForTheNextFarthest) {
 
 TEST(IdentificationProbe, ThePlainAnswerStandsWhenTheCandidatesRunOut) {
   {  // the planner repeats a distance it was told to avoid
-    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
     EXPECT_FALSE(probe.offer(plan(0.0195, 3, 0.95)));
     EXPECT_FALSE(probe.offer(plan(0.0195, 1, 0.95)));
     EXPECT_TRUE(probe.finished());
     EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0180);
   }
   {  // the candidate is the plain answer's distance
-    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
     EXPECT_FALSE(probe.offer(plan(0.0180, 1, 0.95)));
     EXPECT_TRUE(probe.finished());
   }
   {  // the planner has no answer away from those
-    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+    IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
     PlannedPivot none = plan(0.0190, 1, 0.95);
     none.success = false;
     EXPECT_FALSE(probe.offer(none));
@@ -85,8 +87,35 @@ TEST(IdentificationProbe, ThePlainAnswerStandsWhenTheCandidatesRunOut) {
   }
 }
 
+TEST(IdentificationProbe, NeverTakesAProbeLikelierThanTheLimitToLoseTheTool) {
+  // After a friction reset: the planner's widest grip, 18.7 mm, is 2 sigma of a 0.1 mm finger error
+  // from d0 = 18.9 mm (P(loss) = 2.3 %), equally short and nearly as likely to land: set aside.
+  IdentificationProbe probe(plan(0.0183, 1, 0.99), {}, 0.016, 0.2, kMaxContactLoss);
+  EXPECT_FALSE(probe.offer(plan(0.0187, 1, 0.972, 14.8, 0.0227501)));
+  ASSERT_FALSE(probe.finished());
+  ASSERT_EQ(probe.awayFrom().size(), 2u);
+  EXPECT_DOUBLE_EQ(probe.awayFrom()[1], 0.0187);
+  // Not known to keep the tool: set aside too.
+  EXPECT_FALSE(probe.offer(plan(0.0185, 1, 0.98, 14.0, std::numeric_limits<double>::quiet_NaN())));
+  ASSERT_FALSE(probe.finished());
+  // Exactly at the limit is within it.
+  EXPECT_TRUE(probe.offer(plan(0.0175, 1, 0.95, 13.0, kMaxContactLoss)));
+  EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0175);
+  EXPECT_LE(probe.chosen().contact_loss_probability, kMaxContactLoss);
+}
+
+TEST(IdentificationProbe, ThePlainAnswerStandsWhenEveryProbeWouldLoseTheToolTooOften) {
+  // The planner falls back to every distance when none keeps within its own probe limit.
+  IdentificationProbe probe(plan(0.0171, 1, 0.6, 10.0, 0.03), {}, 0.016, 0.2, kMaxContactLoss);
+  EXPECT_FALSE(probe.offer(plan(0.0187, 1, 0.5, 14.8, 0.45)));
+  EXPECT_FALSE(probe.offer(plan(0.0179, 1, 0.58, 12.0, 0.2)));
+  EXPECT_FALSE(probe.offer(plan(0.0171, 1, 0.6, 10.0, 0.03)));  // the plain answer's distance: done
+  EXPECT_TRUE(probe.finished());
+  EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0171);
+}
+
 TEST(IdentificationProbe, AsksAtMostItsBound) {
-  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2);
+  IdentificationProbe probe(plan(0.0180, 1, 0.95), {}, 0.016, 0.2, kMaxContactLoss);
   int requests = 0;
   while (!probe.finished()) {
     probe.offer(plan(0.02 + 0.001 * requests, 5, 0.95));  // always a step more: never taken
