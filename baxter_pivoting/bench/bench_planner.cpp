@@ -100,14 +100,20 @@ int main() {
               "50-iteration episode (PyBrain). \"DP: table to the goal\" is what the planner computes for a new goal: "
               "only the rows of the states up to the goal, each only up to the velocity that overshoots it. "
               "\"first plan()\" adds the robust choice (25 noise samples per candidate action).\n\n");
-  std::printf("| plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
+  std::printf("Stage 2: \"instantaneous\" is the paper's Eq. 7 (MdpConfig's default); \"finite\" the release model's "
+              "stop at 1250 rad/s^2 (config/tool.yaml release/*; the envelope's value at theta = 0 on the default start "
+              "pose), integrated with advance() in 0.5 ms steps before the free rotation (release_model.h).\n\n");
+  std::printf("| stage 2 | plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
               "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to reach the goal | "
               "Q episodes to DP's steps | "
               "Q training (ms) | Q ms per episode | Q full table + training (ms) | DP speed-up, solve only | "
               "DP speed-up, end to end |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (bool finite : {false, true})
   for (double g : {0.0, -9.81, -1.7}) {
-    const PivotMdp mdp(MdpConfig{}, paperModel(g));
+    MdpConfig config;
+    if (finite) config.stop = StopProfile::finite(1250.0);
+    const PivotMdp mdp(config, paperModel(g));
     std::size_t sims = 0;
     const int repeats = g == 0.0 ? 50 : 10;
     const double build = bestMs(repeats, [&] { sims = TransitionTable(mdp).simulations(); });
@@ -127,6 +133,7 @@ int main() {
       });
       const double first_plan = bestMs(repeats, [&] {
         PlannerConfig c;
+        c.mdp = config;
         c.gravity = {g, 0.0};
         PivotPlanner planner(c, mdp.model().tool, mdp.model().friction);
         PlanRequest r;
@@ -135,7 +142,7 @@ int main() {
         planner.plan(r);
       });
       const QResult q = qLearningToDpSteps(table, goal, steps, 10, 20000);
-      std::printf("| %s | %.2f | %.3f | %.4f | %.3f | %zu / %zu | %.3f | %d | ",
+      std::printf("| %s | %s | %.2f | %.3f | %.4f | %.3f | %zu / %zu | %.3f | %d | ", finite ? "finite" : "instantaneous",
                   g == 0.0 ? "horizontal" : (g < -5 ? "g_p -9.81" : "g_p -1.7"), target, build, solve, to_goal, goal_sims,
                   sims, first_plan, steps);
       if (q.reached == 0) {
