@@ -26,7 +26,7 @@ RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
 ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
 TRUE_MU, TRUE_XI = 0.00568, 11.976
 # m: the simulator's default, then the stress case (BENCH_E2E_FINGER_SIGMAS="0.0001" for one)
-DEFAULT_FINGER_SIGMA = 0.0001  # m, config/sim.yaml's gripper/finger_sigma
+DEFAULT_FINGER_SIGMA = 0.0001  # m, config/sim.yaml's world/gripper/finger_sigma
 FINGER_SIGMAS = tuple(float(x) for x in os.environ.get("BENCH_E2E_FINGER_SIGMAS", "0.0001 0.0005").split())
 
 
@@ -70,7 +70,7 @@ def measure(finger_sigma, out):
     with open(planner_noise, "w") as f:
         f.write("noise:\n  finger_sigma: %r\n" % finger_sigma)
     launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv,
-                               "finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise],
+                               "world_finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         result = run()

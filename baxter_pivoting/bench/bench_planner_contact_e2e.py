@@ -58,7 +58,7 @@ def measure(sigma):
     with open(overrides, "w") as f:
         f.write("noise:\n  finger_sigma: %r\n" % sigma)
     launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch",
-                               "finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides],
+                               "world_finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides],
                               stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         return run(sigma)

@@ -1,33 +1,68 @@
 # The simulated Baxter's world and robot: private parameters of the node `sim_baxter`
-# (launch/sim_baxter.launch). The tool's geometry comes from config/tool.yaml (/pivot/tool), the
-# gripper position mapping from config/robot.yaml (/pivot/gripper). SI units.
+# (launch/sim_baxter.launch), read only by it (through a ParamReader: an unknown key stops it at
+# start-up). `world/` is the truth; the other nodes' beliefs (config/tool.yaml, config/robot.yaml,
+# config/planner.yaml) may differ from it. Of the shared /pivot parameters the simulator reads only
+# the side, the frames and the gripper's position mapping (gripper/metres_per_percent: what the
+# robot reports as its position). SI units.
 seed: 1                       # every random draw (finger error, velocity error) comes from this
-noise: true                   # false: no actuation errors at all (finger_sigma, velocity_error_sigma ignored)
+noise: true                   # false: no random actuation errors (world/gripper/finger_sigma and
+                              # world/arm/velocity_error_sigma ignored; world/gripper/finger_offset stays)
 start_enabled: true           # a real Baxter boots disabled; the sim starts enabled for convenience
 physics_rate: 1000.0          # Hz, arm, gripper and tool integration (>= 500)
 publish_rate: 100.0           # Hz, /robot/joint_states, endpoint_state, gripper state, true angle, sim_tool tf
 state_rate: 20.0              # Hz, /robot/state and gripper properties
+pivot_lookup_timeout: 10.0    # s to wait at start-up for the <side>_gripper -> pivot transform
 
-# The tool's TRUE friction (the paper's values); the estimator must find these.
-true_friction:
-  mu: 0.00568                 # N m s / rad
-  xi: 11.976                  # N
-  static: 0.0                 # gamma of the holding torque gamma (d0 - d); 0 = equal to xi
-# eq7: an instantaneous stop gives the paper's Eq. 7 (omega = v.r_perp / r + gripper rotation);
-# rigid_body: angular momentum of a pinned rigid body (omega = m r v.r_perp / J + gripper rotation).
-inertial_coupling: eq7
+world:
+  # The true tool. Default: the paper's Table I, the numbers config/tool.yaml gives the other nodes.
+  tool:
+    inertia: 0.000057248      # I about the centre of mass, kg m^2
+    mass: 0.024               # m, kg (also the weight in the arm's endpoint wrench)
+    radius: 0.084             # r, pivot point to centre of mass, m
+    d0: 0.0189                # finger distance at first contact (zero squeeze), m; narrower fingers grip
+  # The tool's true friction (the paper's values); the estimator must find these.
+  friction:
+    mu: 0.00568               # N m s / rad
+    xi: 11.976                # N
+    static: 0.0               # gamma of the holding torque gamma (d0 - d); 0 = equal to xi
+  # How the pivot point's acceleration a_P drives the tool: J (theta_dd + psi_dd) = tau - c (r_hat x a_P)_z,
+  # J = I + m r^2 the tool's inertia about the pivot, psi the gripper's angle about the pivot axis.
+  #   rigid_body: c = m r, a rigid body pinned at the pivot (angular momentum about the pivot): an
+  #               instantaneous stop gives omega = (m r / J) v.r_perp + gripper rotation;
+  #   eq7:        c = J / r, an instantaneous stop gives exactly the paper's Eq. 7,
+  #               omega = v.r_perp / r + gripper rotation (larger than rigid_body's when I > 0).
+  coupling: rigid_body
+  gripper:
+    # m, added to every commanded finger distance: the systematic error that Sec. III-D of the
+    # paper absorbs into xi (the robot still reports the commanded position).
+    finger_offset: 0.0
+    # m, finger-distance error per go (repeatability). The paper quotes the gripper's accuracy as
+    # ~0.5 mm, yet all its one-step outcomes for 0.52 rad landed within 0.097 rad (Fig. 6): with a
+    # random 0.5 mm per command no action on its grid does better than ~70 % (docs/model.md, "Finger
+    # error"), so its command-to-command error must be far smaller; a systematic error is
+    # finger_offset. 0.1 mm here; the bench also runs 0.5 mm as a stress case.
+    finger_sigma: 0.0001
+    # m, the true finger separation at 0 % (config/robot.yaml's gripper/closed_distance is the
+    # robot's belief). The fingers are at closed_distance + position * metres_per_percent
+    # + finger_offset + the per-go error.
+    closed_distance: 0.016
+  arm:
+    velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
+    # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does:
+    # the URDF's effort limits over the inertia each joint moves (config/robot.yaml
+    # joint_acceleration_limits, same numbers; bench_envelope prints the budget). A stop hands the
+    # pivot's velocity to the tool only if the arm stops much faster than friction slows the tool
+    # (xi (d0 - d) / J is up to ~95 rad/s^2 at d = 17.1 mm): w1's 245 rad/s^2 stops it from 4 rad/s
+    # in ~16 ms; the envelope's max_stop_time (config/robot.yaml) bounds the rest.
+    max_acceleration: [20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]
+
 tool_start_angle: 0.0         # rad
 
 arm:
   command_timeout: 0.2        # s, Baxter's default (settable on /robot/limb/<side>/joint_command_timeout)
   speed_ratio: 0.3            # position-mode speed ratio, Baxter's default
   position_acceleration: 4.0  # rad/s^2 of position mode's smoothed motion (raw position mode, velocity
-                              # mode and stops use max_acceleration below)
-  # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does:
-  # the URDF's effort limits over the inertia each joint moves (config/robot.yaml
-  # joint_acceleration_limits, same numbers; bench_envelope prints the budget).
-  max_acceleration: [20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]
-  velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
+                              # mode and stops use world/arm/max_acceleration)
   # Start joint angles: gripper approach axis along base x, pivot axis vertical (the tool turns in
   # the horizontal plane), pivot point at about (0.75, +-0.35, 0.15) m.
   start_positions:
@@ -39,12 +74,6 @@ gripper:
   max_speed: 200.0            # %/s at configure velocity 100 (baxter_interface's default 50 gives 100 %/s)
   latency: 0.05               # s from a command to the start of finger motion
   calibration_time: 1.0       # s
-  # m, finger-distance error per go (repeatability). The paper quotes the gripper's accuracy as
-  # ~0.5 mm, yet all its one-step outcomes for 0.52 rad landed within 0.097 rad (Fig. 6): with a
-  # random 0.5 mm per command no action on its grid does better than ~70 % (docs/model.md, "Finger
-  # error"), so its command-to-command error must be far smaller; a systematic offset is what
-  # Sec. III-D absorbs into xi. 0.1 mm here; the bench also runs 0.5 mm as a stress case.
-  finger_sigma: 0.0001
   start_calibrated: false     # as on the robot: calibrate first
   start_position: 0.0         # %, closed on the tool
 

@@ -4,14 +4,30 @@
        roslaunch baxter_pivoting pivot_demo.launch
        rosrun baxter_pivoting pivot_client 0.79
      mu/xi: the initial friction guess (planner until the first estimate, estimator prior);
-     true_mu/true_xi: the simulated tool's real friction; noise: the simulator's actuation noise. -->
+     world_*: the simulated world where it differs from config/sim.yaml's world/ section (the true
+     tool, friction, coupling, gripper and arm errors; empty = the yaml's value), e.g.
+       roslaunch baxter_pivoting pivot_demo.launch world_r:=0.094 world_finger_offset:=0.0001
+     the other nodes still believe config/tool.yaml; noise: the simulator's random actuation errors. -->
 <launch>
   <arg name="target" default="0.79"/>   <!-- for scripts/run_demo; the launch itself sends no goal -->
   <arg name="side" default="left"/>
   <arg name="mu" default="0.00568"/>
   <arg name="xi" default="11.976"/>
-  <arg name="true_mu" default="0.00568"/>
-  <arg name="true_xi" default="11.976"/>
+  <!-- The simulated world (launch/sim_baxter.launch's args; empty = config/sim.yaml's world/ value). -->
+  <arg name="world_mu" default=""/>
+  <arg name="world_xi" default=""/>
+  <arg name="world_static" default=""/>
+  <arg name="world_coupling" default=""/>
+  <arg name="world_r" default=""/>
+  <arg name="world_mass" default=""/>
+  <arg name="world_inertia" default=""/>
+  <arg name="world_d0" default=""/>
+  <arg name="world_finger_offset" default=""/>
+  <arg name="world_finger_sigma" default=""/>
+  <arg name="world_velocity_error" default=""/>
+  <!-- The simulator's joint acceleration limits, s0 s1 e0 e1 w0 w1 w2 (the yaml's: config/robot.yaml's
+       joint_acceleration_limits, from the URDF's effort limits and inertials). -->
+  <arg name="world_joint_acceleration" default=""/>
   <arg name="noise" default="true"/>
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
@@ -22,10 +38,6 @@
   <arg name="executor_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
   <arg name="tag_decimation" default="2.0"/>
-  <!-- The simulator's joint acceleration limits (s0 s1 e0 e1 w0 w1 w2: config/robot.yaml's
-       joint_acceleration_limits, from the URDF's effort limits and inertials) and finger-distance error. -->
-  <arg name="joint_acceleration" default="[20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]"/>
-  <arg name="finger_sigma" default="0.0001"/>
 
   <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
        - required: the simulator (sim_baxter, in sim_baxter.launch): it is the robot; without it
@@ -41,6 +53,18 @@
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>
     <arg name="output" value="log"/>
+    <arg name="world_mu" value="$(arg world_mu)"/>
+    <arg name="world_xi" value="$(arg world_xi)"/>
+    <arg name="world_static" value="$(arg world_static)"/>
+    <arg name="world_coupling" value="$(arg world_coupling)"/>
+    <arg name="world_r" value="$(arg world_r)"/>
+    <arg name="world_mass" value="$(arg world_mass)"/>
+    <arg name="world_inertia" value="$(arg world_inertia)"/>
+    <arg name="world_d0" value="$(arg world_d0)"/>
+    <arg name="world_finger_offset" value="$(arg world_finger_offset)"/>
+    <arg name="world_finger_sigma" value="$(arg world_finger_sigma)"/>
+    <arg name="world_velocity_error" value="$(arg world_velocity_error)"/>
+    <arg name="world_joint_acceleration" value="$(arg world_joint_acceleration)"/>
   </include>
   <include file="$(find baxter_pivoting)/launch/tag_angle.launch">
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
@@ -64,8 +88,6 @@
   <param name="/pivot/side" value="$(arg side)"/>
   <param name="/pivot/initial_friction/mu" value="$(arg mu)"/>
   <param name="/pivot/initial_friction/xi" value="$(arg xi)"/>
-  <param name="/pivot/sim_baxter/true_friction/mu" value="$(arg true_mu)"/>
-  <param name="/pivot/sim_baxter/true_friction/xi" value="$(arg true_xi)"/>
   <param name="/pivot/sim_baxter/noise" value="$(arg noise)"/>
   <param name="/pivot/sim_baxter/seed" value="$(arg seed)"/>
   <!-- The simulated arm starts in the executor's start pose, as an operator would place it: a
@@ -75,12 +97,6 @@
     left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
     right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
   </rosparam>
-  <!-- Eq. 7 hands the pivot's velocity to the tool only if the arm stops much faster than friction
-       slows the tool (c / J is up to ~95 rad/s^2 at d = 17.1 mm): the simulated joints stop at what
-       the 15 N m wrist gives the gripper and tool (w1 245 rad/s^2: ~16 ms from w1's 4 rad/s with the
-       eq7 law's wrist flick), the envelope's max_stop_time (config/robot.yaml) bounds the rest. -->
-  <rosparam param="/pivot/sim_baxter/arm/max_acceleration" subst_value="true">$(arg joint_acceleration)</rosparam>
-  <param name="/pivot/sim_baxter/gripper/finger_sigma" value="$(arg finger_sigma)"/>
   <!-- The simulated camera's 960x540 frames at decimation 1 cost ~0.3 s each on a busy 2-core
        machine, too slow for the stillness window; decimation 2 keeps ~20 Hz (the tag is ~45 px). -->
   <param name="/pivot/tag_angle/detector/decimation" value="$(arg tag_decimation)"/>

@@ -2,7 +2,8 @@
 pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_node.cpp
   src/nodes/sim_baxter/sim_baxter_ros.cpp
-  src/nodes/sim_baxter/sim_baxter_camera.cpp)
+  src/nodes/sim_baxter/sim_baxter_camera.cpp
+  src/nodes/sim_baxter/sim_baxter_settings.cpp)
 # tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
 pivot_add_node(static_frame_publisher src/nodes/static_frame_publisher/static_frame_publisher_node.cpp)
 # The pivot frame from config/gripper.yaml's finger geometry (launch/pivot_frames.launch).
@@ -26,9 +27,16 @@ if(CATKIN_ENABLE_TESTING)
   sim_baxter_rostest(sim_gripper test/ros/sim_gripper.test test/ros/test_sim_baxter_gripper.cpp)
   sim_baxter_rostest(sim_tool test/ros/sim_tool_abrupt.test test/ros/test_sim_baxter_tool.cpp)
   add_rostest(test/ros/sim_tool_gentle.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PIVOT_SIM_NODES})
+  # The world differs from the belief (world_r, world_finger_offset): the tool follows the world.
+  add_rostest(test/ros/sim_tool_world.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PIVOT_SIM_NODES})
   sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # config/sim.yaml against the loader: every key read, every key read there.
+  pivot_add_test_node(test_sim_baxter_node_params
+    test/ros/test_sim_baxter_node_params.cpp
+    src/nodes/sim_baxter/sim_baxter_settings.cpp)
+  add_rostest(test/ros/sim_baxter_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_sim_baxter_node_params)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})

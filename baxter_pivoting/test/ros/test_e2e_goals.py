@@ -5,7 +5,7 @@ Private parameters say what the scenario expects:
   target, tolerance (0 = default), goals (how many, each from theta0 ~ 0), max_attempts
   min_first_attempt_successes  goals that must succeed in their first attempt
   min_attempts                 every goal must need at least this many attempts (a multi-step target)
-  true_mu, true_xi             (optional) the simulated tool's friction: check the estimate
+  world_mu, world_xi           (optional) the simulated tool's friction: check the estimate
   expected_gravity             (optional) g_p every attempt record must carry (the tilted gripper)
   goal_timeout                 s per goal
 Between goals the simulator's test hook puts the tool back near 0 (~reset_service, a
@@ -103,17 +103,17 @@ class E2EGoals(unittest.TestCase):
         self.assertGreater(len(set(r.finger_distance for r in records)), 1, "every attempt at one finger distance")
         self.assertTrue(estimate.identified, estimate.message)
         summary = "final estimate mu %.5g xi %.5g (true %.5g, %.5g), rms %.4f after %d attempt(s)" % (
-            estimate.mu, estimate.xi, rospy.get_param("~true_mu"), rospy.get_param("~true_xi"), estimate.rms,
+            estimate.mu, estimate.xi, rospy.get_param("~world_mu"), rospy.get_param("~world_xi"), estimate.rms,
             len(records))
         rospy.loginfo(summary)
         for name, est in (("mu", estimate.mu), ("xi", estimate.xi)):
-            truth = rospy.get_param("~true_" + name)
+            truth = rospy.get_param("~world_" + name)
             self.assertTrue(math.isfinite(est) and est > 0, "%s estimate %r" % (name, est))
             self.assertLessEqual(abs(est - truth), 0.2 * truth, "%s not within 20 %%: %s" % (name, summary))
 
 
 if __name__ == "__main__":
     rospy.init_node("test_e2e_goals")
-    if not rospy.has_param("~true_mu"):
+    if not rospy.has_param("~world_mu"):
         del E2EGoals.test_2_estimate  # only scenarios that name the true friction check the estimate
     rostest.rosrun(PKG, "e2e_goals", E2EGoals, sys.argv)

@@ -8,7 +8,7 @@ Private parameters (lists of the same length, one entry per goal):
   tolerances        rad (0 = the executor's default)
   max_attempts      per goal (0 = the executor's default)
   exact_attempts    the goal must take exactly this many attempts (0 = any)
-  true_mu, true_xi  (optional) after the first goal, the estimate must be within 20 % of these
+  world_mu, world_xi  (optional) after the first goal, the estimate must be within 20 % of these
   goal_timeout      s per goal
 A goal whose target lies below the tool's angle must start with a downward pivot (theta_dot_0 < 0),
 and every record's start must be the previous goal's final angle or a later attempt's observation:
@@ -70,10 +70,10 @@ class E2ESequence(unittest.TestCase):
             for a, b in zip(result.records, result.records[1:]):
                 self.assertLess(abs(b.start_angle - a.observed_angle), 0.03)
             previous = result.final_angle
-            if i == 0 and rospy.has_param("~true_mu"):
+            if i == 0 and rospy.has_param("~world_mu"):
                 estimate = rospy.wait_for_message("/pivot/friction", FrictionEstimate, timeout=10.0)
                 for name, est in (("mu", estimate.mu), ("xi", estimate.xi)):
-                    truth = rospy.get_param("~true_" + name)
+                    truth = rospy.get_param("~world_" + name)
                     self.assertTrue(math.isfinite(est) and est > 0, "%s estimate %r" % (name, est))
                     self.assertLessEqual(abs(est - truth), 0.2 * truth, "%s %.5g not within 20 %% of %.5g"
                                          % (name, est, truth))

@@ -93,7 +93,7 @@ class SimRobotModel(unittest.TestCase):
     def test_endpoint_wrench_is_the_held_tools_weight(self):
         with self.lock:
             held, free = self.endpoint[self.side].wrench, self.endpoint[self.other].wrench
-        mass = rospy.get_param('/pivot/tool/mass')
+        mass = rospy.get_param('/pivot/sim_baxter/world/tool/mass')  # the world's tool, not the belief
         self.assertAlmostEqual(held.force.z, -mass * 9.81, places=6)
         self.assertAlmostEqual(held.force.x, 0.0, places=9)
         self.assertGreater(abs(held.torque.x) + abs(held.torque.y), 1e-4, 'the weight hangs off the tip')

@@ -1,8 +1,9 @@
 // Baxter's electric gripper as the simulated robot models it: the EndEffectorCommand protocol
 // (id check, calibrate before go, configure, stop, a repeated (sender, sequence) taken as the same
 // command, the echo of the last command handled), finite finger speed after a command latency,
-// and the finger distance the tool actually feels, which carries an actuation error drawn once per
-// `go` (the paper's gripper accuracy). ROS-free; the node translates messages.
+// and the finger distance the tool actually feels, which carries a systematic offset (the error the
+// paper's Sec. III-D absorbs into xi) and an actuation error drawn once per `go` (the gripper's
+// repeatability). ROS-free; the node translates messages.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@ struct SimGripperConfig {
   double latency = 0.05;               ///< s from a command to the start of finger motion
   double calibration_time = 1.0;       ///< s a calibrate takes
   double finger_sigma = 0.0005;        ///< m, standard deviation of the finger-distance error per go
+  double finger_offset = 0.0;          ///< m, systematic error added to every commanded distance
   double object_width = 0.0189;        ///< m, separation below which the fingers squeeze the object (gripping)
   bool start_calibrated = false;
   double start_position = 0.0;         ///< %
@@ -62,7 +64,8 @@ class SimGripper {
   double position() const { return position_; }        ///< % (0 closed, 100 open), what the state reports
   double target() const { return target_; }            ///< %
   double nominalDistance() const { return distanceAt(position_); }  ///< m, from the reported position
-  double fingerDistance() const;                       ///< m, the true separation the tool feels
+  /// m, the true separation the tool feels: nominalDistance() + finger_offset + the per-go error.
+  double fingerDistance() const;
   bool calibrated() const { return calibrated_; }
   bool moving() const;
   bool ready() const { return !moving(); }
@@ -82,6 +85,8 @@ class SimGripper {
 
  private:
   double distanceAt(double percent) const { return config_.closed_distance + percent * config_.metres_per_percent; }
+  /// The per-go error of the moment, blended over the move (finger_offset not included).
+  double randomError() const;
   GripperCommandResult dispatch(std::uint32_t id, const std::string& command, const std::string& args, double now);
   GripperCommandResult go(const std::string& args, double now);
   GripperCommandResult configure(const std::string& args);

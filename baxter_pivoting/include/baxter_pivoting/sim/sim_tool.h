@@ -18,10 +18,11 @@ namespace baxter_pivoting {
 /// How the pivot point's acceleration couples into the tool's rotation.
 enum class InertialCoupling {
   /// c = J / r: an instantaneous stop gives exactly the paper's Eq. 7, omega = v . r_perp / r
-  /// (+ the gripper's own rotation): the centre of mass keeps its velocity. The default.
+  /// (+ the gripper's own rotation): the centre of mass keeps its velocity.
   kEq7,
   /// c = m r: a rigid body pinned at the pivot, angular momentum about the pivot conserved,
   /// omega = (m r / J) v . r_perp (+ the gripper's rotation) -- smaller than Eq. 7 when I > 0.
+  /// The simulator's default (config/sim.yaml world/coupling).
   kRigidBody,
 };
 

@@ -25,6 +25,7 @@ void SimGripperConfig::validate() const {
   require(std::isfinite(latency) && latency >= 0.0, "latency must be >= 0");
   require(std::isfinite(calibration_time) && calibration_time >= 0.0, "calibration_time must be >= 0");
   require(std::isfinite(finger_sigma) && finger_sigma >= 0.0, "finger_sigma must be >= 0");
+  require(std::isfinite(finger_offset), "finger_offset must be finite");
   require(std::isfinite(object_width) && object_width >= 0.0, "object_width must be >= 0");
   require(std::isfinite(start_position) && start_position >= 0.0 && start_position <= 100.0,
           "start_position must be in [0, 100]");
@@ -40,12 +41,14 @@ SimGripper::SimGripper(const SimGripperConfig& config)
   config_.validate();
 }
 
-double SimGripper::fingerDistance() const {
+double SimGripper::randomError() const {
   // The error moves in with the fingers: a go that has not started yet still feels the old error.
   const double span = std::abs(target_ - move_start_position_);
   const double progress = span > 0.0 ? std::min(1.0, std::abs(position_ - move_start_position_) / span) : 1.0;
-  return distanceAt(position_) + error_start_ + (error_end_ - error_start_) * progress;
+  return error_start_ + (error_end_ - error_start_) * progress;
 }
+
+double SimGripper::fingerDistance() const { return distanceAt(position_) + config_.finger_offset + randomError(); }
 
 bool SimGripper::moving() const {
   return calibration_done_ >= 0.0 || position_ != target_;
@@ -106,7 +109,7 @@ GripperCommandResult SimGripper::dispatch(std::uint32_t id, const std::string& c
 }
 
 void SimGripper::freeze() {
-  error_start_ = error_end_ = fingerDistance() - distanceAt(position_);
+  error_start_ = error_end_ = randomError();
   target_ = position_;
   move_start_position_ = position_;
 }
@@ -123,7 +126,7 @@ GripperCommandResult SimGripper::go(const std::string& args, double now) {
   if (p < 0.0 || p > 100.0)
     return {GripperCommandStatus::kRejected, "go: position " + formatNumber(p) + " is outside [0, 100]"};
   std::normal_distribution<double> noise(0.0, 1.0);
-  error_start_ = fingerDistance() - distanceAt(position_);
+  error_start_ = randomError();
   error_end_ = config_.finger_sigma > 0.0 ? config_.finger_sigma * noise(rng_) : 0.0;
   move_start_position_ = position_;
   move_start_time_ = now + config_.latency;

@@ -18,48 +18,6 @@
 namespace baxter_pivoting {
 
 namespace {
-Eigen::Isometry3d poseParam(const ros::NodeHandle& pnh, const std::string& position, const std::string& orientation) {
-  const auto p = requireParam<std::vector<double>>(pnh, position);
-  const auto q = requireParam<std::vector<double>>(pnh, orientation);
-  if (p.size() != 3 || !std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); }))
-    throw ParameterError("parameter " + pnh.resolveName(position) + " must be 3 finite numbers");
-  const Eigen::Quaterniond quat(q.size() == 4 ? q[3] : 0.0, q.size() == 4 ? q[0] : 0.0, q.size() == 4 ? q[1] : 0.0,
-                                q.size() == 4 ? q[2] : 0.0);
-  if (q.size() != 4 || !std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-3)
-    throw ParameterError("parameter " + pnh.resolveName(orientation) + " must be a unit quaternion [x, y, z, w]");
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  t.linear() = quat.normalized().toRotationMatrix();
-  return t;
-}
-}  // namespace
-
-SimCameraConfig loadSimCameraConfig(const ros::NodeHandle& pnh, unsigned seed) {
-  SimCameraConfig c;
-  c.rate = requireParamInRange(pnh, "camera/rate", 0.1, 200.0);
-  c.frame = requireParam<std::string>(pnh, "camera/frame");
-  c.camera.width = requireParam<int>(pnh, "camera/width");
-  c.camera.height = requireParam<int>(pnh, "camera/height");
-  if (c.camera.width <= 0 || c.camera.height <= 0 || c.camera.width > 8192 || c.camera.height > 8192)
-    throw ParameterError("parameters " + pnh.resolveName("camera/width") + "/height must be in 1..8192");
-  c.camera.fx = requireParamInRange(pnh, "camera/fx", 1.0, 1e5);
-  c.camera.fy = requireParamInRange(pnh, "camera/fy", 1.0, 1e5);
-  c.camera.cx = requireParamInRange(pnh, "camera/cx", -1e5, 1e5);
-  c.camera.cy = requireParamInRange(pnh, "camera/cy", -1e5, 1e5);
-  c.gripper_T_camera = poseParam(pnh, "camera/position", "camera/orientation");
-  c.background = static_cast<int>(requireParamInRange(pnh, "camera/background", 0, 255));
-  c.noise_sigma = requireParamInRange(pnh, "camera/noise_sigma", 0.0, 100.0);
-  c.motion_blur = requireParam<bool>(pnh, "camera/motion_blur");
-  c.exposure = requireParamInRange(pnh, "camera/exposure", 0.0, 1.0);
-  c.tag.family = requireParam<std::string>(pnh, "tag/family");
-  c.tag.id = requireParam<int>(pnh, "tag/id");
-  c.tag.edge_size = requireParamInRange(pnh, "tag/edge_size", 1e-4, 1.0);
-  c.tag_offset = requireParamInRange(pnh, "tag/offset", -1.0, 1.0);
-  c.seed = seed;
-  return c;
-}
-
-namespace {
 TagRenderer makeRenderer(const TagAppearance& tag) {
   try {
     return TagRenderer(tag);

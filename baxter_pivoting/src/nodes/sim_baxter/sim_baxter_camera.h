@@ -18,29 +18,14 @@
 
 #include "baxter_pivoting/sim/sim_world.h"
 #include "baxter_pivoting/tag/tag_renderer.h"
+#include "sim_baxter_settings.h"
 
 namespace baxter_pivoting {
 
 /// The tool's true state at the moment of a frame.
 using CameraSnapshot = ToolSnapshot;
 
-struct SimCameraConfig {
-  PinholeCamera camera;
-  double rate = 30.0;
-  std::string frame = "pivot_camera";
-  Eigen::Isometry3d gripper_T_camera = Eigen::Isometry3d::Identity();
-  int background = 128;
-  double noise_sigma = 0.0;
-  bool motion_blur = false;
-  double exposure = 0.01;
-  TagAppearance tag;
-  double tag_offset = 0.05;  ///< m along the tool's x
-  unsigned seed = 1;
-};
-
-/// Reads the `camera/*` and `tag/*` parameters of `pnh`; throws ParameterError naming a bad one.
-SimCameraConfig loadSimCameraConfig(const ros::NodeHandle& pnh, unsigned seed);
-
+/// Renders what SimCameraConfig (sim_baxter_settings.h, camera/* and tag/*) describes.
 class SimBaxterCamera {
  public:
   SimBaxterCamera(ros::NodeHandle& nh, const SimCameraConfig& config, const Eigen::Isometry3d& gripper_T_pivot,

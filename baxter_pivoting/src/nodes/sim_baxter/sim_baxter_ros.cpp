@@ -34,13 +34,6 @@ constexpr double kFingerStroke = 0.020833;
 // buttons. All input-only and released: the sim has no cuff to squeeze.
 const char* const kDigitalInputs[] = {"lower_cuff", "upper_button", "lower_button", "shoulder_button"};
 
-std::vector<double> requireVector(const ros::NodeHandle& nh, const std::string& name, std::size_t n) {
-  const auto v = requireParam<std::vector<double>>(nh, name);
-  if (v.size() != n || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
-    throw ParameterError("parameter " + nh.resolveName(name) + " must be " + formatNumber(n) + " finite numbers");
-  return v;
-}
-
 geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const std::string& parent,
                                             const std::string& child, const ros::Time& stamp) {
   geometry_msgs::TransformStamped msg = tf2::eigenToTransform(t);
@@ -53,11 +46,14 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const st
 }  // namespace
 
 SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  ParamReader private_params(pnh);
+  const SimBaxterSettings settings = loadSimBaxterSettings(private_params);
+  private_params.refuseUnknownKeys();
   std::vector<SimLimb> limbs;
   std::unique_ptr<SimTool> tool;
-  readParameters(nh, pnh, &limbs, &tool);
-  const SimCameraConfig camera = loadSimCameraConfig(pnh, static_cast<unsigned>(requireParam<int>(pnh, "seed")) + 7);
-  const Eigen::Isometry3d gripper_T_pivot = lookUpPivot(nh, pnh);
+  buildWorld(nh, pnh, settings, &limbs, &tool);
+  const SimCameraConfig& camera = settings.camera;
+  const Eigen::Isometry3d gripper_T_pivot = lookUpPivot(nh, settings.pivot_lookup_timeout);
   // A finger joint is reported only when the URDF has it (Rethink's static baxter.urdf has none).
   std::set<std::string> urdf_joints;
   try {
@@ -75,7 +71,7 @@ SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   try {
     world_ = std::make_unique<SimWorld>(std::move(limbs), tool_side_ == "left" ? 0 : 1, std::move(tool),
-                                        gripper_T_pivot, start_enabled_);
+                                        gripper_T_pivot, settings.start_enabled);
   } catch (const std::invalid_argument& e) {
     throw ParameterError(e.what());
   }
@@ -92,57 +88,31 @@ SimBaxterNode::~SimBaxterNode() {
   camera_.reset();
 }
 
-void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::vector<SimLimb>* limbs,
-                                   std::unique_ptr<SimTool>* tool) {
-  physics_rate_ = requireParamInRange(pnh, "physics_rate", 500.0, 10000.0);
-  publish_rate_ = requireParamInRange(pnh, "publish_rate", 1.0, physics_rate_);
-  state_rate_ = requireParamInRange(pnh, "state_rate", 0.1, publish_rate_);
-  const int seed = requireParam<int>(pnh, "seed");
-  const bool noise = requireParam<bool>(pnh, "noise");
-  start_enabled_ = requireParam<bool>(pnh, "start_enabled");
+void SimBaxterNode::buildWorld(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const SimBaxterSettings& s,
+                               std::vector<SimLimb>* limbs, std::unique_ptr<SimTool>* tool) {
+  physics_rate_ = s.physics_rate;
+  publish_rate_ = s.publish_rate;
+  state_rate_ = s.state_rate;
 
+  // Shared with the other nodes: which arm holds the tool, the frames, and the gripper's position
+  // mapping (what the robot reports). Nothing of the tool's physics: that is world/*.
   tool_side_ = requireParam<std::string>(nh, "side");
   if (tool_side_ != "left" && tool_side_ != "right")
     throw ParameterError("parameter " + nh.resolveName("side") + " must be left or right (got " + tool_side_ + ")");
   base_frame_ = requireParam<std::string>(nh, "base_frame");
   pivot_frame_ = requireParam<std::string>(nh, "pivot_frame");
-  tool_params_ = loadToolParameters(nh);
-
-  // Tool truth.
-  const double mu = requireParamInRange(pnh, "true_friction/mu", 0.0, 10.0);
-  const double xi = requireParamInRange(pnh, "true_friction/xi", 0.0, 1e4);
-  const double gamma = requireParamInRange(pnh, "true_friction/static", 0.0, 1e4);
-  const std::string coupling = requireParam<std::string>(pnh, "inertial_coupling");
-  if (coupling != "eq7" && coupling != "rigid_body")
-    throw ParameterError("parameter " + pnh.resolveName("inertial_coupling") + " must be eq7 or rigid_body");
-  const double theta0 = requireParamInRange(pnh, "tool_start_angle", -M_PI, M_PI);
-  *tool = std::make_unique<SimTool>(tool_params_, FrictionParameters<double>::withStaticOrXi(mu, xi, gamma),
-                                    coupling == "eq7" ? InertialCoupling::kEq7 : InertialCoupling::kRigidBody, theta0);
-
-  // Gripper mapping shared with the executor, simulator-only gripper behaviour.
-  SimGripperConfig gripper;
-  gripper.closed_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
+  SimGripperConfig gripper = s.gripper;
   gripper.metres_per_percent = requireParamInRange(nh, "gripper/metres_per_percent", 1e-7, 0.01);
-  gripper.hardware_id = static_cast<std::uint32_t>(requireParamInRange(pnh, "gripper/hardware_id", 0, 4294967295.0));
-  gripper.max_speed = requireParamInRange(pnh, "gripper/max_speed", 1e-3, 1e6);
-  gripper.latency = requireParamInRange(pnh, "gripper/latency", 0.0, 10.0);
-  gripper.calibration_time = requireParamInRange(pnh, "gripper/calibration_time", 0.0, 60.0);
-  gripper.finger_sigma = noise ? requireParamInRange(pnh, "gripper/finger_sigma", 0.0, 0.01) : 0.0;
-  gripper.start_calibrated = requireParam<bool>(pnh, "gripper/start_calibrated");
-  gripper.start_position = requireParamInRange(pnh, "gripper/start_position", 0.0, 100.0);
-  gripper.object_width = tool_params_.d0;
+
+  try {
+    *tool = std::make_unique<SimTool>(s.tool, s.friction, s.coupling, s.tool_start_angle);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + pnh.resolveName("world") + ": " + e.what());
+  }
 
   // Arms from whatever /robot_description holds.
   const std::string urdf = requireParam<std::string>(nh, "/robot_description");
-  SimArmConfig arm;
-  arm.command_timeout = requireParamInRange(pnh, "arm/command_timeout", 1e-3, 1e3);
-  arm.speed_ratio = requireParamInRange(pnh, "arm/speed_ratio", 0.0, 1.0);
-  arm.position_acceleration = requireParamInRange(pnh, "arm/position_acceleration", 1e-3, 1e4);
-  arm.velocity_error_sigma = noise ? requireParamInRange(pnh, "arm/velocity_error_sigma", 0.0, 1.0) : 0.0;
-  const std::vector<double> accel = requireVector(pnh, "arm/max_acceleration", 7);
-  for (std::size_t i = 0; i < 7; ++i)
-    if (accel[i] <= 0.0) throw ParameterError("parameter " + pnh.resolveName("arm/max_acceleration") + " must be > 0");
-
+  SimArmConfig arm = s.arm;
   for (const std::string side : {"left", "right"}) {
     SimLimb limb;
     limb.side = side;
@@ -157,25 +127,22 @@ void SimBaxterNode::readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, st
                            formatNumber(limb.kinematics->dof()) + " joints, expected 7");
     arm.names = limb.kinematics->jointNames();
     arm.limits = limb.kinematics->limits();
-    arm.max_acceleration = accel;
-    arm.seed = static_cast<unsigned>(seed) + (side == "left" ? 1 : 2);
-    const std::vector<double> q0 = requireVector(pnh, "arm/start_positions/" + side, 7);
+    arm.seed = static_cast<unsigned>(s.seed) + (side == "left" ? 1 : 2);
+    const std::vector<double>& q0 = s.start_positions.at(side);
     limb.arm = std::make_unique<SimArm>(arm, Eigen::Map<const Eigen::VectorXd>(q0.data(), 7));
-    gripper.seed = static_cast<unsigned>(seed) + (side == "left" ? 3 : 4);
+    gripper.seed = static_cast<unsigned>(s.seed) + (side == "left" ? 3 : 4);
     try {
       limb.gripper = std::make_unique<SimGripper>(gripper);
     } catch (const std::invalid_argument& e) {
-      throw ParameterError(std::string("parameter ") + pnh.resolveName("gripper") + ": " + e.what());
+      throw ParameterError(std::string("parameters ") + pnh.resolveName("gripper") + ", " +
+                           pnh.resolveName("world/gripper") + ": " + e.what());
     }
     limbs->push_back(std::move(limb));
   }
 }
 
-Eigen::Isometry3d SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+Eigen::Isometry3d SimBaxterNode::lookUpPivot(ros::NodeHandle& nh, double timeout) {
   // The pivot frame's one definition is launch/pivot_frames.launch (a static transform); wait for it.
-  const double timeout = optionalParam<double>(pnh, "pivot_lookup_timeout", 10.0);
-  if (!std::isfinite(timeout) || timeout <= 0.0)
-    throw ParameterError("parameter " + pnh.resolveName("pivot_lookup_timeout") + " must be > 0");
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer, nh);
   const std::string gripper = tool_side_ + "_gripper";
@@ -192,6 +159,7 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
   joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("/robot/joint_states", 10);
   robot_state_pub_ = nh.advertise<AssemblyState>("/robot/state", 1, true);
   true_angle_pub_ = nh.advertise<std_msgs::Float64>("sim/true_angle", 10);
+  true_finger_pub_ = nh.advertise<std_msgs::Float64>("sim/true_finger_distance", 10);
   enable_sub_ = nh.subscribe("/robot/set_super_enable", 10, &SimBaxterNode::onEnable, this);
   reset_sub_ = nh.subscribe("/robot/set_super_reset", 10, &SimBaxterNode::onReset, this);
   stop_sub_ = nh.subscribe("/robot/set_super_stop", 10, &SimBaxterNode::onStop, this);
@@ -258,6 +226,7 @@ void SimBaxterNode::physicsLoop() {
           snap.wrench.push_back(world_->endpointWrench(k));
         }
         snap.tool = world_->snapshotTool();
+        snap.finger_distance = world_->limb(world_->toolLimb()).gripper->fingerDistance();
       }
     }
     const ros::Time stamp = ros::Time::now();
@@ -318,6 +287,9 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
   std_msgs::Float64 angle;
   angle.data = s.tool.theta;
   true_angle_pub_.publish(angle);
+  std_msgs::Float64 fingers;
+  fingers.data = s.finger_distance;
+  true_finger_pub_.publish(fingers);
   Eigen::Isometry3d pivot_T_tool = Eigen::Isometry3d::Identity();
   pivot_T_tool.rotate(Eigen::AngleAxisd(s.tool.theta, Eigen::Vector3d::UnitZ()));
   tf_.sendTransform(toTransform(pivot_T_tool, pivot_frame_, "sim_tool", stamp));

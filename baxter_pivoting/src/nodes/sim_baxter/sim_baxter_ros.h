@@ -1,6 +1,7 @@
 // The simulated Baxter node: Baxter's own ROS interface (joint commands, joint/endpoint/gripper
 // state, enable) over the ROS-free world sim_world.h (arms, grippers, tool), plus the
-// simulator-only truth (/pivot/sim/true_angle, the sim_tool frame) and the tag camera.
+// simulator-only truth (/pivot/sim/true_angle, /pivot/sim/true_finger_distance, the sim_tool
+// frame) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
 #pragma once
 
 #include <ros/ros.h>
@@ -22,12 +23,13 @@
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/sim/sim_world.h"
 #include "sim_baxter_camera.h"
+#include "sim_baxter_settings.h"
 
 namespace baxter_pivoting {
 
 class SimBaxterNode {
  public:
-  /// Reads every parameter; throws ParameterError naming a missing or invalid one.
+  /// Reads every parameter; throws ParameterError naming a missing, invalid or unknown one.
   SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
   ~SimBaxterNode();
   /// Starts the physics and camera threads.
@@ -48,13 +50,15 @@ class SimBaxterNode {
     std::vector<Eigen::VectorXd> q, qd, effort;
     std::vector<Eigen::Matrix<double, 6, 1>> wrench;
     std::vector<double> gripper_position;
+    double finger_distance = 0.0;  ///< m, the true separation at the tool
     ToolSnapshot tool;
   };
 
-  /// Reads every parameter and builds the limbs' models into *limbs and the tool into *tool.
-  void readParameters(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::vector<SimLimb>* limbs,
-                      std::unique_ptr<SimTool>* tool);
-  Eigen::Isometry3d lookUpPivot(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  /// Reads the shared parameters and builds the limbs' models into *limbs and the tool into *tool
+  /// from the private settings `s`.
+  void buildWorld(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const SimBaxterSettings& s,
+                  std::vector<SimLimb>* limbs, std::unique_ptr<SimTool>* tool);
+  Eigen::Isometry3d lookUpPivot(ros::NodeHandle& nh, double timeout);
   void advertise(ros::NodeHandle& nh);
   void physicsLoop();
   void publishFast(const Snapshot& s, const ros::Time& stamp);
@@ -75,9 +79,6 @@ class SimBaxterNode {
   // Settings
   double physics_rate_ = 1000.0, publish_rate_ = 100.0, state_rate_ = 20.0;
   std::string base_frame_, pivot_frame_, tool_side_;
-  ToolParameters tool_params_;
-
-  bool start_enabled_ = true;
 
   // World state, guarded by mutex_
   std::mutex mutex_;
@@ -85,7 +86,7 @@ class SimBaxterNode {
   std::vector<Limb> limbs_;
 
   // ROS side
-  ros::Publisher joint_state_pub_, robot_state_pub_, true_angle_pub_;
+  ros::Publisher joint_state_pub_, robot_state_pub_, true_angle_pub_, true_finger_pub_;
   ros::Subscriber enable_sub_, reset_sub_, stop_sub_, publish_rate_sub_;
   ros::ServiceServer set_angle_srv_;
   tf2_ros::TransformBroadcaster tf_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <vector>
 
 #include "baxter_pivoting/sim/sim_gripper.h"
@@ -132,6 +133,64 @@ TEST(SimGripper, FingerErrorHasTheConfiguredSpread) {
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   EXPECT_NEAR(mean, 0.0, 3.0 * 0.0005 / std::sqrt(n) * 1.5);
   EXPECT_NEAR(sd, 0.0005, 0.0005 * 0.06);
+}
+
+TEST(SimGripper, FingerOffsetShiftsEveryCommandedDistance) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  cfg.latency = 0.0;
+  cfg.finger_offset = 0.0003;
+  cfg.object_width = 0.0189;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  EXPECT_NEAR(g.fingerDistance(), 0.016 + 0.0003, 1e-12) << "at the start position too";
+  double t = 0.0;
+  for (const double p : {5.0, 2.6, 6.5, 0.0}) {
+    ASSERT_EQ(g.handle(65538, "go", "{\"position\": " + std::to_string(p) + "}", t).status,
+              GripperCommandStatus::kAccepted);
+    run(g, t, t + 0.2);
+    t += 0.2;
+    ASSERT_DOUBLE_EQ(g.position(), p) << "the reported position is the command";
+    EXPECT_NEAR(g.nominalDistance(), 0.016 + p * 0.0004167, 1e-12);
+    EXPECT_NEAR(g.fingerDistance(), g.nominalDistance() + 0.0003, 1e-12) << "at " << p << " %";
+  }
+  // A stop mid-move keeps the offset (and does not count it twice).
+  ASSERT_EQ(g.handle(65538, "go", "{\"position\": 50}", t).status, GripperCommandStatus::kAccepted);
+  run(g, t, t + 0.1);
+  ASSERT_EQ(g.handle(65538, "stop", "", t + 0.1).status, GripperCommandStatus::kAccepted);
+  EXPECT_NEAR(g.fingerDistance(), g.nominalDistance() + 0.0003, 1e-12);
+
+  // Where it grips moves with the offset: at 6.5 % the nominal 18.71 mm squeezes the 18.9 mm tool,
+  // the true 19.01 mm does not.
+  cfg.start_position = 6.5;
+  EXPECT_FALSE(SimGripper(cfg).gripping());
+  cfg.finger_offset = 0.0;
+  EXPECT_TRUE(SimGripper(cfg).gripping());
+  cfg.finger_offset = NAN;
+  EXPECT_THROW(SimGripper{cfg}, std::invalid_argument);
+}
+
+TEST(SimGripper, FingerOffsetAddsToThePerGoError) {
+  auto cfg = quietGripper();
+  cfg.finger_sigma = 0.0005;
+  cfg.start_calibrated = true;
+  cfg.latency = 0.0;
+  cfg.max_speed = 1e6;
+  SimGripper plain(cfg);
+  cfg.finger_offset = -0.0002;
+  SimGripper offset(cfg);  // same seed: the same draws
+  plain.step(0.0, true);
+  offset.step(0.0, true);
+  double t = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    const std::string args = "{\"position\": " + std::to_string(k % 2 ? 5.0 : 6.0) + "}";
+    ASSERT_EQ(plain.handle(65538, "go", args, t).status, GripperCommandStatus::kAccepted);
+    ASSERT_EQ(offset.handle(65538, "go", args, t).status, GripperCommandStatus::kAccepted);
+    t += 1e-3;
+    plain.step(t, true);
+    offset.step(t, true);
+    EXPECT_NEAR(offset.fingerDistance(), plain.fingerDistance() - 0.0002, 1e-12);
+  }
 }
 
 // ---- what Baxter's SDK relies on (baxter_interface 1.2 re-sends a blocking command at 100 Hz) ----

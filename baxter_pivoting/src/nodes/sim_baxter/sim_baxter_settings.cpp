@@ -1,0 +1,121 @@
+// sim_baxter's private parameters (see sim_baxter_settings.h).
+#include "sim_baxter_settings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/util/format.h"
+
+namespace baxter_pivoting {
+
+namespace {
+
+std::vector<double> finiteVector(ParamReader& p, const std::string& name, std::size_t n) {
+  const auto v = p.require<std::vector<double>>(name);
+  if (v.size() != n || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    throw ParameterError("parameter " + p.resolve(name) + " must be " + formatNumber(n) + " finite numbers");
+  return v;
+}
+
+Eigen::Isometry3d poseParam(ParamReader& p, const std::string& position, const std::string& orientation) {
+  const auto t = finiteVector(p, position, 3);
+  const auto q = p.require<std::vector<double>>(orientation);
+  const Eigen::Quaterniond quat(q.size() == 4 ? q[3] : 0.0, q.size() == 4 ? q[0] : 0.0, q.size() == 4 ? q[1] : 0.0,
+                                q.size() == 4 ? q[2] : 0.0);
+  if (q.size() != 4 || !std::isfinite(quat.norm()) || std::abs(quat.norm() - 1.0) > 1e-3)
+    throw ParameterError("parameter " + p.resolve(orientation) + " must be a unit quaternion [x, y, z, w]");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+  pose.linear() = quat.normalized().toRotationMatrix();
+  return pose;
+}
+
+SimCameraConfig loadCamera(ParamReader& p, unsigned seed) {
+  SimCameraConfig c;
+  c.rate = p.inRange("camera/rate", 0.1, 200.0);
+  c.frame = p.require<std::string>("camera/frame");
+  c.camera.width = p.intInRange("camera/width", 1, 8192);
+  c.camera.height = p.intInRange("camera/height", 1, 8192);
+  c.camera.fx = p.inRange("camera/fx", 1.0, 1e5);
+  c.camera.fy = p.inRange("camera/fy", 1.0, 1e5);
+  c.camera.cx = p.inRange("camera/cx", -1e5, 1e5);
+  c.camera.cy = p.inRange("camera/cy", -1e5, 1e5);
+  c.gripper_T_camera = poseParam(p, "camera/position", "camera/orientation");
+  c.background = p.intInRange("camera/background", 0, 255);
+  c.noise_sigma = p.inRange("camera/noise_sigma", 0.0, 100.0);
+  c.motion_blur = p.require<bool>("camera/motion_blur");
+  c.exposure = p.inRange("camera/exposure", 0.0, 1.0);
+  c.tag.family = p.require<std::string>("tag/family");
+  c.tag.id = p.require<int>("tag/id");
+  c.tag.edge_size = p.inRange("tag/edge_size", 1e-4, 1.0);
+  c.tag_offset = p.inRange("tag/offset", -1.0, 1.0);
+  c.seed = seed;
+  return c;
+}
+
+}  // namespace
+
+SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
+  SimBaxterSettings s;
+  s.physics_rate = p.inRange("physics_rate", 500.0, 10000.0);
+  s.publish_rate = p.inRange("publish_rate", 1.0, s.physics_rate);
+  s.state_rate = p.inRange("state_rate", 0.1, s.publish_rate);
+  s.seed = p.require<int>("seed");
+  s.noise = p.require<bool>("noise");
+  s.start_enabled = p.require<bool>("start_enabled");
+  s.pivot_lookup_timeout = p.inRange("pivot_lookup_timeout", 1e-3, 600.0);
+  s.tool_start_angle = p.inRange("tool_start_angle", -M_PI, M_PI);
+
+  // The true tool, its friction and how the pivot's motion drives it.
+  s.tool.inertia = p.inRange("world/tool/inertia", 0.0, 1.0);
+  s.tool.mass = p.inRange("world/tool/mass", 0.0, 10.0);
+  s.tool.radius = p.inRange("world/tool/radius", 0.0, 2.0);
+  s.tool.d0 = p.inRange("world/tool/d0", 0.0, 0.2);
+  try {
+    s.tool.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + p.resolve("world/tool") + ": " + e.what());
+  }
+  s.friction = FrictionParameters<double>::withStaticOrXi(p.inRange("world/friction/mu", 0.0, 10.0),
+                                                          p.inRange("world/friction/xi", 0.0, 1e4),
+                                                          p.inRange("world/friction/static", 0.0, 1e4));
+  const std::string coupling = p.require<std::string>("world/coupling");
+  if (coupling != "rigid_body" && coupling != "eq7")
+    throw ParameterError("parameter " + p.resolve("world/coupling") + " must be rigid_body or eq7 (got " + coupling +
+                         ")");
+  s.coupling = coupling == "eq7" ? InertialCoupling::kEq7 : InertialCoupling::kRigidBody;
+
+  // The gripper: Baxter's behaviour, then the world's fingers.
+  SimGripperConfig& g = s.gripper;
+  g.hardware_id = static_cast<std::uint32_t>(p.inRange("gripper/hardware_id", 0, 4294967295.0));
+  g.max_speed = p.inRange("gripper/max_speed", 1e-3, 1e6);
+  g.latency = p.inRange("gripper/latency", 0.0, 10.0);
+  g.calibration_time = p.inRange("gripper/calibration_time", 0.0, 60.0);
+  g.start_calibrated = p.require<bool>("gripper/start_calibrated");
+  g.start_position = p.inRange("gripper/start_position", 0.0, 100.0);
+  g.finger_offset = p.inRange("world/gripper/finger_offset", -0.01, 0.01);
+  const double finger_sigma = p.inRange("world/gripper/finger_sigma", 0.0, 0.01);
+  g.finger_sigma = s.noise ? finger_sigma : 0.0;
+  g.closed_distance = p.inRange("world/gripper/closed_distance", 0.0, 0.2);
+  g.object_width = s.tool.d0;
+
+  // The arms: Baxter's controller settings, then the world's joints.
+  SimArmConfig& a = s.arm;
+  a.command_timeout = p.inRange("arm/command_timeout", 1e-3, 1e3);
+  a.speed_ratio = p.inRange("arm/speed_ratio", 0.0, 1.0);
+  a.position_acceleration = p.inRange("arm/position_acceleration", 1e-3, 1e4);
+  const double velocity_error = p.inRange("world/arm/velocity_error_sigma", 0.0, 1.0);
+  a.velocity_error_sigma = s.noise ? velocity_error : 0.0;
+  a.max_acceleration = finiteVector(p, "world/arm/max_acceleration", 7);
+  if (std::any_of(a.max_acceleration.begin(), a.max_acceleration.end(), [](double x) { return x <= 0.0; }))
+    throw ParameterError("parameter " + p.resolve("world/arm/max_acceleration") + " must be > 0");
+  for (const std::string side : {"left", "right"})
+    s.start_positions[side] = finiteVector(p, "arm/start_positions/" + side, 7);
+
+  s.camera = loadCamera(p, static_cast<unsigned>(s.seed) + 7);
+  return s;
+}
+
+}  // namespace baxter_pivoting
