@@ -67,5 +67,13 @@ void expectLoadRefusedNaming(Load load, const std::string& key) {
   }
 }
 
+/// main() of a node's parameter test: the gtests inside a ROS node called `name`.
+inline int runNodeParamsTests(int argc, char** argv, const char* name) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
+
 }  // namespace test
 }  // namespace baxter_pivoting

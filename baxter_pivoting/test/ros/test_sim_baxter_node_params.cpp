@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../../src/nodes/sim_baxter/sim_baxter_settings.h"
@@ -17,11 +18,7 @@
 
 namespace baxter_pivoting {
 namespace {
-using test::expectLoadRefusedNaming;
-using test::expectMisspeltKeyRefused;
-using test::expectYamlIsTheOnlySource;
-using test::yamlParam;
-using test::yamlValue;
+using namespace test;  // node_params_test.h's checks
 
 auto load = [](ParamReader& r) { return loadSimBaxterSettings(r); };
 
@@ -31,14 +28,20 @@ double shared(const std::string& name) {
   return v;
 }
 
+/// Each of the tool's fields equals value(<prefix><field>).
+template <typename Value>
+void expectTool(const ToolParameters& tool, const std::string& prefix, Value value) {
+  const std::pair<const char*, double ToolParameters::*> fields[] = {
+      {"inertia", &ToolParameters::inertia}, {"mass", &ToolParameters::mass},
+      {"radius", &ToolParameters::radius}, {"d0", &ToolParameters::d0}};
+  for (const auto& f : fields) EXPECT_DOUBLE_EQ(tool.*f.second, value(prefix + f.first)) << prefix << f.first;
+}
+
 TEST(SimBaxterParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   const SimBaxterSettings s = expectYamlIsTheOnlySource(load, 50u);
   EXPECT_DOUBLE_EQ(s.physics_rate, yamlValue("physics_rate"));
   EXPECT_DOUBLE_EQ(s.pivot_lookup_timeout, yamlValue("pivot_lookup_timeout"));
-  EXPECT_DOUBLE_EQ(s.tool.inertia, yamlValue("world/tool/inertia"));
-  EXPECT_DOUBLE_EQ(s.tool.mass, yamlValue("world/tool/mass"));
-  EXPECT_DOUBLE_EQ(s.tool.radius, yamlValue("world/tool/radius"));
-  EXPECT_DOUBLE_EQ(s.tool.d0, yamlValue("world/tool/d0"));
+  expectTool(s.tool, "world/tool/", yamlValue);
   EXPECT_DOUBLE_EQ(s.friction.mu, yamlValue("world/friction/mu"));
   EXPECT_DOUBLE_EQ(s.friction.xi, yamlValue("world/friction/xi"));
   EXPECT_EQ(yamlValue("world/friction/static"), 0.0);
@@ -58,10 +61,7 @@ TEST(SimBaxterParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
 TEST(SimBaxterParams, TheWorldsDefaultsAreTheBeliefsNumbers) {
   ParamReader reader{ros::NodeHandle("~")};
   const SimBaxterSettings s = load(reader);
-  EXPECT_DOUBLE_EQ(s.tool.inertia, shared("/pivot/tool/inertia"));
-  EXPECT_DOUBLE_EQ(s.tool.mass, shared("/pivot/tool/mass"));
-  EXPECT_DOUBLE_EQ(s.tool.radius, shared("/pivot/tool/radius"));
-  EXPECT_DOUBLE_EQ(s.tool.d0, shared("/pivot/tool/d0"));
+  expectTool(s.tool, "/pivot/tool/", shared);
   EXPECT_DOUBLE_EQ(s.friction.mu, shared("/pivot/initial_friction/mu"));
   EXPECT_DOUBLE_EQ(s.friction.xi, shared("/pivot/initial_friction/xi"));
   EXPECT_DOUBLE_EQ(s.gripper.closed_distance, shared("/pivot/gripper/closed_distance"));
@@ -125,8 +125,5 @@ TEST(SimBaxterParams, AMissingOrInvalidKeyNamesItself) {
 }  // namespace baxter_pivoting
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "sim_baxter_params");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return baxter_pivoting::test::runNodeParamsTests(argc, argv, "sim_baxter_params");
 }
