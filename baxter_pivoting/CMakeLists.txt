@@ -132,6 +132,6 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # in share/, not bin/, so that scripts/run_bench does not meet their devel-space relays twice
 # (catkin_lint would have them in bin/: deliberately not).
 #catkin_lint: ignore_once wrong_bin_install_destination
-catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
+catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 install(TARGETS ${PROJECT_NAME}_planner_roundtrip_client RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

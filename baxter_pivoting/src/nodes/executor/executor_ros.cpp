@@ -194,6 +194,26 @@ void PivotExecutor::waitForRobot() {
   calibrateGripper();
   // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
   arm_.gripperConfigureVelocity(settings_.gripper_velocity);
+  waitForHelpers();
+}
+
+void PivotExecutor::waitForHelpers() {
+  // A goal right after start-up may come before the planner (which computes the velocity envelope
+  // first), the tag node or the estimator offer their services, or while a respawned one restarts:
+  // wait for each within its call timeout. One that disappears later, mid-goal, still aborts the
+  // goal at once naming it (callService).
+  const std::pair<ros::ServiceClient*, double> helpers[] = {{&measure_client_, settings_.timeouts.measure},
+                                                           {&plan_client_, settings_.timeouts.plan},
+                                                           {&observation_client_, settings_.timeouts.estimate}};
+  for (const auto& h : helpers) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(h.second);
+    while (!h.first->exists()) {
+      checkCancelAndFaults();
+      if (ros::WallTime::now() > until)
+        throw Aborted{h.first->getService() + " is not available after " + fmt(h.second) + " s"};
+      ros::WallDuration(0.05).sleep();
+    }
+  }
 }
 
 void PivotExecutor::calibrateGripper() {

@@ -95,6 +95,9 @@ class PivotExecutor {
   void waitForRobot();
   /// Calibrates the gripper unless it reports calibrated, within timeouts/gripper.
   void calibrateGripper();
+  /// Waits for /pivot/measure_angle, /pivot/plan and /pivot/add_observation (throws Aborted naming one
+  /// still missing after its call timeout).
+  void waitForHelpers();
   /// Measure, plan, pivot (stages 1-3), observe, estimate; true when the target is reached.
   bool runAttempt(unsigned attempt, GoalRun& run);
   /// The arm made safe unless the goal succeeded; the records written; the goal's end sent.
