@@ -41,6 +41,9 @@ envelope:
                               # ~95 rad/s^2 at the firmest grip: 0.03 s costs up to ~1.4 rad/s). w1 alone
                               # stops from 4 rad/s in 0.016 s, s0 from 1.5 rad/s in 0.075 s.
   max_velocity: 40.0          # rad/s, the search's cap
+  margin: 0.03                # fraction of every limit the planner and executor keep in hand: stage 1
+                              # starts from where the arm really is, a hair off the start pose, and a plan
+                              # at the model's exact limit can then be undeliverable (w1 binds)
   angles: {min: 0.0, max: 1.75, step: 0.05}   # rad: the planner's state grid
   # tip (<side>_gripper) -> pivot frame, as launch/pivot_frames.launch's defaults publish it
   pivot_offset:

@@ -54,6 +54,10 @@ class VelocityEnvelope {
   double limit(double theta, double direction) const;
   /// |velocity| <= limit(theta, velocity) * (1 + tolerance) (+ tolerance absolute).
   bool allows(double theta, double velocity, double tolerance = kEnvelopeTolerance) const;
+  /// Multiplies every limit by `factor` in (0, 1] (a margin below what the kinematic model allows:
+  /// the arm never starts stage 1 exactly at the pose the table was computed for). Throws
+  /// std::invalid_argument outside (0, 1].
+  void scaleLimits(double factor);
   /// The smallest limit over the table in one direction (the velocity grid's largest safe value).
   double minimum(double direction) const;
 

@@ -78,9 +78,12 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
   std::vector<double> angles;
   for (int i = 0; lo + i * step <= hi + 1e-9; ++i) angles.push_back(lo + i * step);
   const double cap = requireParamInRange(nh, "envelope/max_velocity", 0.1, 100.0);
+  const double margin = requireParamInRange(nh, "envelope/margin", 0.0, 0.5);
   try {
     const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, base, side + "_gripper");
-    return computeVelocityEnvelope(arm, loadStage1Setup(nh, start_pose), angles, cap);
+    VelocityEnvelope envelope = computeVelocityEnvelope(arm, loadStage1Setup(nh, start_pose), angles, cap);
+    envelope.scaleLimits(1.0 - margin);
+    return envelope;
   } catch (const std::invalid_argument& e) {
     throw ParameterError(std::string("the velocity envelope (parameters under ") + nh.resolveName("envelope") + "): " + e.what());
   }

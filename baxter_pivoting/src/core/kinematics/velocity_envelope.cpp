@@ -55,6 +55,12 @@ bool VelocityEnvelope::allows(double theta, double velocity, double tolerance) c
   return withinVelocityLimit(velocity, limit(theta, velocity), tolerance);
 }
 
+void VelocityEnvelope::scaleLimits(double factor) {
+  if (!(factor > 0.0 && factor <= 1.0)) fail("the limits' scale must be in (0, 1] (got " + formatNumber(factor) + ")");
+  for (auto* v : {&max_positive_, &max_negative_})
+    for (double& x : *v) x *= factor;
+}
+
 double VelocityEnvelope::minimum(double direction) const {
   if (empty()) return std::numeric_limits<double>::infinity();
   const std::vector<double>& v = direction >= 0.0 ? max_positive_ : max_negative_;

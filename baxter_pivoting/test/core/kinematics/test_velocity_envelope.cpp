@@ -414,3 +414,15 @@ TEST(VelocityEnvelopeBaxter, ARigidBodyCouplingNeedsMorePivotSpeedForTheSameThet
   EXPECT_LT(b.max_velocity, a.max_velocity);
   EXPECT_NEAR(b.at_limit.delivered, b.max_velocity, 0.02 * b.max_velocity);
 }
+
+TEST(VelocityEnvelopeTable, AMarginScalesEveryLimitAndKeepsTheRest) {
+  VelocityEnvelope e({0.0, 0.5}, {20.0, 10.0}, {22.0, 12.0});
+  e.setStopDecelerations({1200.0, 1000.0}, {1300.0, 1100.0});
+  e.scaleLimits(0.97);
+  EXPECT_NEAR(e.limit(0.0, 1.0), 19.4, 1e-12);
+  EXPECT_NEAR(e.limit(0.5, -1.0), 11.64, 1e-12);
+  EXPECT_FALSE(e.allows(0.0, 20.0));
+  EXPECT_DOUBLE_EQ(e.stopDeceleration(0.0, 1.0, 0.0), 1200.0);
+  EXPECT_THROW(e.scaleLimits(0.0), std::invalid_argument);
+  EXPECT_THROW(e.scaleLimits(1.5), std::invalid_argument);
+}
