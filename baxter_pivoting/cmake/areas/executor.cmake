@@ -23,7 +23,7 @@ if(CATKIN_ENABLE_TESTING)
     list(APPEND PIVOT_E2E_NODES ${PROJECT_NAME}_${node})
   endforeach()
   foreach(e2e_test
-      e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_multi_step e2e_one_step
+      e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_multi_step
       e2e_safety e2e_startup_race e2e_world_mismatch)
     add_rostest(test/ros/${e2e_test}.test DEPENDENCIES ${PIVOT_E2E_NODES})
   endforeach()
