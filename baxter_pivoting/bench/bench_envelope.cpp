@@ -22,6 +22,7 @@
 
 #include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
 
@@ -42,34 +43,6 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-// launch/pivot_frames.launch: 15 mm behind the fingertips, z = finger-closing axis, x = approach.
-Eigen::Isometry3d tipToPivot() {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(0.0, 0.0, -0.015);
-  t.linear() = Eigen::Quaterniond(0.5, -0.5, -0.5, -0.5).toRotationMatrix();
-  return t;
-}
-
-// config/executor.yaml start_pose/left and stage1/kinematics settings.
-Eigen::VectorXd executorStartPose() {
-  Eigen::VectorXd q(7);
-  q << 0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0;
-  return q;
-}
-
-Stage1Settings executorStage1(const std::vector<double>& joint_accelerations) {
-  Stage1Settings s;
-  s.rotation_fraction = 0.15;
-  s.damping = 0.005;
-  s.horizon = 0.1;
-  s.cruise_time = 0.05;
-  s.max_linear_acceleration = 8.0;
-  s.max_angular_acceleration = 30.0;
-  s.max_distance = 0.4;
-  s.joint_accelerations = joint_accelerations;
-  return s;
-}
-
 // The executor's grip budget: its pivot-point limits (8 m/s^2, 30 rad/s^2) were chosen so that
 // (J / r) a + J alpha stays below the grip torque; for the paper tool that is 0.028 N m.
 constexpr double kGripTorque = 0.028;
@@ -77,7 +50,7 @@ constexpr double kGripTorque = 0.028;
 // Law kEq7: the same limits, the ramp set by the grip torque and the joints instead of a fixed
 // pivot-point acceleration (the split between translation and rotation is free).
 Stage1Settings eq7Stage1(const std::vector<double>& joint_accelerations) {
-  Stage1Settings s = executorStage1(joint_accelerations);
+  Stage1Settings s = testing::executorStage1Setup(0.0, joint_accelerations).stage1;
   s.law = Stage1Law::kEq7;
   s.max_linear_acceleration = std::numeric_limits<double>::infinity();
   s.max_angular_acceleration = std::numeric_limits<double>::infinity();
@@ -126,8 +99,8 @@ int main(int argc, char** argv) {
   }
   const std::string urdf = readFile(urdf_path);
   const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, "base", "left_gripper");
-  const Eigen::Isometry3d tip_T_pivot = tipToPivot();
-  const Eigen::VectorXd q0 = executorStartPose();
+  const Eigen::Isometry3d tip_T_pivot = testing::baxterTipToPivot();
+  const Eigen::VectorXd q0 = testing::executorStartPose();
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   const auto started = std::chrono::steady_clock::now();
 
@@ -171,13 +144,9 @@ int main(int argc, char** argv) {
                               {"fixed twist, best rotation fraction per angle", Stage1Law::kFixedTwist, true},
                               {"law kEq7 (Eq. 7 and the plane only, limit-weighted)", Stage1Law::kEq7, false}};
   for (const Tool& tool : kTools) {
-    Stage1Setup setup;
-    setup.start_pose = q0;
-    setup.tip_T_pivot = tip_T_pivot;
-    setup.tool_radius = tool.radius;
+    Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
     setup.tool_mass = tool.mass;
     setup.tool_inertia = tool.inertia;
-    setup.stage1 = executorStage1(configured);
     std::printf("### Envelope, %s, configured start pose: the stage-1 variants (min over 0..1.2 rad / 0..1.75 rad)\n\n", tool.name);
     std::printf("| stage 1 | +theta min 0..1.2 | -theta min 0..1.2 | +theta min 0..1.75 | -theta min 0..1.75 |\n|---|---|---|---|---|\n");
     std::vector<EnvelopePoint> best_points;
@@ -214,11 +183,7 @@ int main(int argc, char** argv) {
     std::vector<double> angles;
     for (int i = 0; i <= 6; ++i) angles.push_back(0.2 * i);  // the session's targets, 0..1.2 rad
     const Tool& tool = kTools[0];
-    Stage1Setup setup;
-    setup.start_pose = q0;
-    setup.tip_T_pivot = tip_T_pivot;
-    setup.tool_radius = tool.radius;
-    setup.stage1 = executorStage1(configured);
+    Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
     std::printf("### Rotation fraction at the configured pose (%s, worst over theta 0..1.2, both directions)\n\n", tool.name);
     std::printf("| rotation fraction | worst theta_dot_0_max rad/s |\n|---|---|\n");
     double best_v = -1.0;

@@ -22,7 +22,7 @@ struct JointLimits {
 };
 
 /// Mass, centre of mass and rotational inertia of a rigid body, all in one frame (a URDF
-/// <inertial>). Used for the joint-space inertia and gravity torques (joint_acceleration_limits.h).
+/// <inertial>). Used for the joint torques, inertia and gravity torques (arm_dynamics.h).
 struct RigidBodyInertia {
   double mass = 0.0;                                    ///< kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< m, centre of mass in the frame
@@ -73,7 +73,7 @@ class ArmKinematics {
   /// Clamps q into the position limits (helper for integrators).
   Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
 
-  // ---- Inertial data (for joint_acceleration_limits.h; the kinematics above do not use it) -------------------
+  // ---- Inertial data (for arm_dynamics.h and joint_acceleration_limits.h; the kinematics above do not use it) ---
 
   /// Effort limit of each joint (N m or N) from the URDF's <limit effort>; infinity when absent or 0.
   const std::vector<double>& efforts() const { return efforts_; }

@@ -1,6 +1,6 @@
 // Rigid-body statics and inertia of an ArmKinematics chain, from the URDF's <inertial> and <limit
 // effort>: the joint-space inertia matrix, the gravity torques and, from both, how fast each joint
-// can accelerate at a pose. ROS-free.
+// can accelerate at a pose. ROS-free; the inertia and gravity torques are ArmDynamics' (arm_dynamics.h).
 //
 // Why: the stage-1 ramp and the stage-2 stop (paper Eq. 7 assumes an instantaneous stop) are only as
 // quick as the joints' accelerations, and those are set by the motors' effort limits against the
@@ -18,7 +18,8 @@
 namespace baxter_pivoting {
 
 /// Joint-space inertia matrix M(q) (kg m^2) of the chain's links plus `tip_payload` (a body rigidly
-/// held at the tip, expressed in the tip frame; mass 0 for none). Symmetric, dof x dof.
+/// held at the tip, expressed in the tip frame; mass 0 for none). Symmetric, dof x dof:
+/// ArmDynamics(arm, tip_payload).massMatrix(q).
 Eigen::MatrixXd jointSpaceInertia(const ArmKinematics& arm, const Eigen::VectorXd& q,
                                   const RigidBodyInertia& tip_payload);
 

@@ -123,12 +123,7 @@ ArmKinematics ArmKinematics::fromUrdf(const std::string& urdf_xml, const std::st
 }
 
 void ArmKinematics::checkJointVector(const Eigen::VectorXd& q, const char* what) const {
-  if (q.size() != dof()) {
-    std::ostringstream os;
-    os << "ArmKinematics: " << what << " has " << q.size() << " entries, the chain has " << dof() << " joints";
-    throw std::invalid_argument(os.str());
-  }
-  if (!q.allFinite()) throw std::invalid_argument(std::string("ArmKinematics: ") + what + " is not finite");
+  requireJointVector(q, dof(), "ArmKinematics", what);
 }
 
 void ArmKinematics::jointFrames(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>* frames,

@@ -1,81 +1,33 @@
 // Joint-space inertia, gravity torques and acceleration budgets of a chain (see joint_acceleration_limits.h).
 #include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
 
+#include "baxter_pivoting/kinematics/arm_dynamics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace baxter_pivoting {
-namespace {
 
-/// Every body of the chain in the base frame, with the index of the joint that moves it last.
-struct PlacedBody {
-  RigidBodyInertia body;  ///< in the base frame
-  int segment;
-};
-
-std::vector<PlacedBody> placedBodies(const ArmKinematics& arm, const std::vector<Eigen::Isometry3d>& frames,
-                                     const RigidBodyInertia& tip_payload) {
-  std::vector<PlacedBody> bodies;
-  for (int i = 0; i < arm.dof(); ++i) {
-    const RigidBodyInertia& b = arm.segmentInertias()[static_cast<std::size_t>(i)];
-    if (b.mass > 0.0) bodies.push_back({b.transformed(frames[static_cast<std::size_t>(i)]), i});
-  }
-  if (tip_payload.mass > 0.0 && arm.dof() > 0)
-    bodies.push_back({tip_payload.transformed(frames.back() * arm.tipOffset()), arm.dof() - 1});
-  return bodies;
-}
-
-/// Columns 0..segment of the linear and angular Jacobians of a point moving with `segment`.
-void bodyJacobian(const ArmKinematics& arm, const std::vector<Eigen::Isometry3d>& frames, const Eigen::Vector3d& point,
-                  int segment, Eigen::Matrix<double, 3, Eigen::Dynamic>* jv, Eigen::Matrix<double, 3, Eigen::Dynamic>* jw) {
-  jv->setZero(3, arm.dof());
-  jw->setZero(3, arm.dof());
-  for (int j = 0; j <= segment; ++j) {
-    const Eigen::Isometry3d& f = frames[static_cast<std::size_t>(j)];
-    const Eigen::Vector3d z = f.linear() * arm.jointAxis(j);
-    if (arm.isPrismatic(j)) {
-      jv->col(j) = z;
-    } else {
-      jv->col(j) = z.cross(point - f.translation());
-      jw->col(j) = z;
-    }
-  }
-}
-
-}  // namespace
-
+// Both from ArmDynamics' Newton-Euler recursion (the package's one rigid-body dynamics), the payload
+// lumped into the last joint's body.
 Eigen::MatrixXd jointSpaceInertia(const ArmKinematics& arm, const Eigen::VectorXd& q,
                                   const RigidBodyInertia& tip_payload) {
-  const std::vector<Eigen::Isometry3d> frames = arm.movingFrames(q);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(arm.dof(), arm.dof());
-  Eigen::Matrix<double, 3, Eigen::Dynamic> jv, jw;
-  for (const PlacedBody& p : placedBodies(arm, frames, tip_payload)) {
-    bodyJacobian(arm, frames, p.body.com, p.segment, &jv, &jw);
-    m += p.body.mass * jv.transpose() * jv + jw.transpose() * p.body.inertia * jw;
-  }
-  return m;
+  return ArmDynamics(arm, tip_payload).massMatrix(q);
 }
 
 Eigen::VectorXd gravityTorques(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Vector3d& gravity,
                                const RigidBodyInertia& tip_payload) {
   if (!gravity.allFinite()) throw std::invalid_argument("gravityTorques: gravity is not finite");
-  const std::vector<Eigen::Isometry3d> frames = arm.movingFrames(q);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(arm.dof());
-  Eigen::Matrix<double, 3, Eigen::Dynamic> jv, jw;
-  // Virtual work: the joints hold -sum J_v^T m g.
-  for (const PlacedBody& p : placedBodies(arm, frames, tip_payload)) {
-    bodyJacobian(arm, frames, p.body.com, p.segment, &jv, &jw);
-    tau -= jv.transpose() * (p.body.mass * gravity);
-  }
-  return tau;
+  return ArmDynamics(arm, tip_payload).gravityTorques(q, gravity);
 }
 
 std::vector<JointAccelerationBudget> jointAccelerationLimits(const ArmKinematics& arm, const Eigen::VectorXd& q,
                                                              const Eigen::Vector3d& gravity,
                                                              const RigidBodyInertia& tip_payload) {
-  const Eigen::MatrixXd m = jointSpaceInertia(arm, q, tip_payload);
-  const Eigen::VectorXd tau = gravityTorques(arm, q, gravity, tip_payload);
+  const ArmDynamics dynamics(arm, tip_payload);
+  const Eigen::MatrixXd m = dynamics.massMatrix(q);
+  const Eigen::VectorXd tau = dynamics.gravityTorques(q, gravity);
   std::vector<JointAccelerationBudget> out;
   for (int i = 0; i < arm.dof(); ++i) {
     JointAccelerationBudget b;

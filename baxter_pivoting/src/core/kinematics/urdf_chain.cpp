@@ -4,9 +4,19 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 namespace baxter_pivoting {
+
+void requireJointVector(const Eigen::VectorXd& v, int dof, const std::string& who, const char* what) {
+  if (v.size() != dof) {
+    std::ostringstream os;
+    os << who << ": " << what << " has " << v.size() << " entries, the chain has " << dof << " joints";
+    throw std::invalid_argument(os.str());
+  }
+  if (!v.allFinite()) throw std::invalid_argument(who + ": " + what + " is not finite");
+}
 
 Eigen::Isometry3d poseToEigen(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

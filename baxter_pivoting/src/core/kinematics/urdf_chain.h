@@ -18,6 +18,10 @@ struct UrdfChain {
   std::vector<urdf::JointConstSharedPtr> joints;  ///< base -> tip, fixed joints included
 };
 
+/// Throws std::invalid_argument, prefixed by `who` ("ArmKinematics: q has 6 entries, ..."), unless
+/// the joint vector `what` has `dof` entries, all finite.
+void requireJointVector(const Eigen::VectorXd& v, int dof, const std::string& who, const char* what);
+
 /// A URDF origin (position and quaternion) as a transform.
 Eigen::Isometry3d poseToEigen(const urdf::Pose& pose);
 

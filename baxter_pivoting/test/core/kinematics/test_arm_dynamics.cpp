@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "baxter_pivoting/kinematics/arm_dynamics.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using baxter_pivoting::ArmDynamics;
 using baxter_pivoting::ArmKinematics;
@@ -19,19 +19,7 @@ namespace {
 
 const Eigen::Vector3d kG(0.0, 0.0, -9.81);
 
-std::string readUrdf() {
-  std::string here = __FILE__;
-  const std::string root = here.substr(0, here.rfind("/test/core/"));
-  std::ifstream in(root + "/urdf/baxter_arms.urdf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-const std::string& urdf() {
-  static const std::string text = readUrdf();
-  return text;
-}
+const std::string& urdf() { return baxter_pivoting::testing::baxterUrdf(); }
 
 // One link turning about the base's y axis, its mass m at x = l (and a fixed child of mass m2 at
 // x = l2, to check that fixed children are carried).
@@ -63,13 +51,9 @@ Eigen::VectorXd randomQ(std::mt19937& rng) {
   return q;
 }
 
-// Kinetic energy 1/2 qd^T M qd, with M's columns from the inverse dynamics without gravity.
+// Kinetic energy 1/2 qd^T M qd, M's columns the inverse dynamics without gravity (massMatrix).
 double kinetic(const ArmDynamics& d, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const int n = d.dof();
-  Eigen::MatrixXd m(n, n);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) m.col(i) = d.inverseDynamics(q, zero, Eigen::VectorXd::Unit(n, i), Eigen::Vector3d::Zero());
-  return 0.5 * qd.dot(m * qd);
+  return 0.5 * qd.dot(d.massMatrix(q) * qd);
 }
 
 }  // namespace
@@ -165,6 +149,28 @@ TEST(ArmDynamics, TipLoadIsJacobianTransposed) {
   const Eigen::VectorXd with = d.inverseDynamics(q, zero, zero, kG, load);
   const Eigen::VectorXd without = d.gravityTorques(q, kG);
   EXPECT_LT((with - without + k.jacobian(q).transpose() * load).norm(), 1e-9);
+}
+
+TEST(ArmDynamics, PrismaticJointsPushAlongTheirAxis) {
+  // A turntable about z carrying a 1 kg point mass on a radial slider (prismatic along x) at r = q2:
+  // tau1 = m (r^2 qdd1 + 2 r qd2 qd1) and the slider's force m (qdd2 - r qd1^2); gravity loads neither.
+  const std::string urdf =
+      "<robot name='s'><link name='base'/><link name='turn'/>"
+      "<link name='slider'><inertial><origin xyz='0 0 0'/><mass value='1'/>"
+      "<inertia ixx='0' ixy='0' ixz='0' iyy='0' iyz='0' izz='0'/></inertial></link>"
+      "<joint name='a' type='continuous'><parent link='base'/><child link='turn'/><axis xyz='0 0 1'/></joint>"
+      "<joint name='b' type='prismatic'><parent link='turn'/><child link='slider'/><axis xyz='1 0 0'/>"
+      "<limit lower='0' upper='1' velocity='1' effort='10'/></joint></robot>";
+  const auto d = ArmDynamics::fromUrdf(urdf, "base", "slider");
+  ASSERT_EQ(d.dof(), 2);
+  const Eigen::Vector2d q(0.3, 0.4), qd(2.0, 0.3), qdd(1.5, -0.7);
+  const Eigen::VectorXd tau = d.inverseDynamics(q, qd, qdd, kG);
+  EXPECT_NEAR(tau[0], 0.16 * 1.5 + 2 * 0.4 * 0.3 * 2.0, 1e-12);
+  EXPECT_NEAR(tau[1], -0.7 - 0.4 * 4.0, 1e-12);
+  // Gravity along the slider (+x at q1 = 0): the slider holds m g against it, the turntable nothing.
+  const Eigen::VectorXd hold = d.gravityTorques(Eigen::Vector2d(0.0, 0.2), Eigen::Vector3d(9.81, 0.0, 0.0));
+  EXPECT_NEAR(hold[1], -9.81, 1e-12);
+  EXPECT_NEAR(hold[0], 0.0, 1e-12);
 }
 
 TEST(ArmDynamics, BadInputThrows) {

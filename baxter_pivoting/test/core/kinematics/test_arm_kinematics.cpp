@@ -3,31 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using baxter_pivoting::ArmKinematics;
 
 namespace {
 
-// The URDF sits two folders above this file (test/core/ -> urdf/).
-std::string readUrdf() {
-  std::string here = __FILE__;
-  const std::string root = here.substr(0, here.rfind("/test/core/"));
-  std::ifstream in(root + "/urdf/baxter_arms.urdf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-const std::string& urdf() {
-  static const std::string text = readUrdf();
-  return text;
-}
+const std::string& urdf() { return baxter_pivoting::testing::baxterUrdf(); }
 
 Eigen::VectorXd vec7(double a, double b, double c, double d, double e, double f, double g) {
   Eigen::VectorXd q(7);

@@ -4,29 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
 
 namespace {
 
-std::string readUrdf() {
-  std::string here = __FILE__;
-  const std::string root = here.substr(0, here.rfind("/test/core/"));
-  std::ifstream in(root + "/urdf/baxter_arms.urdf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-const std::string& baxterUrdf() {
-  static const std::string text = readUrdf();
-  return text;
-}
+using baxter_pivoting::testing::baxterUrdf;
 
 // A pendulum: one revolute joint about base y, a 2 kg body 0.5 m along the link's x (its own
 // inertia 0.01 about every axis), a fixed child with 1 kg more at 0.2 m, and a prismatic "finger"

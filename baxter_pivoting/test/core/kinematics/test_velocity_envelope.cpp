@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -13,24 +12,13 @@
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
 
 namespace {
 
-std::string readUrdf() {
-  std::string here = __FILE__;
-  const std::string root = here.substr(0, here.rfind("/test/core/"));
-  std::ifstream in(root + "/urdf/baxter_arms.urdf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-const std::string& baxterUrdf() {
-  static const std::string text = readUrdf();
-  return text;
-}
+using baxter_pivoting::testing::baxterUrdf;
 
 // One revolute joint about base z (velocity limit 2 rad/s, position +-`limit`), the tip 0.4 m
 // along the link's x: the pivot frame is the tip frame, so the tool at theta = 0 points along the
@@ -54,25 +42,9 @@ Stage1Setup leverSetup() {
   return s;
 }
 
-Eigen::Isometry3d baxterTipToPivot() {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(0.0, 0.0, -0.015);
-  t.linear() = Eigen::Quaterniond(0.5, -0.5, -0.5, -0.5).toRotationMatrix();
-  return t;
-}
-
+// config/executor.yaml's stage 1 with config/robot.yaml's joint acceleration limits.
 Stage1Setup baxterSetup(double radius) {
-  Stage1Setup s;
-  s.start_pose.resize(7);
-  s.start_pose << 0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0;  // config/executor.yaml
-  s.tip_T_pivot = baxterTipToPivot();
-  s.tool_radius = radius;
-  s.stage1.rotation_fraction = 0.15;
-  s.stage1.max_linear_acceleration = 8.0;
-  s.stage1.max_angular_acceleration = 30.0;
-  s.stage1.max_distance = 0.4;
-  s.stage1.joint_accelerations = {20, 60, 30, 50, 450, 245, 450};  // config/robot.yaml
-  return s;
+  return baxter_pivoting::testing::executorStage1Setup(radius, {20, 60, 30, 50, 450, 245, 450});
 }
 
 }  // namespace

@@ -4,24 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "baxter_pivoting/sim/sim_world.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
 
 namespace {
 
-std::string readUrdf() {
-  std::string here = __FILE__;
-  const std::string root = here.substr(0, here.rfind("/test/core/"));
-  std::ifstream in(root + "/urdf/baxter_arms.urdf");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // sim.yaml's start pose: approach axis along base x, pivot axis vertical.
 Eigen::VectorXd startPose(const std::string& side) {
@@ -32,15 +24,10 @@ Eigen::VectorXd startPose(const std::string& side) {
 }
 
 // launch/pivot_frames.launch's pivot: 15 mm behind the tip, z along the closing axis.
-Eigen::Isometry3d gripperTPivot() {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(0, 0, -0.015);
-  t.linear() = Eigen::Quaterniond(0.5, -0.5, -0.5, -0.5).toRotationMatrix();
-  return t;
-}
+Eigen::Isometry3d gripperTPivot() { return baxter_pivoting::testing::baxterTipToPivot(); }
 
 SimLimb makeLimb(const std::string& side, double gripper_start, bool dynamics = true) {
-  static const std::string urdf = readUrdf();
+  const std::string& urdf = baxter_pivoting::testing::baxterUrdf();
   SimLimb limb;
   limb.side = side;
   limb.kinematics = std::make_unique<ArmKinematics>(ArmKinematics::fromUrdf(urdf, "base", side + "_gripper"));
