@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "baxter_pivoting/dynamics/pivot_dynamics.h"
+
 namespace baxter_pivoting {
 
 /// Baxter's electric gripper: position 0 % (closed) .. 100 % (open), linear in finger separation.
@@ -106,16 +108,12 @@ double releaseCommandTime(const GripperTiming& gripper, double current_distance,
 double regripCommandTime(const GripperTiming& gripper, double release_distance, double grip_distance,
                          double arm_stop_duration, double predicted_stop_time);
 
-/// In-plane gravity for the planner and the estimator (paper Eq. 5, generalised direction).
-struct PlaneGravity {
-  double g_p = 0.0;        ///< m/s^2, signed magnitude (0 = horizontal plane)
-  double direction = 0.0;  ///< rad, in the pivot frame
-};
-/// From the gravity vector in the pivot frame (m/s^2; its z component, along the pivot axis, exerts
-/// no torque). Below `horizontal_threshold` (m/s^2) the plane counts as horizontal, so a gripper
+/// In-plane gravity for the planner and the estimator (paper Eq. 5, generalised direction) from the
+/// gravity vector in the pivot frame (m/s^2; its z component, along the pivot axis, exerts no
+/// torque). Below `horizontal_threshold` (m/s^2) the plane counts as horizontal, so a gripper
 /// levelled to within calibration error uses the exact horizontal-plane model.
 /// InPlaneGravity::fromPivotFrame with that threshold applied.
-PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold);
+InPlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold);
 
 /// `text` as a message may quote it: at most `max_chars` characters of it, then "... (N characters)",
 /// so that a 10 kB string sent by a client or another node is not echoed whole.
@@ -149,10 +147,6 @@ struct ResolvedGoal {
 };
 ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& limits, double default_tolerance,
                          unsigned default_max_attempts);
-
-/// True when `angle` is within `tolerance` of `target` (rad; no wrapping: angles in the pivot
-/// frame are continuous and a tool cannot turn a full turn in the gripper).
-bool withinTolerance(double angle, double target, double tolerance);
 
 /// One attempt, for the action's result, the CSV and the plots.
 struct AttemptEntry {

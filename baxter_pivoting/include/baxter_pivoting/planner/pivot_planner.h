@@ -202,6 +202,21 @@ struct PlanAnswer {
   double mu = 0.0, xi = 0.0;         ///< friction used
 };
 
+/// The action fields every answer to a plan carries, from one answer type to another (PlanAnswer,
+/// the PlanPivot service response, the executor's PlannedPivot): success, message, the action
+/// (initial_velocity, finger_distance), predicted_stop_time, steps_to_goal, success_probability.
+template <typename To, typename From>
+To& copyPlannedAction(const From& from, To& to) {
+  to.success = from.success;
+  to.message = from.message;
+  to.initial_velocity = from.initial_velocity;
+  to.finger_distance = from.finger_distance;
+  to.predicted_stop_time = from.predicted_stop_time;
+  to.steps_to_goal = from.steps_to_goal;
+  to.success_probability = from.success_probability;
+  return to;
+}
+
 /// The entry of `distances` farthest from every value of `tried` (maximin; ties to the firmest,
 /// i.e. the first). NaN when `distances` is empty.
 double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried);

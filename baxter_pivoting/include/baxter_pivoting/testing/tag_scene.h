@@ -22,15 +22,9 @@ inline PinholeCamera kinectLikeCamera() {
   return c;
 }
 
+/// The detector's intrinsics of the rendering camera (no distortion).
 inline CameraIntrinsics intrinsicsOf(const PinholeCamera& p) {
-  CameraIntrinsics c;
-  c.width = p.width;
-  c.height = p.height;
-  c.fx = p.fx;
-  c.fy = p.fy;
-  c.cx = p.cx;
-  c.cy = p.cy;
-  return c;
+  return CameraIntrinsics{p.width, p.height, p.fx, p.fy, p.cx, p.cy, {}};
 }
 
 /// The camera `distance` above the pivot, looking down its axis (camera z = -pivot z), turned a

@@ -141,13 +141,12 @@ double regripCommandTime(const GripperTiming& gripper, double release_distance, 
   return arm_stop_duration + predicted_stop_time - gripper.travelTime(release_distance, grip_distance);
 }
 
-PlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold) {
+InPlaneGravity planeGravityFromPivotFrame(double g_x, double g_y, double horizontal_threshold) {
   requireFiniteValue(g_x, "gravity x in the pivot frame");
   requireFiniteValue(g_y, "gravity y in the pivot frame");
   requireNonNegative(horizontal_threshold, "horizontal threshold");
   if (std::hypot(g_x, g_y) <= horizontal_threshold) return {};
-  const InPlaneGravity g = InPlaneGravity::fromPivotFrame(g_x, g_y);
-  return {g.g_p, g.direction};
+  return InPlaneGravity::fromPivotFrame(g_x, g_y);
 }
 
 // ---- Goals ----------------------------------------------------------------------------------------
@@ -187,10 +186,6 @@ ResolvedGoal resolveGoal(const PivotGoalRequest& goal, const PivotGoalLimits& li
   out.max_attempts = goal.max_attempts > 0 ? goal.max_attempts : default_max_attempts;
   out.side = side;
   return out;
-}
-
-bool withinTolerance(double angle, double target, double tolerance) {
-  return std::isfinite(angle) && std::abs(angle - target) <= tolerance;
 }
 
 // ---- Attempt log ----------------------------------------------------------------------------------

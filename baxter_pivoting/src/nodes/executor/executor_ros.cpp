@@ -16,6 +16,7 @@
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/planner/pivot_planner.h"
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/util/format.h"
 
@@ -232,9 +233,9 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   run.angle = start;
   feedback_.current_angle = start;
   publishFeedback();
-  if (withinTolerance(start, goal.target_angle, goal.tolerance)) return true;
+  if (GoalRegion{goal.target_angle, goal.tolerance}.contains(start)) return true;
   // Plan (theta_dot_0*, d*) under the latest estimate.
-  const PlaneGravity gravity = gravityInPivotFrame();
+  const InPlaneGravity gravity = gravityInPivotFrame();
   setStage(PivotFeedback::STAGE_PLANNING);
   const PlanPivot::Response action = plan(start, goal, gravity, run.tried);
   run.tried.push_back(action.finger_distance);
@@ -270,13 +271,13 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   return entry.reached;
 }
 
-void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity,
+void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, const InPlaneGravity& gravity,
                                        AttemptEntry& entry, GoalRun& run) {
   // Measure where the tool stopped, then hold it for the estimate and the reset.
   setStage(PivotFeedback::STAGE_OBSERVING);
   const double observed = observeAfterPivot();
   entry.observed_angle = observed;
-  entry.reached = withinTolerance(observed, entry.target_angle, entry.tolerance);
+  entry.reached = GoalRegion{entry.target_angle, entry.tolerance}.contains(observed);
   run.angle = observed;
   feedback_.current_angle = observed;
   grip();
@@ -357,13 +358,13 @@ double PivotExecutor::observeAfterPivot() {
   throw Aborted{"the tool angle could not be measured after the pivot: " + clipEchoed(r.message, kEchoedMessage)};
 }
 
-PlaneGravity PivotExecutor::gravityInPivotFrame() {
+InPlaneGravity PivotExecutor::gravityInPivotFrame() {
   const Eigen::Isometry3d base_T_pivot = lookup(settings_.base_frame, settings_.pivot_frame);
   const Eigen::Vector3d g = base_T_pivot.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
   return planeGravityFromPivotFrame(g.x(), g.y(), settings_.horizontal_threshold);
 }
 
-PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                                const std::vector<double>& explore_away_from) {
   PlanPivot srv;
   srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance, goal.target_angle);
@@ -379,18 +380,11 @@ PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal&
 namespace {
 PlannedPivot plannedPivot(const PlanPivot::Response& a) {
   PlannedPivot p;
-  p.success = a.success;
-  p.message = a.message;
-  p.initial_velocity = a.initial_velocity;
-  p.finger_distance = a.finger_distance;
-  p.predicted_stop_time = a.predicted_stop_time;
-  p.steps_to_goal = a.steps_to_goal;
-  p.success_probability = a.success_probability;
-  return p;
+  return copyPlannedAction(a, p);
 }
 }  // namespace
 
-PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                         const std::vector<double>& tried) {
   PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
   if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
@@ -591,7 +585,7 @@ double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometr
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,
-                                               const PlaneGravity& gravity, double observed) {
+                                               const InPlaneGravity& gravity, double observed) {
   AddObservation srv;
   auto& o = srv.request.observation;
   o.header.stamp = ros::Time::now();

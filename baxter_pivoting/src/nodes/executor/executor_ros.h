@@ -101,15 +101,15 @@ class PivotExecutor {
   /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
   double observeAfterPivot();
   /// Observing and estimating: fills the entry's observed angle, reached, mu and xi.
-  void observeAndEstimate(const PlanPivot::Response& executed, const PlaneGravity& gravity, AttemptEntry& entry,
+  void observeAndEstimate(const PlanPivot::Response& executed, const InPlaneGravity& gravity, AttemptEntry& entry,
                           GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
-  PlaneGravity gravityInPivotFrame();
+  InPlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
-  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                            const std::vector<double>& tried);
   /// One /pivot/plan call (throws only when the planner does not answer).
-  PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+  PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
   /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity).
   double executePivot(double angle, const PlanPivot::Response& action);
@@ -123,7 +123,7 @@ class PivotExecutor {
   /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
   double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                  const ros::Time& cruise_start) const;
-  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const PlaneGravity& gravity,
+  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const InPlaneGravity& gravity,
                                   double observed);
   void returnToStart();
   void grip();

@@ -58,15 +58,9 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
   r.method = req.method;
   r.explore_away_from = req.explore_away_from;
   const PlanAnswer a = planner_->plan(r);
-  res.success = a.success;
-  res.message = a.message;
-  res.initial_velocity = a.initial_velocity;
-  res.finger_distance = a.finger_distance;
+  copyPlannedAction(a, res);
   res.predicted_angle = a.predicted_angle;
-  res.predicted_stop_time = a.predicted_stop_time;
   res.held_at_stop = a.held_at_stop;
-  res.steps_to_goal = a.steps_to_goal;
-  res.success_probability = a.success_probability;
   res.mu = planner_->friction().mu;
   res.xi = planner_->friction().xi;
   if (!a.success) ROS_WARN("planner: %.4f -> %.4f rad: %s", req.current_angle, req.target_angle, a.message.c_str());

@@ -9,6 +9,7 @@
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/planner/pivot_mdp.h"
 
 using namespace baxter_pivoting;
 
@@ -167,11 +168,11 @@ TEST(ClipEchoed, KeepsShortTextAndCutsLongText) {
   EXPECT_EQ(clipEchoed("abcdef", 3), "abc... (6 characters)");
 }
 
-TEST(Goal, ToleranceTest) {
-  EXPECT_TRUE(withinTolerance(0.80, 0.79, 0.05));
-  EXPECT_TRUE(withinTolerance(0.745, 0.79, 0.05));
-  EXPECT_FALSE(withinTolerance(0.70, 0.79, 0.05));
-  EXPECT_FALSE(withinTolerance(NAN, 0.79, 0.05));
+TEST(Goal, ToleranceTest) {  // the executor's test of a goal is the planner's GoalRegion
+  EXPECT_TRUE((GoalRegion{0.79, 0.05}.contains(0.80)));
+  EXPECT_TRUE((GoalRegion{0.79, 0.05}.contains(0.745)));
+  EXPECT_FALSE((GoalRegion{0.79, 0.05}.contains(0.70)));
+  EXPECT_FALSE((GoalRegion{0.79, 0.05}.contains(NAN)));
 }
 
 TEST(AttemptLog, CsvHasAHeaderOnceAndOneLinePerAttempt) {
@@ -209,7 +210,7 @@ TEST(AttemptLog, CsvHasAHeaderOnceAndOneLinePerAttempt) {
   EXPECT_NE(error.find("/nonexistent_dir"), std::string::npos);
 }
 
-TEST(PlaneGravity, MatchesTheDynamicsCoreAndLevelsSmallTilts) {
+TEST(PlaneGravityFromPivotFrame, MatchesTheDynamicsCoreAndLevelsSmallTilts) {
   const auto g = planeGravityFromPivotFrame(1.7, 0.0, 0.05);
   const auto ref = InPlaneGravity::fromPivotFrame(1.7, 0.0);
   EXPECT_DOUBLE_EQ(g.g_p, ref.g_p);
