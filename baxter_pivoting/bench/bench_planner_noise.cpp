@@ -13,6 +13,7 @@
 
 #include "baxter_pivoting/planner/pivot_mdp.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/testing/planner_monte_carlo.h"
 
 using namespace baxter_pivoting;
 
@@ -45,38 +46,11 @@ int main() {
     PlannerConfig config;
     config.mdp.velocities = {0.0, 15.0, 0.2};
     config.noise.finger_sigma = sigma;
-    const PivotMdp mdp(config.mdp, model);
-    const TransitionTable table(mdp);
-    const NoiseSamples noise(config.noise);
-    const GoalRegion goal{0.52, 0.1};
-    const StepsToGoal steps = solveShortestPath(table, goal);
-    std::mt19937_64 rng(11);
-    std::normal_distribution<double> z(0.0, 1.0);
-    for (const double d : config.mdp.finger_distances) {
-      PivotCommand best{0.0, d};
-      double best_error = 1e9;
-      for (std::size_t k = 0; k < mdp.actions().size(); ++k) {
-        const PivotCommand a = mdp.actions()[k];
-        const double e = std::abs(mdp.evaluate(0.0, a).final_angle - goal.target);
-        if (a.finger_distance == d && e < best_error) {
-          best_error = e;
-          best = a;
-        }
-      }
-      const double p = successProbability(mdp, 0.0, best, goal, 1, steps, noise);
-      const double loss = noise.contactLoss(model.tool.d0 - d);
-      int within = 0, lost = 0;
-      for (int i = 0; i < draws; ++i) {
-        const double alpha = std::max(0.0, 1.0 + config.noise.velocity_sigma * z(rng));
-        const double dd = d + sigma * z(rng);
-        if (dd >= model.tool.d0) {
-          ++lost;
-          continue;
-        }
-        const Transition t = mdp.evaluate(0.0, {best.velocity * alpha, dd});
-        if (!t.failed() && goal.contains(t.final_angle)) ++within;
-      }
-      const double pw = static_cast<double>(within) / draws, pl = static_cast<double>(lost) / draws;
+    for (const testing::ActionClassRates& r :
+         testing::oneStepRatesPerFingerDistance(config, model, GoalRegion{0.52, 0.1}, draws, 11)) {
+      const double d = r.action.finger_distance, p = r.predicted, loss = r.predicted_loss;
+      const PivotCommand& best = r.action;
+      const double pw = static_cast<double>(r.counts.within) / draws, pl = static_cast<double>(r.counts.lost) / draws;
       std::printf("| %.1f | %.1f | %.1f | %.3f | %.3f (%.3f) | %.4f | %.4f (%.4f) | %.4f |\n", sigma * 1e3, d * 1e3,
                   best.velocity, p, pw, std::sqrt(pw * (1 - pw) / draws), loss, pl, std::sqrt(pl * (1 - pl) / draws),
                   gaussHermite5Loss(model.tool.d0 - d, sigma));

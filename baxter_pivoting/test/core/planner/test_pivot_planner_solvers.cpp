@@ -8,6 +8,7 @@
 #include <random>
 
 #include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/testing/planner_monte_carlo.h"
 #include "planner_test_helpers.h"
 
 using namespace baxter_pivoting;
@@ -234,38 +235,13 @@ TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
   for (const double sigma : {0.0001, 0.0005}) {
     PlannerConfig config = paperConfig(15.0);
     config.noise.finger_sigma = sigma;
-    const PivotMdp mdp(config.mdp, model);
-    const TransitionTable table(mdp);
-    const NoiseSamples noise(config.noise);
-    const GoalRegion goal{0.52, 0.1};
-    const StepsToGoal steps = solveShortestPath(table, goal);
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> z(0.0, 1.0);
-    for (const double d : config.mdp.finger_distances) {
-      PivotCommand best{0.0, d};
-      double best_error = 1e9;
-      for (std::size_t k = 0; k < mdp.actions().size(); ++k) {
-        const PivotCommand a = mdp.actions()[k];
-        if (a.finger_distance == d && std::abs(mdp.evaluate(0.0, a).final_angle - goal.target) < best_error) {
-          best_error = std::abs(mdp.evaluate(0.0, a).final_angle - goal.target);
-          best = a;
-        }
-      }
-      const double predicted = successProbability(mdp, 0.0, best, goal, 1, steps, noise);
-      const double predicted_loss = noise.contactLoss(model.tool.d0 - d);
-      const int n = 20000;
-      int lost = 0, within = 0;
-      for (int i = 0; i < n; ++i) {
-        const double alpha = std::max(0.0, 1.0 + config.noise.velocity_sigma * z(rng));
-        const double dd = d + sigma * z(rng);
-        if (dd >= model.tool.d0) {
-          ++lost;
-          continue;
-        }
-        if (dd <= 0.0) continue;
-        const Transition t = mdp.evaluate(0.0, {best.velocity * alpha, dd});
-        if (!t.failed() && goal.contains(t.final_angle)) ++within;
-      }
+    const int n = 20000;
+    const std::vector<ActionClassRates> rates = oneStepRatesPerFingerDistance(config, model, GoalRegion{0.52, 0.1}, n, 7);
+    ASSERT_EQ(rates.size(), config.mdp.finger_distances.size());
+    for (const ActionClassRates& r : rates) {
+      const double d = r.action.finger_distance, predicted = r.predicted, predicted_loss = r.predicted_loss;
+      const PivotCommand& best = r.action;
+      const int within = r.counts.within, lost = r.counts.lost;
       const double measured = static_cast<double>(within) / n, measured_loss = static_cast<double>(lost) / n;
       const double se = std::sqrt(std::max(predicted * (1 - predicted), 1e-4) / n);
       const double se_loss = std::sqrt(std::max(predicted_loss * (1 - predicted_loss), 1e-4) / n);
