@@ -132,4 +132,6 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 #catkin_lint: ignore_once wrong_bin_install_destination
 catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+# The module the end-to-end benches import from their own folder (not a program).
+install(FILES bench/pivot_bench.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 install(TARGETS ${PROJECT_NAME}_planner_roundtrip_client RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -15,12 +15,14 @@ BENCH_E2E_FINGER_SIGMAS (m, default "0.0001 0.0005") the finger errors.
 """
 import json
 import os
-import signal
-import socket
 import statistics
 import subprocess
 import sys
 import time
+
+# The shared helpers sit next to this file (a devel-space relay runs it from elsewhere).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pivot_bench import PivotClient, demo_launch, measure_in_children, use_free_master  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
 ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
@@ -30,37 +32,20 @@ DEFAULT_FINGER_SIGMA = 0.0001  # m, config/sim.yaml's gripper/finger_sigma
 FINGER_SIGMAS = tuple(float(x) for x in os.environ.get("BENCH_E2E_FINGER_SIGMAS", "0.0001 0.0005").split())
 
 
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--measure":
         out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "out")
         os.makedirs(out, exist_ok=True)
         print(json.dumps(measure(float(sys.argv[2]), out)))
         return 0
-    # One child process per launch: rospy joins one master per process.
-    measured = []
-    for sigma in FINGER_SIGMAS:
-        child = subprocess.run([sys.executable, os.path.abspath(__file__), "--measure", repr(sigma)],
-                               stdout=subprocess.PIPE, check=False, timeout=3600)
-        lines = child.stdout.decode().strip().splitlines()
-        measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
+    measured = measure_in_children(__file__, FINGER_SIGMAS)
     report(measured)
     return 0 if all(m is not None for m in measured) else 1
 
 
 def measure(finger_sigma, out):
     """One launch at this finger error: the Fig. 9 runs and the one-step goals (None: no server)."""
-    port = free_port()
-    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
-    os.environ["ROS_IP"] = "127.0.0.1"
-    log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_e2e_%d.log" % port), "w")
+    port = use_free_master()
     default = finger_sigma == DEFAULT_FINGER_SIGMA
     csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
@@ -69,55 +54,31 @@ def measure(finger_sigma, out):
     planner_noise = os.path.join(out, "planner_finger_sigma.yaml")
     with open(planner_noise, "w") as f:
         f.write("noise:\n  finger_sigma: %r\n" % finger_sigma)
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch", "csv_path:=" + csv,
-                               "finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise],
-                              stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    try:
+    args = ["csv_path:=" + csv, "finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise]
+    with demo_launch(port, "bench_e2e", args):
         result = run()
         # Figures like the paper's Figs. 6-9 from every attempt of the bench (bench/out/*.png).
         plot = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "plot_attempts")
         if default and os.path.exists(csv):
             subprocess.run(["/usr/bin/python3", plot, csv, "--out", out], stdout=subprocess.DEVNULL, check=False)
         return None if result is None else dict(result, finger_sigma=finger_sigma)
-    finally:
-        launch.send_signal(signal.SIGINT)
-        try:
-            launch.wait(30)
-        except subprocess.TimeoutExpired:
-            os.killpg(launch.pid, signal.SIGKILL)
 
 
 def run():
-    import actionlib
     import rospy
     from actionlib_msgs.msg import GoalStatus
 
-    from baxter_pivoting.msg import PivotAction, PivotGoal
-    from baxter_pivoting.srv import ResetFriction, SetToolAngle
-
-    rospy.init_node("bench_e2e", anonymous=True, disable_signals=True)
-    client = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
-    if not client.wait_for_server(rospy.Duration(120.0)):
+    client = PivotClient("bench_e2e")
+    if not client.connected():
         return None
-    rospy.wait_for_service("/pivot/reset_friction", 30.0)
-    rospy.wait_for_service("/pivot/sim/set_tool_angle", 30.0)
-    reset_friction = rospy.ServiceProxy("/pivot/reset_friction", ResetFriction)
-    set_angle = rospy.ServiceProxy("/pivot/sim/set_tool_angle", SetToolAngle)
     tolerance = rospy.get_param("/pivot/executor/default_tolerance")
 
     def goal(target, max_attempts, mu, xi):
-        reset_friction(mu=mu, xi=xi)
-        set_angle(angle=0.0)
-        rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
+        client.start_from_zero(mu, xi)
         start = time.time()
-        client.send_goal(PivotGoal(target_angle=target, max_attempts=max_attempts))
-        finished = client.wait_for_result(rospy.Duration(300.0))
-        if not finished:
-            client.cancel_goal()
-            client.wait_for_result(rospy.Duration(10.0))
-        r = client.get_result()
+        finished, r = client.pivot(target, max_attempts, 300.0)
         records = [dict(mu=x.mu, xi=x.xi, observed_angle=x.observed_angle, reached=x.reached) for x in r.records] if r else []
-        return dict(succeeded=finished and client.get_state() == GoalStatus.SUCCEEDED and r.success,
+        return dict(succeeded=finished and client.action.get_state() == GoalStatus.SUCCEEDED and r.success,
                     attempts=r.attempts if r else 0, final_angle=r.final_angle if r else float("nan"),
                     message=r.message if r else "no result", records=records, seconds=time.time() - start)
 

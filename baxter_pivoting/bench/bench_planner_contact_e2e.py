@@ -13,11 +13,11 @@ import collections
 import json
 import math
 import os
-import signal
-import socket
-import subprocess
 import sys
-import time
+
+# The shared helpers sit next to this file (a devel-space relay runs it from elsewhere).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pivot_bench import PivotClient, demo_launch, measure_in_children, use_free_master  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_CONTACT_RUNS", "50"))
 FINGER_SIGMAS = (0.0001, 0.0005)
@@ -26,75 +26,40 @@ TARGET = 0.52
 LOST_ANGLE = 3.0  # rad
 
 
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--measure":
         print(json.dumps(measure(float(sys.argv[2]))))
         return 0
-    measured = []
-    for sigma in FINGER_SIGMAS:  # one child per launch: rospy joins one master per process
-        child = subprocess.run([sys.executable, os.path.abspath(__file__), "--measure", repr(sigma)],
-                               stdout=subprocess.PIPE, check=False, timeout=3600)
-        lines = child.stdout.decode().strip().splitlines()
-        measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
+    measured = measure_in_children(__file__, FINGER_SIGMAS)
     report(measured)
     return 0 if all(m is not None for m in measured) else 1
 
 
 def measure(sigma):
-    port = free_port()
-    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
-    os.environ["ROS_IP"] = "127.0.0.1"
-    tmp = os.environ.get("TMPDIR", "/tmp")
-    log = open(os.path.join(tmp, "bench_planner_contact_%d.log" % port), "w")
-    overrides = os.path.join(tmp, "bench_planner_contact_%d.yaml" % port)
+    port = use_free_master()
+    overrides = os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_planner_contact_%d.yaml" % port)
     with open(overrides, "w") as f:
         f.write("noise:\n  finger_sigma: %r\n" % sigma)
-    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch",
-                               "finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides],
-                              stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    try:
+    with demo_launch(port, "bench_planner_contact", ["finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides]):
         return run(sigma)
-    finally:
-        launch.send_signal(signal.SIGINT)
-        try:
-            launch.wait(30)
-        except subprocess.TimeoutExpired:
-            os.killpg(launch.pid, signal.SIGKILL)
 
 
 def run(sigma):
-    import actionlib
     import rospy
     from std_msgs.msg import Float64
 
-    from baxter_pivoting.msg import PivotAction, PivotGoal
-    from baxter_pivoting.srv import PlanPivot, ResetFriction, SetToolAngle
+    from baxter_pivoting.srv import PlanPivot
 
-    rospy.init_node("bench_planner_contact", anonymous=True, disable_signals=True)
-    client = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
-    if not client.wait_for_server(rospy.Duration(120.0)):
+    client = PivotClient("bench_planner_contact", extra_services=("/pivot/plan",))
+    if not client.connected():
         return None
-    for name in ("/pivot/reset_friction", "/pivot/sim/set_tool_angle", "/pivot/plan"):
-        rospy.wait_for_service(name, 30.0)
-    reset_friction = rospy.ServiceProxy("/pivot/reset_friction", ResetFriction)
-    set_angle = rospy.ServiceProxy("/pivot/sim/set_tool_angle", SetToolAngle)
     plan = rospy.ServiceProxy("/pivot/plan", PlanPivot)
     farthest = [0.0]
     rospy.Subscriber("/pivot/sim/true_angle", Float64,
                      lambda m: farthest.__setitem__(0, max(farthest[0], abs(m.data))), queue_size=100)
     classes = collections.OrderedDict()
     for _ in range(RUNS):
-        reset_friction(mu=TRUE_MU, xi=TRUE_XI)
-        set_angle(angle=0.0)
-        rospy.sleep(1.0)  # the planner takes the estimate from the latched /pivot/friction
+        client.start_from_zero(TRUE_MU, TRUE_XI)
         # The executor's first attempt after a reset is its identification probe when that is as
         # short and nearly as likely (executor.yaml max_probability_loss): predict the same way.
         plain = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
@@ -104,12 +69,8 @@ def run(sigma):
         takes_probe = (probe.success and probe.steps_to_goal == plain.steps_to_goal
                        and probe.success_probability >= plain.success_probability - max_loss)
         farthest[0] = 0.0
-        client.send_goal(PivotGoal(target_angle=TARGET, max_attempts=1))
-        if not client.wait_for_result(rospy.Duration(120.0)):
-            client.cancel_goal()
-            client.wait_for_result(rospy.Duration(10.0))
+        _, r = client.pivot(TARGET, 1, 120.0)
         rospy.sleep(0.5)
-        r = client.get_result()
         predicted = probe if takes_probe else plain
         if r is not None and r.records:  # the action executed says which it was
             predicted = min((plain, probe), key=lambda a: abs(a.finger_distance - r.records[0].finger_distance))

@@ -3,17 +3,14 @@
 (launch/planner.launch) and the C++ client planner_roundtrip_client, prints the client's Markdown
 and stops everything it started. Every wait is bounded."""
 import os
-import signal
 import socket
 import subprocess
 import sys
 import time
 
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
+# The shared helpers sit next to this file (a devel-space relay runs it from elsewhere).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pivot_bench import free_port, stop_group  # noqa: E402
 
 
 def find_client():
@@ -23,16 +20,6 @@ def find_client():
     if not path or not os.access(path, os.X_OK):
         sys.exit('bench_planner_service: planner_roundtrip_client not built (catkin_make baxter_pivoting_benches)')
     return path
-
-
-def stop(proc):
-    if proc and proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=5)
 
 
 def main():
@@ -59,8 +46,8 @@ def main():
             sys.exit('bench_planner_service: client failed (%d)' % result.returncode)
         sys.stdout.write(result.stdout)
     finally:
-        stop(launch)
-        stop(core)
+        stop_group(launch, 15.0)
+        stop_group(core, 15.0)
 
 
 if __name__ == '__main__':

@@ -2,8 +2,8 @@
 """A single-node launch file fills in the shared parameters it needs only where they are absent:
 it never overwrites what the running stack set (test/ros/planner_shared_params.test)."""
 import os
-import signal
 import subprocess
+import sys
 import time
 import unittest
 
@@ -12,6 +12,10 @@ import rospy
 import rostest
 
 from baxter_pivoting.srv import PlanPivot
+
+# bench/pivot_bench.py: stopping a launch's process group, shared with the benches that start ROS.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
+from pivot_bench import stop_group  # noqa: E402
 
 PKG = "baxter_pivoting"
 WAIT = 60.0
@@ -40,13 +44,7 @@ class SharedParams(unittest.TestCase):
 
     @staticmethod
     def stop(proc):
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGINT)
-            try:
-                proc.wait(timeout=30.0)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait(timeout=10.0)
+        stop_group(proc, 30.0)
 
     def assert_stack_kept(self, launch_file):
         for name, value in STACK.items():

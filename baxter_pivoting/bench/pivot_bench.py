@@ -1,0 +1,121 @@
+"""What the benches that start ROS share: a free master port and stopping what they started
+(bench_planner_service.py, and test/ros/test_planner_shared_params.py); for the end-to-end benches
+(bench_e2e.py, bench_planner_contact_e2e.py) one child process per finger error, each with its own
+launch of pivot_demo.launch, and a client of /pivot/pivot that puts the tool back at 0 with a given
+friction estimate before a goal.
+
+Not a script: the benches import it from their own folder (installed next to them).
+"""
+import contextlib
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def stop_group(proc, grace):
+    """Interrupts the process group of `proc` (started with start_new_session=True) unless it has
+    ended; kills it when it has not ended within `grace` s, then waits up to grace / 3 s more."""
+    if proc and proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=grace)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=grace / 3.0)
+
+
+def measure_in_children(script, sigmas):
+    """Runs `script --measure <sigma>` once per finger error (rospy joins one master per process)
+    and returns what each printed last as JSON, None for a child that failed."""
+    measured = []
+    for sigma in sigmas:
+        child = subprocess.run([sys.executable, os.path.abspath(script), "--measure", repr(sigma)],
+                               stdout=subprocess.PIPE, check=False, timeout=3600)
+        lines = child.stdout.decode().strip().splitlines()
+        measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
+    return measured
+
+
+def use_free_master():
+    """Points this process at a new master on a free port and returns the port."""
+    port = free_port()
+    os.environ["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
+    os.environ["ROS_IP"] = "127.0.0.1"
+    return port
+
+
+@contextlib.contextmanager
+def demo_launch(port, log_name, args):
+    """pivot_demo.launch with `args` on `port`, its output in $TMPDIR/<log_name>_<port>.log; stopped
+    (SIGINT, then SIGKILL after 30 s) when the block ends."""
+    log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "%s_%d.log" % (log_name, port)), "w")
+    launch = subprocess.Popen(["roslaunch", "-p", str(port), "baxter_pivoting", "pivot_demo.launch"] + list(args),
+                              stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        yield launch
+    finally:
+        launch.send_signal(signal.SIGINT)
+        try:
+            launch.wait(30)
+        except subprocess.TimeoutExpired:
+            os.killpg(launch.pid, signal.SIGKILL)
+
+
+class PivotClient:
+    """The /pivot/pivot action and the services that reset a goal's start, once connected()."""
+
+    def __init__(self, node_name, extra_services=()):
+        import actionlib
+        import rospy
+
+        from baxter_pivoting.msg import PivotAction
+
+        rospy.init_node(node_name, anonymous=True, disable_signals=True)
+        self.action = actionlib.SimpleActionClient("/pivot/pivot", PivotAction)
+        self._services = ("/pivot/reset_friction", "/pivot/sim/set_tool_angle") + tuple(extra_services)
+
+    def connected(self):
+        """False when no /pivot/pivot server came up within 120 s."""
+        import rospy
+
+        from baxter_pivoting.srv import ResetFriction, SetToolAngle
+
+        if not self.action.wait_for_server(rospy.Duration(120.0)):
+            return False
+        for name in self._services:
+            rospy.wait_for_service(name, 30.0)
+        self._reset_friction = rospy.ServiceProxy("/pivot/reset_friction", ResetFriction)
+        self._set_angle = rospy.ServiceProxy("/pivot/sim/set_tool_angle", SetToolAngle)
+        return True
+
+    def start_from_zero(self, mu, xi):
+        """The estimate reset to (mu, xi) and the simulated tool put at 0."""
+        import rospy
+
+        self._reset_friction(mu=mu, xi=xi)
+        self._set_angle(angle=0.0)
+        rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
+
+    def pivot(self, target, max_attempts, timeout):
+        """Sends the goal and waits up to `timeout` s (then cancels it); returns (finished, result)."""
+        import rospy
+
+        from baxter_pivoting.msg import PivotGoal
+
+        self.action.send_goal(PivotGoal(target_angle=target, max_attempts=max_attempts))
+        finished = self.action.wait_for_result(rospy.Duration(timeout))
+        if not finished:
+            self.action.cancel_goal()
+            self.action.wait_for_result(rospy.Duration(10.0))
+        return finished, self.action.get_result()
