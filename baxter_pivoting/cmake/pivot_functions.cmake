@@ -30,3 +30,23 @@ function(pivot_add_test_node name)
   add_dependencies(${PROJECT_NAME}_${name} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
   add_dependencies(tests ${PROJECT_NAME}_${name})
 endfunction()
+
+# pivot_add_params_test(<node> <loader sources...>): config/<yaml> against the node's loader (every
+# key read, every key read there): the test node test_<node>_node_params built from
+# test/ros/test_<node>_node_params.cpp and the loader's sources, and test/ros/<node>_node_params.test.
+function(pivot_add_params_test node)
+  pivot_add_test_node(test_${node}_node_params test/ros/test_${node}_node_params.cpp ${ARGN})
+  add_rostest(test/ros/${node}_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_${node}_node_params)
+endfunction()
+
+# pivot_add_e2e_rostest(<names...>): test/ros/<name>.test on pivot_demo.launch, after every node it
+# starts is built.
+set(PIVOT_DEMO_NODES)
+foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
+  list(APPEND PIVOT_DEMO_NODES ${PROJECT_NAME}_${node})
+endforeach()
+function(pivot_add_e2e_rostest)
+  foreach(name ${ARGN})
+    add_rostest(test/ros/${name}.test DEPENDENCIES ${PIVOT_DEMO_NODES})
+  endforeach()
+endfunction()

@@ -13,19 +13,10 @@ if(CATKIN_ENABLE_TESTING)
   # The executor alone against a scripted robot: rejections, aborts, bad parameters.
   add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
   # config/executor.yaml against the loader: every key read, every key read there.
-  pivot_add_test_node(test_executor_node_params
-    test/ros/test_executor_node_params.cpp
-    src/nodes/executor/executor_settings.cpp)
-  add_rostest(test/ros/executor_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_executor_node_params)
+  pivot_add_params_test(executor src/nodes/executor/executor_settings.cpp)
   # End to end: every node of the package on the simulated Baxter.
-  set(PIVOT_E2E_NODES)
-  foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
-    list(APPEND PIVOT_E2E_NODES ${PROJECT_NAME}_${node})
-  endforeach()
-  foreach(e2e_test
-      e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_multi_step e2e_safety)
-    add_rostest(test/ros/${e2e_test}.test DEPENDENCIES ${PIVOT_E2E_NODES})
-  endforeach()
+  pivot_add_e2e_rostest(
+    e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_multi_step e2e_safety)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -22,16 +22,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/planner.test DEPENDENCIES ${PROJECT_NAME}_planner)
   add_rostest(test/ros/planner_v21.test DEPENDENCIES ${PROJECT_NAME}_planner)
   # config/planner.yaml against the loader: every key read, every key read there.
-  pivot_add_test_node(test_planner_node_params
-    test/ros/test_planner_node_params.cpp
-    src/nodes/planner/planner_settings.cpp)
-  add_rostest(test/ros/planner_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_planner_node_params)
+  pivot_add_params_test(planner src/nodes/planner/planner_settings.cpp)
   # Killed mid-goal on pivot_demo.launch: the goal aborts naming it, it respawns, the next goal works.
-  set(PIVOT_FAULT_NODES)
-  foreach(node executor planner friction_estimator tag_angle sim_baxter static_frame_publisher)
-    list(APPEND PIVOT_FAULT_NODES ${PROJECT_NAME}_${node})
-  endforeach()
-  add_rostest(test/ros/e2e_fault_planner.test DEPENDENCIES ${PIVOT_FAULT_NODES})
+  pivot_add_e2e_rostest(e2e_fault_planner)
   # scripts/pivot_client notices an action server killed mid-goal and exits 3.
   add_rostest(test/ros/e2e_fault_client.test)
   # The single-node launch files against a running stack's shared parameters.

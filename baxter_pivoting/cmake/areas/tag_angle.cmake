@@ -10,8 +10,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera
               ${PROJECT_NAME}_static_frame_publisher)
   # config/camera.yaml against the loader: every key read, every key read there.
-  pivot_add_test_node(test_tag_angle_node_params test/ros/test_tag_angle_node_params.cpp)
-  add_rostest(test/ros/tag_angle_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_tag_angle_node_params)
+  pivot_add_params_test(tag_angle)
   set(PIVOT_TAG_SIM_TARGETS ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_static_frame_publisher)
   add_rostest(test/ros/tag_angle_sim.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})
   add_rostest(test/ros/tag_angle_sim_out_of_view.test DEPENDENCIES ${PIVOT_TAG_SIM_TARGETS})
