@@ -7,6 +7,8 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "../../src/nodes/executor/executor_settings.h"
@@ -62,6 +64,50 @@ TEST(ParamReader, AReadKeyCoversTheKeysBelowItAndAllowedKeysAreKnown) {
   EXPECT_DOUBLE_EQ(reader.optional<double>("missing", 7.0), 7.0);
   EXPECT_EQ(reader.fallbacksUsed().count("missing"), 1u);
   ros::NodeHandle("/").deleteParam("reader_check");
+}
+
+// The table helpers the loaders use: every row read into its field, the bad row named.
+TEST(ParamReader, TablesReadEveryRowAndNameTheBadOne) {
+  ros::NodeHandle own("/reader_tables");
+  own.setParam("a", 0.5);
+  own.setParam("g/b", 2.0);
+  own.setParam("n", 3);
+  own.setParam("word", std::string("x"));
+  ParamReader reader(own);
+  double a = NAN, b = NAN;
+  reader.inRangeAll({{"a", &a, 0.0, 1.0}, {"g/b", &b, 0.0, 5.0}});
+  EXPECT_EQ(a, 0.5);
+  EXPECT_EQ(b, 2.0);
+  int n = 0;
+  reader.requireAll<int>({{"n", &n}});
+  EXPECT_EQ(n, 3);
+  EXPECT_EQ(reader.keysRead().count("g/b"), 1u);
+  auto expectNamed = [](const std::function<void()>& f, const std::string& needle) {
+    try {
+      f();
+      ADD_FAILURE() << "no error naming " << needle;
+    } catch (const ParameterError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectNamed([&] { reader.inRangeAll({{"a", &a, 0.0, 1.0}, {"g/b", &b, 0.0, 1.0}}); }, "/reader_tables/g/b");
+  expectNamed([&] { reader.requireAll<double>({{"missing", &a}}); }, "/reader_tables/missing");
+  const auto onlyY = [](const std::string& text) {
+    if (text != "y") throw std::invalid_argument("not y");
+    return 1;
+  };
+  expectNamed([&] { reader.parsed("word", onlyY); }, "/reader_tables/word: not y");
+  own.setParam("word", std::string("y"));
+  EXPECT_EQ(reader.parsed("word", onlyY), 1);
+  struct Checked {
+    double x;
+    void validate() const {
+      if (x < 0.0) throw std::invalid_argument("x < 0");
+    }
+  };
+  EXPECT_EQ(validated(own, "checked", Checked{2.0}).x, 2.0);
+  expectNamed([&] { validated(own, "checked", Checked{-1.0}); }, "parameter /reader_tables/checked: x < 0");
+  ros::NodeHandle("/").deleteParam("reader_tables");
 }
 
 }  // namespace

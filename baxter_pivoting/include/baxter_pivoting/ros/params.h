@@ -7,9 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
@@ -51,7 +53,7 @@ inline double requireParamInRange(const ros::NodeHandle& nh, const std::string& 
 ///   namespace that nothing read (a misspelt key would otherwise be ignored in silence);
 /// - a test loads the yaml alone, runs the node's loader and checks `unknownKeys()` (every yaml key
 ///   is read) and `fallbacksUsed()` (every key read is in the yaml) are both empty.
-/// Ranges stay in the loader, one call per key: `reader.inRange("stage1/cruise_time", 0.0, 2.0)`.
+/// Ranges stay in the loader, one call or table row per key: `reader.inRange("stage1/cruise_time", 0.0, 2.0)`.
 /// Use one reader per namespace (a node's private one; shared /pivot keys are not checked).
 class ParamReader {
  public:
@@ -79,6 +81,33 @@ class ParamReader {
   double inRange(const std::string& name, double lo, double hi) {
     read_.insert(name);
     return requireParamInRange(nh_, name, lo, hi);
+  }
+  /// A row of inRangeAll: the key, the field its value goes to, the range.
+  struct RangedKey {
+    const char* key;
+    double* field;
+    double lo, hi;
+  };
+  /// inRange for every row, in order: a yaml group as one table of keys, fields and ranges. A range
+  /// that depends on a key read before it needs its own inRange call (the rows are built first).
+  void inRangeAll(std::initializer_list<RangedKey> rows) {
+    for (const RangedKey& r : rows) *r.field = inRange(r.key, r.lo, r.hi);
+  }
+  /// require<T> for every {key, field} row, in order.
+  template <typename T>
+  void requireAll(std::initializer_list<std::pair<const char*, T*>> rows) {
+    for (const auto& r : rows) *r.second = require<T>(r.first);
+  }
+  /// The string parameter `name` turned into a value by `parse` (e.g. an enum's parser); the
+  /// std::invalid_argument it throws becomes a ParameterError naming the key.
+  template <typename Parse>
+  auto parsed(const std::string& name, Parse parse) -> decltype(parse(std::string())) {
+    const std::string text = require<std::string>(name);
+    try {
+      return parse(text);
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError("parameter " + resolve(name) + ": " + e.what());
+    }
   }
   /// An integer inside [lo, hi].
   int intInRange(const std::string& name, int lo, int hi) {
@@ -132,6 +161,18 @@ class ParamReader {
   std::set<std::string> read_, allowed_, fallbacks_;
 };
 
+/// `value` once its validate() passed: the core's std::invalid_argument becomes a ParameterError
+/// naming the parameter group `name` under `nh` ("parameter /pivot/tool: ...").
+template <typename T>
+T validated(const ros::NodeHandle& nh, const std::string& name, T value) {
+  try {
+    value.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameter " + nh.resolveName(name) + ": " + e.what());
+  }
+  return value;
+}
+
 /// The shared tool description, `tool/{inertia,mass,radius,d0}` under `nh` (config/tool.yaml,
 /// loaded into /pivot), validated by the core.
 inline ToolParameters loadToolParameters(const ros::NodeHandle& nh) {
@@ -140,12 +181,7 @@ inline ToolParameters loadToolParameters(const ros::NodeHandle& nh) {
   tool.mass = requireParam<double>(nh, "tool/mass");
   tool.radius = requireParam<double>(nh, "tool/radius");
   tool.d0 = requireParam<double>(nh, "tool/d0");
-  try {
-    tool.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError(std::string("parameter ") + nh.resolveName("tool") + ": " + e.what());
-  }
-  return tool;
+  return validated(nh, "tool", tool);
 }
 
 /// Friction from `<prefix>/{mu,xi}` plus the shared static coefficient `tool/static_friction`
@@ -154,13 +190,7 @@ inline FrictionParameters<double> loadFriction(const ros::NodeHandle& nh, const 
   const double mu = requireParam<double>(nh, prefix + "/mu");
   const double xi = requireParam<double>(nh, prefix + "/xi");
   const double gamma = optionalParam<double>(nh, "tool/static_friction", 0.0);
-  auto friction = FrictionParameters<double>::withStaticOrXi(mu, xi, gamma);
-  try {
-    friction.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError(std::string("parameter ") + nh.resolveName(prefix) + ": " + e.what());
-  }
-  return friction;
+  return validated(nh, prefix, FrictionParameters<double>::withStaticOrXi(mu, xi, gamma));
 }
 
 }  // namespace baxter_pivoting

@@ -1,5 +1,5 @@
-// The executor's loader: one line per key, in config/executor.yaml's order, each with its valid
-// range (the yaml holds the meaning and the default; nothing here repeats them).
+// The executor's loader: one line (or table row) per key, in config/executor.yaml's order, each with
+// its valid range (the yaml holds the meaning and the default; nothing here repeats them).
 #include "executor_settings.h"
 
 #include <stdexcept>
@@ -36,11 +36,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.gripper_mapping.closed_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
   s.gripper_mapping.open_distance =
       s.gripper_mapping.closed_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002);
-  try {
-    s.gripper_mapping.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameter " + nh.resolveName("gripper") + ": " + e.what());
-  }
+  s.gripper_mapping = validated(nh, "gripper", s.gripper_mapping);
 
   // ---- Private (config/executor.yaml) ----
   s.default_tolerance = p.inRange("default_tolerance", 1e-4, 1.0);
@@ -53,46 +49,47 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.limits.configured_side = s.side;
 
   s.start_pose = startPose(p, s.side);
-  s.start_pose_tolerance = p.inRange("start_pose_tolerance", 1e-4, 0.2);
-  s.position_speed_ratio = p.inRange("position_speed_ratio", 0.01, 1.0);
-  s.reset_max_velocity = p.inRange("reset/max_velocity", 0.01, 4.0);
-  s.reset_max_acceleration = p.inRange("reset/max_acceleration", 0.01, 100.0);
+  p.inRangeAll({{"start_pose_tolerance", &s.start_pose_tolerance, 1e-4, 0.2},
+                {"position_speed_ratio", &s.position_speed_ratio, 0.01, 1.0},
+                {"reset/max_velocity", &s.reset_max_velocity, 0.01, 4.0},
+                {"reset/max_acceleration", &s.reset_max_acceleration, 0.01, 100.0},
 
-  s.command_rate = p.inRange("command_rate", 100.0, 1000.0);
-  s.kinematics_damping = p.inRange("kinematics/damping", 0.0, 1.0);
-  s.kinematics_horizon = p.inRange("kinematics/horizon", 0.0, 5.0);
-  s.min_twist_scale = p.inRange("kinematics/min_twist_scale", 0.0, 1.0);
+                {"command_rate", &s.command_rate, 100.0, 1000.0},
+                {"kinematics/damping", &s.kinematics_damping, 0.0, 1.0},
+                {"kinematics/horizon", &s.kinematics_horizon, 0.0, 5.0},
+                {"kinematics/min_twist_scale", &s.min_twist_scale, 0.0, 1.0},
 
-  s.rotation_fraction = p.inRange("stage1/rotation_fraction", 0.0, 1.0);
-  s.max_linear_acceleration = p.inRange("stage1/max_linear_acceleration", 0.01, 50.0);
-  s.max_angular_acceleration = p.inRange("stage1/max_angular_acceleration", 0.01, 500.0);
-  s.cruise_time = p.inRange("stage1/cruise_time", 0.0, 2.0);
-  s.max_initial_velocity = p.inRange("stage1/max_initial_velocity", 0.01, 100.0);
-  s.max_stage1_distance = p.inRange("stage1/max_distance", 0.001, 1.0);
+                {"stage1/rotation_fraction", &s.rotation_fraction, 0.0, 1.0},
+                {"stage1/max_linear_acceleration", &s.max_linear_acceleration, 0.01, 50.0},
+                {"stage1/max_angular_acceleration", &s.max_angular_acceleration, 0.01, 500.0},
+                {"stage1/cruise_time", &s.cruise_time, 0.0, 2.0},
+                {"stage1/max_initial_velocity", &s.max_initial_velocity, 0.01, 100.0},
+                {"stage1/max_distance", &s.max_stage1_distance, 0.001, 1.0},
 
-  s.arm_stop_duration = p.inRange("stage2/arm_stop_duration", 0.0, 1.0);
-  s.stop_hold_time = p.inRange("stage2/stop_hold_time", 0.0, 2.0);
-  s.release_sync_offset = p.inRange("stage2/release_sync_offset", -1.0, 1.0);
+                {"stage2/arm_stop_duration", &s.arm_stop_duration, 0.0, 1.0},
+                {"stage2/stop_hold_time", &s.stop_hold_time, 0.0, 2.0},
+                {"stage2/release_sync_offset", &s.release_sync_offset, -1.0, 1.0},
 
-  s.gripper_velocity = p.inRange("gripper/configure_velocity", 1.0, 100.0);
-  s.gripper_timing.latency = p.inRange("gripper/latency", 0.0, 2.0);
-  s.gripper_timing.speed = p.inRange("gripper/speed", 1e-4, 10.0);
-  s.grip_percent = p.inRange("gripper/grip_percent", 0.0, 100.0);
+                {"gripper/configure_velocity", &s.gripper_velocity, 1.0, 100.0},
+                {"gripper/latency", &s.gripper_timing.latency, 0.0, 2.0},
+                {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0},
+                {"gripper/grip_percent", &s.grip_percent, 0.0, 100.0},
 
-  s.gravity = p.inRange("gravity", 0.0, 20.0);
-  s.horizontal_threshold = p.inRange("horizontal_threshold", 0.0, 5.0);
+                {"gravity", &s.gravity, 0.0, 20.0},
+                {"horizontal_threshold", &s.horizontal_threshold, 0.0, 5.0}});
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
   s.max_probability_loss = p.inRange("identification/max_probability_loss", 0.0, 1.0);
 
-  s.timeouts.joint_states = p.inRange("timeouts/joint_states", 0.01, 10.0);
-  s.timeouts.robot_state = p.inRange("timeouts/robot_state", 0.01, 10.0);
-  s.timeouts.measure = p.inRange("timeouts/measure", 0.1, 60.0);
-  s.timeouts.plan = p.inRange("timeouts/plan", 0.1, 300.0);
-  s.timeouts.estimate = p.inRange("timeouts/estimate", 0.1, 300.0);
-  s.timeouts.reset = p.inRange("timeouts/reset", 0.1, 60.0);
-  s.timeouts.gripper = p.inRange("timeouts/gripper", 0.1, 30.0);
-  s.timeouts.settle = p.inRange("timeouts/settle", 0.0, 10.0);
+  ExecutorTimeouts& t = s.timeouts;
+  p.inRangeAll({{"timeouts/joint_states", &t.joint_states, 0.01, 10.0},
+                {"timeouts/robot_state", &t.robot_state, 0.01, 10.0},
+                {"timeouts/measure", &t.measure, 0.1, 60.0},
+                {"timeouts/plan", &t.plan, 0.1, 300.0},
+                {"timeouts/estimate", &t.estimate, 0.1, 300.0},
+                {"timeouts/reset", &t.reset, 0.1, 60.0},
+                {"timeouts/gripper", &t.gripper, 0.1, 30.0},
+                {"timeouts/settle", &t.settle, 0.0, 10.0}});
 
   s.csv_path = p.require<std::string>("csv_path");
   return s;

@@ -54,27 +54,16 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
     c.prior_xi = shared.xi;
   }
   c.prior_weight = p.inRange("prior_weight", 1e-9, 1e9);
-  const auto centre = p.require<std::string>("prior_centre");
-  try {
-    c.prior_centre = parsePriorCentre(centre);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameter " + p.resolve("prior_centre") + ": " + e.what());
-  }
-  c.mu_min = p.inRange("bounds/mu_min", 1e-12, 1e6);
-  c.mu_max = p.inRange("bounds/mu_max", 1e-12, 1e6);
-  c.xi_min = p.inRange("bounds/xi_min", 1e-12, 1e9);
-  c.xi_max = p.inRange("bounds/xi_max", 1e-12, 1e9);
-  const auto loss = p.require<std::string>("loss/type");
-  try {
-    c.loss = parseLossType(loss);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError("parameter " + p.resolve("loss/type") + ": " + e.what());
-  }
-  c.loss_scale = p.inRange("loss/scale", 1e-6, 10.0);
-  c.angle_sigma = p.inRange("angle_sigma", 1e-6, 1.0);
+  c.prior_centre = p.parsed("prior_centre", parsePriorCentre);
+  p.inRangeAll({{"bounds/mu_min", &c.mu_min, 1e-12, 1e6},
+                {"bounds/mu_max", &c.mu_max, 1e-12, 1e6},
+                {"bounds/xi_min", &c.xi_min, 1e-12, 1e9},
+                {"bounds/xi_max", &c.xi_max, 1e-12, 1e9}});
+  c.loss = p.parsed("loss/type", parseLossType);
+  p.inRangeAll({{"loss/scale", &c.loss_scale, 1e-6, 10.0}, {"angle_sigma", &c.angle_sigma, 1e-6, 1.0}});
   c.max_iterations = p.intInRange("max_iterations", 1, 10000);
-  c.min_rotation = p.inRange("min_rotation", 0.0, 1.0);
-  c.identifiability_log_sigma = p.inRange("identifiability_log_sigma", 1e-6, 100.0);
+  p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
+                {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});
   c.limits = loadLimits(nh, p);
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them

@@ -25,12 +25,7 @@ baxter_pivoting::FingerGeometry loadFingerGeometry(const ros::NodeHandle& nh) {
   g.gripper_base = requireParam<double>(nh, "gripper/gripper_base");
   g.finger_base = requireParam<double>(nh, "gripper/finger_base");
   g.contact_depth = requireParam<double>(nh, "gripper/contact_depth");
-  try {
-    g.validate();
-  } catch (const std::invalid_argument& e) {
-    throw baxter_pivoting::ParameterError("parameters " + nh.resolveName("gripper") + ": " + e.what());
-  }
-  return g;
+  return baxter_pivoting::validated(nh, "gripper", g);
 }
 
 }  // namespace

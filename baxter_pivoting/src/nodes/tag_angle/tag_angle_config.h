@@ -35,15 +35,13 @@ inline TagAngleNodeConfig loadTagAngleConfig(ParamReader& p) {
   TagDetectorConfig& d = c.detector;
   d.family = p.require<std::string>("tag/family");
   d.id = p.intInRange("tag/id", 0, 1 << 20);
-  d.edge_size = p.inRange("tag/edge_size", 1e-4, 10.0);
-  d.decimation = p.inRange("detector/decimation", 1.0, 8.0);
+  p.inRangeAll({{"tag/edge_size", &d.edge_size, 1e-4, 10.0}, {"detector/decimation", &d.decimation, 1.0, 8.0}});
   d.threads = p.intInRange("detector/threads", 1, 64);
-  d.sharpening = p.inRange("detector/sharpening", 0.0, 10.0);
-  d.blur = p.inRange("detector/blur", 0.0, 10.0);
+  p.inRangeAll({{"detector/sharpening", &d.sharpening, 0.0, 10.0}, {"detector/blur", &d.blur, 0.0, 10.0}});
   d.max_hamming = p.intInRange("detector/max_hamming", 0, 2);
-  d.min_decision_margin = p.inRange("detector/min_decision_margin", 0.0, 255.0);
-  d.edge_margin = p.inRange("detector/edge_margin", 0.0, 100.0);
-  d.max_reprojection_error = p.inRange("detector/max_reprojection_error", 1e-3, 100.0);
+  p.inRangeAll({{"detector/min_decision_margin", &d.min_decision_margin, 0.0, 255.0},
+                {"detector/edge_margin", &d.edge_margin, 0.0, 100.0},
+                {"detector/max_reprojection_error", &d.max_reprojection_error, 1e-3, 100.0}});
 
   TagGeometryConfig& g = c.geometry;
   g.mounting_offset = p.inRange("geometry/mounting_offset", -2 * M_PI, 2 * M_PI);
