@@ -40,7 +40,8 @@ def measure(sigma):
     overrides = os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_planner_contact_%d.yaml" % port)
     with open(overrides, "w") as f:
         f.write("noise:\n  finger_sigma: %r\n" % sigma)
-    with demo_launch(port, "bench_planner_contact", ["finger_sigma:=%g" % sigma, "planner_overrides:=" + overrides]):
+    with demo_launch(port, "bench_planner_contact", ["world_finger_sigma:=%g" % sigma,
+                                                        "planner_overrides:=" + overrides]):
         return run(sigma)
 
 
@@ -65,9 +66,11 @@ def run(sigma):
         plain = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"))
         probe = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"),
                      explore_away_from=[rospy.get_param("/pivot/gripper/closed_distance")])
-        max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss", 0.2)
+        max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss")
+        max_contact_loss = rospy.get_param("/pivot/executor/identification/max_contact_loss")
         takes_probe = (probe.success and probe.steps_to_goal == plain.steps_to_goal
-                       and probe.success_probability >= plain.success_probability - max_loss)
+                       and probe.success_probability >= plain.success_probability - max_loss
+                       and probe.contact_loss_probability <= max_contact_loss)
         farthest[0] = 0.0
         _, r = client.pivot(TARGET, 1, 120.0)
         rospy.sleep(0.5)

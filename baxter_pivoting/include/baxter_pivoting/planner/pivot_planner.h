@@ -204,7 +204,8 @@ struct PlanAnswer {
 
 /// The action fields every answer to a plan carries, from one answer type to another (PlanAnswer,
 /// the PlanPivot service response, the executor's PlannedPivot): success, message, the action
-/// (initial_velocity, finger_distance), predicted_stop_time, steps_to_goal, success_probability.
+/// (initial_velocity, finger_distance), predicted_stop_time, steps_to_goal, success_probability,
+/// contact_loss_probability.
 template <typename To, typename From>
 To& copyPlannedAction(const From& from, To& to) {
   to.success = from.success;
@@ -214,6 +215,7 @@ To& copyPlannedAction(const From& from, To& to) {
   to.predicted_stop_time = from.predicted_stop_time;
   to.steps_to_goal = from.steps_to_goal;
   to.success_probability = from.success_probability;
+  to.contact_loss_probability = from.contact_loss_probability;
   return to;
 }
 

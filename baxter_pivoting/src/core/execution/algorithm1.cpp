@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
@@ -15,10 +16,11 @@ namespace baxter_pivoting {
 bool needsIdentification(bool vary_finger_distance, bool identified) { return vary_finger_distance && !identified; }
 
 IdentificationProbe::IdentificationProbe(PlannedPivot plain, const std::vector<double>& tried, double closed_distance,
-                                         double max_probability_loss)
+                                         double max_probability_loss, double max_contact_loss)
     : plain_(std::move(plain)),
       away_(tried.empty() ? std::vector<double>{closed_distance} : tried),
-      max_probability_loss_(max_probability_loss) {}
+      max_probability_loss_(max_probability_loss),
+      max_contact_loss_(max_contact_loss) {}
 
 bool IdentificationProbe::offer(const PlannedPivot& probe) {
   if (finished_) return false;
@@ -29,8 +31,10 @@ bool IdentificationProbe::offer(const PlannedPivot& probe) {
     finished_ = true;
     return false;
   }
+  // A NaN contact loss is not known to keep the tool: set aside as well.
   if (probe.steps_to_goal == plain_.steps_to_goal &&
-      probe.success_probability >= plain_.success_probability - max_probability_loss_) {
+      probe.success_probability >= plain_.success_probability - max_probability_loss_ &&
+      probe.contact_loss_probability <= max_contact_loss_) {
     plain_ = probe;
     finished_ = true;
     return true;
@@ -107,6 +111,33 @@ DeliveredVelocity deliveredInitialVelocity(double measured, double planned, doub
                  std::abs(measured - out.commanded) <= kMeasuredVelocityTrust * std::abs(out.commanded);
   out.value = out.measured ? measured : out.commanded;
   return out;
+}
+
+double measuredStopDeceleration(const std::vector<StopSample>& samples, double cruise_velocity) {
+  const double v0 = std::abs(cruise_velocity);
+  if (!(v0 > 0.0) || !std::isfinite(v0)) return std::numeric_limits<double>::quiet_NaN();
+  double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
+  for (const StopSample& s : samples) {
+    const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;  // along the cruise
+    if (!std::isfinite(v) || !std::isfinite(s.t) || v < 0.05 * v0 || v > 0.95 * v0) continue;
+    n += 1;
+    st += s.t;
+    sv += v;
+    stt += s.t * s.t;
+    stv += s.t * v;
+  }
+  if (n == 1) return st > 0.0 ? (v0 - sv) / st : std::numeric_limits<double>::quiet_NaN();
+  const double det = n * stt - st * st;
+  if (n < 2 || !(det > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double slope = (n * stv - st * sv) / det;
+  return slope < 0.0 ? -slope : std::numeric_limits<double>::quiet_NaN();
+}
+
+double reportedStopDeceleration(double measured, double expected) {
+  if (std::isfinite(measured) && measured > 0.0 && std::isfinite(expected) && measured <= kMeasuredStopTrust * expected &&
+      measured >= expected / kMeasuredStopTrust)
+    return measured;
+  return expected;
 }
 
 // ---- Observation --------------------------------------------------------------------------------

@@ -106,10 +106,21 @@ bool BaxterArm::gripperKnown() const {
   return have_gripper_id_;
 }
 
-bool BaxterArm::gripperCalibrated() const {
+bool BaxterArm::gripperFlag(std::uint8_t EndEffectorState::*flag) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return have_gripper_state_ && gripper_state_.calibrated == EndEffectorState::STATE_TRUE;
+  return have_gripper_state_ && gripper_state_.*flag == EndEffectorState::STATE_TRUE;
 }
+
+bool BaxterArm::gripperCalibrated() const { return gripperFlag(&EndEffectorState::calibrated); }
+
+bool BaxterArm::gripperStateKnown() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return have_gripper_state_;
+}
+
+bool BaxterArm::gripperReady() const { return gripperFlag(&EndEffectorState::ready); }
+
+bool BaxterArm::gripperError() const { return gripperFlag(&EndEffectorState::error); }
 
 void BaxterArm::commandVelocities(const Eigen::VectorXd& qdot) { publishCommand(JointCommand::VELOCITY_MODE, qdot); }
 
@@ -153,6 +164,8 @@ void BaxterArm::gripperConfigureVelocity(double percent) {
 }
 
 uint32_t BaxterArm::gripperCalibrate() { return sendGripper(EndEffectorCommand::CMD_CALIBRATE, ""); }
+
+void BaxterArm::gripperReset() { sendGripper(EndEffectorCommand::CMD_RESET, ""); }
 
 bool BaxterArm::gripperHandled(const std::string& command, uint32_t sequence) const {
   // The state echoes the last command handled (command, command_sender, command_sequence).

@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -36,7 +37,12 @@ class BaxterArm {
   /// Gripper position in percent (NaN when no state has arrived) and whether it reported calibrated.
   double gripperPercent() const;
   bool gripperKnown() const;
+  /// Whether a gripper state has arrived (calibration, acknowledgements and errors are read from it).
+  bool gripperStateKnown() const;
   bool gripperCalibrated() const;
+  /// The state's `ready` (ready for another command: not calibrating or moving) and `error` flags.
+  bool gripperReady() const;
+  bool gripperError() const;
 
   void commandVelocities(const Eigen::VectorXd& qdot);
   void commandPositions(const Eigen::VectorXd& q);
@@ -44,6 +50,8 @@ class BaxterArm {
   void gripperGo(double percent);
   /// Sends `calibrate`; returns the command's sequence number.
   uint32_t gripperCalibrate();
+  /// Sends `reset` (clears the gripper's errors, as baxter_interface's Gripper.reset()).
+  void gripperReset();
   /// Whether the gripper's state echoes our `command` with `sequence` (it handled it), as
   /// baxter_interface's acknowledgement test reads it: our sender, and that sequence or 0.
   bool gripperHandled(const std::string& command, uint32_t sequence) const;
@@ -57,6 +65,8 @@ class BaxterArm {
   const std::vector<std::string>& jointNames() const { return names_; }
 
  private:
+  /// The last gripper state's `flag` (calibrated, ready, error) is STATE_TRUE; false before any state.
+  bool gripperFlag(std::uint8_t EndEffectorState::*flag) const;
   /// One JointCommand for every joint of the chain, in chain order.
   void publishCommand(int mode, const Eigen::VectorXd& values);
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg);

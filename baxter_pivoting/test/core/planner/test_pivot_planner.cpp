@@ -39,7 +39,8 @@ namespace {
 struct PlannedActionLookAlike {
   bool success = false;
   std::string message;
-  double initial_velocity = 0.0, finger_distance = 0.0, predicted_stop_time = 0.0, success_probability = 0.0;
+  double initial_velocity = 0.0, finger_distance = 0.0, predicted_stop_time = 0.0, success_probability = 0.0,
+         contact_loss_probability = 0.0;
   int steps_to_goal = 0;
 };
 }  // namespace
@@ -53,6 +54,7 @@ TEST(CopyPlannedAction, CopiesEveryActionField) {
   a.predicted_stop_time = 0.31;
   a.steps_to_goal = 2;
   a.success_probability = 0.83;
+  a.contact_loss_probability = 0.02;
   PlannedActionLookAlike p;
   EXPECT_EQ(&copyPlannedAction(a, p), &p);
   EXPECT_TRUE(p.success);
@@ -62,6 +64,7 @@ TEST(CopyPlannedAction, CopiesEveryActionField) {
   EXPECT_EQ(p.predicted_stop_time, 0.31);
   EXPECT_EQ(p.steps_to_goal, 2);
   EXPECT_EQ(p.success_probability, 0.83);
+  EXPECT_EQ(p.contact_loss_probability, 0.02);
 }
 
 TEST(PlannerPlan, CachingReturnsIdenticalAnswersAndSharesTheTable) {
