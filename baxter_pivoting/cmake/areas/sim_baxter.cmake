@@ -33,10 +33,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # config/sim.yaml against the loader: every key read, every key read there.
-  pivot_add_test_node(test_sim_baxter_node_params
-    test/ros/test_sim_baxter_node_params.cpp
-    src/nodes/sim_baxter/sim_baxter_settings.cpp)
-  add_rostest(test/ros/sim_baxter_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_sim_baxter_node_params)
+  pivot_add_params_test(sim_baxter src/nodes/sim_baxter/sim_baxter_settings.cpp)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})

@@ -14,6 +14,19 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("velocity envelope: " + what); }
 
+/// A per-angle table for both directions (`what`, e.g. "stop decelerations"): one value per angle
+/// (`count`) in each, every one `valid` (`rule` says how in the message).
+template <typename Valid>
+void checkPerAngle(const std::string& what, const std::vector<double>& positive, const std::vector<double>& negative,
+                   std::size_t count, const char* rule, Valid valid) {
+  if (positive.size() != count || negative.size() != count)
+    fail(what + ": " + formatNumber(positive.size()) + " and " + formatNumber(negative.size()) + " for " +
+         formatNumber(count) + " angles");
+  for (const auto* v : {&positive, &negative})
+    for (double x : *v)
+      if (!valid(x)) fail(what + " must be " + rule + " (got " + formatNumber(x) + ")");
+}
+
 constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
@@ -68,12 +81,8 @@ double VelocityEnvelope::minimum(double direction) const {
 }
 
 void VelocityEnvelope::setRotationFractions(std::vector<double> positive, std::vector<double> negative) {
-  if (positive.size() != angles_.size() || negative.size() != angles_.size())
-    fail("rotation fractions: " + formatNumber(positive.size()) + " and " + formatNumber(negative.size()) + " for " +
-         formatNumber(angles_.size()) + " angles");
-  for (const auto* v : {&positive, &negative})
-    for (double f : *v)
-      if (!(f >= 0.0 && f <= 1.0)) fail("rotation fractions must be in [0, 1] (got " + formatNumber(f) + ")");
+  checkPerAngle("rotation fractions", positive, negative, angles_.size(), "in [0, 1]",
+                [](double f) { return f >= 0.0 && f <= 1.0; });
   fraction_positive_ = std::move(positive);
   fraction_negative_ = std::move(negative);
 }
@@ -92,12 +101,7 @@ double VelocityEnvelope::rotationFraction(double theta, double direction, double
 }
 
 void VelocityEnvelope::setStopDecelerations(std::vector<double> positive, std::vector<double> negative) {
-  if (positive.size() != angles_.size() || negative.size() != angles_.size())
-    fail("stop decelerations: " + formatNumber(positive.size()) + " and " + formatNumber(negative.size()) + " for " +
-         formatNumber(angles_.size()) + " angles");
-  for (const auto* v : {&positive, &negative})
-    for (double b : *v)
-      if (!(b > 0.0)) fail("stop decelerations must be > 0 (got " + formatNumber(b) + ")");
+  checkPerAngle("stop decelerations", positive, negative, angles_.size(), "> 0", [](double b) { return b > 0.0; });
   stop_positive_ = std::move(positive);
   stop_negative_ = std::move(negative);
 }

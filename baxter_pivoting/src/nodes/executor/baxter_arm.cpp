@@ -106,25 +106,21 @@ bool BaxterArm::gripperKnown() const {
   return have_gripper_id_;
 }
 
-bool BaxterArm::gripperCalibrated() const {
+bool BaxterArm::gripperFlag(std::uint8_t EndEffectorState::*flag) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return have_gripper_state_ && gripper_state_.calibrated == EndEffectorState::STATE_TRUE;
+  return have_gripper_state_ && gripper_state_.*flag == EndEffectorState::STATE_TRUE;
 }
+
+bool BaxterArm::gripperCalibrated() const { return gripperFlag(&EndEffectorState::calibrated); }
 
 bool BaxterArm::gripperStateKnown() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return have_gripper_state_;
 }
 
-bool BaxterArm::gripperReady() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return have_gripper_state_ && gripper_state_.ready == EndEffectorState::STATE_TRUE;
-}
+bool BaxterArm::gripperReady() const { return gripperFlag(&EndEffectorState::ready); }
 
-bool BaxterArm::gripperError() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return have_gripper_state_ && gripper_state_.error == EndEffectorState::STATE_TRUE;
-}
+bool BaxterArm::gripperError() const { return gripperFlag(&EndEffectorState::error); }
 
 void BaxterArm::commandVelocities(const Eigen::VectorXd& qdot) { publishCommand(JointCommand::VELOCITY_MODE, qdot); }
 

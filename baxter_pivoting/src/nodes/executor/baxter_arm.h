@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -64,6 +65,8 @@ class BaxterArm {
   const std::vector<std::string>& jointNames() const { return names_; }
 
  private:
+  /// The last gripper state's `flag` (calibrated, ready, error) is STATE_TRUE; false before any state.
+  bool gripperFlag(std::uint8_t EndEffectorState::*flag) const;
   /// One JointCommand for every joint of the chain, in chain order.
   void publishCommand(int mode, const Eigen::VectorXd& values);
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg);

@@ -110,15 +110,15 @@ class PivotExecutor {
   /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
   double observeAfterPivot();
   /// Observing and estimating: fills the entry's observed angle, reached, mu and xi.
-  void observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration, const PlaneGravity& gravity,
+  void observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration, const InPlaneGravity& gravity,
                           AttemptEntry& entry, GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
-  PlaneGravity gravityInPivotFrame();
+  InPlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
-  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+  PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                            const std::vector<double>& tried);
   /// One /pivot/plan call (throws only when the planner does not answer).
-  PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const PlaneGravity& gravity,
+  PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
   /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity) and
   /// the stop's deceleration (reportedStopDeceleration).
@@ -137,7 +137,7 @@ class PivotExecutor {
   double equivalentVelocity(const BaxterArm::JointSnapshot& joints, double angle,
                             const Eigen::Isometry3d& tip_T_pivot) const;
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
-                                  const PlaneGravity& gravity, double observed);
+                                  const InPlaneGravity& gravity, double observed);
   void returnToStart();
   void grip();
 
