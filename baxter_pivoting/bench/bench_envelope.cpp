@@ -55,7 +55,7 @@ Stage1Settings eq7Stage1(const std::vector<double>& joint_accelerations) {
   s.max_linear_acceleration = std::numeric_limits<double>::infinity();
   s.max_angular_acceleration = std::numeric_limits<double>::infinity();
   s.max_grip_torque = kGripTorque;
-  s.max_stop_time = 0.03;  // config/robot.yaml envelope/max_stop_time
+  s.max_stop_time = 0.05;  // config/robot.yaml envelope/max_stop_time
   return s;
 }
 
@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
     Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
     setup.tool_mass = tool.mass;
     setup.tool_inertia = tool.inertia;
+    setup.coupling = InertialCoupling::kRigidBody;  // config/tool.yaml release/coupling
     std::printf("### Envelope, %s, configured start pose: the stage-1 variants (min over 0..1.2 rad / 0..1.75 rad)\n\n", tool.name);
     std::printf("| stage 1 | +theta min 0..1.2 | -theta min 0..1.2 | +theta min 0..1.75 | -theta min 0..1.75 |\n|---|---|---|---|---|\n");
     std::vector<EnvelopePoint> best_points;
@@ -184,6 +185,9 @@ int main(int argc, char** argv) {
     for (int i = 0; i <= 6; ++i) angles.push_back(0.2 * i);  // the session's targets, 0..1.2 rad
     const Tool& tool = kTools[0];
     Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
+    setup.tool_mass = tool.mass;
+    setup.tool_inertia = tool.inertia;
+    setup.coupling = InertialCoupling::kRigidBody;  // config/tool.yaml release/coupling
     std::printf("### Rotation fraction at the configured pose (%s, worst over theta 0..1.2, both directions)\n\n", tool.name);
     std::printf("| rotation fraction | worst theta_dot_0_max rad/s |\n|---|---|\n");
     double best_v = -1.0;

@@ -36,10 +36,11 @@ envelope:
   max_distance: 0.4           # m of pivot-point travel in front of the start pose (executor stage1/max_distance)
   max_grip_torque: 0.028      # N m the closed grip may pass to the tool while stage 1 accelerates it: the
                               # executor's 8 m/s^2 and 30 rad/s^2 for the paper tool, (J/r) a + J alpha
-  max_stop_time: 0.03         # s the stage-2 stop may take at joint_acceleration_limits: Eq. 7 assumes an
-                              # instant stop, and friction slows the released tool meanwhile (by up to
-                              # ~95 rad/s^2 at the firmest grip: 0.03 s costs up to ~1.4 rad/s). w1 alone
-                              # stops from 4 rad/s in 0.016 s, s0 from 1.5 rad/s in 0.075 s.
+  max_stop_time: 0.05         # s the stage-2 stop may take at joint_acceleration_limits. The release model
+                              # (config/tool.yaml release/*) predicts what friction takes from the tool
+                              # meanwhile, so the bound only keeps slow joints (s0 from 1.5 rad/s in 0.075 s)
+                              # from carrying stage 1: it weights each joint by the speed it can stop from in
+                              # this time. w1 alone stops from its 4 rad/s in 0.016 s.
   max_velocity: 40.0          # rad/s, the search's cap
   margin: 0.03                # fraction of every limit the planner and executor keep in hand: stage 1
                               # starts from where the arm really is, a hair off the start pose, and a plan
