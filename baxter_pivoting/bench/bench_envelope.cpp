@@ -66,6 +66,15 @@ std::string bindingText(const ArmKinematics& arm, const EnvelopePoint& p) {
   return s;
 }
 
+/// The executor's stage 1 for `tool` with the nodes' coupling (config/tool.yaml release/coupling).
+Stage1Setup toolSetup(const Tool& tool, const std::vector<double>& joint_accelerations) {
+  Stage1Setup setup = testing::executorStage1Setup(tool.radius, joint_accelerations);
+  setup.tool_mass = tool.mass;
+  setup.tool_inertia = tool.inertia;
+  setup.coupling = InertialCoupling::kRigidBody;
+  return setup;
+}
+
 /// The smallest theta_dot_0_max over `angles` and both directions.
 double worstCase(const ArmKinematics& arm, const Stage1Setup& setup, const std::vector<double>& angles) {
   double worst = 1e9;
@@ -144,10 +153,7 @@ int main(int argc, char** argv) {
                               {"fixed twist, best rotation fraction per angle", Stage1Law::kFixedTwist, true},
                               {"law kEq7 (Eq. 7 and the plane only, limit-weighted)", Stage1Law::kEq7, false}};
   for (const Tool& tool : kTools) {
-    Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
-    setup.tool_mass = tool.mass;
-    setup.tool_inertia = tool.inertia;
-    setup.coupling = InertialCoupling::kRigidBody;  // config/tool.yaml release/coupling
+    Stage1Setup setup = toolSetup(tool, configured);
     std::printf("### Envelope, %s, configured start pose: the stage-1 variants (min over 0..1.2 rad / 0..1.75 rad)\n\n", tool.name);
     std::printf("| stage 1 | +theta min 0..1.2 | -theta min 0..1.2 | +theta min 0..1.75 | -theta min 0..1.75 |\n|---|---|---|---|---|\n");
     std::vector<EnvelopePoint> best_points;
@@ -184,10 +190,7 @@ int main(int argc, char** argv) {
     std::vector<double> angles;
     for (int i = 0; i <= 6; ++i) angles.push_back(0.2 * i);  // the session's targets, 0..1.2 rad
     const Tool& tool = kTools[0];
-    Stage1Setup setup = testing::executorStage1Setup(tool.radius, configured);
-    setup.tool_mass = tool.mass;
-    setup.tool_inertia = tool.inertia;
-    setup.coupling = InertialCoupling::kRigidBody;  // config/tool.yaml release/coupling
+    Stage1Setup setup = toolSetup(tool, configured);
     std::printf("### Rotation fraction at the configured pose (%s, worst over theta 0..1.2, both directions)\n\n", tool.name);
     std::printf("| rotation fraction | worst theta_dot_0_max rad/s |\n|---|---|\n");
     double best_v = -1.0;

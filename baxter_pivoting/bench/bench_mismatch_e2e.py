@@ -6,8 +6,8 @@ each with the nodes on the paper's model (Eq. 7, instantaneous stop: release_cou
 release_stop:=instantaneous) and on the release model (config/tool.yaml release/*). Per cell:
 success rate, attempts, and the final estimate's error against the world's friction.
 
-BENCH_MISMATCH_RUNS (default 10) sets the runs per cell; BENCH_MISMATCH_WORLDS a comma-separated
-subset of the world names below.
+BENCH_MISMATCH_RUNS (default 10) sets the runs per cell; BENCH_MISMATCH_WORLDS "all" (the default)
+or a comma-separated subset of the world names below.
 """
 import json
 import os
@@ -38,8 +38,8 @@ def main():
     if len(sys.argv) == 4 and sys.argv[1] == "--measure":
         print(json.dumps(measure(int(sys.argv[2]), int(sys.argv[3]))))
         return 0
-    chosen = os.environ.get("BENCH_MISMATCH_WORLDS")
-    worlds = [i for i, (name, _) in enumerate(WORLDS) if not chosen or name in chosen.split(",")]
+    chosen = os.environ.get("BENCH_MISMATCH_WORLDS", "all")
+    worlds = [i for i, (name, _) in enumerate(WORLDS) if chosen == "all" or name in chosen.split(",")]
     cells = []
     for w in worlds:
         for m in range(len(MODELS)):
