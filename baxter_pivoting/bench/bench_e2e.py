@@ -84,7 +84,10 @@ def run():
 
     fig9 = [goal(0.79, 8, 0.1, 1.0) for _ in range(RUNS)]
     one_step = {"%.2f" % t: [goal(t, 1, TRUE_MU, TRUE_XI) for _ in range(ONE_STEP)] for t in (0.52, 0.79)}
-    return dict(tolerance=tolerance, fig9=fig9, one_step=one_step)
+    return dict(tolerance=tolerance, fig9=fig9, one_step=one_step,
+                max_velocity=rospy.get_param("/pivot/planner/velocities/max"),
+                coupling=rospy.get_param("/pivot/sim_baxter/world/coupling"),
+                release=rospy.get_param("/pivot/release"))
 
 
 def within(value, truth, fraction=0.2):
@@ -99,11 +102,13 @@ def report(measured):
         return
     tolerance = ok[0]["tolerance"]
     print("Every node of the package on the simulated Baxter (pivot_demo.launch: arm velocity error sd 2 %%, tag "
-          "measured from rendered camera images), goal tolerance %.3f rad, planner velocities up to 15 rad/s, "
+          "measured from rendered camera images), the world's coupling %s, the nodes' release model %s, "
+          "goal tolerance %.3f rad, planner velocities up to %g rad/s within the velocity envelope, "
           "finger-distance error per command sd 0.1 mm (the simulator's default) and 0.5 mm (stress), the planner's noise model set to match. Fig. 9 "
           "case: %d runs from the paper's wrong guess (xi = 1, mu = 0.1) to 0.79 rad, at most 8 attempts (the "
           "paper needed 8); the executor varies the finger distance while the estimate is unidentified."
-          % (tolerance, RUNS))
+          % (ok[0]["coupling"], ", ".join("%s %s" % kv for kv in sorted(ok[0]["release"].items())), tolerance,
+             ok[0]["max_velocity"], RUNS))
     print("\n| Fig. 9 case | %s |\n|---|%s" % (" | ".join("finger sd %.1f mm" % (m["finger_sigma"] * 1000) for m in ok),
                                             "---|" * len(ok)))
     rows = {}
@@ -139,7 +144,8 @@ def report(measured):
             target = float(key)
             done = [o for o in outcomes if o["records"]]
             hits = sum(1 for o in done if o["records"][0]["reached"])
-            dist = [abs(o["records"][0]["observed_angle"] - target) for o in done]
+            dist = [abs(o["records"][0]["observed_angle"] - target) for o in done
+                    if o["records"][0]["observed_angle"] == o["records"][0]["observed_angle"]]  # NaN: lost
             aborted = [o["message"] for o in outcomes if not o["records"]]
             lost = sum(1 for m in aborted if "not seen" in m)
             print("| %.2f rad | %.1f mm | %d / %d | %s | %d (%d: tag lost from view) |"
@@ -148,8 +154,6 @@ def report(measured):
     print("\nAt sd 0.5 mm a planned squeeze of 0.2 mm (d = 18.7 mm) can lose contact: the tool then turns freely "
           "out of the camera's view and the goal aborts; and the closed-form model says no action of the 15 rad/s "
           "grid lands within 0.1 rad of 0.52 rad more than ~70 % of the time at that error (README, Finger error).")
-    print("\n0.79 rad is beyond one pivot's reach with velocities up to 15 rad/s (at most ~0.54 rad from 0 "
-          "with the paper's friction), so its one-step rate measures the planner's first step, not a miss.")
 
 
 if __name__ == "__main__":
