@@ -29,7 +29,10 @@ inline double value(double x) { return x; }
 template <typename T>
 auto value(const T& x) -> decltype(double(x.a)) { return x.a; }
 
-inline void requireFinite(double x, const char* name) { validation::requireFinite(x, name); }
+// The name becomes a std::string only on failure: this runs for every simulated pivot.
+inline void requireFinite(double x, const char* name) {
+  if (!std::isfinite(x)) validation::requireFinite(x, name);
+}
 }  // namespace detail
 
 /// Lets the scalar type be deduced from the model alone, so that plain double arguments
