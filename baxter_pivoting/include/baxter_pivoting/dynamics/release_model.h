@@ -85,9 +85,10 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
                                   const NonDeduced<T>& theta_dot0, double d, const StopProfile& stop,
                                   const IntegrationOptions& options = {}) {
   using std::cos;
+  // The paper's model first, unvalidated: the planner's tables take this path ~10^4 times.
+  if (stop.deceleration == std::numeric_limits<double>::infinity()) return simulate(model, theta0, theta_dot0, d, options);
   stop.validate();
-  if (stop.isInstantaneous() || detail::value(theta_dot0) == 0.0 || model.squeeze(d) <= 0.0)
-    return simulate(model, theta0, theta_dot0, d, options);
+  if (detail::value(theta_dot0) == 0.0 || model.squeeze(d) <= 0.0) return simulate(model, theta0, theta_dot0, d, options);
   validatePivotInputs(detail::value(theta0), detail::value(theta_dot0), d);
   model.validate();
   const double duration = stop.duration(detail::value(theta_dot0));
