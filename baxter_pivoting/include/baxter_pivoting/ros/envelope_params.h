@@ -81,7 +81,12 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
   const double margin = requireParamInRange(nh, "envelope/margin", 0.0, 0.5);
   try {
     const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, base, side + "_gripper");
-    VelocityEnvelope envelope = computeVelocityEnvelope(arm, loadStage1Setup(nh, start_pose), angles, cap);
+    // The margin also on the pivot point's travel, for the table only (the executor checks the real
+    // motion against the full envelope/max_distance): from a pose a hair off the start pose a plan
+    // 3 % below a travel-bound limit still travelled 0.427 m against 0.4.
+    Stage1Setup setup = loadStage1Setup(nh, start_pose);
+    setup.stage1.max_distance *= 1.0 - margin;
+    VelocityEnvelope envelope = computeVelocityEnvelope(arm, setup, angles, cap);
     envelope.scaleLimits(1.0 - margin);
     return envelope;
   } catch (const std::invalid_argument& e) {
