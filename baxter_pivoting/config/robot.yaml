@@ -42,10 +42,12 @@ envelope:
                               # from carrying stage 1: it weights each joint by the speed it can stop from in
                               # this time. w1 alone stops from its 4 rad/s in 0.016 s.
   max_velocity: 40.0          # rad/s, the search's cap
-  margin: 0.03                # fraction of every limit (and of max_distance, for the table) the planner and
-                              # executor keep in hand: stage 1
+  margin: 0.03                # fraction of every limit the planner and executor keep in hand: stage 1
                               # starts from where the arm really is, a hair off the start pose, and a plan
                               # at the model's exact limit can then be undeliverable (w1 binds)
+  travel_margin: 0.1          # fraction of max_distance the table keeps in hand (the executor checks the real
+                              # motion at the full max_distance): a downward plan below a travel-bound limit
+                              # travelled 0.427 m from the arm's real pose, 0.4015 m with 3 % in hand
   angles: {min: 0.0, max: 1.75, step: 0.05}   # rad: the planner's state grid
   # tip (<side>_gripper) -> pivot frame, as launch/pivot_frames.launch's defaults publish it
   pivot_offset:

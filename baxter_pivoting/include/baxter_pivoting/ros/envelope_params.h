@@ -79,13 +79,14 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
   for (int i = 0; lo + i * step <= hi + 1e-9; ++i) angles.push_back(lo + i * step);
   const double cap = requireParamInRange(nh, "envelope/max_velocity", 0.1, 100.0);
   const double margin = requireParamInRange(nh, "envelope/margin", 0.0, 0.5);
+  const double travel_margin = requireParamInRange(nh, "envelope/travel_margin", 0.0, 0.5);
   try {
     const ArmKinematics arm = ArmKinematics::fromUrdf(urdf, base, side + "_gripper");
-    // The margin also on the pivot point's travel, for the table only (the executor checks the real
-    // motion against the full envelope/max_distance): from a pose a hair off the start pose a plan
-    // 3 % below a travel-bound limit still travelled 0.427 m against 0.4.
+    // A margin on the pivot point's travel too, for the table only (the executor checks the real
+    // motion against the full envelope/max_distance): from the arm's real pose a downward plan 3 %
+    // below a travel-bound limit travelled 0.427 m against 0.4, and with 3 % less travel 0.4015.
     Stage1Setup setup = loadStage1Setup(nh, start_pose);
-    setup.stage1.max_distance *= 1.0 - margin;
+    setup.stage1.max_distance *= 1.0 - travel_margin;
     VelocityEnvelope envelope = computeVelocityEnvelope(arm, setup, angles, cap);
     envelope.scaleLimits(1.0 - margin);
     return envelope;
