@@ -67,6 +67,18 @@ void expectLoadRefusedNaming(Load load, const std::string& key) {
   }
 }
 
+/// With the yaml's `key` (private) removed, the loader refuses the parameters naming it; the key
+/// is put back as it was.
+template <typename Load>
+void expectMissingKeyRefused(Load load, const std::string& key) {
+  ros::NodeHandle own("~");
+  XmlRpc::XmlRpcValue value;
+  ASSERT_TRUE(own.getParam(key, value)) << key << " is not in the yaml";
+  own.deleteParam(key);
+  expectLoadRefusedNaming(load, key);
+  own.setParam(key, value);
+}
+
 /// main() of a node's parameter test: the gtests inside a ROS node called `name`.
 inline int runNodeParamsTests(int argc, char** argv, const char* name) {
   ::testing::InitGoogleTest(&argc, argv);

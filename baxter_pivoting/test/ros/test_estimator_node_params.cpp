@@ -15,10 +15,9 @@
 
 namespace baxter_pivoting {
 namespace {
-using test::expectLoadRefusedNaming;
+using test::expectMissingKeyRefused;
 using test::expectMisspeltKeyRefused;
 using test::expectYamlIsTheOnlySource;
-using test::yamlParam;
 using test::yamlValue;
 
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
@@ -64,19 +63,14 @@ TEST(EstimatorParams, ASetPriorIsReadAndAMisspeltKeyIsRefusedNamingIt) {
 }
 
 TEST(EstimatorParams, AMissingKeyNamesItself) {
-  ros::NodeHandle shared("/pivot"), own("~");
-  const double sigma = yamlValue("identifiability_log_sigma");
-  own.deleteParam("identifiability_log_sigma");
-  expectLoadRefusedNaming([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "identifiability_log_sigma");
-  own.setParam("identifiability_log_sigma", sigma);
+  ros::NodeHandle shared("/pivot");
+  expectMissingKeyRefused([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); },
+                          "identifiability_log_sigma");
 }
 
 }  // namespace
 }  // namespace baxter_pivoting
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "estimator_params");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return baxter_pivoting::test::runNodeParamsTests(argc, argv, "estimator_params");
 }

@@ -114,8 +114,5 @@ TEST(ParamReader, TablesReadEveryRowAndNameTheBadOne) {
 }  // namespace baxter_pivoting
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "executor_params");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return baxter_pivoting::test::runNodeParamsTests(argc, argv, "executor_params");
 }

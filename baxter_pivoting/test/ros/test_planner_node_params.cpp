@@ -15,6 +15,7 @@
 namespace baxter_pivoting {
 namespace {
 using test::expectLoadRefusedNaming;
+using test::expectMissingKeyRefused;
 using test::expectMisspeltKeyRefused;
 using test::expectYamlIsTheOnlySource;
 using test::yamlParam;
@@ -42,8 +43,7 @@ TEST(PlannerParams, AMisspeltKeyIsRefusedNamingIt) {
 TEST(PlannerParams, AMissingKeyNamesItselfAndAnOutOfRangeOneIsRefused) {
   ros::NodeHandle own("~");
   const int cached = yamlParam<int>("max_cached_models", -1);
-  own.deleteParam("max_cached_models");
-  expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
+  expectMissingKeyRefused([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
   own.setParam("max_cached_models", 0);
   expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
   own.setParam("max_cached_models", cached);
@@ -53,8 +53,5 @@ TEST(PlannerParams, AMissingKeyNamesItselfAndAnOutOfRangeOneIsRefused) {
 }  // namespace baxter_pivoting
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "planner_params");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return baxter_pivoting::test::runNodeParamsTests(argc, argv, "planner_params");
 }

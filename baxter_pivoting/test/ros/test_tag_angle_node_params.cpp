@@ -14,7 +14,7 @@
 
 namespace baxter_pivoting {
 namespace {
-using test::expectLoadRefusedNaming;
+using test::expectMissingKeyRefused;
 using test::expectMisspeltKeyRefused;
 using test::expectYamlIsTheOnlySource;
 using test::yamlParam;
@@ -39,19 +39,12 @@ TEST(TagAngleParams, AMisspeltKeyIsRefusedNamingIt) {
 }
 
 TEST(TagAngleParams, AMissingKeyNamesItself) {
-  ros::NodeHandle own("~");
-  const std::string frame = yamlParam<std::string>("tool_frame", "unset");
-  own.deleteParam("tool_frame");
-  expectLoadRefusedNaming([](ParamReader& r) { return loadTagAngleConfig(r); }, "tool_frame");
-  own.setParam("tool_frame", frame);
+  expectMissingKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r); }, "tool_frame");
 }
 
 }  // namespace
 }  // namespace baxter_pivoting
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "tag_angle_params");
-  ros::NodeHandle nh;
-  return RUN_ALL_TESTS();
+  return baxter_pivoting::test::runNodeParamsTests(argc, argv, "tag_angle_params");
 }
