@@ -89,6 +89,12 @@ class VelocityEnvelope {
   std::vector<double> stop_positive_, stop_negative_;
 };
 
+/// The stage-2 stop an action of `velocity` from `theta` ends with: `configured`, with the
+/// envelope's deceleration at that angle and direction instead when `from_envelope` (where the
+/// table has one). What the planner predicts with and what the executor expects to measure.
+StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const StopProfile& configured, double theta,
+                    double velocity);
+
 /// How stage 1 turns theta_dot_0 into joint velocities.
 enum class Stage1Law {
   /// The executor's law today: the pivot point moves along r_perp and the gripper turns about the

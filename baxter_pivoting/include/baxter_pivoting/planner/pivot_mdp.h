@@ -75,9 +75,7 @@ struct MdpConfig {
 
   /// The stop an action of `velocity` from `theta` ends with.
   StopProfile stopAt(double theta, double velocity) const {
-    StopProfile s = stop;
-    if (stop_from_envelope) s.deceleration = envelope.stopDeceleration(theta, velocity, stop.deceleration);
-    return s;
+    return stopFor(envelope, stop_from_envelope, stop, theta, velocity);
   }
 
   static IntegrationOptions coarseIntegration() {

@@ -112,6 +112,13 @@ double VelocityEnvelope::stopDeceleration(double theta, double direction, double
   return direction >= 0.0 ? stop_positive_[best] : stop_negative_[best];
 }
 
+StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const StopProfile& configured, double theta,
+                    double velocity) {
+  StopProfile s = configured;
+  if (from_envelope) s.deceleration = envelope.stopDeceleration(theta, velocity, configured.deceleration);
+  return s;
+}
+
 double Stage1Setup::couplingLength() const {
   ToolParameters tool;
   tool.radius = tool_radius;

@@ -473,9 +473,9 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured, delivered.commanded);
   // The stop as the joints did it (the release model the estimator fits with).
-  const double expected = settings_.stop_from_envelope
-                              ? envelope_.stopDeceleration(angle, action.initial_velocity, settings_.stop_deceleration)
-                              : settings_.stop_deceleration;
+  const double expected = stopFor(envelope_, settings_.stop_from_envelope, StopProfile{settings_.stop_deceleration},
+                                  angle, action.initial_velocity)
+                              .deceleration;
   const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
   out.stop_deceleration = reportedStopDeceleration(measured, expected);
   ROS_INFO("executor: stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states, expected %.0f)",

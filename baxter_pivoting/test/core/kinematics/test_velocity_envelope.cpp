@@ -398,3 +398,14 @@ TEST(VelocityEnvelopeTable, AMarginScalesEveryLimitAndKeepsTheRest) {
   EXPECT_THROW(e.scaleLimits(0.0), std::invalid_argument);
   EXPECT_THROW(e.scaleLimits(1.5), std::invalid_argument);
 }
+
+TEST(VelocityEnvelopeTable, TheStopOfAnActionIsTheTablesWhenAskedAndItHasOne) {
+  VelocityEnvelope e({0.0, 0.5}, {20.0, 10.0}, {22.0, 12.0});
+  e.setStopDecelerations({1200.0, 1000.0}, {1300.0, 1100.0});
+  const StopProfile configured = StopProfile::finite(900.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, false, configured, 0.5, 5.0).deceleration, 900.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, configured, 0.5, 5.0).deceleration, 1000.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, configured, 0.5, -5.0).deceleration, 1100.0);
+  EXPECT_DOUBLE_EQ(stopFor(VelocityEnvelope({0.0}, {1.0}, {1.0}), true, configured, 0.0, 1.0).deceleration, 900.0);
+  EXPECT_TRUE(stopFor(e, false, StopProfile::instantaneous(), 0.0, 1.0).isInstantaneous());
+}
