@@ -132,7 +132,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # in share/, not bin/, so that scripts/run_bench does not meet their devel-space relays twice
 # (catkin_lint would have them in bin/: deliberately not).
 #catkin_lint: ignore_once wrong_bin_install_destination
-catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
+catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py bench/bench_session_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 # The module the end-to-end benches import from their own folder (not a program).
 install(FILES bench/pivot_bench.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)

@@ -10,7 +10,7 @@ Both at the simulator's default finger repeatability (sd 0.1 mm) and at the pape
 accuracy taken as a per-command error (sd 0.5 mm), a stress case. One launch of
 launch/pivot_demo.launch on a free port per finger error; the simulator's noise streams continue
 from its seed across runs, so every run sees different actuation errors. Runs are bounded;
-BENCH_E2E_RUNS (default 20) and BENCH_E2E_ONE_STEP (default 10) set the counts,
+BENCH_E2E_RUNS (default 20) and BENCH_E2E_ONE_STEP (default 20) set the counts,
 BENCH_E2E_FINGER_SIGMAS (m, default "0.0001 0.0005") the finger errors.
 """
 import json
@@ -25,7 +25,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pivot_bench import PivotClient, demo_launch, measure_in_children, use_free_master  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_E2E_RUNS", "20"))
-ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "10"))
+ONE_STEP = int(os.environ.get("BENCH_E2E_ONE_STEP", "20"))
 TRUE_MU, TRUE_XI = 0.00568, 11.976
 # m: the simulator's default, then the stress case (BENCH_E2E_FINGER_SIGMAS="0.0001" for one)
 DEFAULT_FINGER_SIGMA = 0.0001  # m, config/sim.yaml's world/gripper/finger_sigma

@@ -5,7 +5,7 @@
 // (d + error >= d0) against the rates over N draws of (alpha, finger error) through the dynamics
 // core. This checks the planner's quadrature against its own noise model (it is not a test of
 // the simulator's physics); the former 5-node Gauss-Hermite count of the loss is shown beside it
-// (the planner now counts the loss exactly and samples only the part that keeps contact).
+// (the planner now counts the loss exactly, and integrates the landing angle between its nodes).
 #include <cmath>
 #include <cstdio>
 #include <random>

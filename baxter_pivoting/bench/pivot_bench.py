@@ -35,12 +35,12 @@ def stop_group(proc, grace):
             proc.wait(timeout=grace / 3.0)
 
 
-def measure_in_children(script, sigmas):
-    """Runs `script --measure <sigma>` once per finger error (rospy joins one master per process)
+def measure_in_children(script, cases):
+    """Runs `script --measure <case>` once per case, e.g. a finger error (rospy joins one master per process)
     and returns what each printed last as JSON, None for a child that failed."""
     measured = []
-    for sigma in sigmas:
-        child = subprocess.run([sys.executable, os.path.abspath(script), "--measure", repr(sigma)],
+    for case in cases:
+        child = subprocess.run([sys.executable, os.path.abspath(script), "--measure", str(case)],
                                stdout=subprocess.PIPE, check=False, timeout=3600)
         lines = child.stdout.decode().strip().splitlines()
         measured.append(json.loads(lines[-1]) if child.returncode == 0 and lines else None)
@@ -107,13 +107,14 @@ class PivotClient:
         self._set_angle(angle=0.0)
         rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
 
-    def pivot(self, target, max_attempts, timeout):
-        """Sends the goal and waits up to `timeout` s (then cancels it); returns (finished, result)."""
+    def pivot(self, target, max_attempts, timeout, tolerance=0.0):
+        """Sends the goal (tolerance 0: the executor's default) and waits up to `timeout` s (then
+        cancels it); returns (finished, result)."""
         import rospy
 
         from baxter_pivoting.msg import PivotGoal
 
-        self.action.send_goal(PivotGoal(target_angle=target, max_attempts=max_attempts))
+        self.action.send_goal(PivotGoal(target_angle=target, tolerance=tolerance, max_attempts=max_attempts))
         finished = self.action.wait_for_result(rospy.Duration(timeout))
         if not finished:
             self.action.cancel_goal()

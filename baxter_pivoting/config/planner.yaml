@@ -30,8 +30,9 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
   velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
   finger_sigma: 0.0001      # m, finger distance error ~ N(0, finger_sigma): the gripper's repeatability
                             # (config/sim.yaml explains why not the paper's 0.5 mm accuracy)
-  samples: 5                # Gauss-Hermite nodes per dimension (samples^2 model evaluations per action);
-                            # the loss of contact (d + error >= d0) is counted exactly, not sampled
+  samples: 5                # Gauss-Hermite nodes per dimension where the landing angle is evaluated
+                            # (samples^2 pivots per action), integrated between them; the loss of
+                            # contact (d + error >= d0) is counted exactly, not sampled
   max_contact_loss: 0.01    # avoid actions likelier than this to lose the tool, P(d + finger error >= d0),
                             # when an equally short one is not
   max_probe_contact_loss: 0.01  # the identification probe's limit (explore_away_from): the widest grip

@@ -44,11 +44,9 @@ struct QLearningConfig {
 };
 
 /// Actuation noise (Sec. III-D): the executed velocity is alpha * commanded, alpha ~ N(1,
-/// velocity_sigma); the finger distance is off by N(0, finger_sigma). Evaluated on `samples`
-/// Gauss-Hermite nodes per dimension (samples^2 model evaluations per action), except the loss of
-/// contact, d + error >= d0, which is counted exactly (the normal tail): the nodes that keep
-/// contact stand for the rest. A 5-node rule alone puts all the mass beyond 1.36 sigma on one
-/// node at 2.86 sigma: at d0 - d = 2 sigma it counted a 1.1 % loss of contact for a true 2.3 %.
+/// velocity_sigma); the finger distance is off by N(0, finger_sigma). The model is evaluated on
+/// `samples` Gauss-Hermite nodes per dimension (samples^2 pivots per action) and integrated
+/// between them (NoiseModel); the loss of contact, d + error >= d0, is the exact normal tail.
 struct NoiseConfig {
   double velocity_sigma = 0.05;
   double finger_sigma = 0.0005;  ///< m, the gripper accuracy the paper measured
@@ -135,31 +133,29 @@ class QLearner {
 
 // ---- Robustness under actuation noise ---------------------------------------------------------
 
-/// Deterministic samples of (alpha, finger-distance error) with probability weights summing to 1:
-/// the tensor product of Gauss-Hermite rules (Golub-Welsch) for the two normal distributions,
-/// heaviest first.
-class NoiseSamples {
+/// The noise of NoiseConfig as the planner integrates it: where each dimension is evaluated (its
+/// Gauss-Hermite nodes, Golub-Welsch, in standard deviations) and the exact loss of contact.
+///
+/// A success is an indicator (the tool lands inside an interval), which a Gauss-Hermite sum
+/// integrates badly: five nodes put all the mass beyond 1.36 sd on one node, and predicted 0.64
+/// where 0.53 of the draws landed within delta. So the nodes only sample the landing angle, which
+/// is smooth in both noises; successProbability interpolates it between them and integrates the
+/// indicator of the interpolated angle against the two normal densities (exactly along the
+/// velocity factor, in fine cells along the finger error).
+class NoiseModel {
  public:
-  struct Sample {
-    double alpha, finger_error, weight;
-  };
-  explicit NoiseSamples(const NoiseConfig& config);
-  /// Every sample, for an action far from d0.
-  const std::vector<Sample>& samples() const { return samples_; }
-  /// The samples that keep contact for an action `margin` = d0 - d from first contact, their
-  /// weights scaled to sum to 1 - contactLoss(margin). Heaviest first.
-  std::vector<Sample> samplesKeepingContact(double margin) const;
+  explicit NoiseModel(const NoiseConfig& config);
+  double velocitySigma() const { return velocity_sigma_; }
+  double fingerSigma() const { return finger_sigma_; }
+  /// Where the landing angle is evaluated, in standard deviations, ascending ({0} when the sd is 0).
+  const std::vector<double>& velocityNodes() const { return velocity_nodes_; }
+  const std::vector<double>& fingerNodes() const { return finger_nodes_; }
   /// P(finger error >= margin): the probability that the fingers lose the tool, exactly.
   double contactLoss(double margin) const;
 
  private:
-  struct Node {
-    double value, weight;
-  };
-  double finger_sigma_;
-  std::vector<Node> velocity_;  ///< Gauss-Hermite nodes of alpha
-  std::vector<Node> finger_;    ///< Gauss-Hermite nodes of the finger error, m
-  std::vector<Sample> samples_;
+  double velocity_sigma_, finger_sigma_;
+  std::vector<double> velocity_nodes_, finger_nodes_;
 };
 
 /// The standard normal's cumulative distribution.
@@ -168,10 +164,10 @@ double normalCdf(double z);
 /// Probability that `action` from `theta` succeeds under the noise: keeps contact, and lands inside
 /// the goal, or, when the plan allows `budget` > 1 steps, in a state from which `rest` needs at
 /// most budget - 1.
-/// With `at_least` > 0 it may stop early, returning some value below `at_least`, once the samples
-/// left (heaviest first) cannot lift it to `at_least` — for comparing candidates cheaply.
+/// With `at_least` > 0 it may stop early, returning some value below `at_least`, once the finger
+/// error's cells left (heaviest first) cannot lift it to `at_least` — for comparing candidates.
 double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
-                          int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least = 0.0);
+                          int budget, const StepsToGoal& rest, const NoiseModel& noise, double at_least = 0.0);
 
 // ---- The planner --------------------------------------------------------------------------------
 
@@ -286,7 +282,7 @@ class PivotPlanner {
   PlannerConfig config_;
   ToolParameters tool_;
   FrictionParameters<double> friction_;
-  NoiseSamples noise_;
+  NoiseModel noise_;
   std::map<std::pair<double, double>, std::unique_ptr<ModelCache>> models_;  // by (g_p, direction)
   std::list<std::pair<double, double>> model_use_;  // least recently used first
   std::map<AnswerKey, PlanAnswer> answers_;

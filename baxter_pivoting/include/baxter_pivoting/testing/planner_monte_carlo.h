@@ -62,7 +62,7 @@ inline MonteCarloCounts monteCarloCounts(const PivotMdp& mdp, double start, cons
 struct ActionClassRates {
   PivotCommand action;
   double predicted = 0.0;       ///< successProbability, one step
-  double predicted_loss = 0.0;  ///< NoiseSamples::contactLoss
+  double predicted_loss = 0.0;  ///< NoiseModel::contactLoss
   MonteCarloCounts counts;
 };
 
@@ -75,7 +75,7 @@ inline std::vector<ActionClassRates> oneStepRatesPerFingerDistance(const Planner
                                                                    std::uint64_t seed) {
   const PivotMdp mdp(config.mdp, model);
   const TransitionTable table(mdp);
-  const NoiseSamples noise(config.noise);
+  const NoiseModel noise(config.noise);
   const StepsToGoal steps = solveShortestPath(table, goal);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> z(0.0, 1.0);

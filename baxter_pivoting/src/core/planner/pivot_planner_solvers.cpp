@@ -173,58 +173,205 @@ void gaussHermite(int n, std::vector<double>* nodes, std::vector<double>* weight
 
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
-NoiseSamples::NoiseSamples(const NoiseConfig& config) : finger_sigma_(config.finger_sigma) {
+NoiseModel::NoiseModel(const NoiseConfig& config)
+    : velocity_sigma_(config.velocity_sigma), finger_sigma_(config.finger_sigma) {
   config.validate();
-  std::vector<double> xv{0.0}, wv{1.0}, xd{0.0}, wd{1.0};
-  if (config.velocity_sigma > 0.0) gaussHermite(config.samples, &xv, &wv);
-  if (config.finger_sigma > 0.0) gaussHermite(config.samples, &xd, &wd);
-  for (std::size_t i = 0; i < xv.size(); ++i)
-    velocity_.push_back({std::max(0.0, 1.0 + config.velocity_sigma * xv[i]), wv[i]});
-  for (std::size_t j = 0; j < xd.size(); ++j) finger_.push_back({config.finger_sigma * xd[j], wd[j]});
-  samples_ = samplesKeepingContact(std::numeric_limits<double>::infinity());
+  std::vector<double> weights;
+  velocity_nodes_ = {0.0};
+  finger_nodes_ = {0.0};
+  if (velocity_sigma_ > 0.0) gaussHermite(config.samples, &velocity_nodes_, &weights);
+  if (finger_sigma_ > 0.0) gaussHermite(config.samples, &finger_nodes_, &weights);
+  std::sort(velocity_nodes_.begin(), velocity_nodes_.end());
+  std::sort(finger_nodes_.begin(), finger_nodes_.end());
 }
 
-double NoiseSamples::contactLoss(double margin) const {
+double NoiseModel::contactLoss(double margin) const {
   if (finger_sigma_ == 0.0) return margin <= 0.0 ? 1.0 : 0.0;
   return normalCdf(-margin / finger_sigma_);
 }
 
-std::vector<NoiseSamples::Sample> NoiseSamples::samplesKeepingContact(double margin) const {
-  // The nodes that keep contact stand for the whole part of the distribution that does: their
-  // weights are scaled to sum to 1 - contactLoss(margin), the exact normal tail.
-  double kept = 0.0;
-  for (const Node& f : finger_)
-    if (f.value < margin) kept += f.weight;
-  std::vector<Sample> out;
-  const double keep = 1.0 - contactLoss(margin);
-  if (!(kept > 0.0) || !(keep > 0.0)) return out;
-  for (const Node& f : finger_) {
-    if (!(f.value < margin)) continue;
-    for (const Node& v : velocity_) out.push_back({v.value, f.value, v.weight * f.weight * keep / kept});
+namespace {
+/// Beyond this many standard deviations the normal's mass (< 1e-15) is left out.
+constexpr double kNormalSpan = 8.0;
+/// Cells per interval between two finger-error nodes (and in each tail) for the midpoint rule.
+constexpr int kFingerCells = 8;
+
+struct Interval {
+  double lo, hi;
+};
+
+/// The landing angles that count as a success, as sorted disjoint intervals: the goal itself, and
+/// with budget > 1 every state from which `rest` needs at most budget - 1 (the angles that snap to
+/// it, half a grid step either side: UniformGrid::nearest).
+std::vector<Interval> successAngles(const PivotMdp& mdp, const GoalRegion& goal, int budget, const StepsToGoal& rest) {
+  std::vector<Interval> set{{goal.target - goal.tolerance, goal.target + goal.tolerance}};
+  if (budget > 1) {
+    const UniformGrid& states = mdp.states();
+    const double half = 0.5 * states.step();
+    for (std::size_t s = 0; s < states.size() && s < rest.steps.size(); ++s) {
+      const int r = rest.steps[s];
+      if (r != kUnreachable && r <= budget - 1) set.push_back({states.value(s) - half, states.value(s) + half});
+    }
   }
-  std::stable_sort(out.begin(), out.end(), [](const Sample& a, const Sample& b) { return a.weight > b.weight; });
-  return out;
+  std::sort(set.begin(), set.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  std::vector<Interval> merged;
+  for (const Interval& i : set) {
+    if (!merged.empty() && i.lo <= merged.back().hi) merged.back().hi = std::max(merged.back().hi, i.hi);
+    else merged.push_back(i);
+  }
+  return merged;
 }
 
-double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
-                          int budget, const StepsToGoal& rest, const NoiseSamples& noise, double at_least) {
-  const double d0 = mdp.model().tool.d0;
-  const double margin = d0 - action.finger_distance;
-  // The mass that loses the tool is known to fail: it never enters `left`.
-  double p = 0.0, left = 1.0 - noise.contactLoss(margin);
-  for (const NoiseSamples::Sample& n : noise.samplesKeepingContact(margin)) {
-    if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
-    left -= n.weight;
-    const double d = action.finger_distance + n.finger_error;
-    if (d <= 0.0 || d >= d0) continue;  // (a stratum's median keeps contact; rounding aside)
-    const Transition t = mdp.evaluate(theta, {action.velocity * n.alpha, d});
-    if (t.failed()) continue;
-    if (goal.contains(t.final_angle)) {
-      p += n.weight;
-    } else if (budget > 1) {
-      const int r = rest.steps[static_cast<std::size_t>(t.next_state)];
-      if (r != kUnreachable && r <= budget - 1) p += n.weight;
+bool inside(const std::vector<Interval>& set, double angle) {
+  for (const Interval& i : set)
+    if (angle >= i.lo && angle <= i.hi) return true;
+  return false;
+}
+
+/// Normal mass of z in [a, b] where the line angle(z) = a0 + slope (z - z0) lies in `set`.
+double massOnLine(const std::vector<Interval>& set, double a, double b, double a0, double z0, double slope) {
+  if (!(b > a)) return 0.0;
+  if (slope == 0.0) return inside(set, a0) ? normalCdf(b) - normalCdf(a) : 0.0;
+  double mass = 0.0;
+  for (const Interval& i : set) {
+    double lo = z0 + (i.lo - a0) / slope, hi = z0 + (i.hi - a0) / slope;
+    if (lo > hi) std::swap(lo, hi);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+    if (hi > lo) mass += normalCdf(hi) - normalCdf(lo);
+  }
+  return mass;
+}
+
+/// P(success) over the velocity factor for landing angles `angle[i]` sampled at `z[i]` (NaN: the
+/// tool never stopped there, a failure): the piecewise-linear angle through the samples, extended
+/// linearly into the tails, against the standard normal, exactly. Next to a NaN sample each half
+/// interval takes its nearer sample's outcome.
+double velocityMass(const std::vector<double>& z, const std::vector<double>& angle, const std::vector<Interval>& set) {
+  const std::size_t n = z.size();
+  if (n == 1) return std::isfinite(angle[0]) && inside(set, angle[0]) ? 1.0 : 0.0;
+  double mass = 0.0;
+  // Pieces: (-span, z0), (z0, z1), ..., (z[n-1], span); the tails continue the outer pieces.
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double za = z[k], zb = z[k + 1], aa = angle[k], ab = angle[k + 1];
+    const double from = k == 0 ? -kNormalSpan : za, to = k + 2 == n ? kNormalSpan : zb;
+    if (std::isfinite(aa) && std::isfinite(ab)) {
+      mass += massOnLine(set, from, to, aa, za, (ab - aa) / (zb - za));
+    } else {
+      const double mid = 0.5 * (za + zb);
+      if (std::isfinite(aa)) mass += massOnLine(set, from, mid, aa, za, 0.0);
+      if (std::isfinite(ab)) mass += massOnLine(set, mid, to, ab, zb, 0.0);
     }
+  }
+  return mass;
+}
+/// The landing angles at finger error `z` (sd units) from the rows sampled at the nodes `zf`:
+/// quadratic through the three nodes nearest to z (the angle curves up towards d0, where the grip
+/// weakens; a straight line between nodes 1.4 sd apart overstated the successes by 0.02 at a
+/// 0.5 mm sd), linear with two nodes. Where a node's angle is NaN the nearest node's is taken.
+void interpolateRow(const std::vector<double>& zf, const std::vector<std::vector<double>>& rows, double z,
+                    std::vector<double>* row) {
+  const std::size_t n = zf.size();
+  std::size_t nearest = 0;
+  for (std::size_t j = 1; j < n; ++j)
+    if (std::abs(zf[j] - z) < std::abs(zf[nearest] - z)) nearest = j;
+  if (n == 1) {
+    *row = rows[0];
+    return;
+  }
+  // The window of (up to) three consecutive nodes centred on the nearest one.
+  const std::size_t m = std::min<std::size_t>(3, n);
+  std::size_t first = nearest == 0 ? 0 : nearest - 1;
+  if (first + m > n) first = n - m;
+  double w[3];
+  for (std::size_t a = 0; a < m; ++a) {
+    w[a] = 1.0;
+    for (std::size_t b = 0; b < m; ++b)
+      if (b != a) w[a] *= (z - zf[first + b]) / (zf[first + a] - zf[first + b]);
+  }
+  for (std::size_t i = 0; i < row->size(); ++i) {
+    double v = 0.0;
+    bool finite = true;
+    for (std::size_t a = 0; a < m; ++a) {
+      finite = finite && std::isfinite(rows[first + a][i]);
+      v += w[a] * rows[first + a][i];
+    }
+    (*row)[i] = finite ? v : rows[nearest][i];
+  }
+}
+}  // namespace
+
+double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
+                          int budget, const StepsToGoal& rest, const NoiseModel& noise, double at_least) {
+  const double d0 = mdp.model().tool.d0, d = action.finger_distance;
+  const std::vector<Interval> set = successAngles(mdp, goal, budget, rest);
+  const std::vector<double>& zv = noise.velocityNodes();
+  const double sv = noise.velocitySigma(), sf = noise.fingerSigma();
+
+  // The landing angle at every velocity node, for each finger node that keeps contact (0 < d' < d0).
+  std::vector<double> zf;                 // those finger nodes, ascending
+  std::vector<std::vector<double>> rows;  // rows[j][i]: at finger node j, velocity node i
+  std::vector<double> nodes = noise.fingerNodes();
+  if (sf > 0.0) {
+    // A node that loses the tool cannot be evaluated, yet the angle curves up steeply towards d0
+    // (the grip weakens): one node halfway between the last that keeps contact and d0 samples
+    // that curve instead of extrapolating past it.
+    const double z_contact = (d0 - d) / sf;
+    double last = -std::numeric_limits<double>::infinity();
+    bool cut = false;
+    for (const double z : nodes) {
+      if (z < z_contact) last = z;
+      else cut = true;
+    }
+    if (cut && std::isfinite(last)) nodes.push_back(0.5 * (last + z_contact));
+    std::sort(nodes.begin(), nodes.end());
+  }
+  for (const double z : nodes) {
+    const double dj = d + sf * z;
+    if (!(dj > 0.0 && dj < d0)) continue;
+    std::vector<double> row;
+    for (const double x : zv) {
+      const Transition t = mdp.evaluate(theta, {action.velocity * std::max(0.0, 1.0 + sv * x), dj});
+      const bool stopped = t.outcome == PivotOutcome::kHeld || t.outcome == PivotOutcome::kSlipsBack;
+      row.push_back(stopped && std::isfinite(t.final_angle) ? t.final_angle
+                                                            : std::numeric_limits<double>::quiet_NaN());
+    }
+    zf.push_back(z);
+    rows.push_back(std::move(row));
+  }
+  if (zf.empty()) return 0.0;
+  if (sf == 0.0) return std::min(1.0, velocityMass(zv, rows[0], set));
+
+  // The finger error keeps contact for z in (-d / sf, (d0 - d) / sf): cut into cells between the
+  // nodes (and in the tails), each integrated by its midpoint with the angles interpolated
+  // between the nearest nodes (interpolateRow; extrapolated beyond the outer ones).
+  const double z_lo = std::max(-kNormalSpan, -d / sf), z_hi = std::min(kNormalSpan, (d0 - d) / sf);
+  std::vector<double> breaks{z_lo};
+  for (const double z : zf)
+    if (z > z_lo && z < z_hi) breaks.push_back(z);
+  breaks.push_back(z_hi);
+  struct Cell {
+    double mass, mid;
+  };
+  std::vector<Cell> cells;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double step = (breaks[k + 1] - breaks[k]) / kFingerCells;
+    for (int c = 0; c < kFingerCells; ++c) {
+      const double a = breaks[k] + c * step, b = a + step;
+      cells.push_back({normalCdf(b) - normalCdf(a), 0.5 * (a + b)});
+    }
+  }
+  std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.mass > b.mass; });
+  double left = 0.0;
+  for (const Cell& c : cells) left += c.mass;
+
+  double p = 0.0;
+  std::vector<double> row(zv.size());
+  for (const Cell& c : cells) {
+    if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
+    left -= c.mass;
+    interpolateRow(zf, rows, c.mid, &row);
+    p += c.mass * velocityMass(zv, row, set);
   }
   return std::min(1.0, p);
 }

@@ -169,33 +169,26 @@ TEST(PlannerSolvers, QLearningUntrainedGreedyTiesToLowestAction) {
   EXPECT_NE(learner.greedySteps(0), kUnreachable);
 }
 
-TEST(PlannerSolvers, GaussHermiteSamplesMatchTheNoiseMoments) {
+TEST(PlannerSolvers, TheNoiseIsEvaluatedAtTheGaussHermiteNodes) {
   NoiseConfig c;
   c.velocity_sigma = 0.07;
   c.finger_sigma = 0.0005;
   c.samples = 5;
-  const NoiseSamples n(c);
-  ASSERT_EQ(n.samples().size(), 25u);
-  double w = 0, m_alpha = 0, v_alpha = 0, m_d = 0, v_d = 0, m4_d = 0;
-  for (const auto& s : n.samples()) {
-    w += s.weight;
-    m_alpha += s.weight * s.alpha;
-    m_d += s.weight * s.finger_error;
+  const NoiseModel n(c);
+  // The 5-point rule of the probabilists' Hermite polynomials: 0, +-sqrt(5 -+ sqrt(10)).
+  const std::vector<double> expected{-std::sqrt(5 + std::sqrt(10.0)), -std::sqrt(5 - std::sqrt(10.0)), 0.0,
+                                     std::sqrt(5 - std::sqrt(10.0)), std::sqrt(5 + std::sqrt(10.0))};
+  for (const auto* nodes : {&n.velocityNodes(), &n.fingerNodes()}) {
+    ASSERT_EQ(nodes->size(), 5u);
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR((*nodes)[i], expected[i], 1e-12) << i;
   }
-  for (const auto& s : n.samples()) {
-    v_alpha += s.weight * (s.alpha - 1) * (s.alpha - 1);
-    v_d += s.weight * s.finger_error * s.finger_error;
-    m4_d += s.weight * std::pow(s.finger_error / 0.0005, 4);
-  }
-  EXPECT_NEAR(w, 1.0, 1e-12);
-  EXPECT_NEAR(m_alpha, 1.0, 1e-12);
-  EXPECT_NEAR(m_d, 0.0, 1e-15);
-  EXPECT_NEAR(v_alpha, 0.07 * 0.07, 1e-12);
-  EXPECT_NEAR(v_d, 0.0005 * 0.0005, 1e-15);
-  EXPECT_NEAR(m4_d, 3.0, 1e-9);  // the normal's kurtosis: the rule is exact to degree 9
+  EXPECT_EQ(n.velocitySigma(), 0.07);
+  EXPECT_EQ(n.fingerSigma(), 0.0005);
   c.velocity_sigma = 0.0;
   c.finger_sigma = 0.0;
-  EXPECT_EQ(NoiseSamples(c).samples().size(), 1u);
+  const NoiseModel exact(c);
+  EXPECT_EQ(exact.velocityNodes(), std::vector<double>{0.0});
+  EXPECT_EQ(exact.fingerNodes(), std::vector<double>{0.0});
 }
 
 TEST(PlannerSolvers, NormalCdf) {
@@ -207,29 +200,65 @@ TEST(PlannerSolvers, NormalCdf) {
 TEST(PlannerSolvers, TheLossOfContactIsCountedExactly) {
   NoiseConfig c;
   c.finger_sigma = 0.0001;
-  const NoiseSamples n(c);
+  const NoiseModel n(c);
   // d = 18.7 mm, d0 = 18.9 mm: 2 sigma from first contact, P(Z >= 2) = 2.275 %. (The 5-node
   // Gauss-Hermite rule counted 1.13 %: only its node at 2.86 sigma lost the tool.)
   EXPECT_NEAR(n.contactLoss(0.0002), 0.0227501319, 1e-9);
   EXPECT_NEAR(n.contactLoss(0.0), 0.5, 1e-15);
   EXPECT_NEAR(n.contactLoss(-0.0001), 0.8413447461, 1e-9);  // already past d0: likelier lost than not
-  double kept = 0.0;
-  for (const auto& s : n.samplesKeepingContact(0.0002)) {
-    kept += s.weight;
-    EXPECT_LT(s.finger_error, 0.0002);
-  }
-  EXPECT_NEAR(kept, 1.0 - 0.0227501319, 1e-9);
   c.finger_sigma = 0.0;
-  const NoiseSamples exact(c);
+  const NoiseModel exact(c);
   EXPECT_EQ(exact.contactLoss(0.0002), 0.0);
   EXPECT_EQ(exact.contactLoss(0.0), 1.0);
-  EXPECT_TRUE(exact.samplesKeepingContact(0.0).empty());
+}
+
+// With the fingers exact, success is alpha inside the band whose pivots land in the goal; the
+// landing angle grows with alpha, so the band's edges are found by bisection on the model, and
+// P = Phi(z_hi) - Phi(z_lo) exactly. The interpolated integration must agree; the former 5-node
+// sum could only return sums of its weights (0.011, 0.222, 0.533, ...).
+TEST(PlannerSolvers, SuccessAlongTheVelocityNoiseIsIntegratedExactly) {
+  const auto model = paperModel();
+  PlannerConfig config = paperConfig(15.0);
+  config.noise.finger_sigma = 0.0;
+  config.noise.velocity_sigma = 0.05;
+  const PivotMdp mdp(config.mdp, model);
+  const TransitionTable table(mdp);
+  const NoiseModel noise(config.noise);
+  const StepsToGoal steps = solveShortestPath(table, GoalRegion{0.52, 0.1});
+  int checked = 0;
+  for (const double target : {0.35, 0.52, 0.79}) {
+    for (const double tolerance : {0.02, 0.05, 0.1}) {
+      const GoalRegion goal{target, tolerance};
+      for (const double d : config.mdp.finger_distances) {
+        for (const double v : {6.0, 10.0, 15.0}) {
+          const PivotCommand a{v, d};
+          auto angle = [&](double z) { return mdp.evaluate(0.0, {v * (1.0 + 0.05 * z), d}).final_angle; };
+          // z where the landing angle crosses `edge` (angle(z) increasing), clamped to +-8.
+          auto crossing = [&](double edge) {
+            double lo = -8.0, hi = 8.0;
+            if (!(angle(lo) < edge)) return lo;
+            if (!(angle(hi) > edge)) return hi;
+            for (int k = 0; k < 60; ++k) {
+              const double mid = 0.5 * (lo + hi);
+              (angle(mid) < edge ? lo : hi) = mid;
+            }
+            return 0.5 * (lo + hi);
+          };
+          const double exact = normalCdf(crossing(target + tolerance)) - normalCdf(crossing(target - tolerance));
+          const double p = successProbability(mdp, 0.0, a, goal, 1, steps, noise);
+          EXPECT_NEAR(p, exact, 0.01) << "target " << target << " tol " << tolerance << " d " << d << " v " << v;
+          if (exact > 0.05 && exact < 0.95) ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 10);  // enough cases with a partial band to matter
 }
 
 // The predicted success and loss-of-contact rates against Monte Carlo draws of the same noise
 // model, per action class (one per finger distance, the velocity closest to the goal), at the
-// gripper's repeatability (0.1 mm) and the paper's accuracy (0.5 mm): the loss of contact within
-// the sampling error, the success rate within it plus the 5-node quadrature's own error.
+// gripper's repeatability (0.1 mm) and the paper's accuracy (0.5 mm): both within the sampling
+// error (the success rate plus 0.01 for the interpolation between the nodes).
 TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
   const auto model = paperModel();
   for (const double sigma : {0.0001, 0.0005}) {
@@ -252,9 +281,9 @@ TEST(PlannerSolvers, PredictedRatesMatchMonteCarloPerActionClass) {
       // A lost tool never succeeds: the success probability cannot exceed the chance of keeping it
       // (the 5-node rule said 0.986 at d = 18.7 mm, sigma 0.1 mm, where 2.3 % lose the tool).
       EXPECT_LE(predicted, 1.0 - measured_loss + 4.0 * se_loss) << "sigma " << sigma << " d " << d;
-      // Five Gauss-Hermite nodes per dimension integrate a step function coarsely: up to 0.12 off
-      // here (bench_planner_noise); the planner uses the figure to rank equally short actions.
-      EXPECT_NEAR(measured, predicted, 4.0 * se + 0.15) << "sigma " << sigma << " d " << d;
+      // Within the sampling error and the interpolation's own (a 5-node Gauss-Hermite sum of the
+      // indicator was up to 0.13 off here).
+      EXPECT_NEAR(measured, predicted, 4.0 * se + 0.01) << "sigma " << sigma << " d " << d;
     }
   }
 }
@@ -267,7 +296,7 @@ TEST(PlannerSolvers, DpPicksTheMostRobustOfTheShortestActions) {
   PivotPlanner planner(config, model.tool, model.friction);
   const PivotMdp mdp(config.mdp, model);
   const TransitionTable table(mdp);
-  const NoiseSamples noise(config.noise);
+  const NoiseModel noise(config.noise);
   for (const double target : {0.52, 0.79}) {
     PlanRequest r;
     r.current_angle = 0.0;

@@ -1,4 +1,4 @@
-# Start pose for the gravity rostest: the approach axis tipped 0.1742 rad below horizontal
+# The paper's Fig. 8 start pose (rostest e2e_gravity, bench_session_e2e): the approach axis tipped 0.1742 rad below horizontal
 # (asin(1.7 / 9.81)), so in-plane gravity is 1.70 m/s^2 along pivot x: g_p = -1.7 (paper Fig. 8).
 # The pivot axis stays parallel to the wrist pitch; this pose's best wrist-flick share is 0.12.
 start_pose:
