@@ -19,6 +19,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
 find_package(apriltag REQUIRED)
 # The arm kinematics parse whatever URDF text /robot_description holds.
 find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)  # the planner fills its table on every hardware thread
 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
 add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg PivotObservation.msg ToolAngle.msg)
@@ -69,7 +70,7 @@ add_library(${PROJECT_NAME}_core ${PIVOT_CORE_SOURCES})
 # Eigen reaches every target through include_directories() above; urdfdom only the core's sources.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC
-  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES})
+  Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES} Threads::Threads)
 
 # ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
 if(CATKIN_ENABLE_TESTING)

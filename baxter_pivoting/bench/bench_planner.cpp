@@ -126,8 +126,7 @@ int main() {
       std::size_t goal_sims = 0;
       const double to_goal = bestMs(repeats, [&] {
         TransitionTable lazy(mdp, true);
-        const double limit = lazy.limitFor(target + 0.1);
-        for (std::size_t s = 0; s < lazy.states() && mdp.states().value(s) <= target + 0.1; ++s) lazy.ensure(s, limit);
+        lazy.ensureForGoal(target + 0.1);
         solveShortestPath(lazy, goal);
         goal_sims = lazy.simulations();
       });

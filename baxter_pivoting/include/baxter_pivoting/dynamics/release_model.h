@@ -63,10 +63,10 @@ struct StopProfile {
   /// rad/s^2 of the equivalent angular velocity; infinity: instantaneous (the paper's Eq. 7).
   double deceleration = std::numeric_limits<double>::infinity();
   /// s, the largest integration step inside the stop.
-  double max_step = 5e-4;
+  double max_step = 4e-3;
 
   static StopProfile instantaneous() { return {}; }
-  static StopProfile finite(double deceleration) { return {deceleration, 5e-4}; }
+  static StopProfile finite(double deceleration) { return {deceleration, 4e-3}; }
   bool isInstantaneous() const { return !(deceleration < std::numeric_limits<double>::infinity()); }
   /// s the stop takes from theta_dot_0 (0 when instantaneous).
   double duration(double theta_dot0) const { return isInstantaneous() ? 0.0 : std::abs(theta_dot0) / deceleration; }

@@ -173,8 +173,14 @@ class TransitionTable {
   /// Computes every transition from state `s` whose final angle stays <= `limit` (and, per finger
   /// distance, the first one beyond it). Negative velocities, if configured, are filled whole.
   void ensure(std::size_t s, double limit);
+  /// ensure() for the states [first, last), the (state, finger distance) pairs shared out over
+  /// `threads` threads (0: one per hardware thread). The entries are the same whatever the count.
+  void ensureRows(std::size_t first, std::size_t last, double limit, unsigned threads = 0);
   /// ensure() every state to the end of the range: the full table.
   void ensureAll();
+  /// What a goal reaching up to `goal_upper_angle` needs of a forward-only table: the rows of the
+  /// states up to it, each up to limitFor(it) (ensureRows); the full table otherwise.
+  void ensureForGoal(double goal_upper_angle);
   /// The `limit` for ensure() that is enough for a goal: half a step above the highest grid
   /// value inside the goal (a final angle beyond it snaps to a state above the goal).
   double limitFor(double goal_upper_angle) const;

@@ -1,10 +1,13 @@
 // The discretised pivoting problem: grids, one transition per (state, action), Eq. 9.
 #include "baxter_pivoting/planner/pivot_mdp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "baxter_pivoting/util/format.h"
 
@@ -182,8 +185,36 @@ void TransitionTable::ensure(std::size_t s, double limit) {
     simulations_ += extend(*mdp_, mdp_->states().value(s), id, limit, &frontiers_[s * nd + id], &table_[s * actions_]);
 }
 
-void TransitionTable::ensureAll() {
-  for (std::size_t s = 0; s < states_; ++s) ensure(s, std::numeric_limits<double>::infinity());
+void TransitionTable::ensureRows(std::size_t first, std::size_t last, double limit, unsigned threads) {
+  last = std::min(last, states_);
+  if (first >= last) return;
+  const std::size_t nd = mdp_->actions().fingerDistances().size(), pairs = (last - first) * nd;
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, pairs));
+  // Each (state, finger distance) pair owns its frontier and its entries of the table: the pairs
+  // can be filled in any order and on any thread. Interleaved, so that every thread gets rows
+  // near the goal (the long ones) and rows far from it.
+  auto fill = [&](unsigned k, std::size_t* count) {
+    for (std::size_t p = k; p < pairs; p += threads) {
+      const std::size_t s = first + p / nd, id = p % nd;
+      *count += extend(*mdp_, mdp_->states().value(s), id, limit, &frontiers_[s * nd + id], &table_[s * actions_]);
+    }
+  };
+  std::vector<std::size_t> counts(threads, 0);
+  std::vector<std::thread> workers;
+  for (unsigned k = 1; k < threads; ++k) workers.emplace_back(fill, k, &counts[k]);
+  fill(0, &counts[0]);
+  for (std::thread& w : workers) w.join();
+  for (const std::size_t c : counts) simulations_ += c;
+}
+
+void TransitionTable::ensureAll() { ensureRows(0, states_, std::numeric_limits<double>::infinity()); }
+
+void TransitionTable::ensureForGoal(double goal_upper_angle) {
+  if (!forwardOnly()) return ensureAll();
+  std::size_t rows = 0;
+  while (rows < states_ && mdp_->states().value(rows) <= goal_upper_angle + 1e-9) ++rows;
+  ensureRows(0, rows, limitFor(goal_upper_angle));
 }
 
 double TransitionTable::limitFor(double goal_upper_angle) const {

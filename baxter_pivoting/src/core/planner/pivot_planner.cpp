@@ -198,12 +198,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   const auto policy_key = std::make_pair(goal.target, goal.tolerance);
   auto it = m.dp.find(policy_key);
   if (it == m.dp.end()) {
-    if (m.table.forwardOnly()) {
-      for (std::size_t s = 0; s < m.table.states() && m.mdp.states().value(s) <= upper + kAngleSlack; ++s)
-        m.table.ensure(s, limit);
-    } else {
-      m.table.ensureAll();
-    }
+    m.table.ensureForGoal(upper);
     it = m.dp.emplace(policy_key, solveShortestPath(m.table, goal)).first;
     ++stats_.dp_solves;
   }

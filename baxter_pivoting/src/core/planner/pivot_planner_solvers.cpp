@@ -228,26 +228,32 @@ bool inside(const std::vector<Interval>& set, double angle) {
   return false;
 }
 
-/// Normal mass of z in [a, b] where the line angle(z) = a0 + slope (z - z0) lies in `set`.
-double massOnLine(const std::vector<Interval>& set, double a, double b, double a0, double z0, double slope) {
+/// Normal mass of z in [a, b] (Phi(a) = phi_a, Phi(b) = phi_b) where the line angle(z) = a0 +
+/// slope (z - z0) lies in `set`. Only an interval that cuts the line's range costs normalCdf calls.
+double massOnLine(const std::vector<Interval>& set, double a, double b, double phi_a, double phi_b, double a0,
+                  double z0, double slope) {
   if (!(b > a)) return 0.0;
-  if (slope == 0.0) return inside(set, a0) ? normalCdf(b) - normalCdf(a) : 0.0;
+  const double at_a = a0 + slope * (a - z0), at_b = a0 + slope * (b - z0);
+  const double low = std::min(at_a, at_b), high = std::max(at_a, at_b);
   double mass = 0.0;
   for (const Interval& i : set) {
-    double lo = z0 + (i.lo - a0) / slope, hi = z0 + (i.hi - a0) / slope;
+    if (high < i.lo || low > i.hi) continue;                 // the line misses it
+    if (low >= i.lo && high <= i.hi) return phi_b - phi_a;   // the line lies inside it
+    double lo = z0 + (i.lo - a0) / slope, hi = z0 + (i.hi - a0) / slope;  // slope != 0 here
     if (lo > hi) std::swap(lo, hi);
     lo = std::max(lo, a);
     hi = std::min(hi, b);
-    if (hi > lo) mass += normalCdf(hi) - normalCdf(lo);
+    if (hi > lo) mass += (hi == b ? phi_b : normalCdf(hi)) - (lo == a ? phi_a : normalCdf(lo));
   }
   return mass;
 }
 
 /// P(success) over the velocity factor for landing angles `angle[i]` sampled at `z[i]` (NaN: the
-/// tool never stopped there, a failure): the piecewise-linear angle through the samples, extended
-/// linearly into the tails, against the standard normal, exactly. Next to a NaN sample each half
-/// interval takes its nearer sample's outcome.
-double velocityMass(const std::vector<double>& z, const std::vector<double>& angle, const std::vector<Interval>& set) {
+/// tool never stopped there, a failure; phi[i] = Phi(z[i])): the piecewise-linear angle through the
+/// samples, extended linearly into the tails, against the standard normal, exactly. Next to a NaN
+/// sample each half interval takes its nearer sample's outcome.
+double velocityMass(const std::vector<double>& z, const std::vector<double>& phi, const std::vector<double>& angle,
+                    const std::vector<Interval>& set) {
   const std::size_t n = z.size();
   if (n == 1) return std::isfinite(angle[0]) && inside(set, angle[0]) ? 1.0 : 0.0;
   double mass = 0.0;
@@ -255,16 +261,18 @@ double velocityMass(const std::vector<double>& z, const std::vector<double>& ang
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double za = z[k], zb = z[k + 1], aa = angle[k], ab = angle[k + 1];
     const double from = k == 0 ? -kNormalSpan : za, to = k + 2 == n ? kNormalSpan : zb;
+    const double phi_from = k == 0 ? 0.0 : phi[k], phi_to = k + 2 == n ? 1.0 : phi[k + 1];
     if (std::isfinite(aa) && std::isfinite(ab)) {
-      mass += massOnLine(set, from, to, aa, za, (ab - aa) / (zb - za));
+      mass += massOnLine(set, from, to, phi_from, phi_to, aa, za, (ab - aa) / (zb - za));
     } else {
-      const double mid = 0.5 * (za + zb);
-      if (std::isfinite(aa)) mass += massOnLine(set, from, mid, aa, za, 0.0);
-      if (std::isfinite(ab)) mass += massOnLine(set, mid, to, ab, zb, 0.0);
+      const double mid = 0.5 * (za + zb), phi_mid = normalCdf(mid);
+      if (std::isfinite(aa)) mass += massOnLine(set, from, mid, phi_from, phi_mid, aa, za, 0.0);
+      if (std::isfinite(ab)) mass += massOnLine(set, mid, to, phi_mid, phi_to, ab, zb, 0.0);
     }
   }
   return mass;
 }
+
 /// The landing angles at finger error `z` (sd units) from the rows sampled at the nodes `zf`:
 /// quadratic through the three nodes nearest to z (the angle curves up towards d0, where the grip
 /// weakens; a straight line between nodes 1.4 sd apart overstated the successes by 0.02 at a
@@ -340,7 +348,9 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
     rows.push_back(std::move(row));
   }
   if (zf.empty()) return 0.0;
-  if (sf == 0.0) return std::min(1.0, velocityMass(zv, rows[0], set));
+  std::vector<double> phi_v;
+  for (const double z : zv) phi_v.push_back(normalCdf(z));
+  if (sf == 0.0) return std::min(1.0, velocityMass(zv, phi_v, rows[0], set));
 
   // The finger error keeps contact for z in (-d / sf, (d0 - d) / sf): cut into cells between the
   // nodes (and in the tails), each integrated by its midpoint with the angles interpolated
@@ -371,7 +381,7 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
     if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
     left -= c.mass;
     interpolateRow(zf, rows, c.mid, &row);
-    p += c.mass * velocityMass(zv, row, set);
+    p += c.mass * velocityMass(zv, phi_v, row, set);
   }
   return std::min(1.0, p);
 }
