@@ -3,6 +3,8 @@
 // integration used with gravity.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstdio>
 
 #include "baxter_pivoting/planner/pivot_mdp.h"
@@ -99,9 +101,7 @@ TEST(PlannerMdp, TableFilledForAGoalGivesTheFullTablesDp) {
     for (double target : {0.52, 0.2, 1.3, 0.79, 0.03, 1.75, 0.97}) {
       for (double tolerance : {0.1, 0.03}) {
         const GoalRegion goal{target, tolerance};
-        const double limit = lazy.limitFor(target + tolerance);
-        for (std::size_t s = 0; s < lazy.states() && mdp.states().value(s) <= target + tolerance + 1e-9; ++s)
-          lazy.ensure(s, limit);
+        lazy.ensureForGoal(target + tolerance);
         const StepsToGoal a = solveShortestPath(lazy, goal), b = solveShortestPath(full, goal);
         EXPECT_EQ(a.steps, b.steps) << "g " << g << " target " << target << " tolerance " << tolerance;
         // What the lazy table did compute is what the full one holds.
@@ -120,6 +120,29 @@ TEST(PlannerMdp, TableFilledForAGoalGivesTheFullTablesDp) {
   const double limit = lazy.limitFor(0.62);
   for (std::size_t s = 0; mdp.states().value(s) <= 0.62; ++s) lazy.ensure(s, limit);
   EXPECT_LT(lazy.simulations(), TransitionTable(mdp).simulations() / 3);
+}
+
+// Filled on one thread or on several, in any order of goals, every entry is the same: each
+// (state, finger distance) pair owns its frontier and its entries.
+TEST(PlannerMdp, TableEntriesDoNotDependOnTheThreadCount) {
+  MdpConfig config = paperConfig().mdp;
+  config.velocities = {-15.0, 15.0, 0.2};  // negative velocities too: filled whole
+  for (double g : {0.0, -1.7}) {
+    const PivotMdp mdp(config, paperModel(g));
+    TransitionTable one(mdp, true), three(mdp, true);
+    for (double limit : {0.4, 0.9, std::numeric_limits<double>::infinity()}) {
+      one.ensureRows(0, one.states(), limit, 1);
+      three.ensureRows(2, three.states(), limit, 3);
+      three.ensureRows(0, 2, limit, 3);
+    }
+    EXPECT_EQ(one.simulations(), three.simulations());
+    for (std::size_t s = 0; s < one.states(); ++s)
+      for (std::size_t a = 0; a < one.actions(); ++a) {
+        const Transition &x = one.at(s, a), &y = three.at(s, a);
+        ASSERT_EQ(x.next_state, y.next_state) << "g " << g << " s " << s << " a " << a;
+        if (std::isfinite(x.final_angle) || std::isfinite(y.final_angle)) ASSERT_EQ(x.final_angle, y.final_angle);
+      }
+  }
 }
 
 TEST(PlannerMdp, LimitForAGoalIsHalfAStepAboveItsTopGridState) {
