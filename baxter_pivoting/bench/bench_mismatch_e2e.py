@@ -63,8 +63,10 @@ def measure(world, model):
             client.start_from_zero(0.1, 1.0)
             finished, r = client.pivot(0.79, 8, 300.0)
             last = r.records[-1] if r and r.records else None
+            estimate = client.estimate()
             runs.append(dict(succeeded=bool(finished and r and r.success), attempts=r.attempts if r else 0,
-                             mu=last.mu if last else float("nan"), xi=last.xi if last else float("nan")))
+                             mu=last.mu if last else float("nan"), xi=last.xi if last else float("nan"),
+                             identified=bool(estimate and estimate.identified)))
         return runs
 
 
@@ -74,23 +76,27 @@ def report(cells):
           "cell, one launch of pivot_demo.launch per cell (the simulator's noise continues across its runs). The "
           "world differs from the nodes' configuration as the first column says; its friction is mu %g, xi %g "
           "(errors are of the final estimate against these). The nodes run the paper's model or the release model "
-          "(docs/model.md).\n" % (RUNS, WORLD_MU, WORLD_XI))
+          "(docs/model.md). \"identified\": the estimator's own verdict after the run (FrictionEstimate.identified: "
+          "the observations alone fix both mu and xi); a run that reaches the goal in one attempt leaves one "
+          "direction to the prior, and the estimator says so.\n" % (RUNS, WORLD_MU, WORLD_XI))
     print("| world | nodes' model | reached | median attempts | mu error median (max) | xi error median (max) | "
-          "mu and xi within 20 % |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+          "mu and xi within 20 % | identified | identified and within 20 % |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for w, m, runs in cells:
         if runs is None:
-            print("| %s | %s | no server | - | - | - | - |" % (WORLDS[w][0], MODELS[m][0]))
+            print("| %s | %s | no server | - | - | - | - | - | - |" % (WORLDS[w][0], MODELS[m][0]))
             continue
         reached = [r for r in runs if r["succeeded"]]
         mu_err = [100.0 * (r["mu"] / WORLD_MU - 1.0) for r in runs]
         xi_err = [100.0 * (r["xi"] / WORLD_XI - 1.0) for r in runs]
-        both = sum(1 for a, b in zip(mu_err, xi_err) if abs(a) <= 20.0 and abs(b) <= 20.0)
+        good = [abs(a) <= 20.0 and abs(b) <= 20.0 for a, b in zip(mu_err, xi_err)]
+        identified = [r["identified"] for r in runs]
         worst = lambda e: max(e, key=abs)
-        print("| %s | %s | %d / %d | %s | %+.0f %% (%+.0f %%) | %+.0f %% (%+.0f %%) | %d / %d |" % (
+        print("| %s | %s | %d / %d | %s | %+.0f %% (%+.0f %%) | %+.0f %% (%+.0f %%) | %d / %d | %d | %d / %d |" % (
             WORLDS[w][0], MODELS[m][0], len(reached), len(runs),
             "%g" % statistics.median(r["attempts"] for r in reached) if reached else "-",
-            statistics.median(mu_err), worst(mu_err), statistics.median(xi_err), worst(xi_err), both, len(runs)))
+            statistics.median(mu_err), worst(mu_err), statistics.median(xi_err), worst(xi_err), sum(good), len(runs),
+            sum(identified), sum(1 for g, i in zip(good, identified) if g and i), sum(identified)))
 
 
 if __name__ == "__main__":

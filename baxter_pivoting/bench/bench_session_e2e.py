@@ -87,6 +87,8 @@ def run(case):
     for _ in range(FIG9):
         client.start_from_zero(0.1, 1.0)
         first = goal(0.79, 8)
+        estimate = client.estimate()
+        first["identified"] = bool(estimate and estimate.identified)
         back = goal(0.05, 6, 0.05) if first["succeeded"] else None
         again = goal(0.79, 1) if back and back["succeeded"] else None
         fig9.append(dict(first=first, back=back, again=again))
@@ -131,11 +133,15 @@ def report(measured):
             errors = [abs(o["final_angle"] - o["target"]) for o in ok]
             print("| %s | %d | %d | %s | %s |" % (name, n, len(ok), summary([o["attempts"] for o in ok]),
                                                  "%.4f" % statistics.mean(errors) if errors else "-"))
-        both = sum(1 for f in finals if within(f["mu"], TRUE_MU) and within(f["xi"], TRUE_XI))
-        print("\nEstimate after the first half: mu median %s, xi median %s; both within 20 %% in %d / %d runs. "
-              "The repeat in one attempt: %d / %d runs.\n"
+        good = [within(f["records"][-1]["mu"], TRUE_MU) and within(f["records"][-1]["xi"], TRUE_XI)
+                for f in reached if f["records"]]
+        identified = [f["identified"] for f in reached if f["records"]]
+        print("\nEstimate after the first half: mu median %s, xi median %s; both within 20 %% in %d / %d runs; "
+              "identified (the estimator's verdict) in %d, of which within 20 %%: %d. The repeat in one attempt: "
+              "%d / %d runs.\n"
               % ("%.5g" % statistics.median(f["mu"] for f in finals) if finals else "-",
-                 "%.5g" % statistics.median(f["xi"] for f in finals) if finals else "-", both, len(runs),
+                 "%.5g" % statistics.median(f["xi"] for f in finals) if finals else "-", sum(good), len(runs),
+                 sum(identified), sum(1 for g, i in zip(good, identified) if g and i),
                  sum(1 for a in agains if a["succeeded"] and a["attempts"] == 1), len(runs)))
         session = flat["session"]
         ok = [g for g in session if g["succeeded"]]

@@ -107,6 +107,17 @@ class PivotClient:
         self._set_angle(angle=0.0)
         rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
 
+    def estimate(self):
+        """The latest /pivot/friction (latched) FrictionEstimate, None when none came within 5 s."""
+        import rospy
+
+        from baxter_pivoting.msg import FrictionEstimate
+
+        try:
+            return rospy.wait_for_message("/pivot/friction", FrictionEstimate, timeout=5.0)
+        except rospy.ROSException:
+            return None
+
     def pivot(self, target, max_attempts, timeout, tolerance=0.0):
         """Sends the goal (tolerance 0: the executor's default) and waits up to `timeout` s (then
         cancels it); returns (finished, result)."""
