@@ -134,12 +134,19 @@ struct StopSample {
 /// there are two or more; with one, from the stop command to it (a command latency makes that an
 /// underestimate); NaN with none (joint states slower than the stop) or a cruise of 0.
 double measuredStopDeceleration(const std::vector<StopSample>& samples, double cruise_velocity);
-/// A measured deceleration further than this factor from the expected one is not trusted.
-constexpr double kMeasuredStopTrust = 3.0;
-/// What the observation reports: the measured deceleration when finite and within
-/// kMeasuredStopTrust of `expected` (the release model's: the envelope's at that angle, or the
-/// configured one), else `expected`.
-double reportedStopDeceleration(double measured, double expected);
+/// How finely the samples resolve the stop in time: the median spacing of their stamps (s);
+/// infinity with fewer than two.
+double stopResolution(const std::vector<StopSample>& samples);
+/// What the observation reports for a stop from `speed` (rad/s of the equivalent velocity):
+/// `expected` (the release model's: the envelope's at that angle from the arm's limits, or the
+/// configured one) unless the measurement says the world stops differently. Joint states (100 Hz
+/// on Baxter) resolve the stop's duration to about one sample period, `resolution`; a ~12 ms stop
+/// gives one or two samples on the ramp, and measured 817-1253 rad/s^2 where the world stopped
+/// at 1250. So the measured deceleration stands only when its stop time differs from the
+/// expected one by more than `resolution`, and is itself at least that long (a shorter stop is
+/// below what the samples can see); a slow joint (a 100 ms stop where 12 ms were expected) is
+/// then measured, not assumed. Not finite or <= 0: `expected`. An instantaneous belief stays.
+double reportedStopDeceleration(double measured, double expected, double speed, double resolution);
 
 // ---- Observation --------------------------------------------------------------------------------
 

@@ -133,11 +133,24 @@ double measuredStopDeceleration(const std::vector<StopSample>& samples, double c
   return slope < 0.0 ? -slope : std::numeric_limits<double>::quiet_NaN();
 }
 
-double reportedStopDeceleration(double measured, double expected) {
-  if (std::isfinite(measured) && measured > 0.0 && std::isfinite(expected) && measured <= kMeasuredStopTrust * expected &&
-      measured >= expected / kMeasuredStopTrust)
-    return measured;
-  return expected;
+double stopResolution(const std::vector<StopSample>& samples) {
+  std::vector<double> spacing;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    const double dt = samples[k].t - samples[k - 1].t;
+    if (std::isfinite(dt) && dt > 0.0) spacing.push_back(dt);
+  }
+  if (spacing.empty()) return std::numeric_limits<double>::infinity();
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return spacing[spacing.size() / 2];
+}
+
+double reportedStopDeceleration(double measured, double expected, double speed, double resolution) {
+  if (!(std::isfinite(measured) && measured > 0.0) || !std::isfinite(expected) || !(expected > 0.0)) return expected;
+  const double v = std::abs(speed);
+  if (!(v > 0.0) || !std::isfinite(v) || !std::isfinite(resolution) || !(resolution > 0.0)) return expected;
+  const double measured_time = v / measured, expected_time = v / expected;
+  if (std::abs(measured_time - expected_time) <= resolution || measured_time < resolution) return expected;
+  return measured;
 }
 
 // ---- Observation --------------------------------------------------------------------------------

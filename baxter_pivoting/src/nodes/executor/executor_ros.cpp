@@ -477,9 +477,10 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
                                   angle, action.initial_velocity)
                               .deceleration;
   const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
-  out.stop_deceleration = reportedStopDeceleration(measured, expected);
-  ROS_INFO("executor: stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states, expected %.0f)",
-           out.stop_deceleration, measured, stopped.samples.size(), expected);
+  const double resolution = stopResolution(stopped.samples);
+  out.stop_deceleration = reportedStopDeceleration(measured, expected, delivered.value, resolution);
+  ROS_INFO("executor: stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states %.1f ms apart, expected %.0f)",
+           out.stop_deceleration, measured, stopped.samples.size(), resolution * 1e3, expected);
   return out;
 }
 

@@ -337,11 +337,29 @@ TEST(StopDeceleration, NoSampleOnTheRampOrNoCruiseIsNotAMeasurement) {
   EXPECT_TRUE(std::isnan(measuredStopDeceleration({{0.002, 5.0}, {0.004, 9.0}}, 10.0)));
 }
 
-TEST(StopDeceleration, TheReportedOneIsTheMeasuredUnlessItIsImplausible) {
-  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1000.0, 1300.0), 1000.0);
-  EXPECT_DOUBLE_EQ(reportedStopDeceleration(NAN, 1300.0), 1300.0);
-  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1e5, 1300.0), 1300.0);  // beyond kMeasuredStopTrust
-  EXPECT_DOUBLE_EQ(reportedStopDeceleration(100.0, 1300.0), 1300.0);
+TEST(StopDeceleration, ResolutionIsTheMedianSampleSpacing) {
+  EXPECT_NEAR(stopResolution({{-0.005, 15.0}, {0.005, 9.0}, {0.015, 0.0}, {0.016, 0.0}}), 0.01, 1e-12);
+  EXPECT_TRUE(std::isinf(stopResolution({{0.005, 9.0}})));
+  EXPECT_TRUE(std::isinf(stopResolution({})));
+}
+
+TEST(StopDeceleration, TheMeasuredOneStandsOnlyWhereTheSamplesResolveADifference) {
+  // 15 rad/s, expected 1250 rad/s^2 (a 12 ms stop), joint states at 100 Hz.
+  // 817 (18 ms) and 1500 (10 ms): within one sample period of 12 ms, the expected one stands.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(817.0, 1250.0, 15.0, 0.01), 1250.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1500.0, 1250.0, -15.0, 0.01), 1250.0);
+  // A slow wrist: 150 rad/s^2 is a 100 ms stop, resolved by ten samples: measured.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 15.0, 0.01), 150.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, -15.0, 0.01), 150.0);
+  // Faster than the samples can see (1e5: 0.15 ms), or no measurement: the expected one.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(1e5, 1250.0, 15.0, 0.01), 1250.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(NAN, 1250.0, 15.0, 0.01), 1250.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(-3.0, 1250.0, 15.0, 0.01), 1250.0);
+  // Samples of unknown spacing, or no speed to time the stop: the expected one.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 15.0, std::numeric_limits<double>::infinity()), 1250.0);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 0.0, 0.01), 1250.0);
+  // A finer sampling resolves smaller differences: at 1 kHz, 817 against 1250 is measured.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(817.0, 1250.0, 15.0, 0.001), 817.0);
   // The paper's belief (an instantaneous stop) stays instantaneous.
-  EXPECT_TRUE(std::isinf(reportedStopDeceleration(1000.0, std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isinf(reportedStopDeceleration(1000.0, std::numeric_limits<double>::infinity(), 15.0, 0.01)));
 }
