@@ -3,7 +3,14 @@
 gripper is still uncalibrated (it starts so and calibrating takes calibration_time). The executor
 must calibrate and wait for the gripper's `calibrated` within timeouts/gripper: the goal may not
 abort during its start-up checks. Its target is the tool's own angle, so it succeeds after the
-first measurement."""
+first measurement.
+
+On the whole stack the server now comes up late enough (after the envelope) for the gripper's
+command topic to be connected: the executor of before the fix passed this 5 times in 5. The lost
+first calibrate itself is tested on the scripted robot (executor_node.test,
+test_goal_waits_for_a_calibration_whose_first_command_was_lost), which that executor failed with
+the reported "aborted during start-up checks: the gripper did not report calibrated after
+calibrate"."""
 import time
 import unittest
 
