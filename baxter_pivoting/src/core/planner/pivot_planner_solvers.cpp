@@ -273,38 +273,42 @@ double velocityMass(const std::vector<double>& z, const std::vector<double>& phi
   return mass;
 }
 
-/// The landing angles at finger error `z` (sd units) from the rows sampled at the nodes `zf`:
-/// quadratic through the three nodes nearest to z (the angle curves up towards d0, where the grip
-/// weakens; a straight line between nodes 1.4 sd apart overstated the successes by 0.02 at a
-/// 0.5 mm sd), linear with two nodes. Where a node's angle is NaN the nearest node's is taken.
-void interpolateRow(const std::vector<double>& zf, const std::vector<std::vector<double>>& rows, double z,
-                    std::vector<double>* row) {
+/// The nodes a cell at finger error `z` (sd units) interpolates between: the three consecutive
+/// nodes of `zf` (ascending) centred on the nearest one (fewer when there are fewer), and that one.
+struct Window {
+  std::size_t first = 0, count = 1, nearest = 0;
+};
+Window windowAt(const std::vector<double>& zf, double z) {
+  Window w;
   const std::size_t n = zf.size();
-  std::size_t nearest = 0;
   for (std::size_t j = 1; j < n; ++j)
-    if (std::abs(zf[j] - z) < std::abs(zf[nearest] - z)) nearest = j;
-  if (n == 1) {
-    *row = rows[0];
-    return;
-  }
-  // The window of (up to) three consecutive nodes centred on the nearest one.
-  const std::size_t m = std::min<std::size_t>(3, n);
-  std::size_t first = nearest == 0 ? 0 : nearest - 1;
-  if (first + m > n) first = n - m;
+    if (std::abs(zf[j] - z) < std::abs(zf[w.nearest] - z)) w.nearest = j;
+  w.count = std::min<std::size_t>(3, n);
+  w.first = w.nearest == 0 ? 0 : w.nearest - 1;
+  if (w.first + w.count > n) w.first = n - w.count;
+  return w;
+}
+
+/// The landing angles at finger error `z` from the rows sampled at the nodes `zf`: quadratic
+/// through the window's three nodes (the angle curves up towards d0, where the grip weakens; a
+/// straight line between nodes 1.4 sd apart overstated the successes by 0.02 at a 0.5 mm sd),
+/// linear with two. Where a node's angle is NaN the nearest node's is taken.
+void interpolateRow(const std::vector<double>& zf, const std::vector<std::vector<double>>& rows, const Window& win,
+                    double z, std::vector<double>* row) {
   double w[3];
-  for (std::size_t a = 0; a < m; ++a) {
+  for (std::size_t a = 0; a < win.count; ++a) {
     w[a] = 1.0;
-    for (std::size_t b = 0; b < m; ++b)
-      if (b != a) w[a] *= (z - zf[first + b]) / (zf[first + a] - zf[first + b]);
+    for (std::size_t b = 0; b < win.count; ++b)
+      if (b != a) w[a] *= (z - zf[win.first + b]) / (zf[win.first + a] - zf[win.first + b]);
   }
   for (std::size_t i = 0; i < row->size(); ++i) {
     double v = 0.0;
     bool finite = true;
-    for (std::size_t a = 0; a < m; ++a) {
-      finite = finite && std::isfinite(rows[first + a][i]);
-      v += w[a] * rows[first + a][i];
+    for (std::size_t a = 0; a < win.count; ++a) {
+      finite = finite && std::isfinite(rows[win.first + a][i]);
+      v += w[a] * rows[win.first + a][i];
     }
-    (*row)[i] = finite ? v : rows[nearest][i];
+    (*row)[i] = finite ? v : rows[win.nearest][i];
   }
 }
 }  // namespace
@@ -316,14 +320,11 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   const std::vector<double>& zv = noise.velocityNodes();
   const double sv = noise.velocitySigma(), sf = noise.fingerSigma();
 
-  // The landing angle at every velocity node, for each finger node that keeps contact (0 < d' < d0).
-  std::vector<double> zf;                 // those finger nodes, ascending
-  std::vector<std::vector<double>> rows;  // rows[j][i]: at finger node j, velocity node i
+  // The finger nodes that keep contact (0 < d' < d0), ascending. A node that loses the tool cannot
+  // be evaluated, yet the angle curves up steeply towards d0 (the grip weakens): one node halfway
+  // between the last that keeps contact and d0 samples that curve instead of extrapolating past it.
   std::vector<double> nodes = noise.fingerNodes();
   if (sf > 0.0) {
-    // A node that loses the tool cannot be evaluated, yet the angle curves up steeply towards d0
-    // (the grip weakens): one node halfway between the last that keeps contact and d0 samples
-    // that curve instead of extrapolating past it.
     const double z_contact = (d0 - d) / sf;
     double last = -std::numeric_limits<double>::infinity();
     bool cut = false;
@@ -334,23 +335,27 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
     if (cut && std::isfinite(last)) nodes.push_back(0.5 * (last + z_contact));
     std::sort(nodes.begin(), nodes.end());
   }
-  for (const double z : nodes) {
-    const double dj = d + sf * z;
-    if (!(dj > 0.0 && dj < d0)) continue;
-    std::vector<double> row;
-    for (const double x : zv) {
-      const Transition t = mdp.evaluate(theta, {action.velocity * std::max(0.0, 1.0 + sv * x), dj});
-      const bool stopped = t.outcome == PivotOutcome::kHeld || t.outcome == PivotOutcome::kSlipsBack;
-      row.push_back(stopped && std::isfinite(t.final_angle) ? t.final_angle
-                                                            : std::numeric_limits<double>::quiet_NaN());
-    }
-    zf.push_back(z);
-    rows.push_back(std::move(row));
-  }
+  std::vector<double> zf;
+  for (const double z : nodes)
+    if (d + sf * z > 0.0 && d + sf * z < d0) zf.push_back(z);
   if (zf.empty()) return 0.0;
+  // rows[j][i]: the landing angle at finger node j and velocity node i (NaN: never stopped),
+  // evaluated on demand.
+  std::vector<std::vector<double>> rows(zf.size());
+  auto evaluateRow = [&](std::size_t j) {
+    for (const double x : zv) {
+      const Transition t = mdp.evaluate(theta, {action.velocity * std::max(0.0, 1.0 + sv * x), d + sf * zf[j]});
+      const bool stopped = t.outcome == PivotOutcome::kHeld || t.outcome == PivotOutcome::kSlipsBack;
+      rows[j].push_back(stopped && std::isfinite(t.final_angle) ? t.final_angle
+                                                                : std::numeric_limits<double>::quiet_NaN());
+    }
+  };
   std::vector<double> phi_v;
   for (const double z : zv) phi_v.push_back(normalCdf(z));
-  if (sf == 0.0) return std::min(1.0, velocityMass(zv, phi_v, rows[0], set));
+  if (sf == 0.0) {
+    evaluateRow(0);
+    return std::min(1.0, velocityMass(zv, phi_v, rows[0], set));
+  }
 
   // The finger error keeps contact for z in (-d / sf, (d0 - d) / sf): cut into cells between the
   // nodes (and in the tails), each integrated by its midpoint with the angles interpolated
@@ -362,26 +367,40 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   breaks.push_back(z_hi);
   struct Cell {
     double mass, mid;
+    Window window;
+    bool done;
   };
   std::vector<Cell> cells;
+  double pending = 0.0;  // the mass of the cells not integrated yet
   for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
     const double step = (breaks[k + 1] - breaks[k]) / kFingerCells;
     for (int c = 0; c < kFingerCells; ++c) {
-      const double a = breaks[k] + c * step, b = a + step;
-      cells.push_back({normalCdf(b) - normalCdf(a), 0.5 * (a + b)});
+      const double a = breaks[k] + c * step, b = a + step, mid = 0.5 * (a + b);
+      cells.push_back({normalCdf(b) - normalCdf(a), mid, windowAt(zf, mid), false});
+      pending += cells.back().mass;
     }
   }
-  std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.mass > b.mass; });
-  double left = 0.0;
-  for (const Cell& c : cells) left += c.mass;
-
+  // The rows are evaluated from the centre out (the heaviest first); each cell is integrated as
+  // soon as its window is. With `at_least`, a candidate stops once even full success of every
+  // cell still pending could not lift it there: usually after the central three rows.
+  std::vector<std::size_t> order(zf.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(zf[a]) < std::abs(zf[b]); });
   double p = 0.0;
   std::vector<double> row(zv.size());
-  for (const Cell& c : cells) {
-    if (at_least > 0.0 && p + left < at_least - 1e-12) return p;  // cannot reach it any more
-    left -= c.mass;
-    interpolateRow(zf, rows, c.mid, &row);
-    p += c.mass * velocityMass(zv, phi_v, row, set);
+  for (const std::size_t j : order) {
+    evaluateRow(j);
+    for (Cell& c : cells) {
+      if (c.done) continue;
+      bool ready = true;
+      for (std::size_t a = 0; a < c.window.count; ++a) ready = ready && !rows[c.window.first + a].empty();
+      if (!ready) continue;
+      interpolateRow(zf, rows, c.window, c.mid, &row);
+      p += c.mass * velocityMass(zv, phi_v, row, set);
+      pending -= c.mass;
+      c.done = true;
+    }
+    if (at_least > 0.0 && p + pending < at_least - 1e-12) return std::min(1.0, p + pending);  // cannot reach it
   }
   return std::min(1.0, p);
 }
