@@ -142,10 +142,12 @@ double stopResolution(const std::vector<StopSample>& samples);
 /// configured one) unless the measurement says the world stops differently. Joint states (100 Hz
 /// on Baxter) resolve the stop's duration to about one sample period, `resolution`; a ~12 ms stop
 /// gives one or two samples on the ramp, and measured 817-1253 rad/s^2 where the world stopped
-/// at 1250. So the measured deceleration stands only when its stop time differs from the
-/// expected one by more than `resolution`, and is itself at least that long (a shorter stop is
-/// below what the samples can see); a slow joint (a 100 ms stop where 12 ms were expected) is
-/// then measured, not assumed. Not finite or <= 0: `expected`. An instantaneous belief stays.
+/// at 1250 (and once 695 where 1317 were expected: one sample on the ramp, timed against the stop
+/// command). So the measured deceleration stands only when its stop time differs from the
+/// expected one by more than two periods of `resolution`, and is itself at least one period long
+/// (a shorter stop is below what the samples can see); a slow joint (a 100 ms stop where 12 ms
+/// were expected) is then measured, not assumed. Not finite or <= 0: `expected`. An
+/// instantaneous belief stays.
 double reportedStopDeceleration(double measured, double expected, double speed, double resolution);
 
 // ---- Observation --------------------------------------------------------------------------------

@@ -149,7 +149,9 @@ double reportedStopDeceleration(double measured, double expected, double speed, 
   const double v = std::abs(speed);
   if (!(v > 0.0) || !std::isfinite(v) || !std::isfinite(resolution) || !(resolution > 0.0)) return expected;
   const double measured_time = v / measured, expected_time = v / expected;
-  if (std::abs(measured_time - expected_time) <= resolution || measured_time < resolution) return expected;
+  // A stop with a single sample on its ramp is timed against the stop command: off by up to a
+  // period and the command's latency. Two periods apart is a stop the samples really resolve.
+  if (std::abs(measured_time - expected_time) <= 2.0 * resolution || measured_time < resolution) return expected;
   return measured;
 }
 

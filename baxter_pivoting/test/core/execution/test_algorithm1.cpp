@@ -348,6 +348,8 @@ TEST(StopDeceleration, TheMeasuredOneStandsOnlyWhereTheSamplesResolveADifference
   // 817 (18 ms) and 1500 (10 ms): within one sample period of 12 ms, the expected one stands.
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(817.0, 1250.0, 15.0, 0.01), 1250.0);
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(1500.0, 1250.0, -15.0, 0.01), 1250.0);
+  // 695 against 1317 at 20.44 rad/s (29 ms against 16 ms): one sample on the ramp, under two periods.
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(695.0, 1317.0, 20.44, 0.01), 1317.0);
   // A slow wrist: 150 rad/s^2 is a 100 ms stop, resolved by ten samples: measured.
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 15.0, 0.01), 150.0);
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, -15.0, 0.01), 150.0);
@@ -358,7 +360,7 @@ TEST(StopDeceleration, TheMeasuredOneStandsOnlyWhereTheSamplesResolveADifference
   // Samples of unknown spacing, or no speed to time the stop: the expected one.
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 15.0, std::numeric_limits<double>::infinity()), 1250.0);
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(150.0, 1250.0, 0.0, 0.01), 1250.0);
-  // A finer sampling resolves smaller differences: at 1 kHz, 817 against 1250 is measured.
+  // A finer sampling resolves smaller differences: at 1 kHz, 817 against 1250 (6 ms) is measured.
   EXPECT_DOUBLE_EQ(reportedStopDeceleration(817.0, 1250.0, 15.0, 0.001), 817.0);
   // The paper's belief (an instantaneous stop) stays instantaneous.
   EXPECT_TRUE(std::isinf(reportedStopDeceleration(1000.0, std::numeric_limits<double>::infinity(), 15.0, 0.01)));
