@@ -46,6 +46,7 @@ set(PIVOT_CORE_SOURCES
   src/core/estimator/friction_observation_store.cpp
   src/core/execution/algorithm1.cpp
   src/core/execution/pivot_execution.cpp
+  src/core/execution/reach_motion.cpp
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
@@ -90,6 +91,7 @@ if(CATKIN_ENABLE_TESTING)
     estimator/test_friction_observation_store
     execution/test_algorithm1
     execution/test_pivot_execution
+    execution/test_reach_motion
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
     kinematics/test_finger_geometry

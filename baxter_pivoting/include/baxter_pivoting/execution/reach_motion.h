@@ -1,0 +1,123 @@
+// Pivoting while reaching, without ROS: the arm carries the gripped tool from where it is to a
+// target gripper pose, and the last part of that motion is stage 1 of the pivot, so the tool
+// arrives at its angle as the gripper arrives at its pose.
+//
+// The motion has two segments:
+//  - the approach: a smooth joint move (JointMove, cosine profile) from the current joints, at rest,
+//    to a via point, at rest, at accelerations that keep the tool gripped;
+//  - the final segment: stage 1 as the executor drives it (stage1JointVelocities: the ramp, the
+//    cruise), from the via point to the joints where the stop command goes out. The arm then
+//    stops at its joint accelerations and comes to rest at the target pose.
+// The via point is found by integrating stage 1 backwards in time from the stop point, so the
+// approach direction is the one stage 1 needs there; the stop point lies short of the target by
+// what each joint travels while it decelerates. Every limit is checked on the model (checkStage1
+// for the final segment and the stop), and an infeasible reach names the limit that binds.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
+
+namespace baxter_pivoting {
+
+/// Distance between two poses of the same frame: metres between the origins, radians of the
+/// rotation from one orientation to the other.
+struct PoseError {
+  double position = 0.0;
+  double orientation = 0.0;
+};
+PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
+/// Damped least-squares inverse kinematics of the tip pose, iterated from a seed (the current
+/// joints, so the answer is the nearby configuration and the approach stays short).
+struct IkSettings {
+  double damping = 0.05;             ///< lambda of the damped least squares (m / rad)
+  double max_step = 0.2;             ///< rad, largest joint change per iteration (keeps the linearisation valid)
+  int max_iterations = 300;
+  double position_tolerance = 1e-4;  ///< m
+  double orientation_tolerance = 1e-3;  ///< rad
+  /// Joints are kept this far (rad) inside their position limits: a target exactly at a limit
+  /// would leave the stop no room.
+  double limit_margin = 0.01;
+};
+
+struct IkSolution {
+  bool converged = false;
+  Eigen::VectorXd q;       ///< the last iterate (clamped into the limits)
+  PoseError error;         ///< of FK(q) from the target
+  /// Joints held at a position limit (minus the margin) in the last iterate: when the solution did
+  /// not converge, these are why.
+  std::vector<int> limited_joints;
+};
+/// Throws std::invalid_argument on a seed of the wrong size, a non-finite seed or target, bad settings.
+IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, const Eigen::Isometry3d& base_T_tip,
+                       const IkSettings& settings);
+
+/// The approach's limits: the tool is held by friction only, so the joint move is gentle.
+struct ReachSettings {
+  double max_velocity = 0.6;      ///< rad/s per joint during the approach
+  double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
+  double max_duration = 15.0;     ///< s the approach may take
+  IkSettings ik;
+};
+
+/// What makes a reach infeasible.
+enum class ReachLimit {
+  kNone,               ///< feasible
+  kUnreachable,        ///< no joint configuration has the gripper at the pose (IK: the joints named bind)
+  kJointPosition,      ///< the via point, or the final segment or its stop, leaves a joint's range
+  kJointVelocity,      ///< stage 1 at the target needs a joint faster than its limit
+  kJointAcceleration,  ///< the stop would take longer than the joints' accelerations allow (max_stop_time)
+  kTravel,             ///< stage 1 would travel farther than max_distance
+  kTracking,           ///< stage 1 would deliver theta_dot_0 off by more than max_tracking_error
+  kDuration,           ///< the approach would take longer than max_duration
+};
+std::string toString(ReachLimit limit);
+
+struct ReachPlan {
+  bool feasible = false;
+  ReachLimit limit = ReachLimit::kNone;
+  int joint = -1;              ///< the binding joint, -1 when none is singled out
+  std::string reason;          ///< names the limit and the joint (empty when feasible)
+  Eigen::VectorXd start;       ///< rad, the joints the approach starts from
+  Eigen::VectorXd target;      ///< rad, at the target pose (where the arm comes to rest)
+  Eigen::VectorXd stop;        ///< rad, where the stop command goes out
+  Eigen::VectorXd via;         ///< rad, where the final segment (stage 1) starts, at rest
+  Eigen::VectorXd end_velocity;  ///< rad/s at the stop command: stage 1's
+  Stage1Profile final_segment;   ///< its ramp and cruise (the executor drives stage 1 with them)
+  double stop_time = 0.0;        ///< s the stop takes at the joint accelerations
+  double approach_duration = 0.0;  ///< s of the joint move to the via point
+  PoseError ik_error;            ///< of the target joints from the target pose
+  double duration() const { return approach_duration + final_segment.stopTime(); }
+};
+
+/// The reach from `current` (at rest) to the gripper pose `base_T_tip` whose final segment is
+/// stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` (rad), by `setup`'s
+/// law and limits (its start_pose is ignored; its cruise time is the final segment's).
+/// Throws std::invalid_argument on bad input (sizes, non-finite numbers, bad settings).
+ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
+                    const Stage1Setup& setup, double theta, double theta_dot0, const ReachSettings& settings);
+
+/// One instant of a planned reach.
+struct ReachSample {
+  double t = 0.0;  ///< s from the start of the approach
+  Eigen::VectorXd position, velocity;
+  bool final_segment = false;  ///< stage 1 (else the approach)
+};
+/// The whole reach on the model, every `time_step` s: the approach (the joint move), then stage 1
+/// integrated forwards from the via point as the executor drives it, up to the stop command.
+std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
+                                     double theta, double theta_dot0, double time_step);
+
+/// Where each joint comes to rest from `velocity` at `position` when it decelerates at its limit
+/// `accelerations` (rad/s^2; empty: an instantaneous stop).
+Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
+                              const std::vector<double>& accelerations);
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,319 @@
+#include "baxter_pivoting/execution/reach_motion.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "baxter_pivoting/util/format.h"
+
+namespace baxter_pivoting {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os.precision(4);
+  os << x;
+  return os.str();
+}
+
+/// [position; rotation vector] taking `from` to `to`, both in the base frame.
+Eigen::Matrix<double, 6, 1> poseDelta(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = to.translation() - from.translation();
+  const Eigen::AngleAxisd aa(to.linear() * from.linear().transpose());
+  e.tail<3>() = aa.angle() * aa.axis();
+  return e;
+}
+
+double lowerBound(const JointLimits& l, double margin) {
+  return std::isfinite(l.lower) ? l.lower + margin : l.lower;
+}
+double upperBound(const JointLimits& l, double margin) {
+  return std::isfinite(l.upper) ? l.upper - margin : l.upper;
+}
+
+std::string jointList(const ArmKinematics& arm, const std::vector<int>& joints) {
+  std::string s;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (i > 0) s += ", ";
+    s += arm.jointNames()[static_cast<std::size_t>(joints[i])];
+  }
+  return s;
+}
+
+/// Stage 1 on the model, as checkStage1 integrates it: `steps` explicit steps ending exactly at the
+/// stop command. The samples (t from the via point) in *out when not null.
+Eigen::VectorXd integrateStage1(const ArmKinematics& arm, const Eigen::VectorXd& via, const Stage1Setup& setup,
+                                double theta, double theta_dot0, const Stage1Profile& profile, double time_step,
+                                double t0, std::vector<ReachSample>* out) {
+  const double end = profile.stopTime();
+  const int steps = std::max(1, static_cast<int>(std::ceil(end / time_step)));
+  const double dt = end / steps;
+  Eigen::VectorXd q = via;
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(arm.dof());
+  for (int k = 0; k <= steps; ++k) {
+    const double s = profile.scaleAt(k * dt);
+    double scale = 1.0;
+    qd = s > 0.0 ? stage1JointVelocities(arm, q, setup, theta, theta_dot0, s, &scale) : Eigen::VectorXd::Zero(arm.dof());
+    if (out) out->push_back({t0 + k * dt, q, qd, true});
+    if (k < steps) q += qd * dt;
+  }
+  return q;
+}
+
+/// The via point for a final segment ending at `stop`: stage 1 integrated backwards from it, then
+/// corrected by shooting (the forward integration is the one that counts) until it ends there.
+Eigen::VectorXd viaFor(const ArmKinematics& arm, const Eigen::VectorXd& stop, const Stage1Setup& setup, double theta,
+                       double theta_dot0, const Stage1Profile& profile) {
+  const double end = profile.stopTime();
+  const int steps = std::max(1, static_cast<int>(std::ceil(end / setup.stage1.time_step)));
+  const double dt = end / steps;
+  Eigen::VectorXd q = stop;
+  for (int k = steps - 1; k >= 0; --k) {
+    const double s = profile.scaleAt(k * dt);
+    if (s <= 0.0) continue;
+    double scale = 1.0;
+    q -= stage1JointVelocities(arm, q, setup, theta, theta_dot0, s, &scale) * dt;
+  }
+  for (int i = 0; i < 5; ++i) {
+    const Eigen::VectorXd miss =
+        integrateStage1(arm, q, setup, theta, theta_dot0, profile, setup.stage1.time_step, 0.0, nullptr) - stop;
+    if (miss.cwiseAbs().maxCoeff() < 1e-7) break;
+    q -= miss;
+  }
+  return q;
+}
+
+ReachLimit fromStage1(Stage1Limit l) {
+  switch (l) {
+    case Stage1Limit::kNone: return ReachLimit::kNone;
+    case Stage1Limit::kJointVelocity: return ReachLimit::kJointVelocity;
+    case Stage1Limit::kJointPosition: return ReachLimit::kJointPosition;
+    case Stage1Limit::kTravel: return ReachLimit::kTravel;
+    case Stage1Limit::kTracking: return ReachLimit::kTracking;
+    case Stage1Limit::kStopTime: return ReachLimit::kJointAcceleration;
+  }
+  return ReachLimit::kNone;
+}
+
+}  // namespace
+
+PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  PoseError e;
+  e.position = (a.translation() - b.translation()).norm();
+  e.orientation = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  return e;
+}
+
+std::string toString(ReachLimit limit) {
+  switch (limit) {
+    case ReachLimit::kNone: return "none";
+    case ReachLimit::kUnreachable: return "pose unreachable";
+    case ReachLimit::kJointPosition: return "joint position limit";
+    case ReachLimit::kJointVelocity: return "joint velocity limit";
+    case ReachLimit::kJointAcceleration: return "joint acceleration limit";
+    case ReachLimit::kTravel: return "stage-1 travel limit";
+    case ReachLimit::kTracking: return "stage-1 tracking error";
+    case ReachLimit::kDuration: return "approach duration";
+  }
+  return "unknown";
+}
+
+IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, const Eigen::Isometry3d& base_T_tip,
+                       const IkSettings& s) {
+  if (seed.size() != arm.dof()) fail("the seed has " + formatNumber(seed.size()) + " joints, the arm " +
+                                     formatNumber(arm.dof()));
+  if (!seed.allFinite() || !base_T_tip.matrix().allFinite()) fail("the seed and the target pose must be finite");
+  if (!(s.damping >= 0.0) || !(s.max_step > 0.0) || s.max_iterations < 1 || !(s.position_tolerance > 0.0) ||
+      !(s.orientation_tolerance > 0.0) || !(s.limit_margin >= 0.0))
+    fail("bad IK settings");
+  const std::vector<JointLimits>& lim = arm.limits();
+  IkSolution sol;
+  sol.q = seed;
+  for (int i = 0; i < arm.dof(); ++i)
+    sol.q[i] = std::min(std::max(sol.q[i], lowerBound(lim[static_cast<std::size_t>(i)], s.limit_margin)),
+                        upperBound(lim[static_cast<std::size_t>(i)], s.limit_margin));
+  for (int it = 0; it < s.max_iterations; ++it) {
+    const Eigen::Isometry3d now = arm.forward(sol.q);
+    sol.error = poseError(now, base_T_tip);
+    if (sol.error.position < s.position_tolerance && sol.error.orientation < s.orientation_tolerance) {
+      sol.converged = true;
+      break;
+    }
+    const Eigen::Matrix<double, 6, 1> e = poseDelta(now, base_T_tip);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> j = arm.jacobian(sol.q);
+    // A joint at its limit that the step would push further out is taken out of the solve, so the
+    // other joints make up for it instead of the step being wasted on the clamp.
+    Eigen::VectorXd dq;
+    for (int pass = 0; pass < 2; ++pass) {
+      Eigen::Matrix<double, 6, 6> jjt = j * j.transpose();
+      jjt.diagonal().array() += s.damping * s.damping;
+      dq = j.transpose() * jjt.ldlt().solve(e);
+      bool changed = false;
+      for (int i = 0; i < arm.dof(); ++i) {
+        const JointLimits& l = lim[static_cast<std::size_t>(i)];
+        const bool at_lower = sol.q[i] <= lowerBound(l, s.limit_margin) + 1e-9 && dq[i] < 0.0;
+        const bool at_upper = sol.q[i] >= upperBound(l, s.limit_margin) - 1e-9 && dq[i] > 0.0;
+        if ((at_lower || at_upper) && j.col(i).squaredNorm() > 0.0) {
+          j.col(i).setZero();
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > s.max_step) dq *= s.max_step / largest;
+    sol.q += dq;
+    for (int i = 0; i < arm.dof(); ++i) {
+      const JointLimits& l = lim[static_cast<std::size_t>(i)];
+      sol.q[i] = std::min(std::max(sol.q[i], lowerBound(l, s.limit_margin)), upperBound(l, s.limit_margin));
+    }
+  }
+  if (!sol.converged) sol.error = poseError(arm.forward(sol.q), base_T_tip);
+  for (int i = 0; i < arm.dof(); ++i) {
+    const JointLimits& l = lim[static_cast<std::size_t>(i)];
+    if (sol.q[i] <= lowerBound(l, s.limit_margin) + 1e-6 || sol.q[i] >= upperBound(l, s.limit_margin) - 1e-6)
+      sol.limited_joints.push_back(i);
+  }
+  return sol;
+}
+
+Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
+                              const std::vector<double>& accelerations) {
+  Eigen::VectorXd rest = position;
+  for (std::size_t i = 0; i < accelerations.size() && static_cast<Eigen::Index>(i) < rest.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    rest[k] += velocity[k] * std::abs(velocity[k]) / (2.0 * accelerations[i]);
+  }
+  return rest;
+}
+
+ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
+                    const Stage1Setup& setup_in, double theta, double theta_dot0, const ReachSettings& settings) {
+  if (current.size() != arm.dof() || !current.allFinite()) fail("the current joints must be " + formatNumber(arm.dof()) +
+                                                                " finite values");
+  if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
+  if (!(settings.max_velocity > 0.0) || !(settings.max_acceleration > 0.0) || !(settings.max_duration > 0.0))
+    fail("the approach's velocity, acceleration and duration must be > 0");
+  setup_in.stage1.validate(arm.dof());
+  ReachPlan plan;
+  plan.start = current;
+  auto infeasible = [&](ReachLimit limit, int joint, const std::string& why) {
+    plan.feasible = false;
+    plan.limit = limit;
+    plan.joint = joint;
+    plan.reason = toString(limit) + (joint >= 0 ? " of " + arm.jointNames()[static_cast<std::size_t>(joint)] : "") +
+                  " binds: " + why;
+    return plan;
+  };
+
+  // Where the arm comes to rest: the joint configuration at the pose, near the current one.
+  const IkSolution ik = solvePoseIk(arm, current, base_T_tip, settings.ik);
+  plan.ik_error = ik.error;
+  plan.target = ik.q;
+  if (!ik.converged) {
+    const std::string at = ik.limited_joints.empty()
+                               ? "no joint is at a limit (the pose is beyond the arm's reach)"
+                               : jointList(arm, ik.limited_joints) + " at a position limit";
+    return infeasible(ReachLimit::kUnreachable, ik.limited_joints.empty() ? -1 : ik.limited_joints.front(),
+                      "the closest configuration leaves the gripper " + fmt(ik.error.position) + " m / " +
+                          fmt(ik.error.orientation) + " rad from the pose, " + at);
+  }
+
+  // The stop point, short of the target by each joint's travel while it decelerates, and the
+  // final segment's ramp at the via point (what the executor's check computes there): a fixed
+  // point of both, found in a few rounds since both change little with the via point.
+  Stage1Setup setup = setup_in;
+  const std::vector<double>& acc = setup.stage1.joint_accelerations;
+  plan.stop = plan.target;
+  Eigen::VectorXd via = plan.target;
+  Stage1Profile profile;
+  profile.cruise_time = setup.stage1.cruise_time;
+  for (int round = 0; round < 4; ++round) {
+    setup.start_pose = via;
+    profile.ramp_time = stage1RampTime(arm, setup, theta, theta_dot0);
+    double scale = 1.0;
+    const Eigen::VectorXd qd = stage1JointVelocities(arm, plan.stop, setup, theta, theta_dot0, 1.0, &scale);
+    plan.stop = plan.target - (restAfterStop(plan.target, qd, acc) - plan.target);
+    via = viaFor(arm, plan.stop, setup, theta, theta_dot0, profile);
+  }
+  plan.via = via;
+  plan.final_segment = profile;
+  double scale = 1.0;
+  plan.end_velocity = stage1JointVelocities(arm, plan.stop, setup, theta, theta_dot0, 1.0, &scale);
+  const std::vector<JointLimits>& lim = arm.limits();
+  // Stage 1's velocity at the stop point first: when it does not fit, the via point found by the
+  // scaled-down law is meaningless and would only report a position limit.
+  if (scale < setup.stage1.min_twist_scale - 1e-9 && scale > 0.0) {
+    const Eigen::VectorXd raw = plan.end_velocity / scale;
+    int worst = 0;
+    for (int i = 1; i < arm.dof(); ++i)
+      if (std::abs(raw[i]) / lim[static_cast<std::size_t>(i)].velocity >
+          std::abs(raw[worst]) / lim[static_cast<std::size_t>(worst)].velocity)
+        worst = i;
+    if (std::abs(raw[worst]) > lim[static_cast<std::size_t>(worst)].velocity)
+      return infeasible(ReachLimit::kJointVelocity, worst,
+                        "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at the target pose needs " +
+                            fmt(std::abs(raw[worst])) + " rad/s, the limit is " +
+                            fmt(lim[static_cast<std::size_t>(worst)].velocity) + " rad/s");
+  }
+
+  // The via point must lie inside the joint ranges (the approach is a straight line in joint space
+  // between two points inside them, so it does too).
+  for (int i = 0; i < arm.dof(); ++i) {
+    const JointLimits& l = lim[static_cast<std::size_t>(i)];
+    if (via[i] < l.lower || via[i] > l.upper)
+      return infeasible(ReachLimit::kJointPosition, i,
+                        "stage 1 would have to start at " + fmt(via[i]) + " rad, outside [" + fmt(l.lower) + ", " +
+                            fmt(l.upper) + "]");
+  }
+  // The final segment and its stop, checked as the executor checks stage 1 before it starts.
+  setup.start_pose = via;
+  const Stage1Check check = checkStage1(arm, setup, theta, theta_dot0);
+  plan.stop_time = check.stop_time;
+  if (!check.feasible)
+    return infeasible(fromStage1(check.limit), check.joint,
+                      "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at " + fmt(theta) +
+                          " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
+  const JointMove approach(std::vector<double>(current.data(), current.data() + current.size()),
+                           std::vector<double>(via.data(), via.data() + via.size()), settings.max_velocity,
+                           settings.max_acceleration);
+  plan.approach_duration = approach.duration();
+  if (plan.approach_duration > settings.max_duration)
+    return infeasible(ReachLimit::kDuration, -1,
+                      "the approach would take " + fmt(plan.approach_duration) + " s, more than " +
+                          fmt(settings.max_duration) + " s");
+  plan.feasible = true;
+  return plan;
+}
+
+std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup_in,
+                                     double theta, double theta_dot0, double time_step) {
+  if (!(time_step > 0.0)) fail("the time step must be > 0");
+  if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
+  std::vector<ReachSample> out;
+  // The approach is JointMove's cosine profile over the planned duration.
+  const double T = plan.approach_duration;
+  const int steps = static_cast<int>(std::ceil(T / time_step));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * time_step;
+    const double u = T > 0.0 ? t / T : 1.0;
+    const double s = 0.5 * (1.0 - std::cos(kPi * u));
+    const double ds = T > 0.0 ? 0.5 * kPi / T * std::sin(kPi * u) : 0.0;
+    out.push_back({t, plan.start + s * (plan.via - plan.start), ds * (plan.via - plan.start), false});
+  }
+  Stage1Setup setup = setup_in;
+  setup.start_pose = plan.via;
+  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, time_step, T, &out);
+  return out;
+}
+
+}  // namespace baxter_pivoting

@@ -1,0 +1,209 @@
+// Unit tests for the reach whose final segment is stage 1 (reach_motion.h), on Baxter's left arm
+// with the executor's start pose and config/robot.yaml's stage-1 law (eq7) and limits: the IK,
+// the trajectory's end (pose and velocity), the limits at every sample, and the named limit of an
+// infeasible reach.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "baxter_pivoting/execution/algorithm1.h"
+#include "baxter_pivoting/execution/reach_motion.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
+
+using namespace baxter_pivoting;
+namespace bt = baxter_pivoting::testing;
+
+namespace {
+const std::vector<double> kJointAccelerations = {20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0};
+
+const ArmKinematics& arm() {
+  static const ArmKinematics a =
+      ArmKinematics::fromUrdf(bt::baxterUrdf(), "base", "left_gripper");
+  return a;
+}
+
+/// config/robot.yaml envelope/*: law eq7 and its limits, the paper tool.
+Stage1Setup eq7Setup() {
+  Stage1Setup s = bt::executorStage1Setup(0.084, kJointAccelerations);
+  s.stage1.law = Stage1Law::kEq7;
+  s.stage1.max_grip_torque = 0.028;
+  s.stage1.max_stop_time = 0.05;
+  return s;
+}
+
+/// The start pose's gripper moved by `offset` (m, base frame) and turned `yaw` rad about the
+/// vertical through the gripper.
+Eigen::Isometry3d movedGripper(const Eigen::Vector3d& offset, double yaw) {
+  Eigen::Isometry3d t = arm().forward(bt::executorStartPose());
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * t.linear();
+  t.translation() += offset;
+  return t;
+}
+
+const Eigen::Vector3d kAway(-0.1, 0.2, 0.2);  // 0.3 m from the start pose
+constexpr double kTheta = 0.0;
+constexpr double kThetaDot0 = 8.0;
+}  // namespace
+
+TEST(PoseError, MetresAndRadians) {
+  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
+  b.translation() = Eigen::Vector3d(0.03, 0.04, 0.0);
+  b.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  const PoseError e = poseError(a, b);
+  EXPECT_NEAR(e.position, 0.05, 1e-12);
+  EXPECT_NEAR(e.orientation, 0.3, 1e-12);
+}
+
+TEST(SolvePoseIk, ReachesAPoseAwayFromTheSeedWithinTheLimits) {
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  const IkSolution s = solvePoseIk(arm(), bt::executorStartPose(), target, IkSettings());
+  ASSERT_TRUE(s.converged);
+  const PoseError e = poseError(arm().forward(s.q), target);
+  EXPECT_LT(e.position, 1e-4);
+  EXPECT_LT(e.orientation, 1e-3);
+  for (int i = 0; i < arm().dof(); ++i) {
+    EXPECT_GE(s.q[i], arm().limits()[static_cast<std::size_t>(i)].lower);
+    EXPECT_LE(s.q[i], arm().limits()[static_cast<std::size_t>(i)].upper);
+  }
+}
+
+TEST(SolvePoseIk, AFarPoseDoesNotConverge) {
+  const IkSolution s = solvePoseIk(arm(), bt::executorStartPose(), movedGripper({1.5, 0.0, 0.0}, 0.0), IkSettings());
+  EXPECT_FALSE(s.converged);
+  EXPECT_GT(s.error.position, 0.3);
+}
+
+TEST(SolvePoseIk, RejectsBadInput) {
+  EXPECT_THROW(solvePoseIk(arm(), Eigen::VectorXd::Zero(3), movedGripper(kAway, 0.0), IkSettings()),
+               std::invalid_argument);
+  Eigen::Isometry3d nan = movedGripper(kAway, 0.0);
+  nan.translation().x() = std::nan("");
+  EXPECT_THROW(solvePoseIk(arm(), bt::executorStartPose(), nan, IkSettings()), std::invalid_argument);
+}
+
+TEST(RestAfterStop, EachJointTravelsItsBrakingDistance) {
+  const Eigen::VectorXd q = Eigen::Vector2d(1.0, -1.0), v = Eigen::Vector2d(2.0, -4.0);
+  const Eigen::VectorXd r = restAfterStop(q, v, {10.0, 20.0});
+  EXPECT_NEAR(r[0], 1.0 + 4.0 / 20.0, 1e-12);
+  EXPECT_NEAR(r[1], -1.0 - 16.0 / 40.0, 1e-12);
+}
+
+class PlannedReach : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    target_ = movedGripper(kAway, 0.5);
+    plan_ = planReach(arm(), bt::executorStartPose(), target_, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
+    ASSERT_TRUE(plan_.feasible) << plan_.reason;
+    samples_ = sampleReach(arm(), plan_, eq7Setup(), kTheta, kThetaDot0, 0.002);
+    ASSERT_GT(samples_.size(), 10u);
+  }
+  Eigen::Isometry3d target_;
+  ReachPlan plan_;
+  std::vector<ReachSample> samples_;
+};
+
+TEST_F(PlannedReach, StartsWhereTheArmIsAndComesToRestAtThePose) {
+  EXPECT_LT((samples_.front().position - bt::executorStartPose()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_TRUE(samples_.front().velocity.isZero(1e-12));
+  // The stop command goes out at the last sample; each joint then brakes at its limit.
+  const ReachSample& last = samples_.back();
+  EXPECT_TRUE(last.final_segment);
+  EXPECT_LT((last.position - plan_.stop).cwiseAbs().maxCoeff(), 1e-6);
+  const Eigen::VectorXd rest = restAfterStop(last.position, last.velocity, kJointAccelerations);
+  const PoseError e = poseError(arm().forward(rest), target_);
+  EXPECT_LT(e.position, 0.001);
+  EXPECT_LT(e.orientation, 0.01);
+  // The stop is not negligible: without the compensation the arm would overshoot the pose.
+  const PoseError uncompensated =
+      poseError(arm().forward(restAfterStop(plan_.target, last.velocity, kJointAccelerations)), target_);
+  EXPECT_GT(uncompensated.position + uncompensated.orientation, 0.002);
+}
+
+TEST_F(PlannedReach, EndsWithTheStage1VelocityThatGivesThetaDot0) {
+  const ReachSample& last = samples_.back();
+  EXPECT_LT((last.velocity - plan_.end_velocity).cwiseAbs().maxCoeff(), 1e-6);
+  // Eq. 7 from the joints' velocity at the stop command, through the pivot frame (algorithm1.h).
+  const Eigen::Isometry3d tip_T_pivot = bt::baxterTipToPivot();
+  const Twist pivot_twist = arm().jacobianAt(last.position, tip_T_pivot) * last.velocity;
+  const Eigen::Matrix3d base_R_pivot = (arm().forward(last.position) * tip_T_pivot).linear();
+  const double delivered =
+      initialVelocityFromPivotTwist(base_R_pivot, pivot_twist, kTheta, eq7Setup().couplingLength());
+  EXPECT_NEAR(delivered, kThetaDot0, 0.02 * kThetaDot0);
+}
+
+TEST_F(PlannedReach, RespectsTheLimitsAtEverySampleAndHoldsTheToolBeforeTheFinalSegment) {
+  const ReachSettings settings;
+  const std::vector<JointLimits>& lim = arm().limits();
+  for (std::size_t k = 0; k < samples_.size(); ++k) {
+    const ReachSample& s = samples_[k];
+    for (int i = 0; i < arm().dof(); ++i) {
+      const JointLimits& l = lim[static_cast<std::size_t>(i)];
+      ASSERT_GE(s.position[i], l.lower) << "joint " << i << " at " << s.t << " s";
+      ASSERT_LE(s.position[i], l.upper) << "joint " << i << " at " << s.t << " s";
+      ASSERT_LE(std::abs(s.velocity[i]), l.velocity * (1.0 + 1e-9)) << "joint " << i << " at " << s.t << " s";
+      if (!s.final_segment) {
+        ASSERT_LE(std::abs(s.velocity[i]), settings.max_velocity * (1.0 + 1e-6));
+      }
+    }
+    if (k == 0) continue;
+    const ReachSample& p = samples_[k - 1];
+    const double dt = s.t - p.t;
+    if (dt <= 1e-9) continue;
+    const Eigen::VectorXd a = (s.velocity - p.velocity) / dt;
+    for (int i = 0; i < arm().dof(); ++i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      // The approach: gentle (the tool held by friction only); stage 1: the joints' own limits.
+      const double bound = p.final_segment && s.final_segment ? kJointAccelerations[u] : settings.max_acceleration;
+      if (p.final_segment != s.final_segment) continue;  // both segments start and end at rest
+      ASSERT_LE(std::abs(a[i]), bound * 1.05) << "joint " << i << " at " << s.t << " s";
+    }
+  }
+  // Before the final segment the arm is at rest at the via point.
+  EXPECT_LT((plan_.via - samples_[0].position).norm(), 2.0);
+  EXPECT_GT(plan_.approach_duration, 0.5);
+}
+
+TEST(PlanReach, ATargetAtTheWristLimitNamesTheJointAndTheLimit) {
+  // Stage 1 at theta = 0 swings the wrist pitch w1; with w1 at its limit in the direction stage 1
+  // turns it, the stop would pass the limit.
+  const Stage1Setup setup = eq7Setup();
+  Eigen::VectorXd q = bt::executorStartPose();
+  double scale = 1.0;
+  const Eigen::VectorXd qd = stage1JointVelocities(arm(), q, setup, kTheta, kThetaDot0, 1.0, &scale);
+  const int w1 = 5;
+  const JointLimits& l = arm().limits()[w1];
+  q[w1] = qd[w1] > 0.0 ? l.upper - 0.015 : l.lower + 0.015;
+  const ReachPlan plan = planReach(arm(), bt::executorStartPose(), arm().forward(q), setup, kTheta, kThetaDot0,
+                                   ReachSettings());
+  EXPECT_FALSE(plan.feasible);
+  EXPECT_EQ(plan.limit, ReachLimit::kJointPosition) << plan.reason;
+  EXPECT_EQ(plan.joint, w1) << plan.reason;
+  EXPECT_NE(plan.reason.find("left_w1"), std::string::npos) << plan.reason;
+  EXPECT_NE(plan.reason.find("position"), std::string::npos) << plan.reason;
+}
+
+TEST(PlanReach, APoseOutOfReachIsUnreachable) {
+  const ReachPlan plan = planReach(arm(), bt::executorStartPose(), movedGripper({1.5, 0.0, 0.0}, 0.0), eq7Setup(),
+                                   kTheta, kThetaDot0, ReachSettings());
+  EXPECT_FALSE(plan.feasible);
+  EXPECT_EQ(plan.limit, ReachLimit::kUnreachable);
+  EXPECT_NE(plan.reason.find("pose unreachable"), std::string::npos) << plan.reason;
+}
+
+TEST(PlanReach, AnApproachLongerThanAllowedNamesTheDuration) {
+  ReachSettings slow;
+  slow.max_velocity = 0.05;
+  slow.max_duration = 2.0;
+  const ReachPlan plan =
+      planReach(arm(), bt::executorStartPose(), movedGripper(kAway, 0.5), eq7Setup(), kTheta, kThetaDot0, slow);
+  EXPECT_FALSE(plan.feasible);
+  EXPECT_EQ(plan.limit, ReachLimit::kDuration) << plan.reason;
+}
+
+TEST(PlanReach, ATooFastPivotNamesTheVelocityOrStopLimit) {
+  const ReachPlan plan = planReach(arm(), bt::executorStartPose(), movedGripper(kAway, 0.5), eq7Setup(), kTheta,
+                                   80.0, ReachSettings());
+  EXPECT_FALSE(plan.feasible);
+  EXPECT_TRUE(plan.limit == ReachLimit::kJointVelocity || plan.limit == ReachLimit::kJointAcceleration) << plan.reason;
+  EXPECT_GE(plan.joint, 0) << plan.reason;
+}
