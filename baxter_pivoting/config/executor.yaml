@@ -27,6 +27,13 @@ reset:                        # the return to the start pose: a smooth joint tra
                               # position-mode targets at 100 Hz (like baxter_interface)
   max_velocity: 0.6           # rad/s per joint
   max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
+reach:                        # a goal with a target pose: the joint move to the point where stage 1
+                              # starts, so that stage 1 ends at the pose (execution/reach_motion.h);
+                              # streamed like reset/*, within timeouts/reset
+  max_velocity: 0.6           # rad/s per joint
+  max_acceleration: 1.5       # rad/s^2 per joint: the tool is held by friction only
+  position_tolerance: 0.01    # m: the gripper ended at the pose (else a last joint move corrects it)
+  orientation_tolerance: 0.05 # rad
 command_rate: 800.0           # Hz of velocity commands in stages 1-2 (Baxter's SDK: 100 by default,
                               # reliable up to 800). Each command is a velocity step the joints take
                               # at their acceleration limit: at 200 Hz those jolts let the gripped tool

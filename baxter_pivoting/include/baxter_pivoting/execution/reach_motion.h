@@ -115,6 +115,12 @@ struct ReachSample {
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
                                      double theta, double theta_dot0, double time_step);
 
+/// Why a goal's target pose cannot be used (empty when it can): an empty frame, a non-finite
+/// position, a quaternion (x, y, z, w) that is not finite or not of unit length within 1e-3, a
+/// reach mode other than 0 (must combine) or 1 (may fall back).
+std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
+                              const Eigen::Vector4d& quaternion_xyzw, unsigned reach_mode);
+
 /// Where each joint comes to rest from `velocity` at `position` when it decelerates at its limit
 /// `accelerations` (rad/s^2; empty: an instantaneous stop).
 Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,

@@ -33,6 +33,7 @@ const char* stageName(uint8_t stage) {
     case PivotFeedback::STAGE_OBSERVING: return "observing";
     case PivotFeedback::STAGE_ESTIMATING: return "estimating";
     case PivotFeedback::STAGE_RESETTING: return "resetting";
+    case PivotFeedback::STAGE_REACHING: return "reaching";
   }
   return "unknown";
 }
@@ -89,8 +90,15 @@ void PivotExecutor::onGoal(GoalHandle gh) {
   PivotGoalRequest request{g.target_angle, g.tolerance, g.max_attempts, g.side};
   const ResolvedGoal goal =
       resolveGoal(request, settings_.limits, settings_.default_tolerance, settings_.default_max_attempts);
-  if (!goal.valid) {
-    rejected.message = "rejected: " + goal.reason;
+  std::string pose_problem;
+  if (goal.valid && !g.target_pose.header.frame_id.empty()) {
+    const auto& p = g.target_pose.pose;
+    pose_problem = targetPoseProblem(g.target_pose.header.frame_id, Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
+                                     Eigen::Vector4d(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w),
+                                     g.reach_mode);
+  }
+  if (!goal.valid || !pose_problem.empty()) {
+    rejected.message = "rejected: " + (goal.valid ? pose_problem : goal.reason);
     ROS_WARN("executor: %s", rejected.message.c_str());
     gh.setRejected(rejected, rejected.message);
     return;
@@ -103,7 +111,7 @@ void PivotExecutor::onGoal(GoalHandle gh) {
   active_stage_ = "start-up checks";
   cancelled_during_.clear();
   gh.setAccepted("accepted");
-  worker_ = std::thread(&PivotExecutor::runGoal, this, gh, goal);
+  worker_ = std::thread(&PivotExecutor::runGoal, this, gh, goal, g);
 }
 
 void PivotExecutor::onCancel(GoalHandle gh) {
@@ -123,12 +131,17 @@ void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
 }
 
 // ---- One goal (its own thread): Algorithm 1 ------------------------------------------------------
-void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
+void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg) {
   std::ostringstream label;
   label << "g" << std::fixed << std::setprecision(3) << ros::WallTime::now().toSec();
   GoalRun run(goal, label.str());
   feedback_ = PivotFeedback();
   feedback_.stage_name = "start-up checks";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  feedback_.pose_distance = nan;
+  run.result.pose_position_error = run.result.pose_orientation_error = nan;
+  run.reach = !msg.target_pose.header.frame_id.empty();
+  run.may_fall_back = msg.reach_mode == PivotGoal::REACH_MAY_FALL_BACK;
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     feedback_.mu = mu_;
@@ -141,12 +154,21 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal) {
   try {
     waitForRobot();
     feedback_.attempt = 1;
-    returnToStart();
+    if (run.reach) {
+      // Combined: each attempt's reach starts where the arm is (the first from wherever the
+      // client left it, later ones from the target pose), so there is no return to the start pose.
+      run.base_T_target = targetInBase(msg.target_pose);
+      run.combined = true;
+      ROS_INFO("executor: target pose (%.3f, %.3f, %.3f) m in %s", run.base_T_target.translation().x(),
+               run.base_T_target.translation().y(), run.base_T_target.translation().z(), settings_.base_frame.c_str());
+    }
+    if (!run.combined) returnToStart();
     bool reached = false;
     for (unsigned attempt = 1; attempt <= goal.max_attempts && !reached; ++attempt) {
       reached = runAttempt(attempt, run);
-      if (!reached && attempt < goal.max_attempts) returnToStart();
+      if (!reached && attempt < goal.max_attempts && !run.combined) returnToStart();
     }
+    if (reached && run.reach) finishReach(run);
     const std::string attempts = formatNumber(run.log.entries().size()) + " attempt(s)";
     if (reached) {
       end = End::kSucceeded;
@@ -267,16 +289,32 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   feedback_.current_angle = start;
   publishFeedback();
   if (GoalRegion{goal.target_angle, goal.tolerance}.contains(start)) return true;
-  // Plan (theta_dot_0*, d*) under the latest estimate.
-  const InPlaneGravity gravity = gravityInPivotFrame();
+  // Plan (theta_dot_0*, d*) under the latest estimate, for the plane of rotation where stage 1
+  // ends: the target pose's when combined (its pivot plane may be tilted), else the start pose's.
+  const InPlaneGravity gravity =
+      run.combined ? gravityAt(run.base_T_target * lookup(settings_.tip_link, settings_.pivot_frame))
+                   : gravityInPivotFrame();
   setStage(PivotFeedback::STAGE_PLANNING);
-  const PlanPivot::Response action = plan(start, goal, gravity, run.tried);
+  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, !run.combined);
   run.tried.push_back(action.finger_distance);
   feedback_.initial_velocity = action.initial_velocity;
   feedback_.finger_distance = action.finger_distance;
   // Stages 1-3. The observation carries the velocity the arm delivered (the limits may have scaled it).
   PlanPivot::Response executed = action;
-  const ExecutedPivot pivot = executePivot(start, action);
+  ExecutedPivot pivot;
+  try {
+    pivot = executePivot(start, action, run);
+  } catch (const CombineInfeasible& c) {
+    // Nothing has moved yet: pivot at the start pose instead, then reach (finishReach), when
+    // the goal allows it; this attempt starts over from there.
+    run.result.reach_limit = c.reason;
+    if (!run.may_fall_back) throw Aborted{"cannot pivot while reaching the target pose: " + c.reason};
+    ROS_WARN("executor: cannot pivot while reaching (%s): pivoting at the start pose, then reaching", c.reason.c_str());
+    run.tried.pop_back();
+    run.combined = false;
+    returnToStart();
+    return runAttempt(attempt, run);
+  }
   executed.initial_velocity = pivot.initial_velocity;
   // The pivot is executed: it counts, and is recorded, whatever happens to its observation (the
   // observed angle stays NaN and the estimate the plan's until they are known).
@@ -348,6 +386,16 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
         run.log.entries().empty() ? feedback_.current_angle : run.log.entries().back().observed_angle;
   }
   result.message = message;
+  if (run.reach && !std::isfinite(result.pose_position_error)) {
+    // Where the gripper ended, also when the goal did not succeed (a cancel mid-reach, a miss).
+    const BaxterArm::JointSnapshot now = arm_.joints();
+    if (!now.stamp.isZero() && now.position.allFinite()) {
+      const PoseError e = poseError(kinematics_.forward(now.position), run.base_T_target);
+      result.pose_position_error = e.position;
+      result.pose_orientation_error = e.orientation;
+    }
+    result.combined = run.combined;
+  }
   if (!settings_.csv_path.empty() && !run.log.entries().empty()) {
     std::string error;
     if (!run.log.appendCsv(settings_.csv_path, &error))
@@ -393,7 +441,10 @@ double PivotExecutor::observeAfterPivot() {
 }
 
 InPlaneGravity PivotExecutor::gravityInPivotFrame() {
-  const Eigen::Isometry3d base_T_pivot = lookup(settings_.base_frame, settings_.pivot_frame);
+  return gravityAt(lookup(settings_.base_frame, settings_.pivot_frame));
+}
+
+InPlaneGravity PivotExecutor::gravityAt(const Eigen::Isometry3d& base_T_pivot) const {
   const Eigen::Vector3d g = base_T_pivot.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
   return planeGravityFromPivotFrame(g.x(), g.y(), settings_.horizontal_threshold);
 }
@@ -419,7 +470,7 @@ PlannedPivot plannedPivot(const PlanPivot::Response& a) {
 }  // namespace
 
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                                        const std::vector<double>& tried) {
+                                        const std::vector<double>& tried, bool at_start_pose) {
   PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
   if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
   bool identified;
@@ -446,7 +497,7 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   // With the envelope, it alone bounds theta_dot_0 (per angle and direction, tolerantly).
   const double cap = envelope_.empty() ? settings_.max_initial_velocity : std::numeric_limits<double>::infinity();
   std::string problem = plannedPivotProblem(plannedPivot(a), cap, settings_.gripper_mapping);
-  if (problem.empty()) problem = envelopeProblem(envelope_, angle, a.initial_velocity);
+  if (problem.empty() && at_start_pose) problem = envelopeProblem(envelope_, angle, a.initial_velocity);
   if (!problem.empty()) throw Aborted{problem};
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
@@ -458,7 +509,9 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   return a;
 }
 
-PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const PlanPivot::Response& action) {
+PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const PlanPivot::Response& action,
+                                                        GoalRun& run) {
+  if (run.combined) approachViaPoint(angle, action, run);
   const PivotMotion motion = preparePivot(angle, action);
   const Stage1Outcome accelerated = stage1Accelerate(motion);
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
@@ -495,8 +548,7 @@ PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanP
   // Relative to the stop command; negative: before it (the fingers open while the arm cruises).
   m.release_at = releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(), action.finger_distance,
                                     settings_.release_sync_offset);
-  // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
-  m.profile.cruise_time = std::max(m.profile.cruise_time, -m.release_at + 1.0 / settings_.command_rate);
+  m.profile.cruise_time = stage1CruiseTime(m.release_at);
   m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
   m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
   m.arm_stop_duration = settings_.arm_stop_duration;
@@ -673,34 +725,109 @@ void PivotExecutor::grip() {
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
+  moveJoints(settings_.start_pose, settings_.reset_max_velocity, settings_.reset_max_acceleration, "the start pose",
+             nullptr);
+}
+
+void PivotExecutor::moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration,
+                               const std::string& what, const GoalRun* run) {
   arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
   const Eigen::VectorXd q0 = currentJoints();
   const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
-                       std::vector<double>(settings_.start_pose.data(),
-                                           settings_.start_pose.data() + settings_.start_pose.size()),
-                       settings_.reset_max_velocity, settings_.reset_max_acceleration);
+                       std::vector<double>(to.data(), to.data() + to.size()), max_velocity, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
-    throw Aborted{"the return to the start pose would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
+    throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
   const ros::WallTime start = ros::WallTime::now();
   ros::Rate rate(100.0);
-  while (true) {
+  for (int cycle = 0;; ++cycle) {
     checkCancelAndFaults();
     const double t = (ros::WallTime::now() - start).toSec();
     const BaxterArm::JointSnapshot now = arm_.joints();
-    const double error = (now.position - settings_.start_pose).cwiseAbs().maxCoeff();
+    const double error = (now.position - to).cwiseAbs().maxCoeff();
     const double speed = now.velocity.cwiseAbs().maxCoeff();
+    if (run && run->reach && cycle % 10 == 0) {
+      feedback_.pose_distance = poseError(kinematics_.forward(now.position), run->base_T_target).position;
+      publishFeedback();
+    }
     if (t >= move.duration() && error < settings_.start_pose_tolerance && speed < 0.05) break;
     if (t > settings_.timeouts.reset)
-      throw Aborted{"the arm did not reach the start pose within " + fmt(settings_.timeouts.reset) +
+      throw Aborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
     // Position mode along the smooth trajectory, one waypoint per cycle (as baxter_interface's
     // move_to_joint_positions streams filtered targets): the tool is held by friction only, so the
-    // arm must never lunge at a distant target. The last waypoint is the start pose itself.
+    // arm must never lunge at a distant target. The last waypoint is the target itself.
     const std::vector<double> q_ref = move.at(std::min(t, move.duration()));
     arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q_ref.data(), static_cast<Eigen::Index>(q_ref.size())));
     rate.sleep();
   }
-  arm_.commandPositions(settings_.start_pose);
+  arm_.commandPositions(to);
+}
+
+// ---- Pivoting while reaching -------------------------------------------------------------------
+Eigen::Isometry3d PivotExecutor::targetInBase(const geometry_msgs::PoseStamped& pose) {
+  Eigen::Isometry3d frame_T_tip;
+  tf2::fromMsg(pose.pose, frame_T_tip);
+  // The quaternion passed the goal check within 1e-3 of unit length: make it exact.
+  frame_T_tip.linear() = Eigen::Quaterniond(frame_T_tip.linear()).normalized().toRotationMatrix();
+  return lookup(settings_.base_frame, pose.header.frame_id) * frame_T_tip;
+}
+
+double PivotExecutor::stage1CruiseTime(double release_at) const {
+  // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
+  return std::max(settings_.cruise_time, -release_at + 1.0 / settings_.command_rate);
+}
+
+void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run) {
+  setStage(PivotFeedback::STAGE_REACHING);
+  // Stage 1 by the envelope's law is what the reach plans with (the fixed twist has no checked
+  // model of its own at another pose).
+  if (envelope_.empty()) throw CombineInfeasible{"pivoting while reaching needs the velocity envelope (envelope/enabled)"};
+  Stage1Setup setup = stage1_setup_;
+  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  setup.stage1.cruise_time = stage1CruiseTime(releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(),
+                                                                 action.finger_distance, settings_.release_sync_offset));
+  ReachSettings reach;
+  reach.max_velocity = settings_.reach_max_velocity;
+  reach.max_acceleration = settings_.reach_max_acceleration;
+  reach.max_duration = settings_.timeouts.reset;
+  ReachPlan plan;
+  try {
+    plan = planReach(kinematics_, currentJoints(), run.base_T_target, setup, angle, action.initial_velocity, reach);
+  } catch (const std::invalid_argument& e) {
+    throw Aborted{std::string("the reach cannot be planned: ") + e.what()};
+  }
+  if (!plan.feasible) throw CombineInfeasible{plan.reason};
+  run.target_joints = plan.target;
+  ROS_INFO("executor: reach: %.2f s to the via point, stage 1 %.3f s into the target pose (IK error %.2g m)",
+           plan.approach_duration, plan.final_segment.stopTime(), plan.ik_error.position);
+  moveJoints(plan.via, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the reach's via point", &run);
+}
+
+void PivotExecutor::finishReach(GoalRun& run) {
+  setStage(PivotFeedback::STAGE_REACHING);
+  PoseError e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
+  if (run.target_joints.size() == 0 || !run.combined) {
+    // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
+    ReachSettings reach;
+    const IkSolution ik = solvePoseIk(kinematics_, currentJoints(), run.base_T_target, reach.ik);
+    if (!ik.converged) throw Aborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +
+                                     fmt(ik.error.orientation) + " rad from it)"};
+    run.target_joints = ik.q;
+  }
+  if (e.position > settings_.reach_position_tolerance || e.orientation > settings_.reach_orientation_tolerance) {
+    grip();
+    moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+               &run);
+    e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
+  }
+  run.result.combined = run.combined;
+  run.result.pose_position_error = e.position;
+  run.result.pose_orientation_error = e.orientation;
+  feedback_.pose_distance = e.position;
+  publishFeedback();
+  if (e.position > settings_.reach_position_tolerance || e.orientation > settings_.reach_orientation_tolerance)
+    throw Aborted{"the gripper ended " + fmt(e.position) + " m / " + fmt(e.orientation) +
+                  " rad from the target pose (reach/position_tolerance, reach/orientation_tolerance)"};
 }
 
 // ---- Helpers -----------------------------------------------------------------------------------

@@ -27,6 +27,7 @@
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/reach_motion.h"
 #include "executor_settings.h"
 
 namespace baxter_pivoting {
@@ -45,6 +46,10 @@ class PivotExecutor {
   struct Aborted {
     std::string message;
   };
+  // Thrown before anything moves when stage 1 cannot be the reach's final segment.
+  struct CombineInfeasible {
+    std::string reason;
+  };
 
   /// One goal's bookkeeping, owned by its thread.
   struct GoalRun {
@@ -54,6 +59,12 @@ class PivotExecutor {
     PivotResult result;
     double angle = std::numeric_limits<double>::quiet_NaN();  ///< latest measured tool angle, rad
     std::vector<double> tried;  ///< finger distances of this goal's attempts (identification)
+    // A goal with a target pose (reach_motion.h).
+    bool reach = false;          ///< the goal has a target pose
+    bool may_fall_back = false;  ///< REACH_MAY_FALL_BACK
+    bool combined = false;       ///< stage 1 is the reach's final segment (else: pivot, then reach)
+    Eigen::Isometry3d base_T_target = Eigen::Isometry3d::Identity();  ///< the gripper's target pose
+    Eigen::VectorXd target_joints;  ///< rad, where the last reach plan comes to rest (empty: none yet)
   };
   enum class End { kSucceeded, kAborted, kPreempted };
   /// One pivot's motion, fixed before stage 1 starts.
@@ -90,7 +101,7 @@ class PivotExecutor {
 
   // Algorithm 1: wait for the robot, return to the start pose, attempts until the target is
   // reached or none are left, then the result. Each throws Preempted or Aborted.
-  void runGoal(GoalHandle gh, ResolvedGoal goal);
+  void runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg);
   /// The robot enabled and reporting, the gripper calibrated and configured.
   void waitForRobot();
   /// Calibrates the gripper unless it reports calibrated, within timeouts/gripper.
@@ -115,14 +126,28 @@ class PivotExecutor {
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   InPlaneGravity gravityInPivotFrame();
   /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
+  /// `at_start_pose`: the plan is checked against the velocity envelope (computed for the start
+  /// pose); a combined reach checks stage 1 at the target pose instead.
   PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                           const std::vector<double>& tried);
+                           const std::vector<double>& tried, bool at_start_pose);
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                   const std::vector<double>& explore_away_from);
   /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity) and
   /// the stop's deceleration (reportedStopDeceleration).
-  ExecutedPivot executePivot(double angle, const PlanPivot::Response& action);
+  ExecutedPivot executePivot(double angle, const PlanPivot::Response& action, GoalRun& run);
+  /// The goal's target pose in the base frame (throws Aborted on an unknown frame).
+  Eigen::Isometry3d targetInBase(const geometry_msgs::PoseStamped& pose);
+  /// Plans the reach whose final segment is this pivot's stage 1 and moves to its via point
+  /// (throws CombineInfeasible naming the limit before the arm moves).
+  void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
+  /// After the attempts: the gripper moved to (or corrected onto) the target pose, the pose error
+  /// in the result (throws Aborted when the pose is not reached).
+  void finishReach(GoalRun& run);
+  /// The stage-1 cruise: the configured one, longer when the fingers need it to open in time.
+  double stage1CruiseTime(double release_at) const;
+  /// In-plane gravity with the pivot frame at `base_T_pivot`.
+  InPlaneGravity gravityAt(const Eigen::Isometry3d& base_T_pivot) const;
   PivotMotion preparePivot(double angle, const PlanPivot::Response& action);
   Stage1Outcome stage1Accelerate(const PivotMotion& motion);
   Stage2Outcome stage2Release(const PivotMotion& motion, bool released);
@@ -139,6 +164,10 @@ class PivotExecutor {
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
                                   const InPlaneGravity& gravity, double observed);
   void returnToStart();
+  /// A smooth joint move to `to` in position mode, one waypoint per cycle; `what` names the goal
+  /// of the move in aborts. Updates the feedback's pose distance when the goal has a target pose.
+  void moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration, const std::string& what,
+                  const GoalRun* run);
   void grip();
 
   /// Throws Preempted on a cancel, Aborted on a fault (disabled robot, stale joint states).

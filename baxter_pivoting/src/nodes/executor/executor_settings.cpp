@@ -63,6 +63,10 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"position_speed_ratio", &s.position_speed_ratio, 0.01, 1.0},
                 {"reset/max_velocity", &s.reset_max_velocity, 0.01, 4.0},
                 {"reset/max_acceleration", &s.reset_max_acceleration, 0.01, 100.0},
+                {"reach/max_velocity", &s.reach_max_velocity, 0.01, 4.0},
+                {"reach/max_acceleration", &s.reach_max_acceleration, 0.01, 100.0},
+                {"reach/position_tolerance", &s.reach_position_tolerance, 1e-4, 0.1},
+                {"reach/orientation_tolerance", &s.reach_orientation_tolerance, 1e-4, 0.5},
 
                 {"command_rate", &s.command_rate, 100.0, 1000.0},
                 {"kinematics/damping", &s.kinematics_damping, 0.0, 1.0},
