@@ -40,7 +40,8 @@ class PivotClient:
         self.feedback = []
         self.lock = threading.Lock()
 
-    def send(self, target, tolerance=0.0, max_attempts=0, side="", on_feedback=None):
+    def send(self, target, tolerance=0.0, max_attempts=0, side="", on_feedback=None, **fields):
+        """`fields`: further PivotGoal fields (target_pose, reach_mode)."""
         with self.lock:
             self.feedback = []
 
@@ -51,7 +52,7 @@ class PivotClient:
                 on_feedback(fb)
 
         self.client.send_goal(PivotGoal(target_angle=target, tolerance=tolerance, max_attempts=max_attempts,
-                                        side=side), feedback_cb=cb)
+                                        side=side, **fields), feedback_cb=cb)
 
     def wait(self, timeout):
         """(state, result); state None when no result came within `timeout` (the goal is cancelled)."""

@@ -222,8 +222,10 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
     plan.feasible = false;
     plan.limit = limit;
     plan.joint = joint;
-    plan.reason = toString(limit) + (joint >= 0 ? " of " + arm.jointNames()[static_cast<std::size_t>(joint)] : "") +
-                  " binds: " + why;
+    plan.reason = limit == ReachLimit::kUnreachable
+                      ? toString(limit) + ": " + why
+                      : toString(limit) + (joint >= 0 ? " of " + arm.jointNames()[static_cast<std::size_t>(joint)] : "") +
+                            " binds: " + why;
     return plan;
   };
 

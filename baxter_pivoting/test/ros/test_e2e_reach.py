@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""End-to-end: pivoting while reaching a target gripper pose (Pivot.action's target_pose) on the
+simulated Baxter with the real nodes.
+
+Private parameter `scenario` picks the test case:
+  combined  `goals` goals, each from the start pose (a plain goal for the tool's current angle puts
+            the arm there) to the start pose's gripper moved by `offset` (m, base frame) and turned
+            `yaw` rad about the vertical, tool 0 -> `target`: each ends within the tolerance and
+            with the gripper within `position_tolerance` m / `orientation_tolerance` rad of the pose
+            (measured through tf, not the executor's own result); at least
+            `min_first_attempt_successes` in one attempt, each within `max_attempts`.
+  limits    a pose out of the arm's reach is aborted before the arm moves, naming the binding limit;
+            bad poses are rejected (NaN quaternion) or aborted (unknown frame) with the reason; a
+            cancel during the reach stops the arm within a command cycle.
+"""
+import math
+import sys
+import threading
+import unittest
+
+import rospy
+import rostest
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped
+
+import tool_reset
+from e2e_common import STAGE, ArmWatcher, PivotClient, describe
+
+PKG = "baxter_pivoting"
+
+
+def quat_multiply(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz)
+
+
+def quat_angle(a, b):
+    """Angle (rad) of the rotation between two unit quaternions."""
+    dot = abs(sum(x * y for x, y in zip(a, b)))
+    return 2.0 * math.acos(min(1.0, dot))
+
+
+class Reach:
+    """The gripper pose through tf (what robot_state_publisher says of the arm's joint states)."""
+
+    def __init__(self):
+        self.buffer = tf2_ros.Buffer()
+        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.base = rospy.get_param("/pivot/base_frame")
+        self.gripper = rospy.get_param("/pivot/side") + "_gripper"
+
+    def gripper_pose(self):
+        rospy.sleep(0.3)  # joint states after the motion
+        t = self.buffer.lookup_transform(self.base, self.gripper, rospy.Time(0), rospy.Duration(5.0)).transform
+        return ((t.translation.x, t.translation.y, t.translation.z),
+                (t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w))
+
+    def pose_stamped(self, position, orientation, frame=None):
+        p = PoseStamped()
+        p.header.frame_id = frame or self.base
+        p.pose.position.x, p.pose.position.y, p.pose.position.z = position
+        p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z, p.pose.orientation.w = orientation
+        return p
+
+    def moved(self, start, offset, yaw):
+        (p, q) = start
+        q_yaw = (0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw))
+        return tuple(a + b for a, b in zip(p, offset)), quat_multiply(q_yaw, q)
+
+
+def to_start_pose(client, timeout=60.0):
+    """A plain goal for the tool's current angle (about 0 after the reset): the executor returns the
+    arm to the start pose and finds the target reached."""
+    tool_reset.reset_tool_angle(0.0)
+    state, result = client.run(0.0, timeout, max_attempts=1, tolerance=0.1)
+    if state != GoalStatus.SUCCEEDED:
+        raise RuntimeError("could not put the arm at the start pose: %s" % describe(state, result))
+
+
+class E2ECombined(unittest.TestCase):
+    def test_combined_goals(self):
+        client = PivotClient(wait=120.0)
+        reach = Reach()
+        target = rospy.get_param("~target")
+        goals = rospy.get_param("~goals", 1)
+        offset = rospy.get_param("~offset")
+        yaw = rospy.get_param("~yaw")
+        max_attempts = rospy.get_param("~max_attempts", 4)
+        timeout = rospy.get_param("~goal_timeout", 120.0)
+        min_first = rospy.get_param("~min_first_attempt_successes", goals)
+        pos_tol = rospy.get_param("~position_tolerance", 0.01)
+        rot_tol = rospy.get_param("~orientation_tolerance", 0.05)
+        self.assertAlmostEqual(math.sqrt(sum(x * x for x in offset)), 0.3, delta=0.01)
+        delta = rospy.get_param("/pivot/executor/default_tolerance")
+        first = 0
+        for i in range(goals):
+            to_start_pose(client)
+            tool_reset.reset_tool_angle(0.0)
+            if rospy.get_param("~reset_friction", False):
+                tool_reset.reset_friction_to_prior()
+            start = reach.gripper_pose()
+            goal_p, goal_q = reach.moved(start, offset, yaw)
+            state, result = client.run(target, timeout, max_attempts=max_attempts,
+                                       target_pose=reach.pose_stamped(goal_p, goal_q), reach_mode=0)
+            rospy.loginfo("goal %d: %s", i + 1, describe(state, result))
+            self.assertEqual(state, GoalStatus.SUCCEEDED, "goal %d: %s" % (i + 1, describe(state, result)))
+            self.assertTrue(result.success)
+            self.assertTrue(result.combined, "goal %d fell back: %s" % (i + 1, result.reach_limit))
+            self.assertLessEqual(abs(result.final_angle - target), delta + 1e-9)
+            self.assertLessEqual(result.attempts, max_attempts)
+            # The reach was reported, and the arm really is at the pose (tf, not the result).
+            self.assertIn(STAGE.STAGE_REACHING, client.stages_seen())
+            end_p, end_q = reach.gripper_pose()
+            dist = math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, goal_p)))
+            ang = quat_angle(end_q, goal_q)
+            rospy.loginfo("goal %d: %d attempt(s), final angle %.4f, gripper %.4f m / %.4f rad from the pose "
+                          "(result: %.4f m / %.4f rad)", i + 1, result.attempts, result.final_angle, dist, ang,
+                          result.pose_position_error, result.pose_orientation_error)
+            self.assertLess(dist, pos_tol)
+            self.assertLess(ang, rot_tol)
+            self.assertAlmostEqual(result.pose_position_error, dist, delta=0.003)
+            if result.attempts == 1:
+                first += 1
+        self.assertGreaterEqual(first, min_first, "%d of %d goals in one attempt" % (first, goals))
+
+
+class E2EReachLimits(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.client = PivotClient(wait=120.0)
+        cls.reach = Reach()
+        cls.arm = ArmWatcher(rospy.get_param("/pivot/side"))
+        to_start_pose(cls.client)
+
+    def test_1_unreachable_pose_is_aborted_naming_the_limit_before_the_arm_moves(self):
+        start = self.reach.gripper_pose()
+        far_p, far_q = self.reach.moved(start, (1.2, 0.0, 0.0), 0.0)
+        state, result = self.client.run(0.52, 60.0, max_attempts=1, target_pose=self.reach.pose_stamped(far_p, far_q),
+                                        reach_mode=0)
+        self.assertEqual(state, GoalStatus.ABORTED, describe(state, result))
+        self.assertFalse(result.success)
+        self.assertIn("pose unreachable", result.reach_limit)
+        self.assertIn("pose unreachable", result.message)
+        self.assertFalse(result.combined)
+        self.assertEqual(result.attempts, 0)
+        end_p, _ = self.reach.gripper_pose()
+        self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, start[0]))), 0.005)
+
+    def test_2_bad_poses_are_refused_with_the_reason(self):
+        start = self.reach.gripper_pose()
+        state, result = self.client.run(0.52, 20.0, target_pose=self.reach.pose_stamped(
+            start[0], (float("nan"), 0.0, 0.0, 1.0)))
+        self.assertEqual(state, GoalStatus.REJECTED, describe(state, result))
+        self.assertIn("orientation", result.message)
+        state, result = self.client.run(0.52, 20.0, target_pose=self.reach.pose_stamped(start[0], start[1]),
+                                        reach_mode=7)
+        self.assertEqual(state, GoalStatus.REJECTED, describe(state, result))
+        self.assertIn("reach_mode 7", result.message)
+        state, result = self.client.run(0.52, 20.0, target_pose=self.reach.pose_stamped(start[0], start[1],
+                                                                                        frame="no_such_frame"))
+        self.assertEqual(state, GoalStatus.ABORTED, describe(state, result))
+        self.assertIn("no_such_frame", result.message)
+
+    def test_3_cancel_during_the_reach_stops_the_arm(self):
+        start = self.reach.gripper_pose()
+        goal_p, goal_q = self.reach.moved(start, (-0.1, 0.2, 0.2), 0.5)
+        cancelled = threading.Event()
+        moving_at_cancel = []
+
+        def on_feedback(fb):
+            # Cancel once the approach is under way (the arm moving), not at its first cycle.
+            if fb.stage == STAGE.STAGE_REACHING and not cancelled.is_set() and (self.arm.arm_speed() or 0.0) > 0.05:
+                moving_at_cancel.append(self.arm.arm_speed())
+                cancelled.set()
+                self.client.client.cancel_goal()
+
+        tool_reset.reset_tool_angle(0.0)
+        self.client.send(0.52, max_attempts=1, on_feedback=on_feedback,
+                         target_pose=self.reach.pose_stamped(goal_p, goal_q), reach_mode=0)
+        state, result = self.client.wait(120.0)
+        self.assertTrue(cancelled.is_set(), "the reach was never reported moving: %s" % describe(state, result))
+        self.assertEqual(state, GoalStatus.PREEMPTED, describe(state, result))
+        self.assertIn("reaching", result.message)
+        self.assertEqual(result.attempts, 0)
+        # The arm stops: position mode at 0.6 rad/s decelerates within a few hundredths of a second.
+        self.assertTrue(self.arm.wait_until_still(threshold=2e-3, timeout=1.0),
+                        "arm still moving at %s rad/s (%s at the cancel)" % (self.arm.arm_speed(), moving_at_cancel))
+        rospy.sleep(0.5)
+        self.assertLess(self.arm.arm_speed(), 2e-3)
+        # Stopped on the way, short of the pose.
+        self.assertGreater(result.pose_position_error, 0.05)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_e2e_reach")
+    scenario = rospy.get_param("~scenario")
+    case = {"combined": E2ECombined, "limits": E2EReachLimits}[scenario]
+    rostest.rosrun(PKG, "e2e_reach_" + scenario, case, sys.argv)
