@@ -32,8 +32,11 @@ reach:                        # a goal with a target pose: the joint move to the
                               # streamed like reset/*, within timeouts/reset
   max_velocity: 0.6           # rad/s per joint
   max_acceleration: 1.5       # rad/s^2 per joint: the tool is held by friction only
-  position_tolerance: 0.01    # m: the gripper ended at the pose (else a last joint move corrects it)
+  position_tolerance: 0.01    # m: the gripper ended at the pose (a goal ending farther aborts)
   orientation_tolerance: 0.05 # rad
+  correct_position: 0.002     # m: after the pivot, a larger error is corrected by a last joint move to
+                              # the pose (the stop overshoots where the arm brakes slower than its model)
+  correct_orientation: 0.01   # rad, likewise
 command_rate: 800.0           # Hz of velocity commands in stages 1-2 (Baxter's SDK: 100 by default,
                               # reliable up to 800). Each command is a velocity step the joints take
                               # at their acceleration limit: at 200 Hz those jolts let the gripped tool

@@ -308,10 +308,10 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
     // Nothing has moved yet: pivot at the start pose instead, then reach (finishReach), when
     // the goal allows it; this attempt starts over from there.
     run.result.reach_limit = c.reason;
+    run.combined = false;
     if (!run.may_fall_back) throw Aborted{"cannot pivot while reaching the target pose: " + c.reason};
     ROS_WARN("executor: cannot pivot while reaching (%s): pivoting at the start pose, then reaching", c.reason.c_str());
     run.tried.pop_back();
-    run.combined = false;
     returnToStart();
     return runAttempt(attempt, run);
   }
@@ -814,7 +814,7 @@ void PivotExecutor::finishReach(GoalRun& run) {
                                      fmt(ik.error.orientation) + " rad from it)"};
     run.target_joints = ik.q;
   }
-  if (e.position > settings_.reach_position_tolerance || e.orientation > settings_.reach_orientation_tolerance) {
+  if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
     grip();
     moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
                &run);

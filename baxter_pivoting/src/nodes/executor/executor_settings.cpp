@@ -67,6 +67,8 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"reach/max_acceleration", &s.reach_max_acceleration, 0.01, 100.0},
                 {"reach/position_tolerance", &s.reach_position_tolerance, 1e-4, 0.1},
                 {"reach/orientation_tolerance", &s.reach_orientation_tolerance, 1e-4, 0.5},
+                {"reach/correct_position", &s.reach_correct_position, 0.0, 0.1},
+                {"reach/correct_orientation", &s.reach_correct_orientation, 0.0, 0.5},
 
                 {"command_rate", &s.command_rate, 100.0, 1000.0},
                 {"kinematics/damping", &s.kinematics_damping, 0.0, 1.0},

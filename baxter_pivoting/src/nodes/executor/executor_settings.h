@@ -60,6 +60,8 @@ struct ExecutorSettings {
   double reach_max_acceleration = kFromYaml;  ///< reach/max_acceleration
   double reach_position_tolerance = kFromYaml;     ///< reach/position_tolerance
   double reach_orientation_tolerance = kFromYaml;  ///< reach/orientation_tolerance
+  double reach_correct_position = kFromYaml;       ///< reach/correct_position
+  double reach_correct_orientation = kFromYaml;    ///< reach/correct_orientation
 
   double command_rate = kFromYaml;
   double kinematics_damping = kFromYaml;  ///< kinematics/damping
