@@ -8,19 +8,26 @@ Private parameter `scenario` picks the test case:
             `yaw` rad about the vertical, tool 0 -> `target`: each ends within the tolerance and
             with the gripper within `position_tolerance` m / `orientation_tolerance` rad of the pose
             (measured through tf, not the executor's own result); at least
-            `min_first_attempt_successes` in one attempt, each within `max_attempts`.
+            `min_first_attempt_successes` in one attempt, each within `max_attempts`; with
+            `several_attempts`, some goal needed more than one (later attempts start at the pose).
   limits    a pose out of the arm's reach is aborted before the arm moves, naming the binding limit;
             bad poses are rejected (NaN quaternion) or aborted (unknown frame) with the reason; a
-            cancel during the reach stops the arm within a command cycle.
+            cancel during the reach stops the arm within a command cycle; a pose with the wrist
+            pitch w1 at its limit, which stage 1 would pass, is aborted naming left_w1 when the goal
+            must combine, and reached after a pivot at the start pose when it may fall back.
 """
 import math
 import sys
 import threading
 import unittest
 
+import xml.etree.ElementTree as ElementTree
+
 import rospy
 import rostest
 import tf2_ros
+from baxter_core_msgs.msg import JointCommand
+from sensor_msgs.msg import JointState
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 
@@ -98,6 +105,7 @@ class E2ECombined(unittest.TestCase):
         self.assertAlmostEqual(math.sqrt(sum(x * x for x in offset)), 0.3, delta=0.01)
         delta = rospy.get_param("/pivot/executor/default_tolerance")
         first = 0
+        most_attempts = 0
         for i in range(goals):
             to_start_pose(client)
             tool_reset.reset_tool_angle(0.0)
@@ -126,7 +134,32 @@ class E2ECombined(unittest.TestCase):
             self.assertAlmostEqual(result.pose_position_error, dist, delta=0.003)
             if result.attempts == 1:
                 first += 1
+            most_attempts = max(most_attempts, result.attempts)
         self.assertGreaterEqual(first, min_first, "%d of %d goals in one attempt" % (first, goals))
+        if rospy.get_param("~several_attempts", False):
+            self.assertGreaterEqual(most_attempts, 2, "every goal took one attempt: the scenario did not test later ones")
+
+
+def pose_at_wrist_limit(reach, margin=0.02):
+    """The gripper pose of the start pose with w1 `margin` rad below its upper limit (the direction
+    stage 1 turns it for a pivot towards larger angles), found by moving the arm there in position
+    mode and reading tf; the arm then goes back to the start pose."""
+    side = rospy.get_param("/pivot/side")
+    names = [side + "_" + j for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
+    state = rospy.wait_for_message("/robot/joint_states", JointState, timeout=5.0)
+    q = [state.position[state.name.index(n)] for n in names]
+    urdf = ElementTree.fromstring(rospy.get_param("/robot_description"))
+    upper = [float(j.find("limit").get("upper")) for j in urdf.iter("joint") if j.get("name") == side + "_w1"][0]
+    q[5] = upper - margin
+    pub = rospy.Publisher("/robot/limb/%s/joint_command" % side, JointCommand, queue_size=10)
+    end = rospy.get_time() + 6.0
+    rate = rospy.Rate(100)
+    while rospy.get_time() < end and not rospy.is_shutdown():
+        pub.publish(JointCommand(mode=JointCommand.POSITION_MODE, command=q, names=names))
+        rate.sleep()
+    pose = reach.gripper_pose()
+    pub.unregister()
+    return pose
 
 
 class E2EReachLimits(unittest.TestCase):
@@ -194,6 +227,33 @@ class E2EReachLimits(unittest.TestCase):
         self.assertLess(self.arm.arm_speed(), 2e-3)
         # Stopped on the way, short of the pose.
         self.assertGreater(result.pose_position_error, 0.05)
+
+    def test_4_a_pose_at_the_wrist_limit_names_it_and_falls_back_when_allowed(self):
+        goal_p, goal_q = pose_at_wrist_limit(self.reach)
+        to_start_pose(self.client)
+        start = self.reach.gripper_pose()
+        # Must combine: aborted before the arm moves, naming the joint and the limit.
+        state, result = self.client.run(0.52, 60.0, max_attempts=1, target_pose=self.reach.pose_stamped(goal_p, goal_q),
+                                        reach_mode=0)
+        self.assertEqual(state, GoalStatus.ABORTED, describe(state, result))
+        self.assertIn("left_w1", result.reach_limit)
+        self.assertIn("position limit", result.reach_limit)
+        self.assertIn("left_w1", result.message)
+        self.assertEqual(result.attempts, 0)
+        end_p, _ = self.reach.gripper_pose()
+        self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, start[0]))), 0.005)
+        # May fall back: pivot at the start pose, then reach the pose.
+        tool_reset.reset_tool_angle(0.0)
+        tool_reset.reset_friction_to_prior()
+        state, result = self.client.run(0.52, 180.0, max_attempts=4, target_pose=self.reach.pose_stamped(goal_p, goal_q),
+                                        reach_mode=1)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, describe(state, result))
+        self.assertFalse(result.combined)
+        self.assertIn("left_w1", result.reach_limit)
+        self.assertLessEqual(abs(result.final_angle - 0.52), rospy.get_param("/pivot/executor/default_tolerance"))
+        end_p, end_q = self.reach.gripper_pose()
+        self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, goal_p))), 0.01)
+        self.assertLess(quat_angle(end_q, goal_q), 0.05)
 
 
 if __name__ == "__main__":

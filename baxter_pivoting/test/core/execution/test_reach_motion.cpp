@@ -166,20 +166,26 @@ TEST_F(PlannedReach, RespectsTheLimitsAtEverySampleAndHoldsTheToolBeforeTheFinal
 TEST(PlanReach, ATargetAtTheWristLimitNamesTheJointAndTheLimit) {
   // Stage 1 at theta = 0 swings the wrist pitch w1; with w1 at its limit in the direction stage 1
   // turns it, the stop would pass the limit.
+  // 16.24 rad/s: what the planner asks for 0 -> 0.52 at known friction (e2e_reach_limits uses this pose).
   const Stage1Setup setup = eq7Setup();
-  Eigen::VectorXd q = bt::executorStartPose();
-  double scale = 1.0;
-  const Eigen::VectorXd qd = stage1JointVelocities(arm(), q, setup, kTheta, kThetaDot0, 1.0, &scale);
-  const int w1 = 5;
-  const JointLimits& l = arm().limits()[w1];
-  q[w1] = qd[w1] > 0.0 ? l.upper - 0.015 : l.lower + 0.015;
-  const ReachPlan plan = planReach(arm(), bt::executorStartPose(), arm().forward(q), setup, kTheta, kThetaDot0,
-                                   ReachSettings());
-  EXPECT_FALSE(plan.feasible);
-  EXPECT_EQ(plan.limit, ReachLimit::kJointPosition) << plan.reason;
-  EXPECT_EQ(plan.joint, w1) << plan.reason;
-  EXPECT_NE(plan.reason.find("left_w1"), std::string::npos) << plan.reason;
-  EXPECT_NE(plan.reason.find("position"), std::string::npos) << plan.reason;
+  for (const double theta_dot0 : {kThetaDot0, 16.24}) {
+    Eigen::VectorXd q = bt::executorStartPose();
+    double scale = 1.0;
+    const Eigen::VectorXd qd = stage1JointVelocities(arm(), q, setup, kTheta, theta_dot0, 1.0, &scale);
+    const int w1 = 5;
+    const JointLimits& l = arm().limits()[w1];
+    ASSERT_GT(qd[w1], 0.0);
+    q[w1] = l.upper - 0.02;
+    const ReachPlan plan = planReach(arm(), bt::executorStartPose(), arm().forward(q), setup, kTheta, theta_dot0,
+                                     ReachSettings());
+    EXPECT_FALSE(plan.feasible);
+    EXPECT_EQ(plan.limit, ReachLimit::kJointPosition) << plan.reason;
+    EXPECT_EQ(plan.joint, w1) << plan.reason;
+    EXPECT_NE(plan.reason.find("left_w1"), std::string::npos) << plan.reason;
+    EXPECT_NE(plan.reason.find("position"), std::string::npos) << plan.reason;
+    // The pose itself is reachable (the fallback moves there after pivoting elsewhere).
+    EXPECT_TRUE(solvePoseIk(arm(), bt::executorStartPose(), arm().forward(q), IkSettings()).converged);
+  }
 }
 
 TEST(PlanReach, APoseOutOfReachIsUnreachable) {
