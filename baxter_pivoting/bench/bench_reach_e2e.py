@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""End-to-end bench (make bench): pivoting while reaching against pivoting, then reaching. For
+random target gripper poses around the start pose (BENCH_REACH_POSES, default 20; seeded), tool
+0 -> 0.52 rad at known friction, from the start pose:
+  combined    one goal with the target pose (stage 1 is the reach's final segment; allowed to fall
+              back to pivoting at the start pose where it cannot combine);
+  sequential  a plain goal (pivot at the start pose), then a goal with the target pose whose target
+              angle is where the tool already is (the executor only moves the arm there).
+Wall time from sending the (first) goal to the (last) result, success (tool within the tolerance
+and the gripper within 1 cm / 0.05 rad of the pose, through tf) and the final pose errors.
+"""
+import math
+import os
+import random
+import statistics
+import sys
+import time
+
+import pivot_bench
+
+POSES = int(os.environ.get("BENCH_REACH_POSES", "20"))
+TARGET = 0.52
+MU, XI = 0.00568, 11.976  # the simulated tool's (config/sim.yaml world/friction): known friction
+POSITION_TOLERANCE, ORIENTATION_TOLERANCE = 0.01, 0.05
+
+
+def quat_multiply(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
+
+
+def random_offsets(n, seed=7):
+    """Offsets of 0.1 .. 0.3 m in a random direction (not below the start pose by more than 0.1 m:
+    the table) and turns of -0.5 .. 0.5 rad about the vertical."""
+    rng = random.Random(seed)
+    out = []
+    while len(out) < n:
+        d = [rng.gauss(0.0, 1.0) for _ in range(3)]
+        norm = math.sqrt(sum(x * x for x in d))
+        r = rng.uniform(0.1, 0.3)
+        offset = [r * x / norm for x in d]
+        if offset[2] < -0.1:
+            continue
+        out.append((offset, rng.uniform(-0.5, 0.5)))
+    return out
+
+
+def main():
+    port = pivot_bench.use_free_master()
+    with pivot_bench.demo_launch(port, "bench_reach", ["mu:=%r" % MU, "xi:=%r" % XI]):
+        import rospy
+        import tf2_ros
+        from geometry_msgs.msg import PoseStamped
+
+        from baxter_pivoting.msg import PivotGoal
+
+        client = pivot_bench.PivotClient("bench_reach")
+        if not client.connected():
+            print("## Pivoting while reaching (bench_reach_e2e.py)\n\nno /pivot/pivot server")
+            return 1
+        tf_buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(tf_buffer)
+        base = rospy.get_param("/pivot/base_frame")
+        gripper = rospy.get_param("/pivot/side") + "_gripper"
+        tolerance = rospy.get_param("/pivot/executor/default_tolerance")
+
+        def gripper_pose():
+            rospy.sleep(0.3)
+            t = tf_buffer.lookup_transform(base, gripper, rospy.Time(0), rospy.Duration(5.0)).transform
+            return ((t.translation.x, t.translation.y, t.translation.z),
+                    (t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w))
+
+        def goal(target, pose=None):
+            g = PivotGoal(target_angle=target, max_attempts=4)
+            if pose is not None:
+                g.target_pose = PoseStamped()
+                g.target_pose.header.frame_id = base
+                g.reach_mode = PivotGoal.REACH_MAY_FALL_BACK  # as a user would: combine where it can
+                p = g.target_pose.pose
+                p.position.x, p.position.y, p.position.z = pose[0]
+                p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = pose[1]
+            client.action.send_goal(g)
+            if not client.action.wait_for_result(rospy.Duration(180.0)):
+                client.action.cancel_goal()
+                client.action.wait_for_result(rospy.Duration(10.0))
+                return None
+            return client.action.get_result()
+
+        def at_start():
+            client.start_from_zero(MU, XI)
+            goal(0.0)  # a plain goal: back to the start pose, the tool (at 0) already there
+            client.start_from_zero(MU, XI)
+
+        def outcome(result, pose, seconds):
+            end_p, end_q = gripper_pose()
+            dist = math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, pose[0])))
+            dot = abs(sum(a * b for a, b in zip(end_q, pose[1])))
+            ang = 2.0 * math.acos(min(1.0, dot))
+            ok = bool(result and result.success and abs(result.final_angle - TARGET) <= tolerance + 1e-9 and
+                      dist < POSITION_TOLERANCE and ang < ORIENTATION_TOLERANCE)
+            return dict(seconds=seconds, ok=ok, position=dist, orientation=ang,
+                        combined=bool(result and result.combined), attempts=result.attempts if result else 0)
+
+        at_start()
+        start_p, start_q = gripper_pose()
+        rows = []
+        for offset, yaw in random_offsets(POSES):
+            q_yaw = (0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw))
+            pose = (tuple(a + b for a, b in zip(start_p, offset)), quat_multiply(q_yaw, start_q))
+            at_start()
+            t0 = time.time()
+            r = goal(TARGET, pose)
+            combined = outcome(r, pose, time.time() - t0)
+            at_start()
+            t0 = time.time()
+            first = goal(TARGET)
+            second = goal(first.final_angle, pose) if first and first.success else None
+            sequential = outcome(second if second else first, pose, time.time() - t0)
+            sequential["ok"] = sequential["ok"] and second is not None and second.success
+            rows.append((offset, yaw, combined, sequential))
+        report(rows)
+        return 0
+
+
+def report(rows):
+    print("## Pivoting while reaching (bench_reach_e2e.py)\n")
+    print("%d random target gripper poses 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about the "
+          "vertical; tool 0 -> %.2f rad at known friction, up to 4 attempts, from the start pose. Combined: one goal "
+          "with the target pose. Sequential: a plain goal (pivot at the start pose), then a goal with the pose whose "
+          "angle is already reached (the executor moves the arm there; it measures the angle once more first). Wall "
+          "time from the first goal sent to the last result; success = tool within the tolerance and gripper within "
+          "%.0f cm / %.2f rad of the pose (tf).\n" % (len(rows), TARGET, 100 * POSITION_TOLERANCE, ORIENTATION_TOLERANCE))
+    print("| | combined | sequential |")
+    print("|---|---:|---:|")
+    c = [r[2] for r in rows]
+    s = [r[3] for r in rows]
+    med = lambda xs, k: statistics.median(x[k] for x in xs) if xs else float("nan")
+    print("| succeeded | %d / %d | %d / %d |" % (sum(x["ok"] for x in c), len(c), sum(x["ok"] for x in s), len(s)))
+    print("| stage 1 was the reach's final segment | %d / %d | - |" % (sum(x["combined"] for x in c), len(c)))
+    print("| wall time median (max), s | %.2f (%.2f) | %.2f (%.2f) |" % (
+        med(c, "seconds"), max(x["seconds"] for x in c), med(s, "seconds"), max(x["seconds"] for x in s)))
+    print("| final pose error median (max), mm | %.1f (%.1f) | %.1f (%.1f) |" % (
+        1e3 * med(c, "position"), 1e3 * max(x["position"] for x in c), 1e3 * med(s, "position"),
+        1e3 * max(x["position"] for x in s)))
+    print("| final orientation error median (max), rad | %.4f (%.4f) | %.4f (%.4f) |" % (
+        med(c, "orientation"), max(x["orientation"] for x in c), med(s, "orientation"),
+        max(x["orientation"] for x in s)))
+    ratios = [b["seconds"] / a["seconds"] for _, _, a, b in rows if a["ok"] and b["ok"]]
+    print("\nSequential / combined wall time, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
+          % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
+             len(ratios)))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
