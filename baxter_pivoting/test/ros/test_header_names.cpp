@@ -12,6 +12,7 @@
 #include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/reach_motion.h"
 #include "baxter_pivoting/kinematics/arm_dynamics.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/finger_geometry.h"
