@@ -15,6 +15,10 @@ Private parameter `scenario` picks the test case:
             cancel during the reach stops the arm within a command cycle; a pose with the wrist
             pitch w1 at its limit, which stage 1 would pass, is aborted naming left_w1 when the goal
             must combine, and reached after a pivot at the start pose when it may fall back.
+  tilted    a combined goal to a pose whose pivot plane is tilted by `tilt` rad (the approach axis
+            tipped down, as e2e_gravity's start pose) while the start pose's is horizontal: every
+            record carries the target plane's in-plane gravity (`expected_gravity` magnitude), the
+            tool reaches `target` and the gripper the pose.
 """
 import math
 import sys
@@ -73,6 +77,20 @@ class Reach:
         p.pose.position.x, p.pose.position.y, p.pose.position.z = position
         p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z, p.pose.orientation.w = orientation
         return p
+
+    def axis_of(self, frame, column):
+        """A column of `frame`'s rotation in the base frame (its x, y or z axis)."""
+        r = self.buffer.lookup_transform(self.base, frame, rospy.Time(0), rospy.Duration(5.0)).transform.rotation
+        x, y, z, w = r.x, r.y, r.z, r.w
+        m = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+        return [m[i][column] for i in range(3)]
+
+    def turned(self, pose, axis, angle):
+        """`pose` turned by `angle` about the base-frame unit `axis` through its origin."""
+        s = math.sin(0.5 * angle)
+        return pose[0], quat_multiply((axis[0] * s, axis[1] * s, axis[2] * s, math.cos(0.5 * angle)), pose[1])
 
     def moved(self, start, offset, yaw):
         (p, q) = start
@@ -256,8 +274,35 @@ class E2EReachLimits(unittest.TestCase):
         self.assertLess(quat_angle(end_q, goal_q), 0.05)
 
 
+class E2EReachTilted(unittest.TestCase):
+    def test_gravity_of_the_target_plane(self):
+        client = PivotClient(wait=120.0)
+        reach = Reach()
+        to_start_pose(client)
+        tool_reset.reset_tool_angle(0.0)
+        tool_reset.reset_friction_to_prior()
+        target = rospy.get_param("~target")
+        start = reach.gripper_pose()
+        # Tip the approach axis (pivot x) down: a turn about the pivot frame's y axis.
+        pivot_y = reach.axis_of(rospy.get_param("/pivot/pivot_frame"), 1)
+        goal_p, goal_q = reach.turned(reach.moved(start, rospy.get_param("~offset"), 0.0), pivot_y,
+                                      rospy.get_param("~tilt"))
+        state, result = client.run(target, 240.0, max_attempts=rospy.get_param("~max_attempts", 4),
+                                   target_pose=reach.pose_stamped(goal_p, goal_q), reach_mode=0)
+        rospy.loginfo("tilted: %s; g_p %s", describe(state, result),
+                      [round(r.gravity, 3) for r in (result.records if result else [])])
+        self.assertEqual(state, GoalStatus.SUCCEEDED, describe(state, result))
+        self.assertTrue(result.combined)
+        self.assertGreaterEqual(len(result.records), 1)
+        for r in result.records:
+            self.assertAlmostEqual(abs(r.gravity), rospy.get_param("~expected_gravity"), delta=0.15)
+        end_p, end_q = reach.gripper_pose()
+        self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, goal_p))), 0.01)
+        self.assertLess(quat_angle(end_q, goal_q), 0.05)
+
+
 if __name__ == "__main__":
     rospy.init_node("test_e2e_reach")
     scenario = rospy.get_param("~scenario")
-    case = {"combined": E2ECombined, "limits": E2EReachLimits}[scenario]
+    case = {"combined": E2ECombined, "limits": E2EReachLimits, "tilted": E2EReachTilted}[scenario]
     rostest.rosrun(PKG, "e2e_reach_" + scenario, case, sys.argv)
