@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """End-to-end bench (make bench): pivoting while reaching against pivoting, then reaching. For
-random target gripper poses around the start pose (BENCH_REACH_POSES, default 20; seeded), tool
-0 -> 0.52 rad at known friction, from the start pose:
-  combined    one goal with the target pose (stage 1 is the reach's final segment; allowed to fall
+random pairs of gripper poses around the start pose (BENCH_REACH_POSES pairs, default 20; seeded),
+the arm holding the tool at 0 at the first (where it grasped it) and taking it to the second with
+the tool at 0.52 rad, at known friction:
+  combined    one goal with the second pose (stage 1 is the reach's final segment; allowed to fall
               back to pivoting at the start pose where it cannot combine);
-  sequential  a plain goal (pivot at the start pose), then a goal with the target pose whose target
-              angle is where the tool already is (the executor only moves the arm there).
+  sequential  a plain goal (the arm goes to the start pose and pivots there), then a goal with the
+              second pose whose target angle is where the tool already is (the executor only moves
+              the arm there).
 Wall time from sending the (first) goal to the (last) result, success (tool within the tolerance
 and the gripper within 1 cm / 0.05 rad of the pose, through tf) and the final pose errors.
 """
@@ -103,17 +105,30 @@ def main():
             return dict(seconds=seconds, ok=ok, position=dist, orientation=ang,
                         combined=bool(result and result.combined), attempts=result.attempts if result else 0)
 
+        def at(pose):
+            """The arm at `pose` with the tool at 0 (a goal for the angle the tool already has)."""
+            at_start()
+            goal(0.0, pose)
+            client.start_from_zero(MU, XI)
+
         at_start()
         start_p, start_q = gripper_pose()
-        rows = []
-        for offset, yaw in random_offsets(POSES):
+
+        def around_start(offset, yaw):
             q_yaw = (0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw))
-            pose = (tuple(a + b for a, b in zip(start_p, offset)), quat_multiply(q_yaw, start_q))
-            at_start()
+            return tuple(a + b for a, b in zip(start_p, offset)), quat_multiply(q_yaw, start_q)
+
+        rows = []
+        offsets = random_offsets(2 * POSES)
+        for i in range(POSES):
+            grasp = around_start(*offsets[2 * i])
+            pose = around_start(*offsets[2 * i + 1])
+            offset, yaw = offsets[2 * i + 1]
+            at(grasp)
             t0 = time.time()
             r = goal(TARGET, pose)
             combined = outcome(r, pose, time.time() - t0)
-            at_start()
+            at(grasp)
             t0 = time.time()
             first = goal(TARGET)
             second = goal(first.final_angle, pose) if first and first.success else None
@@ -126,27 +141,31 @@ def main():
 
 def report(rows):
     print("## Pivoting while reaching (bench_reach_e2e.py)\n")
-    print("%d random target gripper poses 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about the "
-          "vertical; tool 0 -> %.2f rad at known friction, up to 4 attempts, from the start pose. Combined: one goal "
-          "with the target pose. Sequential: a plain goal (pivot at the start pose), then a goal with the pose whose "
-          "angle is already reached (the executor moves the arm there; it measures the angle once more first). Wall "
-          "time from the first goal sent to the last result; success = tool within the tolerance and gripper within "
-          "%.0f cm / %.2f rad of the pose (tf).\n" % (len(rows), TARGET, 100 * POSITION_TOLERANCE, ORIENTATION_TOLERANCE))
+    print("%d random pairs of gripper poses, each 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about "
+          "the vertical: the arm holds the tool at 0 at the first (where it grasped it) and takes it to the second "
+          "with the tool at %.2f rad, known friction, up to 4 attempts. Combined: one goal with the second pose (may "
+          "fall back). Sequential: a plain goal (to the start pose, pivot there), then a goal with the second pose "
+          "whose angle is already reached (the executor moves the arm there; it measures the angle once more first). "
+          "Wall time from the first goal sent to the last result; success = tool within the tolerance and gripper "
+          "within %.0f cm / %.2f rad of the pose (tf); pose errors over the successful runs.\n"
+          % (len(rows), TARGET, 100 * POSITION_TOLERANCE, ORIENTATION_TOLERANCE))
     print("| | combined | sequential |")
     print("|---|---:|---:|")
     c = [r[2] for r in rows]
     s = [r[3] for r in rows]
+    c_ok = [x for x in c if x["ok"]] or c
+    s_ok = [x for x in s if x["ok"]] or s
     med = lambda xs, k: statistics.median(x[k] for x in xs) if xs else float("nan")
     print("| succeeded | %d / %d | %d / %d |" % (sum(x["ok"] for x in c), len(c), sum(x["ok"] for x in s), len(s)))
     print("| stage 1 was the reach's final segment | %d / %d | - |" % (sum(x["combined"] for x in c), len(c)))
     print("| wall time median (max), s | %.2f (%.2f) | %.2f (%.2f) |" % (
         med(c, "seconds"), max(x["seconds"] for x in c), med(s, "seconds"), max(x["seconds"] for x in s)))
-    print("| final pose error median (max), mm | %.1f (%.1f) | %.1f (%.1f) |" % (
-        1e3 * med(c, "position"), 1e3 * max(x["position"] for x in c), 1e3 * med(s, "position"),
-        1e3 * max(x["position"] for x in s)))
+    print("| final pose error median (max), mm | %.2f (%.2f) | %.2f (%.2f) |" % (
+        1e3 * med(c_ok, "position"), 1e3 * max(x["position"] for x in c_ok), 1e3 * med(s_ok, "position"),
+        1e3 * max(x["position"] for x in s_ok)))
     print("| final orientation error median (max), rad | %.4f (%.4f) | %.4f (%.4f) |" % (
-        med(c, "orientation"), max(x["orientation"] for x in c), med(s, "orientation"),
-        max(x["orientation"] for x in s)))
+        med(c_ok, "orientation"), max(x["orientation"] for x in c_ok), med(s_ok, "orientation"),
+        max(x["orientation"] for x in s_ok)))
     ratios = [b["seconds"] / a["seconds"] for _, _, a, b in rows if a["ok"] and b["ok"]]
     print("\nSequential / combined wall time, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
           % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
