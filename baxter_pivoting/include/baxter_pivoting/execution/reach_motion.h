@@ -65,6 +65,9 @@ struct ReachSettings {
   double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
   double max_duration = 15.0;     ///< s the approach may take
   IkSettings ik;
+  /// Further IK seeds besides the current joints (e.g. the start pose): of the configurations
+  /// found at the pose, the reach takes the feasible one with the shortest reach.
+  std::vector<Eigen::VectorXd> ik_seeds;
 };
 
 /// What makes a reach infeasible.

@@ -208,14 +208,11 @@ Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::Vect
   return rest;
 }
 
-ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
-                    const Stage1Setup& setup_in, double theta, double theta_dot0, const ReachSettings& settings) {
-  if (current.size() != arm.dof() || !current.allFinite()) fail("the current joints must be " + formatNumber(arm.dof()) +
-                                                                " finite values");
-  if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
-  if (!(settings.max_velocity > 0.0) || !(settings.max_acceleration > 0.0) || !(settings.max_duration > 0.0))
-    fail("the approach's velocity, acceleration and duration must be > 0");
-  setup_in.stage1.validate(arm.dof());
+namespace {
+
+/// The reach to the joints `ik` found for the pose (planReach's checks, in its order).
+ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& current, const IkSolution& ik,
+                           const Stage1Setup& setup_in, double theta, double theta_dot0, const ReachSettings& settings) {
   ReachPlan plan;
   plan.start = current;
   auto infeasible = [&](ReachLimit limit, int joint, const std::string& why) {
@@ -229,8 +226,7 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
     return plan;
   };
 
-  // Where the arm comes to rest: the joint configuration at the pose, near the current one.
-  const IkSolution ik = solvePoseIk(arm, current, base_T_tip, settings.ik);
+  // Where the arm comes to rest: the joint configuration at the pose.
   plan.ik_error = ik.error;
   plan.target = ik.q;
   if (!ik.converged) {
@@ -307,6 +303,32 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
                           fmt(settings.max_duration) + " s");
   plan.feasible = true;
   return plan;
+}
+
+}  // namespace
+
+ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
+                    const Stage1Setup& setup, double theta, double theta_dot0, const ReachSettings& settings) {
+  if (current.size() != arm.dof() || !current.allFinite()) fail("the current joints must be " + formatNumber(arm.dof()) +
+                                                                " finite values");
+  if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
+  if (!(settings.max_velocity > 0.0) || !(settings.max_acceleration > 0.0) || !(settings.max_duration > 0.0))
+    fail("the approach's velocity, acceleration and duration must be > 0");
+  setup.stage1.validate(arm.dof());
+  // The configuration near the current one first; the arm is redundant, and a configuration found
+  // from another seed may be closer in the joint that moves most (the approach's time), or
+  // reachable where the first search ended at a limit.
+  ReachPlan best = planToIkSolution(arm, current, solvePoseIk(arm, current, base_T_tip, settings.ik), setup, theta,
+                                    theta_dot0, settings);
+  for (const Eigen::VectorXd& seed : settings.ik_seeds) {
+    const IkSolution ik = solvePoseIk(arm, seed, base_T_tip, settings.ik);
+    if (!ik.converged) continue;
+    const ReachPlan p = planToIkSolution(arm, current, ik, setup, theta, theta_dot0, settings);
+    const bool better = p.feasible ? !best.feasible || p.duration() < best.duration() - 1e-6
+                                   : !best.feasible && best.limit == ReachLimit::kUnreachable;
+    if (better) best = p;
+  }
+  return best;
 }
 
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup_in,

@@ -790,6 +790,9 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   reach.max_velocity = settings_.reach_max_velocity;
   reach.max_acceleration = settings_.reach_max_acceleration;
   reach.max_duration = settings_.timeouts.reset;
+  // The start pose as a second IK seed: the configuration found from the current joints is not
+  // always the one nearest to them, nor found at all when that search ends at a joint limit.
+  reach.ik_seeds = {settings_.start_pose};
   ReachPlan plan;
   try {
     plan = planReach(kinematics_, currentJoints(), run.base_T_target, setup, angle, action.initial_velocity, reach);

@@ -226,3 +226,51 @@ TEST(TargetPoseProblem, NamesWhatIsWrongWithThePose) {
   EXPECT_NE(targetPoseProblem("base", p, Eigen::Vector4d::Zero(), 0).find("length 0"), std::string::npos);
   EXPECT_NE(targetPoseProblem("base", p, q, 2).find("reach_mode 2"), std::string::npos);
 }
+
+TEST(PlanReach, OfTheSeedsTakesTheConfigurationWithTheShorterApproach) {
+  // The arm is redundant: moving along the Jacobian's null space from the nearer configuration
+  // (here the wrist, w1 nearly straight: w0 and w2 turning against each other) keeps the gripper at
+  // the pose. A seed there finds that configuration, whose approach is longer; the nearer one must
+  // be kept, in any order of the candidates.
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  const ReachPlan near = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
+  ASSERT_TRUE(near.feasible) << near.reason;
+  Eigen::VectorXd far_seed = near.target;
+  for (int k = 0; k < 80; ++k) {
+    const Eigen::MatrixXd j = arm().jacobian(far_seed);
+    const Eigen::MatrixXd pinv = j.completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::VectorXd n = (Eigen::MatrixXd::Identity(7, 7) - pinv * j) * Eigen::VectorXd::Unit(7, 4);
+    far_seed += 0.01 * n.normalized();
+    far_seed = solvePoseIk(arm(), far_seed, target, IkSettings()).q;  // undo the drift off the pose
+  }
+  const IkSolution far_ik = solvePoseIk(arm(), far_seed, target, IkSettings());
+  ASSERT_TRUE(far_ik.converged);
+  ASSERT_GT((far_ik.q - near.target).cwiseAbs().maxCoeff(), 0.3);
+  // Farther from the start pose in the joint that moves most, so its approach would be longer.
+  ASSERT_GT((far_ik.q - bt::executorStartPose()).cwiseAbs().maxCoeff(),
+            (near.target - bt::executorStartPose()).cwiseAbs().maxCoeff() + 0.1);
+
+  ReachSettings seeded;
+  seeded.ik_seeds = {far_seed};
+  const ReachPlan chosen = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, seeded);
+  ASSERT_TRUE(chosen.feasible) << chosen.reason;
+  EXPECT_NEAR(chosen.duration(), near.duration(), 1e-9);
+  EXPECT_LT((chosen.target - near.target).cwiseAbs().maxCoeff(), 1e-9);
+
+  // Seeded with the far configuration first and the start pose second, from the start pose: the
+  // same nearer plan, whichever order the candidates come in.
+  ReachSettings both;
+  both.ik_seeds = {far_seed, bt::executorStartPose()};
+  const ReachPlan from_both = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, both);
+  ASSERT_TRUE(from_both.feasible) << from_both.reason;
+  EXPECT_NEAR(from_both.duration(), near.duration(), 1e-9);
+  // And a plan from the far side, seeded with the nearer configuration, is no longer than without.
+  const ReachPlan far_only = planReach(arm(), far_seed, target, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
+  ReachSettings back;
+  back.ik_seeds = {near.target};
+  const ReachPlan from_far = planReach(arm(), far_seed, target, eq7Setup(), kTheta, kThetaDot0, back);
+  ASSERT_TRUE(from_far.feasible) << from_far.reason;
+  if (far_only.feasible) {
+    EXPECT_LE(from_far.duration(), far_only.duration() + 1e-9);
+  }
+}
