@@ -47,6 +47,7 @@ set(PIVOT_CORE_SOURCES
   src/core/estimator/friction_observation_store.cpp
   src/core/execution/algorithm1.cpp
   src/core/execution/pivot_execution.cpp
+  src/core/execution/reach_motion.cpp
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
@@ -91,6 +92,7 @@ if(CATKIN_ENABLE_TESTING)
     estimator/test_friction_observation_store
     execution/test_algorithm1
     execution/test_pivot_execution
+    execution/test_reach_motion
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
     kinematics/test_finger_geometry
@@ -134,6 +136,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # (catkin_lint would have them in bin/: deliberately not).
 #catkin_lint: ignore_once wrong_bin_install_destination
 catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py bench/bench_session_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
+  bench/bench_reach_e2e.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 # The module the end-to-end benches import from their own folder (not a program).
 install(FILES bench/pivot_bench.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
