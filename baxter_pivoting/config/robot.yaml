@@ -33,13 +33,9 @@ envelope:
   damping: 0.005              # damped least squares lambda (executor kinematics/damping)
   horizon: 0.1                # s: no joint may reach a position limit within it (executor kinematics/horizon)
   cruise_time: 0.05           # s at full speed before the stop (executor stage1/cruise_time). The executor
-                              # cruises longer when the fingers need more lead to open to d* before the stop,
-                              # latency + (d0 - d*)/speed + one command period: up to 0.082 s at 17.1 mm.
-                              # Tabulating that worst case for every action (0.085 here) took 0.79 rad in
-                              # one step (20.33 rad/s at 18.7 mm, a 0.062 s cruise) out of the table: the
-                              # envelope would have to be per finger distance (not done yet). Meanwhile
-                              # travel_margin keeps 10 % in hand and a downward plan at a wide opening
-                              # can still abort on travel (0.406 m seen at 17.1 mm)
+                              # cruises longer only when the fingers, which start to move a latency after
+                              # the release command, would otherwise open before the cruise: (d0 - d*)/speed
+                              # + one command period, 0.032 s at 17.1 mm, within these 0.05 s
   max_distance: 0.4           # m of pivot-point travel in front of the start pose (executor stage1/max_distance)
   max_grip_torque: 0.028      # N m the closed grip may pass to the tool while stage 1 accelerates it: the
                               # executor's 8 m/s^2 and 30 rad/s^2 for the paper tool, (J/r) a + J alpha

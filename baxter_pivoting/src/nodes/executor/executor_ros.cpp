@@ -774,8 +774,13 @@ Eigen::Isometry3d PivotExecutor::targetInBase(const geometry_msgs::PoseStamped& 
 }
 
 double PivotExecutor::stage1CruiseTime(double release_at) const {
-  // The fingers must not loosen while the arm still accelerates, or the tool would lag behind.
-  return std::max(settings_.cruise_time, -release_at + 1.0 / settings_.command_rate);
+  // The fingers must not loosen while the arm still accelerates, or the tool would lag behind:
+  // they start to move a latency after the release command, so the command may go out that much
+  // before the cruise begins (one command period to spare). Counting the latency too stretched
+  // the cruise to 0.08 s at 17.1 mm, past what the envelope tabulates (stage1/cruise_time), and
+  // downward plans at the table's edge then travelled 0.401-0.406 m against max_distance 0.4.
+  return std::max(settings_.cruise_time,
+                  -release_at - settings_.gripper_timing.latency + 1.0 / settings_.command_rate);
 }
 
 void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run) {
