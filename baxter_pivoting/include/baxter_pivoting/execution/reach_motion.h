@@ -113,20 +113,16 @@ struct ReachSample {
   Eigen::VectorXd position, velocity;
   bool final_segment = false;  ///< stage 1 (else the approach)
 };
-/// The whole reach on the model, every `time_step` s: the approach (the joint move), then stage 1
-/// integrated forwards from the via point as the executor drives it, up to the stop command.
+/// The whole reach on the model, every `time_step` s: the approach (the joint move at `settings`'
+/// limits, as planned), then stage 1 integrated forwards from the via point as the executor
+/// drives it, up to the stop command.
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
-                                     double theta, double theta_dot0, double time_step);
+                                     const ReachSettings& settings, double theta, double theta_dot0, double time_step);
 
 /// Why a goal's target pose cannot be used (empty when it can): an empty frame, a non-finite
 /// position, a quaternion (x, y, z, w) that is not finite or not of unit length within 1e-3, a
 /// reach mode other than 0 (must combine) or 1 (may fall back).
 std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
                               const Eigen::Vector4d& quaternion_xyzw, unsigned reach_mode);
-
-/// Where each joint comes to rest from `velocity` at `position` when it decelerates at its limit
-/// `accelerations` (rad/s^2; empty: an instantaneous stop).
-Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
-                              const std::vector<double>& accelerations);
 
 }  // namespace baxter_pivoting

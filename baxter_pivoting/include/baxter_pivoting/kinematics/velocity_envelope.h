@@ -189,6 +189,12 @@ struct Stage1Check {
 /// stop would take 0.045 s (left_s0), more than max_stop_time"; "deliverable" when it passed.
 std::string describe(const Stage1Check& check, const ArmKinematics& arm);
 
+/// Where each joint comes to rest from `velocity` at `position` when it decelerates at its limit
+/// `accelerations` (rad/s^2; empty: an instantaneous stop): the stage-2 stop checkStage1 checks
+/// and a reach plans its stop point with.
+Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
+                              const std::vector<double>& accelerations);
+
 /// Runs stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` on the model:
 /// feasible when every instant delivers the full twist and the stop stays inside the joint limits.
 /// Throws std::invalid_argument on bad input.

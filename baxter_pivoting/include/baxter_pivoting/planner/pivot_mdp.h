@@ -116,6 +116,8 @@ struct Transition {
   PivotOutcome outcome = PivotOutcome::kHeld;
 
   bool failed() const { return next_state < 0; }
+  /// The tool came to rest (held, or slipping back under gravity), wherever that is.
+  bool stopped() const { return outcome == PivotOutcome::kHeld || outcome == PivotOutcome::kSlipsBack; }
   /// Held by static friction at the stop (false: the executor must close the fingers in time).
   bool heldAtStop() const { return outcome == PivotOutcome::kHeld; }
 };

@@ -13,8 +13,6 @@ namespace baxter_pivoting {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
 
 std::string fmt(double x) {
@@ -198,16 +196,6 @@ std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d
   return "";
 }
 
-Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
-                              const std::vector<double>& accelerations) {
-  Eigen::VectorXd rest = position;
-  for (std::size_t i = 0; i < accelerations.size() && static_cast<Eigen::Index>(i) < rest.size(); ++i) {
-    const Eigen::Index k = static_cast<Eigen::Index>(i);
-    rest[k] += velocity[k] * std::abs(velocity[k]) / (2.0 * accelerations[i]);
-  }
-  return rest;
-}
-
 namespace {
 
 /// The reach to the joints `ik` found for the pose (planReach's checks, in its order).
@@ -332,19 +320,22 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
 }
 
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup_in,
-                                     double theta, double theta_dot0, double time_step) {
+                                     const ReachSettings& settings, double theta, double theta_dot0, double time_step) {
   if (!(time_step > 0.0)) fail("the time step must be > 0");
   if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
   std::vector<ReachSample> out;
-  // The approach is JointMove's cosine profile over the planned duration.
-  const double T = plan.approach_duration;
+  // The approach is the JointMove planToIkSolution timed, at the settings' limits.
+  const JointMove approach(std::vector<double>(plan.start.data(), plan.start.data() + plan.start.size()),
+                           std::vector<double>(plan.via.data(), plan.via.data() + plan.via.size()),
+                           settings.max_velocity, settings.max_acceleration);
+  const double T = approach.duration();
+  const auto toEigen = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
   const int steps = static_cast<int>(std::ceil(T / time_step));
   for (int k = 0; k < steps; ++k) {
     const double t = k * time_step;
-    const double u = T > 0.0 ? t / T : 1.0;
-    const double s = 0.5 * (1.0 - std::cos(kPi * u));
-    const double ds = T > 0.0 ? 0.5 * kPi / T * std::sin(kPi * u) : 0.0;
-    out.push_back({t, plan.start + s * (plan.via - plan.start), ds * (plan.via - plan.start), false});
+    out.push_back({t, toEigen(approach.at(t)), toEigen(approach.velocityAt(t)), false});
   }
   Stage1Setup setup = setup_in;
   setup.start_pose = plan.via;

@@ -338,6 +338,16 @@ double stage1RampTime(const ArmKinematics& arm, const Stage1Setup& setup, double
   return ramp;
 }
 
+Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::VectorXd& velocity,
+                              const std::vector<double>& accelerations) {
+  Eigen::VectorXd rest = position;
+  for (std::size_t i = 0; i < accelerations.size() && static_cast<Eigen::Index>(i) < rest.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    rest[k] += velocity[k] * std::abs(velocity[k]) / (2.0 * accelerations[i]);
+  }
+  return rest;
+}
+
 Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
   const Stage1Settings& s = setup.stage1;
   s.validate(arm.dof());
@@ -390,6 +400,7 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
   // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits
   // and be quick enough for Eq. 7.
   int slowest = -1;
+  const Eigen::VectorXd rest = restAfterStop(q, qd, s.joint_accelerations);
   for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     const double a = s.joint_accelerations[i];
@@ -397,9 +408,8 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
       check.stop_time = std::abs(qd[k]) / a;
       slowest = static_cast<int>(i);
     }
-    const double stop_at = q[k] + qd[k] * std::abs(qd[k]) / (2.0 * a);
     const JointLimits& l = arm.limits()[i];
-    if (stop_at > l.upper || stop_at < l.lower) {
+    if (rest[k] > l.upper || rest[k] < l.lower) {
       check.limit = Stage1Limit::kJointPosition;
       check.joint = static_cast<int>(i);
       return check;

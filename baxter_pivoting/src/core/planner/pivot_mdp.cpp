@@ -81,8 +81,7 @@ Transition PivotMdp::evaluate(double theta, const PivotCommand& action) const {
   t.outcome = r.outcome;
   t.final_angle = r.final_angle;
   t.stop_time = static_cast<float>(r.stop_time);
-  const bool stopped = r.outcome == PivotOutcome::kHeld || r.outcome == PivotOutcome::kSlipsBack;
-  t.next_state = stopped ? states_.nearest(r.final_angle) : -1;
+  t.next_state = t.stopped() ? states_.nearest(r.final_angle) : -1;
   return t;
 }
 
@@ -179,11 +178,7 @@ TransitionTable::TransitionTable(const PivotMdp& mdp, bool lazy)
 
 TransitionTable::TransitionTable(const PivotMdp& mdp) : TransitionTable(mdp, false) {}
 
-void TransitionTable::ensure(std::size_t s, double limit) {
-  const std::size_t nd = mdp_->actions().fingerDistances().size();
-  for (std::size_t id = 0; id < nd; ++id)
-    simulations_ += extend(*mdp_, mdp_->states().value(s), id, limit, &frontiers_[s * nd + id], &table_[s * actions_]);
-}
+void TransitionTable::ensure(std::size_t s, double limit) { ensureRows(s, s + 1, limit, 1); }
 
 void TransitionTable::ensureRows(std::size_t first, std::size_t last, double limit, unsigned threads) {
   last = std::min(last, states_);

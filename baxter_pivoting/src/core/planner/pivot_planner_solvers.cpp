@@ -345,9 +345,8 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   auto evaluateRow = [&](std::size_t j) {
     for (const double x : zv) {
       const Transition t = mdp.evaluate(theta, {action.velocity * std::max(0.0, 1.0 + sv * x), d + sf * zf[j]});
-      const bool stopped = t.outcome == PivotOutcome::kHeld || t.outcome == PivotOutcome::kSlipsBack;
-      rows[j].push_back(stopped && std::isfinite(t.final_angle) ? t.final_angle
-                                                                : std::numeric_limits<double>::quiet_NaN());
+      rows[j].push_back(t.stopped() && std::isfinite(t.final_angle) ? t.final_angle
+                                                                    : std::numeric_limits<double>::quiet_NaN());
     }
   };
   std::vector<double> phi_v;
@@ -374,10 +373,12 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   double pending = 0.0;  // the mass of the cells not integrated yet
   for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
     const double step = (breaks[k + 1] - breaks[k]) / kFingerCells;
+    double phi_a = normalCdf(breaks[k]);  // each boundary's mass below it, once
     for (int c = 0; c < kFingerCells; ++c) {
-      const double a = breaks[k] + c * step, b = a + step, mid = 0.5 * (a + b);
-      cells.push_back({normalCdf(b) - normalCdf(a), mid, windowAt(zf, mid), false});
+      const double a = breaks[k] + c * step, b = a + step, mid = 0.5 * (a + b), phi_b = normalCdf(b);
+      cells.push_back({phi_b - phi_a, mid, windowAt(zf, mid), false});
       pending += cells.back().mass;
+      phi_a = phi_b;
     }
   }
   // The rows are evaluated from the centre out (the heaviest first); each cell is integrated as

@@ -547,8 +547,7 @@ PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanP
   m.profile = makeStage1Profile(m.velocity, settings_.max_linear_acceleration, settings_.max_angular_acceleration,
                                 settings_.cruise_time);
   // Relative to the stop command; negative: before it (the fingers open while the arm cruises).
-  m.release_at = releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(), action.finger_distance,
-                                    settings_.release_sync_offset);
+  m.release_at = releaseAt(action.finger_distance);
   m.profile.cruise_time = stage1CruiseTime(m.release_at);
   m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
   m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
@@ -773,6 +772,11 @@ Eigen::Isometry3d PivotExecutor::targetInBase(const geometry_msgs::PoseStamped& 
   return lookup(settings_.base_frame, pose.header.frame_id) * frame_T_tip;
 }
 
+double PivotExecutor::releaseAt(double finger_distance) const {
+  return releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(), finger_distance,
+                            settings_.release_sync_offset);
+}
+
 double PivotExecutor::stage1CruiseTime(double release_at) const {
   // The fingers must not loosen while the arm still accelerates, or the tool would lag behind:
   // they start to move a latency after the release command, so the command may go out that much
@@ -790,8 +794,7 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   if (envelope_.empty()) throw CombineInfeasible{"pivoting while reaching needs the velocity envelope (envelope/enabled)"};
   Stage1Setup setup = stage1_setup_;
   setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  setup.stage1.cruise_time = stage1CruiseTime(releaseCommandTime(settings_.gripper_timing, fingerDistanceNow(),
-                                                                 action.finger_distance, settings_.release_sync_offset));
+  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
   ReachSettings reach;
   reach.max_velocity = settings_.reach_max_velocity;
   reach.max_acceleration = settings_.reach_max_acceleration;
@@ -817,8 +820,7 @@ void PivotExecutor::finishReach(GoalRun& run) {
   PoseError e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
   if (run.target_joints.size() == 0 || !run.combined) {
     // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
-    ReachSettings reach;
-    const IkSolution ik = solvePoseIk(kinematics_, currentJoints(), run.base_T_target, reach.ik);
+    const IkSolution ik = solvePoseIk(kinematics_, currentJoints(), run.base_T_target, IkSettings());
     if (!ik.converged) throw Aborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +
                                      fmt(ik.error.orientation) + " rad from it)"};
     run.target_joints = ik.q;

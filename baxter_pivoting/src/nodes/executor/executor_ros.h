@@ -145,6 +145,9 @@ class PivotExecutor {
   /// in the result (throws Aborted when the pose is not reached).
   void finishReach(GoalRun& run);
   /// The stage-1 cruise: the configured one, longer when the fingers need it to open in time.
+  /// When the stage-2 gripper command goes out (s from the stop command) to open the fingers from
+  /// where they are to `finger_distance` (releaseCommandTime with the configured timing).
+  double releaseAt(double finger_distance) const;
   double stage1CruiseTime(double release_at) const;
   /// In-plane gravity with the pivot frame at `base_T_pivot`.
   InPlaneGravity gravityAt(const Eigen::Isometry3d& base_T_pivot) const;

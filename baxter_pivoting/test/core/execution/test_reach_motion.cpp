@@ -81,20 +81,13 @@ TEST(SolvePoseIk, RejectsBadInput) {
   EXPECT_THROW(solvePoseIk(arm(), bt::executorStartPose(), nan, IkSettings()), std::invalid_argument);
 }
 
-TEST(RestAfterStop, EachJointTravelsItsBrakingDistance) {
-  const Eigen::VectorXd q = Eigen::Vector2d(1.0, -1.0), v = Eigen::Vector2d(2.0, -4.0);
-  const Eigen::VectorXd r = restAfterStop(q, v, {10.0, 20.0});
-  EXPECT_NEAR(r[0], 1.0 + 4.0 / 20.0, 1e-12);
-  EXPECT_NEAR(r[1], -1.0 - 16.0 / 40.0, 1e-12);
-}
-
 class PlannedReach : public ::testing::Test {
  protected:
   void SetUp() override {
     target_ = movedGripper(kAway, 0.5);
     plan_ = planReach(arm(), bt::executorStartPose(), target_, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
     ASSERT_TRUE(plan_.feasible) << plan_.reason;
-    samples_ = sampleReach(arm(), plan_, eq7Setup(), kTheta, kThetaDot0, 0.002);
+    samples_ = sampleReach(arm(), plan_, eq7Setup(), ReachSettings(), kTheta, kThetaDot0, 0.002);
     ASSERT_GT(samples_.size(), 10u);
   }
   Eigen::Isometry3d target_;

@@ -50,6 +50,13 @@ Stage1Setup baxterSetup(double radius) {
 }  // namespace
 
 // ---- The table ------------------------------------------------------------------------------------
+TEST(RestAfterStop, EachJointTravelsItsBrakingDistance) {
+  const Eigen::VectorXd q = Eigen::Vector2d(1.0, -1.0), v = Eigen::Vector2d(2.0, -4.0);
+  const Eigen::VectorXd r = restAfterStop(q, v, {10.0, 20.0});
+  EXPECT_NEAR(r[0], 1.0 + 4.0 / 20.0, 1e-12);
+  EXPECT_NEAR(r[1], -1.0 - 16.0 / 40.0, 1e-12);
+}
+
 TEST(VelocityEnvelopeTable, ConservativeBetweenAnglesAndEndValuesBeyond) {
   const VelocityEnvelope e({0.0, 0.5, 1.0}, {20.0, 15.0, 10.0}, {12.0, 14.0, 9.0});
   EXPECT_DOUBLE_EQ(e.limit(0.0, 1.0), 20.0);

@@ -140,7 +140,9 @@ TEST(PlannerMdp, TableEntriesDoNotDependOnTheThreadCount) {
       for (std::size_t a = 0; a < one.actions(); ++a) {
         const Transition &x = one.at(s, a), &y = three.at(s, a);
         ASSERT_EQ(x.next_state, y.next_state) << "g " << g << " s " << s << " a " << a;
-        if (std::isfinite(x.final_angle) || std::isfinite(y.final_angle)) ASSERT_EQ(x.final_angle, y.final_angle);
+        if (std::isfinite(x.final_angle) || std::isfinite(y.final_angle)) {
+          ASSERT_EQ(x.final_angle, y.final_angle);
+        }
       }
   }
 }
