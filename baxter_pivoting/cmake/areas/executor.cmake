@@ -25,4 +25,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_header_names test/ros/test_header_names.cpp)
   target_link_libraries(${PROJECT_NAME}_test_header_names ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
   add_dependencies(${PROJECT_NAME}_test_header_names ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  # The core's field-by-name copies against the real generated messages.
+  catkin_add_gtest(${PROJECT_NAME}_test_message_copies test/ros/test_message_copies.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_message_copies ${PROJECT_NAME}_core ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(${PROJECT_NAME}_test_message_copies ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 endif()

@@ -8,6 +8,7 @@
 
 // The ROS-free core.
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/dynamics/release_model.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
 #include "baxter_pivoting/estimator/friction_observation_store.h"
 #include "baxter_pivoting/execution/algorithm1.h"
@@ -16,7 +17,9 @@
 #include "baxter_pivoting/kinematics/arm_dynamics.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/finger_geometry.h"
+#include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
 #include "baxter_pivoting/kinematics/urdf_joints.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/planner/pivot_mdp.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 #include "baxter_pivoting/sim/flat_json.h"
@@ -29,12 +32,18 @@
 #include "baxter_pivoting/tag/tag_geometry.h"
 #include "baxter_pivoting/tag/tag_renderer.h"
 #include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 #include "baxter_pivoting/testing/tag_scene.h"
+#include "baxter_pivoting/testing/planner_monte_carlo.h"
 #include "baxter_pivoting/util/format.h"
+#include "baxter_pivoting/util/copy_fields.h"
+#include "baxter_pivoting/util/validation.h"
 
 // The node-side helpers.
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/ros/envelope_params.h"
+#include "baxter_pivoting/ros/release_params.h"
 
 // Generated from msg/, srv/ and action/.
 #include "baxter_pivoting/AttemptRecord.h"

@@ -11,6 +11,7 @@
 
 #include "baxter_pivoting/execution/pivot_execution.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/util/copy_fields.h"
 
 namespace baxter_pivoting {
 
@@ -161,21 +162,17 @@ bool failedObservationMeansLostTool(const std::string& tag_node_message);
 // ---- Records --------------------------------------------------------------------------------------
 
 /// The attempt as the action's result reports it, for any message type with AttemptRecord's fields
-/// (the core never sees the generated type; the gtest checks every field with a look-alike).
+/// (the core never sees the generated type; test/ros/test_message_copies checks it against the real one).
+/// The fields AttemptEntry shares with the action's AttemptRecord.
+#define BAXTER_PIVOTING_ATTEMPT_RECORD_FIELDS(X) \
+  X(attempt) X(start_angle) X(initial_velocity) X(finger_distance) X(gravity) X(predicted_angle) \
+  X(observed_angle) X(mu) X(xi) X(reached)
+
 template <typename Record>
-Record toAttemptRecord(const AttemptEntry& e) {
-  Record r;
-  r.attempt = e.attempt;
-  r.start_angle = e.start_angle;
-  r.initial_velocity = e.initial_velocity;
-  r.finger_distance = e.finger_distance;
-  r.gravity = e.gravity;
-  r.predicted_angle = e.predicted_angle;
-  r.observed_angle = e.observed_angle;
-  r.mu = e.mu;
-  r.xi = e.xi;
-  r.reached = e.reached;
-  return r;
+Record toAttemptRecord(const AttemptEntry& from) {
+  Record to;
+  BAXTER_PIVOTING_ATTEMPT_RECORD_FIELDS(BAXTER_PIVOTING_COPY_FIELD)
+  return to;
 }
 
 }  // namespace baxter_pivoting

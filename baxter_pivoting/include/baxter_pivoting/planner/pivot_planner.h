@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "baxter_pivoting/planner/pivot_mdp.h"
+#include "baxter_pivoting/util/copy_fields.h"
 
 namespace baxter_pivoting {
 
@@ -202,16 +203,24 @@ struct PlanAnswer {
 /// the PlanPivot service response, the executor's PlannedPivot): success, message, the action
 /// (initial_velocity, finger_distance), predicted_stop_time, steps_to_goal, success_probability,
 /// contact_loss_probability.
+#define BAXTER_PIVOTING_PLANNED_ACTION_FIELDS(X) \
+  X(success) X(message) X(initial_velocity) X(finger_distance) X(predicted_stop_time) X(steps_to_goal) \
+  X(success_probability) X(contact_loss_probability)
+
 template <typename To, typename From>
 To& copyPlannedAction(const From& from, To& to) {
-  to.success = from.success;
-  to.message = from.message;
-  to.initial_velocity = from.initial_velocity;
-  to.finger_distance = from.finger_distance;
-  to.predicted_stop_time = from.predicted_stop_time;
-  to.steps_to_goal = from.steps_to_goal;
-  to.success_probability = from.success_probability;
-  to.contact_loss_probability = from.contact_loss_probability;
+  BAXTER_PIVOTING_PLANNED_ACTION_FIELDS(BAXTER_PIVOTING_COPY_FIELD)
+  return to;
+}
+
+/// A PlanRequest from the PlanPivot service request (or any type with its fields).
+#define BAXTER_PIVOTING_PLAN_REQUEST_FIELDS(X) \
+  X(current_angle) X(target_angle) X(tolerance) X(gravity) X(gravity_direction) X(method) X(explore_away_from)
+
+template <typename From>
+PlanRequest toPlanRequest(const From& from) {
+  PlanRequest to;
+  BAXTER_PIVOTING_PLAN_REQUEST_FIELDS(BAXTER_PIVOTING_COPY_FIELD)
   return to;
 }
 

@@ -58,15 +58,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
 }
 
 bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
-  PlanRequest r;
-  r.current_angle = req.current_angle;
-  r.target_angle = req.target_angle;
-  r.tolerance = req.tolerance;
-  r.gravity = req.gravity;
-  r.gravity_direction = req.gravity_direction;
-  r.method = req.method;
-  r.explore_away_from = req.explore_away_from;
-  const PlanAnswer a = planner_->plan(r);
+  const PlanAnswer a = planner_->plan(toPlanRequest(req));
   copyPlannedAction(a, res);
   res.predicted_angle = a.predicted_angle;
   res.held_at_stop = a.held_at_stop;

@@ -262,42 +262,6 @@ TEST(FailedObservationMeansLostTool, OnlyWhenTheCameraWorksButTheToolIsGoneOrSpi
   EXPECT_FALSE(failedObservationMeansLostTool(""));
 }
 
-namespace {
-struct RecordLookAlike {  // AttemptRecord.msg's fields
-  unsigned attempt = 0;
-  double start_angle = 0, initial_velocity = 0, finger_distance = 0, gravity = 0, predicted_angle = 0,
-         observed_angle = 0, mu = 0, xi = 0;
-  bool reached = false;
-};
-}  // namespace
-
-TEST(ToAttemptRecord, CopiesEveryField) {
-  AttemptEntry e;
-  e.attempt = 3;
-  e.target_angle = 0.79;
-  e.tolerance = 0.05;
-  e.start_angle = 0.11;
-  e.initial_velocity = 12.5;
-  e.finger_distance = 0.0187;
-  e.gravity = -1.7;
-  e.predicted_angle = 0.8;
-  e.observed_angle = 0.77;
-  e.mu = 0.003;
-  e.xi = 0.9;
-  e.reached = true;
-  const auto r = toAttemptRecord<RecordLookAlike>(e);
-  EXPECT_EQ(r.attempt, 3u);
-  EXPECT_DOUBLE_EQ(r.start_angle, 0.11);
-  EXPECT_DOUBLE_EQ(r.initial_velocity, 12.5);
-  EXPECT_DOUBLE_EQ(r.finger_distance, 0.0187);
-  EXPECT_DOUBLE_EQ(r.gravity, -1.7);
-  EXPECT_DOUBLE_EQ(r.predicted_angle, 0.8);
-  EXPECT_DOUBLE_EQ(r.observed_angle, 0.77);
-  EXPECT_DOUBLE_EQ(r.mu, 0.003);
-  EXPECT_DOUBLE_EQ(r.xi, 0.9);
-  EXPECT_TRUE(r.reached);
-}
-
 TEST(EnvelopeProblem, APlanAtTheEnvelopeEachDirectionPassesBeyondItIsNamed) {
   // 21 rad/s towards larger angles and 12 towards smaller at 0.8 rad; 15 and 18 at 0.9.
   const VelocityEnvelope env({0.8, 0.9}, {21.0, 15.0}, {12.0, 18.0});

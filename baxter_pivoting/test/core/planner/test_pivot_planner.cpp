@@ -34,39 +34,6 @@ PivotPlanner paperPlanner() {
 }
 }  // namespace
 
-namespace {
-// The executor's PlannedPivot and the service response, as far as copyPlannedAction sees them.
-struct PlannedActionLookAlike {
-  bool success = false;
-  std::string message;
-  double initial_velocity = 0.0, finger_distance = 0.0, predicted_stop_time = 0.0, success_probability = 0.0,
-         contact_loss_probability = 0.0;
-  int steps_to_goal = 0;
-};
-}  // namespace
-
-TEST(CopyPlannedAction, CopiesEveryActionField) {
-  PlanAnswer a;
-  a.success = true;
-  a.message = "ok";
-  a.initial_velocity = 12.4;
-  a.finger_distance = 0.0187;
-  a.predicted_stop_time = 0.31;
-  a.steps_to_goal = 2;
-  a.success_probability = 0.83;
-  a.contact_loss_probability = 0.02;
-  PlannedActionLookAlike p;
-  EXPECT_EQ(&copyPlannedAction(a, p), &p);
-  EXPECT_TRUE(p.success);
-  EXPECT_EQ(p.message, "ok");
-  EXPECT_EQ(p.initial_velocity, 12.4);
-  EXPECT_EQ(p.finger_distance, 0.0187);
-  EXPECT_EQ(p.predicted_stop_time, 0.31);
-  EXPECT_EQ(p.steps_to_goal, 2);
-  EXPECT_EQ(p.success_probability, 0.83);
-  EXPECT_EQ(p.contact_loss_probability, 0.02);
-}
-
 TEST(PlannerPlan, CachingReturnsIdenticalAnswersAndSharesTheTable) {
   PivotPlanner p = paperPlanner();
   const PlanAnswer first = p.plan(request(0.0, 0.52));
