@@ -1,5 +1,6 @@
-// The executor's loader: one line (or table row) per key, in config/executor.yaml's order, each with
-// its valid range (the yaml holds the meaning and the default; nothing here repeats them).
+// The executor's loader: the keys whose range depends on another or that are not plain numbers, then
+// the ranged lists of executor_settings.h (the yaml holds each key's meaning and default; nothing
+// here repeats them).
 #include "executor_settings.h"
 
 #include "baxter_pivoting/ros/release_params.h"
@@ -59,44 +60,14 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.limits.configured_side = s.side;
 
   s.start_pose = startPose(p, s.side);
-  p.inRangeAll({{"start_pose_tolerance", &s.start_pose_tolerance, 1e-4, 0.2},
-                {"position_speed_ratio", &s.position_speed_ratio, 0.01, 1.0},
-                {"reset/max_velocity", &s.reset_max_velocity, 0.01, 4.0},
-                {"reset/max_acceleration", &s.reset_max_acceleration, 0.01, 100.0},
-                {"reach/max_velocity", &s.reach_max_velocity, 0.01, 4.0},
-                {"reach/max_acceleration", &s.reach_max_acceleration, 0.01, 100.0},
-                {"reach/position_tolerance", &s.reach_position_tolerance, 1e-4, 0.1},
-                {"reach/orientation_tolerance", &s.reach_orientation_tolerance, 1e-4, 0.5},
-                {"reach/correct_position", &s.reach_correct_position, 0.0, 0.1},
-                {"reach/correct_orientation", &s.reach_correct_orientation, 0.0, 0.5},
-
-                {"command_rate", &s.command_rate, 100.0, 1000.0},
-                {"kinematics/damping", &s.kinematics_damping, 0.0, 1.0},
-                {"kinematics/horizon", &s.kinematics_horizon, 0.0, 5.0},
-                {"kinematics/min_twist_scale", &s.min_twist_scale, 0.0, 1.0},
-
-                {"stage1/rotation_fraction", &s.rotation_fraction, 0.0, 1.0},
-                {"stage1/max_linear_acceleration", &s.max_linear_acceleration, 0.01, 50.0},
-                {"stage1/max_angular_acceleration", &s.max_angular_acceleration, 0.01, 500.0},
-                {"stage1/cruise_time", &s.cruise_time, 0.0, 2.0},
-                {"stage1/max_initial_velocity", &s.max_initial_velocity, 0.01, 100.0},
-                {"stage1/max_distance", &s.max_stage1_distance, 0.001, 1.0},
-
-                {"stage2/arm_stop_duration", &s.arm_stop_duration, 0.0, 1.0},
-                {"stage2/stop_hold_time", &s.stop_hold_time, 0.0, 2.0},
-                {"stage2/release_sync_offset", &s.release_sync_offset, -1.0, 1.0},
-
-                {"gripper/configure_velocity", &s.gripper_velocity, 1.0, 100.0},
-                {"gripper/latency", &s.gripper_timing.latency, 0.0, 2.0},
-                {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0},
-                {"gripper/grip_percent", &s.grip_percent, 0.0, 100.0},
-
-                {"gravity", &s.gravity, 0.0, 20.0},
-                {"horizontal_threshold", &s.horizontal_threshold, 0.0, 5.0}});
+  // The list of executor_settings.h, one {key, &field, min, max} row each.
+#define BAXTER_PIVOTING_EXECUTOR_ROW(field, key, min, max) {key, &s.field, min, max},
+  p.inRangeAll({BAXTER_PIVOTING_EXECUTOR_RANGED(BAXTER_PIVOTING_EXECUTOR_ROW)});
+#undef BAXTER_PIVOTING_EXECUTOR_ROW
+  p.inRangeAll({{"gripper/latency", &s.gripper_timing.latency, 0.0, 2.0},
+                {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0}});
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
-  s.max_probability_loss = p.inRange("identification/max_probability_loss", 0.0, 1.0);
-  s.max_contact_loss = p.inRange("identification/max_contact_loss", 0.0, 1.0);
 
   ExecutorTimeouts& t = s.timeouts;
   p.inRangeAll({{"timeouts/joint_states", &t.joint_states, 0.01, 10.0},
@@ -107,7 +78,6 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"timeouts/reset", &t.reset, 0.1, 60.0},
                 {"timeouts/gripper", &t.gripper, 0.1, 30.0},
                 {"timeouts/settle", &t.settle, 0.0, 10.0}});
-
   s.csv_path = p.require<std::string>("csv_path");
   return s;
 }

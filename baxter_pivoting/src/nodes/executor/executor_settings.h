@@ -21,6 +21,48 @@ class ParamReader;
 // on a number nobody chose.
 constexpr double kFromYaml = std::numeric_limits<double>::quiet_NaN();
 
+// Every private number of config/executor.yaml with a plain range (but timeouts/*), once: the
+// settings field, its key and its valid range [min, max], by yaml section. The struct's fields and
+// the loader's table are both expanded from this list, so a field cannot be declared without being
+// loaded from its key, and the range sits beside the name (the yaml holds meaning and default).
+#define BAXTER_PIVOTING_EXECUTOR_RANGED(X)                                         \
+  X(start_pose_tolerance, "start_pose_tolerance", 1e-4, 0.2)                       \
+  X(position_speed_ratio, "position_speed_ratio", 0.01, 1.0)                       \
+  X(reset_max_velocity, "reset/max_velocity", 0.01, 4.0)                           \
+  X(reset_max_acceleration, "reset/max_acceleration", 0.01, 100.0)                 \
+  /* reach/ */                                                                     \
+  X(reach_max_velocity, "reach/max_velocity", 0.01, 4.0)                           \
+  X(reach_max_acceleration, "reach/max_acceleration", 0.01, 100.0)                 \
+  X(reach_position_tolerance, "reach/position_tolerance", 1e-4, 0.1)               \
+  X(reach_orientation_tolerance, "reach/orientation_tolerance", 1e-4, 0.5)         \
+  X(reach_correct_position, "reach/correct_position", 0.0, 0.1)                    \
+  X(reach_correct_orientation, "reach/correct_orientation", 0.0, 0.5)              \
+  /* the stage-1/2 command loop, kinematics/ */                                    \
+  X(command_rate, "command_rate", 100.0, 1000.0)                                   \
+  X(kinematics_damping, "kinematics/damping", 0.0, 1.0)                            \
+  X(kinematics_horizon, "kinematics/horizon", 0.0, 5.0)                            \
+  X(min_twist_scale, "kinematics/min_twist_scale", 0.0, 1.0)                       \
+  /* stage1/ */                                                                    \
+  X(rotation_fraction, "stage1/rotation_fraction", 0.0, 1.0)                       \
+  X(max_linear_acceleration, "stage1/max_linear_acceleration", 0.01, 50.0)         \
+  X(max_angular_acceleration, "stage1/max_angular_acceleration", 0.01, 500.0)      \
+  X(cruise_time, "stage1/cruise_time", 0.0, 2.0)                                   \
+  X(max_initial_velocity, "stage1/max_initial_velocity", 0.01, 100.0)              \
+  X(max_stage1_distance, "stage1/max_distance", 0.001, 1.0)                        \
+  /* stage2/, gripper/ */                                                          \
+  X(arm_stop_duration, "stage2/arm_stop_duration", 0.0, 1.0)                       \
+  X(stop_hold_time, "stage2/stop_hold_time", 0.0, 2.0)                             \
+  X(release_sync_offset, "stage2/release_sync_offset", -1.0, 1.0)                  \
+  X(gripper_velocity, "gripper/configure_velocity", 1.0, 100.0)                    \
+  X(grip_percent, "gripper/grip_percent", 0.0, 100.0)                              \
+  /* the plane, identification/ */                                                 \
+  X(gravity, "gravity", 0.0, 20.0)                                                 \
+  X(horizontal_threshold, "horizontal_threshold", 0.0, 5.0)                        \
+  X(max_probability_loss, "identification/max_probability_loss", 0.0, 1.0)         \
+  X(max_contact_loss, "identification/max_contact_loss", 0.0, 1.0)
+
+#define BAXTER_PIVOTING_EXECUTOR_FIELD(field, key, min, max) double field = kFromYaml;
+
 struct ExecutorTimeouts {  // s; yaml: timeouts/*
   double joint_states = kFromYaml;
   double robot_state = kFromYaml;
@@ -52,45 +94,11 @@ struct ExecutorSettings {
   PivotGoalLimits limits;  ///< limits/*; configured_side = side
 
   Eigen::VectorXd start_pose;  ///< start_pose/<side>, chain order
-  double start_pose_tolerance = kFromYaml;
-  double position_speed_ratio = kFromYaml;
-  double reset_max_velocity = kFromYaml;      ///< reset/max_velocity
-  double reset_max_acceleration = kFromYaml;  ///< reset/max_acceleration
-  double reach_max_velocity = kFromYaml;      ///< reach/max_velocity
-  double reach_max_acceleration = kFromYaml;  ///< reach/max_acceleration
-  double reach_position_tolerance = kFromYaml;     ///< reach/position_tolerance
-  double reach_orientation_tolerance = kFromYaml;  ///< reach/orientation_tolerance
-  double reach_correct_position = kFromYaml;       ///< reach/correct_position
-  double reach_correct_orientation = kFromYaml;    ///< reach/correct_orientation
-
-  double command_rate = kFromYaml;
-  double kinematics_damping = kFromYaml;  ///< kinematics/damping
-  double kinematics_horizon = kFromYaml;  ///< kinematics/horizon
-  double min_twist_scale = kFromYaml;     ///< kinematics/min_twist_scale
-
-  double rotation_fraction = kFromYaml;         ///< stage1/rotation_fraction
-  double max_linear_acceleration = kFromYaml;   ///< stage1/max_linear_acceleration
-  double max_angular_acceleration = kFromYaml;  ///< stage1/max_angular_acceleration
-  double cruise_time = kFromYaml;               ///< stage1/cruise_time
-  double max_initial_velocity = kFromYaml;      ///< stage1/max_initial_velocity
-  double max_stage1_distance = kFromYaml;       ///< stage1/max_distance
-
-  double arm_stop_duration = kFromYaml;    ///< stage2/arm_stop_duration
-  double stop_hold_time = kFromYaml;       ///< stage2/stop_hold_time
-  double release_sync_offset = kFromYaml;  ///< stage2/release_sync_offset
-
+  BAXTER_PIVOTING_EXECUTOR_RANGED(BAXTER_PIVOTING_EXECUTOR_FIELD)
   GripperMapping gripper_mapping;  ///< /pivot/gripper/* (shared)
   GripperTiming gripper_timing;    ///< gripper/latency, gripper/speed
-  double grip_percent = kFromYaml;      ///< gripper/grip_percent
-  double gripper_velocity = kFromYaml;  ///< gripper/configure_velocity
-
-  double gravity = kFromYaml;
-  double horizontal_threshold = kFromYaml;
   std::string plan_method;
-  bool vary_finger_distance = false;       ///< identification/vary_finger_distance
-  double max_probability_loss = kFromYaml; ///< identification/max_probability_loss
-  double max_contact_loss = kFromYaml;     ///< identification/max_contact_loss
-
+  bool vary_finger_distance = false;  ///< identification/vary_finger_distance
   ExecutorTimeouts timeouts;
   std::string csv_path;
 };
