@@ -18,7 +18,6 @@ import os
 import statistics
 import subprocess
 import sys
-import time
 
 # The shared helpers sit next to this file (a devel-space relay runs it from elsewhere).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -66,7 +65,6 @@ def measure(finger_sigma, out):
 
 def run():
     import rospy
-    from actionlib_msgs.msg import GoalStatus
 
     client = PivotClient("bench_e2e")
     if not client.connected():
@@ -75,12 +73,7 @@ def run():
 
     def goal(target, max_attempts, mu, xi):
         client.start_from_zero(mu, xi)
-        start = time.time()
-        finished, r = client.pivot(target, max_attempts, 300.0)
-        records = [dict(mu=x.mu, xi=x.xi, observed_angle=x.observed_angle, reached=x.reached) for x in r.records] if r else []
-        return dict(succeeded=finished and client.action.get_state() == GoalStatus.SUCCEEDED and r.success,
-                    attempts=r.attempts if r else 0, final_angle=r.final_angle if r else float("nan"),
-                    message=r.message if r else "no result", records=records, seconds=time.time() - start)
+        return client.outcome(target, max_attempts)
 
     fig9 = [goal(0.79, 8, 0.1, 1.0) for _ in range(RUNS)]
     one_step = {"%.2f" % t: [goal(t, 1, TRUE_MU, TRUE_XI) for _ in range(ONE_STEP)] for t in (0.52, 0.79)}

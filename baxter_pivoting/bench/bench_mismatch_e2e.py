@@ -61,11 +61,10 @@ def measure(world, model):
         runs = []
         for _ in range(RUNS):
             client.start_from_zero(0.1, 1.0)
-            finished, r = client.pivot(0.79, 8, 300.0)
-            last = r.records[-1] if r and r.records else None
+            o = client.outcome(0.79, 8)
+            last = o["records"][-1] if o["records"] else dict(mu=float("nan"), xi=float("nan"))
             estimate = client.estimate()
-            runs.append(dict(succeeded=bool(finished and r and r.success), attempts=r.attempts if r else 0,
-                             mu=last.mu if last else float("nan"), xi=last.xi if last else float("nan"),
+            runs.append(dict(succeeded=o["succeeded"], attempts=o["attempts"], mu=last["mu"], xi=last["xi"],
                              identified=bool(estimate and estimate.identified)))
         return runs
 

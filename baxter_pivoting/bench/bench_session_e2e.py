@@ -19,7 +19,6 @@ import os
 import random
 import statistics
 import sys
-import time
 
 # The shared helpers sit next to this file (a devel-space relay runs it from elsewhere).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -60,21 +59,13 @@ def package_path():
 
 def run(case):
     import rospy
-    from actionlib_msgs.msg import GoalStatus
 
     client = PivotClient("bench_session")
     if not client.connected():
         return None
 
     def goal(target, max_attempts, tolerance=0.0):
-        start = time.time()
-        finished, r = client.pivot(target, max_attempts, 300.0, tolerance)
-        records = [dict(start=x.start_angle, v=x.initial_velocity, observed=x.observed_angle, reached=x.reached,
-                        mu=x.mu, xi=x.xi) for x in r.records] if r else []
-        return dict(target=target, succeeded=bool(finished and client.action.get_state() == GoalStatus.SUCCEEDED
-                                                  and r.success),
-                    attempts=r.attempts if r else 0, final_angle=r.final_angle if r else float("nan"),
-                    message=r.message if r else "no result", records=records, seconds=time.time() - start)
+        return client.outcome(target, max_attempts, tolerance=tolerance)
 
     if case == "tilted":
         runs = []
@@ -145,7 +136,7 @@ def report(measured):
                  sum(1 for a in agains if a["succeeded"] and a["attempts"] == 1), len(runs)))
         session = flat["session"]
         ok = [g for g in session if g["succeeded"]]
-        downward = [g for g in session if g["records"] and g["records"][0]["v"] < 0]
+        downward = [g for g in session if g["records"] and g["records"][0]["initial_velocity"] < 0]
         print("Session: %d random targets in [0, 1.2] rad (seed %d) one after the other, after the Fig. 9 runs, "
               "with no reset of the tool or the estimate; the executor's default max_attempts.\n"
               % (len(session), SESSION_SEED))
@@ -167,7 +158,8 @@ def report(measured):
     runs = tilted["gravity"]
     done = [r for r in runs if r["records"]]
     hits = sum(1 for r in done if r["records"][0]["reached"])
-    dist = [abs(r["records"][0]["observed"] - 0.35) for r in done if r["records"][0]["observed"] == r["records"][0]["observed"]]
+    dist = [abs(r["records"][0]["observed_angle"] - 0.35) for r in done
+            if r["records"][0]["observed_angle"] == r["records"][0]["observed_angle"]]  # NaN: lost
     print("| gravity in the plane (Fig. 8), known friction, from 0 | runs | one-step successes | mean distance to target (rad) | aborted |"
           "\n|---|---:|---:|---:|---:|")
     print("| 0.35 rad, g_p -1.7 m/s^2 (tilted start pose) | %d | %d / %d | %s | %d |"

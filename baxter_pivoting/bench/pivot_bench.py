@@ -13,6 +13,7 @@ import signal
 import socket
 import subprocess
 import sys
+import time
 
 
 def free_port():
@@ -131,3 +132,17 @@ class PivotClient:
             self.action.cancel_goal()
             self.action.wait_for_result(rospy.Duration(10.0))
         return finished, self.action.get_result()
+
+    def outcome(self, target, max_attempts, timeout=300.0, tolerance=0.0):
+        """One goal, as every end-to-end bench tallies it: a dict of target, succeeded (the action
+        SUCCEEDED and its result says success), attempts, final_angle, message, seconds (wall time
+        from sending to the result), and records (each AttemptRecord as a dict of its fields)."""
+        from actionlib_msgs.msg import GoalStatus
+
+        start = time.time()
+        finished, r = self.pivot(target, max_attempts, timeout, tolerance)
+        succeeded = bool(finished and r and r.success and self.action.get_state() == GoalStatus.SUCCEEDED)
+        records = [{f: getattr(x, f) for f in x.__slots__} for x in r.records] if r else []
+        return dict(target=target, succeeded=succeeded, attempts=r.attempts if r else 0,
+                    final_angle=r.final_angle if r else float("nan"), message=r.message if r else "no result",
+                    records=records, seconds=time.time() - start)
