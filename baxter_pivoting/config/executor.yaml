@@ -30,8 +30,13 @@ reset:                        # the return to the start pose: a smooth joint tra
 reach:                        # a goal with a target pose: the joint move to the point where stage 1
                               # starts, so that stage 1 ends at the pose (execution/reach_motion.h);
                               # streamed like reset/*, within timeouts/reset
-  max_velocity: 0.6           # rad/s per joint
-  max_acceleration: 1.5       # rad/s^2 per joint: the tool is held by friction only
+  max_velocity: 0.85          # rad/s per joint: below position mode's cap for the shoulder and elbow
+                              # (position_speed_ratio x their 1.5 rad/s = 0.9)
+  max_acceleration: 3.5       # rad/s^2 per joint, below the simulated position mode's 4. The tool is held
+                              # by friction only: the reach checks the torque the grip passes to it on the
+                              # way (J alpha + m r (a - g) . r_perp) against envelope/max_grip_torque and
+                              # slows the approach where it would exceed it (at these limits it needs at
+                              # most ~0.01 of the 0.028 N m over the bench's 20 poses)
   position_tolerance: 0.01    # m: the gripper ended at the pose (a goal ending farther aborts)
   orientation_tolerance: 0.05 # rad
   correct_position: 0.002     # m: after the pivot, a larger error is corrected by a last joint move to

@@ -64,6 +64,8 @@ struct ReachSettings {
   double max_velocity = 0.6;      ///< rad/s per joint during the approach
   double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
   double max_duration = 15.0;     ///< s the approach may take
+  /// m/s^2 in the base frame: the held tool's weight, part of the torque the grip must pass to it.
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   IkSettings ik;
   /// Further IK seeds besides the current joints (e.g. the start pose): of the configurations
   /// found at the pose, the reach takes the feasible one with the shortest reach.
@@ -80,6 +82,7 @@ enum class ReachLimit {
   kTravel,             ///< stage 1 would travel farther than max_distance
   kTracking,           ///< stage 1 would deliver theta_dot_0 off by more than max_tracking_error
   kDuration,           ///< the approach would take longer than max_duration
+  kGripTorque,         ///< the tool's weight alone needs more torque than the grip passes (max_grip_torque)
 };
 std::string toString(ReachLimit limit);
 
@@ -96,6 +99,12 @@ struct ReachPlan {
   Stage1Profile final_segment;   ///< its ramp and cruise (the executor drives stage 1 with them)
   double stop_time = 0.0;        ///< s the stop takes at the joint accelerations
   double approach_duration = 0.0;  ///< s of the joint move to the via point
+  /// rad/s and rad/s^2 the approach's JointMove is built with (the executor streams the same move):
+  /// the settings' limits, lowered where the gripped tool would need more torque than
+  /// stage1.max_grip_torque (the approach is then slower, never the tool loose).
+  double approach_velocity = 0.0;
+  double approach_acceleration = 0.0;
+  double approach_grip_torque = 0.0;  ///< N m, the largest the grip passes to the tool during the approach
   PoseError ik_error;            ///< of the target joints from the target pose
   double duration() const { return approach_duration + final_segment.stopTime(); }
 };
@@ -106,6 +115,18 @@ struct ReachPlan {
 /// Throws std::invalid_argument on bad input (sizes, non-finite numbers, bad settings).
 ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
                     const Stage1Setup& setup, double theta, double theta_dot0, const ReachSettings& settings);
+
+/// The largest torque (N m) about the pivot axis that the closed grip passes to the tool at
+/// `theta` along a joint move, sampled `samples` times: J alpha + m r (a - g) . r_perp, a and alpha
+/// the pivot point's acceleration and the gripper's angular one (setup's tool and tip_T_pivot).
+/// `motion` is the part from the arm's accelerations, which scales with 1 / duration^2 when the
+/// same path is slowed down; `weight` the part from gravity, which does not.
+struct GripTorque {
+  double motion = 0.0;
+  double weight = 0.0;
+};
+GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
+                              const Eigen::Vector3d& gravity, int samples = 100);
 
 /// One instant of a planned reach.
 struct ReachSample {

@@ -13,6 +13,8 @@ namespace baxter_pivoting {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
 
 std::string fmt(double x) {
@@ -121,6 +123,7 @@ std::string toString(ReachLimit limit) {
     case ReachLimit::kTravel: return "stage-1 travel limit";
     case ReachLimit::kTracking: return "stage-1 tracking error";
     case ReachLimit::kDuration: return "approach duration";
+    case ReachLimit::kGripTorque: return "grip torque limit";
   }
   return "unknown";
 }
@@ -182,6 +185,43 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
       sol.limited_joints.push_back(i);
   }
   return sol;
+}
+
+GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
+                              const Eigen::Vector3d& gravity, int samples) {
+  if (samples < 2) fail("the grip torque needs at least 2 samples");
+  const auto toEigen = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  const double r = setup.tool_radius;
+  const double j = setup.tool_inertia + setup.tool_mass * r * r;  // about the pivot
+  const Eigen::Vector3d r_perp(-std::sin(theta), std::cos(theta), 0.0);
+  const double T = move.duration();
+  const double h = 1e-4;  // s, for the rate of the Jacobian along the motion
+  GripTorque out;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = T * k / samples;
+    const Eigen::VectorXd q = toEigen(move.at(t));
+    const Eigen::VectorXd qd = toEigen(move.velocityAt(t));
+    // The move's acceleration from its velocity (a cosine profile: smooth inside the move).
+    const double dt = std::min(h, 0.5 * T);
+    const Eigen::VectorXd qdd =
+        T > 0.0 ? ((toEigen(move.velocityAt(std::min(t + dt, T))) - toEigen(move.velocityAt(std::max(t - dt, 0.0)))) /
+                   (std::min(t + dt, T) - std::max(t - dt, 0.0)))
+                      .eval()
+                : Eigen::VectorXd::Zero(q.size()).eval();
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobianAt(q, setup.tip_T_pivot);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> jdot =
+        (arm.jacobianAt(q + qd * h, setup.tip_T_pivot) - arm.jacobianAt(q - qd * h, setup.tip_T_pivot)) / (2.0 * h);
+    const Eigen::Matrix<double, 6, 1> acc = jac * qdd + jdot * qd;  // base frame: [a; alpha]
+    const Eigen::Matrix3d base_R_pivot = (arm.forward(q) * setup.tip_T_pivot).linear();
+    const Eigen::Vector3d a = base_R_pivot.transpose() * acc.head<3>();
+    const Eigen::Vector3d alpha = base_R_pivot.transpose() * acc.tail<3>();
+    const Eigen::Vector3d g = base_R_pivot.transpose() * gravity;
+    out.motion = std::max(out.motion, std::abs(j * alpha.z() + setup.tool_mass * r * a.dot(r_perp)));
+    out.weight = std::max(out.weight, std::abs(setup.tool_mass * r * g.dot(r_perp)));
+  }
+  return out;
 }
 
 std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
@@ -281,9 +321,32 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     return infeasible(fromStage1(check.limit), check.joint,
                       "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at " + fmt(theta) +
                           " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
-  const JointMove approach(std::vector<double>(current.data(), current.data() + current.size()),
-                           std::vector<double>(via.data(), via.data() + via.size()), settings.max_velocity,
-                           settings.max_acceleration);
+  const std::vector<double> from(current.data(), current.data() + current.size());
+  const std::vector<double> to(via.data(), via.data() + via.size());
+  plan.approach_velocity = settings.max_velocity;
+  plan.approach_acceleration = settings.max_acceleration;
+  JointMove approach(from, to, plan.approach_velocity, plan.approach_acceleration);
+  // The tool is held by friction only: where the move at the settings' limits would need more
+  // torque from the grip than stage 1 may use, the same path is slowed (the motion's part of the
+  // torque falls with the square of the duration; the weight's does not).
+  const double max_torque = setup.stage1.max_grip_torque;
+  GripTorque torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+  if (std::isfinite(max_torque)) {
+    if (torque.weight >= max_torque)
+      return infeasible(ReachLimit::kGripTorque, -1,
+                        "the tool's weight alone needs " + fmt(torque.weight) + " N m on the way to the via point, "
+                        "the grip passes " + fmt(max_torque) + " N m");
+    if (torque.motion + torque.weight > max_torque && approach.duration() > 0.0) {
+      const double stretch = std::sqrt(torque.motion / (max_torque - torque.weight)) * 1.01;
+      const double T = approach.duration() * stretch;
+      const double largest = (via - current).cwiseAbs().maxCoeff();
+      plan.approach_velocity = std::min(plan.approach_velocity, 0.5 * kPi * largest / T);
+      plan.approach_acceleration = std::min(plan.approach_acceleration, 0.5 * kPi * kPi * largest / (T * T));
+      approach = JointMove(from, to, plan.approach_velocity, plan.approach_acceleration);
+      torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+    }
+  }
+  plan.approach_grip_torque = torque.motion + torque.weight;
   plan.approach_duration = approach.duration();
   if (plan.approach_duration > settings.max_duration)
     return infeasible(ReachLimit::kDuration, -1,
@@ -324,10 +387,11 @@ std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& 
   if (!(time_step > 0.0)) fail("the time step must be > 0");
   if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
   std::vector<ReachSample> out;
-  // The approach is the JointMove planToIkSolution timed, at the settings' limits.
+  // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the grip).
   const JointMove approach(std::vector<double>(plan.start.data(), plan.start.data() + plan.start.size()),
                            std::vector<double>(plan.via.data(), plan.via.data() + plan.via.size()),
-                           settings.max_velocity, settings.max_acceleration);
+                           plan.approach_velocity > 0.0 ? plan.approach_velocity : settings.max_velocity,
+                           plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
   const double T = approach.duration();
   const auto toEigen = [](const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();

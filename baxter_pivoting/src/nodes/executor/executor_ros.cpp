@@ -137,6 +137,8 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg) {
   GoalRun run(goal, label.str());
   feedback_ = PivotFeedback();
   feedback_.stage_name = "start-up checks";
+  stage_log_ = {{feedback_.stage_name, ros::WallTime::now()}};
+  fingers_closed_ = false;  // unknown until this goal grips
   const double nan = std::numeric_limits<double>::quiet_NaN();
   feedback_.pose_distance = nan;
   run.result.pose_position_error = run.result.pose_orientation_error = nan;
@@ -402,6 +404,7 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
       ROS_WARN("executor: attempt records not written: %s", error.c_str());
   }
   ROS_INFO("executor: %s", message.c_str());
+  ROS_INFO("executor: time by stage: %s", stageTimes().c_str());
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
     busy_ = false;
@@ -599,6 +602,7 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
     const double t = (ros::Time::now() - start).toSec();
     if (!out.released && t >= m.profile.stopTime() + m.release_at) {
       arm_.gripperGo(m.release_percent);
+      fingers_closed_ = false;
       out.released = true;
     }
     if (t >= m.profile.stopTime()) break;
@@ -648,6 +652,7 @@ PivotExecutor::Stage2Outcome PivotExecutor::stage2Release(const PivotMotion& m, 
     }
     if (!released && t >= m.release_at) {
       arm_.gripperGo(m.release_percent);
+      fingers_closed_ = false;
       released = true;
     }
     if (t >= zero_until) break;
@@ -720,6 +725,7 @@ void PivotExecutor::grip() {
   const Eigen::VectorXd hold = currentJoints();
   // The fingers stop on the tool (not at the commanded percent), so wait the travel time.
   holdFor(hold, settings_.gripper_timing.travelTime(from, to) + 0.05);
+  fingers_closed_ = true;
 }
 
 void PivotExecutor::returnToStart() {
@@ -799,6 +805,7 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   reach.max_velocity = settings_.reach_max_velocity;
   reach.max_acceleration = settings_.reach_max_acceleration;
   reach.max_duration = settings_.timeouts.reset;
+  reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
   // The start pose as a second IK seed: the configuration found from the current joints is not
   // always the one nearest to them, nor found at all when that search ends at a joint limit.
   reach.ik_seeds = {settings_.start_pose};
@@ -810,9 +817,11 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   }
   if (!plan.feasible) throw CombineInfeasible{plan.reason};
   run.target_joints = plan.target;
-  ROS_INFO("executor: reach: %.2f s to the via point, stage 1 %.3f s into the target pose (IK error %.2g m)",
-           plan.approach_duration, plan.final_segment.stopTime(), plan.ik_error.position);
-  moveJoints(plan.via, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the reach's via point", &run);
+  ROS_INFO("executor: reach: %.2f s to the via point (%.2f rad/s, %.2f rad/s^2; grip torque up to %.4f N m), stage 1 "
+           "%.3f s into the target pose (IK error %.2g m)",
+           plan.approach_duration, plan.approach_velocity, plan.approach_acceleration, plan.approach_grip_torque,
+           plan.final_segment.stopTime(), plan.ik_error.position);
+  moveJoints(plan.via, plan.approach_velocity, plan.approach_acceleration, "the reach's via point", &run);
 }
 
 void PivotExecutor::finishReach(GoalRun& run) {
@@ -826,7 +835,8 @@ void PivotExecutor::finishReach(GoalRun& run) {
     run.target_joints = ik.q;
   }
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
-    grip();
+    // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
+    if (!fingers_closed_) grip();
     moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
                &run);
     e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
@@ -911,12 +921,24 @@ Eigen::Isometry3d PivotExecutor::lookup(const std::string& target, const std::st
 void PivotExecutor::setStage(uint8_t stage) {
   feedback_.stage = stage;
   feedback_.stage_name = stageName(stage);
+  stage_log_.emplace_back(feedback_.stage_name, ros::WallTime::now());
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
     active_status_ = "attempt " + formatNumber(feedback_.attempt) + ", " + feedback_.stage_name;
     active_stage_ = feedback_.stage_name;
   }
   publishFeedback();
+}
+
+std::string PivotExecutor::stageTimes() const {
+  const ros::WallTime now = ros::WallTime::now();
+  std::string s;
+  for (std::size_t i = 0; i < stage_log_.size(); ++i) {
+    const ros::WallTime end = i + 1 < stage_log_.size() ? stage_log_[i + 1].second : now;
+    s += (i > 0 ? ", " : "") + stage_log_[i].first + " " + fmt((end - stage_log_[i].second).toSec(), 3) + " s";
+  }
+  if (!stage_log_.empty()) s += "; total " + fmt((now - stage_log_.front().second).toSec(), 3) + " s";
+  return s;
 }
 
 void PivotExecutor::publishFeedback() {

@@ -187,6 +187,8 @@ class PivotExecutor {
   Eigen::Isometry3d lookup(const std::string& target, const std::string& source);
 
   void setStage(uint8_t stage);
+  /// "measuring 0.05 s, planning 0.02 s, ...": the stages in the order the goal ran them.
+  std::string stageTimes() const;
   void publishFeedback();
   double fingerDistanceNow() const;
 
@@ -215,6 +217,10 @@ class PivotExecutor {
 
   // Feedback state, owned by the goal thread.
   PivotFeedback feedback_;
+  /// Each stage the goal entered and when (wall time), for the log line of where its time went.
+  std::vector<std::pair<std::string, ros::WallTime>> stage_log_;
+  /// This goal's grip() closed the fingers on the tool and nothing has opened them since.
+  bool fingers_closed_ = false;
   std::mutex friction_mutex_;
   double mu_ = 0.0, xi_ = 0.0;
   bool identified_ = false;  ///< the latest estimate fixes both mu and xi from data

@@ -267,3 +267,63 @@ TEST(PlanReach, OfTheSeedsTakesTheConfigurationWithTheShorterApproach) {
     EXPECT_LE(from_far.duration(), far_only.duration() + 1e-9);
   }
 }
+
+TEST(ApproachGripTorque, TheMotionsPartFallsWithTheSquareOfTheDurationTheWeightsDoesNot) {
+  const Eigen::VectorXd start = bt::executorStartPose();
+  Eigen::VectorXd to = start;
+  to[1] += 0.3;  // s1 and e1: the gripper swings, so the pivot point accelerates along r_perp
+  to[3] -= 0.4;
+  const auto v = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
+  const JointMove fast(v(start), v(to), 10.0, 4.0), slow(v(start), v(to), 10.0, 1.0);  // accelerations bind
+  ASSERT_NEAR(slow.duration(), 2.0 * fast.duration(), 1e-9);
+  const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  const GripTorque a = approachGripTorque(arm(), fast, eq7Setup(), 0.3, g);
+  const GripTorque b = approachGripTorque(arm(), slow, eq7Setup(), 0.3, g);
+  EXPECT_GT(a.motion, 1e-3);
+  EXPECT_NEAR(b.motion, a.motion / 4.0, 0.02 * a.motion);
+  EXPECT_NEAR(b.weight, a.weight, 1e-12);
+  // The tool's weight about a pivot axis that tilts away from the vertical: m g r at most.
+  EXPECT_GT(a.weight, 0.0);
+  EXPECT_LE(a.weight, eq7Setup().tool_mass * 9.81 * eq7Setup().tool_radius + 1e-12);
+  // Without gravity only the motion is left.
+  EXPECT_EQ(approachGripTorque(arm(), fast, eq7Setup(), 0.3, Eigen::Vector3d::Zero()).weight, 0.0);
+  EXPECT_THROW(approachGripTorque(arm(), fast, eq7Setup(), 0.3, g, 1), std::invalid_argument);
+}
+
+TEST(PlanReach, SlowsTheApproachWhereTheGripWouldNotHoldTheTool) {
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  const Stage1Setup setup = eq7Setup();  // max_grip_torque 0.028 N m
+  ReachSettings quick;                   // limits the grip cannot follow
+  quick.max_velocity = 50.0;
+  quick.max_acceleration = 1000.0;
+  const ReachPlan held = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, quick);
+  ASSERT_TRUE(held.feasible) << held.reason;
+  const auto v = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
+  const JointMove unchecked(v(bt::executorStartPose()), v(held.via), quick.max_velocity, quick.max_acceleration);
+  const GripTorque too_much = approachGripTorque(arm(), unchecked, setup, kTheta, quick.gravity);
+  ASSERT_GT(too_much.motion + too_much.weight, 2.0 * setup.stage1.max_grip_torque);
+  // The same path, slower, within the grip.
+  EXPECT_GT(held.approach_duration, 1.4 * unchecked.duration());
+  EXPECT_LE(held.approach_grip_torque, setup.stage1.max_grip_torque);
+  EXPECT_GT(held.approach_grip_torque, 0.9 * setup.stage1.max_grip_torque);  // not slower than it must be
+  EXPECT_LT(held.approach_acceleration, quick.max_acceleration);
+  // The sampled approach is the slowed one.
+  const std::vector<ReachSample> s = sampleReach(arm(), held, setup, quick, kTheta, kThetaDot0, 0.002);
+  double approach_end = 0.0;
+  for (const ReachSample& x : s)
+    if (!x.final_segment) approach_end = x.t;
+  EXPECT_NEAR(approach_end, held.approach_duration, 0.003);
+  // At the default (gentle) limits the grip does not bind: the settings' limits are used.
+  const ReachPlan gentle = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, ReachSettings());
+  ASSERT_TRUE(gentle.feasible) << gentle.reason;
+  EXPECT_EQ(gentle.approach_acceleration, ReachSettings().max_acceleration);
+  EXPECT_LT(gentle.approach_grip_torque, setup.stage1.max_grip_torque);
+  // A weight the grip cannot hold at this pose (ten times gravity, sideways: in the start pose's pivot
+  // plane, m g r = 0.2 N m against 0.028) cannot be carried at any speed: named.
+  ReachSettings heavy;
+  heavy.gravity = Eigen::Vector3d(98.1, 0.0, 0.0);
+  const ReachPlan dropped = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, heavy);
+  EXPECT_FALSE(dropped.feasible);
+  EXPECT_EQ(dropped.limit, ReachLimit::kGripTorque);
+  EXPECT_NE(dropped.reason.find("grip torque limit binds"), std::string::npos) << dropped.reason;
+}
