@@ -13,8 +13,11 @@ Private parameter `scenario` picks the test case:
   limits    a pose out of the arm's reach is aborted before the arm moves, naming the binding limit;
             bad poses are rejected (NaN quaternion) or aborted (unknown frame) with the reason; a
             cancel during the reach stops the arm within a command cycle; a pose with the wrist
-            pitch w1 at its limit, which stage 1 would pass, is aborted naming left_w1 when the goal
-            must combine, and reached after a pivot at the start pose when it may fall back.
+            pitch w1 at its upper limit, which stage 1 would pass, is aborted naming left_w1 when the
+            goal must combine, and reached after a pivot at the start pose when it may fall back
+            (stage 1 from the pose would pass it too); from a pose with w1 at its lower limit, which a
+            reach's final segment would have to pass, the goal that may fall back reaches then pivots
+            (stage 1 from the pose, away from the limit) and the gripper stays near the pose.
   tilted    a combined goal to a pose whose pivot plane is tilted by `tilt` rad (the approach axis
             tipped down, as e2e_gravity's start pose) while the start pose's is horizontal: every
             record carries the target plane's in-plane gravity (`expected_gravity` magnitude), the
@@ -158,17 +161,17 @@ class E2ECombined(unittest.TestCase):
             self.assertGreaterEqual(most_attempts, 2, "every goal took one attempt: the scenario did not test later ones")
 
 
-def pose_at_wrist_limit(reach, margin=0.02):
+def pose_at_wrist_limit(reach, margin=0.02, upper=True):
     """The gripper pose of the start pose with w1 `margin` rad below its upper limit (the direction
-    stage 1 turns it for a pivot towards larger angles), found by moving the arm there in position
-    mode and reading tf; the arm then goes back to the start pose."""
+    stage 1 turns it for a pivot towards larger angles; `upper` false: above its lower limit), found
+    by moving the arm there in position mode and reading tf; the arm stays there."""
     side = rospy.get_param("/pivot/side")
     names = [side + "_" + j for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2")]
     state = rospy.wait_for_message("/robot/joint_states", JointState, timeout=5.0)
     q = [state.position[state.name.index(n)] for n in names]
     urdf = ElementTree.fromstring(rospy.get_param("/robot_description"))
-    upper = [float(j.find("limit").get("upper")) for j in urdf.iter("joint") if j.get("name") == side + "_w1"][0]
-    q[5] = upper - margin
+    limit = [j.find("limit") for j in urdf.iter("joint") if j.get("name") == side + "_w1"][0]
+    q[5] = float(limit.get("upper")) - margin if upper else float(limit.get("lower")) + margin
     pub = rospy.Publisher("/robot/limb/%s/joint_command" % side, JointCommand, queue_size=10)
     end = rospy.get_time() + 6.0
     rate = rospy.Rate(100)
@@ -268,10 +271,49 @@ class E2EReachLimits(unittest.TestCase):
         self.assertEqual(state, GoalStatus.SUCCEEDED, describe(state, result))
         self.assertFalse(result.combined)
         self.assertIn("left_w1", result.reach_limit)
+        # Stage 1 from the pose would pass w1's limit too: the pivot happened at the start pose.
+        self.assertEqual(result.fallback, "pivot then reach")
         self.assertLessEqual(abs(result.final_angle - 0.52), rospy.get_param("/pivot/executor/default_tolerance"))
         end_p, end_q = self.reach.gripper_pose()
         self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, goal_p))), 0.01)
         self.assertLess(quat_angle(end_q, goal_q), 0.05)
+
+    def test_5_at_the_lower_wrist_limit_it_reaches_then_pivots_there(self):
+        # Stage 1 turns w1 up: a reach would have to come into this pose from below w1's lower limit,
+        # but stage 1 from the pose turns away from it. The arm is already there (the grasp).
+        goal_p, goal_q = pose_at_wrist_limit(self.reach, upper=False)
+        tool_reset.reset_tool_angle(0.0)
+        state, result = self.client.run(0.52, 60.0, max_attempts=1, target_pose=self.reach.pose_stamped(goal_p, goal_q),
+                                        reach_mode=0)
+        self.assertEqual(state, GoalStatus.ABORTED, describe(state, result))
+        self.assertIn("left_w1", result.reach_limit)
+        self.assertIn("position limit", result.reach_limit)
+        self.assertEqual(result.fallback, "")
+        # May fall back: pivoting there needs a fraction of the moves of a pivot at the start pose.
+        tool_reset.reset_tool_angle(0.0)
+        tool_reset.reset_friction_to_prior()
+        farthest = [0.0]
+
+        def on_feedback(fb):
+            if fb.pose_distance == fb.pose_distance:  # not NaN
+                farthest[0] = max(farthest[0], fb.pose_distance)
+
+        self.client.send(0.52, max_attempts=4, on_feedback=on_feedback,
+                         target_pose=self.reach.pose_stamped(goal_p, goal_q), reach_mode=1)
+        state, result = self.client.wait(180.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, describe(state, result))
+        self.assertFalse(result.combined)
+        self.assertIn("left_w1", result.reach_limit)
+        self.assertEqual(result.fallback, "reach then pivot")
+        self.assertLessEqual(abs(result.final_angle - 0.52), rospy.get_param("/pivot/executor/default_tolerance"))
+        # The arm stayed near the pose (the start pose is 0.3 m and more away): stage 1 and back.
+        self.assertLess(farthest[0], 0.15, "the gripper went %.3f m from the pose" % farthest[0])
+        for r in result.records:
+            self.assertTrue(r.observed_angle == r.observed_angle)
+        end_p, end_q = self.reach.gripper_pose()
+        self.assertLess(math.sqrt(sum((a - b) ** 2 for a, b in zip(end_p, goal_p))), 0.01)
+        self.assertLess(quat_angle(end_q, goal_q), 0.05)
+        to_start_pose(self.client)
 
 
 class E2EReachTilted(unittest.TestCase):

@@ -168,7 +168,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg) {
     bool reached = false;
     for (unsigned attempt = 1; attempt <= goal.max_attempts && !reached; ++attempt) {
       reached = runAttempt(attempt, run);
-      if (!reached && attempt < goal.max_attempts && !run.combined) returnToStart();
+      if (!reached && attempt < goal.max_attempts) prepareNextAttempt(run);
     }
     if (reached && run.reach) finishReach(run);
     const std::string attempts = formatNumber(run.log.entries().size()) + " attempt(s)";
@@ -297,7 +297,10 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
       run.combined ? gravityAt(run.base_T_target * lookup(settings_.tip_link, settings_.pivot_frame))
                    : gravityInPivotFrame();
   setStage(PivotFeedback::STAGE_PLANNING);
-  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, !run.combined);
+  // Checked against the envelope only where it was computed: at the start pose. Combined, stage 1 is
+  // checked into the target pose; reaching then pivoting, from it (prepareEnvelopeStage1).
+  const bool at_start_pose = !run.combined && run.fallback != ReachFallback::kReachThenPivot;
+  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, at_start_pose);
   run.tried.push_back(action.finger_distance);
   feedback_.initial_velocity = action.initial_velocity;
   feedback_.finger_distance = action.finger_distance;
@@ -307,14 +310,13 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   try {
     pivot = executePivot(start, action, run);
   } catch (const CombineInfeasible& c) {
-    // Nothing has moved yet: pivot at the start pose instead, then reach (finishReach), when
-    // the goal allows it; this attempt starts over from there.
+    // Nothing has moved yet: when the goal allows it, reach then pivot or pivot then reach; this
+    // attempt starts over where the pivot happens (its plane's gravity, a new measurement).
     run.result.reach_limit = c.reason;
     run.combined = false;
     if (!run.may_fall_back) throw Aborted{"cannot pivot while reaching the target pose: " + c.reason};
-    ROS_WARN("executor: cannot pivot while reaching (%s): pivoting at the start pose, then reaching", c.reason.c_str());
     run.tried.pop_back();
-    returnToStart();
+    fallBack(start, action, c.reason, run);
     return runAttempt(attempt, run);
   }
   executed.initial_velocity = pivot.initial_velocity;
@@ -798,17 +800,8 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   // Stage 1 by the envelope's law is what the reach plans with (the fixed twist has no checked
   // model of its own at another pose).
   if (envelope_.empty()) throw CombineInfeasible{"pivoting while reaching needs the velocity envelope (envelope/enabled)"};
-  Stage1Setup setup = stage1_setup_;
-  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
-  ReachSettings reach;
-  reach.max_velocity = settings_.reach_max_velocity;
-  reach.max_acceleration = settings_.reach_max_acceleration;
-  reach.max_duration = settings_.timeouts.reset;
-  reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
-  // The start pose as a second IK seed: the configuration found from the current joints is not
-  // always the one nearest to them, nor found at all when that search ends at a joint limit.
-  reach.ik_seeds = {settings_.start_pose};
+  const Stage1Setup setup = reachStage1Setup(action);
+  const ReachSettings reach = reachSettings();
   ReachPlan plan;
   try {
     plan = planReach(kinematics_, currentJoints(), run.base_T_target, setup, angle, action.initial_velocity, reach);
@@ -824,10 +817,83 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   moveJoints(plan.via, plan.approach_velocity, plan.approach_acceleration, "the reach's via point", &run);
 }
 
+ReachSettings PivotExecutor::reachSettings() const {
+  ReachSettings reach;
+  reach.max_velocity = settings_.reach_max_velocity;
+  reach.max_acceleration = settings_.reach_max_acceleration;
+  reach.max_duration = settings_.timeouts.reset;
+  reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
+  // The start pose as a second IK seed: the configuration found from the current joints is not
+  // always the one nearest to them, nor found at all when that search ends at a joint limit.
+  reach.ik_seeds = {settings_.start_pose};
+  return reach;
+}
+
+Stage1Setup PivotExecutor::reachStage1Setup(const PlanPivot::Response& action) {
+  Stage1Setup setup = stage1_setup_;
+  setup.start_pose = settings_.start_pose;
+  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
+  return setup;
+}
+
+void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, const std::string& why, GoalRun& run) {
+  FallbackOption rtp, ptr;
+  if (envelope_.empty()) {
+    // Stage 1 away from the start pose has no checked model without the envelope's law.
+    rtp.problem = "stage 1 away from the start pose needs the velocity envelope";
+    ptr.feasible = true;
+  } else {
+    const Stage1Setup setup = reachStage1Setup(action);
+    const ReachSettings reach = reachSettings();
+    const Eigen::VectorXd now = currentJoints();
+    try {
+      rtp = planReachThenPivot(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity, reach);
+      ptr = planPivotThenReach(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity,
+                               settings_.reset_max_velocity, settings_.reset_max_acceleration, reach);
+    } catch (const std::invalid_argument& e) {
+      throw Aborted{std::string("the fallback cannot be planned: ") + e.what()};
+    }
+  }
+  run.fallback = chooseFallback(rtp, ptr);
+  run.result.fallback = toString(run.fallback);
+  const auto seconds = [](const FallbackOption& o) { return o.feasible ? fmt(o.motion_time, 3) + " s of moves" : o.problem; };
+  ROS_WARN("executor: cannot pivot while reaching (%s); reach then pivot: %s; pivot then reach: %s: %s", why.c_str(),
+           seconds(rtp).c_str(), seconds(ptr).c_str(),
+           run.fallback == ReachFallback::kNone ? "neither" : toString(run.fallback).c_str());
+  switch (run.fallback) {
+    case ReachFallback::kNone:
+      throw Aborted{"cannot pivot while reaching the target pose (" + why + "), nor reach it and pivot there (" +
+                    rtp.problem + "), nor pivot at the start pose and reach it then (" + ptr.problem + ")"};
+    case ReachFallback::kReachThenPivot:
+      run.target_joints = rtp.target;
+      setStage(PivotFeedback::STAGE_REACHING);
+      grip();
+      moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+                 &run);
+      break;
+    case ReachFallback::kPivotThenReach:
+      returnToStart();
+      break;
+  }
+}
+
+void PivotExecutor::prepareNextAttempt(GoalRun& run) {
+  if (run.combined) return;
+  if (run.fallback != ReachFallback::kReachThenPivot) {
+    returnToStart();
+    return;
+  }
+  setStage(PivotFeedback::STAGE_REACHING);
+  grip();
+  moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+             &run);
+}
+
 void PivotExecutor::finishReach(GoalRun& run) {
   setStage(PivotFeedback::STAGE_REACHING);
   PoseError e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
-  if (run.target_joints.size() == 0 || !run.combined) {
+  if (run.target_joints.size() == 0 || (!run.combined && run.fallback != ReachFallback::kReachThenPivot)) {
     // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
     const IkSolution ik = solvePoseIk(kinematics_, currentJoints(), run.base_T_target, IkSettings());
     if (!ik.converged) throw Aborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +

@@ -62,7 +62,8 @@ class PivotExecutor {
     // A goal with a target pose (reach_motion.h).
     bool reach = false;          ///< the goal has a target pose
     bool may_fall_back = false;  ///< REACH_MAY_FALL_BACK
-    bool combined = false;       ///< stage 1 is the reach's final segment (else: pivot, then reach)
+    bool combined = false;       ///< stage 1 is the reach's final segment (else: the fallback)
+    ReachFallback fallback = ReachFallback::kNone;  ///< the order that runs when not combined
     Eigen::Isometry3d base_T_target = Eigen::Isometry3d::Identity();  ///< the gripper's target pose
     Eigen::VectorXd target_joints;  ///< rad, where the last reach plan comes to rest (empty: none yet)
   };
@@ -141,6 +142,16 @@ class PivotExecutor {
   /// Plans the reach whose final segment is this pivot's stage 1 and moves to its via point
   /// (throws CombineInfeasible naming the limit before the arm moves).
   void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
+  /// The reach and the stage-1 setup approachViaPoint and the fallbacks plan with.
+  ReachSettings reachSettings() const;
+  Stage1Setup reachStage1Setup(const PlanPivot::Response& action);
+  /// After combining proved infeasible (`why`): reach then pivot or pivot then reach, whichever can
+  /// run with the shorter moves (reach_motion.h chooseFallback), the arm moved to where the pivot
+  /// happens; throws Aborted naming both problems when neither can.
+  void fallBack(double angle, const PlanPivot::Response& action, const std::string& why, GoalRun& run);
+  /// Between the attempts of a goal: back to where the next pivot starts (nothing when combined:
+  /// each reach starts where the arm is; the pose with reach then pivot; else the start pose).
+  void prepareNextAttempt(GoalRun& run);
   /// After the attempts: the gripper moved to (or corrected onto) the target pose, the pose error
   /// in the result (throws Aborted when the pose is not reached).
   void finishReach(GoalRun& run);
