@@ -30,8 +30,11 @@ reset:                        # the return to the start pose: a smooth joint tra
 reach:                        # a goal with a target pose: the joint move to the point where stage 1
                               # starts, so that stage 1 ends at the pose (execution/reach_motion.h);
                               # streamed like reset/*, within timeouts/reset
-  max_velocity: 0.85          # rad/s per joint: below position mode's cap for the shoulder and elbow
-                              # (position_speed_ratio x their 1.5 rad/s = 0.9)
+  max_velocity: 0.85          # rad/s per shoulder and elbow joint (s0 s1 e0 e1): below position mode's cap
+                              # for them (position_speed_ratio x their 1.5 rad/s = 0.9)
+  max_wrist_velocity: 2.0     # rad/s per wrist joint (w0 w1 w2): below their cap, 0.6 x 4 = 2.4. A reach's
+                              # approach winds w1 back by stage 1's own travel (~0.35 rad), often the
+                              # largest joint change of the approach
   max_acceleration: 3.5       # rad/s^2 per joint, below the simulated position mode's 4. The tool is held
                               # by friction only: the reach checks the torque the grip passes to it on the
                               # way (J alpha + m r (a - g) . r_perp) against envelope/max_grip_torque and

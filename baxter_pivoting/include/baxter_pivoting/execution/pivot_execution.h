@@ -75,6 +75,10 @@ class JointMove {
   /// From `from` to `to` (rad), no joint faster than `max_velocity` (rad/s) or accelerating more than
   /// `max_acceleration` (rad/s^2). Throws std::invalid_argument on bad input.
   JointMove(std::vector<double> from, std::vector<double> to, double max_velocity, double max_acceleration);
+  /// The same with a velocity limit per joint (`max_velocities`, one per joint: the wrist's motors
+  /// are faster than the shoulder's).
+  JointMove(std::vector<double> from, std::vector<double> to, const std::vector<double>& max_velocities,
+            double max_acceleration);
   double duration() const { return duration_; }
   /// Joint positions `t` seconds after the start (the target after the duration).
   std::vector<double> at(double t) const;

@@ -62,6 +62,11 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
 /// The approach's limits: the tool is held by friction only, so the joint move is gentle.
 struct ReachSettings {
   double max_velocity = 0.6;      ///< rad/s per joint during the approach
+  /// rad/s per joint instead, when not empty (one per joint).
+  std::vector<double> joint_velocities;
+  /// The approach's velocity limit of each of `dof` joints (throws std::invalid_argument when
+  /// joint_velocities has another size or a value that is not > 0).
+  std::vector<double> velocities(int dof) const;
   double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
   double max_duration = 15.0;     ///< s the approach may take
   /// m/s^2 in the base frame: the held tool's weight, part of the torque the grip must pass to it.
@@ -99,10 +104,10 @@ struct ReachPlan {
   Stage1Profile final_segment;   ///< its ramp and cruise (the executor drives stage 1 with them)
   double stop_time = 0.0;        ///< s the stop takes at the joint accelerations
   double approach_duration = 0.0;  ///< s of the joint move to the via point
-  /// rad/s and rad/s^2 the approach's JointMove is built with (the executor streams the same move):
+  /// rad/s per joint and rad/s^2 the approach's JointMove is built with (the executor streams the same move):
   /// the settings' limits, lowered where the gripped tool would need more torque than
   /// stage1.max_grip_torque (the approach is then slower, never the tool loose).
-  double approach_velocity = 0.0;
+  std::vector<double> approach_velocities;  ///< per joint
   double approach_acceleration = 0.0;
   double approach_grip_torque = 0.0;  ///< N m, the largest the grip passes to the tool during the approach
   PoseError ik_error;            ///< of the target joints from the target pose

@@ -83,20 +83,26 @@ Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_l
 }
 
 JointMove::JointMove(std::vector<double> from, std::vector<double> to, double max_velocity, double max_acceleration)
+    : JointMove(from, to, std::vector<double>(from.size(), max_velocity), max_acceleration) {}
+
+JointMove::JointMove(std::vector<double> from, std::vector<double> to, const std::vector<double>& max_velocities,
+                     double max_acceleration)
     : from_(std::move(from)), to_(std::move(to)) {
-  if (from_.size() != to_.size())
+  if (from_.size() != to_.size() || max_velocities.size() != from_.size())
     throw std::invalid_argument("joint move: " + formatNumber(from_.size()) + " start and " +
-                                formatNumber(to_.size()) + " target joints");
-  requirePositiveValue(max_velocity, "joint move velocity");
+                                formatNumber(to_.size()) + " target joints, " + formatNumber(max_velocities.size()) +
+                                " velocity limits");
   requirePositiveValue(max_acceleration, "joint move acceleration");
-  double largest = 0.0;
+  double largest = 0.0, slowest = 0.0;
   for (size_t i = 0; i < from_.size(); ++i) {
     requireFiniteValue(from_[i], "joint move start");
     requireFiniteValue(to_[i], "joint move target");
+    requirePositiveValue(max_velocities[i], "joint move velocity");
     largest = std::max(largest, std::abs(to_[i] - from_[i]));
+    slowest = std::max(slowest, std::abs(to_[i] - from_[i]) / max_velocities[i]);
   }
   // Cosine profile over T for a distance D: peak velocity (pi/2) D/T, peak acceleration (pi^2/2) D/T^2.
-  duration_ = std::max(0.5 * kPi * largest / max_velocity, kPi * std::sqrt(0.5 * largest / max_acceleration));
+  duration_ = std::max(0.5 * kPi * slowest, kPi * std::sqrt(0.5 * largest / max_acceleration));
 }
 
 std::vector<double> JointMove::at(double t) const {

@@ -106,6 +106,15 @@ ReachLimit fromStage1(Stage1Limit l) {
 
 }  // namespace
 
+std::vector<double> ReachSettings::velocities(int dof) const {
+  if (joint_velocities.empty()) return std::vector<double>(static_cast<std::size_t>(dof), max_velocity);
+  if (static_cast<int>(joint_velocities.size()) != dof)
+    fail(formatNumber(joint_velocities.size()) + " approach velocities for " + formatNumber(dof) + " joints");
+  for (double v : joint_velocities)
+    if (!(v > 0.0)) fail("the approach's velocities must be > 0");
+  return joint_velocities;
+}
+
 PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   PoseError e;
   e.position = (a.translation() - b.translation()).norm();
@@ -323,9 +332,9 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
                           " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
   const std::vector<double> from(current.data(), current.data() + current.size());
   const std::vector<double> to(via.data(), via.data() + via.size());
-  plan.approach_velocity = settings.max_velocity;
+  plan.approach_velocities = settings.velocities(arm.dof());
   plan.approach_acceleration = settings.max_acceleration;
-  JointMove approach(from, to, plan.approach_velocity, plan.approach_acceleration);
+  JointMove approach(from, to, plan.approach_velocities, plan.approach_acceleration);
   // The tool is held by friction only: where the move at the settings' limits would need more
   // torque from the grip than stage 1 may use, the same path is slowed (the motion's part of the
   // torque falls with the square of the duration; the weight's does not).
@@ -340,9 +349,9 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
       const double stretch = std::sqrt(torque.motion / (max_torque - torque.weight)) * 1.01;
       const double T = approach.duration() * stretch;
       const double largest = (via - current).cwiseAbs().maxCoeff();
-      plan.approach_velocity = std::min(plan.approach_velocity, 0.5 * kPi * largest / T);
+      for (double& v : plan.approach_velocities) v /= stretch;
       plan.approach_acceleration = std::min(plan.approach_acceleration, 0.5 * kPi * kPi * largest / (T * T));
-      approach = JointMove(from, to, plan.approach_velocity, plan.approach_acceleration);
+      approach = JointMove(from, to, plan.approach_velocities, plan.approach_acceleration);
       torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
     }
   }
@@ -390,7 +399,7 @@ std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& 
   // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the grip).
   const JointMove approach(std::vector<double>(plan.start.data(), plan.start.data() + plan.start.size()),
                            std::vector<double>(plan.via.data(), plan.via.data() + plan.via.size()),
-                           plan.approach_velocity > 0.0 ? plan.approach_velocity : settings.max_velocity,
+                           plan.approach_velocities.empty() ? settings.velocities(arm.dof()) : plan.approach_velocities,
                            plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
   const double T = approach.duration();
   const auto toEigen = [](const std::vector<double>& v) {
@@ -426,7 +435,8 @@ ReachFallback chooseFallback(const FallbackOption& reach_then_pivot, const Fallb
 
 namespace {
 
-double moveTime(const Eigen::VectorXd& from, const Eigen::VectorXd& to, double velocity, double acceleration) {
+double moveTime(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const std::vector<double>& velocity,
+                double acceleration) {
   return JointMove(std::vector<double>(from.data(), from.data() + from.size()),
                    std::vector<double>(to.data(), to.data() + to.size()), velocity, acceleration)
       .duration();
@@ -498,8 +508,9 @@ FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorX
     out.problem = "stage 1 from the target pose: " + describe(check, arm);
     return out;
   }
-  const double there = moveTime(current, ik.q, settings.max_velocity, settings.max_acceleration);
-  const double back = moveTime(rest, ik.q, settings.max_velocity, settings.max_acceleration);
+  const std::vector<double> v = settings.velocities(arm.dof());
+  const double there = moveTime(current, ik.q, v, settings.max_acceleration);
+  const double back = moveTime(rest, ik.q, v, settings.max_acceleration);
   if (std::max(there, back) > settings.max_duration) {
     out.problem = toString(ReachLimit::kDuration) + ": the move to the pose would take " + fmt(std::max(there, back)) +
                   " s, more than " + fmt(settings.max_duration) + " s";
@@ -533,8 +544,10 @@ FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorX
   }
   out.target = ik.q;
   out.feasible = true;
-  out.motion_time = moveTime(current, setup.start_pose, reset_velocity, reset_acceleration) +
-                    moveTime(rest, ik.q, settings.max_velocity, settings.max_acceleration);
+  out.motion_time =
+      moveTime(current, setup.start_pose, std::vector<double>(static_cast<std::size_t>(arm.dof()), reset_velocity),
+               reset_acceleration) +
+      moveTime(rest, ik.q, settings.velocities(arm.dof()), settings.max_acceleration);
   return out;
 }
 

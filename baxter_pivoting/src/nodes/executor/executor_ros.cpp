@@ -733,16 +733,17 @@ void PivotExecutor::grip() {
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
-  moveJoints(settings_.start_pose, settings_.reset_max_velocity, settings_.reset_max_acceleration, "the start pose",
+  moveJoints(settings_.start_pose, std::vector<double>(static_cast<std::size_t>(kinematics_.dof()), settings_.reset_max_velocity),
+             settings_.reset_max_acceleration, "the start pose",
              nullptr);
 }
 
-void PivotExecutor::moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration,
+void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
                                const std::string& what, const GoalRun* run) {
   arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
   const Eigen::VectorXd q0 = currentJoints();
   const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
-                       std::vector<double>(to.data(), to.data() + to.size()), max_velocity, max_acceleration);
+                       std::vector<double>(to.data(), to.data() + to.size()), max_velocities, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
     throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
   const ros::WallTime start = ros::WallTime::now();
@@ -810,16 +811,17 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   }
   if (!plan.feasible) throw CombineInfeasible{plan.reason};
   run.target_joints = plan.target;
-  ROS_INFO("executor: reach: %.2f s to the via point (%.2f rad/s, %.2f rad/s^2; grip torque up to %.4f N m), stage 1 "
+  ROS_INFO("executor: reach: %.2f s to the via point (%.2f rad/s^2; grip torque up to %.4f N m), stage 1 "
            "%.3f s into the target pose (IK error %.2g m)",
-           plan.approach_duration, plan.approach_velocity, plan.approach_acceleration, plan.approach_grip_torque,
+           plan.approach_duration, plan.approach_acceleration, plan.approach_grip_torque,
            plan.final_segment.stopTime(), plan.ik_error.position);
-  moveJoints(plan.via, plan.approach_velocity, plan.approach_acceleration, "the reach's via point", &run);
+  moveJoints(plan.via, plan.approach_velocities, plan.approach_acceleration, "the reach's via point", &run);
 }
 
 ReachSettings PivotExecutor::reachSettings() const {
   ReachSettings reach;
   reach.max_velocity = settings_.reach_max_velocity;
+  reach.joint_velocities = reachVelocities();
   reach.max_acceleration = settings_.reach_max_acceleration;
   reach.max_duration = settings_.timeouts.reset;
   reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
@@ -827,6 +829,14 @@ ReachSettings PivotExecutor::reachSettings() const {
   // always the one nearest to them, nor found at all when that search ends at a joint limit.
   reach.ik_seeds = {settings_.start_pose};
   return reach;
+}
+
+std::vector<double> PivotExecutor::reachVelocities() const {
+  // Chain order s0 s1 e0 e1 w0 w1 w2: the wrist's motors are more than twice as fast (URDF 4 rad/s
+  // against 1.5).
+  std::vector<double> v(static_cast<std::size_t>(kinematics_.dof()), settings_.reach_max_velocity);
+  for (std::size_t i = 4; i < v.size(); ++i) v[i] = settings_.reach_max_wrist_velocity;
+  return v;
 }
 
 Stage1Setup PivotExecutor::reachStage1Setup(const PlanPivot::Response& action) {
@@ -869,7 +879,7 @@ void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, co
       run.target_joints = rtp.target;
       setStage(PivotFeedback::STAGE_REACHING);
       grip();
-      moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+      moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
                  &run);
       break;
     case ReachFallback::kPivotThenReach:
@@ -886,7 +896,7 @@ void PivotExecutor::prepareNextAttempt(GoalRun& run) {
   }
   setStage(PivotFeedback::STAGE_REACHING);
   grip();
-  moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+  moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
              &run);
 }
 
@@ -903,7 +913,7 @@ void PivotExecutor::finishReach(GoalRun& run) {
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
     // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
     if (!fingers_closed_) grip();
-    moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+    moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
                &run);
     e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
   }

@@ -144,6 +144,8 @@ class PivotExecutor {
   void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
   /// The reach and the stage-1 setup approachViaPoint and the fallbacks plan with.
   ReachSettings reachSettings() const;
+  /// reach/max_velocity for the shoulder and elbow, reach/max_wrist_velocity for the wrist (rad/s).
+  std::vector<double> reachVelocities() const;
   Stage1Setup reachStage1Setup(const PlanPivot::Response& action);
   /// After combining proved infeasible (`why`): reach then pivot or pivot then reach, whichever can
   /// run with the shorter moves (reach_motion.h chooseFallback), the arm moved to where the pivot
@@ -180,7 +182,8 @@ class PivotExecutor {
   void returnToStart();
   /// A smooth joint move to `to` in position mode, one waypoint per cycle; `what` names the goal
   /// of the move in aborts. Updates the feedback's pose distance when the goal has a target pose.
-  void moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration, const std::string& what,
+  void moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
+                  const std::string& what,
                   const GoalRun* run);
   void grip();
 

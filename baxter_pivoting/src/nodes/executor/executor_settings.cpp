@@ -64,6 +64,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"reset/max_velocity", &s.reset_max_velocity, 0.01, 4.0},
                 {"reset/max_acceleration", &s.reset_max_acceleration, 0.01, 100.0},
                 {"reach/max_velocity", &s.reach_max_velocity, 0.01, 4.0},
+                {"reach/max_wrist_velocity", &s.reach_max_wrist_velocity, 0.01, 4.0},
                 {"reach/max_acceleration", &s.reach_max_acceleration, 0.01, 100.0},
                 {"reach/position_tolerance", &s.reach_position_tolerance, 1e-4, 0.1},
                 {"reach/orientation_tolerance", &s.reach_orientation_tolerance, 1e-4, 0.5},

@@ -56,7 +56,8 @@ struct ExecutorSettings {
   double position_speed_ratio = kFromYaml;
   double reset_max_velocity = kFromYaml;      ///< reset/max_velocity
   double reset_max_acceleration = kFromYaml;  ///< reset/max_acceleration
-  double reach_max_velocity = kFromYaml;      ///< reach/max_velocity
+  double reach_max_velocity = kFromYaml;      ///< reach/max_velocity (shoulder and elbow)
+  double reach_max_wrist_velocity = kFromYaml;  ///< reach/max_wrist_velocity (w0, w1, w2)
   double reach_max_acceleration = kFromYaml;  ///< reach/max_acceleration
   double reach_position_tolerance = kFromYaml;     ///< reach/position_tolerance
   double reach_orientation_tolerance = kFromYaml;  ///< reach/orientation_tolerance

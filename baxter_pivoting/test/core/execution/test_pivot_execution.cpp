@@ -258,3 +258,19 @@ TEST(JointMove, BoundsVelocityAndAccelerationAndArrives) {
   EXPECT_THROW(JointMove(a, {0.0}, v_max, a_max), std::invalid_argument);
   EXPECT_THROW(JointMove(a, b, 0.0, a_max), std::invalid_argument);
 }
+
+TEST(JointMove, AVelocityLimitPerJointTimesTheMoveByTheSlowestJointForItsDistance) {
+  // Joint 0 moves 0.8 at 0.5 rad/s, joint 2 moves 1.2 at 2 rad/s: joint 0 sets the time though joint 2
+  // moves farther (the cosine profile's peak velocity is pi/2 D / T).
+  const std::vector<double> a{0.0, 1.0, -0.5}, b{0.8, 1.0, 0.7};
+  const std::vector<double> limits{0.5, 0.1, 2.0};
+  const JointMove move(a, b, limits, 100.0);
+  EXPECT_NEAR(move.duration(), 0.5 * M_PI * 0.8 / 0.5, 1e-12);
+  const auto v = move.velocityAt(0.5 * move.duration());
+  EXPECT_NEAR(std::abs(v[0]), 0.5, 1e-9);
+  EXPECT_LT(std::abs(v[2]), 2.0);
+  // The same limit for every joint: the scalar constructor's move.
+  EXPECT_DOUBLE_EQ(JointMove(a, b, std::vector<double>(3, 0.6), 2.0).duration(), JointMove(a, b, 0.6, 2.0).duration());
+  EXPECT_THROW(JointMove(a, b, std::vector<double>{0.5, 0.5}, 2.0), std::invalid_argument);
+  EXPECT_THROW(JointMove(a, b, std::vector<double>{0.5, 0.0, 0.5}, 2.0), std::invalid_argument);
+}

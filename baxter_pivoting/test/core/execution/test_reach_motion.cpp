@@ -424,3 +424,25 @@ TEST(ReachFallbacks, APoseOutOfReachLeavesNeither) {
   EXPECT_THROW(planReachThenPivot(arm(), Eigen::VectorXd::Zero(3), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings()),
                std::invalid_argument);
 }
+
+TEST(PlanReach, TheWristsOwnVelocityLimitShortensAWristBoundApproach) {
+  // Stage 1 is a wrist flick: the approach winds w1 back by its travel, so a faster wrist shortens it.
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  ReachSettings uniform;
+  ReachSettings wrist = uniform;
+  wrist.joint_velocities = {0.6, 0.6, 0.6, 0.6, 2.0, 2.0, 2.0};
+  const ReachPlan a = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, uniform);
+  const ReachPlan b = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, wrist);
+  ASSERT_TRUE(a.feasible && b.feasible) << a.reason << b.reason;
+  EXPECT_LE(b.approach_duration, a.approach_duration + 1e-9);
+  // Every joint of the sampled approach within its own limit.
+  for (const ReachSample& s : sampleReach(arm(), b, eq7Setup(), wrist, kTheta, kThetaDot0, 0.002)) {
+    if (s.final_segment) continue;
+    for (int i = 0; i < 7; ++i)
+      ASSERT_LE(std::abs(s.velocity[i]), wrist.joint_velocities[static_cast<std::size_t>(i)] * (1.0 + 1e-6)) << i;
+  }
+  ReachSettings bad = uniform;
+  bad.joint_velocities = {1.0, 1.0};
+  EXPECT_THROW(planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, bad),
+               std::invalid_argument);
+}
