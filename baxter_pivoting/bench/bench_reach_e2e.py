@@ -4,7 +4,7 @@ random pairs of gripper poses around the start pose (BENCH_REACH_POSES pairs, de
 the arm holding the tool at 0 at the first (where it grasped it) and taking it to the second with
 the tool at 0.52 rad, at known friction:
   combined    one goal with the second pose (stage 1 is the reach's final segment; allowed to fall
-              back to pivoting at the start pose where it cannot combine);
+              back where it cannot combine: reach then pivot or pivot then reach, the result says);
   sequential  a plain goal (the arm goes to the start pose and pivots there), then a goal with the
               second pose whose target angle is where the tool already is (the executor only moves
               the arm there).
@@ -103,7 +103,8 @@ def main():
             ok = bool(result and result.success and abs(result.final_angle - TARGET) <= tolerance + 1e-9 and
                       dist < POSITION_TOLERANCE and ang < ORIENTATION_TOLERANCE)
             return dict(seconds=seconds, ok=ok, position=dist, orientation=ang,
-                        combined=bool(result and result.combined), attempts=result.attempts if result else 0)
+                        combined=bool(result and result.combined), attempts=result.attempts if result else 0,
+                        fallback=result.fallback if result else "")
 
         def at(pose):
             """The arm at `pose` with the tool at 0 (a goal for the angle the tool already has)."""
@@ -158,6 +159,8 @@ def report(rows):
     med = lambda xs, k: statistics.median(x[k] for x in xs) if xs else float("nan")
     print("| succeeded | %d / %d | %d / %d |" % (sum(x["ok"] for x in c), len(c), sum(x["ok"] for x in s), len(s)))
     print("| stage 1 was the reach's final segment | %d / %d | - |" % (sum(x["combined"] for x in c), len(c)))
+    print("| else: reach then pivot / pivot then reach | %d / %d | - |" % (
+        sum(x["fallback"] == "reach then pivot" for x in c), sum(x["fallback"] == "pivot then reach" for x in c)))
     print("| wall time median (max), s | %.2f (%.2f) | %.2f (%.2f) |" % (
         med(c, "seconds"), max(x["seconds"] for x in c), med(s, "seconds"), max(x["seconds"] for x in s)))
     print("| final pose error median (max), mm | %.2f (%.2f) | %.2f (%.2f) |" % (
