@@ -746,38 +746,27 @@ void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<doub
                        std::vector<double>(to.data(), to.data() + to.size()), max_velocities, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
     throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
-  // Velocity mode along the smooth trajectory, at the command rate: its velocity plus a bounded
-  // pull towards its position. The tool is held by friction only, so the arm follows the gentle
-  // trajectory and never lunges at a distant target. Position mode's own smoothing (a target per
-  // 10 ms, as baxter_interface's move_to_joint_positions) made the arm trail the trajectory by
-  // ~0.1 rad at 0.85 rad/s and come to rest 0.1-0.3 s after its end (simulator, bench_reach_e2e).
-  constexpr double kGain = 10.0;          // 1/s; a 10 ms old joint state leaves the loop well damped
-  constexpr double kMaxCorrection = 0.2;  // rad/s of pull per joint
   const ros::WallTime start = ros::WallTime::now();
-  ros::Rate rate(settings_.command_rate);
-  const auto toEigen = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
-  double next_feedback = 0.0;
-  while (true) {
+  ros::Rate rate(100.0);
+  for (int cycle = 0;; ++cycle) {
     checkCancelAndFaults();
     const double t = (ros::WallTime::now() - start).toSec();
     const BaxterArm::JointSnapshot now = arm_.joints();
     const double error = (now.position - to).cwiseAbs().maxCoeff();
     const double speed = now.velocity.cwiseAbs().maxCoeff();
-    if (run && run->reach && t >= next_feedback) {
+    if (run && run->reach && cycle % 10 == 0) {
       feedback_.pose_distance = poseError(kinematics_.forward(now.position), run->base_T_target).position;
       publishFeedback();
-      next_feedback = t + 0.1;
     }
     if (t >= move.duration() && error < settings_.start_pose_tolerance && speed < 0.05) break;
     if (t > settings_.timeouts.reset)
       throw Aborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
-    const double tc = std::min(t, move.duration());
-    const Eigen::VectorXd pull =
-        (kGain * (toEigen(move.at(tc)) - now.position)).cwiseMax(-kMaxCorrection).cwiseMin(kMaxCorrection);
-    arm_.commandVelocities(toEigen(move.velocityAt(tc)) + pull);
+    // Position mode along the smooth trajectory, one waypoint per cycle (as baxter_interface's
+    // move_to_joint_positions streams filtered targets): the tool is held by friction only, so the
+    // arm must never lunge at a distant target. The last waypoint is the target itself.
+    const std::vector<double> q_ref = move.at(std::min(t, move.duration()));
+    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q_ref.data(), static_cast<Eigen::Index>(q_ref.size())));
     rate.sleep();
   }
   arm_.commandPositions(to);
