@@ -281,7 +281,12 @@ class E2EReachLimits(unittest.TestCase):
     def test_5_at_the_lower_wrist_limit_it_reaches_then_pivots_there(self):
         # Stage 1 turns w1 up: a reach would have to come into this pose from below w1's lower limit,
         # but stage 1 from the pose turns away from it. The arm is already there (the grasp).
+        to_start_pose(self.client)
+        start_p, _ = self.reach.gripper_pose()
         goal_p, goal_q = pose_at_wrist_limit(self.reach, upper=False)
+        # Pivoting at the start pose would take the gripper this far from the pose.
+        detour = math.sqrt(sum((a - b) ** 2 for a, b in zip(start_p, goal_p)))
+        self.assertGreater(detour, 0.3)
         tool_reset.reset_tool_angle(0.0)
         state, result = self.client.run(0.52, 60.0, max_attempts=1, target_pose=self.reach.pose_stamped(goal_p, goal_q),
                                         reach_mode=0)
@@ -306,8 +311,10 @@ class E2EReachLimits(unittest.TestCase):
         self.assertIn("left_w1", result.reach_limit)
         self.assertEqual(result.fallback, "reach then pivot")
         self.assertLessEqual(abs(result.final_angle - 0.52), rospy.get_param("/pivot/executor/default_tolerance"))
-        # The arm stayed near the pose (the start pose is 0.3 m and more away): stage 1 and back.
-        self.assertLess(farthest[0], 0.15, "the gripper went %.3f m from the pose" % farthest[0])
+        # The arm stayed near the pose: only stage 1's excursion (~0.2 m) and back, never the detour.
+        rospy.loginfo("reach then pivot: the gripper went at most %.3f m from the pose (the start pose is %.3f m away)",
+                      farthest[0], detour)
+        self.assertLess(farthest[0], 0.6 * detour, "the gripper went %.3f m from the pose" % farthest[0])
         for r in result.records:
             self.assertTrue(r.observed_angle == r.observed_angle)
         end_p, end_q = self.reach.gripper_pose()
