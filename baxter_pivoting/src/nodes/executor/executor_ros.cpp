@@ -733,13 +733,12 @@ void PivotExecutor::grip() {
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
-  moveJoints(settings_.start_pose, std::vector<double>(static_cast<std::size_t>(kinematics_.dof()), settings_.reset_max_velocity),
-             settings_.reset_max_acceleration, "the start pose",
-             nullptr);
+  const std::vector<double> velocities(static_cast<std::size_t>(kinematics_.dof()), settings_.reset_max_velocity);
+  moveJoints(settings_.start_pose, velocities, settings_.reset_max_acceleration, "the start pose", nullptr);
 }
 
-void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
-                               const std::string& what, const GoalRun* run) {
+void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities,
+                               double max_acceleration, const std::string& what, const GoalRun* run) {
   arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
   const Eigen::VectorXd q0 = currentJoints();
   const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
