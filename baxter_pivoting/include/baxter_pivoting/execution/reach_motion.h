@@ -62,8 +62,15 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
 /// The approach's limits: the tool is held by friction only, so the joint move is gentle.
 struct ReachSettings {
   double max_velocity = 0.6;      ///< rad/s per joint during the approach
+  /// rad/s per joint instead, when not empty (one per joint).
+  std::vector<double> joint_velocities;
+  /// The approach's velocity limit of each of `dof` joints (throws std::invalid_argument when
+  /// joint_velocities has another size or a value that is not > 0).
+  std::vector<double> velocities(int dof) const;
   double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
   double max_duration = 15.0;     ///< s the approach may take
+  /// m/s^2 in the base frame: the held tool's weight, part of the torque the grip must pass to it.
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   IkSettings ik;
   /// Further IK seeds besides the current joints (e.g. the start pose): of the configurations
   /// found at the pose, the reach takes the feasible one with the shortest reach.
@@ -80,6 +87,7 @@ enum class ReachLimit {
   kTravel,             ///< stage 1 would travel farther than max_distance
   kTracking,           ///< stage 1 would deliver theta_dot_0 off by more than max_tracking_error
   kDuration,           ///< the approach would take longer than max_duration
+  kGripTorque,         ///< the tool's weight alone needs more torque than the grip passes (max_grip_torque)
 };
 std::string toString(ReachLimit limit);
 
@@ -96,6 +104,12 @@ struct ReachPlan {
   Stage1Profile final_segment;   ///< its ramp and cruise (the executor drives stage 1 with them)
   double stop_time = 0.0;        ///< s the stop takes at the joint accelerations
   double approach_duration = 0.0;  ///< s of the joint move to the via point
+  /// rad/s per joint and rad/s^2 the approach's JointMove is built with (the executor streams the same move):
+  /// the settings' limits, lowered where the gripped tool would need more torque than
+  /// stage1.max_grip_torque (the approach is then slower, never the tool loose).
+  std::vector<double> approach_velocities;  ///< per joint
+  double approach_acceleration = 0.0;
+  double approach_grip_torque = 0.0;  ///< N m, the largest the grip passes to the tool during the approach
   PoseError ik_error;            ///< of the target joints from the target pose
   double duration() const { return approach_duration + final_segment.stopTime(); }
 };
@@ -106,6 +120,18 @@ struct ReachPlan {
 /// Throws std::invalid_argument on bad input (sizes, non-finite numbers, bad settings).
 ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
                     const Stage1Setup& setup, double theta, double theta_dot0, const ReachSettings& settings);
+
+/// The largest torque (N m) about the pivot axis that the closed grip passes to the tool at
+/// `theta` along a joint move, sampled `samples` times: J alpha + m r (a - g) . r_perp, a and alpha
+/// the pivot point's acceleration and the gripper's angular one (setup's tool and tip_T_pivot).
+/// `motion` is the part from the arm's accelerations, which scales with 1 / duration^2 when the
+/// same path is slowed down; `weight` the part from gravity, which does not.
+struct GripTorque {
+  double motion = 0.0;
+  double weight = 0.0;
+};
+GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
+                              const Eigen::Vector3d& gravity, int samples = 100);
 
 /// One instant of a planned reach.
 struct ReachSample {
@@ -118,6 +144,43 @@ struct ReachSample {
 /// drives it, up to the stop command.
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
                                      const ReachSettings& settings, double theta, double theta_dot0, double time_step);
+
+/// What runs when stage 1 cannot be the reach's final segment and the goal may fall back.
+enum class ReachFallback {
+  kNone,            ///< neither order can run
+  kPivotThenReach,  ///< to the start pose, pivot there (the envelope's pose), then to the target pose
+  kReachThenPivot,  ///< to the target pose, pivot there with stage 1 from the pose, then back onto it
+};
+/// "pivot then reach", "reach then pivot", "" (none): the words the result's `fallback` carries.
+std::string toString(ReachFallback fallback);
+
+/// One fallback order: whether it can run, why not, and the seconds of joint moves it needs
+/// besides the pivot itself (stage 1 takes the same time either way).
+struct FallbackOption {
+  bool feasible = false;
+  std::string problem;     ///< why it cannot run (empty when it can)
+  double motion_time = 0.0;  ///< s
+  Eigen::VectorXd target;  ///< rad, the joints at the target pose it ends at
+};
+
+/// The order with the shorter moves of those that can run (reach then pivot on a tie: it pivots in
+/// the plane the tool ends in, the plane the plan was made for); kNone when neither can.
+ReachFallback chooseFallback(const FallbackOption& reach_then_pivot, const FallbackOption& pivot_then_reach);
+
+/// Reach then pivot from `current` (at rest): the joints at the pose (IK as planReach seeds it),
+/// stage 1 for `theta_dot0` from there by checkStage1 (its limits name the problem), and the move
+/// there plus the move back onto the pose from where stage 1 comes to rest (`settings`' limits).
+FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorXd& current,
+                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
+                                  double theta_dot0, const ReachSettings& settings);
+
+/// Pivot then reach from `current`: the move to `setup.start_pose` at `reset_velocity` /
+/// `reset_acceleration`, stage 1 there (checkStage1: the pivot the envelope was computed for), then
+/// the move to the pose's joints (IK from where stage 1 comes to rest) at `settings`' limits.
+FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorXd& current,
+                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
+                                  double theta_dot0, double reset_velocity, double reset_acceleration,
+                                  const ReachSettings& settings);
 
 /// Why a goal's target pose cannot be used (empty when it can): an empty frame, a non-finite
 /// position, a quaternion (x, y, z, w) that is not finite or not of unit length within 1e-3, a

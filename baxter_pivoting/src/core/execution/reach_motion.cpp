@@ -13,6 +13,8 @@ namespace baxter_pivoting {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
 
 std::string fmt(double x) {
@@ -104,6 +106,15 @@ ReachLimit fromStage1(Stage1Limit l) {
 
 }  // namespace
 
+std::vector<double> ReachSettings::velocities(int dof) const {
+  if (joint_velocities.empty()) return std::vector<double>(static_cast<std::size_t>(dof), max_velocity);
+  if (static_cast<int>(joint_velocities.size()) != dof)
+    fail(formatNumber(joint_velocities.size()) + " approach velocities for " + formatNumber(dof) + " joints");
+  for (double v : joint_velocities)
+    if (!(v > 0.0)) fail("the approach's velocities must be > 0");
+  return joint_velocities;
+}
+
 PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   PoseError e;
   e.position = (a.translation() - b.translation()).norm();
@@ -121,6 +132,7 @@ std::string toString(ReachLimit limit) {
     case ReachLimit::kTravel: return "stage-1 travel limit";
     case ReachLimit::kTracking: return "stage-1 tracking error";
     case ReachLimit::kDuration: return "approach duration";
+    case ReachLimit::kGripTorque: return "grip torque limit";
   }
   return "unknown";
 }
@@ -182,6 +194,43 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
       sol.limited_joints.push_back(i);
   }
   return sol;
+}
+
+GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
+                              const Eigen::Vector3d& gravity, int samples) {
+  if (samples < 2) fail("the grip torque needs at least 2 samples");
+  const auto toEigen = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  const double r = setup.tool_radius;
+  const double j = setup.tool_inertia + setup.tool_mass * r * r;  // about the pivot
+  const Eigen::Vector3d r_perp(-std::sin(theta), std::cos(theta), 0.0);
+  const double T = move.duration();
+  const double h = 1e-4;  // s, for the rate of the Jacobian along the motion
+  GripTorque out;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = T * k / samples;
+    const Eigen::VectorXd q = toEigen(move.at(t));
+    const Eigen::VectorXd qd = toEigen(move.velocityAt(t));
+    // The move's acceleration from its velocity (a cosine profile: smooth inside the move).
+    const double dt = std::min(h, 0.5 * T);
+    const Eigen::VectorXd qdd =
+        T > 0.0 ? ((toEigen(move.velocityAt(std::min(t + dt, T))) - toEigen(move.velocityAt(std::max(t - dt, 0.0)))) /
+                   (std::min(t + dt, T) - std::max(t - dt, 0.0)))
+                      .eval()
+                : Eigen::VectorXd::Zero(q.size()).eval();
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobianAt(q, setup.tip_T_pivot);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> jdot =
+        (arm.jacobianAt(q + qd * h, setup.tip_T_pivot) - arm.jacobianAt(q - qd * h, setup.tip_T_pivot)) / (2.0 * h);
+    const Eigen::Matrix<double, 6, 1> acc = jac * qdd + jdot * qd;  // base frame: [a; alpha]
+    const Eigen::Matrix3d base_R_pivot = (arm.forward(q) * setup.tip_T_pivot).linear();
+    const Eigen::Vector3d a = base_R_pivot.transpose() * acc.head<3>();
+    const Eigen::Vector3d alpha = base_R_pivot.transpose() * acc.tail<3>();
+    const Eigen::Vector3d g = base_R_pivot.transpose() * gravity;
+    out.motion = std::max(out.motion, std::abs(j * alpha.z() + setup.tool_mass * r * a.dot(r_perp)));
+    out.weight = std::max(out.weight, std::abs(setup.tool_mass * r * g.dot(r_perp)));
+  }
+  return out;
 }
 
 std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
@@ -281,9 +330,32 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     return infeasible(fromStage1(check.limit), check.joint,
                       "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at " + fmt(theta) +
                           " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
-  const JointMove approach(std::vector<double>(current.data(), current.data() + current.size()),
-                           std::vector<double>(via.data(), via.data() + via.size()), settings.max_velocity,
-                           settings.max_acceleration);
+  const std::vector<double> from(current.data(), current.data() + current.size());
+  const std::vector<double> to(via.data(), via.data() + via.size());
+  plan.approach_velocities = settings.velocities(arm.dof());
+  plan.approach_acceleration = settings.max_acceleration;
+  JointMove approach(from, to, plan.approach_velocities, plan.approach_acceleration);
+  // The tool is held by friction only: where the move at the settings' limits would need more
+  // torque from the grip than stage 1 may use, the same path is slowed (the motion's part of the
+  // torque falls with the square of the duration; the weight's does not).
+  const double max_torque = setup.stage1.max_grip_torque;
+  GripTorque torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+  if (std::isfinite(max_torque)) {
+    if (torque.weight >= max_torque)
+      return infeasible(ReachLimit::kGripTorque, -1,
+                        "the tool's weight alone needs " + fmt(torque.weight) + " N m on the way to the via point, "
+                        "the grip passes " + fmt(max_torque) + " N m");
+    if (torque.motion + torque.weight > max_torque && approach.duration() > 0.0) {
+      const double stretch = std::sqrt(torque.motion / (max_torque - torque.weight)) * 1.01;
+      const double T = approach.duration() * stretch;
+      const double largest = (via - current).cwiseAbs().maxCoeff();
+      for (double& v : plan.approach_velocities) v /= stretch;
+      plan.approach_acceleration = std::min(plan.approach_acceleration, 0.5 * kPi * kPi * largest / (T * T));
+      approach = JointMove(from, to, plan.approach_velocities, plan.approach_acceleration);
+      torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+    }
+  }
+  plan.approach_grip_torque = torque.motion + torque.weight;
   plan.approach_duration = approach.duration();
   if (plan.approach_duration > settings.max_duration)
     return infeasible(ReachLimit::kDuration, -1,
@@ -324,10 +396,11 @@ std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& 
   if (!(time_step > 0.0)) fail("the time step must be > 0");
   if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
   std::vector<ReachSample> out;
-  // The approach is the JointMove planToIkSolution timed, at the settings' limits.
+  // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the grip).
   const JointMove approach(std::vector<double>(plan.start.data(), plan.start.data() + plan.start.size()),
                            std::vector<double>(plan.via.data(), plan.via.data() + plan.via.size()),
-                           settings.max_velocity, settings.max_acceleration);
+                           plan.approach_velocities.empty() ? settings.velocities(arm.dof()) : plan.approach_velocities,
+                           plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
   const double T = approach.duration();
   const auto toEigen = [](const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
@@ -340,6 +413,141 @@ std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& 
   Stage1Setup setup = setup_in;
   setup.start_pose = plan.via;
   integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, time_step, T, &out);
+  return out;
+}
+
+std::string toString(ReachFallback fallback) {
+  switch (fallback) {
+    case ReachFallback::kNone: return "";
+    case ReachFallback::kPivotThenReach: return "pivot then reach";
+    case ReachFallback::kReachThenPivot: return "reach then pivot";
+  }
+  return "";
+}
+
+ReachFallback chooseFallback(const FallbackOption& reach_then_pivot, const FallbackOption& pivot_then_reach) {
+  if (reach_then_pivot.feasible &&
+      (!pivot_then_reach.feasible || reach_then_pivot.motion_time <= pivot_then_reach.motion_time))
+    return ReachFallback::kReachThenPivot;
+  if (pivot_then_reach.feasible) return ReachFallback::kPivotThenReach;
+  return ReachFallback::kNone;
+}
+
+namespace {
+
+double moveTime(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const std::vector<double>& velocity,
+                double acceleration) {
+  return JointMove(std::vector<double>(from.data(), from.data() + from.size()),
+                   std::vector<double>(to.data(), to.data() + to.size()), velocity, acceleration)
+      .duration();
+}
+
+/// Stage 1 from `from` (at rest) as checkStage1 found it, to where the arm comes to rest after the
+/// stop, and that check; throws nothing a valid setup would not.
+Stage1Check stage1From(const ArmKinematics& arm, const Eigen::VectorXd& from, const Stage1Setup& setup_in,
+                       double theta, double theta_dot0, Eigen::VectorXd* rest) {
+  Stage1Setup setup = setup_in;
+  setup.start_pose = from;
+  const Stage1Check check = checkStage1(arm, setup, theta, theta_dot0);
+  if (!check.feasible) return check;
+  Stage1Profile profile;
+  profile.ramp_time = check.ramp_time;
+  profile.cruise_time = setup.stage1.cruise_time;
+  const Eigen::VectorXd stop =
+      integrateStage1(arm, from, setup, theta, theta_dot0, profile, setup.stage1.time_step, 0.0, nullptr);
+  double scale = 1.0;
+  const Eigen::VectorXd qd = stage1JointVelocities(arm, stop, setup, theta, theta_dot0, 1.0, &scale);
+  *rest = restAfterStop(stop, qd, setup.stage1.joint_accelerations);
+  return check;
+}
+
+/// The configuration at the pose nearest (in the approach's time) to `from` of the IK seeds.
+IkSolution nearestIk(const ArmKinematics& arm, const Eigen::VectorXd& from, const Eigen::Isometry3d& base_T_tip,
+                     const ReachSettings& settings) {
+  IkSolution best = solvePoseIk(arm, from, base_T_tip, settings.ik);
+  for (const Eigen::VectorXd& seed : settings.ik_seeds) {
+    const IkSolution ik = solvePoseIk(arm, seed, base_T_tip, settings.ik);
+    if (!ik.converged) continue;
+    if (!best.converged || (ik.q - from).cwiseAbs().maxCoeff() < (best.q - from).cwiseAbs().maxCoeff()) best = ik;
+  }
+  return best;
+}
+
+std::string unreachable(const ArmKinematics& arm, const IkSolution& ik) {
+  return toString(ReachLimit::kUnreachable) + ": the closest configuration leaves the gripper " +
+         fmt(ik.error.position) + " m / " + fmt(ik.error.orientation) + " rad from the pose" +
+         (ik.limited_joints.empty() ? std::string() : ", " + jointList(arm, ik.limited_joints) + " at a position limit");
+}
+
+void validateFallbackInput(const ArmKinematics& arm, const Eigen::VectorXd& current, double theta, double theta_dot0,
+                           const ReachSettings& settings) {
+  if (current.size() != arm.dof() || !current.allFinite())
+    fail("the current joints must be " + formatNumber(arm.dof()) + " finite values");
+  if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
+  if (!(settings.max_velocity > 0.0) || !(settings.max_acceleration > 0.0) || !(settings.max_duration > 0.0))
+    fail("the approach's velocity, acceleration and duration must be > 0");
+}
+
+}  // namespace
+
+FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorXd& current,
+                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
+                                  double theta_dot0, const ReachSettings& settings) {
+  validateFallbackInput(arm, current, theta, theta_dot0, settings);
+  setup.stage1.validate(arm.dof());
+  FallbackOption out;
+  const IkSolution ik = nearestIk(arm, current, base_T_tip, settings);
+  if (!ik.converged) {
+    out.problem = unreachable(arm, ik);
+    return out;
+  }
+  out.target = ik.q;
+  Eigen::VectorXd rest;
+  const Stage1Check check = stage1From(arm, ik.q, setup, theta, theta_dot0, &rest);
+  if (!check.feasible) {
+    out.problem = "stage 1 from the target pose: " + describe(check, arm);
+    return out;
+  }
+  const std::vector<double> v = settings.velocities(arm.dof());
+  const double there = moveTime(current, ik.q, v, settings.max_acceleration);
+  const double back = moveTime(rest, ik.q, v, settings.max_acceleration);
+  if (std::max(there, back) > settings.max_duration) {
+    out.problem = toString(ReachLimit::kDuration) + ": the move to the pose would take " + fmt(std::max(there, back)) +
+                  " s, more than " + fmt(settings.max_duration) + " s";
+    return out;
+  }
+  out.feasible = true;
+  out.motion_time = there + back;
+  return out;
+}
+
+FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorXd& current,
+                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
+                                  double theta_dot0, double reset_velocity, double reset_acceleration,
+                                  const ReachSettings& settings) {
+  validateFallbackInput(arm, current, theta, theta_dot0, settings);
+  if (!(reset_velocity > 0.0) || !(reset_acceleration > 0.0)) fail("the reset's velocity and acceleration must be > 0");
+  setup.stage1.validate(arm.dof());
+  if (setup.start_pose.size() != arm.dof() || !setup.start_pose.allFinite()) fail("the start pose must be finite");
+  FallbackOption out;
+  Eigen::VectorXd rest;
+  const Stage1Check check = stage1From(arm, setup.start_pose, setup, theta, theta_dot0, &rest);
+  if (!check.feasible) {
+    out.problem = "stage 1 from the start pose: " + describe(check, arm);
+    return out;
+  }
+  // The executor's last move solves the IK from where the arm is then.
+  const IkSolution ik = solvePoseIk(arm, rest, base_T_tip, settings.ik);
+  if (!ik.converged) {
+    out.problem = unreachable(arm, ik);
+    return out;
+  }
+  out.target = ik.q;
+  out.feasible = true;
+  out.motion_time =
+      moveTime(current, setup.start_pose, std::vector<double>(static_cast<std::size_t>(arm.dof()), reset_velocity),
+               reset_acceleration) +
+      moveTime(rest, ik.q, settings.velocities(arm.dof()), settings.max_acceleration);
   return out;
 }
 

@@ -137,6 +137,8 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg) {
   GoalRun run(goal, label.str());
   feedback_ = PivotFeedback();
   feedback_.stage_name = "start-up checks";
+  stage_log_ = {{feedback_.stage_name, ros::WallTime::now()}};
+  fingers_closed_ = false;  // unknown until this goal grips
   const double nan = std::numeric_limits<double>::quiet_NaN();
   feedback_.pose_distance = nan;
   run.result.pose_position_error = run.result.pose_orientation_error = nan;
@@ -166,7 +168,7 @@ void PivotExecutor::runGoal(GoalHandle gh, ResolvedGoal goal, PivotGoal msg) {
     bool reached = false;
     for (unsigned attempt = 1; attempt <= goal.max_attempts && !reached; ++attempt) {
       reached = runAttempt(attempt, run);
-      if (!reached && attempt < goal.max_attempts && !run.combined) returnToStart();
+      if (!reached && attempt < goal.max_attempts) prepareNextAttempt(run);
     }
     if (reached && run.reach) finishReach(run);
     const std::string attempts = formatNumber(run.log.entries().size()) + " attempt(s)";
@@ -295,7 +297,10 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
       run.combined ? gravityAt(run.base_T_target * lookup(settings_.tip_link, settings_.pivot_frame))
                    : gravityInPivotFrame();
   setStage(PivotFeedback::STAGE_PLANNING);
-  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, !run.combined);
+  // Checked against the envelope only where it was computed: at the start pose. Combined, stage 1 is
+  // checked into the target pose; reaching then pivoting, from it (prepareEnvelopeStage1).
+  const bool at_start_pose = !run.combined && run.fallback != ReachFallback::kReachThenPivot;
+  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, at_start_pose);
   run.tried.push_back(action.finger_distance);
   feedback_.initial_velocity = action.initial_velocity;
   feedback_.finger_distance = action.finger_distance;
@@ -305,14 +310,13 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   try {
     pivot = executePivot(start, action, run);
   } catch (const CombineInfeasible& c) {
-    // Nothing has moved yet: pivot at the start pose instead, then reach (finishReach), when
-    // the goal allows it; this attempt starts over from there.
+    // Nothing has moved yet: when the goal allows it, reach then pivot or pivot then reach; this
+    // attempt starts over where the pivot happens (its plane's gravity, a new measurement).
     run.result.reach_limit = c.reason;
     run.combined = false;
     if (!run.may_fall_back) throw Aborted{"cannot pivot while reaching the target pose: " + c.reason};
-    ROS_WARN("executor: cannot pivot while reaching (%s): pivoting at the start pose, then reaching", c.reason.c_str());
     run.tried.pop_back();
-    returnToStart();
+    fallBack(start, action, c.reason, run);
     return runAttempt(attempt, run);
   }
   executed.initial_velocity = pivot.initial_velocity;
@@ -402,6 +406,7 @@ void PivotExecutor::finishGoal(GoalHandle& gh, End end, const std::string& messa
       ROS_WARN("executor: attempt records not written: %s", error.c_str());
   }
   ROS_INFO("executor: %s", message.c_str());
+  ROS_INFO("executor: time by stage: %s", stageTimes().c_str());
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
     busy_ = false;
@@ -599,6 +604,7 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
     const double t = (ros::Time::now() - start).toSec();
     if (!out.released && t >= m.profile.stopTime() + m.release_at) {
       arm_.gripperGo(m.release_percent);
+      fingers_closed_ = false;
       out.released = true;
     }
     if (t >= m.profile.stopTime()) break;
@@ -648,6 +654,7 @@ PivotExecutor::Stage2Outcome PivotExecutor::stage2Release(const PivotMotion& m, 
     }
     if (!released && t >= m.release_at) {
       arm_.gripperGo(m.release_percent);
+      fingers_closed_ = false;
       released = true;
     }
     if (t >= zero_until) break;
@@ -720,21 +727,22 @@ void PivotExecutor::grip() {
   const Eigen::VectorXd hold = currentJoints();
   // The fingers stop on the tool (not at the commanded percent), so wait the travel time.
   holdFor(hold, settings_.gripper_timing.travelTime(from, to) + 0.05);
+  fingers_closed_ = true;
 }
 
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
-  moveJoints(settings_.start_pose, settings_.reset_max_velocity, settings_.reset_max_acceleration, "the start pose",
-             nullptr);
+  const std::vector<double> velocities(static_cast<std::size_t>(kinematics_.dof()), settings_.reset_max_velocity);
+  moveJoints(settings_.start_pose, velocities, settings_.reset_max_acceleration, "the start pose", nullptr);
 }
 
-void PivotExecutor::moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration,
-                               const std::string& what, const GoalRun* run) {
+void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities,
+                               double max_acceleration, const std::string& what, const GoalRun* run) {
   arm_.setPositionSpeedRatio(settings_.position_speed_ratio);
   const Eigen::VectorXd q0 = currentJoints();
   const JointMove move(std::vector<double>(q0.data(), q0.data() + q0.size()),
-                       std::vector<double>(to.data(), to.data() + to.size()), max_velocity, max_acceleration);
+                       std::vector<double>(to.data(), to.data() + to.size()), max_velocities, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
     throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
   const ros::WallTime start = ros::WallTime::now();
@@ -792,16 +800,8 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   // Stage 1 by the envelope's law is what the reach plans with (the fixed twist has no checked
   // model of its own at another pose).
   if (envelope_.empty()) throw CombineInfeasible{"pivoting while reaching needs the velocity envelope (envelope/enabled)"};
-  Stage1Setup setup = stage1_setup_;
-  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
-  ReachSettings reach;
-  reach.max_velocity = settings_.reach_max_velocity;
-  reach.max_acceleration = settings_.reach_max_acceleration;
-  reach.max_duration = settings_.timeouts.reset;
-  // The start pose as a second IK seed: the configuration found from the current joints is not
-  // always the one nearest to them, nor found at all when that search ends at a joint limit.
-  reach.ik_seeds = {settings_.start_pose};
+  const Stage1Setup setup = reachStage1Setup(action);
+  const ReachSettings reach = reachSettings();
   ReachPlan plan;
   try {
     plan = planReach(kinematics_, currentJoints(), run.base_T_target, setup, angle, action.initial_velocity, reach);
@@ -810,15 +810,99 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   }
   if (!plan.feasible) throw CombineInfeasible{plan.reason};
   run.target_joints = plan.target;
-  ROS_INFO("executor: reach: %.2f s to the via point, stage 1 %.3f s into the target pose (IK error %.2g m)",
-           plan.approach_duration, plan.final_segment.stopTime(), plan.ik_error.position);
-  moveJoints(plan.via, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the reach's via point", &run);
+  ROS_INFO("executor: reach: %.2f s to the via point (%.2f rad/s^2; grip torque up to %.4f N m), stage 1 "
+           "%.3f s into the target pose (IK error %.2g m)",
+           plan.approach_duration, plan.approach_acceleration, plan.approach_grip_torque,
+           plan.final_segment.stopTime(), plan.ik_error.position);
+  moveJoints(plan.via, plan.approach_velocities, plan.approach_acceleration, "the reach's via point", &run);
+}
+
+ReachSettings PivotExecutor::reachSettings() const {
+  ReachSettings reach;
+  reach.max_velocity = settings_.reach_max_velocity;
+  reach.joint_velocities = reachVelocities();
+  reach.max_acceleration = settings_.reach_max_acceleration;
+  reach.max_duration = settings_.timeouts.reset;
+  reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
+  // The start pose as a second IK seed: the configuration found from the current joints is not
+  // always the one nearest to them, nor found at all when that search ends at a joint limit.
+  reach.ik_seeds = {settings_.start_pose};
+  return reach;
+}
+
+std::vector<double> PivotExecutor::reachVelocities() const {
+  // Chain order s0 s1 e0 e1 w0 w1 w2: the wrist's motors are more than twice as fast (URDF 4 rad/s
+  // against 1.5).
+  std::vector<double> v(static_cast<std::size_t>(kinematics_.dof()), settings_.reach_max_velocity);
+  for (std::size_t i = 4; i < v.size(); ++i) v[i] = settings_.reach_max_wrist_velocity;
+  return v;
+}
+
+Stage1Setup PivotExecutor::reachStage1Setup(const PlanPivot::Response& action) {
+  Stage1Setup setup = stage1_setup_;
+  setup.start_pose = settings_.start_pose;
+  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
+  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
+  return setup;
+}
+
+void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, const std::string& why, GoalRun& run) {
+  FallbackOption rtp, ptr;
+  if (envelope_.empty()) {
+    // Stage 1 away from the start pose has no checked model without the envelope's law.
+    rtp.problem = "stage 1 away from the start pose needs the velocity envelope";
+    ptr.feasible = true;
+  } else {
+    const Stage1Setup setup = reachStage1Setup(action);
+    const ReachSettings reach = reachSettings();
+    const Eigen::VectorXd now = currentJoints();
+    try {
+      rtp = planReachThenPivot(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity, reach);
+      ptr = planPivotThenReach(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity,
+                               settings_.reset_max_velocity, settings_.reset_max_acceleration, reach);
+    } catch (const std::invalid_argument& e) {
+      throw Aborted{std::string("the fallback cannot be planned: ") + e.what()};
+    }
+  }
+  run.fallback = chooseFallback(rtp, ptr);
+  run.result.fallback = toString(run.fallback);
+  const auto seconds = [](const FallbackOption& o) { return o.feasible ? fmt(o.motion_time, 3) + " s of moves" : o.problem; };
+  ROS_WARN("executor: cannot pivot while reaching (%s); reach then pivot: %s; pivot then reach: %s: %s", why.c_str(),
+           seconds(rtp).c_str(), seconds(ptr).c_str(),
+           run.fallback == ReachFallback::kNone ? "neither" : toString(run.fallback).c_str());
+  switch (run.fallback) {
+    case ReachFallback::kNone:
+      throw Aborted{"cannot pivot while reaching the target pose (" + why + "), nor reach it and pivot there (" +
+                    rtp.problem + "), nor pivot at the start pose and reach it then (" + ptr.problem + ")"};
+    case ReachFallback::kReachThenPivot:
+      run.target_joints = rtp.target;
+      setStage(PivotFeedback::STAGE_REACHING);
+      grip();
+      moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
+                 &run);
+      break;
+    case ReachFallback::kPivotThenReach:
+      returnToStart();
+      break;
+  }
+}
+
+void PivotExecutor::prepareNextAttempt(GoalRun& run) {
+  if (run.combined) return;
+  if (run.fallback != ReachFallback::kReachThenPivot) {
+    returnToStart();
+    return;
+  }
+  setStage(PivotFeedback::STAGE_REACHING);
+  grip();
+  moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
+             &run);
 }
 
 void PivotExecutor::finishReach(GoalRun& run) {
   setStage(PivotFeedback::STAGE_REACHING);
   PoseError e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
-  if (run.target_joints.size() == 0 || !run.combined) {
+  if (run.target_joints.size() == 0 || (!run.combined && run.fallback != ReachFallback::kReachThenPivot)) {
     // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
     const IkSolution ik = solvePoseIk(kinematics_, currentJoints(), run.base_T_target, IkSettings());
     if (!ik.converged) throw Aborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +
@@ -826,8 +910,9 @@ void PivotExecutor::finishReach(GoalRun& run) {
     run.target_joints = ik.q;
   }
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
-    grip();
-    moveJoints(run.target_joints, settings_.reach_max_velocity, settings_.reach_max_acceleration, "the target pose",
+    // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
+    if (!fingers_closed_) grip();
+    moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
                &run);
     e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
   }
@@ -911,12 +996,24 @@ Eigen::Isometry3d PivotExecutor::lookup(const std::string& target, const std::st
 void PivotExecutor::setStage(uint8_t stage) {
   feedback_.stage = stage;
   feedback_.stage_name = stageName(stage);
+  stage_log_.emplace_back(feedback_.stage_name, ros::WallTime::now());
   {
     std::lock_guard<std::mutex> lock(goal_mutex_);
     active_status_ = "attempt " + formatNumber(feedback_.attempt) + ", " + feedback_.stage_name;
     active_stage_ = feedback_.stage_name;
   }
   publishFeedback();
+}
+
+std::string PivotExecutor::stageTimes() const {
+  const ros::WallTime now = ros::WallTime::now();
+  std::string s;
+  for (std::size_t i = 0; i < stage_log_.size(); ++i) {
+    const ros::WallTime end = i + 1 < stage_log_.size() ? stage_log_[i + 1].second : now;
+    s += (i > 0 ? ", " : "") + stage_log_[i].first + " " + fmt((end - stage_log_[i].second).toSec(), 3) + " s";
+  }
+  if (!stage_log_.empty()) s += "; total " + fmt((now - stage_log_.front().second).toSec(), 3) + " s";
+  return s;
 }
 
 void PivotExecutor::publishFeedback() {

@@ -62,7 +62,8 @@ class PivotExecutor {
     // A goal with a target pose (reach_motion.h).
     bool reach = false;          ///< the goal has a target pose
     bool may_fall_back = false;  ///< REACH_MAY_FALL_BACK
-    bool combined = false;       ///< stage 1 is the reach's final segment (else: pivot, then reach)
+    bool combined = false;       ///< stage 1 is the reach's final segment (else: the fallback)
+    ReachFallback fallback = ReachFallback::kNone;  ///< the order that runs when not combined
     Eigen::Isometry3d base_T_target = Eigen::Isometry3d::Identity();  ///< the gripper's target pose
     Eigen::VectorXd target_joints;  ///< rad, where the last reach plan comes to rest (empty: none yet)
   };
@@ -141,6 +142,18 @@ class PivotExecutor {
   /// Plans the reach whose final segment is this pivot's stage 1 and moves to its via point
   /// (throws CombineInfeasible naming the limit before the arm moves).
   void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
+  /// The reach and the stage-1 setup approachViaPoint and the fallbacks plan with.
+  ReachSettings reachSettings() const;
+  /// reach/max_velocity for the shoulder and elbow, reach/max_wrist_velocity for the wrist (rad/s).
+  std::vector<double> reachVelocities() const;
+  Stage1Setup reachStage1Setup(const PlanPivot::Response& action);
+  /// After combining proved infeasible (`why`): reach then pivot or pivot then reach, whichever can
+  /// run with the shorter moves (reach_motion.h chooseFallback), the arm moved to where the pivot
+  /// happens; throws Aborted naming both problems when neither can.
+  void fallBack(double angle, const PlanPivot::Response& action, const std::string& why, GoalRun& run);
+  /// Between the attempts of a goal: back to where the next pivot starts (nothing when combined:
+  /// each reach starts where the arm is; the pose with reach then pivot; else the start pose).
+  void prepareNextAttempt(GoalRun& run);
   /// After the attempts: the gripper moved to (or corrected onto) the target pose, the pose error
   /// in the result (throws Aborted when the pose is not reached).
   void finishReach(GoalRun& run);
@@ -169,7 +182,8 @@ class PivotExecutor {
   void returnToStart();
   /// A smooth joint move to `to` in position mode, one waypoint per cycle; `what` names the goal
   /// of the move in aborts. Updates the feedback's pose distance when the goal has a target pose.
-  void moveJoints(const Eigen::VectorXd& to, double max_velocity, double max_acceleration, const std::string& what,
+  void moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
+                  const std::string& what,
                   const GoalRun* run);
   void grip();
 
@@ -187,6 +201,8 @@ class PivotExecutor {
   Eigen::Isometry3d lookup(const std::string& target, const std::string& source);
 
   void setStage(uint8_t stage);
+  /// "measuring 0.05 s, planning 0.02 s, ...": the stages in the order the goal ran them.
+  std::string stageTimes() const;
   void publishFeedback();
   double fingerDistanceNow() const;
 
@@ -215,6 +231,10 @@ class PivotExecutor {
 
   // Feedback state, owned by the goal thread.
   PivotFeedback feedback_;
+  /// Each stage the goal entered and when (wall time), for the log line of where its time went.
+  std::vector<std::pair<std::string, ros::WallTime>> stage_log_;
+  /// This goal's grip() closed the fingers on the tool and nothing has opened them since.
+  bool fingers_closed_ = false;
   std::mutex friction_mutex_;
   double mu_ = 0.0, xi_ = 0.0;
   bool identified_ = false;  ///< the latest estimate fixes both mu and xi from data

@@ -32,6 +32,7 @@ constexpr double kFromYaml = std::numeric_limits<double>::quiet_NaN();
   X(reset_max_acceleration, "reset/max_acceleration", 0.01, 100.0)                 \
   /* reach/ */                                                                     \
   X(reach_max_velocity, "reach/max_velocity", 0.01, 4.0)                           \
+  X(reach_max_wrist_velocity, "reach/max_wrist_velocity", 0.01, 4.0)               \
   X(reach_max_acceleration, "reach/max_acceleration", 0.01, 100.0)                 \
   X(reach_position_tolerance, "reach/position_tolerance", 1e-4, 0.1)               \
   X(reach_orientation_tolerance, "reach/orientation_tolerance", 1e-4, 0.5)         \

@@ -267,3 +267,182 @@ TEST(PlanReach, OfTheSeedsTakesTheConfigurationWithTheShorterApproach) {
     EXPECT_LE(from_far.duration(), far_only.duration() + 1e-9);
   }
 }
+
+TEST(ApproachGripTorque, TheMotionsPartFallsWithTheSquareOfTheDurationTheWeightsDoesNot) {
+  const Eigen::VectorXd start = bt::executorStartPose();
+  Eigen::VectorXd to = start;
+  to[1] += 0.3;  // s1 and e1: the gripper swings, so the pivot point accelerates along r_perp
+  to[3] -= 0.4;
+  const auto v = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
+  const JointMove fast(v(start), v(to), 10.0, 4.0), slow(v(start), v(to), 10.0, 1.0);  // accelerations bind
+  ASSERT_NEAR(slow.duration(), 2.0 * fast.duration(), 1e-9);
+  const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  const GripTorque a = approachGripTorque(arm(), fast, eq7Setup(), 0.3, g);
+  const GripTorque b = approachGripTorque(arm(), slow, eq7Setup(), 0.3, g);
+  EXPECT_GT(a.motion, 1e-3);
+  EXPECT_NEAR(b.motion, a.motion / 4.0, 0.02 * a.motion);
+  EXPECT_NEAR(b.weight, a.weight, 1e-12);
+  // The tool's weight about a pivot axis that tilts away from the vertical: m g r at most.
+  EXPECT_GT(a.weight, 0.0);
+  EXPECT_LE(a.weight, eq7Setup().tool_mass * 9.81 * eq7Setup().tool_radius + 1e-12);
+  // Without gravity only the motion is left.
+  EXPECT_EQ(approachGripTorque(arm(), fast, eq7Setup(), 0.3, Eigen::Vector3d::Zero()).weight, 0.0);
+  EXPECT_THROW(approachGripTorque(arm(), fast, eq7Setup(), 0.3, g, 1), std::invalid_argument);
+}
+
+TEST(PlanReach, SlowsTheApproachWhereTheGripWouldNotHoldTheTool) {
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  const Stage1Setup setup = eq7Setup();  // max_grip_torque 0.028 N m
+  ReachSettings quick;                   // limits the grip cannot follow
+  quick.max_velocity = 50.0;
+  quick.max_acceleration = 1000.0;
+  const ReachPlan held = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, quick);
+  ASSERT_TRUE(held.feasible) << held.reason;
+  const auto v = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
+  const JointMove unchecked(v(bt::executorStartPose()), v(held.via), quick.max_velocity, quick.max_acceleration);
+  const GripTorque too_much = approachGripTorque(arm(), unchecked, setup, kTheta, quick.gravity);
+  ASSERT_GT(too_much.motion + too_much.weight, 2.0 * setup.stage1.max_grip_torque);
+  // The same path, slower, within the grip.
+  EXPECT_GT(held.approach_duration, 1.4 * unchecked.duration());
+  EXPECT_LE(held.approach_grip_torque, setup.stage1.max_grip_torque);
+  EXPECT_GT(held.approach_grip_torque, 0.9 * setup.stage1.max_grip_torque);  // not slower than it must be
+  EXPECT_LT(held.approach_acceleration, quick.max_acceleration);
+  // The sampled approach is the slowed one.
+  const std::vector<ReachSample> s = sampleReach(arm(), held, setup, quick, kTheta, kThetaDot0, 0.002);
+  double approach_end = 0.0;
+  for (const ReachSample& x : s)
+    if (!x.final_segment) approach_end = x.t;
+  EXPECT_NEAR(approach_end, held.approach_duration, 0.003);
+  // At the default (gentle) limits the grip does not bind: the settings' limits are used.
+  const ReachPlan gentle = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, ReachSettings());
+  ASSERT_TRUE(gentle.feasible) << gentle.reason;
+  EXPECT_EQ(gentle.approach_acceleration, ReachSettings().max_acceleration);
+  EXPECT_LT(gentle.approach_grip_torque, setup.stage1.max_grip_torque);
+  // A weight the grip cannot hold at this pose (ten times gravity, sideways: in the start pose's pivot
+  // plane, m g r = 0.2 N m against 0.028) cannot be carried at any speed: named.
+  ReachSettings heavy;
+  heavy.gravity = Eigen::Vector3d(98.1, 0.0, 0.0);
+  const ReachPlan dropped = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, heavy);
+  EXPECT_FALSE(dropped.feasible);
+  EXPECT_EQ(dropped.limit, ReachLimit::kGripTorque);
+  EXPECT_NE(dropped.reason.find("grip torque limit binds"), std::string::npos) << dropped.reason;
+}
+
+TEST(ChooseFallback, TheShorterOfTheOrdersThatCanRun) {
+  FallbackOption rtp, ptr;
+  rtp.feasible = ptr.feasible = true;
+  rtp.motion_time = 1.0;
+  ptr.motion_time = 3.0;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
+  rtp.motion_time = 4.0;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
+  rtp.motion_time = 3.0;  // a tie: pivot in the plane the tool ends in
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
+  // Only one can run: that one, however long.
+  rtp.motion_time = 100.0;
+  ptr.feasible = false;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
+  rtp.feasible = false;
+  ptr.feasible = true;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
+  ptr.feasible = false;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kNone);
+  EXPECT_EQ(toString(ReachFallback::kReachThenPivot), "reach then pivot");
+  EXPECT_EQ(toString(ReachFallback::kPivotThenReach), "pivot then reach");
+  EXPECT_EQ(toString(ReachFallback::kNone), "");
+}
+
+namespace {
+/// The start pose with the wrist pitch w1 `margin` rad inside its lower (or upper) limit.
+Eigen::VectorXd startPoseWithW1AtLimit(bool upper, double margin = 0.02) {
+  Eigen::VectorXd q = bt::executorStartPose();
+  const JointLimits& l = arm().limits()[5];
+  q[5] = upper ? l.upper - margin : l.lower + margin;
+  return q;
+}
+constexpr double kPlannedVelocity = 16.24;  // 0 -> 0.52 at known friction (e2e_reach_limits)
+}  // namespace
+
+TEST(ReachFallbacks, AtTheLowerWristLimitStage1FromThePoseRunsWhereTheReachCannotEndInIt) {
+  // Stage 1 towards larger angles turns w1 up: a reach must come into the pose from below, past
+  // w1's lower limit, but stage 1 from the pose itself turns away from it.
+  const Eigen::VectorXd at_pose = startPoseWithW1AtLimit(false);
+  const Eigen::Isometry3d pose = arm().forward(at_pose);
+  ReachSettings settings;
+  settings.ik_seeds = {bt::executorStartPose()};
+  for (const Eigen::VectorXd& from : {at_pose, bt::executorStartPose()}) {
+    const ReachPlan combined = planReach(arm(), from, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
+    EXPECT_FALSE(combined.feasible);
+    EXPECT_EQ(combined.limit, ReachLimit::kJointPosition) << combined.reason;
+    EXPECT_NE(combined.reason.find("left_w1"), std::string::npos) << combined.reason;
+  }
+  // Already at the pose: pivoting there and settling back costs a fraction of the trip to the start
+  // pose and back.
+  const FallbackOption rtp = planReachThenPivot(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
+  const FallbackOption ptr =
+      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, 0.6, 1.5, settings);
+  ASSERT_TRUE(rtp.feasible) << rtp.problem;
+  ASSERT_TRUE(ptr.feasible) << ptr.problem;
+  EXPECT_LT((rtp.target - at_pose).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_LT(rtp.motion_time, 1.5);
+  EXPECT_GT(ptr.motion_time, 2.0 * rtp.motion_time);
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
+  // The IK of the last move finds the pose.
+  EXPECT_LT(poseError(arm().forward(ptr.target), pose).position, 1e-3);
+}
+
+TEST(ReachFallbacks, AtTheUpperWristLimitOnlyPivotThenReachRuns) {
+  // Stage 1 from the pose would turn w1 past its upper limit: the pivot must happen elsewhere.
+  const Eigen::VectorXd at_pose = startPoseWithW1AtLimit(true);
+  const Eigen::Isometry3d pose = arm().forward(at_pose);
+  ReachSettings settings;
+  settings.ik_seeds = {bt::executorStartPose()};
+  const FallbackOption rtp = planReachThenPivot(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
+  EXPECT_FALSE(rtp.feasible);
+  EXPECT_NE(rtp.problem.find("stage 1 from the target pose"), std::string::npos) << rtp.problem;
+  EXPECT_NE(rtp.problem.find("left_w1"), std::string::npos) << rtp.problem;
+  const FallbackOption ptr =
+      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, 0.6, 1.5, settings);
+  ASSERT_TRUE(ptr.feasible) << ptr.problem;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
+}
+
+TEST(ReachFallbacks, APoseOutOfReachLeavesNeither) {
+  const Eigen::Isometry3d far = movedGripper({1.5, 0.0, 0.0}, 0.0);
+  const FallbackOption rtp =
+      planReachThenPivot(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
+  const FallbackOption ptr = planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
+                                                0.6, 1.5, ReachSettings());
+  EXPECT_FALSE(rtp.feasible);
+  EXPECT_FALSE(ptr.feasible);
+  EXPECT_NE(rtp.problem.find("pose unreachable"), std::string::npos) << rtp.problem;
+  EXPECT_NE(ptr.problem.find("pose unreachable"), std::string::npos) << ptr.problem;
+  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kNone);
+  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0, 0.0, 1.5,
+                                  ReachSettings()),
+               std::invalid_argument);
+  EXPECT_THROW(planReachThenPivot(arm(), Eigen::VectorXd::Zero(3), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings()),
+               std::invalid_argument);
+}
+
+TEST(PlanReach, TheWristsOwnVelocityLimitShortensAWristBoundApproach) {
+  // Stage 1 is a wrist flick: the approach winds w1 back by its travel, so a faster wrist shortens it.
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  ReachSettings uniform;
+  ReachSettings wrist = uniform;
+  wrist.joint_velocities = {0.6, 0.6, 0.6, 0.6, 2.0, 2.0, 2.0};
+  const ReachPlan a = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, uniform);
+  const ReachPlan b = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, wrist);
+  ASSERT_TRUE(a.feasible && b.feasible) << a.reason << b.reason;
+  EXPECT_LE(b.approach_duration, a.approach_duration + 1e-9);
+  // Every joint of the sampled approach within its own limit.
+  for (const ReachSample& s : sampleReach(arm(), b, eq7Setup(), wrist, kTheta, kThetaDot0, 0.002)) {
+    if (s.final_segment) continue;
+    for (int i = 0; i < 7; ++i)
+      ASSERT_LE(std::abs(s.velocity[i]), wrist.joint_velocities[static_cast<std::size_t>(i)] * (1.0 + 1e-6)) << i;
+  }
+  ReachSettings bad = uniform;
+  bad.joint_velocities = {1.0, 1.0};
+  EXPECT_THROW(planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, bad),
+               std::invalid_argument);
+}
