@@ -2,9 +2,10 @@
 # Shared settings come from /pivot: side, tool/* (config/tool.yaml), gripper mapping and frames
 # (config/robot.yaml).
 # This file is the one source of each key's meaning and default; the code has no defaults of its
-# own. Each key's valid range sits in the loader, one line per key in this file's order
-# (src/nodes/executor/executor_settings.cpp). Every key is required, and the node refuses at
-# start-up a private key it does not read (test/ros/executor_node_params.test checks both ways).
+# own. Each key's valid range sits in src/nodes/executor/executor_parameters.def (the plain
+# numbers, a line each in this file's order) or the loader (executor_settings.cpp: the rest).
+# Every key is required, and the node refuses at start-up a private key it does not read
+# (test/ros/executor_node_params.test checks both ways).
 default_tolerance: 0.1        # rad, when a goal's tolerance is 0 (the paper's delta)
 default_max_attempts: 8       # when a goal's max_attempts is 0 (the paper's Fig. 9 needed 8)
 limits:                       # goals outside these are rejected with the reason

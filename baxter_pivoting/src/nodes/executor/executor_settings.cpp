@@ -1,6 +1,6 @@
-// The executor's loader: the keys whose range depends on another or that are not plain numbers, then
-// the ranged lists of executor_settings.h (the yaml holds each key's meaning and default; nothing
-// here repeats them).
+// The executor's loader: the keys whose range depends on another or that are not plain numbers one
+// by one, the plain numbers from executor_parameters.def (the yaml holds each key's meaning and
+// default; nothing here repeats them).
 #include "executor_settings.h"
 
 #include "baxter_pivoting/ros/release_params.h"
@@ -60,10 +60,11 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.limits.configured_side = s.side;
 
   s.start_pose = startPose(p, s.side);
-  // The list of executor_settings.h, one {key, &field, min, max} row each.
-#define BAXTER_PIVOTING_EXECUTOR_ROW(field, key, min, max) {key, &s.field, min, max},
-  p.inRangeAll({BAXTER_PIVOTING_EXECUTOR_RANGED(BAXTER_PIVOTING_EXECUTOR_ROW)});
-#undef BAXTER_PIVOTING_EXECUTOR_ROW
+  // Every line of executor_parameters.def, one {key, &field, min, max} row each.
+  p.inRangeAll({
+#define BAXTER_PIVOTING_EXECUTOR_PARAMETER(field, key, min, max) {key, &s.field, min, max},
+#include "executor_parameters.def"
+  });
   p.inRangeAll({{"gripper/latency", &s.gripper_timing.latency, 0.0, 2.0},
                 {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0}});
   s.plan_method = p.require<std::string>("plan_method");
