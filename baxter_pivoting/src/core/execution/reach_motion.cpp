@@ -92,6 +92,18 @@ Eigen::VectorXd viaFor(const ArmKinematics& arm, const Eigen::VectorXd& stop, co
   return q;
 }
 
+Eigen::VectorXd toEigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+/// JointMove (std::vector based) between two joint vectors.
+JointMove jointMove(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const std::vector<double>& velocity,
+                    double acceleration) {
+  return JointMove(toStd(from), toStd(to), velocity, acceleration);
+}
+
 ReachLimit fromStage1(Stage1Limit l) {
   switch (l) {
     case Stage1Limit::kNone: return ReachLimit::kNone;
@@ -199,9 +211,6 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
 GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
                               const Eigen::Vector3d& gravity, int samples) {
   if (samples < 2) fail("the grip torque needs at least 2 samples");
-  const auto toEigen = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
   const double r = setup.tool_radius;
   const double j = setup.tool_inertia + setup.tool_mass * r * r;  // about the pivot
   const Eigen::Vector3d r_perp(-std::sin(theta), std::cos(theta), 0.0);
@@ -330,11 +339,9 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     return infeasible(fromStage1(check.limit), check.joint,
                       "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at " + fmt(theta) +
                           " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
-  const std::vector<double> from(current.data(), current.data() + current.size());
-  const std::vector<double> to(via.data(), via.data() + via.size());
   plan.approach_velocities = settings.velocities(arm.dof());
   plan.approach_acceleration = settings.max_acceleration;
-  JointMove approach(from, to, plan.approach_velocities, plan.approach_acceleration);
+  JointMove approach = jointMove(current, via, plan.approach_velocities, plan.approach_acceleration);
   // The tool is held by friction only: where the move at the settings' limits would need more
   // torque from the grip than stage 1 may use, the same path is slowed (the motion's part of the
   // torque falls with the square of the duration; the weight's does not).
@@ -351,7 +358,7 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
       const double largest = (via - current).cwiseAbs().maxCoeff();
       for (double& v : plan.approach_velocities) v /= stretch;
       plan.approach_acceleration = std::min(plan.approach_acceleration, 0.5 * kPi * kPi * largest / (T * T));
-      approach = JointMove(from, to, plan.approach_velocities, plan.approach_acceleration);
+      approach = jointMove(current, via, plan.approach_velocities, plan.approach_acceleration);
       torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
     }
   }
@@ -397,14 +404,11 @@ std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& 
   if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
   std::vector<ReachSample> out;
   // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the grip).
-  const JointMove approach(std::vector<double>(plan.start.data(), plan.start.data() + plan.start.size()),
-                           std::vector<double>(plan.via.data(), plan.via.data() + plan.via.size()),
-                           plan.approach_velocities.empty() ? settings.velocities(arm.dof()) : plan.approach_velocities,
-                           plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
+  const JointMove approach =
+      jointMove(plan.start, plan.via,
+                plan.approach_velocities.empty() ? settings.velocities(arm.dof()) : plan.approach_velocities,
+                plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
   const double T = approach.duration();
-  const auto toEigen = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
   const int steps = static_cast<int>(std::ceil(T / time_step));
   for (int k = 0; k < steps; ++k) {
     const double t = k * time_step;
@@ -437,9 +441,7 @@ namespace {
 
 double moveTime(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const std::vector<double>& velocity,
                 double acceleration) {
-  return JointMove(std::vector<double>(from.data(), from.data() + from.size()),
-                   std::vector<double>(to.data(), to.data() + to.size()), velocity, acceleration)
-      .duration();
+  return jointMove(from, to, velocity, acceleration).duration();
 }
 
 /// Stage 1 from `from` (at rest) as checkStage1 found it, to where the arm comes to rest after the
