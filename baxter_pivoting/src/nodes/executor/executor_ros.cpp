@@ -876,10 +876,7 @@ void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, co
                     rtp.problem + "), nor pivot at the start pose and reach it then (" + ptr.problem + ")"};
     case ReachFallback::kReachThenPivot:
       run.target_joints = rtp.target;
-      setStage(PivotFeedback::STAGE_REACHING);
-      grip();
-      moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
-                 &run);
+      reachTargetPose(run);
       break;
     case ReachFallback::kPivotThenReach:
       returnToStart();
@@ -893,10 +890,17 @@ void PivotExecutor::prepareNextAttempt(GoalRun& run) {
     returnToStart();
     return;
   }
+  reachTargetPose(run);
+}
+
+void PivotExecutor::reachTargetPose(GoalRun& run) {
   setStage(PivotFeedback::STAGE_REACHING);
   grip();
-  moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
-             &run);
+  moveToTargetJoints(run);
+}
+
+void PivotExecutor::moveToTargetJoints(GoalRun& run) {
+  moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose", &run);
 }
 
 void PivotExecutor::finishReach(GoalRun& run) {
@@ -912,8 +916,7 @@ void PivotExecutor::finishReach(GoalRun& run) {
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
     // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
     if (!fingers_closed_) grip();
-    moveJoints(run.target_joints, reachVelocities(), settings_.reach_max_acceleration, "the target pose",
-               &run);
+    moveToTargetJoints(run);
     e = poseError(kinematics_.forward(currentJoints()), run.base_T_target);
   }
   run.result.combined = run.combined;

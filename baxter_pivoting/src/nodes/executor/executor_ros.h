@@ -154,6 +154,10 @@ class PivotExecutor {
   /// Between the attempts of a goal: back to where the next pivot starts (nothing when combined:
   /// each reach starts where the arm is; the pose with reach then pivot; else the start pose).
   void prepareNextAttempt(GoalRun& run);
+  /// Reach then pivot: grip, then the joint move onto run.target_joints (feedback STAGE_REACHING).
+  void reachTargetPose(GoalRun& run);
+  /// The joint move onto run.target_joints at the reach's limits (reach/*).
+  void moveToTargetJoints(GoalRun& run);
   /// After the attempts: the gripper moved to (or corrected onto) the target pose, the pose error
   /// in the result (throws Aborted when the pose is not reached).
   void finishReach(GoalRun& run);
