@@ -65,6 +65,29 @@ class IdentificationProbe {
   bool finished_ = false;
 };
 
+/// The finger distances of the observations the current friction estimate rests on, kept across
+/// goals: the identification probe asks away from these as well as from the goal's own attempts,
+/// since two goals that each pivot once at the same distance leave mu and xi as confounded as two
+/// attempts at that distance do (each goal alone would start with nothing tried).
+class EstimateDistances {
+ public:
+  /// The estimator took an observation at `distance` (m) and its estimate now rests on
+  /// `observations_used` of them: an unchanged count means it was not used (an outlier) and the
+  /// distance is not kept; 1, or fewer than before, means the estimate was reset before it.
+  void accepted(double distance, unsigned observations_used);
+  /// A published estimate rests on `observations_used` observations: fewer than last seen (a
+  /// reset, or a restore of fewer) forgets the kept distances; more (observations another client
+  /// added) keeps them, as the estimate still rests on them.
+  void estimateChanged(unsigned observations_used);
+  /// `goal_tried` followed by the kept distances not already in it (within 1e-6 m).
+  std::vector<double> together(const std::vector<double>& goal_tried) const;
+  const std::vector<double>& distances() const { return distances_; }
+
+ private:
+  std::vector<double> distances_;
+  unsigned used_ = 0;
+};
+
 /// True when |value| exceeds `limit` by more than rounding (a relative 1e-9): a plan at exactly
 /// the configured velocity limit, which a planner's grid may hold as 21.000000000000004, is
 /// within it.

@@ -63,6 +63,22 @@ struct PriorResidual {
   double log_mu, log_xi, weight;
 };
 
+/// The prior along one direction of (ln mu, ln xi) only: weight * (w . (p - prior)).
+struct DirectionPriorResidual {
+  DirectionPriorResidual(const std::array<double, 2>& w, double log_mu, double log_xi, double weight)
+      : w0(w[0]), w1(w[1]), log_mu(log_mu), log_xi(log_xi), weight(weight) {}
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    residual[0] = T(weight) * (T(w0) * (p[0] - T(log_mu)) + T(w1) * (p[1] - T(log_xi)));
+    return true;
+  }
+  double w0, w1, log_mu, log_xi, weight;
+};
+
+/// How firmly the prior holds a direction the data leave unconstrained: as a measurement of that
+/// coordinate with standard deviation 0.1 in ln units, against the data's > identifiability_log_sigma.
+constexpr double kWeakDirectionWeight = 10.0;
+
 ceres::LossFunction* makeLoss(LossType type, double scale_rad, double sigma) {
   // The residuals are in units of sigma, so the loss scale is too.
   const double a = scale_rad / sigma;
@@ -420,6 +436,35 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
     fit.covariance_valid = false;
   }
   assessIdentifiability(observations, c, p, &fit);
+  if (fit.rank_deficient && !fit.failed && !observations.empty()) {
+    // Along the direction the data leave unconstrained the fit wanders with their noise (data-only
+    // sd above identifiability_log_sigma: two pivots at one finger distance moved it by a factor
+    // of 8 in mu and 3.5 in xi, and the next plan missed by 0.28 rad). The prior decides it: the
+    // same fit with the prior's coordinate along that direction held. The data-determined
+    // combination stays the data's; the verdict, the direction and the covariance stay those of
+    // the free fit (the uncertainty along it is the data's, not the prior's).
+    double held[2] = {p[0], p[1]};
+    auto problem = buildProblem(observations, c, centre_mu, centre_xi, c.loss, c.loss_scale, held);
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<DirectionPriorResidual, 1, 2>(new DirectionPriorResidual(
+                                  fit.weak_direction, std::log(centre_mu), std::log(centre_xi), kWeakDirectionWeight)),
+                              nullptr, held);
+    const SolveOutcome outcome = solve(*problem, c, held);
+    fit.iterations += outcome.iterations;
+    const double rms = outcome.usable ? rmsResidual(observations, c, std::exp(held[0]), std::exp(held[1]))
+                                      : std::numeric_limits<double>::infinity();
+    if (outcome.usable && std::isfinite(rms)) {
+      // The free fit's covariance in ln units, carried to the held point: scaled by diag(mu, xi).
+      const double rm = std::exp(held[0] - p[0]), rx = std::exp(held[1] - p[1]);
+      fit.covariance = {fit.covariance[0] * rm * rm, fit.covariance[1] * rm * rx, fit.covariance[2] * rm * rx,
+                        fit.covariance[3] * rx * rx};
+      p[0] = held[0];
+      p[1] = held[1];
+      fit.mu = std::exp(p[0]);
+      fit.xi = std::exp(p[1]);
+      fit.rms = rms;
+      fit.converged = fit.converged && outcome.converged;
+    }
+  }
 
   std::ostringstream os;
   os.precision(4);

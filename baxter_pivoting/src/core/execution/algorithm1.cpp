@@ -44,6 +44,35 @@ bool IdentificationProbe::offer(const PlannedPivot& probe) {
   return false;
 }
 
+namespace {
+bool containsDistance(const std::vector<double>& distances, double d) {
+  return std::any_of(distances.begin(), distances.end(), [d](double x) { return std::abs(x - d) <= 1e-6; });
+}
+}  // namespace
+
+void EstimateDistances::accepted(double distance, unsigned observations_used) {
+  if (observations_used == used_) return;  // not used (an outlier): the estimate does not rest on it
+  // One observation, or fewer than before: the estimate was reset before this one.
+  if (observations_used <= 1 || observations_used < used_) distances_.clear();
+  used_ = observations_used;
+  if (observations_used > 0 && std::isfinite(distance) && !containsDistance(distances_, distance))
+    distances_.push_back(distance);
+}
+
+void EstimateDistances::estimateChanged(unsigned observations_used) {
+  if (observations_used == used_) return;
+  // Another client reset, restored or added observations: what they rest on is not known here.
+  if (observations_used < used_ || observations_used == 0) distances_.clear();
+  used_ = observations_used;
+}
+
+std::vector<double> EstimateDistances::together(const std::vector<double>& goal_tried) const {
+  std::vector<double> out = goal_tried;
+  for (double d : distances_)
+    if (!containsDistance(out, d)) out.push_back(d);
+  return out;
+}
+
 bool exceedsLimit(double value, double limit) {
   return std::abs(value) > limit + 1e-9 * std::max(1.0, std::abs(limit));
 }

@@ -128,6 +128,7 @@ void PivotExecutor::onFriction(const FrictionEstimate::ConstPtr& msg) {
   mu_ = msg->mu;
   xi_ = msg->xi;
   identified_ = msg->identified;
+  estimate_distances_.estimateChanged(msg->observations_used);
 }
 
 // ---- One goal (its own thread): Algorithm 1 ------------------------------------------------------
@@ -300,7 +301,12 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   // Checked against the envelope only where it was computed: at the start pose. Combined, stage 1 is
   // checked into the target pose; reaching then pivoting, from it (prepareEnvelopeStage1).
   const bool at_start_pose = !run.combined && run.fallback != ReachFallback::kReachThenPivot;
-  const PlanPivot::Response action = plan(start, goal, gravity, run.tried, at_start_pose);
+  std::vector<double> tried;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    tried = estimate_distances_.together(run.tried);
+  }
+  const PlanPivot::Response action = plan(start, goal, gravity, tried, at_start_pose);
   run.tried.push_back(action.finger_distance);
   feedback_.initial_velocity = action.initial_velocity;
   feedback_.finger_distance = action.finger_distance;
@@ -365,6 +371,7 @@ void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, doub
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     identified_ = estimate.identified;
+    estimate_distances_.accepted(executed.finger_distance, estimate.observations_used);
   }
   publishFeedback();
 }

@@ -126,7 +126,8 @@ class PivotExecutor {
                           AttemptEntry& entry, GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   InPlaneGravity gravityInPivotFrame();
-  /// The action for this attempt; `tried` = this goal's finger distances so far (identification).
+  /// The action for this attempt; `tried` = the finger distances to vary away from while the
+  /// estimate is unidentified: this goal's so far and those the estimate rests on.
   /// `at_start_pose`: the plan is checked against the velocity envelope (computed for the start
   /// pose); a combined reach checks stage 1 at the target pose instead.
   PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
@@ -242,6 +243,8 @@ class PivotExecutor {
   std::mutex friction_mutex_;
   double mu_ = 0.0, xi_ = 0.0;
   bool identified_ = false;  ///< the latest estimate fixes both mu and xi from data
+  /// The finger distances the latest estimate rests on, across goals (identification).
+  EstimateDistances estimate_distances_;
 };
 
 }  // namespace baxter_pivoting

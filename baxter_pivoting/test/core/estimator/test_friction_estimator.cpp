@@ -224,6 +224,31 @@ TEST(FrictionFit, RepeatingOneActionIsRankDeficient) {
   EXPECT_NE(fit.message.find("unconstrained"), std::string::npos) << fit.message;
 }
 
+TEST(FrictionFit, ThePriorHoldsTheDirectionTwoPivotsAtOneDistanceLeaveFree) {
+  // Two goals that each pivoted once at 18.3 mm with nearly the same speed, the second landing
+  // 0.03 rad past the model (finger noise): the data fix one combination of mu and xi and leave the
+  // other to noise. The prior is the truth here; along the free direction the estimate must stay
+  // at the prior's coordinate (the free fit went to mu / 8 and xi x 3.5 on such data, and the next
+  // plan missed by 0.28 rad), and the fixed combination must still explain the angles.
+  FrictionEstimatorConfig config;
+  config.prior_mu = kTrueMu;
+  config.prior_xi = kTrueXi;
+  std::mt19937 rng(3);
+  FrictionObservation a = observe({14.0, 0.0183}, rng, 0.0, 0.0);
+  FrictionObservation b = observe({15.4, 0.0183}, rng, a.observed_angle, 0.0);
+  b.observed_angle += 0.03;
+  const auto fit = fitFriction({a, b}, config, kTrueMu, kTrueXi, kTrueMu, kTrueXi);
+  ASSERT_TRUE(fit.rank_deficient) << fit.message;
+  const double along = fit.weak_direction[0] * std::log(fit.mu / kTrueMu) + fit.weak_direction[1] * std::log(fit.xi / kTrueXi);
+  EXPECT_LT(std::abs(along), 0.05) << fit.message;
+  EXPECT_LT(fit.rms, 0.02) << fit.message;
+  // The data-determined combination moved to explain the late landing.
+  const double across = -fit.weak_direction[1] * std::log(fit.mu / kTrueMu) + fit.weak_direction[0] * std::log(fit.xi / kTrueXi);
+  EXPECT_GT(std::abs(across), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.3) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.3) << fit.message;
+}
+
 TEST(FrictionFit, OneFingerDistanceLeavesXiPoorlyDetermined) {
   // xi enters only through c = xi (d0 - d), and with several velocities at one d the shape of
   // theta(omega0) still separates mu from c, so one distance is not exactly rank-deficient; but

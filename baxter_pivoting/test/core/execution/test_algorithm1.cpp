@@ -329,3 +329,41 @@ TEST(StopDeceleration, TheMeasuredOneStandsOnlyWhereTheSamplesResolveADifference
   // The paper's belief (an instantaneous stop) stays instantaneous.
   EXPECT_TRUE(std::isinf(reportedStopDeceleration(1000.0, std::numeric_limits<double>::infinity(), 15.0, 0.01)));
 }
+
+// ---- EstimateDistances: what the identification probe varies away from across goals ----------
+
+TEST(EstimateDistances, KeepsTheDistancesTheEstimateRestsOnAcrossGoals) {
+  EstimateDistances kept;
+  kept.accepted(0.0183, 1);  // the first observation after a reset
+  EXPECT_EQ(kept.together({}), std::vector<double>({0.0183})) << "the next goal must vary away from 18.3 mm";
+  kept.accepted(0.0183, 2);  // the next goal pivoted at the same distance: kept once
+  kept.accepted(0.0171, 3);
+  EXPECT_EQ(kept.distances(), std::vector<double>({0.0183, 0.0171}));
+  // This goal's own attempts first, then the estimate's not already among them.
+  EXPECT_EQ(kept.together({0.0175, 0.01710000001}), std::vector<double>({0.0175, 0.01710000001, 0.0183}));
+}
+
+TEST(EstimateDistances, AnObservationTheEstimatorDidNotUseIsNotKept) {
+  EstimateDistances kept;
+  kept.accepted(0.0183, 1);
+  kept.accepted(0.0187, 1);  // count unchanged: rejected as an outlier, the estimate does not rest on it
+  EXPECT_EQ(kept.distances(), std::vector<double>({0.0183}));
+  kept.accepted(0.0175, 2);
+  kept.accepted(0.0171, 1);  // fewer than before: reset in between (its message missed), this one alone
+  EXPECT_EQ(kept.distances(), std::vector<double>({0.0171}));
+}
+
+TEST(EstimateDistances, AResetForgetsAndObservationsFromElsewhereKeep) {
+  EstimateDistances kept;
+  kept.accepted(0.0183, 1);
+  kept.accepted(0.0171, 2);
+  kept.estimateChanged(2);  // our own update, published: nothing changes
+  EXPECT_EQ(kept.distances().size(), 2u);
+  kept.estimateChanged(5);  // another client added three: the estimate still rests on ours
+  EXPECT_EQ(kept.distances().size(), 2u);
+  kept.estimateChanged(0);  // reset_friction
+  EXPECT_TRUE(kept.distances().empty());
+  EXPECT_TRUE(kept.together({}).empty()) << "after a reset the probe starts from nothing tried";
+  kept.accepted(0.0179, 1);
+  EXPECT_EQ(kept.distances(), std::vector<double>({0.0179}));
+}
