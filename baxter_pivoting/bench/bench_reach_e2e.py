@@ -10,6 +10,9 @@ the tool at 0.52 rad, at known friction:
               the arm there).
 Wall time from sending the (first) goal to the (last) result, success (tool within the tolerance
 and the gripper within 1 cm / 0.05 rad of the pose, through tf) and the final pose errors.
+The sequential run twice: with the executor's own return to the start pose (reset/*, gentler than
+the reach), and on a second launch with reset/* at the reach's limits (reset_at_reach_limits.yaml),
+the baseline that moves the arm as fast as the combined run does.
 """
 import math
 import os
@@ -49,9 +52,25 @@ def random_offsets(n, seed=7):
     return out
 
 
+EQUAL_LIMITS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "reset_at_reach_limits.yaml")
+
+
 def main():
+    rows = run(["mu:=%r" % MU, "xi:=%r" % XI], combined_too=True)
+    if rows is None:
+        return 1
+    equal = run(["mu:=%r" % MU, "xi:=%r" % XI, "executor_overrides:=%s" % EQUAL_LIMITS], combined_too=False)
+    if equal is None:
+        return 1
+    report(rows, equal)
+    return 0
+
+
+def run(launch_args, combined_too):
+    """The poses on one launch of pivot_demo.launch: [(offset, yaw, combined or None, sequential)],
+    None without a /pivot/pivot server."""
     port = pivot_bench.use_free_master()
-    with pivot_bench.demo_launch(port, "bench_reach", ["mu:=%r" % MU, "xi:=%r" % XI]):
+    with pivot_bench.demo_launch(port, "bench_reach", launch_args):
         import rospy
         import tf2_ros
         from geometry_msgs.msg import PoseStamped
@@ -61,7 +80,7 @@ def main():
         client = pivot_bench.PivotClient("bench_reach")
         if not client.connected():
             print("## Pivoting while reaching (bench_reach_e2e.py)\n\nno /pivot/pivot server")
-            return 1
+            return None
         tf_buffer = tf2_ros.Buffer()
         tf2_ros.TransformListener(tf_buffer)
         base = rospy.get_param("/pivot/base_frame")
@@ -125,10 +144,12 @@ def main():
             grasp = around_start(*offsets[2 * i])
             pose = around_start(*offsets[2 * i + 1])
             offset, yaw = offsets[2 * i + 1]
-            at(grasp)
-            t0 = time.time()
-            r = goal(TARGET, pose)
-            combined = outcome(r, pose, time.time() - t0)
+            combined = None
+            if combined_too:
+                at(grasp)
+                t0 = time.time()
+                r = goal(TARGET, pose)
+                combined = outcome(r, pose, time.time() - t0)
             at(grasp)
             t0 = time.time()
             first = goal(TARGET)
@@ -136,11 +157,10 @@ def main():
             sequential = outcome(second if second else first, pose, time.time() - t0)
             sequential["ok"] = sequential["ok"] and second is not None and second.success
             rows.append((offset, yaw, combined, sequential))
-        report(rows)
-        return 0
+        return rows
 
 
-def report(rows):
+def report(rows, equal):
     print("## Pivoting while reaching (bench_reach_e2e.py)\n")
     print("%d random pairs of gripper poses, each 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about "
           "the vertical: the arm holds the tool at 0 at the first (where it grasped it) and takes it to the second "
@@ -173,6 +193,17 @@ def report(rows):
     print("\nSequential / combined wall time, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
           % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
              len(ratios)))
+    e = [r[3] for r in equal]
+    e_ok = [x for x in e if x["ok"]] or e
+    print("\nThe sequential baseline with the return to the start pose at the reach's limits (reset/* = reach/*: "
+          "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses): succeeded %d / %d, wall time "
+          "median (max) %.2f (%.2f) s, final pose error median %.2f mm." % (
+              sum(x["ok"] for x in e), len(e), med(e, "seconds"), max(x["seconds"] for x in e),
+              1e3 * med(e_ok, "position")))
+    equal_ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(rows, equal) if a[2]["ok"] and b[3]["ok"]]
+    print("Its wall time / combined, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
+          % (statistics.median(equal_ratios) if equal_ratios else float("nan"),
+             min(equal_ratios) if equal_ratios else float("nan"), len(equal_ratios)))
 
 
 if __name__ == "__main__":

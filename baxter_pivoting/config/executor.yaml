@@ -26,7 +26,8 @@ start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
 reset:                        # the return to the start pose: a smooth joint trajectory streamed as
                               # position-mode targets at 100 Hz (like baxter_interface)
-  max_velocity: 0.6           # rad/s per joint
+  max_velocity: 0.6           # rad/s per shoulder and elbow joint (s0 s1 e0 e1)
+  max_wrist_velocity: 0.6     # rad/s per wrist joint (w0 w1 w2); as reach/max_wrist_velocity
   max_acceleration: 1.5       # rad/s^2 per joint: gentle, the tool is held by friction only
 reach:                        # a goal with a target pose: the joint move to the point where stage 1
                               # starts, so that stage 1 ends at the pose (execution/reach_motion.h);

@@ -174,13 +174,13 @@ FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorX
                                   const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
                                   double theta_dot0, const ReachSettings& settings);
 
-/// Pivot then reach from `current`: the move to `setup.start_pose` at `reset_velocity` /
-/// `reset_acceleration`, stage 1 there (checkStage1: the pivot the envelope was computed for), then
+/// Pivot then reach from `current`: the move to `setup.start_pose` at `reset_velocities` (rad/s,
+/// one per joint) / `reset_acceleration`, stage 1 there (checkStage1: the pivot the envelope was computed for), then
 /// the move to the pose's joints (IK from where stage 1 comes to rest) at `settings`' limits.
 FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorXd& current,
                                   const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
-                                  double theta_dot0, double reset_velocity, double reset_acceleration,
-                                  const ReachSettings& settings);
+                                  double theta_dot0, const std::vector<double>& reset_velocities,
+                                  double reset_acceleration, const ReachSettings& settings);
 
 /// Why a goal's target pose cannot be used (empty when it can): an empty frame, a non-finite
 /// position, a quaternion (x, y, z, w) that is not finite or not of unit length within 1e-3, a

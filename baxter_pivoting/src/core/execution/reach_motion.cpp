@@ -525,10 +525,13 @@ FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorX
 
 FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorXd& current,
                                   const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
-                                  double theta_dot0, double reset_velocity, double reset_acceleration,
-                                  const ReachSettings& settings) {
+                                  double theta_dot0, const std::vector<double>& reset_velocities,
+                                  double reset_acceleration, const ReachSettings& settings) {
   validateFallbackInput(arm, current, theta, theta_dot0, settings);
-  if (!(reset_velocity > 0.0) || !(reset_acceleration > 0.0)) fail("the reset's velocity and acceleration must be > 0");
+  const bool velocities_ok = reset_velocities.size() == static_cast<std::size_t>(arm.dof()) &&
+                             std::all_of(reset_velocities.begin(), reset_velocities.end(), [](double v) { return v > 0.0; });
+  if (!velocities_ok || !(reset_acceleration > 0.0))
+    fail("the reset's velocities (one per joint) and acceleration must be > 0");
   setup.stage1.validate(arm.dof());
   if (setup.start_pose.size() != arm.dof() || !setup.start_pose.allFinite()) fail("the start pose must be finite");
   FallbackOption out;
@@ -547,8 +550,7 @@ FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorX
   out.target = ik.q;
   out.feasible = true;
   out.motion_time =
-      moveTime(current, setup.start_pose, std::vector<double>(static_cast<std::size_t>(arm.dof()), reset_velocity),
-               reset_acceleration) +
+      moveTime(current, setup.start_pose, reset_velocities, reset_acceleration) +
       moveTime(rest, ik.q, settings.velocities(arm.dof()), settings.max_acceleration);
   return out;
 }

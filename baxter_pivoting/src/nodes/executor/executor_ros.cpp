@@ -740,8 +740,8 @@ void PivotExecutor::grip() {
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
-  const std::vector<double> velocities(static_cast<std::size_t>(kinematics_.dof()), settings_.reset_max_velocity);
-  moveJoints(settings_.start_pose, velocities, settings_.reset_max_acceleration, "the start pose", nullptr);
+  moveJoints(settings_.start_pose, jointVelocityLimits(settings_.reset_max_velocity, settings_.reset_max_wrist_velocity),
+             settings_.reset_max_acceleration, "the start pose", nullptr);
 }
 
 void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities,
@@ -838,10 +838,14 @@ ReachSettings PivotExecutor::reachSettings() const {
 }
 
 std::vector<double> PivotExecutor::reachVelocities() const {
+  return jointVelocityLimits(settings_.reach_max_velocity, settings_.reach_max_wrist_velocity);
+}
+
+std::vector<double> PivotExecutor::jointVelocityLimits(double arm, double wrist) const {
   // Chain order s0 s1 e0 e1 w0 w1 w2: the wrist's motors are more than twice as fast (URDF 4 rad/s
   // against 1.5).
-  std::vector<double> v(static_cast<std::size_t>(kinematics_.dof()), settings_.reach_max_velocity);
-  for (std::size_t i = 4; i < v.size(); ++i) v[i] = settings_.reach_max_wrist_velocity;
+  std::vector<double> v(static_cast<std::size_t>(kinematics_.dof()), arm);
+  for (std::size_t i = 4; i < v.size(); ++i) v[i] = wrist;
   return v;
 }
 
@@ -866,7 +870,8 @@ void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, co
     try {
       rtp = planReachThenPivot(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity, reach);
       ptr = planPivotThenReach(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity,
-                               settings_.reset_max_velocity, settings_.reset_max_acceleration, reach);
+                               jointVelocityLimits(settings_.reset_max_velocity, settings_.reset_max_wrist_velocity),
+                               settings_.reset_max_acceleration, reach);
     } catch (const std::invalid_argument& e) {
       throw Aborted{std::string("the fallback cannot be planned: ") + e.what()};
     }

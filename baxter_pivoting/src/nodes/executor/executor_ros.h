@@ -147,6 +147,8 @@ class PivotExecutor {
   ReachSettings reachSettings() const;
   /// reach/max_velocity for the shoulder and elbow, reach/max_wrist_velocity for the wrist (rad/s).
   std::vector<double> reachVelocities() const;
+  /// Per-joint velocity limits: `arm` for s0 s1 e0 e1, `wrist` for w0 w1 w2 (chain order).
+  std::vector<double> jointVelocityLimits(double arm, double wrist) const;
   Stage1Setup reachStage1Setup(const PlanPivot::Response& action);
   /// After combining proved infeasible (`why`): reach then pivot or pivot then reach, whichever can
   /// run with the shorter moves (reach_motion.h chooseFallback), the arm moved to where the pivot

@@ -14,6 +14,9 @@ using namespace baxter_pivoting;
 namespace bt = baxter_pivoting::testing;
 
 namespace {
+
+// config/executor.yaml reset/*: 0.6 rad/s for every joint (the wrist's too).
+const std::vector<double> kResetVelocities(7, 0.6);
 const std::vector<double> kJointAccelerations = {20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0};
 
 const ArmKinematics& arm() {
@@ -380,7 +383,7 @@ TEST(ReachFallbacks, AtTheLowerWristLimitStage1FromThePoseRunsWhereTheReachCanno
   // pose and back.
   const FallbackOption rtp = planReachThenPivot(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
   const FallbackOption ptr =
-      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, 0.6, 1.5, settings);
+      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, kResetVelocities, 1.5, settings);
   ASSERT_TRUE(rtp.feasible) << rtp.problem;
   ASSERT_TRUE(ptr.feasible) << ptr.problem;
   EXPECT_LT((rtp.target - at_pose).cwiseAbs().maxCoeff(), 1e-3);
@@ -402,7 +405,7 @@ TEST(ReachFallbacks, AtTheUpperWristLimitOnlyPivotThenReachRuns) {
   EXPECT_NE(rtp.problem.find("stage 1 from the target pose"), std::string::npos) << rtp.problem;
   EXPECT_NE(rtp.problem.find("left_w1"), std::string::npos) << rtp.problem;
   const FallbackOption ptr =
-      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, 0.6, 1.5, settings);
+      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, kResetVelocities, 1.5, settings);
   ASSERT_TRUE(ptr.feasible) << ptr.problem;
   EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
 }
@@ -412,15 +415,19 @@ TEST(ReachFallbacks, APoseOutOfReachLeavesNeither) {
   const FallbackOption rtp =
       planReachThenPivot(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
   const FallbackOption ptr = planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
-                                                0.6, 1.5, ReachSettings());
+                                                kResetVelocities, 1.5, ReachSettings());
   EXPECT_FALSE(rtp.feasible);
   EXPECT_FALSE(ptr.feasible);
   EXPECT_NE(rtp.problem.find("pose unreachable"), std::string::npos) << rtp.problem;
   EXPECT_NE(ptr.problem.find("pose unreachable"), std::string::npos) << ptr.problem;
   EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kNone);
-  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0, 0.0, 1.5,
-                                  ReachSettings()),
+  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
+                                  std::vector<double>(7, 0.0), 1.5, ReachSettings()),
                std::invalid_argument);
+  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
+                                  std::vector<double>(6, 0.6), 1.5, ReachSettings()),
+               std::invalid_argument)
+      << "one velocity per joint";
   EXPECT_THROW(planReachThenPivot(arm(), Eigen::VectorXd::Zero(3), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings()),
                std::invalid_argument);
 }
