@@ -14,6 +14,7 @@ The sequential run twice: with the executor's own return to the start pose (rese
 the reach), and on a second launch with reset/* at the reach's limits (reset_at_reach_limits.yaml),
 the baseline that moves the arm as fast as the combined run does.
 """
+import json
 import math
 import os
 import random
@@ -55,12 +56,23 @@ def random_offsets(n, seed=7):
 EQUAL_LIMITS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "reset_at_reach_limits.yaml")
 
 
+CASES = ("default", "equal_limits")
+
+
 def main():
-    rows = run(["mu:=%r" % MU, "xi:=%r" % XI], combined_too=True)
-    if rows is None:
-        return 1
-    equal = run(["mu:=%r" % MU, "xi:=%r" % XI, "executor_overrides:=%s" % EQUAL_LIMITS], combined_too=False)
-    if equal is None:
+    if len(sys.argv) == 3 and sys.argv[1] == "--measure":
+        # One launch per child (rospy joins one master per process): its rows as JSON, last line.
+        args = ["mu:=%r" % MU, "xi:=%r" % XI]
+        if sys.argv[2] == "equal_limits":
+            args.append("executor_overrides:=%s" % EQUAL_LIMITS)
+        rows = run(args, combined_too=sys.argv[2] == "default")
+        if rows is None:
+            return 1
+        print(json.dumps(rows))
+        return 0
+    rows, equal = pivot_bench.measure_in_children(__file__, CASES)
+    if rows is None or equal is None:
+        print("## Pivoting while reaching (bench_reach_e2e.py)\n\na launch failed (no /pivot/pivot server)")
         return 1
     report(rows, equal)
     return 0
@@ -79,7 +91,7 @@ def run(launch_args, combined_too):
 
         client = pivot_bench.PivotClient("bench_reach")
         if not client.connected():
-            print("## Pivoting while reaching (bench_reach_e2e.py)\n\nno /pivot/pivot server")
+            print("bench_reach_e2e: no /pivot/pivot server", file=sys.stderr)
             return None
         tf_buffer = tf2_ros.Buffer()
         tf2_ros.TransformListener(tf_buffer)
