@@ -155,8 +155,9 @@ struct StopSample {
 /// The stop's deceleration (rad/s^2 of the equivalent velocity, dynamics/release_model.h) from
 /// the samples and the cruise's velocity: a least-squares line through the samples on the ramp
 /// down (between 5 % and 95 % of the cruise, where the joints decelerate at their limits) when
-/// there are two or more; with one, from the stop command to it (a command latency makes that an
-/// underestimate); NaN with none (joint states slower than the stop) or a cruise of 0.
+/// there are two or more; with one, from the stop command, or from the last sample after it that
+/// still shows the cruise, to it (so a late stop is not read as a slow one; still a lower bound,
+/// by up to a sample period); NaN with none (joint states slower than the stop) or a cruise of 0.
 double measuredStopDeceleration(const std::vector<StopSample>& samples, double cruise_velocity);
 /// How finely the samples resolve the stop in time: the median spacing of their stamps (s);
 /// infinity with fewer than two.

@@ -146,6 +146,14 @@ double measuredStopDeceleration(const std::vector<StopSample>& samples, double c
   const double v0 = std::abs(cruise_velocity);
   if (!(v0 > 0.0) || !std::isfinite(v0)) return std::numeric_limits<double>::quiet_NaN();
   double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
+  // The stop cannot have begun before a sample that still shows the cruise: a late first zero
+  // command (a stalled loop) would otherwise count as a slow stop (222 rad/s^2 read where the
+  // joints stopped at ~1140, and the fit's xi fell to 5.3).
+  double origin = 0.0;
+  for (const StopSample& s : samples) {
+    const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;
+    if (std::isfinite(v) && std::isfinite(s.t) && v > 0.95 * v0) origin = std::max(origin, s.t);
+  }
   for (const StopSample& s : samples) {
     const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;  // along the cruise
     if (!std::isfinite(v) || !std::isfinite(s.t) || v < 0.05 * v0 || v > 0.95 * v0) continue;
@@ -155,7 +163,7 @@ double measuredStopDeceleration(const std::vector<StopSample>& samples, double c
     stt += s.t * s.t;
     stv += s.t * v;
   }
-  if (n == 1) return st > 0.0 ? (v0 - sv) / st : std::numeric_limits<double>::quiet_NaN();
+  if (n == 1) return st > origin ? (v0 - sv) / (st - origin) : std::numeric_limits<double>::quiet_NaN();
   const double det = n * stt - st * st;
   if (n < 2 || !(det > 0.0)) return std::numeric_limits<double>::quiet_NaN();
   const double slope = (n * stv - st * sv) / det;

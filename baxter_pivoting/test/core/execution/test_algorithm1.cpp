@@ -293,6 +293,17 @@ TEST(StopDeceleration, OneSampleOnTheRampCountsFromTheStopCommand) {
   EXPECT_NEAR(measuredStopDeceleration({{-0.005, 15.0}, {0.005, 9.0}, {0.015, 0.0}}, 15.0), 1200.0, 1e-9);
 }
 
+TEST(StopDeceleration, ALateStopIsNotASlowOne) {
+  // The joints kept the cruise until 45 ms after the stop command (a stalled command loop), then
+  // stopped at 1200 rad/s^2 from 50 ms: one sample on the ramp, at 55 ms. Timed from the command
+  // it would read 109 rad/s^2 (a 137 ms stop); from the last cruise sample, 600, within one sample
+  // period of the truth, which reportedStopDeceleration then leaves to the expected value.
+  const std::vector<StopSample> late = {{-0.005, 15.0}, {0.005, 15.0}, {0.045, 15.0}, {0.055, 9.0}, {0.065, 0.0}};
+  const double measured = measuredStopDeceleration(late, 15.0);
+  EXPECT_NEAR(measured, 600.0, 1e-6);
+  EXPECT_DOUBLE_EQ(reportedStopDeceleration(measured, 1250.0, 15.0, stopResolution(late)), 1250.0);
+}
+
 TEST(StopDeceleration, NoSampleOnTheRampOrNoCruiseIsNotAMeasurement) {
   EXPECT_TRUE(std::isnan(measuredStopDeceleration({{-0.005, 15.0}, {0.02, 0.0}}, 15.0)));
   EXPECT_TRUE(std::isnan(measuredStopDeceleration({}, 15.0)));
