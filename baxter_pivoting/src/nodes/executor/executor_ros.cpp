@@ -606,9 +606,17 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   ros::Rate rate(settings_.command_rate);
   const ros::Time start = ros::Time::now();
   Stage1Outcome out;
+  // The profile's own clock: it advances by the time since the last cycle, but never by more than
+  // 1.5 command periods. A late cycle (4-9 ms gaps at 800 Hz were seen) would otherwise command the
+  // ramp's accumulated step at once, which the joints take at their acceleration limits: the jolt
+  // let the closed grip slip (-0.015 rad during one 15 rad/s ramp). The ramp stretches instead.
+  double t = 0.0;
+  ros::Time last = start;
   while (true) {
     checkCancelAndFaults();
-    const double t = (ros::Time::now() - start).toSec();
+    const ros::Time now = ros::Time::now();
+    t += std::min((now - last).toSec(), 1.5 / settings_.command_rate);
+    last = now;
     if (!out.released && t >= m.profile.stopTime() + m.release_at) {
       arm_.gripperGo(m.release_percent);
       fingers_closed_ = false;
@@ -638,7 +646,9 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
     rate.sleep();
   }
   // What the stop hands the tool, from the joints' own velocities at full speed.
-  out.measured = measuredInitialVelocity(m.angle, m.tip_T_pivot, start + ros::Duration(m.profile.ramp_time));
+  // The cruise began (wall time) when the profile's clock passed the ramp time.
+  out.measured = measuredInitialVelocity(m.angle, m.tip_T_pivot,
+                                         last - ros::Duration(std::max(0.0, t - m.profile.ramp_time)));
   return out;
 }
 
