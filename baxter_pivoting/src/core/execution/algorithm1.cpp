@@ -62,7 +62,7 @@ void EstimateDistances::accepted(double distance, unsigned observations_used) {
 void EstimateDistances::estimateChanged(unsigned observations_used) {
   if (observations_used == used_) return;
   // Another client reset, restored or added observations: what they rest on is not known here.
-  if (observations_used < used_ || observations_used == 0) distances_.clear();
+  if (observations_used < used_) distances_.clear();
   used_ = observations_used;
 }
 
@@ -149,13 +149,14 @@ double measuredStopDeceleration(const std::vector<StopSample>& samples, double c
   // The stop cannot have begun before a sample that still shows the cruise: a late first zero
   // command (a stalled loop) would otherwise count as a slow stop (222 rad/s^2 read where the
   // joints stopped at ~1140, and the fit's xi fell to 5.3).
+  const auto along = [cruise_velocity](const StopSample& s) { return cruise_velocity < 0 ? -s.velocity : s.velocity; };
   double origin = 0.0;
   for (const StopSample& s : samples) {
-    const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;
+    const double v = along(s);
     if (std::isfinite(v) && std::isfinite(s.t) && v > 0.95 * v0) origin = std::max(origin, s.t);
   }
   for (const StopSample& s : samples) {
-    const double v = cruise_velocity < 0 ? -s.velocity : s.velocity;  // along the cruise
+    const double v = along(s);
     if (!std::isfinite(v) || !std::isfinite(s.t) || v < 0.05 * v0 || v > 0.95 * v0) continue;
     n += 1;
     st += s.t;

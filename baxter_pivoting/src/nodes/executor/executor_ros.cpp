@@ -750,7 +750,7 @@ void PivotExecutor::grip() {
 void PivotExecutor::returnToStart() {
   setStage(PivotFeedback::STAGE_RESETTING);
   grip();
-  moveJoints(settings_.start_pose, jointVelocityLimits(settings_.reset_max_velocity, settings_.reset_max_wrist_velocity),
+  moveJoints(settings_.start_pose, resetVelocities(),
              settings_.reset_max_acceleration, "the start pose", nullptr);
 }
 
@@ -847,6 +847,10 @@ ReachSettings PivotExecutor::reachSettings() const {
   return reach;
 }
 
+std::vector<double> PivotExecutor::resetVelocities() const {
+  return jointVelocityLimits(settings_.reset_max_velocity, settings_.reset_max_wrist_velocity);
+}
+
 std::vector<double> PivotExecutor::reachVelocities() const {
   return jointVelocityLimits(settings_.reach_max_velocity, settings_.reach_max_wrist_velocity);
 }
@@ -880,7 +884,7 @@ void PivotExecutor::fallBack(double angle, const PlanPivot::Response& action, co
     try {
       rtp = planReachThenPivot(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity, reach);
       ptr = planPivotThenReach(kinematics_, now, run.base_T_target, setup, angle, action.initial_velocity,
-                               jointVelocityLimits(settings_.reset_max_velocity, settings_.reset_max_wrist_velocity),
+                               resetVelocities(),
                                settings_.reset_max_acceleration, reach);
     } catch (const std::invalid_argument& e) {
       throw Aborted{std::string("the fallback cannot be planned: ") + e.what()};

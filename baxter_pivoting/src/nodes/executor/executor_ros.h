@@ -145,6 +145,8 @@ class PivotExecutor {
   void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
   /// The reach and the stage-1 setup approachViaPoint and the fallbacks plan with.
   ReachSettings reachSettings() const;
+  /// reset/max_velocity for the shoulder and elbow, reset/max_wrist_velocity for the wrist (rad/s).
+  std::vector<double> resetVelocities() const;
   /// reach/max_velocity for the shoulder and elbow, reach/max_wrist_velocity for the wrist (rad/s).
   std::vector<double> reachVelocities() const;
   /// Per-joint velocity limits: `arm` for s0 s1 e0 e1, `wrist` for w0 w1 w2 (chain order).
