@@ -139,5 +139,5 @@ catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py be
   bench/bench_reach_e2e.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 # The module the end-to-end benches import from their own folder (not a program).
-install(FILES bench/pivot_bench.py bench/reset_at_reach_limits.yaml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
+install(FILES bench/pivot_bench.py bench/reset_at_reach_limits.yaml bench/reset_at_reach_limits_velocity_mode.yaml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 install(TARGETS ${PROJECT_NAME}_planner_roundtrip_client RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

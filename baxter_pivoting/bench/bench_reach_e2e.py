@@ -10,9 +10,10 @@ the tool at 0.52 rad, at known friction:
               the arm there).
 Wall time from sending the (first) goal to the (last) result, success (tool within the tolerance
 and the gripper within 1 cm / 0.05 rad of the pose, through tf) and the final pose errors.
-The sequential run twice: with the executor's own return to the start pose (reset/*, gentler than
-the reach), and on a second launch with reset/* at the reach's limits (reset_at_reach_limits.yaml),
-the baseline that moves the arm as fast as the combined run does.
+The sequential run three times: with the executor's own return to the start pose (reset/*, gentler
+than the reach); on a second launch with reset/* at the reach's limits (reset_at_reach_limits.yaml),
+the baseline that moves the arm as fast as the combined run does; and on a third with its moves in
+velocity mode too (reset_at_reach_limits_velocity_mode.yaml), as the combined goal's approach is.
 """
 import json
 import math
@@ -53,28 +54,28 @@ def random_offsets(n, seed=7):
     return out
 
 
-EQUAL_LIMITS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "reset_at_reach_limits.yaml")
-
-
-CASES = ("default", "equal_limits")
+HERE = os.path.dirname(os.path.abspath(__file__))
+OVERRIDES = {"equal_limits": os.path.join(HERE, "reset_at_reach_limits.yaml"),
+             "equal_limits_velocity_mode": os.path.join(HERE, "reset_at_reach_limits_velocity_mode.yaml")}
+CASES = ("default", "equal_limits", "equal_limits_velocity_mode")
 
 
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--measure":
         # One launch per child (rospy joins one master per process): its rows as JSON, last line.
         args = ["mu:=%r" % MU, "xi:=%r" % XI]
-        if sys.argv[2] == "equal_limits":
-            args.append("executor_overrides:=%s" % EQUAL_LIMITS)
+        if sys.argv[2] in OVERRIDES:
+            args.append("executor_overrides:=%s" % OVERRIDES[sys.argv[2]])
         rows = run(args, combined_too=sys.argv[2] == "default")
         if rows is None:
             return 1
         print(json.dumps(rows))
         return 0
-    rows, equal = pivot_bench.measure_in_children(__file__, CASES)
-    if rows is None or equal is None:
+    rows, equal, velocity = pivot_bench.measure_in_children(__file__, CASES)
+    if rows is None or equal is None or velocity is None:
         print("## Pivoting while reaching (bench_reach_e2e.py)\n\na launch failed (no /pivot/pivot server)")
         return 1
-    report(rows, equal)
+    report(rows, equal, velocity)
     return 0
 
 
@@ -172,7 +173,7 @@ def run(launch_args, combined_too):
         return rows
 
 
-def report(rows, equal):
+def report(rows, equal, velocity):
     print("## Pivoting while reaching (bench_reach_e2e.py)\n")
     print("%d random pairs of gripper poses, each 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about "
           "the vertical: the arm holds the tool at 0 at the first (where it grasped it) and takes it to the second "
@@ -205,17 +206,20 @@ def report(rows, equal):
     print("\nSequential / combined wall time, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
           % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
              len(ratios)))
-    e = [r[3] for r in equal]
-    e_ok = [x for x in e if x["ok"]] or e
-    print("\nThe sequential baseline with the return to the start pose at the reach's limits (reset/* = reach/*: "
-          "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses): succeeded %d / %d, wall time "
-          "median (max) %.2f (%.2f) s, final pose error median %.2f mm." % (
-              sum(x["ok"] for x in e), len(e), med(e, "seconds"), max(x["seconds"] for x in e),
-              1e3 * med(e_ok, "position")))
-    equal_ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(rows, equal) if a[2]["ok"] and b[3]["ok"]]
-    print("Its wall time / combined, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
-          % (statistics.median(equal_ratios) if equal_ratios else float("nan"),
-             min(equal_ratios) if equal_ratios else float("nan"), len(equal_ratios)))
+    baselines = (("The sequential baseline with the return to the start pose at the reach's limits (reset/* = reach/*: "
+                  "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses)", equal),
+                 ("The same with every joint move in velocity mode as the combined goal's approach "
+                  "(moves_in_velocity_mode; a third launch)", velocity))
+    for what, runs in baselines:
+        e = [r[3] for r in runs]
+        e_ok = [x for x in e if x["ok"]] or e
+        print("\n%s: succeeded %d / %d, wall time median (max) %.2f (%.2f) s, final pose error median %.2f mm." % (
+            what, sum(x["ok"] for x in e), len(e), med(e, "seconds"), max(x["seconds"] for x in e),
+            1e3 * med(e_ok, "position")))
+        ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(rows, runs) if a[2]["ok"] and b[3]["ok"]]
+        print("Its wall time / combined, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
+              % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
+                 len(ratios)))
 
 
 if __name__ == "__main__":

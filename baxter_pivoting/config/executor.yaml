@@ -24,6 +24,10 @@ start_pose:
   right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
 start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
+moves_in_velocity_mode: false # the return to the start pose and the moves onto a target pose: streamed as
+                              # position-mode targets like baxter_interface (false; the arm trails them and
+                              # settles after the trajectory ends), or in velocity mode like a reach's approach,
+                              # the trajectory's velocity plus a bounded pull to its position (true)
 reset:                        # the return to the start pose: a smooth joint trajectory streamed as
                               # position-mode targets at 100 Hz (like baxter_interface)
   max_velocity: 0.6           # rad/s per shoulder and elbow joint (s0 s1 e0 e1)
@@ -42,6 +46,11 @@ reach:                        # a goal with a target pose: the joint move to the
                               # way (J alpha + m r (a - g) . r_perp) against envelope/max_grip_torque and
                               # slows the approach where it would exceed it (at these limits it needs at
                               # most ~0.01 of the 0.028 N m over the bench's 20 poses)
+  max_blend: 1.0              # of stage 1's ramp the approach may overlap (0 .. 1): the approach does not
+                              # stop at the via point, stage 1's ramp starts while it still decelerates
+                              # (velocity mode, the two velocities added) where the grip torque, the joints'
+                              # accelerations, velocities and ranges allow (reach_motion.h); 0: the arm
+                              # stops at the via point and settles there first (position mode)
   position_tolerance: 0.01    # m: the gripper ended at the pose (a goal ending farther aborts)
   orientation_tolerance: 0.05 # rad
   correct_position: 0.002     # m: after the pivot, a larger error is corrected by a last joint move to

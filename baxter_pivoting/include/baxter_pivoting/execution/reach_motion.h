@@ -4,10 +4,12 @@
 //
 // The motion has two segments:
 //  - the approach: a smooth joint move (JointMove, cosine profile) from the current joints, at rest,
-//    to a via point, at rest, at accelerations that keep the tool gripped;
+//    to a via point, at accelerations that keep the tool gripped;
 //  - the final segment: stage 1 as the executor drives it (stage1JointVelocities: the ramp, the
 //    cruise), from the via point to the joints where the stop command goes out. The arm then
 //    stops at its joint accelerations and comes to rest at the target pose.
+// The two overlap where the limits allow (ReachPlan::blend_time): stage 1's ramp starts while the
+// approach still decelerates into the via point, so the arm does not stop between them.
 // The via point is found by integrating stage 1 backwards in time from the stop point, so the
 // approach direction is the one stage 1 needs there; the stop point lies short of the target by
 // what each joint travels while it decelerates. Every limit is checked on the model (checkStage1
@@ -69,6 +71,11 @@ struct ReachSettings {
   std::vector<double> velocities(int dof) const;
   double max_acceleration = 1.5;  ///< rad/s^2 per joint during the approach
   double max_duration = 15.0;     ///< s the approach may take
+  /// The approach need not stop at the via point: its last part may overlap stage 1's ramp, the two
+  /// joint velocities added, for up to this fraction (0 .. 1) of the ramp. The plan takes the largest
+  /// of 1, 1/2 and 1/4 of it that keeps the grip torque, the joints' stage-1 accelerations, their
+  /// velocities and ranges within their limits (ReachPlan::blend_time); 0: the arm stops at the via point.
+  double max_blend = 1.0;
   /// m/s^2 in the base frame: the held tool's weight, part of the torque the grip must pass to it.
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);
   IkSettings ik;
@@ -110,9 +117,19 @@ struct ReachPlan {
   std::vector<double> approach_velocities;  ///< per joint
   double approach_acceleration = 0.0;
   double approach_grip_torque = 0.0;  ///< N m, the largest the grip passes to the tool during the approach
+  /// s of the approach's end that overlap the final segment (at most its ramp): stage 1 starts this
+  /// long before the approach arrives at the via point, from where the approach is then, and the
+  /// approach's velocity (reachApproach(plan).velocityAt) adds to stage 1's until it ends. The via
+  /// point is chosen so that the blended segment still ends at `stop`. 0: the approach stops at the
+  /// via point and stage 1 starts there at rest.
+  double blend_time = 0.0;
   PoseError ik_error;            ///< of the target joints from the target pose
-  double duration() const { return approach_duration + final_segment.stopTime(); }
+  double duration() const { return approach_duration - blend_time + final_segment.stopTime(); }
 };
+
+/// The approach of a planned reach: the joint move from `start` to `via` at the plan's velocities and
+/// acceleration (throws std::invalid_argument on a plan without one).
+JointMove reachApproach(const ReachPlan& plan);
 
 /// The reach from `current` (at rest) to the gripper pose `base_T_tip` whose final segment is
 /// stage 1 for `theta_dot0` (rad/s, sign = direction) with the tool at `theta` (rad), by `setup`'s
@@ -140,8 +157,8 @@ struct ReachSample {
   bool final_segment = false;  ///< stage 1 (else the approach)
 };
 /// The whole reach on the model, every `time_step` s: the approach (the joint move at `settings`'
-/// limits, as planned), then stage 1 integrated forwards from the via point as the executor
-/// drives it, up to the stop command.
+/// limits, as planned) up to blend_time before its end, then stage 1 integrated forwards as the
+/// executor drives it (with the approach's velocity added during the blend), up to the stop command.
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
                                      const ReachSettings& settings, double theta, double theta_dot0, double time_step);
 

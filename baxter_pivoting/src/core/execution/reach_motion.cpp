@@ -49,21 +49,40 @@ std::string jointList(const ArmKinematics& arm, const std::vector<int>& joints) 
   return s;
 }
 
+/// The approach's remaining motion that a blended final segment carries: the approach `move`
+/// still runs for `blend` s when stage 1 starts, and its velocity adds to stage 1's.
+struct Carried {
+  const JointMove* move = nullptr;
+  double blend = 0.0;
+  bool active() const { return move != nullptr && blend > 0.0; }
+  /// s into the approach at `t` s into the final segment.
+  double approachTime(double t) const { return move->duration() - blend + t; }
+};
+
+Eigen::VectorXd toEigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
 /// Stage 1 on the model, as checkStage1 integrates it: `steps` explicit steps ending exactly at the
-/// stop command. The samples (t from the via point) in *out when not null.
+/// stop command. Blended (`carried` active), it starts where the approach is `blend` s before its
+/// end, and the approach's velocity adds to stage 1's until it ends (ReachPlan::blend_time);
+/// else it starts at `via`, at rest. The samples (t from the final segment's start, plus t0) in
+/// *out when not null.
 Eigen::VectorXd integrateStage1(const ArmKinematics& arm, const Eigen::VectorXd& via, const Stage1Setup& setup,
                                 double theta, double theta_dot0, const Stage1Profile& profile, double time_step,
-                                double t0, std::vector<ReachSample>* out) {
+                                double t0, std::vector<ReachSample>* out, const Carried& carried = Carried()) {
   const double end = profile.stopTime();
   const int steps = std::max(1, static_cast<int>(std::ceil(end / time_step)));
   const double dt = end / steps;
-  Eigen::VectorXd q = via;
+  Eigen::VectorXd q = carried.active() ? toEigen(carried.move->at(carried.approachTime(0.0))) : via;
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(arm.dof());
   for (int k = 0; k <= steps; ++k) {
-    const double s = profile.scaleAt(k * dt);
+    const double t = k * dt;
+    const double s = profile.scaleAt(t);
     double scale = 1.0;
     qd = s > 0.0 ? stage1JointVelocities(arm, q, setup, theta, theta_dot0, s, &scale) : Eigen::VectorXd::Zero(arm.dof());
-    if (out) out->push_back({t0 + k * dt, q, qd, true});
+    if (carried.active() && t < carried.blend) qd += toEigen(carried.move->velocityAt(carried.approachTime(t)));
+    if (out) out->push_back({t0 + t, q, qd, true});
     if (k < steps) q += qd * dt;
   }
   return q;
@@ -90,10 +109,6 @@ Eigen::VectorXd viaFor(const ArmKinematics& arm, const Eigen::VectorXd& stop, co
     q -= miss;
   }
   return q;
-}
-
-Eigen::VectorXd toEigen(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
@@ -208,14 +223,36 @@ IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, co
   return sol;
 }
 
-GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
-                              const Eigen::Vector3d& gravity, int samples) {
-  if (samples < 2) fail("the grip torque needs at least 2 samples");
+namespace {
+
+/// The torque the grip passes to the tool at one instant of a joint motion (approachGripTorque).
+GripTorque gripTorqueAt(const ArmKinematics& arm, const Stage1Setup& setup, double theta, const Eigen::Vector3d& gravity,
+                        const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const double r = setup.tool_radius;
   const double j = setup.tool_inertia + setup.tool_mass * r * r;  // about the pivot
   const Eigen::Vector3d r_perp(-std::sin(theta), std::cos(theta), 0.0);
-  const double T = move.duration();
   const double h = 1e-4;  // s, for the rate of the Jacobian along the motion
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobianAt(q, setup.tip_T_pivot);
+  const Eigen::Matrix<double, 6, Eigen::Dynamic> jdot =
+      (arm.jacobianAt(q + qd * h, setup.tip_T_pivot) - arm.jacobianAt(q - qd * h, setup.tip_T_pivot)) / (2.0 * h);
+  const Eigen::Matrix<double, 6, 1> acc = jac * qdd + jdot * qd;  // base frame: [a; alpha]
+  const Eigen::Matrix3d base_R_pivot = (arm.forward(q) * setup.tip_T_pivot).linear();
+  const Eigen::Vector3d a = base_R_pivot.transpose() * acc.head<3>();
+  const Eigen::Vector3d alpha = base_R_pivot.transpose() * acc.tail<3>();
+  const Eigen::Vector3d g = base_R_pivot.transpose() * gravity;
+  GripTorque out;
+  out.motion = std::abs(j * alpha.z() + setup.tool_mass * r * a.dot(r_perp));
+  out.weight = std::abs(setup.tool_mass * r * g.dot(r_perp));
+  return out;
+}
+
+}  // namespace
+
+GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
+                              const Eigen::Vector3d& gravity, int samples) {
+  if (samples < 2) fail("the grip torque needs at least 2 samples");
+  const double T = move.duration();
+  const double h = 1e-4;  // s, for the move's acceleration from its velocity
   GripTorque out;
   for (int k = 0; k <= samples; ++k) {
     const double t = T * k / samples;
@@ -228,16 +265,9 @@ GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, c
                    (std::min(t + dt, T) - std::max(t - dt, 0.0)))
                       .eval()
                 : Eigen::VectorXd::Zero(q.size()).eval();
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobianAt(q, setup.tip_T_pivot);
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> jdot =
-        (arm.jacobianAt(q + qd * h, setup.tip_T_pivot) - arm.jacobianAt(q - qd * h, setup.tip_T_pivot)) / (2.0 * h);
-    const Eigen::Matrix<double, 6, 1> acc = jac * qdd + jdot * qd;  // base frame: [a; alpha]
-    const Eigen::Matrix3d base_R_pivot = (arm.forward(q) * setup.tip_T_pivot).linear();
-    const Eigen::Vector3d a = base_R_pivot.transpose() * acc.head<3>();
-    const Eigen::Vector3d alpha = base_R_pivot.transpose() * acc.tail<3>();
-    const Eigen::Vector3d g = base_R_pivot.transpose() * gravity;
-    out.motion = std::max(out.motion, std::abs(j * alpha.z() + setup.tool_mass * r * a.dot(r_perp)));
-    out.weight = std::max(out.weight, std::abs(setup.tool_mass * r * g.dot(r_perp)));
+    const GripTorque at = gripTorqueAt(arm, setup, theta, gravity, q, qd, qdd);
+    out.motion = std::max(out.motion, at.motion);
+    out.weight = std::max(out.weight, at.weight);
   }
   return out;
 }
@@ -255,6 +285,86 @@ std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d
 }
 
 namespace {
+
+/// Peaks over a final segment's samples up to `window` s from its start: the grip torque (its
+/// motion and weight parts at each instant, summed) and the largest |joint acceleration| over its
+/// stage-1 limit (0 without limits).
+struct SegmentLoads {
+  double grip = 0.0;
+  double acceleration = 0.0;
+};
+SegmentLoads segmentLoads(const ArmKinematics& arm, const Stage1Setup& setup, double theta,
+                          const Eigen::Vector3d& gravity, const std::vector<ReachSample>& s, double window) {
+  SegmentLoads out;
+  const std::vector<double>& acc = setup.stage1.joint_accelerations;
+  for (std::size_t k = 1; k < s.size() && s[k].t - s.front().t <= window + 1e-9; ++k) {
+    const double dt = s[k].t - s[k - 1].t;
+    if (dt <= 0.0) continue;
+    const Eigen::VectorXd qdd = (s[k].velocity - s[k - 1].velocity) / dt;
+    const GripTorque g = gripTorqueAt(arm, setup, theta, gravity, s[k].position, s[k].velocity, qdd);
+    out.grip = std::max(out.grip, g.motion + g.weight);
+    for (std::size_t i = 0; i < acc.size() && static_cast<Eigen::Index>(i) < qdd.size(); ++i)
+      out.acceleration = std::max(out.acceleration, std::abs(qdd[static_cast<Eigen::Index>(i)]) / acc[i]);
+  }
+  return out;
+}
+
+/// The blend of a feasible plan's approach into its final segment (ReachPlan::blend_time): the
+/// largest overlap of 1, 1/2 or 1/4 of the ramp (times settings.max_blend) for which the blended
+/// segment, with the via point shot again so that it still ends at plan.stop, stays within the
+/// joints' ranges and velocity limits, and within the grip torque and the joints' stage-1
+/// accelerations, or within what stage 1 alone already needs over the overlap. Leaves the plan as
+/// it is (no blend) when none fits.
+void blendApproach(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0,
+                   const ReachSettings& settings, ReachPlan& plan) {
+  if (!(settings.max_blend > 0.0)) return;
+  const double dt = setup.stage1.time_step;
+  std::vector<ReachSample> plain;
+  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0, &plain);
+  const std::vector<JointLimits>& lim = arm.limits();
+  const double max_torque = setup.stage1.max_grip_torque;
+  for (double fraction : {1.0, 0.5, 0.25}) {
+    Eigen::VectorXd via = plan.via;
+    JointMove approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
+    const double blend = std::min(fraction * settings.max_blend * plan.final_segment.ramp_time, approach.duration());
+    if (!(blend > 0.0)) return;
+    double miss = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
+      const Eigen::VectorXd end = integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0,
+                                                  nullptr, Carried{&approach, blend});
+      miss = (end - plan.stop).cwiseAbs().maxCoeff();
+      if (miss < 1e-7) break;
+      via -= end - plan.stop;
+    }
+    if (miss > 1e-5) continue;
+    std::vector<ReachSample> blended;
+    integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0, &blended,
+                    Carried{&approach, blend});
+    bool inside = true;
+    for (const ReachSample& x : blended)
+      for (int i = 0; i < arm.dof() && inside; ++i) {
+        const JointLimits& l = lim[static_cast<std::size_t>(i)];
+        inside = x.position[i] >= l.lower && x.position[i] <= l.upper &&
+                 std::abs(x.velocity[i]) <= l.velocity * (1.0 + 1e-9);
+      }
+    for (int i = 0; i < arm.dof() && inside; ++i)
+      inside = via[i] >= lim[static_cast<std::size_t>(i)].lower && via[i] <= lim[static_cast<std::size_t>(i)].upper;
+    if (!inside) continue;
+    const SegmentLoads with = segmentLoads(arm, setup, theta, settings.gravity, blended, blend + dt);
+    const SegmentLoads without = segmentLoads(arm, setup, theta, settings.gravity, plain, blend + dt);
+    if (std::isfinite(max_torque) && with.grip > std::max(max_torque, without.grip) + 1e-9) continue;
+    if (with.acceleration > std::max(1.0, without.acceleration) + 1e-9) continue;
+    const GripTorque torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+    if (std::isfinite(max_torque) && torque.motion + torque.weight > std::max(max_torque, plan.approach_grip_torque))
+      continue;
+    plan.via = via;
+    plan.blend_time = blend;
+    plan.approach_duration = approach.duration();
+    plan.approach_grip_torque = torque.motion + torque.weight;
+    return;
+  }
+}
 
 /// The reach to the joints `ik` found for the pose (planReach's checks, in its order).
 ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& current, const IkSolution& ik,
@@ -368,6 +478,8 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     return infeasible(ReachLimit::kDuration, -1,
                       "the approach would take " + fmt(plan.approach_duration) + " s, more than " +
                           fmt(settings.max_duration) + " s");
+  setup.start_pose = via;
+  blendApproach(arm, setup, theta, theta_dot0, settings, plan);
   plan.feasible = true;
   return plan;
 }
@@ -381,6 +493,7 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
   if (!std::isfinite(theta) || !std::isfinite(theta_dot0)) fail("theta and theta_dot_0 must be finite");
   if (!(settings.max_velocity > 0.0) || !(settings.max_acceleration > 0.0) || !(settings.max_duration > 0.0))
     fail("the approach's velocity, acceleration and duration must be > 0");
+  if (!(settings.max_blend >= 0.0 && settings.max_blend <= 1.0)) fail("max_blend must be in [0, 1]");
   setup.stage1.validate(arm.dof());
   // The configuration near the current one first; the arm is redundant, and a configuration found
   // from another seed may be closer in the joint that moves most (the approach's time), or
@@ -398,25 +511,34 @@ ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, co
   return best;
 }
 
+JointMove reachApproach(const ReachPlan& plan) {
+  if (plan.via.size() == 0 || plan.start.size() != plan.via.size() || plan.approach_velocities.empty())
+    fail("the plan has no approach");
+  return jointMove(plan.start, plan.via, plan.approach_velocities, plan.approach_acceleration);
+}
+
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup_in,
                                      const ReachSettings& settings, double theta, double theta_dot0, double time_step) {
   if (!(time_step > 0.0)) fail("the time step must be > 0");
   if (plan.via.size() != arm.dof() || plan.start.size() != arm.dof()) fail("the plan has no via point");
   std::vector<ReachSample> out;
-  // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the grip).
+  // The approach is the JointMove planToIkSolution timed (the settings' limits, or slower for the
+  // grip), up to where the final segment starts: blend_time before its end.
   const JointMove approach =
       jointMove(plan.start, plan.via,
                 plan.approach_velocities.empty() ? settings.velocities(arm.dof()) : plan.approach_velocities,
                 plan.approach_acceleration > 0.0 ? plan.approach_acceleration : settings.max_acceleration);
-  const double T = approach.duration();
-  const int steps = static_cast<int>(std::ceil(T / time_step));
+  const double blend = std::min(std::max(plan.blend_time, 0.0), approach.duration());
+  const double T = approach.duration() - blend;
+  const int steps = static_cast<int>(std::ceil(T / time_step - 1e-9));
   for (int k = 0; k < steps; ++k) {
     const double t = k * time_step;
     out.push_back({t, toEigen(approach.at(t)), toEigen(approach.velocityAt(t)), false});
   }
   Stage1Setup setup = setup_in;
   setup.start_pose = plan.via;
-  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, time_step, T, &out);
+  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, time_step, T, &out,
+                  Carried{&approach, blend});
   return out;
 }
 

@@ -523,9 +523,12 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
 
 PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const PlanPivot::Response& action,
                                                         GoalRun& run) {
-  if (run.combined) approachViaPoint(angle, action, run);
-  const PivotMotion motion = preparePivot(angle, action);
-  const Stage1Outcome accelerated = stage1Accelerate(motion);
+  ReachPlan reach;
+  if (run.combined) reach = planCombinedReach(angle, action, run);
+  const ReachPlan* combined = run.combined ? &reach : nullptr;
+  const PivotMotion motion = preparePivot(angle, action, combined);
+  if (combined) approach(reach, run);
+  const Stage1Outcome accelerated = stage1Accelerate(motion, combined);
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
   stage3Rotate(action, stopped, motion.arm_stop_duration);
   ExecutedPivot out;
@@ -549,7 +552,8 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   return out;
 }
 
-PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanPivot::Response& action) {
+PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanPivot::Response& action,
+                                                      const ReachPlan* reach) {
   PivotMotion m;
   m.angle = angle;
   m.initial_velocity = action.initial_velocity;
@@ -564,6 +568,15 @@ PivotExecutor::PivotMotion PivotExecutor::preparePivot(double angle, const PlanP
   m.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
   m.release_percent = settings_.gripper_mapping.percentFromDistance(action.finger_distance);
   m.arm_stop_duration = settings_.arm_stop_duration;
+  if (reach) {
+    // The reach's final segment as planned from its via point (the arm is not there yet): the same
+    // law, the same cruise (the fingers' timing), checked by planReach.
+    m.envelope_law = true;
+    m.profile = reach->final_segment;
+    m.arm_stop_duration = reach->stop_time;
+    stage1_setup_.tip_T_pivot = m.tip_T_pivot;
+    return m;
+  }
   if (!envelope_.empty()) {
     prepareEnvelopeStage1(m);
     return m;
@@ -599,7 +612,7 @@ void PivotExecutor::prepareEnvelopeStage1(PivotMotion& m) {
   stage1_setup_.tip_T_pivot = m.tip_T_pivot;
 }
 
-PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& m) {
+PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& m, const ReachPlan* reach) {
   // Stage 1: ramp up to the planned velocity and cruise; the fingers start opening during the
   // cruise when they need longer than the stop to reach d*.
   setStage(PivotFeedback::STAGE_ACCELERATING);
@@ -612,6 +625,10 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   // let the closed grip slip (-0.015 rad during one 15 rad/s ramp). The ramp stretches instead.
   double t = 0.0;
   ros::Time last = start;
+  // Blended into a reach: the approach still runs for blend_time, its velocity added to stage 1's.
+  const double blend = reach ? reach->blend_time : 0.0;
+  const JointMove carried = blend > 0.0 ? reachApproach(*reach) : JointMove({0.0}, {0.0}, 1.0, 1.0);
+  const double carried_from = carried.duration() - blend;
   while (true) {
     checkCancelAndFaults();
     const ros::Time now = ros::Time::now();
@@ -642,6 +659,10 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
                     fmt(m.initial_velocity) + " rad/s (" + fmt(m.velocity.linearSpeed()) +
                     " m/s) is deliverable from the start pose (lower the planner's velocity limit or choose a start "
                     "pose with more room)"};
+    if (t < blend) {
+      const std::vector<double> v = carried.velocityAt(carried_from + t);
+      qdot += Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    }
     arm_.commandVelocities(qdot);
     rate.sleep();
   }
@@ -762,6 +783,11 @@ void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<doub
                        std::vector<double>(to.data(), to.data() + to.size()), max_velocities, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
     throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
+  if (settings_.moves_in_velocity_mode) {
+    streamMove(move, move.duration(), to, what, run);
+    arm_.commandPositions(to);
+    return;
+  }
   const ros::WallTime start = ros::WallTime::now();
   ros::Rate rate(100.0);
   for (int cycle = 0;; ++cycle) {
@@ -812,7 +838,7 @@ double PivotExecutor::stage1CruiseTime(double release_at) const {
                   -release_at - settings_.gripper_timing.latency + 1.0 / settings_.command_rate);
 }
 
-void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run) {
+ReachPlan PivotExecutor::planCombinedReach(double angle, const PlanPivot::Response& action, GoalRun& run) {
   setStage(PivotFeedback::STAGE_REACHING);
   // Stage 1 by the envelope's law is what the reach plans with (the fixed twist has no checked
   // model of its own at another pose).
@@ -828,10 +854,54 @@ void PivotExecutor::approachViaPoint(double angle, const PlanPivot::Response& ac
   if (!plan.feasible) throw CombineInfeasible{plan.reason};
   run.target_joints = plan.target;
   ROS_INFO("executor: reach: %.2f s to the via point (%.2f rad/s^2; grip torque up to %.4f N m), stage 1 "
-           "%.3f s into the target pose (IK error %.2g m)",
+           "%.3f s into the target pose, blended over the last %.3f s of the approach (IK error %.2g m)",
            plan.approach_duration, plan.approach_acceleration, plan.approach_grip_torque,
-           plan.final_segment.stopTime(), plan.ik_error.position);
-  moveJoints(plan.via, plan.approach_velocities, plan.approach_acceleration, "the reach's via point", &run);
+           plan.final_segment.stopTime(), plan.blend_time, plan.ik_error.position);
+  return plan;
+}
+
+void PivotExecutor::approach(const ReachPlan& plan, const GoalRun& run) {
+  // Velocity mode, so that the arm follows the trajectory closely enough to hand over to stage 1
+  // while it still moves (position mode trails it by ~0.1 rad at 0.85 rad/s and comes to rest
+  // 0.1-0.3 s after its end). The tool is held by friction only; the trajectory bounds what it
+  // feels (planReach checked it). Without a blend the arm settles at the via point first.
+  const JointMove move = reachApproach(plan);
+  streamMove(move, move.duration() - plan.blend_time, plan.via, "the reach's via point", &run);
+}
+
+void PivotExecutor::streamMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to,
+                               const std::string& what, const GoalRun* run) {
+  constexpr double kGain = 10.0;          // 1/s; a 10 ms old joint state leaves the loop well damped
+  constexpr double kMaxCorrection = 0.2;  // rad/s of pull per joint
+  const auto vec = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  const bool settle = hand_over >= move.duration();
+  const ros::WallTime start = ros::WallTime::now();
+  ros::Rate rate(settings_.command_rate);
+  double next_feedback = 0.0;
+  while (true) {
+    checkCancelAndFaults();
+    const double t = (ros::WallTime::now() - start).toSec();
+    const BaxterArm::JointSnapshot now = arm_.joints();
+    const double error = (now.position - to).cwiseAbs().maxCoeff();
+    if (run && run->reach && t >= next_feedback) {
+      feedback_.pose_distance = poseError(kinematics_.forward(now.position), run->base_T_target).position;
+      publishFeedback();
+      next_feedback = t + 0.1;
+    }
+    if (t >= hand_over &&
+        (!settle || (error < settings_.start_pose_tolerance && now.velocity.cwiseAbs().maxCoeff() < 0.05)))
+      break;
+    if (t > settings_.timeouts.reset)
+      throw Aborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
+                    " s (largest joint error " + fmt(error) + " rad)"};
+    const double tc = std::min(t, move.duration());
+    const Eigen::VectorXd pull =
+        (kGain * (vec(move.at(tc)) - now.position)).cwiseMax(-kMaxCorrection).cwiseMin(kMaxCorrection);
+    arm_.commandVelocities(vec(move.velocityAt(tc)) + pull);
+    rate.sleep();
+  }
 }
 
 ReachSettings PivotExecutor::reachSettings() const {
@@ -840,6 +910,7 @@ ReachSettings PivotExecutor::reachSettings() const {
   reach.joint_velocities = reachVelocities();
   reach.max_acceleration = settings_.reach_max_acceleration;
   reach.max_duration = settings_.timeouts.reset;
+  reach.max_blend = settings_.reach_max_blend;
   reach.gravity = Eigen::Vector3d(0.0, 0.0, -settings_.gravity);
   // The start pose as a second IK seed: the configuration found from the current joints is not
   // always the one nearest to them, nor found at all when that search ends at a joint limit.

@@ -140,10 +140,20 @@ class PivotExecutor {
   ExecutedPivot executePivot(double angle, const PlanPivot::Response& action, GoalRun& run);
   /// The goal's target pose in the base frame (throws Aborted on an unknown frame).
   Eigen::Isometry3d targetInBase(const geometry_msgs::PoseStamped& pose);
-  /// Plans the reach whose final segment is this pivot's stage 1 and moves to its via point
-  /// (throws CombineInfeasible naming the limit before the arm moves).
-  void approachViaPoint(double angle, const PlanPivot::Response& action, GoalRun& run);
-  /// The reach and the stage-1 setup approachViaPoint and the fallbacks plan with.
+  /// Plans the reach whose final segment is this pivot's stage 1 (throws CombineInfeasible naming
+  /// the limit; nothing has moved yet).
+  ReachPlan planCombinedReach(double angle, const PlanPivot::Response& action, GoalRun& run);
+  /// The reach's approach up to where its final segment starts (blend_time before its end), in
+  /// velocity mode: the trajectory's velocity plus a bounded pull to its position. Without a blend
+  /// the arm settles at the via point first.
+  void approach(const ReachPlan& plan, const GoalRun& run);
+  /// `move` streamed in velocity mode (its velocity plus a bounded pull to its position) until
+  /// `hand_over` s, or, when that is its duration or later, until the arm has settled at `to`
+  /// (start_pose_tolerance); `what` names the move in aborts, `run` (when it has a target pose)
+  /// gets the feedback's pose distance.
+  void streamMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to, const std::string& what,
+                  const GoalRun* run);
+  /// The reach and the stage-1 setup planCombinedReach and the fallbacks plan with.
   ReachSettings reachSettings() const;
   /// reset/max_velocity for the shoulder and elbow, reset/max_wrist_velocity for the wrist (rad/s).
   std::vector<double> resetVelocities() const;
@@ -173,8 +183,11 @@ class PivotExecutor {
   double stage1CruiseTime(double release_at) const;
   /// In-plane gravity with the pivot frame at `base_T_pivot`.
   InPlaneGravity gravityAt(const Eigen::Isometry3d& base_T_pivot) const;
-  PivotMotion preparePivot(double angle, const PlanPivot::Response& action);
-  Stage1Outcome stage1Accelerate(const PivotMotion& motion);
+  /// Stage 1's motion; with `reach`, the reach's final segment (its ramp, cruise and stop, as planned
+  /// from its via point), else checked from the current joints.
+  PivotMotion preparePivot(double angle, const PlanPivot::Response& action, const ReachPlan* reach = nullptr);
+  /// Stage 1; with `reach`, blended: its approach's velocity added for the plan's blend_time.
+  Stage1Outcome stage1Accelerate(const PivotMotion& motion, const ReachPlan* reach = nullptr);
   Stage2Outcome stage2Release(const PivotMotion& motion, bool released);
   void stage3Rotate(const PlanPivot::Response& action, const Stage2Outcome& stopped, double arm_stop_duration);
   /// Stage 1 by the envelope's law: the ramp, the stop time and the cruise checked on the model
@@ -189,8 +202,9 @@ class PivotExecutor {
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
                                   const InPlaneGravity& gravity, double observed);
   void returnToStart();
-  /// A smooth joint move to `to` in position mode, one waypoint per cycle; `what` names the goal
-  /// of the move in aborts. Updates the feedback's pose distance when the goal has a target pose.
+  /// A smooth joint move to `to`, in position mode one waypoint per cycle (or streamMove's velocity
+  /// mode: moves_in_velocity_mode); `what` names the goal of the move in aborts. Updates the
+  /// feedback's pose distance when the goal has a target pose.
   void moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
                   const std::string& what,
                   const GoalRun* run);

@@ -69,6 +69,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0}});
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
+  s.moves_in_velocity_mode = p.require<bool>("moves_in_velocity_mode");
 
   ExecutorTimeouts& t = s.timeouts;
   p.inRangeAll({{"timeouts/joint_states", &t.joint_states, 0.01, 10.0},

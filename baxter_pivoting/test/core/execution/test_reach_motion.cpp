@@ -159,6 +159,98 @@ TEST_F(PlannedReach, RespectsTheLimitsAtEverySampleAndHoldsTheToolBeforeTheFinal
   EXPECT_GT(plan_.approach_duration, 0.5);
 }
 
+namespace {
+
+/// The largest torque the grip passes to the tool over samples [from, to) of a reach, from the pivot
+/// frame's motion alone (forward kinematics, second differences of its position and of its angle
+/// about the pivot axis): J alpha + m r (a - g) . r_perp, as approachGripTorque sums its parts.
+double gripTorqueByDifferences(const std::vector<ReachSample>& s, std::size_t from, std::size_t to) {
+  const Stage1Setup setup = eq7Setup();
+  const double r = setup.tool_radius, m = setup.tool_mass;
+  const double j = setup.tool_inertia + m * r * r;
+  const Eigen::Vector3d r_perp(-std::sin(kTheta), std::cos(kTheta), 0.0);
+  const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  double largest = 0.0;
+  for (std::size_t k = std::max<std::size_t>(from, 1); k + 1 < to && k + 1 < s.size(); ++k) {
+    const double h0 = s[k].t - s[k - 1].t, h1 = s[k + 1].t - s[k].t;
+    if (h0 <= 1e-9 || h1 <= 1e-9) continue;
+    const Eigen::Isometry3d p0 = arm().forward(s[k - 1].position) * setup.tip_T_pivot;
+    const Eigen::Isometry3d p1 = arm().forward(s[k].position) * setup.tip_T_pivot;
+    const Eigen::Isometry3d p2 = arm().forward(s[k + 1].position) * setup.tip_T_pivot;
+    const Eigen::Vector3d v0 = (p1.translation() - p0.translation()) / h0;
+    const Eigen::Vector3d v1 = (p2.translation() - p1.translation()) / h1;
+    const Eigen::Vector3d a = p1.linear().transpose() * ((v1 - v0) / (0.5 * (h0 + h1)));
+    const auto yaw = [](const Eigen::Isometry3d& from_pose, const Eigen::Isometry3d& to_pose) {
+      const Eigen::AngleAxisd d(from_pose.linear().transpose() * to_pose.linear());
+      return d.angle() * d.axis().z();
+    };
+    const double alpha = (yaw(p1, p2) / h1 - yaw(p0, p1) / h0) / (0.5 * (h0 + h1));
+    const Eigen::Vector3d g_pivot = p1.linear().transpose() * g;
+    largest = std::max(largest, std::abs(j * alpha + m * r * a.dot(r_perp)) + std::abs(m * r * g_pivot.dot(r_perp)));
+  }
+  return largest;
+}
+
+}  // namespace
+
+TEST_F(PlannedReach, TheApproachRunsIntoStage1WithoutStoppingAtTheViaPoint) {
+  // Stage 1's ramp starts while the approach still decelerates: the arm never stops on the way.
+  EXPECT_GE(plan_.blend_time, 0.25 * plan_.final_segment.ramp_time - 1e-12);
+  EXPECT_LE(plan_.blend_time, plan_.final_segment.ramp_time + 1e-12);
+  for (const ReachSample& s : samples_)
+    if (s.t > 0.05 && s.t < samples_.back().t) {
+      ASSERT_GT(s.velocity.cwiseAbs().maxCoeff(), 1e-3) << "at " << s.t << " s";
+    }
+  // Without the blend the same reach stops at the via point, and takes blend_time longer.
+  ReachSettings stopping;
+  stopping.max_blend = 0.0;
+  const ReachPlan stopped = planReach(arm(), bt::executorStartPose(), target_, eq7Setup(), kTheta, kThetaDot0, stopping);
+  ASSERT_TRUE(stopped.feasible) << stopped.reason;
+  EXPECT_EQ(stopped.blend_time, 0.0);
+  EXPECT_NEAR(stopped.duration() - plan_.duration(), plan_.blend_time, 0.02);
+  const std::vector<ReachSample> s0 = sampleReach(arm(), stopped, eq7Setup(), stopping, kTheta, kThetaDot0, 0.002);
+  bool rested = false;
+  for (const ReachSample& s : s0)
+    if (s.t > 0.05 && s.final_segment && s.velocity.isZero(1e-9)) rested = true;
+  EXPECT_TRUE(rested);
+  // Both end at the same stop command, with the same velocity.
+  EXPECT_LT((s0.back().position - samples_.back().position).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT((s0.back().velocity - samples_.back().velocity).cwiseAbs().maxCoeff(), 1e-5);
+  // The grip passes no more torque to the tool where the two overlap than the limit, or than stage 1
+  // alone needs there (its ramp is timed by the limit).
+  std::size_t first = 0;
+  while (first < samples_.size() && !samples_[first].final_segment) ++first;
+  std::size_t last = first;
+  while (last < samples_.size() && samples_[last].t - samples_[first].t <= plan_.blend_time + 0.004) ++last;
+  std::size_t first0 = 0;
+  while (first0 < s0.size() && !s0[first0].final_segment) ++first0;
+  const double alone = gripTorqueByDifferences(s0, first0, first0 + (last - first));
+  const double blended = gripTorqueByDifferences(samples_, first, last);
+  EXPECT_GT(blended, 0.0);
+  EXPECT_LE(blended, std::max(eq7Setup().stage1.max_grip_torque, alone) * 1.05);
+  EXPECT_THROW(
+      {
+        ReachSettings bad;
+        bad.max_blend = 1.5;
+        planReach(arm(), bt::executorStartPose(), target_, eq7Setup(), kTheta, kThetaDot0, bad);
+      },
+      std::invalid_argument);
+}
+
+TEST(PlanReach, ATighterGripShortensTheBlend) {
+  // The approach's deceleration adds to stage 1's ramp: with a grip that passes only what stage 1's
+  // ramp needs alone, and an approach that brakes hard, less of them may overlap.
+  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
+  ReachSettings quick;
+  quick.max_acceleration = 20.0;
+  quick.max_velocity = 3.0;
+  const ReachPlan loose = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
+  const ReachPlan hard = planReach(arm(), bt::executorStartPose(), target, eq7Setup(), kTheta, kThetaDot0, quick);
+  ASSERT_TRUE(loose.feasible) << loose.reason;
+  ASSERT_TRUE(hard.feasible) << hard.reason;
+  EXPECT_LT(hard.blend_time, loose.blend_time);
+}
+
 TEST(PlanReach, ATargetAtTheWristLimitNamesTheJointAndTheLimit) {
   // Stage 1 at theta = 0 swings the wrist pitch w1; with w1 at its limit in the direction stage 1
   // turns it, the stop would pass the limit.
@@ -315,7 +407,7 @@ TEST(PlanReach, SlowsTheApproachWhereTheGripWouldNotHoldTheTool) {
   double approach_end = 0.0;
   for (const ReachSample& x : s)
     if (!x.final_segment) approach_end = x.t;
-  EXPECT_NEAR(approach_end, held.approach_duration, 0.003);
+  EXPECT_NEAR(approach_end, held.approach_duration - held.blend_time, 0.003);
   // At the default (gentle) limits the grip does not bind: the settings' limits are used.
   const ReachPlan gentle = planReach(arm(), bt::executorStartPose(), target, setup, kTheta, kThetaDot0, ReachSettings());
   ASSERT_TRUE(gentle.feasible) << gentle.reason;
