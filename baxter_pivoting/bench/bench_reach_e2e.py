@@ -66,7 +66,7 @@ def main():
         args = ["mu:=%r" % MU, "xi:=%r" % XI]
         if sys.argv[2] in OVERRIDES:
             args.append("executor_overrides:=%s" % OVERRIDES[sys.argv[2]])
-        rows = run(args, combined_too=sys.argv[2] == "default")
+        rows = run(args, combined_too=sys.argv[2] != "equal_limits")
         if rows is None:
             return 1
         print(json.dumps(rows))
@@ -207,18 +207,23 @@ def report(rows, equal, velocity):
           % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
              len(ratios)))
     baselines = (("The sequential baseline with the return to the start pose at the reach's limits (reset/* = reach/*: "
-                  "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses)", equal),
+                  "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses)", equal, rows),
                  ("The same with every joint move in velocity mode as the combined goal's approach "
-                  "(moves_in_velocity_mode; a third launch)", velocity))
-    for what, runs in baselines:
+                  "(moves_in_velocity_mode; a third launch, whose combined goals run with it too)", velocity, velocity))
+    for what, runs, against in baselines:
         e = [r[3] for r in runs]
         e_ok = [x for x in e if x["ok"]] or e
         print("\n%s: succeeded %d / %d, wall time median (max) %.2f (%.2f) s, final pose error median %.2f mm." % (
             what, sum(x["ok"] for x in e), len(e), med(e, "seconds"), max(x["seconds"] for x in e),
             1e3 * med(e_ok, "position")))
-        ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(rows, runs) if a[2]["ok"] and b[3]["ok"]]
-        print("Its wall time / combined, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
-              % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
+        if against is runs:
+            c = [r[2] for r in runs]
+            print("Its combined goals: succeeded %d / %d, wall time median (max) %.2f (%.2f) s." % (
+                sum(x["ok"] for x in c), len(c), med(c, "seconds"), max(x["seconds"] for x in c)))
+        ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(against, runs) if a[2]["ok"] and b[3]["ok"]]
+        print("Its wall time / combined%s, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
+              % (" (the same launch's)" if against is runs else "",
+                 statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
                  len(ratios)))
 
 

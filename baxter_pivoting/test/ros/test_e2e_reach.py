@@ -241,7 +241,8 @@ class E2EReachLimits(unittest.TestCase):
         self.assertEqual(state, GoalStatus.PREEMPTED, describe(state, result))
         self.assertIn("reaching", result.message)
         self.assertEqual(result.attempts, 0)
-        # The arm stops: position mode at 0.6 rad/s decelerates within a few hundredths of a second.
+        # The arm stops: the approach runs in velocity mode, and the zero command that follows the cancel
+        # takes effect at once (the joints brake at their limits, a few hundredths of a second).
         self.assertTrue(self.arm.wait_until_still(threshold=2e-3, timeout=1.0),
                         "arm still moving at %s rad/s (%s at the cancel)" % (self.arm.arm_speed(), moving_at_cancel))
         rospy.sleep(0.5)

@@ -73,7 +73,7 @@ struct ReachSettings {
   double max_duration = 15.0;     ///< s the approach may take
   /// The approach need not stop at the via point: its last part may overlap stage 1's ramp, the two
   /// joint velocities added, for up to this fraction (0 .. 1) of the ramp. The plan takes the largest
-  /// of 1, 1/2 and 1/4 of it that keeps the grip torque, the joints' stage-1 accelerations, their
+  /// overlap (to 1/32 of that) that keeps the grip torque, the joints' stage-1 accelerations, their
   /// velocities and ranges within their limits (ReachPlan::blend_time); 0: the arm stops at the via point.
   double max_blend = 1.0;
   /// m/s^2 in the base frame: the held tool's weight, part of the torque the grip must pass to it.

@@ -309,61 +309,95 @@ SegmentLoads segmentLoads(const ArmKinematics& arm, const Stage1Setup& setup, do
   return out;
 }
 
+/// One overlap of a plan's approach and its final segment, as blendApproach tries it.
+struct BlendCandidate {
+  bool fits = false;
+  Eigen::VectorXd via;   ///< shot so that the blended segment ends at the plan's stop
+  double blend = 0.0;    ///< s
+  double approach_duration = 0.0;
+  double approach_grip_torque = 0.0;
+};
+
+/// `blend` s of overlap: the via point shot again so that the blended final segment ends at
+/// plan.stop, then the checks (blendApproach). `plain` is the unblended segment's samples.
+BlendCandidate tryBlend(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0,
+                        const ReachSettings& settings, const ReachPlan& plan, const std::vector<ReachSample>& plain,
+                        double blend) {
+  BlendCandidate c;
+  const double dt = setup.stage1.time_step;
+  Eigen::VectorXd via = plan.via;
+  JointMove approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
+  blend = std::min(blend, approach.duration());
+  if (!(blend > 0.0)) return c;
+  double miss = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
+    const Eigen::VectorXd end = integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0,
+                                                nullptr, Carried{&approach, blend});
+    miss = (end - plan.stop).cwiseAbs().maxCoeff();
+    if (miss < 1e-7) break;
+    via -= end - plan.stop;
+  }
+  if (miss > 1e-5) return c;
+  std::vector<ReachSample> blended;
+  integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0, &blended, Carried{&approach, blend});
+  const std::vector<JointLimits>& lim = arm.limits();
+  for (int i = 0; i < arm.dof(); ++i)
+    if (via[i] < lim[static_cast<std::size_t>(i)].lower || via[i] > lim[static_cast<std::size_t>(i)].upper) return c;
+  for (const ReachSample& x : blended)
+    for (int i = 0; i < arm.dof(); ++i) {
+      const JointLimits& l = lim[static_cast<std::size_t>(i)];
+      if (x.position[i] < l.lower || x.position[i] > l.upper || std::abs(x.velocity[i]) > l.velocity * (1.0 + 1e-9))
+        return c;
+    }
+  const double max_torque = setup.stage1.max_grip_torque;
+  const SegmentLoads with = segmentLoads(arm, setup, theta, settings.gravity, blended, blend + dt);
+  const SegmentLoads without = segmentLoads(arm, setup, theta, settings.gravity, plain, blend + dt);
+  if (std::isfinite(max_torque) && with.grip > std::max(max_torque, without.grip) + 1e-9) return c;
+  if (with.acceleration > std::max(1.0, without.acceleration) + 1e-9) return c;
+  const GripTorque torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
+  if (std::isfinite(max_torque) && torque.motion + torque.weight > std::max(max_torque, plan.approach_grip_torque))
+    return c;
+  c.fits = true;
+  c.via = via;
+  c.blend = blend;
+  c.approach_duration = approach.duration();
+  c.approach_grip_torque = torque.motion + torque.weight;
+  return c;
+}
+
 /// The blend of a feasible plan's approach into its final segment (ReachPlan::blend_time): the
-/// largest overlap of 1, 1/2 or 1/4 of the ramp (times settings.max_blend) for which the blended
-/// segment, with the via point shot again so that it still ends at plan.stop, stays within the
-/// joints' ranges and velocity limits, and within the grip torque and the joints' stage-1
-/// accelerations, or within what stage 1 alone already needs over the overlap. Leaves the plan as
-/// it is (no blend) when none fits.
+/// largest overlap, up to the ramp times settings.max_blend (found to 1/32 of it by bisection), for
+/// which the blended segment, with the via point shot again so that it still ends at plan.stop,
+/// stays within the joints' ranges and velocity limits, and within the grip torque and the joints'
+/// stage-1 accelerations, or within what stage 1 alone already needs over the overlap. Leaves the
+/// plan as it is (no blend) when none fits.
 void blendApproach(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0,
                    const ReachSettings& settings, ReachPlan& plan) {
-  if (!(settings.max_blend > 0.0)) return;
-  const double dt = setup.stage1.time_step;
+  const double longest = settings.max_blend * plan.final_segment.ramp_time;
+  if (!(longest > 0.0)) return;
   std::vector<ReachSample> plain;
-  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0, &plain);
-  const std::vector<JointLimits>& lim = arm.limits();
-  const double max_torque = setup.stage1.max_grip_torque;
-  for (double fraction : {1.0, 0.5, 0.25}) {
-    Eigen::VectorXd via = plan.via;
-    JointMove approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
-    const double blend = std::min(fraction * settings.max_blend * plan.final_segment.ramp_time, approach.duration());
-    if (!(blend > 0.0)) return;
-    double miss = 0.0;
-    for (int i = 0; i < 8; ++i) {
-      approach = jointMove(plan.start, via, plan.approach_velocities, plan.approach_acceleration);
-      const Eigen::VectorXd end = integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0,
-                                                  nullptr, Carried{&approach, blend});
-      miss = (end - plan.stop).cwiseAbs().maxCoeff();
-      if (miss < 1e-7) break;
-      via -= end - plan.stop;
-    }
-    if (miss > 1e-5) continue;
-    std::vector<ReachSample> blended;
-    integrateStage1(arm, via, setup, theta, theta_dot0, plan.final_segment, dt, 0.0, &blended,
-                    Carried{&approach, blend});
-    bool inside = true;
-    for (const ReachSample& x : blended)
-      for (int i = 0; i < arm.dof() && inside; ++i) {
-        const JointLimits& l = lim[static_cast<std::size_t>(i)];
-        inside = x.position[i] >= l.lower && x.position[i] <= l.upper &&
-                 std::abs(x.velocity[i]) <= l.velocity * (1.0 + 1e-9);
+  integrateStage1(arm, plan.via, setup, theta, theta_dot0, plan.final_segment, setup.stage1.time_step, 0.0, &plain);
+  BlendCandidate best = tryBlend(arm, setup, theta, theta_dot0, settings, plan, plain, longest);
+  if (!best.fits) {
+    // The loads grow with the overlap (the approach's deceleration meets more of the ramp).
+    double fits = 0.0, fails = longest;
+    for (int i = 0; i < 5; ++i) {
+      const double mid = 0.5 * (fits + fails);
+      const BlendCandidate c = tryBlend(arm, setup, theta, theta_dot0, settings, plan, plain, mid);
+      if (c.fits) {
+        best = c;
+        fits = mid;
+      } else {
+        fails = mid;
       }
-    for (int i = 0; i < arm.dof() && inside; ++i)
-      inside = via[i] >= lim[static_cast<std::size_t>(i)].lower && via[i] <= lim[static_cast<std::size_t>(i)].upper;
-    if (!inside) continue;
-    const SegmentLoads with = segmentLoads(arm, setup, theta, settings.gravity, blended, blend + dt);
-    const SegmentLoads without = segmentLoads(arm, setup, theta, settings.gravity, plain, blend + dt);
-    if (std::isfinite(max_torque) && with.grip > std::max(max_torque, without.grip) + 1e-9) continue;
-    if (with.acceleration > std::max(1.0, without.acceleration) + 1e-9) continue;
-    const GripTorque torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
-    if (std::isfinite(max_torque) && torque.motion + torque.weight > std::max(max_torque, plan.approach_grip_torque))
-      continue;
-    plan.via = via;
-    plan.blend_time = blend;
-    plan.approach_duration = approach.duration();
-    plan.approach_grip_torque = torque.motion + torque.weight;
-    return;
+    }
   }
+  if (!best.fits) return;
+  plan.via = best.via;
+  plan.blend_time = best.blend;
+  plan.approach_duration = best.approach_duration;
+  plan.approach_grip_torque = best.approach_grip_torque;
 }
 
 /// The reach to the joints `ik` found for the pose (planReach's checks, in its order).

@@ -1011,6 +1011,8 @@ void PivotExecutor::finishReach(GoalRun& run) {
     run.target_joints = ik.q;
   }
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
+    ROS_INFO("executor: the gripper is %.2f mm / %.4f rad from the target pose: a last move onto it",
+             1e3 * e.position, e.orientation);
     // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
     if (!fingers_closed_) grip();
     moveToTargetJoints(run);
