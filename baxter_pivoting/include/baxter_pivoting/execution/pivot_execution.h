@@ -66,10 +66,14 @@ struct Stage1Profile {
 Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_linear_acceleration,
                                 double max_angular_acceleration, double cruise_time);
 
-/// A smooth joint-space move (cosine profile, all joints arriving together) for the return to the
-/// start pose: commanding the robot's position mode with a far target lets its controller
-/// accelerate as hard as it can, which would make the loosely held tool slip; a trajectory of near
-/// targets bounds the acceleration the tool feels.
+/// A smooth joint-space move (all joints along the straight line, arriving together) for the return
+/// to the start pose and the reach: commanding the robot's position mode with a far target lets its
+/// controller accelerate as hard as it can, which would make the loosely held tool slip; a
+/// trajectory of near targets bounds the acceleration the tool feels. Its profile is the quicker
+/// of two with the same limits: one cosine over the whole move (short moves), or cosine ramps of
+/// the acceleration up to the slowest joint's velocity limit, a cruise at it, and down again (long
+/// moves: the cosine alone averages half its peak velocity). Either starts and ends at rest with
+/// zero acceleration.
 class JointMove {
  public:
   /// From `from` to `to` (rad), no joint faster than `max_velocity` (rad/s) or accelerating more than
@@ -86,8 +90,14 @@ class JointMove {
   std::vector<double> velocityAt(double t) const;
 
  private:
+  /// Fraction of the way (0 .. 1) at `t`, and its rate (1/s).
+  double progress(double t) const;
+  double rate(double t) const;
+
   std::vector<double> from_, to_;
   double duration_ = 0.0;
+  double ramp_ = 0.0;    ///< s of each ramp of the cruising profile; 0: one cosine over the duration
+  double cruise_ = 0.0;  ///< 1/s, the cruising profile's rate
 };
 
 /// The gripper's timing: a fixed latency from command to motion, then a constant finger speed.

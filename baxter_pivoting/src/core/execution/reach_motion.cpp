@@ -497,11 +497,11 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
                         "the tool's weight alone needs " + fmt(torque.weight) + " N m on the way to the via point, "
                         "the grip passes " + fmt(max_torque) + " N m");
     if (torque.motion + torque.weight > max_torque && approach.duration() > 0.0) {
+      // The same move slowed uniformly in time: velocities / stretch, accelerations / stretch^2
+      // (either of JointMove's profiles then takes stretch times as long).
       const double stretch = std::sqrt(torque.motion / (max_torque - torque.weight)) * 1.01;
-      const double T = approach.duration() * stretch;
-      const double largest = (via - current).cwiseAbs().maxCoeff();
       for (double& v : plan.approach_velocities) v /= stretch;
-      plan.approach_acceleration = std::min(plan.approach_acceleration, 0.5 * kPi * kPi * largest / (T * T));
+      plan.approach_acceleration /= stretch * stretch;
       approach = jointMove(current, via, plan.approach_velocities, plan.approach_acceleration);
       torque = approachGripTorque(arm, approach, setup, theta, settings.gravity);
     }

@@ -261,14 +261,27 @@ TEST(JointMove, BoundsVelocityAndAccelerationAndArrives) {
 
 TEST(JointMove, AVelocityLimitPerJointTimesTheMoveByTheSlowestJointForItsDistance) {
   // Joint 0 moves 0.8 at 0.5 rad/s, joint 2 moves 1.2 at 2 rad/s: joint 0 sets the time though joint 2
-  // moves farther (the cosine profile's peak velocity is pi/2 D / T).
+  // moves farther. A long move cruises at joint 0's limit between two ramps, each (pi/2) 1.2 / (1.6 a)
+  // long (joint 2's peak acceleration is a): T = 1.6 s + the ramp, not a cosine's pi/2 x 1.6 s.
   const std::vector<double> a{0.0, 1.0, -0.5}, b{0.8, 1.0, 0.7};
   const std::vector<double> limits{0.5, 0.1, 2.0};
   const JointMove move(a, b, limits, 100.0);
-  EXPECT_NEAR(move.duration(), 0.5 * M_PI * 0.8 / 0.5, 1e-12);
+  const double ramp = 0.5 * M_PI * 1.2 / (1.6 * 100.0);
+  EXPECT_NEAR(move.duration(), 0.8 / 0.5 + ramp, 1e-12);
   const auto v = move.velocityAt(0.5 * move.duration());
   EXPECT_NEAR(std::abs(v[0]), 0.5, 1e-9);
   EXPECT_LT(std::abs(v[2]), 2.0);
+  // Positions and velocities agree through the ramps and the cruise, and the move ends at rest.
+  const double dt = 1e-5;
+  for (double t : {0.3 * ramp, ramp, 0.5 * move.duration(), move.duration() - 0.5 * ramp}) {
+    const auto q0 = move.at(t - dt), q1 = move.at(t + dt), vt = move.velocityAt(t);
+    for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(vt[i], (q1[i] - q0[i]) / (2 * dt), 1e-6) << "at " << t;
+  }
+  EXPECT_NEAR(move.at(move.duration() - 1e-9)[2], 0.7, 1e-6);
+  EXPECT_NEAR(move.velocityAt(move.duration() - 1e-6)[2], 0.0, 1e-6);
+  // A short move is one cosine: its peak velocity (pi/2) D / T then stays under the limit.
+  const JointMove short_move(a, {0.01, 1.0, -0.5}, limits, 2.0);
+  EXPECT_NEAR(short_move.duration(), M_PI * std::sqrt(0.5 * 0.01 / 2.0), 1e-12);
   // The same limit for every joint: the scalar constructor's move.
   EXPECT_DOUBLE_EQ(JointMove(a, b, std::vector<double>(3, 0.6), 2.0).duration(), JointMove(a, b, 0.6, 2.0).duration());
   EXPECT_THROW(JointMove(a, b, std::vector<double>{0.5, 0.5}, 2.0), std::invalid_argument);
