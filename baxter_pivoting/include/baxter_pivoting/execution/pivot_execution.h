@@ -72,7 +72,7 @@ Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_l
 /// trajectory of near targets bounds the acceleration the tool feels. Its profile is the quicker
 /// of two with the same limits: one cosine over the whole move (short moves), or cosine ramps of
 /// the acceleration up to the slowest joint's velocity limit, a cruise at it, and down again (long
-/// moves: the cosine alone averages half its peak velocity). Either starts and ends at rest with
+/// moves: the cosine alone averages 2/pi of its peak velocity). Either starts and ends at rest with
 /// zero acceleration.
 class JointMove {
  public:
