@@ -13,8 +13,6 @@ namespace baxter_pivoting {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
 
 std::string fmt(double x) {
@@ -512,7 +510,6 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     return infeasible(ReachLimit::kDuration, -1,
                       "the approach would take " + fmt(plan.approach_duration) + " s, more than " +
                           fmt(settings.max_duration) + " s");
-  setup.start_pose = via;
   blendApproach(arm, setup, theta, theta_dot0, settings, plan);
   plan.feasible = true;
   return plan;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "async_service_call.h"
@@ -627,8 +628,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   ros::Time last = start;
   // Blended into a reach: the approach still runs for blend_time, its velocity added to stage 1's.
   const double blend = reach ? reach->blend_time : 0.0;
-  const JointMove carried = blend > 0.0 ? reachApproach(*reach) : JointMove({0.0}, {0.0}, 1.0, 1.0);
-  const double carried_from = carried.duration() - blend;
+  const std::optional<JointMove> carried = blend > 0.0 ? std::optional<JointMove>(reachApproach(*reach)) : std::nullopt;
+  const double carried_from = carried ? carried->duration() - blend : 0.0;
   while (true) {
     checkCancelAndFaults();
     const ros::Time now = ros::Time::now();
@@ -659,8 +660,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
                     fmt(m.initial_velocity) + " rad/s (" + fmt(m.velocity.linearSpeed()) +
                     " m/s) is deliverable from the start pose (lower the planner's velocity limit or choose a start "
                     "pose with more room)"};
-    if (t < blend) {
-      const std::vector<double> v = carried.velocityAt(carried_from + t);
+    if (carried && t < blend) {
+      const std::vector<double> v = carried->velocityAt(carried_from + t);
       qdot += Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
     }
     arm_.commandVelocities(qdot);
@@ -783,34 +784,7 @@ void PivotExecutor::moveJoints(const Eigen::VectorXd& to, const std::vector<doub
                        std::vector<double>(to.data(), to.data() + to.size()), max_velocities, max_acceleration);
   if (move.duration() > settings_.timeouts.reset)
     throw Aborted{"the move to " + what + " would take " + fmt(move.duration()) + " s, more than timeouts/reset"};
-  if (settings_.moves_in_velocity_mode) {
-    streamMove(move, move.duration(), to, what, run);
-    arm_.commandPositions(to);
-    return;
-  }
-  const ros::WallTime start = ros::WallTime::now();
-  ros::Rate rate(100.0);
-  for (int cycle = 0;; ++cycle) {
-    checkCancelAndFaults();
-    const double t = (ros::WallTime::now() - start).toSec();
-    const BaxterArm::JointSnapshot now = arm_.joints();
-    const double error = (now.position - to).cwiseAbs().maxCoeff();
-    const double speed = now.velocity.cwiseAbs().maxCoeff();
-    if (run && run->reach && cycle % 10 == 0) {
-      feedback_.pose_distance = poseError(kinematics_.forward(now.position), run->base_T_target).position;
-      publishFeedback();
-    }
-    if (t >= move.duration() && error < settings_.start_pose_tolerance && speed < 0.05) break;
-    if (t > settings_.timeouts.reset)
-      throw Aborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
-                    " s (largest joint error " + fmt(error) + " rad)"};
-    // Position mode along the smooth trajectory, one waypoint per cycle (as baxter_interface's
-    // move_to_joint_positions streams filtered targets): the tool is held by friction only, so the
-    // arm must never lunge at a distant target. The last waypoint is the target itself.
-    const std::vector<double> q_ref = move.at(std::min(t, move.duration()));
-    arm_.commandPositions(Eigen::Map<const Eigen::VectorXd>(q_ref.data(), static_cast<Eigen::Index>(q_ref.size())));
-    rate.sleep();
-  }
+  followMove(move, move.duration(), to, settings_.moves_in_velocity_mode, what, run);
   arm_.commandPositions(to);
 }
 
@@ -866,10 +840,10 @@ void PivotExecutor::approach(const ReachPlan& plan, const GoalRun& run) {
   // 0.1-0.3 s after its end). The tool is held by friction only; the trajectory bounds what it
   // feels (planReach checked it). Without a blend the arm settles at the via point first.
   const JointMove move = reachApproach(plan);
-  streamMove(move, move.duration() - plan.blend_time, plan.via, "the reach's via point", &run);
+  followMove(move, move.duration() - plan.blend_time, plan.via, true, "the reach's via point", &run);
 }
 
-void PivotExecutor::streamMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to,
+void PivotExecutor::followMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to, bool velocity,
                                const std::string& what, const GoalRun* run) {
   constexpr double kGain = 10.0;          // 1/s; a 10 ms old joint state leaves the loop well damped
   constexpr double kMaxCorrection = 0.2;  // rad/s of pull per joint
@@ -878,7 +852,7 @@ void PivotExecutor::streamMove(const JointMove& move, double hand_over, const Ei
   };
   const bool settle = hand_over >= move.duration();
   const ros::WallTime start = ros::WallTime::now();
-  ros::Rate rate(settings_.command_rate);
+  ros::Rate rate(velocity ? settings_.command_rate : 100.0);
   double next_feedback = 0.0;
   while (true) {
     checkCancelAndFaults();
@@ -896,10 +870,16 @@ void PivotExecutor::streamMove(const JointMove& move, double hand_over, const Ei
     if (t > settings_.timeouts.reset)
       throw Aborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
                     " s (largest joint error " + fmt(error) + " rad)"};
-    const double tc = std::min(t, move.duration());
-    const Eigen::VectorXd pull =
-        (kGain * (vec(move.at(tc)) - now.position)).cwiseMax(-kMaxCorrection).cwiseMin(kMaxCorrection);
-    arm_.commandVelocities(vec(move.velocityAt(tc)) + pull);
+    // The tool is held by friction only, so the arm must never lunge at a distant target: position
+    // mode gets the trajectory's next waypoint (the last is the target itself), velocity mode its
+    // velocity and a pull towards it.
+    const Eigen::VectorXd q_ref = vec(move.at(std::min(t, move.duration())));
+    if (velocity) {
+      const Eigen::VectorXd pull = (kGain * (q_ref - now.position)).cwiseMax(-kMaxCorrection).cwiseMin(kMaxCorrection);
+      arm_.commandVelocities(vec(move.velocityAt(std::min(t, move.duration()))) + pull);
+    } else {
+      arm_.commandPositions(q_ref);
+    }
     rate.sleep();
   }
 }

@@ -147,12 +147,14 @@ class PivotExecutor {
   /// velocity mode: the trajectory's velocity plus a bounded pull to its position. Without a blend
   /// the arm settles at the via point first.
   void approach(const ReachPlan& plan, const GoalRun& run);
-  /// `move` streamed in velocity mode (its velocity plus a bounded pull to its position) until
-  /// `hand_over` s, or, when that is its duration or later, until the arm has settled at `to`
-  /// (start_pose_tolerance); `what` names the move in aborts, `run` (when it has a target pose)
-  /// gets the feedback's pose distance.
-  void streamMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to, const std::string& what,
-                  const GoalRun* run);
+  /// `move` followed: in velocity mode (`velocity`: its velocity plus a bounded pull to its
+  /// position, at the command rate) or in position mode (one waypoint per 10 ms cycle, as
+  /// baxter_interface's move_to_joint_positions streams filtered targets), until `hand_over` s, or,
+  /// when that is its duration or later, until the arm has settled at `to` (start_pose_tolerance).
+  /// `what` names the move in aborts; `run` (when it has a target pose) gets the feedback's pose
+  /// distance every 0.1 s.
+  void followMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to, bool velocity,
+                  const std::string& what, const GoalRun* run);
   /// The reach and the stage-1 setup planCombinedReach and the fallbacks plan with.
   ReachSettings reachSettings() const;
   /// reset/max_velocity for the shoulder and elbow, reset/max_wrist_velocity for the wrist (rad/s).
@@ -202,9 +204,8 @@ class PivotExecutor {
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
                                   const InPlaneGravity& gravity, double observed);
   void returnToStart();
-  /// A smooth joint move to `to`, in position mode one waypoint per cycle (or streamMove's velocity
-  /// mode: moves_in_velocity_mode); `what` names the goal of the move in aborts. Updates the
-  /// feedback's pose distance when the goal has a target pose.
+  /// A smooth joint move to `to` from where the arm is, followed in position mode (in velocity mode
+  /// with moves_in_velocity_mode) until it settles there (followMove), then held.
   void moveJoints(const Eigen::VectorXd& to, const std::vector<double>& max_velocities, double max_acceleration,
                   const std::string& what,
                   const GoalRun* run);
