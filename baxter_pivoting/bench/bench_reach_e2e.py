@@ -173,6 +173,15 @@ def run(launch_args, combined_too):
         return rows
 
 
+def per_pose_ratio(combined_rows, sequential_rows):
+    """Sequential / combined wall time per pose where both succeeded: "median M, min N (K poses)"."""
+    ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(combined_rows, sequential_rows)
+              if a[2]["ok"] and b[3]["ok"]]
+    nan = float("nan")
+    return "median %.2f, min %.2f (%d poses)" % (statistics.median(ratios) if ratios else nan,
+                                                 min(ratios) if ratios else nan, len(ratios))
+
+
 def report(rows, equal, velocity):
     print("## Pivoting while reaching (bench_reach_e2e.py)\n")
     print("%d random pairs of gripper poses, each 0.1 .. 0.3 m from the start pose and turned -0.5 .. 0.5 rad about "
@@ -202,10 +211,7 @@ def report(rows, equal, velocity):
     print("| final orientation error median (max), rad | %.4f (%.4f) | %.4f (%.4f) |" % (
         med(c_ok, "orientation"), max(x["orientation"] for x in c_ok), med(s_ok, "orientation"),
         max(x["orientation"] for x in s_ok)))
-    ratios = [b["seconds"] / a["seconds"] for _, _, a, b in rows if a["ok"] and b["ok"]]
-    print("\nSequential / combined wall time, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
-          % (statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
-             len(ratios)))
+    print("\nSequential / combined wall time, per pose where both succeeded: %s." % per_pose_ratio(rows, rows))
     baselines = (("The sequential baseline with the return to the start pose at the reach's limits (reset/* = reach/*: "
                   "0.85 rad/s, wrist 2.0 rad/s, 3.5 rad/s^2; a second launch, the same poses)", equal, rows),
                  ("The same with every joint move in velocity mode as the combined goal's approach "
@@ -220,11 +226,8 @@ def report(rows, equal, velocity):
             c = [r[2] for r in runs]
             print("Its combined goals: succeeded %d / %d, wall time median (max) %.2f (%.2f) s." % (
                 sum(x["ok"] for x in c), len(c), med(c, "seconds"), max(x["seconds"] for x in c)))
-        ratios = [b[3]["seconds"] / a[2]["seconds"] for a, b in zip(against, runs) if a[2]["ok"] and b[3]["ok"]]
-        print("Its wall time / combined%s, per pose where both succeeded: median %.2f, min %.2f (%d poses)."
-              % (" (the same launch's)" if against is runs else "",
-                 statistics.median(ratios) if ratios else float("nan"), min(ratios) if ratios else float("nan"),
-                 len(ratios)))
+        print("Its wall time / combined%s, per pose where both succeeded: %s." % (
+            " (the same launch's)" if against is runs else "", per_pose_ratio(against, runs)))
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 // arrives at its angle as the gripper arrives at its pose.
 //
 // The motion has two segments:
-//  - the approach: a smooth joint move (JointMove, cosine profile) from the current joints, at rest,
+//  - the approach: a smooth joint move (JointMove) from the current joints, at rest,
 //    to a via point, at accelerations that keep the tool gripped;
 //  - the final segment: stage 1 as the executor drives it (stage1JointVelocities: the ramp, the
 //    cruise), from the via point to the joints where the stop command goes out. The arm then
