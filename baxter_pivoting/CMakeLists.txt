@@ -48,6 +48,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/algorithm1.cpp
   src/core/execution/pivot_execution.cpp
   src/core/execution/reach_motion.cpp
+  src/core/execution/stage1_timing.cpp
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
@@ -93,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_algorithm1
     execution/test_pivot_execution
     execution/test_reach_motion
+    execution/test_stage1_timing
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
     kinematics/test_finger_geometry

@@ -70,6 +70,14 @@ stage1:
   max_linear_acceleration: 8.0    # m/s^2 of the pivot point: (J/r) a + J alpha stays below the grip torque
   max_angular_acceleration: 30.0  # rad/s^2 of the gripper
   cruise_time: 0.05           # s at full speed before the stop (at least the fingers' lead time)
+  late_step: 0.004            # s of the ramp one late command cycle may catch up at once (at least 1.5
+                              # command periods). A loaded machine runs the loop late (4-9 ms gaps at
+                              # 800 Hz, stalls of tens of ms) while the arm holds the last command: the
+                              # profile's clock follows time within this step, and beyond it catches up
+                              # only as fast as the ramp's steepest velocity step allows (no jolt the
+                              # grip would not hold); the stop comes at the planned travel
+                              # (execution/stage1_timing.h), so a stretched ramp does not carry the arm
+                              # towards its joint limits or past a reach's pose
   max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
   max_distance: 0.4           # m of room for the pivot point in front of the start pose
 stage2:

@@ -17,6 +17,7 @@
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/execution/stage1_timing.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/util/format.h"
@@ -40,6 +41,9 @@ const char* stageName(uint8_t stage) {
 }
 // Longest quote of another node's message in a result.
 constexpr size_t kEchoedMessage = 300;
+// s the robot keeps moving on a velocity command with no newer one: Baxter's default
+// joint_command_timeout, which the executor leaves as it is.
+constexpr double kCommandTimeout = 0.2;
 std::string fmt(double x, int precision = 4) {
   std::ostringstream os;
   os << std::setprecision(precision) << x;
@@ -620,42 +624,41 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   ros::Rate rate(settings_.command_rate);
   const ros::Time start = ros::Time::now();
   Stage1Outcome out;
-  // The profile's own clock: it advances by the time since the last cycle, but never by more than
-  // 1.5 command periods. A late cycle (4-9 ms gaps at 800 Hz were seen) would otherwise command the
-  // ramp's accumulated step at once, which the joints take at their acceleration limits: the jolt
-  // let the closed grip slip (-0.015 rad during one 15 rad/s ramp). The ramp stretches instead.
-  double t = 0.0;
-  ros::Time last = start;
-  // Blended into a reach: the approach still runs for blend_time, its velocity added to stage 1's.
+  // The profile's own clock, for a loop that runs late (stage1_timing.h): a late cycle would
+  // otherwise command the ramp's accumulated step at once, which the joints take at their
+  // acceleration limits (the closed grip slipped -0.015 rad during one 15 rad/s ramp), and a
+  // stretched ramp carries the arm farther than planned (a stalled loop aborted at the joint limits).
+  // Blended into a reach: the approach still runs for blend_time, its velocity added to stage 1's;
+  // there the clock only stretches (the approach's own deceleration is in the same command).
   const double blend = reach ? reach->blend_time : 0.0;
+  Stage1Timing timing(m.profile, m.release_at, std::max(1.5 / settings_.command_rate, settings_.late_step),
+                      kCommandTimeout, blend);
   const std::optional<JointMove> carried = blend > 0.0 ? std::optional<JointMove>(reachApproach(*reach)) : std::nullopt;
   const double carried_from = carried ? carried->duration() - blend : 0.0;
   while (true) {
     checkCancelAndFaults();
-    const ros::Time now = ros::Time::now();
-    t += std::min((now - last).toSec(), 1.5 / settings_.command_rate);
-    last = now;
-    if (!out.released && t >= m.profile.stopTime() + m.release_at) {
+    const Stage1Timing::Cycle cycle = timing.advance((ros::Time::now() - start).toSec());
+    if (cycle.release) {
       arm_.gripperGo(m.release_percent);
       fingers_closed_ = false;
       out.released = true;
     }
-    if (t >= m.profile.stopTime()) break;
+    if (cycle.stop) break;
+    const double t = timing.clock();
     const Eigen::VectorXd q = currentJoints();
     double scale = 1.0;
     Eigen::VectorXd qdot;
     if (m.envelope_law) {
       Stage1Setup setup = stage1_setup_;
       setup.tip_T_pivot = m.tip_T_pivot;
-      qdot = stage1JointVelocities(kinematics_, q, setup, m.angle, m.initial_velocity, m.profile.scaleAt(t), &scale);
+      qdot = stage1JointVelocities(kinematics_, q, setup, m.angle, m.initial_velocity, cycle.scale, &scale);
     } else {
-      const Twist twist = tipTwistForPivotVelocity(kinematics_.forward(q), m.tip_T_pivot, m.velocity,
-                                                   m.profile.scaleAt(t));
+      const Twist twist = tipTwistForPivotVelocity(kinematics_.forward(q), m.tip_T_pivot, m.velocity, cycle.scale);
       qdot = kinematics_.twistToJointVelocities(q, twist, settings_.kinematics_damping, settings_.kinematics_horizon,
                                                 &scale);
     }
     if (t >= m.profile.ramp_time) out.twist_scale = std::min(out.twist_scale, scale);
-    if (m.profile.scaleAt(t) > 0.0 && scale < settings_.min_twist_scale)
+    if (cycle.scale > 0.0 && scale < settings_.min_twist_scale)
       throw Aborted{"the joint limits bind in stage 1: only " + fmt(100.0 * scale, 3) + " % of theta_dot_0 = " +
                     fmt(m.initial_velocity) + " rad/s (" + fmt(m.velocity.linearSpeed()) +
                     " m/s) is deliverable from the start pose (lower the planner's velocity limit or choose a start "
@@ -667,10 +670,15 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
     arm_.commandVelocities(qdot);
     rate.sleep();
   }
+  if (timing.lateCycles() > 0)
+    ROS_INFO("executor: stage 1 ran late: %d command cycles more than %.1f ms apart (the longest %.1f ms); travel "
+             "%.4f s at full speed, planned %.4f", timing.lateCycles(), 1e3 * std::max(1.5 / settings_.command_rate,
+             settings_.late_step), 1e3 * timing.largestGap(), timing.travel(), timing.plannedTravel());
   // What the stop hands the tool, from the joints' own velocities at full speed.
-  // The cruise began (wall time) when the profile's clock passed the ramp time.
-  out.measured = measuredInitialVelocity(m.angle, m.tip_T_pivot,
-                                         last - ros::Duration(std::max(0.0, t - m.profile.ramp_time)));
+  const double cruise_start = timing.cruiseStart();
+  out.measured = std::isnan(cruise_start) ? std::numeric_limits<double>::quiet_NaN()
+                                          : measuredInitialVelocity(m.angle, m.tip_T_pivot,
+                                                                    start + ros::Duration(cruise_start));
   return out;
 }
 
