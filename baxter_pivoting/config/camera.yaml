@@ -25,7 +25,10 @@ geometry:
 stillness:
   threshold: 0.01           # rad, max - min of the angle over the window for "stationary" (the sim
                             # camera's noise alone spreads still angles by up to ~0.003 rad)
-  window: 0.5               # s
+  window: 0.25              # s; the window is the longer of this and min_samples frames. The executor
+                            # waits it out after every pivot (the tool must be watched still): 0.25 s
+                            # is 8 frames of the 30 Hz sim camera (it was 0.5 s, half an observation
+                            # of 0.45 s); a 15 Hz camera makes it 5 frames, 0.27 s
   min_samples: 5            # frames the window must hold
   jump_threshold: 0.3       # rad from a still tool's angle beyond which one frame is doubted
 pivot_frame: pivot          # the angle's frame (z = pivot axis)

@@ -78,7 +78,8 @@ enum class SampleVerdict {
   kMissing,        // no valid angle in this frame: the window restarts
 };
 
-/// The stillness window: the angle samples of the last `window` seconds, whether they stay within
+/// The stillness window: the angle samples of the last `window` seconds, or the last `min_samples`
+/// samples when those span longer (a slow camera), whether they stay within
 /// the threshold, their median and spread. A frame without a valid angle, time going backwards or
 /// a gap longer than the window restart it (stillness is only claimed for what was watched).
 /// A sample jumping more than jump_threshold from a still tool is held back: if the next sample

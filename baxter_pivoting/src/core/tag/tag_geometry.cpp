@@ -124,9 +124,11 @@ void AngleTracker::push(double stamp, double angle) {
 }
 
 void AngleTracker::trim() {
-  // Keep exactly one sample at or before the window's start, so a full window spans >= window s.
+  // Keep exactly one sample at or before the window's start, so a full window spans >= window s,
+  // and never fewer than min_samples: a camera slower than min_samples per window (a short window,
+  // or a hand camera at a low frame rate) would otherwise never hold enough to call the tool still.
   const double start = samples_.back().stamp - config_.window;
-  while (samples_.size() >= 2 && samples_[1].stamp <= start) samples_.pop_front();
+  while (samples_.size() > config_.min_samples && samples_[1].stamp <= start) samples_.pop_front();
 }
 
 bool AngleTracker::stationary() const {

@@ -182,6 +182,29 @@ TEST(AngleTracker, StillOnlyAfterAFullWindowWithinThreshold) {
   EXPECT_NEAR(tracker.spread(), 0.0, 1e-12);
 }
 
+// A camera that delivers fewer than min_samples frames per window (5 frames, a 0.25 s window, 12 Hz):
+// the window grows to the last min_samples frames instead of never holding enough.
+TEST(AngleTracker, ASlowCameraIsStillAfterMinSamplesFrames) {
+  StillnessConfig config = stillness();
+  config.window = 0.25;
+  config.min_samples = 5;
+  AngleTracker tracker(config);
+  for (int i = 0; i < 4; ++i) tracker.add(i / 12.0, 0.4);
+  EXPECT_FALSE(tracker.stationary());  // 0.25 s covered, but only 4 frames
+  tracker.add(4 / 12.0, 0.4);
+  EXPECT_TRUE(tracker.stationary());
+  EXPECT_EQ(tracker.size(), 5u);
+  // Motion in any of the last min_samples frames keeps it from being still.
+  tracker.add(5 / 12.0, 0.45);
+  for (int i = 6; i < 9; ++i) {
+    tracker.add(i / 12.0, 0.45);
+    EXPECT_FALSE(tracker.stationary()) << "frame " << i;  // frame 4's 0.4 is still in the window
+  }
+  tracker.add(9 / 12.0, 0.45);
+  EXPECT_TRUE(tracker.stationary());
+  EXPECT_NEAR(*tracker.median(), 0.45, 1e-12);
+}
+
 TEST(AngleTracker, RotatingToolIsNotStillThenStillAfterItStops) {
   AngleTracker tracker(stillness());
   double t = feed(tracker, 0.0, 1.0, [](double) { return 0.2; });
