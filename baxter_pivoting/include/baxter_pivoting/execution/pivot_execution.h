@@ -54,6 +54,12 @@ struct Stage1Profile {
   /// Fraction in [0, 1] of the full velocity to command `t` seconds after the start (smooth
   /// cosine ramp, so the arm's acceleration starts and ends at zero).
   double scaleAt(double t) const;
+  /// The integral of scaleAt from the start to `t`: s at full speed travelled by then.
+  double travelAt(double t) const;
+  /// The largest rate of scaleAt (1/s), at mid-ramp; 0 without a ramp.
+  double peakScaleRate() const;
+  /// The time on the ramp at which scaleAt reaches `scale` in [0, 1] (its inverse there).
+  double timeAtScale(double scale) const;
   /// s after the start at which the stop command is sent.
   double stopTime() const { return ramp_time + cruise_time; }
   /// Distance the pivot point travels before the stop command, for a full speed `speed` (m/s).

@@ -24,12 +24,9 @@ namespace baxter_pivoting {
 /// stage 1 started, and `allowance` (s, > 0), the step one cycle may take (the time since the last
 /// cycle, capped at a few command periods). Never ahead of `now`; within the allowance it follows
 /// `now`. Lagging, it catches up as far as a scale step of at most the ramp's steepest over
-/// `allowance` (Stage1Profile::scaleAt's peak rate times `allowance`) allows. Throws
+/// `allowance` (Stage1Profile::peakScaleRate() times `allowance`) allows. Throws
 /// std::invalid_argument on non-finite input or allowance <= 0.
 double advanceStage1Clock(const Stage1Profile& profile, double clock, double now, double allowance);
-
-/// Travel (s at full speed: the integral of scaleAt) from the start to `t` on the profile's clock.
-double stage1TravelAt(const Stage1Profile& profile, double t);
 
 class Stage1Timing {
  public:
@@ -54,7 +51,7 @@ class Stage1Timing {
   double clock() const { return clock_; }
   /// s at full speed the commands so far moved the arm (each held until the next, at most max_hold).
   double travel() const { return travel_; }
-  double plannedTravel() const { return stage1TravelAt(profile_, profile_.stopTime()); }
+  double plannedTravel() const { return profile_.travelAt(profile_.stopTime()); }
   /// Real time (s since the start) the clock reached the full velocity; NaN before.
   double cruiseStart() const { return cruise_start_; }
   /// Cycles whose gap exceeded the allowance, and the largest gap (s).

@@ -65,6 +65,18 @@ double Stage1Profile::scaleAt(double t) const {
   return 0.5 * (1.0 - std::cos(kPi * t / ramp_time));
 }
 
+double Stage1Profile::travelAt(double t) const {
+  if (t <= 0.0) return 0.0;
+  if (t >= ramp_time) return 0.5 * ramp_time + (t - ramp_time);
+  return 0.5 * t - ramp_time / (2.0 * kPi) * std::sin(kPi * t / ramp_time);
+}
+
+double Stage1Profile::peakScaleRate() const { return ramp_time > 0.0 ? 0.5 * kPi / ramp_time : 0.0; }
+
+double Stage1Profile::timeAtScale(double scale) const {
+  return ramp_time / kPi * std::acos(1.0 - 2.0 * std::min(1.0, std::max(0.0, scale)));
+}
+
 Stage1Profile makeStage1Profile(const PivotPointVelocity& velocity, double max_linear_acceleration,
                                 double max_angular_acceleration, double cruise_time) {
   requirePositiveValue(max_linear_acceleration, "stage-1 linear acceleration");

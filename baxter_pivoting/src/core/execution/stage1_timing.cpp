@@ -9,11 +9,6 @@
 #include "baxter_pivoting/util/validation.h"
 
 namespace baxter_pivoting {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-// The largest rate of the cosine ramp's scale (1/s), at mid-ramp.
-double peakSlope(const Stage1Profile& p) { return 0.5 * kPi / p.ramp_time; }
-}  // namespace
 
 double advanceStage1Clock(const Stage1Profile& profile, double clock, double now, double allowance) {
   validation::requireFinite(clock, "stage-1 clock");
@@ -23,17 +18,11 @@ double advanceStage1Clock(const Stage1Profile& profile, double clock, double now
   if (now - clock <= allowance || profile.ramp_time <= 0.0) return now;
   // Lagging: the scale step the ramp itself may take in `allowance`, and the time at which the
   // scale has grown by that much (the cosine's inverse). Past the ramp nothing changes any more.
-  const double next = profile.scaleAt(clock) + peakSlope(profile) * allowance;
+  const double next = profile.scaleAt(clock) + profile.peakScaleRate() * allowance;
   if (next >= 1.0) return now;
-  const double at = profile.ramp_time / kPi * std::acos(1.0 - 2.0 * next);
+  const double at = profile.timeAtScale(next);
   // The ramp is nowhere steeper than its peak, so `at` is at least one allowance on (up to rounding).
   return std::min(now, std::max(clock + allowance, at));
-}
-
-double stage1TravelAt(const Stage1Profile& p, double t) {
-  if (t <= 0.0) return 0.0;
-  if (t >= p.ramp_time) return 0.5 * p.ramp_time + (t - p.ramp_time);
-  return 0.5 * t - p.ramp_time / (2.0 * kPi) * std::sin(kPi * t / p.ramp_time);
 }
 
 Stage1Timing::Stage1Timing(const Stage1Profile& profile, double release_at, double allowance, double max_hold,
@@ -63,8 +52,8 @@ Stage1Timing::Cycle Stage1Timing::advance(double now) {
   travel_ += commanded_ * std::min(gap, max_hold_);
   largest_gap_ = std::max(largest_gap_, gap);
   if (gap > allowance_) ++late_cycles_;
+  const double step = std::min(gap, allowance_);
   if (gap > 0.0) {
-    const double step = std::min(gap, allowance_);
     clock_ = clock_ < stretch_only_until_ ? std::min(now, clock_ + step)
                                           : advanceStage1Clock(profile_, clock_, now, step);
   }
@@ -74,7 +63,7 @@ Stage1Timing::Cycle Stage1Timing::advance(double now) {
   // travel at full speed (nothing, when a stretched ramp already went farther).
   const double ramp_end = profile_.ramp_time;
   const double ramp_left = std::max(0.0, ramp_end - clock_);
-  const double ramp_travel_left = stage1TravelAt(profile_, ramp_end) - stage1TravelAt(profile_, std::min(clock_, ramp_end));
+  const double ramp_travel_left = profile_.travelAt(ramp_end) - profile_.travelAt(std::min(clock_, ramp_end));
   const double cruise_left = plannedTravel() - travel_ - ramp_travel_left;
   const double predicted_stop = now + ramp_left + std::max(0.0, cruise_left);
 
@@ -88,8 +77,8 @@ Stage1Timing::Cycle Stage1Timing::advance(double now) {
   // At least one command at the full velocity before the stop (the cruise began at an earlier cycle).
   const bool full_speed = cruise_start_ < now;
   // Within half a cycle of the planned travel: stopping now is nearer it than one more command.
-  const bool travelled = cruise_left <= 0.5 * std::min(gap, allowance_);
-  c.stop = full_speed && (released_ ? now >= stop_no_earlier_ - 0.5 * std::min(gap, allowance_) : travelled);
+  const bool travelled = cruise_left <= 0.5 * step;
+  c.stop = full_speed && (released_ ? now >= stop_no_earlier_ - 0.5 * step : travelled);
   c.scale = c.stop ? 0.0 : profile_.scaleAt(clock_);
   commanded_ = c.scale;
   return c;

@@ -631,8 +631,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   // Blended into a reach: the approach still runs for blend_time, its velocity added to stage 1's;
   // there the clock only stretches (the approach's own deceleration is in the same command).
   const double blend = reach ? reach->blend_time : 0.0;
-  Stage1Timing timing(m.profile, m.release_at, std::max(1.5 / settings_.command_rate, settings_.late_step),
-                      kCommandTimeout, blend);
+  const double allowance = std::max(1.5 / settings_.command_rate, settings_.late_step);
+  Stage1Timing timing(m.profile, m.release_at, allowance, kCommandTimeout, blend);
   const std::optional<JointMove> carried = blend > 0.0 ? std::optional<JointMove>(reachApproach(*reach)) : std::nullopt;
   const double carried_from = carried ? carried->duration() - blend : 0.0;
   while (true) {
@@ -672,8 +672,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   }
   if (timing.lateCycles() > 0)
     ROS_INFO("executor: stage 1 ran late: %d command cycles more than %.1f ms apart (the longest %.1f ms); travel "
-             "%.4f s at full speed, planned %.4f", timing.lateCycles(), 1e3 * std::max(1.5 / settings_.command_rate,
-             settings_.late_step), 1e3 * timing.largestGap(), timing.travel(), timing.plannedTravel());
+             "%.4f s at full speed, planned %.4f", timing.lateCycles(), 1e3 * allowance, 1e3 * timing.largestGap(),
+             timing.travel(), timing.plannedTravel());
   // What the stop hands the tool, from the joints' own velocities at full speed.
   const double cruise_start = timing.cruiseStart();
   out.measured = std::isnan(cruise_start) ? std::numeric_limits<double>::quiet_NaN()

@@ -80,9 +80,9 @@ TEST(Stage1Clock, TravelIsTheIntegralOfTheScale) {
   double sum = 0.0;
   const int n = 20000;
   for (int i = 0; i < n; ++i) sum += p.scaleAt((i + 0.5) * p.stopTime() / n) * p.stopTime() / n;
-  EXPECT_NEAR(stage1TravelAt(p, p.stopTime()), sum, 1e-9);
-  EXPECT_NEAR(stage1TravelAt(p, p.stopTime()), 0.5 * 0.2 + 0.05, 1e-12);
-  EXPECT_DOUBLE_EQ(stage1TravelAt(p, -1.0), 0.0);
+  EXPECT_NEAR(p.travelAt(p.stopTime()), sum, 1e-9);
+  EXPECT_NEAR(p.travelAt(p.stopTime()), 0.5 * 0.2 + 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(p.travelAt(-1.0), 0.0);
 }
 
 TEST(Stage1Timing, OnTimeItIsTheProfile) {
