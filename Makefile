@@ -2,7 +2,7 @@
 #   make build  - install missing apt packages, build the catkin workspace in .ws/
 #   make test   - build, then every gtest and rostest; fails when any fails or none ran; then
 #                 catkin_lint and the install-space check (scripts/check_install)
-#   make bench  - build, run the benchmarks, append the figures to bench/RESULTS.md
+#   make bench  - build, run the benchmarks, rewrite bench/RESULTS.md with the figures
 #   make demo   - build, run the simulated pivot demo headless and print its outcome
 REPO := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 WS   := $(REPO)/.ws
