@@ -102,10 +102,14 @@ class PivotClient:
 
     def start_from_zero(self, mu, xi):
         """The estimate reset to (mu, xi) and the simulated tool put at 0."""
+        self.start_from(0.0, mu, xi)
+
+    def start_from(self, angle, mu, xi):
+        """The estimate reset to (mu, xi) and the simulated tool put at `angle`."""
         import rospy
 
         self._reset_friction(mu=mu, xi=xi)
-        self._set_angle(angle=0.0)
+        self._set_angle(angle=angle)
         rospy.sleep(1.0)  # the planner takes the new estimate from the latched /pivot/friction
 
     def estimate(self):
