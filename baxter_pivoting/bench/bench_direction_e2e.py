@@ -9,7 +9,9 @@ delivers theta_dot_0 with a random scale error (the velocity error), which moves
 the ratio is regressed on the delivered velocity over the case's median one (which stands for the
 commanded velocity: the error is symmetric) and reported at zero velocity error. A model that
 predicts the world has that intercept at 1 in both directions; the finger repeatability spreads
-single attempts by a few per cent.
+single attempts by a few per cent. BENCH_DIRECTION_ARGS adds pivot_demo.launch arguments (for
+example "world_velocity_error:=0 world_finger_sigma:=0" for a noise-free world, or
+"world_coupling:=eq7 release_coupling:=eq7").
 """
 import os
 import statistics
@@ -20,6 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pivot_bench import PivotClient, demo_launch, use_free_master  # noqa: E402
 
 RUNS = int(os.environ.get("BENCH_DIRECTION_RUNS", "12"))
+EXTRA_ARGS = os.environ.get("BENCH_DIRECTION_ARGS", "").split()
 TRUE_MU, TRUE_XI = 0.00568, 11.976
 # (start angle, target): upward and downward at similar travels; the tolerance is wide so that a
 # two-step goal's first step is what is measured (one attempt).
@@ -28,7 +31,7 @@ CASES = ((0.0, 0.52), (0.4, 0.95), (0.79, 0.05), (1.0, 0.4))
 
 def main():
     port = use_free_master()
-    with demo_launch(port, "bench_direction", ["world_mu:=%r" % TRUE_MU, "world_xi:=%r" % TRUE_XI]):
+    with demo_launch(port, "bench_direction", ["world_mu:=%r" % TRUE_MU, "world_xi:=%r" % TRUE_XI] + EXTRA_ARGS):
         measured = run()
     if measured is None:
         print("## Release model by direction (bench_direction_e2e.py)\n\nNo /pivot/pivot server within 120 s.\n")
@@ -65,6 +68,8 @@ def fit(x, y):
 def report(measured):
     print("## Release model by direction (bench_direction_e2e.py)\n")
     print(__doc__.split("\n\n", 1)[1].strip().replace("\n", " ") + "\n")
+    if EXTRA_ARGS:
+        print("Launch arguments added: `%s`.\n" % " ".join(EXTRA_ARGS))
     print("| start -> target | direction | attempts | median theta_dot_0 delivered (rad/s) | predicted travel "
           "median (rad) | travel ratio median (min, max) | at zero velocity error (s.e.) | slope per unit "
           "velocity error |")
@@ -77,11 +82,17 @@ def report(measured):
         v_mid = statistics.median(r["initial_velocity"] for r in recs)
         x = [r["initial_velocity"] / v_mid - 1.0 for r in recs]
         y = [(r["observed_angle"] - r["start_angle"]) / (r["predicted_angle"] - r["start_angle"]) for r in recs]
-        a, b, sd = fit(x, y)
-        print("| %.2f -> %.2f | %s | %d | %+.2f | %+.3f | %.3f (%.3f, %.3f) | %.3f (%.3f) | %.2f |" % (
+        # Without a velocity error (world_velocity_error:=0) there is nothing to regress on.
+        if max(x) - min(x) > 0.005:
+            a, b, sd = fit(x, y)
+            at_zero, slope = "%.3f (%.3f)" % (a, sd / len(y) ** 0.5), "%.2f" % b
+        else:
+            at_zero = "%.3f (%.3f)" % (statistics.mean(y), statistics.stdev(y) / len(y) ** 0.5)
+            slope = "-"
+        print("| %.2f -> %.2f | %s | %d | %+.2f | %+.3f | %.3f (%.3f, %.3f) | %s | %s |" % (
             case["start"], case["target"], "upward" if v_mid > 0 else "downward", len(recs), v_mid,
             statistics.median(r["predicted_angle"] - r["start_angle"] for r in recs), statistics.median(y), min(y),
-            max(y), a, sd / len(y) ** 0.5, b))
+            max(y), at_zero, slope))
     print()
 
 
