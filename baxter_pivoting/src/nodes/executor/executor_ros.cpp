@@ -542,6 +542,14 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   out.initial_velocity = delivered.value;
   if (delivered.measured)
     ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value, delivered.commanded);
+  if (accelerated.shares && std::abs(delivered.value) > 0.0) {
+    // The release model takes the stop as a push across the tool; what the pivot point does along
+    // the tool is left out (docs/model.md, Findings), and downward pivots went 5-8 % further.
+    const PivotMotionShares& s = *accelerated.shares;
+    ROS_INFO("executor: of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point also "
+             "moved along the tool at %.2f of it", s.across / delivered.value, s.turn / delivered.value,
+             s.along / delivered.value);
+  }
   else
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured, delivered.commanded);
@@ -679,6 +687,12 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   out.measured = std::isnan(cruise_start) ? std::numeric_limits<double>::quiet_NaN()
                                           : measuredInitialVelocity(m.angle, m.tip_T_pivot,
                                                                     start + ros::Duration(cruise_start));
+  if (std::isfinite(out.measured)) {
+    const BaxterArm::JointSnapshot joints = arm_.joints();
+    const Twist pivot_twist = kinematics_.jacobianAt(joints.position, m.tip_T_pivot) * joints.velocity;
+    const Eigen::Matrix3d base_R_pivot = (kinematics_.forward(joints.position) * m.tip_T_pivot).linear();
+    out.shares = pivotMotionShares(base_R_pivot, pivot_twist, m.angle, settings_.coupling_length);
+  }
   return out;
 }
 

@@ -84,6 +84,7 @@ class PivotExecutor {
     bool released = false;   ///< the release command went out during the cruise
     double twist_scale = 1.0;  ///< smallest fraction of the twist the limits allowed at full speed
     double measured = 0.0;   ///< rad/s from the joint velocities before the stop (NaN: none)
+    std::optional<PivotMotionShares> shares;  ///< the same joint state's split (for the log)
   };
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out

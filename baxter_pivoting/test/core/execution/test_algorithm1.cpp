@@ -233,6 +233,24 @@ TEST(InitialVelocityFromPivotTwist, GivesBackThePlannedVelocityOfTheStage1Motion
   EXPECT_NEAR(initialVelocityFromPivotTwist(base_T_pivot.linear(), along, 0.0, 0.084), 0.0, 1e-12);
 }
 
+TEST(PivotMotionShares, SplitsTheTwistIntoAcrossAlongAndTurnAtTheToolAngle) {
+  // A pivot frame turned 0.3 rad about the base z, the tool at 0.5 rad in it.
+  const Eigen::Matrix3d base_R_pivot = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double theta = 0.5, r = 0.1;
+  const Eigen::Vector3d r_hat(std::cos(theta), std::sin(theta), 0.0), r_perp(-std::sin(theta), std::cos(theta), 0.0);
+  Twist twist = Twist::Zero();
+  twist.head<3>() = base_R_pivot * (1.2 * r_perp + 0.4 * r_hat);
+  twist.tail<3>() = base_R_pivot * Eigen::Vector3d(0.0, 0.0, 3.0);
+  const PivotMotionShares s = pivotMotionShares(base_R_pivot, twist, theta, r);
+  EXPECT_NEAR(s.across, 12.0, 1e-9);
+  EXPECT_NEAR(s.along, 4.0, 1e-9);
+  EXPECT_NEAR(s.turn, 3.0, 1e-9);
+  // across + turn is the Eq.-7 velocity; along changes nothing in it.
+  EXPECT_NEAR(s.across + s.turn, initialVelocityFromPivotTwist(base_R_pivot, twist, theta, r), 1e-9);
+  // Read at the wrong tool angle the split differs: the angle matters, not only the twist.
+  EXPECT_GT(std::abs(pivotMotionShares(base_R_pivot, twist, 0.0, r).along - 4.0), 1.0);
+}
+
 TEST(DeliveredInitialVelocity, TrustsAMeasurementWithinAQuarterOfTheCommand) {
   auto used = deliveredInitialVelocity(13.0, 15.0, 0.9);  // commanded 13.5
   EXPECT_TRUE(used.measured);
