@@ -538,21 +538,21 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   stage3Rotate(action, stopped, motion.arm_stop_duration);
   ExecutedPivot out;
   const DeliveredVelocity delivered =
-      deliveredInitialVelocity(accelerated.measured, action.initial_velocity, accelerated.twist_scale);
+      deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
-  if (delivered.measured)
+  if (delivered.measured) {
     ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value, delivered.commanded);
-  if (accelerated.shares && std::abs(delivered.value) > 0.0) {
     // The release model takes the stop as a push across the tool; what the pivot point does along
     // the tool is left out (docs/model.md, Findings), and downward pivots went 5-8 % further.
-    const PivotMotionShares& s = *accelerated.shares;
-    ROS_INFO("executor: of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point also "
-             "moved along the tool at %.2f of it", s.across / delivered.value, s.turn / delivered.value,
-             s.along / delivered.value);
-  }
-  else
+    const PivotMotionShares& s = *accelerated.shares;  // measured: the shares exist
+    if (delivered.value != 0.0)
+      ROS_INFO("executor: of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point "
+               "also moved along the tool at %.2f of it", s.across / delivered.value, s.turn / delivered.value,
+               s.along / delivered.value);
+  } else {
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
-             "%.3f rad/s", accelerated.measured, delivered.commanded);
+             "%.3f rad/s", accelerated.measured(), delivered.commanded);
+  }
   // The stop as the joints did it (the release model the estimator fits with).
   const double expected = stopFor(envelope_, settings_.stop_from_envelope, StopProfile{settings_.stop_deceleration},
                                   angle, action.initial_velocity)
@@ -684,15 +684,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
              timing.travel(), timing.plannedTravel());
   // What the stop hands the tool, from the joints' own velocities at full speed.
   const double cruise_start = timing.cruiseStart();
-  out.measured = std::isnan(cruise_start) ? std::numeric_limits<double>::quiet_NaN()
-                                          : measuredInitialVelocity(m.angle, m.tip_T_pivot,
-                                                                    start + ros::Duration(cruise_start));
-  if (std::isfinite(out.measured)) {
-    const BaxterArm::JointSnapshot joints = arm_.joints();
-    const Twist pivot_twist = kinematics_.jacobianAt(joints.position, m.tip_T_pivot) * joints.velocity;
-    const Eigen::Matrix3d base_R_pivot = (kinematics_.forward(joints.position) * m.tip_T_pivot).linear();
-    out.shares = pivotMotionShares(base_R_pivot, pivot_twist, m.angle, settings_.coupling_length);
-  }
+  if (!std::isnan(cruise_start))
+    out.shares = measuredCruiseShares(m.angle, m.tip_T_pivot, start + ros::Duration(cruise_start));
   return out;
 }
 
@@ -746,18 +739,24 @@ void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2
   if (settle > 0.0) holdFor(stopped.hold, settle);
 }
 
-double PivotExecutor::measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
-                                              const ros::Time& cruise_start) const {
+std::optional<PivotMotionShares> PivotExecutor::measuredCruiseShares(double angle, const Eigen::Isometry3d& tip_T_pivot,
+                                                                     const ros::Time& cruise_start) const {
   const BaxterArm::JointSnapshot joints = arm_.joints();
-  if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-  return equivalentVelocity(joints, angle, tip_T_pivot);
+  if (joints.stamp < cruise_start || !joints.velocity.allFinite()) return std::nullopt;
+  return motionShares(joints, angle, tip_T_pivot);
 }
 
 double PivotExecutor::equivalentVelocity(const BaxterArm::JointSnapshot& joints, double angle,
                                          const Eigen::Isometry3d& tip_T_pivot) const {
+  const PivotMotionShares s = motionShares(joints, angle, tip_T_pivot);
+  return s.across + s.turn;
+}
+
+PivotMotionShares PivotExecutor::motionShares(const BaxterArm::JointSnapshot& joints, double angle,
+                                              const Eigen::Isometry3d& tip_T_pivot) const {
   const Twist pivot_twist = kinematics_.jacobianAt(joints.position, tip_T_pivot) * joints.velocity;
   const Eigen::Matrix3d base_R_pivot = (kinematics_.forward(joints.position) * tip_T_pivot).linear();
-  return initialVelocityFromPivotTwist(base_R_pivot, pivot_twist, angle, settings_.coupling_length);
+  return pivotMotionShares(base_R_pivot, pivot_twist, angle, settings_.coupling_length);
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,

@@ -14,6 +14,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,8 +84,10 @@ class PivotExecutor {
   struct Stage1Outcome {
     bool released = false;   ///< the release command went out during the cruise
     double twist_scale = 1.0;  ///< smallest fraction of the twist the limits allowed at full speed
-    double measured = 0.0;   ///< rad/s from the joint velocities before the stop (NaN: none)
-    std::optional<PivotMotionShares> shares;  ///< the same joint state's split (for the log)
+    /// The last joint state of the cruise, split (none: no usable one).
+    std::optional<PivotMotionShares> shares;
+    /// rad/s from those joint velocities (Eq. 7: across + turn; NaN: none)
+    double measured() const { return shares ? shares->across + shares->turn : std::numeric_limits<double>::quiet_NaN(); }
   };
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out
@@ -196,12 +199,16 @@ class PivotExecutor {
   /// Stage 1 by the envelope's law: the ramp, the stop time and the cruise checked on the model
   /// from the current joints (throws Aborted naming the binding limit).
   void prepareEnvelopeStage1(PivotMotion& m);
-  /// Eq. 7 from the latest joint state (NaN when it predates `cruise_start` or is not finite).
-  double measuredInitialVelocity(double angle, const Eigen::Isometry3d& tip_T_pivot,
-                                 const ros::Time& cruise_start) const;
+  /// The latest joint state's split (across + turn is Eq. 7's velocity); none when it predates
+  /// `cruise_start` or is not finite.
+  std::optional<PivotMotionShares> measuredCruiseShares(double angle, const Eigen::Isometry3d& tip_T_pivot,
+                                                        const ros::Time& cruise_start) const;
   /// Eq. 7's equivalent velocity of one joint state (its velocities through the pivot Jacobian).
   double equivalentVelocity(const BaxterArm::JointSnapshot& joints, double angle,
                             const Eigen::Isometry3d& tip_T_pivot) const;
+  /// The same joint state's velocities split across the tool, along it and the gripper's turn.
+  PivotMotionShares motionShares(const BaxterArm::JointSnapshot& joints, double angle,
+                                 const Eigen::Isometry3d& tip_T_pivot) const;
   FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
                                   const InPlaneGravity& gravity, double observed);
   void returnToStart();
