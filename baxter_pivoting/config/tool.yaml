@@ -27,3 +27,7 @@ release:
                               # stop_deceleration everywhere; instantaneous: the paper's Eq. 7
   stop_deceleration: 1200.0   # rad/s^2 of the tool-equivalent velocity: stop fixed; envelope off or
                               # without a value; and observations that carry no measured deceleration
+  stop_split: true            # the stop's push as stage 1 made theta_dot_0 (with stop envelope): the
+                              # gripper's turn and the pivot point's motion along the tool, per angle and
+                              # direction from the envelope and measured in each observation (downward
+                              # pivots go ~7 % further without it); false: the whole push across the tool

@@ -10,3 +10,6 @@ float64 weight               # 0 means 1
 float64 stop_deceleration    # rad/s^2, the gripper's stage-2 stop as measured (of the tool-equivalent
                              # velocity, dynamics/release_model.h); inf: instantaneous (the paper's
                              # Eq. 7); 0 means the configured /pivot/release/stop (tool.yaml)
+float64 stop_turn_share      # of initial_velocity at the stop command, as measured: the gripper's own
+float64 stop_along_share     # turn, and the pivot point's motion along the tool (dynamics/release_model.h
+                             # StopProfile); both 0: the whole velocity across the tool

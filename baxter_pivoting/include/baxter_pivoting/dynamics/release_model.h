@@ -57,26 +57,67 @@ T inertialTorque(const ToolParameters& tool, InertialCoupling coupling, const T&
 }
 
 /// The gripper's stop in stage 2: its Eq.-7-equivalent velocity v . r_perp / L + omega_g falls
-/// linearly from theta_dot_0 to 0 at `deceleration`, a translation of the pivot point along
-/// r_perp at the start angle (the paper's stage-1 direction).
+/// linearly from theta_dot_0 to 0 at `deceleration`, every part of the gripper's motion in
+/// proportion. Stage 1 makes theta_dot_0 from two parts, the pivot point's motion across the tool
+/// (v . r_perp / L) and the gripper's own turn (omega_g, `turn_share` of theta_dot_0); the pivot
+/// point may also move along the tool (v . r_hat / L, `along_share` of theta_dot_0), which an
+/// instantaneous stop ignores but whose deceleration pushes the turning tool by -sin(theta -
+/// theta0) (against an upward turn, with a downward one). Both shares 0: the whole velocity across
+/// the tool (the release model before the split, and the paper's stage-1 direction).
 struct StopProfile {
   /// rad/s^2 of the equivalent angular velocity; infinity: instantaneous (the paper's Eq. 7).
   double deceleration = std::numeric_limits<double>::infinity();
   /// s, the largest integration step inside the stop.
   double max_step = 4e-3;
+  /// Of theta_dot_0 (signed fractions, same sign as theta_dot_0 when positive): the gripper's turn
+  /// and the pivot point's motion along the tool at the stop command (kinematics/velocity_envelope.h
+  /// tabulates them per angle and direction; the executor measures them).
+  double turn_share = 0.0;
+  double along_share = 0.0;
 
   static StopProfile instantaneous() { return {}; }
-  static StopProfile finite(double deceleration) { return {deceleration, 4e-3}; }
+  static StopProfile finite(double deceleration, double turn_share = 0.0, double along_share = 0.0) {
+    StopProfile s;
+    s.deceleration = deceleration;
+    s.turn_share = turn_share;
+    s.along_share = along_share;
+    return s;
+  }
   bool isInstantaneous() const { return !(deceleration < std::numeric_limits<double>::infinity()); }
   /// s the stop takes from theta_dot_0 (0 when instantaneous).
   double duration(double theta_dot0) const { return isInstantaneous() ? 0.0 : std::abs(theta_dot0) / deceleration; }
-  /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed) and the step > 0.
+  /// The stop's push at tool angle theta (relative to the gripper), as a fraction of J beta
+  /// sgn(theta_dot_0), the tool having been at rest relative to the gripper at theta0 and the gripper
+  /// having turned by `turned` since the stop began (turnedAt). The pivot point decelerates along
+  /// the direction it moved in when the stop began, fixed in the world: the tool meets it at
+  /// theta - theta0 + turned. The across part acts through cos of that, the along part through -sin,
+  /// the turn part (the gripper's own angular deceleration) not at all. 1 at theta0 and turned 0.
+  template <typename T>
+  T pushFactor(const T& theta, const T& theta0, double turned = 0.0) const {
+    using std::cos;
+    using std::sin;
+    const T delta = theta - theta0 + T(turned);
+    return T(1.0 - turn_share) * cos(delta) - T(along_share) * sin(delta) + T(turn_share);
+  }
+  /// rad the gripper has turned t s into the stop from theta_dot_0 (its turn, turn_share of
+  /// theta_dot_0, decelerating with the rest): turn_share theta_dot_0 (t - t^2 / 2 T).
+  double turnedAt(double t, double theta_dot0) const {
+    const double total = duration(theta_dot0);
+    const double s = std::min(std::max(t, 0.0), total);
+    return total > 0.0 ? turn_share * theta_dot0 * (s - s * s / (2.0 * total)) : 0.0;
+  }
+  /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed), the step > 0
+  /// and both shares finite and within kMaxStopShare.
   void validate() const;
 };
 
+/// |share| a stop profile accepts: Baxter's stage 1 measured 0.22-0.33 turn and 0.1-1.1 along;
+/// beyond this the stage-1 motion is not a pivot any more.
+constexpr double kMaxStopShare = 5.0;
+
 /// The tool's whole motion after a stage 1 that would give theta_dot_0 on an instantaneous stop:
 /// at rest relative to the gripper at theta0 when the stop begins, fingers at d, pushed by the
-/// stop's inertial torque J beta sgn(theta_dot_0) cos(theta - theta0) while it lasts (the
+/// stop's inertial torque J beta sgn(theta_dot_0) stop.pushFactor(theta, theta0) while it lasts (the
 /// coupling's c times the pivot's deceleration L beta, whatever the coupling), then turning freely
 /// until it first stops (`simulate`). Instantaneous: exactly simulate(model, theta0, theta_dot_0,
 /// d). stop_time counts from the start of the stop. Throws std::invalid_argument on bad input.
@@ -97,8 +138,10 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
   // The stop's torque is J d(theta_dot_0 - equivalent velocity)/dt: J beta, with its sign.
   const T push = T(model.tool.pivotInertia() * stop.deceleration * (detail::value(theta_dot0) < 0 ? -1.0 : 1.0));
   PivotState<T> state{theta0, T(0)};
+  const T start = theta0;
+  const double velocity = detail::value(theta_dot0);
   for (int k = 0; k < steps; ++k) {
-    const T external = push * cos(state.theta - theta0);
+    const T external = push * stop.pushFactor(state.theta, start, stop.turnedAt((k + 0.5) * h, velocity));
     advance(model, state, h, d, external, options);
   }
   RotationResult<T> result = simulate(model, state.theta, state.omega, d, options);

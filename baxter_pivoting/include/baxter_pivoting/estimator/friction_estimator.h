@@ -35,6 +35,13 @@ struct FrictionObservation {
   /// rad/s^2, the gripper's stop in stage 2 as the executor measured it (dynamics/release_model.h:
   /// of the tool-equivalent velocity); infinity: an instantaneous stop (the paper's model).
   double stop_deceleration = std::numeric_limits<double>::infinity();
+  /// Of theta_dot_0 at the stop command, as measured (StopProfile's shares): the gripper's turn and
+  /// the pivot point's motion along the tool. Both 0: the whole velocity across the tool.
+  double stop_turn_share = 0.0;
+  double stop_along_share = 0.0;
+
+  /// The stop the prediction of this observation uses.
+  StopProfile stop() const { return StopProfile::finite(stop_deceleration, stop_turn_share, stop_along_share); }
 };
 
 /// What the configuration makes physically possible for an observation: anything outside is

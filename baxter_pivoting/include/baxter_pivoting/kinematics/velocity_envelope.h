@@ -81,17 +81,32 @@ class VelocityEnvelope {
   /// the table has none.
   double stopDeceleration(double theta, double direction, double fallback) const;
 
+  /// What stage 1's theta_dot_0 is made of at the stop command, per angle and direction (fractions
+  /// of theta_dot_0, StopProfile::turn_share / along_share): the gripper's turn and the pivot
+  /// point's motion along the tool. Like the deceleration they hold at any speed (the joint
+  /// velocities scale with theta_dot_0). Throws std::invalid_argument on wrong sizes or values.
+  void setStopShares(std::vector<double> turn_positive, std::vector<double> turn_negative,
+                     std::vector<double> along_positive, std::vector<double> along_negative);
+  bool hasStopShares() const { return !turn_positive_.empty(); }
+  /// Drops the shares (release/stop_split false: the whole stop taken as across the tool).
+  void clearStopShares();
+  /// The shares of the table angle nearest to `theta` in `direction`'s sign, into *turn and
+  /// *along; false (and both untouched) when the table has none.
+  bool stopShares(double theta, double direction, double* turn, double* along) const;
+
  private:
   std::size_t nearestAngle(double theta) const;
 
   std::vector<double> angles_, max_positive_, max_negative_;
   std::vector<double> fraction_positive_, fraction_negative_;
   std::vector<double> stop_positive_, stop_negative_;
+  std::vector<double> turn_positive_, turn_negative_, along_positive_, along_negative_;
 };
 
 /// The stage-2 stop an action of `velocity` from `theta` ends with: `configured`, with the
-/// envelope's deceleration at that angle and direction instead when `from_envelope` (where the
-/// table has one). What the planner predicts with and what the executor expects to measure.
+/// envelope's deceleration and shares at that angle and direction instead when `from_envelope`
+/// (where the table has them). What the planner predicts with and what the executor expects to
+/// measure.
 StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const StopProfile& configured, double theta,
                     double velocity);
 
@@ -182,7 +197,12 @@ struct Stage1Check {
   double travel = 0.0;          ///< m of pivot-point travel until the stop command
   double min_scale = 1.0;       ///< smallest fraction of the twist the limits allowed
   double delivered = 0.0;       ///< rad/s, theta_dot_0 an instantaneous stop would give at the end
+  /// Of `delivered`, at the stop command: the gripper's turn and the pivot point's motion along the
+  /// tool (StopProfile's shares; 0 when nothing was delivered).
+  double turn_share = 0.0;
+  double along_share = 0.0;
   Eigen::VectorXd peak_velocity;  ///< rad/s per joint at the stop command
+  Eigen::VectorXd stop_pose;      ///< rad per joint at the stop command
 };
 
 /// Why a check failed, for an abort message: e.g. "the velocity limit of left_w1 binds" or "the

@@ -89,6 +89,7 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
     setup.stage1.max_distance *= 1.0 - travel_margin;
     VelocityEnvelope envelope = computeVelocityEnvelope(arm, setup, angles, cap);
     envelope.scaleLimits(1.0 - margin);
+    if (!loadReleaseBelief(nh).stop_split) envelope.clearStopShares();
     return envelope;
   } catch (const std::invalid_argument& e) {
     throw ParameterError(std::string("the velocity envelope (parameters under ") + nh.resolveName("envelope") + "): " + e.what());

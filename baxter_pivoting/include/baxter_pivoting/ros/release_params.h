@@ -17,6 +17,10 @@ struct ReleaseBelief {
   InertialCoupling coupling = InertialCoupling::kRigidBody;
   StopProfile stop;                  ///< fixed, or the fallback of stop_from_envelope
   bool stop_from_envelope = false;   ///< release/stop envelope: the envelope's deceleration per angle
+  /// release/stop_split: the stop's push split as stage 1 made theta_dot_0 (the gripper's turn and
+  /// the pivot point's motion along the tool, StopProfile's shares; from the envelope, and measured
+  /// in each observation); false: the whole push across the tool.
+  bool stop_split = true;
 };
 
 /// Throws ParameterError naming the bad key.
@@ -30,6 +34,7 @@ inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
   }
   const std::string stop = requireParam<std::string>(nh, "release/stop");
   const double deceleration = requireParamInRange(nh, "release/stop_deceleration", 1.0, 1e6);
+  b.stop_split = requireParam<bool>(nh, "release/stop_split");
   if (stop == "instantaneous") {
     b.stop = StopProfile::instantaneous();
   } else if (stop == "fixed" || stop == "envelope") {

@@ -1,7 +1,9 @@
 // Non-template parts of the stage-2 release model (release_model.h).
 #include "baxter_pivoting/dynamics/release_model.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "baxter_pivoting/util/format.h"
 #include "baxter_pivoting/util/validation.h"
@@ -31,6 +33,10 @@ void StopProfile::validate() const {
     throw std::invalid_argument("stop deceleration must be > 0 rad/s^2 (infinity: instantaneous; got " +
                                 formatNumber(deceleration) + ")");
   validation::requirePositive(max_step, "stop integration step");
+  for (const auto& [share, name] : {std::pair{turn_share, "the stop's turn share"}, std::pair{along_share, "the stop's along share"}})
+    if (!(std::abs(share) <= kMaxStopShare))
+      throw std::invalid_argument(std::string(name) + " must be finite and within +-" + formatNumber(kMaxStopShare) +
+                                  " of theta_dot_0 (got " + formatNumber(share) + ")");
 }
 
 }  // namespace baxter_pivoting

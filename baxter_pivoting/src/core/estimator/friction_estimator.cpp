@@ -35,7 +35,7 @@ struct AngleResidual {
     model.gravity = obs.gravity;
     try {
       const RotationResult<T> r = simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance,
-                                                  StopProfile::finite(obs.stop_deceleration), options);
+                                                  obs.stop(), options);
       // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
       // and far from any held observation, so the solver steers away from it.
       residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));
@@ -216,7 +216,7 @@ double rmsResidual(const std::vector<FrictionObservation>& observations, const F
     try {
       const double e =
           simulateRelease(model, obs.start_angle, obs.initial_velocity, obs.finger_distance,
-                          StopProfile::finite(obs.stop_deceleration), c.integration).final_angle -
+                          obs.stop(), c.integration).final_angle -
           obs.observed_angle;
       sum_sq += e * e;
     } catch (const std::invalid_argument&) {
@@ -333,6 +333,11 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
     return os.str();
   if (!(o.stop_deceleration > 0.0)) {
     os << "stop deceleration must be > 0 rad/s^2 (inf: an instantaneous stop; got " << o.stop_deceleration << ")";
+    return os.str();
+  }
+  if (!(std::abs(o.stop_turn_share) <= kMaxStopShare) || !(std::abs(o.stop_along_share) <= kMaxStopShare)) {
+    os << "stop shares must be finite and within +-" << kMaxStopShare << " of theta_dot_0 (got turn "
+       << o.stop_turn_share << ", along " << o.stop_along_share << ")";
     return os.str();
   }
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.

@@ -66,7 +66,8 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
       out << "  - {start_angle: " << o.start_angle << ", initial_velocity: " << o.initial_velocity
           << ", finger_distance: " << o.finger_distance << ", gravity: " << o.gravity.g_p
           << ", gravity_direction: " << o.gravity.direction << ", observed_angle: " << o.observed_angle
-          << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << "}\n";
+          << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << ", stop_turn_share: " << o.stop_turn_share
+          << ", stop_along_share: " << o.stop_along_share << "}\n";
     }
     out.flush();
     if (!out) throw ObservationStoreError("cannot write " + tmp);
@@ -108,6 +109,9 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         o.weight = field(m, "weight");
         // Files written before the release model carry none: an instantaneous stop, as then fitted.
         if (m.count("stop_deceleration")) o.stop_deceleration = field(m, "stop_deceleration");
+        // Files written before the stop's split carry no shares: the whole stop across the tool.
+        if (m.count("stop_turn_share")) o.stop_turn_share = field(m, "stop_turn_share");
+        if (m.count("stop_along_share")) o.stop_along_share = field(m, "stop_along_share");
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

@@ -112,10 +112,37 @@ double VelocityEnvelope::stopDeceleration(double theta, double direction, double
   return direction >= 0.0 ? stop_positive_[best] : stop_negative_[best];
 }
 
+void VelocityEnvelope::setStopShares(std::vector<double> turn_positive, std::vector<double> turn_negative,
+                                     std::vector<double> along_positive, std::vector<double> along_negative) {
+  auto share = [](double x) { return std::abs(x) <= kMaxStopShare; };
+  const std::string bound = "within +-" + formatNumber(kMaxStopShare);
+  checkPerAngle("stop turn shares", turn_positive, turn_negative, angles_.size(), bound.c_str(), share);
+  checkPerAngle("stop along shares", along_positive, along_negative, angles_.size(), bound.c_str(), share);
+  turn_positive_ = std::move(turn_positive);
+  turn_negative_ = std::move(turn_negative);
+  along_positive_ = std::move(along_positive);
+  along_negative_ = std::move(along_negative);
+}
+
+void VelocityEnvelope::clearStopShares() {
+  for (auto* v : {&turn_positive_, &turn_negative_, &along_positive_, &along_negative_}) v->clear();
+}
+
+bool VelocityEnvelope::stopShares(double theta, double direction, double* turn, double* along) const {
+  if (turn_positive_.empty() || !std::isfinite(theta)) return false;
+  const std::size_t best = nearestAngle(theta);
+  *turn = direction >= 0.0 ? turn_positive_[best] : turn_negative_[best];
+  *along = direction >= 0.0 ? along_positive_[best] : along_negative_[best];
+  return true;
+}
+
 StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const StopProfile& configured, double theta,
                     double velocity) {
   StopProfile s = configured;
-  if (from_envelope) s.deceleration = envelope.stopDeceleration(theta, velocity, configured.deceleration);
+  if (from_envelope) {
+    s.deceleration = envelope.stopDeceleration(theta, velocity, configured.deceleration);
+    envelope.stopShares(theta, velocity, &s.turn_share, &s.along_share);
+  }
   return s;
 }
 
@@ -388,11 +415,18 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     }
   }
   check.peak_velocity = qd;
+  check.stop_pose = q;
   if (check.travel > s.max_distance) {
     check.limit = Stage1Limit::kTravel;
     return check;
   }
   check.delivered = deliveredVelocity(arm, q, qd, setup.tip_T_pivot, theta, setup.couplingLength());
+  if (check.delivered != 0.0) {
+    // The same split the executor measures (execution/algorithm1.h pivotMotionShares).
+    const Eigen::Matrix<double, 6, 1> t = pivotJacobian(arm, q, setup.tip_T_pivot) * qd;
+    check.turn_share = t[5] / check.delivered;
+    check.along_share = (std::cos(theta) * t[0] + std::sin(theta) * t[1]) / setup.couplingLength() / check.delivered;
+  }
   if (std::abs(check.delivered - theta_dot0) > s.max_tracking_error * std::abs(theta_dot0) + 1e-9) {
     check.limit = Stage1Limit::kTracking;
     return check;
@@ -479,7 +513,7 @@ EnvelopePoint bestInitialVelocity(const ArmKinematics& arm, const Stage1Setup& s
 VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
                                          const std::vector<double>& angles, double cap,
                                          std::vector<EnvelopePoint>* points, const std::vector<double>& fractions) {
-  std::vector<double> pos, neg, f_pos, f_neg, b_pos, b_neg;
+  std::vector<double> pos, neg, f_pos, f_neg, b_pos, b_neg, turn_pos, turn_neg, along_pos, along_neg;
   if (points) points->clear();
   // An unlimited stop (no joint accelerations) or a zero speed: instantaneous.
   auto deceleration = [](const EnvelopePoint& p) {
@@ -495,6 +529,10 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
     f_neg.push_back(down.rotation_fraction);
     b_pos.push_back(deceleration(up));
     b_neg.push_back(deceleration(down));
+    turn_pos.push_back(up.at_limit.turn_share);
+    turn_neg.push_back(down.at_limit.turn_share);
+    along_pos.push_back(up.at_limit.along_share);
+    along_neg.push_back(down.at_limit.along_share);
     if (points) {
       points->push_back(up);
       points->push_back(down);
@@ -503,6 +541,7 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
   VelocityEnvelope envelope(angles, pos, neg);
   if (!fractions.empty()) envelope.setRotationFractions(f_pos, f_neg);
   envelope.setStopDecelerations(b_pos, b_neg);
+  envelope.setStopShares(turn_pos, turn_neg, along_pos, along_neg);
   return envelope;
 }
 

@@ -346,7 +346,7 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   entry.mu = action.mu;
   entry.xi = action.xi;
   try {
-    observeAndEstimate(executed, pivot.stop_deceleration, gravity, entry, run);
+    observeAndEstimate(executed, pivot.stop, gravity, entry, run);
   } catch (...) {
     recordAttempt(entry, run);
     throw;
@@ -358,7 +358,7 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   return entry.reached;
 }
 
-void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration,
+void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, const StopProfile& stop,
                                        const InPlaneGravity& gravity, AttemptEntry& entry, GoalRun& run) {
   // Measure where the tool stopped, then hold it for the estimate and the reset.
   setStage(PivotFeedback::STAGE_OBSERVING);
@@ -370,7 +370,7 @@ void PivotExecutor::observeAndEstimate(const PlanPivot::Response& executed, doub
   grip();
   // Refit mu, xi: the planner uses the new estimate from its next call.
   setStage(PivotFeedback::STAGE_ESTIMATING);
-  const FrictionEstimate estimate = addObservation(entry.start_angle, executed, stop_deceleration, gravity, observed);
+  const FrictionEstimate estimate = addObservation(entry.start_angle, executed, stop, gravity, observed);
   entry.mu = feedback_.mu = estimate.mu;
   entry.xi = feedback_.xi = estimate.xi;
   {
@@ -540,28 +540,35 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
+  // The stop as the planner predicted it (the envelope's deceleration and split at this angle).
+  const StopProfile expected = stopFor(envelope_, settings_.stop_from_envelope,
+                                       StopProfile::finite(settings_.stop_deceleration), angle, action.initial_velocity);
+  out.stop = expected;
   if (delivered.measured) {
     ROS_INFO("executor: theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value, delivered.commanded);
-    // The release model takes the stop as a push across the tool; what the pivot point does along
-    // the tool is left out (docs/model.md, Findings), and downward pivots went 5-8 % further.
+    // The stop's push depends on how theta_dot_0 was made (dynamics/release_model.h StopProfile):
+    // the gripper's turn and the pivot point's motion along the tool, measured here with it.
     const PivotMotionShares& s = *accelerated.shares;  // measured: the shares exist
-    if (delivered.value != 0.0)
+    if (delivered.value != 0.0) {
+      const double turn = s.turn / delivered.value, along = s.along / delivered.value;
       ROS_INFO("executor: of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point "
-               "also moved along the tool at %.2f of it", s.across / delivered.value, s.turn / delivered.value,
-               s.along / delivered.value);
+               "also moved along the tool at %.2f of it (the plan's split: turn %.2f, along %.2f)",
+               s.across / delivered.value, turn, along, expected.turn_share, expected.along_share);
+      if (settings_.stop_split && std::abs(turn) <= kMaxStopShare && std::abs(along) <= kMaxStopShare) {
+        out.stop.turn_share = turn;
+        out.stop.along_share = along;
+      }
+    }
   } else {
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured(), delivered.commanded);
   }
   // The stop as the joints did it (the release model the estimator fits with).
-  const double expected = stopFor(envelope_, settings_.stop_from_envelope, StopProfile{settings_.stop_deceleration},
-                                  angle, action.initial_velocity)
-                              .deceleration;
   const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
   const double resolution = stopResolution(stopped.samples);
-  out.stop_deceleration = reportedStopDeceleration(measured, expected, delivered.value, resolution);
+  out.stop.deceleration = reportedStopDeceleration(measured, expected.deceleration, delivered.value, resolution);
   ROS_INFO("executor: stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states %.1f ms apart, expected %.0f)",
-           out.stop_deceleration, measured, stopped.samples.size(), resolution * 1e3, expected);
+           out.stop.deceleration, measured, stopped.samples.size(), resolution * 1e3, expected.deceleration);
   return out;
 }
 
@@ -760,7 +767,7 @@ PivotMotionShares PivotExecutor::motionShares(const BaxterArm::JointSnapshot& jo
 }
 
 FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Response& action,
-                                               double stop_deceleration, const InPlaneGravity& gravity, double observed) {
+                                               const StopProfile& stop, const InPlaneGravity& gravity, double observed) {
   AddObservation srv;
   auto& o = srv.request.observation;
   o.header.stamp = ros::Time::now();
@@ -772,7 +779,9 @@ FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Re
   o.gravity_direction = gravity.direction;
   o.observed_angle = observed;
   o.weight = 1.0;
-  o.stop_deceleration = stop_deceleration;
+  o.stop_deceleration = stop.deceleration;
+  o.stop_turn_share = stop.turn_share;
+  o.stop_along_share = stop.along_share;
   const AddObservation out =
       callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
   if (!out.response.success)

@@ -97,7 +97,10 @@ class PivotExecutor {
   /// What stages 1-3 did, for the observation.
   struct ExecutedPivot {
     double initial_velocity = 0.0;   ///< rad/s the arm delivered
-    double stop_deceleration = 0.0;  ///< rad/s^2 of the stop (measured, else the release model's)
+    /// The stop for the observation: its deceleration (rad/s^2, measured, else the release model's)
+    /// and the split of theta_dot_0 at the stop command (measured with the velocity, else the
+    /// envelope's; both 0 with release/stop_split false).
+    StopProfile stop;
   };
 
   void onGoal(GoalHandle gh);
@@ -126,7 +129,7 @@ class PivotExecutor {
   /// The tool's angle after a pivot: a tag no longer seen is a lost tool.
   double observeAfterPivot();
   /// Observing and estimating: fills the entry's observed angle, reached, mu and xi.
-  void observeAndEstimate(const PlanPivot::Response& executed, double stop_deceleration, const InPlaneGravity& gravity,
+  void observeAndEstimate(const PlanPivot::Response& executed, const StopProfile& stop, const InPlaneGravity& gravity,
                           AttemptEntry& entry, GoalRun& run);
   void recordAttempt(const AttemptEntry& entry, GoalRun& run);
   InPlaneGravity gravityInPivotFrame();
@@ -209,7 +212,7 @@ class PivotExecutor {
   /// The same joint state's velocities split across the tool, along it and the gripper's turn.
   PivotMotionShares motionShares(const BaxterArm::JointSnapshot& joints, double angle,
                                  const Eigen::Isometry3d& tip_T_pivot) const;
-  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, double stop_deceleration,
+  FrictionEstimate addObservation(double start, const PlanPivot::Response& action, const StopProfile& stop,
                                   const InPlaneGravity& gravity, double observed);
   void returnToStart();
   /// A smooth joint move to `to` from where the arm is, followed in position mode (in velocity mode

@@ -41,6 +41,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   }
   s.stop_deceleration = release.stop.deceleration;
   s.stop_from_envelope = release.stop_from_envelope;
+  s.stop_split = release.stop_split;
   s.base_frame = requireParam<std::string>(nh, "base_frame");
   s.pivot_frame = requireParam<std::string>(nh, "pivot_frame");
   s.tip_link = s.side + "_gripper";

@@ -47,6 +47,9 @@ struct ExecutorSettings {
   /// what an observation reports when the joint states cannot measure the stop.
   double stop_deceleration = kFromYaml;
   bool stop_from_envelope = false;
+  /// release/stop_split: observations carry the measured split of theta_dot_0 (turn, along the
+  /// tool) for the release model; false: none (the whole stop across the tool).
+  bool stop_split = true;
 
   // Private (config/executor.yaml), in the yaml's order and under its names.
   double default_tolerance = kFromYaml;

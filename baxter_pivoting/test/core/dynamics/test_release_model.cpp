@@ -1,6 +1,7 @@
 // The stage-2 release model: the coupling's lever, the inertial torque, and the finite stop
 // against the simulated world's own stepping (SimTool, which calls advance() at the physics rate
-// with the pivot frame's acceleration), over a grid of decelerations.
+// with the pivot frame's acceleration), over a grid of decelerations, and against Baxter's arm
+// braking joint by joint after the executor's stage 1 (the split of theta_dot_0).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,9 @@
 #include <ceres/jet.h>
 
 #include "baxter_pivoting/dynamics/release_model.h"
+#include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/sim/sim_tool.h"
+#include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
 
@@ -165,4 +168,140 @@ TEST(ReleaseModel, RefusesANonPositiveDeceleration) {
   EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(0.0)), std::invalid_argument);
   EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(-5.0)), std::invalid_argument);
   EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(NAN)), std::invalid_argument);
+}
+
+
+// ---- Against Baxter's stop ----------------------------------------------------------------------
+// Stage 1 by the executor's law (config/robot.yaml envelope/*) on the kinematic model, then every
+// joint decelerating at its limit (joint_acceleration_limits) while the world's tool (SimTool,
+// through PivotMotionTracker, as sim_baxter steps it) feels the pivot frame's real accelerations.
+// The model knows only theta_dot_0, the stop's deceleration and the split of theta_dot_0 the
+// envelope tabulates: the gripper's turn and the pivot point's motion along the tool.
+namespace {
+
+const std::vector<double> kJointAccelerations{20, 60, 30, 50, 450, 245, 450};
+constexpr double kFinger = 0.0179;
+
+// config/robot.yaml's envelope: law eq7, the grip-torque ramp, the stop-time weighting.
+Stage1Setup executorSetup() {
+  Stage1Setup s = baxter_pivoting::testing::executorStage1Setup(kTool.radius, kJointAccelerations);
+  s.tool_mass = kTool.mass;
+  s.tool_inertia = kTool.inertia;
+  s.coupling = InertialCoupling::kRigidBody;
+  s.stage1.law = Stage1Law::kEq7;
+  s.stage1.max_linear_acceleration = s.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  s.stage1.max_grip_torque = 0.028;
+  s.stage1.max_stop_time = 0.05;
+  return s;
+}
+
+// Where the world's tool lands: at rest relative to the gripper at theta0 when the stop begins,
+// the joints at the end of the cruise (check), each braking at its own limit, then holding.
+double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const Stage1Check& check, double theta0) {
+  SimTool tool(kTool, kFriction, setup.coupling, theta0);
+  PivotMotionTracker tracker;
+  Eigen::VectorXd q = check.stop_pose, qd = check.peak_velocity;
+  const double dt = 1e-4;
+  auto twist = [&]() -> Eigen::Matrix<double, 6, 1> { return arm.jacobianAt(q, setup.tip_T_pivot) * qd; };
+  tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt);  // the cruise: no acceleration yet
+  for (int k = 0; k < 400000; ++k) {
+    Eigen::VectorXd next = qd;
+    for (Eigen::Index i = 0; i < qd.size(); ++i) {
+      const double slower = std::max(0.0, std::abs(qd[i]) - kJointAccelerations[static_cast<std::size_t>(i)] * dt);
+      next[i] = std::copysign(slower, qd[i]);
+    }
+    q += 0.5 * (qd + next) * dt;
+    qd = next;
+    tool.step(dt, kFinger, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
+    if (qd.isZero() && tool.atRest()) break;
+  }
+  EXPECT_TRUE(tool.atRest());
+  return tool.theta();
+}
+
+}  // namespace
+
+TEST(ReleaseOnBaxter, TheSplitOfThetaDot0PredictsTheStopOfTheArmInBothDirections) {
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxter_pivoting::testing::baxterUrdf(), "base", "left_gripper");
+  const Stage1Setup setup = executorSetup();
+  const Eigen::Vector3d axis = pivotAxis(arm, setup.start_pose, setup.tip_T_pivot);
+  ASSERT_GT(std::abs(axis.z()), 0.999) << "the pivot plane must be horizontal (no in-plane gravity here)";
+  PivotModel<double> model;
+  model.tool = kTool;
+  model.friction = kFriction;
+  // The bench_direction_e2e cases: two upward, two downward pivots.
+  struct Case { double theta0, velocity; };
+  double worst_split = 0.0;
+  for (const Case c : {Case{0.0, 14.0}, Case{0.4, 14.0}, Case{0.79, -15.0}, Case{1.0, -12.0}}) {
+    const Stage1Check check = checkStage1(arm, setup, c.theta0, c.velocity);
+    ASSERT_TRUE(check.feasible) << describe(check, arm);
+    ASSERT_GT(check.stop_time, 0.0);
+    const double beta = std::abs(check.delivered) / check.stop_time;
+    const double world = armWorldLanding(arm, setup, check, c.theta0);
+    const StopProfile split = StopProfile::finite(beta, check.turn_share, check.along_share);
+    const double with_split = simulateRelease(model, c.theta0, check.delivered, kFinger, split).final_angle;
+    const double across_only =
+        simulateRelease(model, c.theta0, check.delivered, kFinger, StopProfile::finite(beta)).final_angle;
+    std::printf("theta0 %.2f theta_dot_0 %.2f: turn %.3f along %.3f; world %.4f, split model %.4f, across only %.4f\n",
+                c.theta0, check.delivered, check.turn_share, check.along_share, world, with_split, across_only);
+    // What stage 1 makes: the turn a fifth to a third, the pivot point along the tool in the
+    // direction of the pivot (Baxter's arm, this start pose).
+    EXPECT_GT(check.turn_share, 0.1);
+    EXPECT_LT(check.turn_share, 0.5);
+    EXPECT_GT(check.along_share, 0.05);
+    // Measured 2026-12-24: the split model is off by 0.0004 / 0.0001 / 0.0037 / 0.0031 rad (up,
+    // up, down, down), the whole push across the tool by 0.0012 / 0.0062 / 0.0190 / 0.0178; the
+    // split without the gripper's turn during the stop (StopProfile::turnedAt) by 0.0004 / 0.0029
+    // / 0.0109 / 0.0109. What is left: the joints stop one after another (w1 first), and the
+    // Jacobian changes during the stop.
+    const double travel = std::abs(world - c.theta0);
+    EXPECT_NEAR(with_split, world, 0.015 * travel) << c.theta0;
+    worst_split = std::max(worst_split, std::abs(with_split - world));
+    // Without the split the model misses further, at a larger angle in both directions: long
+    // upward (the radial motion's deceleration holds the tool back), short downward (it pushes the
+    // tool on).
+    EXPECT_LT(with_split, across_only) << c.theta0;
+    EXPECT_GT(std::abs(across_only - world), std::abs(with_split - world)) << c.theta0;
+    if (check.along_share > 0.3) {
+      EXPECT_GT(std::abs(across_only - world), 3.0 * std::abs(with_split - world)) << c.theta0;
+      if (c.velocity < 0) EXPECT_GT(across_only - world, 0.01) << "the downward pivot goes further than across-only says";
+    }
+  }
+  std::printf("the split model's worst error against the arm's stop: %.4f rad\n", worst_split);
+}
+
+TEST(ReleaseModel, TheStopsPushFollowsItsSplit) {
+  // Across the tool the push turns with it (cos), the gripper's turn does not, the pivot point's
+  // motion along the tool acts through -sin: against an upward turn, with a downward one.
+  const StopProfile across = StopProfile::finite(1000.0);
+  EXPECT_DOUBLE_EQ(across.pushFactor(0.3, 0.1), std::cos(0.2));
+  EXPECT_DOUBLE_EQ(StopProfile::finite(1000.0, 1.0, 0.0).pushFactor(0.3, 0.1), 1.0);
+  const StopProfile split = StopProfile::finite(1000.0, 0.25, 0.8);
+  EXPECT_DOUBLE_EQ(split.pushFactor(0.5, 0.5), 1.0);
+  EXPECT_NEAR(split.pushFactor(0.3, 0.1), 0.75 * std::cos(0.2) - 0.8 * std::sin(0.2) + 0.25, 1e-15);
+  EXPECT_NEAR(split.pushFactor(-0.1, 0.1), 0.75 * std::cos(0.2) + 0.8 * std::sin(0.2) + 0.25, 1e-15);
+  // So the same stop carries a downward pivot further and an upward one less far.
+  const double up_across = simulateRelease(model(), 0.0, 15.0, 0.0179, across).final_angle;
+  const double up_split = simulateRelease(model(), 0.0, 15.0, 0.0179, StopProfile::finite(1000.0, 0.0, 0.8)).final_angle;
+  const double down_across = simulateRelease(model(), 0.8, -15.0, 0.0179, across).final_angle;
+  const double down_split = simulateRelease(model(), 0.8, -15.0, 0.0179, StopProfile::finite(1000.0, 0.0, 0.8)).final_angle;
+  EXPECT_LT(up_split, up_across - 0.005);
+  EXPECT_LT(down_split, down_across - 0.005);
+  // The shares are validated like the rest of the stop.
+  EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(1000.0, NAN, 0.0)), std::invalid_argument);
+  EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(1000.0, 0.0, 50.0)), std::invalid_argument);
+}
+
+TEST(ReleaseModel, TheGripperTurnsThroughItsShareDuringTheStop) {
+  // The turn decelerates with the rest: over the whole stop the gripper turns turn_share
+  // theta_dot_0 T / 2, and not at all with no turn share or an instantaneous stop.
+  const StopProfile s = StopProfile::finite(1000.0, 0.25, 0.5);
+  const double t_stop = s.duration(-15.0);
+  EXPECT_NEAR(s.turnedAt(t_stop, -15.0), 0.25 * -15.0 * t_stop / 2.0, 1e-15);
+  EXPECT_NEAR(s.turnedAt(10.0, -15.0), s.turnedAt(t_stop, -15.0), 1e-15);  // it has stopped
+  EXPECT_NEAR(s.turnedAt(t_stop / 2, -15.0), 0.25 * -15.0 * (t_stop / 2 - t_stop / 8), 1e-15);
+  EXPECT_EQ(StopProfile::finite(1000.0).turnedAt(0.01, 15.0), 0.0);
+  EXPECT_EQ(StopProfile::instantaneous().turnedAt(0.01, 15.0), 0.0);
+  // The tool meets the pivot's deceleration at theta - theta0 + turned.
+  EXPECT_NEAR(s.pushFactor(0.2, 0.1, 0.05), 0.75 * std::cos(0.15) - 0.5 * std::sin(0.15) + 0.25, 1e-15);
 }

@@ -287,6 +287,43 @@ TEST(FrictionFit, DownwardPivotsRecoverTheSameFrictionAsUpwardOnes) {
   for (const auto& o : obs) EXPECT_EQ(invalidObservationReason(o, wrongPriorConfig()), "");
 }
 
+TEST(FrictionFit, TheStopsSplitIsFittedWithEachObservation) {
+  // Pivots whose stop pushed the tool as Baxter's stage 1 makes it (turn 0.27 and along 0.8 of
+  // theta_dot_0, up and down): with the split carried in each observation the fit recovers the
+  // friction; with the split dropped (the whole push across the tool) the same data give another.
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
+  std::vector<FrictionObservation> with_split, without;
+  const auto up = spreadActions();
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    const bool down = i % 2 == 0;
+    FrictionObservation o;
+    o.start_angle = down ? 1.2 : 0.0;
+    o.initial_velocity = down ? -up[i].velocity : up[i].velocity;
+    o.finger_distance = up[i].distance;
+    o.stop_deceleration = 1100.0;
+    o.stop_turn_share = 0.27;
+    o.stop_along_share = 0.8;
+    o.observed_angle = simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop()).final_angle;
+    with_split.push_back(o);
+    o.stop_turn_share = o.stop_along_share = 0.0;
+    without.push_back(o);
+  }
+  const auto fit = fitFriction(with_split, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << fit.message;
+  const auto blind = fitFriction(without, wrongPriorConfig(), kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_GT(std::max(relativeError(blind.mu, kTrueMu), relativeError(blind.xi, kTrueXi)), 0.03) << blind.message;
+  EXPECT_GT(blind.rms, 3.0 * fit.rms + 1e-4);
+  // Shares beyond what a pivot's stage 1 can make are refused with a reason.
+  FrictionObservation bad = with_split[0];
+  bad.stop_along_share = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(invalidObservationReason(bad, wrongPriorConfig()).find("stop shares"), std::string::npos);
+  bad.stop_along_share = 0.8;
+  bad.stop_turn_share = 40.0;
+  EXPECT_NE(invalidObservationReason(bad, wrongPriorConfig()).find("stop shares"), std::string::npos);
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);

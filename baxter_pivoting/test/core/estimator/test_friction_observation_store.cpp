@@ -28,6 +28,9 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   o.start_angle = 0.1234567890123;
   o.gravity = {-1.7, 0.25};
   o.weight = 2.5;
+  o.stop_deceleration = 1234.5;
+  o.stop_turn_share = 0.2681234567;
+  o.stop_along_share = -0.8091234567;
   data.observations = {goodObservation(), o};
   const std::string path = tempPath("friction_roundtrip.yaml");
   saveFrictionObservations(path, data);
@@ -40,6 +43,10 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   EXPECT_EQ(back.observations[1].gravity.direction, 0.25);
   EXPECT_EQ(back.observations[1].observed_angle, o.observed_angle);
   EXPECT_EQ(back.observations[1].weight, 2.5);
+  EXPECT_EQ(back.observations[1].stop_deceleration, 1234.5);
+  EXPECT_EQ(back.observations[1].stop_turn_share, o.stop_turn_share);
+  EXPECT_EQ(back.observations[1].stop_along_share, o.stop_along_share);
+  EXPECT_EQ(back.observations[0].stop_along_share, 0.0);
   data.observations.clear();
   saveFrictionObservations(path, data);
   EXPECT_TRUE(loadFrictionObservations(path).observations.empty());

@@ -416,3 +416,51 @@ TEST(VelocityEnvelopeTable, TheStopOfAnActionIsTheTablesWhenAskedAndItHasOne) {
   EXPECT_DOUBLE_EQ(stopFor(VelocityEnvelope({0.0}, {1.0}, {1.0}), true, configured, 0.0, 1.0).deceleration, 900.0);
   EXPECT_TRUE(stopFor(e, false, StopProfile::instantaneous(), 0.0, 1.0).isInstantaneous());
 }
+
+TEST(VelocityEnvelopeTable, TheStopOfAnActionCarriesTheTablesSplit) {
+  VelocityEnvelope e({0.0, 0.5}, {20.0, 10.0}, {22.0, 12.0});
+  e.setStopDecelerations({1200.0, 1000.0}, {1300.0, 1100.0});
+  e.setStopShares({0.2, 0.25}, {0.3, 0.35}, {0.1, 0.4}, {0.8, 1.1});
+  const StopProfile s = stopFor(e, true, StopProfile::finite(900.0), 0.5, -5.0);
+  EXPECT_DOUBLE_EQ(s.turn_share, 0.35);
+  EXPECT_DOUBLE_EQ(s.along_share, 1.1);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, StopProfile::finite(900.0), 0.0, 5.0).along_share, 0.1);
+  // Not from the envelope, or dropped (release/stop_split false): the configured stop, all across.
+  EXPECT_DOUBLE_EQ(stopFor(e, false, StopProfile::finite(900.0), 0.5, -5.0).along_share, 0.0);
+  e.clearStopShares();
+  EXPECT_FALSE(e.hasStopShares());
+  EXPECT_DOUBLE_EQ(stopFor(e, true, StopProfile::finite(900.0), 0.5, -5.0).along_share, 0.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, StopProfile::finite(900.0), 0.5, -5.0).deceleration, 1100.0);
+  EXPECT_THROW(e.setStopShares({0.2}, {0.3, 0.35}, {0.1, 0.4}, {0.8, 1.1}), std::invalid_argument);
+  EXPECT_THROW(e.setStopShares({0.2, NAN}, {0.3, 0.35}, {0.1, 0.4}, {0.8, 1.1}), std::invalid_argument);
+}
+
+TEST(VelocityEnvelopeBaxter, TheTableSplitsThetaDot0AsTheJointsMakeIt) {
+  // Each entry's split is the one its stage 1 ends with (the executor logs the same from joint
+  // states): across + turn = 1 of theta_dot_0, and it holds at other speeds (the joints scale).
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  Stage1Setup eq7 = baxterSetup(0.084);
+  eq7.stage1.law = Stage1Law::kEq7;
+  eq7.stage1.max_linear_acceleration = eq7.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  eq7.stage1.max_grip_torque = 0.028;
+  eq7.stage1.max_stop_time = 0.05;
+  eq7.coupling = InertialCoupling::kRigidBody;
+  const VelocityEnvelope e = computeVelocityEnvelope(arm, eq7, {0.0, 0.8});
+  ASSERT_TRUE(e.hasStopShares());
+  for (double theta : {0.0, 0.8})
+    for (double dir : {1.0, -1.0}) {
+      double turn = NAN, along = NAN;
+      ASSERT_TRUE(e.stopShares(theta, dir, &turn, &along));
+      const Stage1Check slower = checkStage1(arm, eq7, theta, 0.6 * dir * e.limit(theta, dir));
+      ASSERT_TRUE(slower.feasible);
+      EXPECT_NEAR(slower.turn_share, turn, 0.05) << theta << " " << dir;
+      EXPECT_NEAR(slower.along_share, along, 0.1) << theta << " " << dir;
+      // The split of the check itself, from its joints through the kinematics.
+      const Eigen::Matrix<double, 6, 1> t = arm.jacobianAt(slower.stop_pose, eq7.tip_T_pivot) * slower.peak_velocity;
+      const Eigen::Matrix3d r = (arm.forward(slower.stop_pose) * eq7.tip_T_pivot).linear().transpose();
+      const Eigen::Vector3d lin = r * t.head<3>(), ang = r * t.tail<3>();
+      EXPECT_NEAR(ang.z() / slower.delivered, slower.turn_share, 1e-9);
+      EXPECT_NEAR((std::cos(theta) * lin.x() + std::sin(theta) * lin.y()) / eq7.couplingLength() / slower.delivered,
+                  slower.along_share, 1e-9);
+    }
+}
