@@ -134,6 +134,17 @@ def report(measured):
                  "%.5g" % statistics.median(f["xi"] for f in finals) if finals else "-", sum(good), len(runs),
                  sum(identified), sum(1 for g, i in zip(good, identified) if g and i),
                  sum(1 for a in agains if a["succeeded"] and a["attempts"] == 1), len(runs)))
+        # After the downward pivots the estimate has seen both directions: a release model that
+        # predicts one direction worse than the other pulls it here (docs/model.md, Findings).
+        after_back = [b["records"][-1] for b in backs if b["succeeded"] and b["records"]]
+        if after_back:
+            xis = [r["xi"] for r in after_back]
+            print("Estimate after the pivots back near 0: mu median %.5g (%.5g-%.5g), xi median %.4g (%.4g-%.4g); "
+                  "both within 20 %% in %d / %d runs.\n"
+                  % (statistics.median(r["mu"] for r in after_back), min(r["mu"] for r in after_back),
+                     max(r["mu"] for r in after_back), statistics.median(xis), min(xis), max(xis),
+                     sum(1 for r in after_back if within(r["mu"], TRUE_MU) and within(r["xi"], TRUE_XI)),
+                     len(after_back)))
         session = flat["session"]
         ok = [g for g in session if g["succeeded"]]
         downward = [g for g in session if g["records"] and g["records"][0]["initial_velocity"] < 0]

@@ -125,6 +125,33 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         friction.close()
         accepted.close()
 
+    def test_the_stops_split_changes_the_fit_and_a_bad_one_is_refused(self):
+        # A pivot whose stop ran partly along the tool (stop_along_share, a downward pivot's ~0.8)
+        # is predicted to go further down, so the same landing means more friction than with the
+        # whole push across the tool (both shares 0, what a client that sends none gets).
+        def fit(turn, along):
+            self.assertTrue(self.reset(0.0, 0.0).success)
+            o = observation(start=1.2, velocity=-21.0, observed=0.65)
+            o.stop_deceleration = 1100.0
+            o.stop_turn_share = turn
+            o.stop_along_share = along
+            r = self.add(o)
+            self.assertTrue(r.success, r.message)
+            return r.estimate
+        across = fit(0.0, 0.0)
+        split = fit(0.27, 0.8)
+        self.assertTrue(split.mu > across.mu * 1.005 or split.xi > across.xi * 1.005,
+                        'the split did not change the fit: %r' % ((split.mu, split.xi, across.mu, across.xi),))
+        for turn, along in ((float('nan'), 0.0), (0.0, 40.0)):
+            before = fit(0.27, 0.8)
+            o = observation(start=1.2, velocity=-21.0, observed=0.65)
+            o.stop_turn_share = turn
+            o.stop_along_share = along
+            r = self.add(o)
+            self.assertFalse(r.success, (turn, along))
+            self.assertIn('stop shares', r.message)
+            self.assertEqual(r.estimate.observations_used, before.observations_used)
+
     def test_bad_observations_are_refused_and_change_nothing(self):
         # (A negative theta_dot_0 is a downward pivot, valid; beyond the velocity limit it is not.)
         before = self.add(observation()).estimate

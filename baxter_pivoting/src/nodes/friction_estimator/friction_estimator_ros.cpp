@@ -24,6 +24,9 @@ FrictionObservation fromMsg(const PivotObservation& m, double default_stop_decel
   o.observed_angle = m.observed_angle;
   o.weight = m.weight == 0.0 ? 1.0 : m.weight;
   o.stop_deceleration = m.stop_deceleration == 0.0 ? default_stop_deceleration : m.stop_deceleration;
+  // 0 and 0 (a client that sends no split): the whole push across the tool.
+  o.stop_turn_share = m.stop_turn_share;
+  o.stop_along_share = m.stop_along_share;
   return o;
 }
 

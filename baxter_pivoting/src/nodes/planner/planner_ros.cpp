@@ -47,7 +47,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const UniformGrid v(config.mdp.velocities, "velocities");
   const std::string stop = config.mdp.stop.isInstantaneous() ? "an instantaneous stop (Eq. 7)"
                            : config.mdp.stop_from_envelope
-                               ? "the envelope's stop deceleration per tool angle and direction"
+                               ? std::string("the envelope's stop deceleration per tool angle and direction") +
+                                     (config.mdp.envelope.hasStopShares() ? " and its split of theta_dot_0 (turn, along the tool)"
+                                                                          : ", the whole push across the tool")
                                : "a stop at " + formatNumber(config.mdp.stop.deceleration) + " rad/s^2";
   ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)", stop.c_str(), toString(release.coupling));
   ROS_INFO("planner: %s by default, states %g..%g step %g, velocities %g..%g step %g x %zu finger distances, delta %g; "
