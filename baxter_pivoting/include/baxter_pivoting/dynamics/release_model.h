@@ -74,13 +74,20 @@ struct StopProfile {
   /// tabulates them per angle and direction; the executor measures them).
   double turn_share = 0.0;
   double along_share = 0.0;
+  /// m/s the finger separation opens at before the stop (0: the tool held until the stop begins).
+  /// While the arm still cruises the pivot point's path curves (its velocity is held in the pivot
+  /// frame, which turns with the gripper), and the inertial torque of that curve slips the tool as
+  /// soon as the opening fingers hold less than it (cruiseFactor).
+  double opening_speed = 0.0;
 
   static StopProfile instantaneous() { return {}; }
-  static StopProfile finite(double deceleration, double turn_share = 0.0, double along_share = 0.0) {
+  static StopProfile finite(double deceleration, double turn_share = 0.0, double along_share = 0.0,
+                            double opening_speed = 0.0) {
     StopProfile s;
     s.deceleration = deceleration;
     s.turn_share = turn_share;
     s.along_share = along_share;
+    s.opening_speed = opening_speed;
     return s;
   }
   bool isInstantaneous() const { return !(deceleration < std::numeric_limits<double>::infinity()); }
@@ -99,6 +106,21 @@ struct StopProfile {
     const T delta = theta - theta0 + T(turned);
     return T(1.0 - turn_share) * cos(delta) - T(along_share) * sin(delta) + T(turn_share);
   }
+  /// The cruise's inertial torque at tool angle theta, as a fraction of -J theta_dot_0^2: the pivot
+  /// point moves at L theta_dot_0 (across r_perp and along r_hat at theta0) in a frame turning at
+  /// turn_share theta_dot_0, so it accelerates at turn_share L theta_dot_0^2 (along r_perp by the
+  /// along share, against r_hat by the across share) and the tool feels
+  /// -J theta_dot_0^2 turn_share (along cos(delta) + across sin(delta)). Always towards smaller
+  /// angles at theta0 on Baxter's stage 1: against an upward pivot, with a downward one. It acts
+  /// while the fingers open (opening_speed); 0 without a turn share.
+  template <typename T>
+  T cruiseFactor(const T& theta, const T& theta0, double turned = 0.0) const {
+    using std::cos;
+    using std::sin;
+    const T delta = theta - theta0 + T(turned);
+    return T(turn_share) * (T(along_share) * cos(delta) + T(1.0 - turn_share) * sin(delta));
+  }
+  bool hasCruiseTorque() const { return turn_share != 0.0; }
   /// rad the gripper has turned t s into the stop from theta_dot_0 (its turn, turn_share of
   /// theta_dot_0, decelerating with the rest): turn_share theta_dot_0 (t - t^2 / 2 T).
   double turnedAt(double t, double theta_dot0) const {
@@ -106,8 +128,8 @@ struct StopProfile {
     const double s = std::min(std::max(t, 0.0), total);
     return total > 0.0 ? turn_share * theta_dot0 * (s - s * s / (2.0 * total)) : 0.0;
   }
-  /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed), the step > 0
-  /// and both shares finite and within kMaxStopShare.
+  /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed), the step > 0,
+  /// both shares finite and within kMaxStopShare and the opening speed finite and >= 0.
   void validate() const;
 };
 
@@ -116,7 +138,9 @@ struct StopProfile {
 constexpr double kMaxStopShare = 5.0;
 
 /// The tool's whole motion after a stage 1 that would give theta_dot_0 on an instantaneous stop:
-/// at rest relative to the gripper at theta0 when the stop begins, fingers at d, pushed by the
+/// at rest relative to the gripper at theta0 until the opening fingers (stop.opening_speed, arriving
+/// at d when the stop begins) hold less than the cruise's inertial torque (cruiseFactor), which then
+/// turns it while they open on; during the stop at d, pushed by the
 /// stop's inertial torque J beta sgn(theta_dot_0) stop.pushFactor(theta, theta0) while it lasts (the
 /// coupling's c times the pivot's deceleration L beta, whatever the coupling), then turning freely
 /// until it first stops (`simulate`). Instantaneous: exactly simulate(model, theta0, theta_dot_0,
@@ -140,6 +164,25 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
   PivotState<T> state{theta0, T(0)};
   const T start = theta0;
   const double velocity = detail::value(theta_dot0);
+  const T curve = T(-model.tool.pivotInertia() * velocity * velocity);  // times cruiseFactor
+  if (stop.hasCruiseTorque() && stop.opening_speed > 0.0) {
+    // The last of the opening, while the arm cruises: from the squeeze that just holds the cruise's
+    // torque down to d's (linear in time at opening_speed); before it the grip holds the tool.
+    const double torque = std::abs(detail::value(curve * stop.cruiseFactor(start, start)));
+    const double holding = detail::value(model.holdingTorque(d)), squeeze = model.squeeze(d);
+    if (torque > holding && squeeze > 0.0) {
+      const double from = std::min(squeeze * torque / holding, squeeze + 0.01);  // squeeze where slip begins
+      const double duration_open = (from - squeeze) / stop.opening_speed;
+      const int n = std::max(2, static_cast<int>(std::ceil(duration_open / stop.max_step)));
+      const double dt = duration_open / n;
+      for (int k = 0; k < n; ++k) {
+        const double s_mid = from - stop.opening_speed * (k + 0.5) * dt;
+        advance(model, state, dt, model.tool.d0 - s_mid, curve * stop.cruiseFactor(state.theta, start), options);
+      }
+    }
+  }
+  // The stop. (The curve of the joints' own braking, J-dot q-dot, is smaller than the cruise's and is
+  // left out: docs/model.md, Findings.)
   for (int k = 0; k < steps; ++k) {
     const T external = push * stop.pushFactor(state.theta, start, stop.turnedAt((k + 0.5) * h, velocity));
     advance(model, state, h, d, external, options);

@@ -40,8 +40,11 @@ struct FrictionObservation {
   double stop_turn_share = 0.0;
   double stop_along_share = 0.0;
 
-  /// The stop the prediction of this observation uses.
-  StopProfile stop() const { return StopProfile::finite(stop_deceleration, stop_turn_share, stop_along_share); }
+  /// The stop the prediction of this observation uses, with the fingers opening at `opening_speed`
+  /// (m/s, FrictionEstimatorConfig::opening_speed) before it.
+  StopProfile stop(double opening_speed = 0.0) const {
+    return StopProfile::finite(stop_deceleration, stop_turn_share, stop_along_share, opening_speed);
+  }
 };
 
 /// What the configuration makes physically possible for an observation: anything outside is
@@ -96,6 +99,9 @@ struct FrictionEstimatorConfig {
   /// it only to a standard deviation above this (log units; 1.0 is a factor of e).
   double identifiability_log_sigma = 1.0;
   IntegrationOptions integration;  ///< for observations under gravity (numeric integrator)
+  /// m/s the fingers open at before each stop (StopProfile::opening_speed: the executor's
+  /// gripper/speed); 0: the tool held until the stop.
+  double opening_speed = 0.0;
   ObservationLimits limits;        ///< observations outside them are invalid
 
   /// Throws std::invalid_argument naming the first bad setting.

@@ -35,10 +35,16 @@ inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
   const std::string stop = requireParam<std::string>(nh, "release/stop");
   const double deceleration = requireParamInRange(nh, "release/stop_deceleration", 1.0, 1e6);
   b.stop_split = requireParam<bool>(nh, "release/stop_split");
+  // The fingers open to d* at the executor's gripper speed while the arm still cruises (the cruise's
+  // curve then slips the tool: StopProfile::opening_speed); without the executor's parameters (a
+  // planner on its own) the tool is taken as held until the stop.
+  const double opening = nh.hasParam("executor/gripper/speed")
+                             ? requireParamInRange(nh, "executor/gripper/speed", 1e-4, 10.0)
+                             : 0.0;
   if (stop == "instantaneous") {
     b.stop = StopProfile::instantaneous();
   } else if (stop == "fixed" || stop == "envelope") {
-    b.stop = StopProfile::finite(deceleration);
+    b.stop = StopProfile::finite(deceleration, 0.0, 0.0, b.stop_split ? opening : 0.0);
     b.stop_from_envelope = stop == "envelope";
   } else {
     throw ParameterError("parameter " + nh.resolveName("release/stop") + " must be envelope, fixed or instantaneous (got \"" +

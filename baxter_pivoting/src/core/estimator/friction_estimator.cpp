@@ -23,8 +23,8 @@ namespace {
 /// or through the RK4 integrator and its stop event (gravity). Parameters: p = (ln mu, ln xi).
 struct AngleResidual {
   AngleResidual(const FrictionObservation& obs, const ToolParameters& tool, const IntegrationOptions& options,
-                double scale)
-      : obs(obs), tool(tool), options(options), scale(scale) {}
+                double scale, double opening_speed)
+      : obs(obs), tool(tool), options(options), scale(scale), stop(obs.stop(opening_speed)) {}
 
   template <typename T>
   bool operator()(const T* p, T* residual) const {
@@ -35,7 +35,7 @@ struct AngleResidual {
     model.gravity = obs.gravity;
     try {
       const RotationResult<T> r = simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance,
-                                                  obs.stop(), options);
+                                                  stop, options);
       // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
       // and far from any held observation, so the solver steers away from it.
       residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));
@@ -49,6 +49,7 @@ struct AngleResidual {
   ToolParameters tool;
   IntegrationOptions options;
   double scale;
+  StopProfile stop;
 };
 
 /// prior_weight * (p - ln centre): a weak Gaussian prior on ln mu and ln xi.
@@ -120,7 +121,7 @@ void assessIdentifiability(const std::vector<FrictionObservation>& observations,
   Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
   for (const auto& obs : observations) {
     ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
-        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c)));
+        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c), c.opening_speed));
     double r = 0.0, jac[2] = {0.0, 0.0};
     const double* params[] = {p};
     double* jacobians[] = {jac};
@@ -192,7 +193,7 @@ std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservati
   ceres::LossFunction* loss_function = makeLoss(loss, loss_scale, c.angle_sigma);  // shared; owned once
   for (const auto& obs : observations) {
     problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(
-                                  new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c))),
+                                  new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c), c.opening_speed)),
                               loss_function, p);
   }
   problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 2, 2>(
@@ -216,7 +217,7 @@ double rmsResidual(const std::vector<FrictionObservation>& observations, const F
     try {
       const double e =
           simulateRelease(model, obs.start_angle, obs.initial_velocity, obs.finger_distance,
-                          obs.stop(), c.integration).final_angle -
+                          obs.stop(c.opening_speed), c.integration).final_angle -
           obs.observed_angle;
       sum_sq += e * e;
     } catch (const std::invalid_argument&) {
@@ -255,6 +256,8 @@ PriorCentre parsePriorCentre(const std::string& name) {
 
 void FrictionEstimatorConfig::validate() const {
   tool.validate();
+  if (!(opening_speed >= 0.0) || !std::isfinite(opening_speed))
+    throw std::invalid_argument("the fingers' opening speed must be finite and >= 0 m/s (got " + formatNumber(opening_speed) + ")");
   requireFinitePositive(mu_min, "mu lower bound");
   requireFinitePositive(xi_min, "xi lower bound");
   requireFinitePositive(mu_max, "mu upper bound");

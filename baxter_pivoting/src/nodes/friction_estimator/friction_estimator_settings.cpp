@@ -67,6 +67,7 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
   p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
                 {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});
   c.limits = loadLimits(nh, p);
+  c.opening_speed = loadReleaseBelief(nh).stop.opening_speed;
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them
   } catch (const std::invalid_argument& e) {

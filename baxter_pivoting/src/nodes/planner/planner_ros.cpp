@@ -51,7 +51,12 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
                                      (config.mdp.envelope.hasStopShares() ? " and its split of theta_dot_0 (turn, along the tool)"
                                                                           : ", the whole push across the tool")
                                : "a stop at " + formatNumber(config.mdp.stop.deceleration) + " rad/s^2";
-  ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)", stop.c_str(), toString(release.coupling));
+  const std::string opening = config.mdp.stop.opening_speed > 0.0
+                                  ? "; the fingers open at " + formatNumber(config.mdp.stop.opening_speed) +
+                                        " m/s under the cruise's curve"
+                                  : std::string();
+  ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)%s", stop.c_str(), toString(release.coupling),
+           opening.c_str());
   ROS_INFO("planner: %s by default, states %g..%g step %g, velocities %g..%g step %g x %zu finger distances, delta %g; "
            "mu %g xi %g until %s publishes",
            config.method.c_str(), config.mdp.states.min, config.mdp.states.max, config.mdp.states.step, v.min(), v.max(),

@@ -197,13 +197,23 @@ Stage1Setup executorSetup() {
 
 // Where the world's tool lands: at rest relative to the gripper at theta0 when the stop begins,
 // the joints at the end of the cruise (check), each braking at its own limit, then holding.
-double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const Stage1Check& check, double theta0) {
+double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const Stage1Check& check, double theta0,
+                       double theta_dot0, double d, double opening_speed) {
   SimTool tool(kTool, kFriction, setup.coupling, theta0);
   PivotMotionTracker tracker;
   Eigen::VectorXd q = check.stop_pose, qd = check.peak_velocity;
   const double dt = 1e-4;
   auto twist = [&]() -> Eigen::Matrix<double, 6, 1> { return arm.jacobianAt(q, setup.tip_T_pivot) * qd; };
   tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt);  // the cruise: no acceleration yet
+  // The fingers open from the grip (16 mm) to d at opening_speed while the executor's law still
+  // drives the cruise, arriving at d when the stop begins (as the executor times them).
+  const double grip = 0.016, opening = opening_speed > 0.0 ? (d - grip) / opening_speed : 0.0;
+  for (double t = 0.0; t + 1e-12 < opening; t += dt) {
+    double scale = 1.0;
+    qd = stage1JointVelocities(arm, q, setup, theta0, theta_dot0, 1.0, &scale);
+    q += qd * dt;
+    tool.step(dt, std::min(d, grip + opening_speed * (t + dt)), tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
+  }
   for (int k = 0; k < 400000; ++k) {
     Eigen::VectorXd next = qd;
     for (Eigen::Index i = 0; i < qd.size(); ++i) {
@@ -212,7 +222,7 @@ double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const
     }
     q += 0.5 * (qd + next) * dt;
     qd = next;
-    tool.step(dt, kFinger, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
+    tool.step(dt, d, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
     if (qd.isZero() && tool.atRest()) break;
   }
   EXPECT_TRUE(tool.atRest());
@@ -237,7 +247,7 @@ TEST(ReleaseOnBaxter, TheSplitOfThetaDot0PredictsTheStopOfTheArmInBothDirections
     ASSERT_TRUE(check.feasible) << describe(check, arm);
     ASSERT_GT(check.stop_time, 0.0);
     const double beta = std::abs(check.delivered) / check.stop_time;
-    const double world = armWorldLanding(arm, setup, check, c.theta0);
+    const double world = armWorldLanding(arm, setup, check, c.theta0, c.velocity, kFinger, 0.0);
     const StopProfile split = StopProfile::finite(beta, check.turn_share, check.along_share);
     const double with_split = simulateRelease(model, c.theta0, check.delivered, kFinger, split).final_angle;
     const double across_only =
@@ -268,6 +278,50 @@ TEST(ReleaseOnBaxter, TheSplitOfThetaDot0PredictsTheStopOfTheArmInBothDirections
     }
   }
   std::printf("the split model's worst error against the arm's stop: %.4f rad\n", worst_split);
+}
+
+TEST(ReleaseOnBaxter, TheCruisesCurveSlipsTheToolWhileTheFingersOpen) {
+  // The same four pivots with the fingers opening from the grip (16 mm) to d at the executor's
+  // 83.3 mm/s, arriving when the stop begins, while the executor's law still drives the cruise. Its
+  // velocity is held in the turning pivot frame, so the pivot point accelerates (~7 m/s^2 here):
+  // 0.005-0.012 N m on the tool, more than the widest grip holds (0.0024 N m at 18.7 mm). The model
+  // with the opening (StopProfile::opening_speed, cruiseFactor from the same split) follows the
+  // world; held until the stop it misses the downward pivots at the widest grip by ~0.01 rad.
+  // Measured 2026-12-24 at 18.7 mm: the model off by -0.0001 / +0.0006 / +0.0027 / +0.0022 rad
+  // (held: -0.0001 / +0.0011 / +0.0098 / +0.0112); at 17.9 mm the squeeze holds and both agree.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxter_pivoting::testing::baxterUrdf(), "base", "left_gripper");
+  const Stage1Setup setup = executorSetup();
+  PivotModel<double> model;
+  model.tool = kTool;
+  model.friction = kFriction;
+  constexpr double kOpening = 0.0833;
+  struct Case { double theta0, velocity; };
+  for (const Case c : {Case{0.0, 14.0}, Case{0.4, 14.0}, Case{0.79, -15.0}, Case{1.0, -12.0}})
+    for (double d : {0.0179, 0.0187}) {
+      const Stage1Check check = checkStage1(arm, setup, c.theta0, c.velocity);
+      ASSERT_TRUE(check.feasible) << describe(check, arm);
+      const double beta = std::abs(check.delivered) / check.stop_time;
+      const double world = armWorldLanding(arm, setup, check, c.theta0, c.velocity, d, kOpening);
+      const double opening =
+          simulateRelease(model, c.theta0, check.delivered, d,
+                          StopProfile::finite(beta, check.turn_share, check.along_share, kOpening)).final_angle;
+      const double held =
+          simulateRelease(model, c.theta0, check.delivered, d, StopProfile::finite(beta, check.turn_share, check.along_share))
+              .final_angle;
+      std::printf("theta0 %.2f d %.4f: world %.4f, model with the opening %.4f, held until the stop %.4f\n", c.theta0, d,
+                  world, opening, held);
+      const double travel = std::abs(world - c.theta0);
+      EXPECT_NEAR(opening, world, 0.012 * travel) << c.theta0 << " " << d;
+      if (d > 0.0185 && c.velocity < 0) {
+        EXPECT_LT(opening, held - 0.004) << "the slip before the stop carries a downward pivot further";
+        EXPECT_GT(std::abs(held - world), 2.5 * std::abs(opening - world)) << c.theta0;
+      }
+      if (d < 0.018) EXPECT_NEAR(opening, held, 1e-3) << "the 1.0 mm squeeze holds the cruise";
+    }
+  // No turn share, no curve: the opening changes nothing.
+  EXPECT_DOUBLE_EQ(simulateRelease(model, 0.8, -15.0, 0.0187, StopProfile::finite(1200.0, 0.0, 0.8, kOpening)).final_angle,
+                   simulateRelease(model, 0.8, -15.0, 0.0187, StopProfile::finite(1200.0, 0.0, 0.8)).final_angle);
+  EXPECT_THROW(simulateRelease(model, 0.0, 10.0, 0.0179, StopProfile::finite(1000.0, 0.2, 0.1, -1.0)), std::invalid_argument);
 }
 
 TEST(ReleaseModel, TheStopsPushFollowsItsSplit) {

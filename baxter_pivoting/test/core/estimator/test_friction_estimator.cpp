@@ -324,6 +324,40 @@ TEST(FrictionFit, TheStopsSplitIsFittedWithEachObservation) {
   EXPECT_NE(invalidObservationReason(bad, wrongPriorConfig()).find("stop shares"), std::string::npos);
 }
 
+TEST(FrictionFit, TheFingersOpeningBeforeTheStopIsTheConfigsOpeningSpeed) {
+  // The same split pivots, the fingers opening at 83 mm/s under the cruise's curve: fitted with
+  // that opening speed (the executor's gripper/speed) the friction comes back; fitted as if the
+  // tool were held until the stop, the wide-grip pivots that slipped early say otherwise.
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
+  FrictionEstimatorConfig config = wrongPriorConfig();
+  config.opening_speed = 0.0833;
+  std::vector<FrictionObservation> obs;
+  const auto up = spreadActions();
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    const bool down = i % 2 == 0;
+    FrictionObservation o;
+    o.start_angle = down ? 1.0 : 0.4;
+    o.initial_velocity = down ? -up[i].velocity * 0.7 : up[i].velocity * 0.7;
+    o.finger_distance = up[i].distance;
+    o.stop_deceleration = 1100.0;
+    o.stop_turn_share = 0.3;
+    o.stop_along_share = down ? 1.1 : 0.45;
+    o.observed_angle =
+        simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop(config.opening_speed)).final_angle;
+    obs.push_back(o);
+  }
+  const auto fit = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kTrueXi), 0.01) << fit.message;
+  FrictionEstimatorConfig held = config;
+  held.opening_speed = 0.0;
+  const auto blind = fitFriction(obs, held, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_GT(blind.rms, 3.0 * fit.rms + 1e-4) << blind.message;
+  held.opening_speed = -1.0;
+  EXPECT_THROW(held.validate(), std::invalid_argument);
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
