@@ -30,4 +30,6 @@ release:
   stop_split: true            # the stop's push as stage 1 made theta_dot_0 (with stop envelope): the
                               # gripper's turn and the pivot point's motion along the tool, per angle and
                               # direction from the envelope and measured in each observation (downward
-                              # pivots go ~7 % further without it); false: the whole push across the tool
+                              # pivots go ~7 % further without it), and the fingers opening at the executor's
+                              # gripper/speed under the cruise's curve; false: the whole push across the tool,
+                              # held until the stop
