@@ -102,7 +102,8 @@ int main() {
               "\"first plan()\" adds the robust choice (25 noise samples per candidate action).\n\n");
   std::printf("Stage 2: \"instantaneous\" is the paper's Eq. 7 (MdpConfig's default); \"finite\" the release model's "
               "stop at 1250 rad/s^2 (config/tool.yaml release/*; the envelope's value at theta = 0 on the default start "
-              "pose), integrated with advance() in 0.5 ms steps before the free rotation (release_model.h).\n\n");
+              "pose), split as stage 1 makes theta_dot_0 (turn 0.25, along the tool 0.44) and with the fingers opening at "
+              "83.3 mm/s under the cruise's curve, integrated with advance() before the free rotation (release_model.h).\n\n");
   std::printf("| stage 2 | plane | target | full table (ms) | DP solve (ms) | DP: table to the goal + solve (ms) | simulate() calls "
               "(to the goal / full) | first plan() of a fresh planner (ms) | DP steps | Q episodes to reach the goal | "
               "Q episodes to DP's steps | "
@@ -112,7 +113,9 @@ int main() {
   for (bool finite : {false, true})
   for (double g : {0.0, -9.81, -1.7}) {
     MdpConfig config;
-    if (finite) config.stop = StopProfile::finite(1250.0);
+    // The split and the fingers' opening as on Baxter's default pose at 0.4 rad upward (the envelope's
+    // turn 0.25 and along 0.44; the executor's 83.3 mm/s): the planner node's model.
+    if (finite) config.stop = StopProfile::finite(1250.0, 0.25, 0.44, 0.0833);
     const PivotMdp mdp(config, paperModel(g));
     std::size_t sims = 0;
     const int repeats = g == 0.0 ? 50 : 10;
