@@ -205,6 +205,18 @@ RotationResult<T> simulate(const PivotModel<T>& model, const NonDeduced<T>& thet
 /// r_perp = (-sin theta, cos theta).
 double angularVelocityFromGripper(double v_x, double v_y, double omega_gripper, double theta, double r);
 
+/// Where that angular velocity comes from, each in rad/s: `across` (v . r_perp / r, the pivot
+/// point's motion across the tool) plus `turn` (omega_gripper) is angularVelocityFromGripper;
+/// `along` (v . r_hat / r) is the pivot point's motion along the tool, which hands the tool nothing
+/// on an instantaneous stop but whose deceleration pushes it during a finite one
+/// (dynamics/release_model.h StopProfile::along_share).
+struct PivotMotionShares {
+  double across = 0.0;
+  double along = 0.0;
+  double turn = 0.0;
+};
+PivotMotionShares pivotMotionShares(double v_x, double v_y, double omega_gripper, double theta, double r);
+
 /// Eq. 7 backwards: the pivot-point velocity (along r_perp) that gives `omega` on an instantaneous
 /// stop, when the gripper itself turns at `omega_gripper` about the pivot axis.
 void gripperVelocityForAngularVelocity(double omega, double omega_gripper, double theta, double r,

@@ -133,6 +133,10 @@ struct StopProfile {
   void validate() const;
 };
 
+/// Throws std::invalid_argument unless the fingers' opening speed (m/s) is finite and >= 0: the
+/// check of StopProfile::validate, for settings that hold only the speed.
+void validateOpeningSpeed(double opening_speed);
+
 /// |share| a stop profile accepts: Baxter's stage 1 measured 0.22-0.33 turn and 0.1-1.1 along;
 /// beyond this the stage-1 motion is not a pivot any more.
 constexpr double kMaxStopShare = 5.0;
@@ -162,13 +166,12 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
   // The stop's torque is J d(theta_dot_0 - equivalent velocity)/dt: J beta, with its sign.
   const T push = T(model.tool.pivotInertia() * stop.deceleration * (detail::value(theta_dot0) < 0 ? -1.0 : 1.0));
   PivotState<T> state{theta0, T(0)};
-  const T start = theta0;
   const double velocity = detail::value(theta_dot0);
   const T curve = T(-model.tool.pivotInertia() * velocity * velocity);  // times cruiseFactor
   if (stop.hasCruiseTorque() && stop.opening_speed > 0.0) {
     // The last of the opening, while the arm cruises: from the squeeze that just holds the cruise's
     // torque down to d's (linear in time at opening_speed); before it the grip holds the tool.
-    const double torque = std::abs(detail::value(curve * stop.cruiseFactor(start, start)));
+    const double torque = std::abs(detail::value(curve * stop.cruiseFactor(theta0, theta0)));
     const double holding = detail::value(model.holdingTorque(d)), squeeze = model.squeeze(d);
     if (torque > holding && squeeze > 0.0) {
       const double from = std::min(squeeze * torque / holding, squeeze + 0.01);  // squeeze where slip begins
@@ -177,14 +180,14 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
       const double dt = duration_open / n;
       for (int k = 0; k < n; ++k) {
         const double s_mid = from - stop.opening_speed * (k + 0.5) * dt;
-        advance(model, state, dt, model.tool.d0 - s_mid, curve * stop.cruiseFactor(state.theta, start), options);
+        advance(model, state, dt, model.tool.d0 - s_mid, curve * stop.cruiseFactor(state.theta, theta0), options);
       }
     }
   }
   // The stop. (The curve of the joints' own braking, J-dot q-dot, is smaller than the cruise's and is
   // left out: docs/model.md, Findings.)
   for (int k = 0; k < steps; ++k) {
-    const T external = push * stop.pushFactor(state.theta, start, stop.turnedAt((k + 0.5) * h, velocity));
+    const T external = push * stop.pushFactor(state.theta, theta0, stop.turnedAt((k + 0.5) * h, velocity));
     advance(model, state, h, d, external, options);
   }
   RotationResult<T> result = simulate(model, state.theta, state.omega, d, options);

@@ -131,17 +131,9 @@ Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen:
 double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const Twist& pivot_twist, double theta,
                                      double radius);
 
-/// Where a stage-1 twist's theta_dot_0 comes from, each in rad/s of the Eq.-7 velocity: `across`
-/// (v . r_perp / L, the pivot point's motion across the tool) plus `turn` (the gripper's own turn
-/// omega_z) make theta_dot_0 (initialVelocityFromPivotTwist); `along` (v . r_hat / L) is the pivot
-/// point's motion along the tool, which hands the tool nothing on an instantaneous stop but whose
-/// deceleration during a finite stop pushes it by c a_r sin(theta - theta0). The release model
-/// leaves `along` out (docs/model.md, Findings): the executor logs it.
-struct PivotMotionShares {
-  double across = 0.0;
-  double along = 0.0;
-  double turn = 0.0;
-};
+/// Where a stage-1 twist's theta_dot_0 comes from (pivot_dynamics.h PivotMotionShares, at the lever
+/// `radius`): across + turn is initialVelocityFromPivotTwist; the executor sends turn and along with
+/// each observation.
 PivotMotionShares pivotMotionShares(const Eigen::Matrix3d& base_R_pivot, const Twist& pivot_twist, double theta,
                                     double radius);
 

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -60,6 +61,16 @@ inline Stage1Setup executorStage1Setup(double tool_radius, std::vector<double> j
   s.stage1.max_angular_acceleration = 30.0;
   s.stage1.max_distance = 0.4;
   s.stage1.joint_accelerations = std::move(joint_accelerations);
+  return s;
+}
+
+/// The same with config/robot.yaml's envelope law: eq7, its ramp set by the joints and the grip
+/// torque (0.028 N m) instead of the pivot-point limits.
+inline Stage1Setup executorEq7Stage1Setup(double tool_radius, std::vector<double> joint_accelerations) {
+  Stage1Setup s = executorStage1Setup(tool_radius, std::move(joint_accelerations));
+  s.stage1.law = Stage1Law::kEq7;
+  s.stage1.max_linear_acceleration = s.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  s.stage1.max_grip_torque = 0.028;
   return s;
 }
 

@@ -35,6 +35,15 @@ double angularVelocityFromGripper(double v_x, double v_y, double omega_gripper, 
   return (-std::sin(theta) * v_x + std::cos(theta) * v_y) / r + omega_gripper;
 }
 
+PivotMotionShares pivotMotionShares(double v_x, double v_y, double omega_gripper, double theta, double r) {
+  PivotMotionShares out;
+  // across + turn is angularVelocityFromGripper's sum, split into its two terms.
+  out.turn = omega_gripper;
+  out.across = angularVelocityFromGripper(v_x, v_y, 0.0, theta, r);
+  out.along = (std::cos(theta) * v_x + std::sin(theta) * v_y) / r;
+  return out;
+}
+
 void gripperVelocityForAngularVelocity(double omega, double omega_gripper, double theta, double r,
                                        double* v_x, double* v_y) {
   requirePositive(r, "tool radius r");

@@ -37,6 +37,10 @@ void StopProfile::validate() const {
     if (!(std::abs(share) <= kMaxStopShare))
       throw std::invalid_argument(std::string(name) + " must be finite and within +-" + formatNumber(kMaxStopShare) +
                                   " of theta_dot_0 (got " + formatNumber(share) + ")");
+  validateOpeningSpeed(opening_speed);
+}
+
+void validateOpeningSpeed(double opening_speed) {
   if (!(opening_speed >= 0.0) || !std::isfinite(opening_speed))
     throw std::invalid_argument("the fingers' opening speed must be finite and >= 0 m/s (got " +
                                 formatNumber(opening_speed) + ")");

@@ -256,8 +256,7 @@ PriorCentre parsePriorCentre(const std::string& name) {
 
 void FrictionEstimatorConfig::validate() const {
   tool.validate();
-  if (!(opening_speed >= 0.0) || !std::isfinite(opening_speed))
-    throw std::invalid_argument("the fingers' opening speed must be finite and >= 0 m/s (got " + formatNumber(opening_speed) + ")");
+  validateOpeningSpeed(opening_speed);
   requireFinitePositive(mu_min, "mu lower bound");
   requireFinitePositive(xi_min, "xi lower bound");
   requireFinitePositive(mu_max, "mu upper bound");

@@ -137,12 +137,7 @@ PivotMotionShares pivotMotionShares(const Eigen::Matrix3d& base_R_pivot, const T
                                     double radius) {
   const Eigen::Matrix3d pivot_R_base = base_R_pivot.transpose();
   const Eigen::Vector3d v = pivot_R_base * pivot_twist.head<3>(), w = pivot_R_base * pivot_twist.tail<3>();
-  PivotMotionShares out;
-  // across + turn is angularVelocityFromGripper's sum, split into its two terms.
-  out.turn = w.z();
-  out.across = angularVelocityFromGripper(v.x(), v.y(), 0.0, theta, radius);
-  out.along = (std::cos(theta) * v.x() + std::sin(theta) * v.y()) / radius;
-  return out;
+  return pivotMotionShares(v.x(), v.y(), w.z(), theta, radius);
 }
 
 DeliveredVelocity deliveredInitialVelocity(double measured, double planned, double twist_scale) {

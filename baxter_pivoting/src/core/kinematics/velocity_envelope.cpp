@@ -237,11 +237,13 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> pivotJacobian(const ArmKinematics& arm,
   return j;
 }
 
-/// theta_dot_0 an instantaneous stop gives from joint velocities qd at q (Eq. 7 generalised).
-double deliveredVelocity(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                         const Eigen::Isometry3d& tip_T_pivot, double theta, double radius) {
+/// How joint velocities qd at q move the pivot point and turn the gripper, split at the tool angle
+/// theta (pivot_dynamics.h): across + turn is the theta_dot_0 an instantaneous stop gives (Eq. 7
+/// generalised).
+PivotMotionShares motionShares(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                               const Eigen::Isometry3d& tip_T_pivot, double theta, double radius) {
   const Eigen::Matrix<double, 6, 1> t = pivotJacobian(arm, q, tip_T_pivot) * qd;
-  return angularVelocityFromGripper(t[0], t[1], t[5], theta, radius);
+  return pivotMotionShares(t[0], t[1], t[5], theta, radius);
 }
 
 /// One uniform factor so that no joint passes its velocity limit, nor reaches a position limit
@@ -420,12 +422,12 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     check.limit = Stage1Limit::kTravel;
     return check;
   }
-  check.delivered = deliveredVelocity(arm, q, qd, setup.tip_T_pivot, theta, setup.couplingLength());
+  // The same split the executor measures from joint states (execution/algorithm1.h).
+  const PivotMotionShares shares = motionShares(arm, q, qd, setup.tip_T_pivot, theta, setup.couplingLength());
+  check.delivered = shares.across + shares.turn;
   if (check.delivered != 0.0) {
-    // The same split the executor measures (execution/algorithm1.h pivotMotionShares).
-    const Eigen::Matrix<double, 6, 1> t = pivotJacobian(arm, q, setup.tip_T_pivot) * qd;
-    check.turn_share = t[5] / check.delivered;
-    check.along_share = (std::cos(theta) * t[0] + std::sin(theta) * t[1]) / setup.couplingLength() / check.delivered;
+    check.turn_share = shares.turn / check.delivered;
+    check.along_share = shares.along / check.delivered;
   }
   if (std::abs(check.delivered - theta_dot0) > s.max_tracking_error * std::abs(theta_dot0) + 1e-9) {
     check.limit = Stage1Limit::kTracking;

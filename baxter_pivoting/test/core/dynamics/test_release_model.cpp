@@ -184,13 +184,10 @@ constexpr double kFinger = 0.0179;
 
 // config/robot.yaml's envelope: law eq7, the grip-torque ramp, the stop-time weighting.
 Stage1Setup executorSetup() {
-  Stage1Setup s = baxter_pivoting::testing::executorStage1Setup(kTool.radius, kJointAccelerations);
+  Stage1Setup s = baxter_pivoting::testing::executorEq7Stage1Setup(kTool.radius, kJointAccelerations);
   s.tool_mass = kTool.mass;
   s.tool_inertia = kTool.inertia;
   s.coupling = InertialCoupling::kRigidBody;
-  s.stage1.law = Stage1Law::kEq7;
-  s.stage1.max_linear_acceleration = s.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
-  s.stage1.max_grip_torque = 0.028;
   s.stage1.max_stop_time = 0.05;
   return s;
 }
@@ -274,7 +271,9 @@ TEST(ReleaseOnBaxter, TheSplitOfThetaDot0PredictsTheStopOfTheArmInBothDirections
     EXPECT_GT(std::abs(across_only - world), std::abs(with_split - world)) << c.theta0;
     if (check.along_share > 0.3) {
       EXPECT_GT(std::abs(across_only - world), 3.0 * std::abs(with_split - world)) << c.theta0;
-      if (c.velocity < 0) EXPECT_GT(across_only - world, 0.01) << "the downward pivot goes further than across-only says";
+      if (c.velocity < 0) {
+        EXPECT_GT(across_only - world, 0.01) << "the downward pivot goes further than across-only says";
+      }
     }
   }
   std::printf("the split model's worst error against the arm's stop: %.4f rad\n", worst_split);
@@ -316,7 +315,9 @@ TEST(ReleaseOnBaxter, TheCruisesCurveSlipsTheToolWhileTheFingersOpen) {
         EXPECT_LT(opening, held - 0.004) << "the slip before the stop carries a downward pivot further";
         EXPECT_GT(std::abs(held - world), 2.5 * std::abs(opening - world)) << c.theta0;
       }
-      if (d < 0.018) EXPECT_NEAR(opening, held, 1e-3) << "the 1.0 mm squeeze holds the cruise";
+      if (d < 0.018) {
+        EXPECT_NEAR(opening, held, 1e-3) << "the 1.0 mm squeeze holds the cruise";
+      }
     }
   // No turn share, no curve: the opening changes nothing.
   EXPECT_DOUBLE_EQ(simulateRelease(model, 0.8, -15.0, 0.0187, StopProfile::finite(1200.0, 0.0, 0.8, kOpening)).final_angle,

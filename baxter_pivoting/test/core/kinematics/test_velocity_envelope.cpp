@@ -47,6 +47,11 @@ Stage1Setup baxterSetup(double radius) {
   return baxter_pivoting::testing::executorStage1Setup(radius, {20, 60, 30, 50, 450, 245, 450});
 }
 
+// The same by config/robot.yaml's envelope law (eq7, the grip-torque ramp).
+Stage1Setup baxterEq7Setup(double radius) {
+  return baxter_pivoting::testing::executorEq7Stage1Setup(radius, {20, 60, 30, 50, 450, 245, 450});
+}
+
 }  // namespace
 
 // ---- The table ------------------------------------------------------------------------------------
@@ -244,10 +249,7 @@ TEST(VelocityEnvelopeBaxter, LawEq7GivesEq7AndKeepsThePivotPlane) {
   // The joint velocities law kEq7 commands, mapped through the kinematics' own Jacobian: Eq. 7's
   // theta_dot_0, nothing along the pivot axis, no tilt; and more than the fixed twist delivers.
   const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
-  Stage1Setup eq7 = baxterSetup(0.084);
-  eq7.stage1.law = Stage1Law::kEq7;
-  eq7.stage1.max_linear_acceleration = eq7.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
-  eq7.stage1.max_grip_torque = 0.028;
+  Stage1Setup eq7 = baxterEq7Setup(0.084);
   for (double theta : {0.0, 0.5, 1.0}) {
     for (double v : {12.0, -12.0}) {
       double scale = 0.0;
@@ -439,10 +441,7 @@ TEST(VelocityEnvelopeBaxter, TheTableSplitsThetaDot0AsTheJointsMakeIt) {
   // Each entry's split is the one its stage 1 ends with (the executor logs the same from joint
   // states): across + turn = 1 of theta_dot_0, and it holds at other speeds (the joints scale).
   const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
-  Stage1Setup eq7 = baxterSetup(0.084);
-  eq7.stage1.law = Stage1Law::kEq7;
-  eq7.stage1.max_linear_acceleration = eq7.stage1.max_angular_acceleration = std::numeric_limits<double>::infinity();
-  eq7.stage1.max_grip_torque = 0.028;
+  Stage1Setup eq7 = baxterEq7Setup(0.084);
   eq7.stage1.max_stop_time = 0.05;
   eq7.coupling = InertialCoupling::kRigidBody;
   const VelocityEnvelope e = computeVelocityEnvelope(arm, eq7, {0.0, 0.8});
