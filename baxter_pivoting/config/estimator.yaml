@@ -6,7 +6,9 @@
 # prior:
 #   mu: 0.1                 # N m s/rad
 #   xi: 1.0                 # N
-prior_weight: 0.25          # prior = a measurement of ln mu, ln xi with sd 1/prior_weight (here 4)
+prior_weight: 1.0           # prior = a measurement of ln mu, ln xi with sd 1/prior_weight (here 1), against
+                            # angle residuals in units of angle_sigma: as weak against the data as 0.25
+                            # was with angle_sigma 0.02 (the strength is prior_weight x angle_sigma)
 prior_centre: prior         # prior | previous: pull toward the prior, or toward the last estimate
 bounds:                     # plausible range; the fit never leaves it
   mu_min: 1.0e-5            # N m s/rad
@@ -16,7 +18,16 @@ bounds:                     # plausible range; the fit never leaves it
 loss:
   type: cauchy              # none | huber | cauchy
   scale: 0.05               # rad: residuals beyond this are treated as outliers
-angle_sigma: 0.02           # rad, standard deviation of a measured tool angle
+angle_sigma: 0.005          # rad, standard deviation of a measured tool angle: the tag node's error on
+                            # rendered frames (bench/RESULTS.md, Tag angle: mean |error| 0.0006-0.001,
+                            # max 0.006 rad); the finger error (noise/) comes on top per observation
+noise:
+  # m, the gripper's per-command finger error (repeatability), which every observation's commanded d
+  # carries: an observation whose final angle it moves much (a small squeeze: 0.1 mm of the widest
+  # grip's 0.2 mm) counts for less (residual sd sqrt(angle_sigma^2 + (d theta / d d finger_sigma)^2)).
+  # The planner's noise/finger_sigma replaces it when limits/planner names a planner that has one.
+  # 0: every observation counts alike.
+  finger_sigma: 0.0001
 max_iterations: 50          # Ceres iterations per fit
 min_rotation: 0.005         # rad: |observed - start| below this = the tool did not move (rejected)
 identifiability_log_sigma: 1.0  # a data-only sd of ln(mu), ln(xi) above this = unconstrained

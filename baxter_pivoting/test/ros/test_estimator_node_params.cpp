@@ -23,7 +23,7 @@ using test::yamlValue;
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot"), own("~");
   const FrictionEstimatorSettings s =
-      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 20u);
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 21u);
 
   // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
   EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
@@ -32,6 +32,8 @@ TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_EQ(s.observations_file, file);
   EXPECT_DOUBLE_EQ(s.config.prior_weight, yamlValue("prior_weight"));
   EXPECT_DOUBLE_EQ(s.config.xi_max, yamlValue("bounds/xi_max"));
+  // No planner under /pivot here: the yaml's own finger error.
+  EXPECT_DOUBLE_EQ(s.config.finger_sigma, yamlValue("noise/finger_sigma"));
   // No planner grid under /pivot here: the yaml's own limits apply.
   EXPECT_DOUBLE_EQ(s.config.limits.max_initial_velocity,
                    yamlValue("limits/max_initial_velocity") * (1.0 + yamlValue("limits/velocity_margin")));
@@ -60,6 +62,24 @@ TEST(EstimatorParams, ASetPriorIsReadAndAMisspeltKeyIsRefusedNamingIt) {
   }
   own.deleteParam("loss/scal");
   own.deleteParam("prior");
+}
+
+TEST(EstimatorParams, ThePlannersFingerErrorIsTheOneTheFitAssumes) {
+  // One override of the planner's noise model (bench_e2e's planner_overrides) sets both.
+  ros::NodeHandle shared("/pivot");
+  shared.setParam("planner/noise/finger_sigma", 0.0005);
+  ParamReader reader{ros::NodeHandle("~")};
+  const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
+  EXPECT_DOUBLE_EQ(s.config.finger_sigma, 0.0005);
+  shared.setParam("planner/noise/finger_sigma", -1.0);
+  ParamReader bad{ros::NodeHandle("~")};
+  try {
+    loadFrictionEstimatorSettings(shared, bad);
+    ADD_FAILURE() << "a negative finger sigma was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("noise/finger_sigma"), std::string::npos) << e.what();
+  }
+  shared.deleteParam("planner");
 }
 
 TEST(EstimatorParams, AMissingKeyNamesItself) {

@@ -93,6 +93,13 @@ struct FrictionEstimatorConfig {
   LossType loss = LossType::kCauchy;
   double loss_scale = 0.05;   ///< rad: residuals beyond this count as outliers
   double angle_sigma = 0.02;  ///< rad, standard deviation of a measured angle
+  /// m, the gripper's per-command finger-distance error (repeatability): the d the tool felt is the
+  /// commanded one plus an unknown error of this sd, so each observation's angle carries
+  /// |d theta_f / d d| finger_sigma more noise, large at a small squeeze (0.1 mm of the widest
+  /// grip's 0.2 mm halves or doubles the Coulomb torque) and small at a firm one. Each residual is
+  /// scaled by 1 / sqrt(angle_sigma^2 + (d theta_f / d d finger_sigma)^2) at the current estimate
+  /// (the effective-variance method, re-evaluated between solves). 0: every observation alike.
+  double finger_sigma = 0.0;
   int max_iterations = 50;    ///< Ceres iterations per fit
   double min_rotation = 0.005;  ///< rad: a smaller |observed - start| means the tool did not move
   /// A direction of (ln mu, ln xi) counts as unconstrained when the observations alone determine
@@ -141,6 +148,11 @@ double maxZeroFrictionRotation(const FrictionObservation& obs, const FrictionEst
 /// Why a valid observation carries no usable information ("" = usable): the observed angle is
 /// NaN, the tool did not move (|observed - start| < min_rotation) or moved backwards.
 std::string rejectionReason(const FrictionObservation& obs, double min_rotation);
+
+/// angle_sigma / (the observation's whole sd): 1 without finger_sigma, less where the finger error
+/// moves the predicted angle (FrictionEstimatorConfig::finger_sigma), at (mu, xi). 1 when the
+/// prediction cannot be made there.
+double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimatorConfig& config, double mu, double xi);
 
 /// One weighted least-squares fit of (mu, xi) to `observations` (all assumed usable), with prior
 /// residuals toward (centre_mu, centre_xi), starting from (start_mu, start_xi). Never returns a

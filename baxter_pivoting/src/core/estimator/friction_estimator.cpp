@@ -94,8 +94,39 @@ ceres::LossFunction* makeLoss(LossType type, double scale_rad, double sigma) {
   return nullptr;
 }
 
-double residualScale(const FrictionObservation& obs, const FrictionEstimatorConfig& c) {
-  return std::sqrt(obs.weight > 0.0 ? obs.weight : 1.0) / c.angle_sigma;
+/// `factor`: fingerNoiseFactor's, at the point the residuals are weighted for.
+double residualScale(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double factor) {
+  return std::sqrt(obs.weight > 0.0 ? obs.weight : 1.0) / c.angle_sigma * factor;
+}
+
+/// The predicted final angle of `obs` at (mu, xi) had the fingers been at `d`; throws
+/// std::invalid_argument outside the model's domain.
+double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi, double d) {
+  PivotModel<double> model;
+  model.tool = c.tool;
+  model.friction = FrictionParameters<double>::make(mu, xi);
+  model.gravity = obs.gravity;
+  return simulateRelease(model, obs.start_angle, obs.initial_velocity, d, obs.stop(c.opening_speed), c.integration)
+      .final_angle;
+}
+
+/// Re-weightings of the finger error at most per fit, and the change of every factor that ends them.
+constexpr int kMaxWeightingPasses = 10;
+constexpr double kWeightTolerance = 1e-9;
+
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+/// fingerNoiseFactor of every observation at p = (ln mu, ln xi).
+std::vector<double> noiseFactors(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                                 const double* p) {
+  std::vector<double> factors;
+  factors.reserve(observations.size());
+  for (const auto& obs : observations) factors.push_back(fingerNoiseFactor(obs, c, std::exp(p[0]), std::exp(p[1])));
+  return factors;
 }
 
 void requireFinitePositive(double x, const char* name) { validation::requirePositive(x, name); }
@@ -117,11 +148,12 @@ std::string describeDirection(const std::array<double, 2>& v) {
 /// Data-only information about (ln mu, ln xi): J^T J of the scaled angle residuals at p, and its
 /// weakest direction. Without observations both directions are unconstrained.
 void assessIdentifiability(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
-                           const double* p, FrictionFit* fit) {
+                           const std::vector<double>& factors, const double* p, FrictionFit* fit) {
   Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
-  for (const auto& obs : observations) {
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const FrictionObservation& obs = observations[i];
     ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
-        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c), c.opening_speed));
+        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c, factors[i]), c.opening_speed));
     double r = 0.0, jac[2] = {0.0, 0.0};
     const double* params[] = {p};
     double* jacobians[] = {jac};
@@ -171,9 +203,11 @@ SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, do
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
-  options.function_tolerance = 1e-10;
+  // Tight: the finger error's re-weighting (fitFriction) moves the cost by less than 1e-10 of it, and
+  // a looser stop would end each pass where it began, leaving the fit dependent on its start.
+  options.function_tolerance = 1e-14;
   options.gradient_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   SolveOutcome out;
@@ -186,14 +220,19 @@ SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, do
   return out;
 }
 
+/// `factors`: each observation's fingerNoiseFactor (held fixed during the solve).
 std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservation>& observations,
-                                             const FrictionEstimatorConfig& c, double centre_mu, double centre_xi,
-                                             LossType loss, double loss_scale, double* p) {
+                                             const FrictionEstimatorConfig& c, const std::vector<double>& factors,
+                                             double centre_mu, double centre_xi, LossType loss, double loss_scale,
+                                             double* p) {
   auto problem = std::make_unique<ceres::Problem>();
-  ceres::LossFunction* loss_function = makeLoss(loss, loss_scale, c.angle_sigma);  // shared; owned once
-  for (const auto& obs : observations) {
-    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(
-                                  new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c), c.opening_speed)),
+  // Shared, owned once. Its scale is in angle_sigma's units: an observation the finger error makes
+  // noisier (factor < 1) must stray further before it counts as an outlier.
+  ceres::LossFunction* loss_function = makeLoss(loss, loss_scale, c.angle_sigma);
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const FrictionObservation& obs = observations[i];
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(new AngleResidual(
+                                  obs, c.tool, c.integration, residualScale(obs, c, factors[i]), c.opening_speed)),
                               loss_function, p);
   }
   problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 2, 2>(
@@ -210,15 +249,8 @@ double rmsResidual(const std::vector<FrictionObservation>& observations, const F
   if (observations.empty()) return 0.0;
   double sum_sq = 0.0;
   for (const auto& obs : observations) {
-    PivotModel<double> model;
-    model.tool = c.tool;
-    model.friction = FrictionParameters<double>::make(mu, xi);
-    model.gravity = obs.gravity;
     try {
-      const double e =
-          simulateRelease(model, obs.start_angle, obs.initial_velocity, obs.finger_distance,
-                          obs.stop(c.opening_speed), c.integration).final_angle -
-          obs.observed_angle;
+      const double e = predictedAngle(obs, c, mu, xi, obs.finger_distance) - obs.observed_angle;
       sum_sq += e * e;
     } catch (const std::invalid_argument&) {
       return std::numeric_limits<double>::infinity();
@@ -270,6 +302,8 @@ void FrictionEstimatorConfig::validate() const {
   requireFinitePositive(prior_weight, "prior weight");
   requireFinitePositive(loss_scale, "loss scale");
   requireFinitePositive(angle_sigma, "angle sigma");
+  if (!(std::isfinite(finger_sigma) && finger_sigma >= 0.0 && finger_sigma < tool.d0))
+    throw std::invalid_argument("finger sigma must be >= 0 and below d0 (got " + formatNumber(finger_sigma) + ")");
   if (max_iterations < 1) throw std::invalid_argument("max iterations must be >= 1");
   if (!std::isfinite(min_rotation) || min_rotation < 0.0) throw std::invalid_argument("min rotation must be >= 0");
   requireFinitePositive(identifiability_log_sigma, "identifiability log sigma");
@@ -381,10 +415,29 @@ std::string rejectionReason(const FrictionObservation& o, double min_rotation) {
   return "";
 }
 
+double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi) {
+  if (!(c.finger_sigma > 0.0)) return 1.0;
+  // Central difference over a step well inside the smallest squeeze the gripper makes (0.2 mm),
+  // one-sided against first contact: the fingers must still touch the tool at d + h.
+  const double d = obs.finger_distance;
+  const double h = std::min(1e-5, 0.5 * (c.tool.d0 - d));
+  if (!(h > 0.0)) return 1.0;
+  try {
+    const double up = predictedAngle(obs, c, mu, xi, d + h), down = predictedAngle(obs, c, mu, xi, d - h);
+    const double slope = (up - down) / (2.0 * h);  // rad per m
+    const double extra = slope * c.finger_sigma;
+    if (!std::isfinite(extra)) return 1.0;
+    return c.angle_sigma / std::sqrt(c.angle_sigma * c.angle_sigma + extra * extra);
+  } catch (const std::invalid_argument&) {
+    return 1.0;
+  }
+}
+
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
                         double centre_mu, double centre_xi, double start_mu, double start_xi) {
   FrictionFit fit;
   fit.observations_used = observations.size();
+  std::vector<double> factors(observations.size(), 1.0);
   double p[2] = {std::log(clamp(start_mu, c.mu_min, c.mu_max)), std::log(clamp(start_xi, c.xi_min, c.xi_max))};
   const double start[2] = {p[0], p[1]};
   if (observations.empty()) {
@@ -398,7 +451,8 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
     // observations that still disagree.
     SolveOutcome outcome;
     if (c.loss != LossType::kNone) {
-      auto wide = buildProblem(observations, c, centre_mu, centre_xi, c.loss, 10.0 * c.loss_scale, p);
+      auto wide = buildProblem(observations, c, noiseFactors(observations, c, p), centre_mu, centre_xi, c.loss,
+                               10.0 * c.loss_scale, p);
       outcome = solve(*wide, c, p);
       fit.iterations += outcome.iterations;
       if (!outcome.usable) {
@@ -406,12 +460,26 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
         p[1] = start[1];
       }
     }
-    auto problem = buildProblem(observations, c, centre_mu, centre_xi, c.loss, c.loss_scale, p);
-    outcome = solve(*problem, c, p);
-    fit.iterations += outcome.iterations;
-    if (!outcome.usable) {
-      p[0] = start[0];
-      p[1] = start[1];
+    // The finger error's share of each residual's sd depends on the estimate: weighted where the
+    // last solve ended, then again from each solution until the weights stand still, so that the
+    // fit is the same whichever start it came from (a restart's restore and the live updates).
+    std::unique_ptr<ceres::Problem> problem;
+    const int passes = c.finger_sigma > 0.0 ? kMaxWeightingPasses : 1;
+    for (int pass = 0; pass < passes; ++pass) {
+      const double before[2] = {p[0], p[1]};
+      const SolveOutcome previous = outcome;
+      const std::vector<double> next = noiseFactors(observations, c, p);
+      if (pass > 0 && maxDifference(next, factors) < kWeightTolerance) break;
+      factors = next;
+      problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, p);
+      outcome = solve(*problem, c, p);
+      fit.iterations += outcome.iterations;
+      if (!outcome.usable) {
+        p[0] = pass == 0 ? start[0] : before[0];
+        p[1] = pass == 0 ? start[1] : before[1];
+        if (pass > 0) outcome = previous;  // the previous pass's solution stands
+        break;
+      }
     }
     fit.converged = outcome.usable && outcome.converged;
     fit.failed = !outcome.usable;
@@ -442,7 +510,8 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
     fit.converged = false;
     fit.covariance_valid = false;
   }
-  assessIdentifiability(observations, c, p, &fit);
+  if (!fit.failed && c.finger_sigma > 0.0) factors = noiseFactors(observations, c, p);
+  assessIdentifiability(observations, c, factors, p, &fit);
   if (fit.rank_deficient && !fit.failed && !observations.empty()) {
     // Along the direction the data leave unconstrained the fit wanders with their noise (data-only
     // sd above identifiability_log_sigma: two pivots at one finger distance moved it by a factor
@@ -451,7 +520,7 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
     // combination stays the data's; the verdict, the direction and the covariance stay those of
     // the free fit (the uncertainty along it is the data's, not the prior's).
     double held[2] = {p[0], p[1]};
-    auto problem = buildProblem(observations, c, centre_mu, centre_xi, c.loss, c.loss_scale, held);
+    auto problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, held);
     problem->AddResidualBlock(new ceres::AutoDiffCostFunction<DirectionPriorResidual, 1, 2>(new DirectionPriorResidual(
                                   fit.weak_direction, std::log(centre_mu), std::log(centre_xi), kWeakDirectionWeight)),
                               nullptr, held);

@@ -14,9 +14,8 @@ namespace {
 /// fastest velocity and the state range of the planner the executor asks (its private parameters,
 /// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
 /// from the shared robot settings. The yaml's own values are read (and checked) either way.
-ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p) {
+ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p, const std::string& planner) {
   ObservationLimits l;
-  const std::string planner = p.require<std::string>("limits/planner");
   double fastest = p.inRange("limits/max_initial_velocity", 1e-6, 1e6);
   double min_angle = p.inRange("limits/min_angle", -1e3, 1e3);
   double max_angle = p.inRange("limits/max_angle", -1e3, 1e3);
@@ -38,6 +37,16 @@ ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p) {
         l.min_finger_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-9, 1.0);
   }
   return l;
+}
+
+/// The gripper's per-command finger error (config/estimator.yaml, noise): the planner's own
+/// noise/finger_sigma when it has one, so that one override (bench_e2e's planner_overrides) sets
+/// the noise both the plans and the fit assume; the yaml's value is read (and checked) either way.
+double loadFingerSigma(const ros::NodeHandle& nh, ParamReader& p, const std::string& planner) {
+  double sigma = p.inRange("noise/finger_sigma", 0.0, 0.01);
+  if (!planner.empty() && nh.hasParam(planner + "/noise/finger_sigma"))
+    sigma = requireParamInRange(ros::NodeHandle(nh, planner), "noise/finger_sigma", 0.0, 0.01);
+  return sigma;
 }
 
 }  // namespace
@@ -63,10 +72,12 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
                 {"bounds/xi_max", &c.xi_max, 1e-12, 1e9}});
   c.loss = p.parsed("loss/type", parseLossType);
   p.inRangeAll({{"loss/scale", &c.loss_scale, 1e-6, 10.0}, {"angle_sigma", &c.angle_sigma, 1e-6, 1.0}});
+  const std::string planner = p.require<std::string>("limits/planner");
+  c.finger_sigma = loadFingerSigma(nh, p, planner);
   c.max_iterations = p.intInRange("max_iterations", 1, 10000);
   p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
                 {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});
-  c.limits = loadLimits(nh, p);
+  c.limits = loadLimits(nh, p, planner);
   c.opening_speed = loadReleaseBelief(nh).stop.opening_speed;
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them

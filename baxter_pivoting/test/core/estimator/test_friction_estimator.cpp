@@ -358,6 +358,80 @@ TEST(FrictionFit, TheFingersOpeningBeforeTheStopIsTheConfigsOpeningSpeed) {
   EXPECT_THROW(held.validate(), std::invalid_argument);
 }
 
+TEST(FrictionFit, TheFingerErrorWeighsLeastWhereItMovesTheAngleMost) {
+  // The effective variance of each observation: angle_sigma alone without finger_sigma; with the
+  // gripper's 0.1 mm, a pivot at the widest grip (0.2 mm squeeze: the error halves or doubles the
+  // Coulomb torque) counts for less than one at a firm grip, and the factor is what the slope of
+  // the final angle over d says (checked against a wider finite difference).
+  FrictionEstimatorConfig c = wrongPriorConfig();
+  FrictionObservation wide, firm;
+  wide.initial_velocity = 12.0;
+  wide.finger_distance = 0.0187;
+  firm.initial_velocity = 21.0;
+  firm.finger_distance = 0.0171;
+  EXPECT_EQ(fingerNoiseFactor(wide, c, kTrueMu, kTrueXi), 1.0);
+  c.finger_sigma = 1e-4;
+  const double f_wide = fingerNoiseFactor(wide, c, kTrueMu, kTrueXi), f_firm = fingerNoiseFactor(firm, c, kTrueMu, kTrueXi);
+  EXPECT_LT(f_wide, 0.8);
+  EXPECT_GT(f_firm, f_wide + 0.05);
+  EXPECT_LE(f_firm, 1.0);
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
+  const double slope = (simulate(truth, 0.0, 12.0, 0.01875).final_angle - simulate(truth, 0.0, 12.0, 0.01865).final_angle) / 1e-4;
+  const double expected = c.angle_sigma / std::hypot(c.angle_sigma, slope * c.finger_sigma);
+  EXPECT_NEAR(f_wide, expected, 0.02 * expected);
+  // At first contact (no squeeze to differentiate over) the observation is taken as it is.
+  wide.finger_distance = ToolParameters{}.d0;
+  EXPECT_EQ(fingerNoiseFactor(wide, c, kTrueMu, kTrueXi), 1.0);
+  c.finger_sigma = -1e-4;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(FrictionFit, AWideGripPivotsFingerErrorPullsTheWeightedFitLess) {
+  // Three firm pivots measured exactly and one at the widest grip whose fingers stood 0.1 mm wider
+  // than commanded (one finger sd: half its squeeze). Weighted by the finger error the fit stays
+  // near the truth; every observation counted alike, the wide one drags xi several times further.
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
+  std::vector<FrictionObservation> obs;
+  auto add = [&](double w, double d, double d_true) {
+    FrictionObservation o;
+    o.initial_velocity = w;
+    o.finger_distance = d;
+    o.observed_angle = simulate(truth, 0.0, w, d_true).final_angle;
+    obs.push_back(o);
+  };
+  add(21.0, 0.0171, 0.0171);
+  add(16.8, 0.0175, 0.0175);
+  add(21.0, 0.0179, 0.0179);
+  add(12.0, 0.0187, 0.0188);
+  FrictionEstimatorConfig c = wrongPriorConfig();
+  c.loss = LossType::kNone;  // the wide pivot is not an outlier, only noisy
+  // The tag's own error (config/estimator.yaml), the prior as strong against it as by default.
+  c.angle_sigma = 0.005;
+  c.prior_weight = 1.0;
+  const auto alike = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  c.finger_sigma = 1e-4;
+  const auto weighted = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(weighted.converged) << weighted.message;
+  EXPECT_FALSE(weighted.rank_deficient) << weighted.message;
+  EXPECT_LT(relativeError(weighted.xi, kTrueXi), 0.5 * relativeError(alike.xi, kTrueXi))
+      << "weighted " << weighted.message << "; alike " << alike.message;
+  EXPECT_LT(relativeError(weighted.mu, kTrueMu), 0.05) << weighted.message;
+}
+
+TEST(FrictionFit, TheFingerWeightedFitIsTheSameFromEveryStart) {
+  // The weights depend on the estimate, so they are iterated to a standstill: observations added
+  // one at a time (each fit starting from the last) and restored at once after a restart (one fit
+  // from the prior) end at the same estimate.
+  FrictionEstimatorConfig c = wrongPriorConfig();
+  c.finger_sigma = 1e-4;
+  const auto obs = spreadObservations(11);
+  FrictionEstimator live(c), restarted(c);
+  for (const auto& o : obs) ASSERT_EQ(live.add(o).verdict, FrictionEstimator::Verdict::kAccepted);
+  ASSERT_TRUE(restarted.restore(kWrongMu, kWrongXi, obs).empty());
+  EXPECT_NEAR(restarted.estimate().mu / live.estimate().mu, 1.0, 1e-7);
+  EXPECT_NEAR(restarted.estimate().xi / live.estimate().xi, 1.0, 1e-6);
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
