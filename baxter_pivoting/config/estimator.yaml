@@ -10,6 +10,9 @@ prior_weight: 1.0           # prior = a measurement of ln mu, ln xi with sd 1/pr
                             # angle residuals in units of angle_sigma: as weak against the data as 0.25
                             # was with angle_sigma 0.02 (the strength is prior_weight x angle_sigma)
 prior_centre: prior         # prior | previous: pull toward the prior, or toward the last estimate
+prior_loss: cauchy          # none | huber | cauchy: the prior's tails (none: Gaussian). Heavy tails let a
+                            # guess far from the data (the paper's mu 0.1, xi 1) stop pulling once the data
+                            # fix both; a Gaussian prior of this weight biased the identified xi by -4..-8 %
 bounds:                     # plausible range; the fit never leaves it
   mu_min: 1.0e-5            # N m s/rad
   mu_max: 1.0

@@ -88,6 +88,12 @@ struct FrictionEstimatorConfig {
   /// 1/prior_weight. Small (0.1 - 0.5) so that the data dominate as soon as they can.
   double prior_weight = 0.25;
   PriorCentre prior_centre = PriorCentre::kConfigured;
+  /// The prior's tails: kNone is Gaussian; kCauchy (or kHuber) a heavy-tailed prior on the distance
+  /// from the centre, scale 1 prior sd. A guess far from where the data put the friction (the paper's
+  /// mu = 0.1, xi = 1, 2.5-3 sd away) then stops pulling: a Gaussian prior of this weight still biased
+  /// the identified xi by -4 to -8 %. Near the centre, and along a direction the data leave free
+  /// (held by the prior there either way), the two agree.
+  LossType prior_loss = LossType::kNone;
   double mu_min = 1e-5, mu_max = 1.0;    ///< plausible bounds, N m s/rad
   double xi_min = 0.01, xi_max = 1000.0;  ///< plausible bounds, N
   LossType loss = LossType::kCauchy;

@@ -235,9 +235,10 @@ std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservati
                                   obs, c.tool, c.integration, residualScale(obs, c, factors[i]), c.opening_speed)),
                               loss_function, p);
   }
+  // The prior residuals are in units of its sd: the tails begin one sd from the centre.
   problem->AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 2, 2>(
                                 new PriorResidual(std::log(centre_mu), std::log(centre_xi), c.prior_weight)),
-                            nullptr, p);
+                            makeLoss(c.prior_loss, 1.0, 1.0), p);
   return problem;
 }
 

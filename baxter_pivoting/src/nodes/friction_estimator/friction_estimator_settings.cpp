@@ -66,6 +66,7 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
   }
   c.prior_weight = p.inRange("prior_weight", 1e-9, 1e9);
   c.prior_centre = p.parsed("prior_centre", parsePriorCentre);
+  c.prior_loss = p.parsed("prior_loss", parseLossType);
   p.inRangeAll({{"bounds/mu_min", &c.mu_min, 1e-12, 1e6},
                 {"bounds/mu_max", &c.mu_max, 1e-12, 1e6},
                 {"bounds/xi_min", &c.xi_min, 1e-12, 1e9},

@@ -432,6 +432,39 @@ TEST(FrictionFit, TheFingerWeightedFitIsTheSameFromEveryStart) {
   EXPECT_NEAR(restarted.estimate().xi / live.estimate().xi, 1.0, 1e-6);
 }
 
+TEST(FrictionFit, AHeavyTailedPriorStopsPullingOnceTheDataFixBoth) {
+  // Fig. 9's two attempts, noise-free, from the paper's wrong guess as the prior (2.5-3 prior sd
+  // from the truth at the node's prior_weight): a Gaussian prior still pulls xi several per cent
+  // toward 1; a Cauchy one leaves the data's answer. With one observation (a direction free) both
+  // give the prior's point on the data's curve.
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
+  std::vector<FrictionObservation> obs(2);
+  obs[0].initial_velocity = 20.3;
+  obs[0].finger_distance = 0.0183;
+  obs[0].observed_angle = simulate(truth, 0.0, 20.3, 0.0183).final_angle;
+  obs[1].start_angle = obs[0].observed_angle;
+  obs[1].initial_velocity = 5.4;
+  obs[1].finger_distance = 0.0171;
+  obs[1].observed_angle = simulate(truth, obs[1].start_angle, 5.4, 0.0171).final_angle;
+  FrictionEstimatorConfig c = wrongPriorConfig();
+  c.angle_sigma = 0.005;
+  c.prior_weight = 1.0;
+  const auto gaussian = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  c.prior_loss = LossType::kCauchy;
+  const auto heavy = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_FALSE(heavy.rank_deficient) << heavy.message;
+  EXPECT_GT(relativeError(gaussian.xi, kTrueXi), 0.03) << gaussian.message;
+  EXPECT_LT(relativeError(heavy.xi, kTrueXi), 0.015) << heavy.message;
+  EXPECT_LT(relativeError(heavy.mu, kTrueMu), 0.01) << heavy.message;
+  const std::vector<FrictionObservation> one(obs.begin(), obs.begin() + 1);
+  const auto heavy_one = fitFriction(one, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  c.prior_loss = LossType::kNone;
+  const auto gaussian_one = fitFriction(one, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(heavy_one.rank_deficient);
+  EXPECT_NEAR(heavy_one.xi / gaussian_one.xi, 1.0, 0.05) << heavy_one.message << "; " << gaussian_one.message;
+  EXPECT_NEAR(heavy_one.mu / gaussian_one.mu, 1.0, 0.05) << heavy_one.message << "; " << gaussian_one.message;
+}
+
 TEST(FrictionFit, NoObservationsGiveThePrior) {
   const auto fit = fitFriction({}, wrongPriorConfig(), kWrongMu, kWrongXi, 0.5, 50.0);
   EXPECT_DOUBLE_EQ(fit.mu, kWrongMu);
