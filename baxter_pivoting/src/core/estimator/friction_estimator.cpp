@@ -18,6 +18,23 @@ namespace baxter_pivoting {
 
 namespace {
 
+/// The predicted final angle of `obs` at (mu, xi) had the fingers been at `d`, with T = double or
+/// ceres::Jet; throws std::invalid_argument outside the model's domain.
+template <typename T>
+T predictedAngle(const FrictionObservation& obs, const ToolParameters& tool, const StopProfile& stop,
+                 const IntegrationOptions& options, const T& mu, const T& xi, double d) {
+  PivotModel<T> model;
+  model.tool = tool;
+  model.friction = FrictionParameters<T>::make(mu, xi);
+  model.gravity = obs.gravity;
+  return simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), d, stop, options).final_angle;
+}
+
+/// The same for double, with the configuration's tool, opening speed and integrator.
+double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi, double d) {
+  return predictedAngle(obs, c.tool, obs.stop(c.opening_speed), c.integration, mu, xi, d);
+}
+
 /// (predicted - observed) * sqrt(weight) / sigma for one observation, the prediction from the
 /// dynamics core with T = ceres::Jet: exact derivatives through the closed form (horizontal plane)
 /// or through the RK4 integrator and its stop event (gravity). Parameters: p = (ln mu, ln xi).
@@ -29,16 +46,11 @@ struct AngleResidual {
   template <typename T>
   bool operator()(const T* p, T* residual) const {
     using std::exp;
-    PivotModel<T> model;
-    model.tool = tool;
-    model.friction = FrictionParameters<T>::make(exp(p[0]), exp(p[1]));
-    model.gravity = obs.gravity;
     try {
-      const RotationResult<T> r = simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), obs.finger_distance,
-                                                  stop, options);
       // kTimeout (still swinging under gravity at the time limit) keeps its last angle: finite,
       // and far from any held observation, so the solver steers away from it.
-      residual[0] = T(scale) * (r.final_angle - T(obs.observed_angle));
+      const T angle = predictedAngle(obs, tool, stop, options, exp(p[0]), exp(p[1]), obs.finger_distance);
+      residual[0] = T(scale) * (angle - T(obs.observed_angle));
     } catch (const std::invalid_argument&) {
       return false;  // outside the model's domain: Ceres rejects the step
     }
@@ -52,7 +64,8 @@ struct AngleResidual {
   StopProfile stop;
 };
 
-/// prior_weight * (p - ln centre): a weak Gaussian prior on ln mu and ln xi.
+/// prior_weight * (p - ln centre): a weak prior on ln mu and ln xi (Gaussian, or heavy-tailed
+/// through FrictionEstimatorConfig::prior_loss).
 struct PriorResidual {
   PriorResidual(double log_mu, double log_xi, double weight) : log_mu(log_mu), log_xi(log_xi), weight(weight) {}
   template <typename T>
@@ -97,17 +110,6 @@ ceres::LossFunction* makeLoss(LossType type, double scale_rad, double sigma) {
 /// `factor`: fingerNoiseFactor's, at the point the residuals are weighted for.
 double residualScale(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double factor) {
   return std::sqrt(obs.weight > 0.0 ? obs.weight : 1.0) / c.angle_sigma * factor;
-}
-
-/// The predicted final angle of `obs` at (mu, xi) had the fingers been at `d`; throws
-/// std::invalid_argument outside the model's domain.
-double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi, double d) {
-  PivotModel<double> model;
-  model.tool = c.tool;
-  model.friction = FrictionParameters<double>::make(mu, xi);
-  model.gravity = obs.gravity;
-  return simulateRelease(model, obs.start_angle, obs.initial_velocity, d, obs.stop(c.opening_speed), c.integration)
-      .final_angle;
 }
 
 /// Re-weightings of the finger error at most per fit, and the change of every factor that ends them.
