@@ -33,3 +33,9 @@ release:
                               # pivots go ~7 % further without it), and the fingers opening at the executor's
                               # gripper/speed under the cruise's curve; false: the whole push across the tool,
                               # held until the stop
+  ramp_slip: true             # stage 1's ramp, in the closed grip (the executor's gripper/grip_percent): its
+                              # inertial torque peaks at (pi/2) J theta_dot_0 / ramp time (the envelope's
+                              # ramp per angle and direction, up to envelope/max_grip_torque); where friction
+                              # holds less, gamma (d0 - grip), the tool slips back before the release (a world
+                              # with xi below ~9.7 on the paper tool), and the planner and the estimator
+                              # predict that; false: the grip taken to hold (the paper)

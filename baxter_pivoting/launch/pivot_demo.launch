@@ -16,10 +16,12 @@
   <!-- The simulated world (launch/sim_baxter.launch's args; empty = config/sim.yaml's world/ value). -->
   <!-- The nodes' belief of stage 2 where it differs from config/tool.yaml's release/*: e.g. the
        paper's model, release_coupling:=eq7 release_stop:=instantaneous; the stop across the tool only,
-       release_stop_split:=false (docs/model.md). -->
+       release_stop_split:=false; the closed grip taken to hold during stage 1's ramp (the paper),
+       release_ramp_slip:=false (docs/model.md). -->
   <arg name="release_coupling" default=""/>
   <arg name="release_stop" default=""/>
   <arg name="release_stop_split" default=""/>
+  <arg name="release_ramp_slip" default=""/>
   <arg name="world_mu" default=""/>
   <arg name="world_xi" default=""/>
   <arg name="world_static" default=""/>
@@ -97,6 +99,7 @@
   <param if="$(eval release_coupling != '')" name="/pivot/release/coupling" value="$(arg release_coupling)"/>
   <param if="$(eval release_stop != '')" name="/pivot/release/stop" value="$(arg release_stop)"/>
   <param if="$(eval release_stop_split != '')" name="/pivot/release/stop_split" type="bool" value="$(arg release_stop_split)"/>
+  <param if="$(eval release_ramp_slip != '')" name="/pivot/release/ramp_slip" type="bool" value="$(arg release_ramp_slip)"/>
   <param name="/pivot/sim_baxter/noise" value="$(arg noise)"/>
   <param name="/pivot/sim_baxter/seed" value="$(arg seed)"/>
   <!-- The simulated arm starts in the executor's start pose, as an operator would place it: a

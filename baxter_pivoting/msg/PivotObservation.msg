@@ -13,3 +13,8 @@ float64 stop_deceleration    # rad/s^2, the gripper's stage-2 stop as measured (
 float64 stop_turn_share      # of initial_velocity at the stop command, as measured: the gripper's own
 float64 stop_along_share     # turn, and the pivot point's motion along the tool (dynamics/release_model.h
                              # StopProfile); both 0: the whole velocity across the tool
+float64 ramp_acceleration    # rad/s^2, stage 1's ramp as driven: theta_dot_0 over the ramp time of its cosine
+                             # ramp (dynamics/release_model.h StopProfile); where its inertial torque, up to
+                             # (pi/2) J ramp_acceleration, exceeds what the grip holds the tool slips back
+float64 grip_distance        # m, the finger separation gripping the tool during stage 1; either 0: the grip
+                             # taken to hold during the ramp

@@ -79,6 +79,14 @@ struct StopProfile {
   /// frame, which turns with the gripper), and the inertial torque of that curve slips the tool as
   /// soon as the opening fingers hold less than it (cruiseFactor).
   double opening_speed = 0.0;
+  /// Stage 1's ramp before all this: rad/s^2 of the equivalent velocity, theta_dot_0 over the ramp
+  /// time of the executor's cosine ramp (kinematics/velocity_envelope.h tabulates it; the executor
+  /// reports it), and the finger separation that grips the tool meanwhile (m). The ramp's inertial
+  /// torque peaks at (pi/2) J ramp_acceleration; where the grip holds less (gamma (d0 - grip)), the
+  /// tool slips back before the release (slipDuringRamp). 0: the grip taken to hold (the paper's
+  /// stage 1, and observations from clients that do not report it).
+  double ramp_acceleration = 0.0;
+  double grip_distance = 0.0;
 
   static StopProfile instantaneous() { return {}; }
   static StopProfile finite(double deceleration, double turn_share = 0.0, double along_share = 0.0,
@@ -90,6 +98,14 @@ struct StopProfile {
     s.opening_speed = opening_speed;
     return s;
   }
+  /// This profile with stage 1's ramp (ramp_acceleration, grip_distance).
+  StopProfile withRamp(double acceleration, double grip) const {
+    StopProfile s = *this;
+    s.ramp_acceleration = acceleration;
+    s.grip_distance = grip;
+    return s;
+  }
+  bool hasRamp() const { return ramp_acceleration > 0.0 && grip_distance > 0.0; }
   bool isInstantaneous() const { return !(deceleration < std::numeric_limits<double>::infinity()); }
   /// s the stop takes from theta_dot_0 (0 when instantaneous).
   double duration(double theta_dot0) const { return isInstantaneous() ? 0.0 : std::abs(theta_dot0) / deceleration; }
@@ -129,7 +145,8 @@ struct StopProfile {
     return total > 0.0 ? turn_share * theta_dot0 * (s - s * s / (2.0 * total)) : 0.0;
   }
   /// Throws std::invalid_argument unless the deceleration is > 0 (infinity allowed), the step > 0,
-  /// both shares finite and within kMaxStopShare and the opening speed finite and >= 0.
+  /// both shares finite and within kMaxStopShare, the opening speed finite and >= 0 and the ramp's
+  /// acceleration and grip finite and >= 0.
   void validate() const;
 };
 
@@ -141,7 +158,52 @@ void validateOpeningSpeed(double opening_speed);
 /// beyond this the stage-1 motion is not a pivot any more.
 constexpr double kMaxStopShare = 5.0;
 
+namespace detail {
+
+/// Where the tool comes to rest relative to the gripper after stage 1's ramp (stop.ramp_acceleration,
+/// stop.grip_distance): from rest at theta0, it feels the ramp's inertial torque
+/// -(pi/2) J beta_r sin(pi t / T_r) sgn(theta_dot_0) pushFactor (T_r = |theta_dot_0| / beta_r, the
+/// cosine ramp's rate) in the closed grip, and the curve of the growing velocity (cruiseFactor times
+/// -J (s(t) theta_dot_0)^2, s the ramp's scale: against an upward pivot, with a downward one); where
+/// that exceeds the grip's holding torque the tool slips back, and friction stops it again in the
+/// cruise, under the full curve. theta0 itself when the grip holds the ramp's peak with the curve
+/// (no integration: the common case costs two comparisons).
+template <typename T>
+T slipDuringRamp(const PivotModel<T>& model, const T& theta0, double theta_dot0, const StopProfile& stop,
+                 const IntegrationOptions& options) {
+  using std::sin;
+  // A grip at or beyond d0 holds nothing: no stage 1 to model (the planner never commands one).
+  if (!stop.hasRamp() || theta_dot0 == 0.0 || !(model.squeeze(stop.grip_distance) > 0.0)) return theta0;
+  const double j = model.tool.pivotInertia();
+  constexpr double kHalfPi = 1.5707963267948966;
+  using std::cos;
+  const double peak = kHalfPi * j * stop.ramp_acceleration;
+  const T curve = T(-j * theta_dot0 * theta_dot0);  // times cruiseFactor, at full speed
+  const double holding = detail::value(model.holdingTorque(stop.grip_distance));
+  if (!(peak + std::abs(detail::value(curve * stop.cruiseFactor(theta0, theta0))) > holding)) return theta0;
+  const double duration = std::abs(theta_dot0) / stop.ramp_acceleration;
+  const int steps = std::max(4, static_cast<int>(std::ceil(duration / stop.max_step)));
+  const double h = duration / steps;
+  const double sign = theta_dot0 < 0.0 ? -1.0 : 1.0;
+  PivotState<T> state{theta0, T(0)};
+  for (int k = 0; k < steps; ++k) {
+    const double phase = 2.0 * kHalfPi * (k + 0.5) / steps, scale = 0.5 * (1.0 - cos(phase));
+    const T external = T(-sign * peak * sin(phase)) * stop.pushFactor(state.theta, theta0) +
+                       T(scale * scale) * curve * stop.cruiseFactor(state.theta, theta0);
+    advance(model, state, h, stop.grip_distance, external, options);
+  }
+  // The cruise: friction stops the slip under the full curve (bounded: the curve alone never
+  // exceeds the closed grip on Baxter's stage 1, but a belief may say otherwise).
+  for (int k = 0; k < 250 && detail::value(state.omega) != 0.0; ++k)
+    advance(model, state, stop.max_step, stop.grip_distance, curve * stop.cruiseFactor(state.theta, theta0), options);
+  return state.theta;
+}
+
+}  // namespace detail
+
 /// The tool's whole motion after a stage 1 that would give theta_dot_0 on an instantaneous stop:
+/// first stage 1's ramp, which slips it back where the closed grip holds less than the ramp's
+/// inertial torque (stop.ramp_acceleration; detail::slipDuringRamp), then
 /// at rest relative to the gripper at theta0 until the opening fingers (stop.opening_speed, arriving
 /// at d when the stop begins) hold less than the cruise's inertial torque (cruiseFactor), which then
 /// turns it while they open on; during the stop at d, pushed by the
@@ -165,13 +227,15 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
   const double h = duration / steps;
   // The stop's torque is J d(theta_dot_0 - equivalent velocity)/dt: J beta, with its sign.
   const T push = T(model.tool.pivotInertia() * stop.deceleration * (detail::value(theta_dot0) < 0 ? -1.0 : 1.0));
-  PivotState<T> state{theta0, T(0)};
   const double velocity = detail::value(theta_dot0);
+  // theta0 stays the reference of the pivot's motion (the executor's law is set from the angle
+  // measured before the attempt); the ramp may have left the tool elsewhere relative to it.
+  PivotState<T> state{detail::slipDuringRamp(model, T(theta0), velocity, stop, options), T(0)};
   const T curve = T(-model.tool.pivotInertia() * velocity * velocity);  // times cruiseFactor
   if (stop.hasCruiseTorque() && stop.opening_speed > 0.0) {
     // The last of the opening, while the arm cruises: from the squeeze that just holds the cruise's
     // torque down to d's (linear in time at opening_speed); before it the grip holds the tool.
-    const double torque = std::abs(detail::value(curve * stop.cruiseFactor(theta0, theta0)));
+    const double torque = std::abs(detail::value(curve * stop.cruiseFactor(state.theta, theta0)));
     const double holding = detail::value(model.holdingTorque(d)), squeeze = model.squeeze(d);
     if (torque > holding && squeeze > 0.0) {
       const double from = std::min(squeeze * torque / holding, squeeze + 0.01);  // squeeze where slip begins

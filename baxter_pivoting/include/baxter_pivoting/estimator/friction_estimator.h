@@ -39,11 +39,17 @@ struct FrictionObservation {
   /// the pivot point's motion along the tool. Both 0: the whole velocity across the tool.
   double stop_turn_share = 0.0;
   double stop_along_share = 0.0;
+  /// Stage 1's ramp as the executor drove it (StopProfile::ramp_acceleration, rad/s^2: theta_dot_0
+  /// over the ramp time) and the finger separation that gripped the tool meanwhile (m). Either 0:
+  /// the grip taken to hold during the ramp.
+  double ramp_acceleration = 0.0;
+  double grip_distance = 0.0;
 
   /// The stop the prediction of this observation uses, with the fingers opening at `opening_speed`
   /// (m/s, FrictionEstimatorConfig::opening_speed) before it.
   StopProfile stop(double opening_speed = 0.0) const {
-    return StopProfile::finite(stop_deceleration, stop_turn_share, stop_along_share, opening_speed);
+    return StopProfile::finite(stop_deceleration, stop_turn_share, stop_along_share, opening_speed)
+        .withRamp(ramp_acceleration, grip_distance);
   }
 };
 
@@ -115,6 +121,10 @@ struct FrictionEstimatorConfig {
   /// m/s the fingers open at before each stop (StopProfile::opening_speed: the executor's
   /// gripper/speed); 0: the tool held until the stop.
   double opening_speed = 0.0;
+  /// Stage 1's ramp slip in each prediction, from the ramp each observation reports
+  /// (FrictionObservation::ramp_acceleration; the node's release/ramp_slip); false: ignored, the grip
+  /// taken to hold.
+  bool ramp_slip = true;
   ObservationLimits limits;        ///< observations outside them are invalid
 
   /// Throws std::invalid_argument naming the first bad setting.

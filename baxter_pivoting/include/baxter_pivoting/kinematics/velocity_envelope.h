@@ -88,6 +88,15 @@ class VelocityEnvelope {
   void setStopShares(std::vector<double> turn_positive, std::vector<double> turn_negative,
                      std::vector<double> along_positive, std::vector<double> along_negative);
   bool hasStopShares() const { return !turn_positive_.empty(); }
+  /// Stage 1's ramp per angle and direction (rad/s^2 of the equivalent velocity, >= 0: theta_dot_0_max
+  /// over the ramp time at that speed, StopProfile::ramp_acceleration). The ramp time scales with
+  /// theta_dot_0 (every limit it comes from does), so the acceleration holds at any speed. Throws
+  /// std::invalid_argument on wrong sizes or values.
+  void setRampAccelerations(std::vector<double> positive, std::vector<double> negative);
+  bool hasRampAccelerations() const { return !ramp_positive_.empty(); }
+  /// The ramp acceleration of the table angle nearest to `theta` in `direction`'s sign; `fallback`
+  /// when the table has none.
+  double rampAcceleration(double theta, double direction, double fallback) const;
   /// Drops the shares (release/stop_split false: the whole stop taken as across the tool).
   void clearStopShares();
   /// The shares of the table angle nearest to `theta` in `direction`'s sign, into *turn and
@@ -101,12 +110,14 @@ class VelocityEnvelope {
   std::vector<double> fraction_positive_, fraction_negative_;
   std::vector<double> stop_positive_, stop_negative_;
   std::vector<double> turn_positive_, turn_negative_, along_positive_, along_negative_;
+  std::vector<double> ramp_positive_, ramp_negative_;
 };
 
 /// The stage-2 stop an action of `velocity` from `theta` ends with: `configured`, with the
 /// envelope's deceleration and shares at that angle and direction instead when `from_envelope`
-/// (where the table has them). What the planner predicts with and what the executor expects to
-/// measure.
+/// (where the table has them), and its stage-1 ramp acceleration where `configured` names a grip
+/// (StopProfile::grip_distance > 0: the ramp's slip modelled). What the planner predicts with and
+/// what the executor expects to measure.
 StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const StopProfile& configured, double theta,
                     double velocity);
 

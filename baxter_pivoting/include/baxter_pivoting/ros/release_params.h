@@ -21,6 +21,10 @@ struct ReleaseBelief {
   /// the pivot point's motion along the tool, StopProfile's shares; from the envelope, and measured
   /// in each observation); false: the whole push across the tool.
   bool stop_split = true;
+  /// release/ramp_slip: stage 1's ramp slips the tool in the closed grip where its inertial torque
+  /// exceeds what the grip holds (StopProfile::ramp_acceleration, grip_distance); false: the grip
+  /// taken to hold, as the paper does.
+  bool ramp_slip = true;
 };
 
 /// Throws ParameterError naming the bad key.
@@ -41,10 +45,18 @@ inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
   const double opening = nh.hasParam("executor/gripper/speed")
                              ? requireParamInRange(nh, "executor/gripper/speed", 1e-4, 10.0)
                              : 0.0;
+  b.ramp_slip = requireParam<bool>(nh, "release/ramp_slip");
+  // Stage 1 grips the tool at the executor's grip_percent (config/robot.yaml's mapping); without the
+  // executor's parameters, or without the envelope's ramp per angle, the grip is taken to hold.
+  const double grip = b.ramp_slip && nh.hasParam("executor/gripper/grip_percent")
+                          ? requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2) +
+                                requireParamInRange(nh, "executor/gripper/grip_percent", 0.0, 100.0) *
+                                    requireParamInRange(nh, "gripper/metres_per_percent", 1e-7, 0.01)
+                          : 0.0;
   if (stop == "instantaneous") {
     b.stop = StopProfile::instantaneous();
   } else if (stop == "fixed" || stop == "envelope") {
-    b.stop = StopProfile::finite(deceleration, 0.0, 0.0, b.stop_split ? opening : 0.0);
+    b.stop = StopProfile::finite(deceleration, 0.0, 0.0, b.stop_split ? opening : 0.0).withRamp(0.0, grip);
     b.stop_from_envelope = stop == "envelope";
   } else {
     throw ParameterError("parameter " + nh.resolveName("release/stop") + " must be envelope, fixed or instantaneous (got \"" +

@@ -38,6 +38,10 @@ void StopProfile::validate() const {
       throw std::invalid_argument(std::string(name) + " must be finite and within +-" + formatNumber(kMaxStopShare) +
                                   " of theta_dot_0 (got " + formatNumber(share) + ")");
   validateOpeningSpeed(opening_speed);
+  for (const auto& [value, name] : {std::pair{ramp_acceleration, "stage 1's ramp acceleration (rad/s^2)"},
+                                    std::pair{grip_distance, "stage 1's grip distance (m)"}})
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw std::invalid_argument(std::string(name) + " must be finite and >= 0 (got " + formatNumber(value) + ")");
 }
 
 void validateOpeningSpeed(double opening_speed) {

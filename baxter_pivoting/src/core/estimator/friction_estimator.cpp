@@ -30,9 +30,16 @@ T predictedAngle(const FrictionObservation& obs, const ToolParameters& tool, con
   return simulateRelease(model, T(obs.start_angle), T(obs.initial_velocity), d, stop, options).final_angle;
 }
 
-/// The same for double, with the configuration's tool, opening speed and integrator.
+/// The release an observation is predicted with: its stop, the configuration's opening speed, and
+/// its stage-1 ramp unless the configuration leaves the ramp out.
+StopProfile releaseOf(const FrictionObservation& obs, const FrictionEstimatorConfig& c) {
+  const StopProfile stop = obs.stop(c.opening_speed);
+  return c.ramp_slip ? stop : stop.withRamp(0.0, 0.0);
+}
+
+/// The same for double, with the configuration's tool, release and integrator.
 double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi, double d) {
-  return predictedAngle(obs, c.tool, obs.stop(c.opening_speed), c.integration, mu, xi, d);
+  return predictedAngle(obs, c.tool, releaseOf(obs, c), c.integration, mu, xi, d);
 }
 
 /// (predicted - observed) * sqrt(weight) / sigma for one observation, the prediction from the
@@ -40,8 +47,8 @@ double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorCon
 /// or through the RK4 integrator and its stop event (gravity). Parameters: p = (ln mu, ln xi).
 struct AngleResidual {
   AngleResidual(const FrictionObservation& obs, const ToolParameters& tool, const IntegrationOptions& options,
-                double scale, double opening_speed)
-      : obs(obs), tool(tool), options(options), scale(scale), stop(obs.stop(opening_speed)) {}
+                double scale, const StopProfile& stop)
+      : obs(obs), tool(tool), options(options), scale(scale), stop(stop) {}
 
   template <typename T>
   bool operator()(const T* p, T* residual) const {
@@ -155,7 +162,7 @@ void assessIdentifiability(const std::vector<FrictionObservation>& observations,
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const FrictionObservation& obs = observations[i];
     ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
-        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c, factors[i]), c.opening_speed));
+        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c)));
     double r = 0.0, jac[2] = {0.0, 0.0};
     const double* params[] = {p};
     double* jacobians[] = {jac};
@@ -234,7 +241,7 @@ std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservati
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const FrictionObservation& obs = observations[i];
     problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(new AngleResidual(
-                                  obs, c.tool, c.integration, residualScale(obs, c, factors[i]), c.opening_speed)),
+                                  obs, c.tool, c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c))),
                               loss_function, p);
   }
   // The prior residuals are in units of its sd: the tails begin one sd from the centre.
@@ -377,6 +384,12 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
   if (!(std::abs(o.stop_turn_share) <= kMaxStopShare) || !(std::abs(o.stop_along_share) <= kMaxStopShare)) {
     os << "stop shares must be finite and within +-" << kMaxStopShare << " of theta_dot_0 (got turn "
        << o.stop_turn_share << ", along " << o.stop_along_share << ")";
+    return os.str();
+  }
+  if (!(o.ramp_acceleration >= 0.0) || !std::isfinite(o.ramp_acceleration) || !(o.grip_distance >= 0.0) ||
+      !std::isfinite(o.grip_distance)) {
+    os << "stage 1's ramp acceleration and grip distance must be finite and >= 0 (got " << o.ramp_acceleration << ", "
+       << o.grip_distance << ")";
     return os.str();
   }
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.

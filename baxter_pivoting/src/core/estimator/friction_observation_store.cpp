@@ -67,7 +67,8 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
           << ", finger_distance: " << o.finger_distance << ", gravity: " << o.gravity.g_p
           << ", gravity_direction: " << o.gravity.direction << ", observed_angle: " << o.observed_angle
           << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << ", stop_turn_share: " << o.stop_turn_share
-          << ", stop_along_share: " << o.stop_along_share << "}\n";
+          << ", stop_along_share: " << o.stop_along_share << ", ramp_acceleration: " << o.ramp_acceleration
+          << ", grip_distance: " << o.grip_distance << "}\n";
     }
     out.flush();
     if (!out) throw ObservationStoreError("cannot write " + tmp);
@@ -112,6 +113,9 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         // Files written before the stop's split carry no shares: the whole stop across the tool.
         if (m.count("stop_turn_share")) o.stop_turn_share = field(m, "stop_turn_share");
         if (m.count("stop_along_share")) o.stop_along_share = field(m, "stop_along_share");
+        // Files written before stage 1's ramp was modelled carry none: the grip taken to hold.
+        if (m.count("ramp_acceleration")) o.ramp_acceleration = field(m, "ramp_acceleration");
+        if (m.count("grip_distance")) o.grip_distance = field(m, "grip_distance");
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

@@ -124,6 +124,19 @@ void VelocityEnvelope::setStopShares(std::vector<double> turn_positive, std::vec
   along_negative_ = std::move(along_negative);
 }
 
+void VelocityEnvelope::setRampAccelerations(std::vector<double> positive, std::vector<double> negative) {
+  checkPerAngle("ramp accelerations", positive, negative, angles_.size(), ">= 0 and finite",
+                [](double a) { return a >= 0.0 && std::isfinite(a); });
+  ramp_positive_ = std::move(positive);
+  ramp_negative_ = std::move(negative);
+}
+
+double VelocityEnvelope::rampAcceleration(double theta, double direction, double fallback) const {
+  if (ramp_positive_.empty() || !std::isfinite(theta)) return fallback;
+  const std::size_t best = nearestAngle(theta);
+  return direction >= 0.0 ? ramp_positive_[best] : ramp_negative_[best];
+}
+
 void VelocityEnvelope::clearStopShares() {
   for (auto* v : {&turn_positive_, &turn_negative_, &along_positive_, &along_negative_}) v->clear();
 }
@@ -142,6 +155,8 @@ StopProfile stopFor(const VelocityEnvelope& envelope, bool from_envelope, const 
   if (from_envelope) {
     s.deceleration = envelope.stopDeceleration(theta, velocity, configured.deceleration);
     envelope.stopShares(theta, velocity, &s.turn_share, &s.along_share);
+    if (configured.grip_distance > 0.0)
+      s.ramp_acceleration = envelope.rampAcceleration(theta, velocity, configured.ramp_acceleration);
   }
   return s;
 }
@@ -515,12 +530,16 @@ EnvelopePoint bestInitialVelocity(const ArmKinematics& arm, const Stage1Setup& s
 VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1Setup& setup,
                                          const std::vector<double>& angles, double cap,
                                          std::vector<EnvelopePoint>* points, const std::vector<double>& fractions) {
-  std::vector<double> pos, neg, f_pos, f_neg, b_pos, b_neg, turn_pos, turn_neg, along_pos, along_neg;
+  std::vector<double> pos, neg, f_pos, f_neg, b_pos, b_neg, turn_pos, turn_neg, along_pos, along_neg, ramp_pos, ramp_neg;
   if (points) points->clear();
   // An unlimited stop (no joint accelerations) or a zero speed: instantaneous.
   auto deceleration = [](const EnvelopePoint& p) {
     return p.at_limit.stop_time > 0.0 && p.max_velocity > 0.0 ? p.max_velocity / p.at_limit.stop_time
                                                                : std::numeric_limits<double>::infinity();
+  };
+  // No ramp (unlimited accelerations) or a zero speed: 0, the grip taken to hold.
+  auto ramp = [](const EnvelopePoint& p) {
+    return p.at_limit.ramp_time > 0.0 && p.max_velocity > 0.0 ? p.max_velocity / p.at_limit.ramp_time : 0.0;
   };
   for (double theta : angles) {
     const EnvelopePoint up = bestInitialVelocity(arm, setup, theta, 1, fractions, cap);
@@ -535,6 +554,8 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
     turn_neg.push_back(down.at_limit.turn_share);
     along_pos.push_back(up.at_limit.along_share);
     along_neg.push_back(down.at_limit.along_share);
+    ramp_pos.push_back(ramp(up));
+    ramp_neg.push_back(ramp(down));
     if (points) {
       points->push_back(up);
       points->push_back(down);
@@ -544,6 +565,7 @@ VelocityEnvelope computeVelocityEnvelope(const ArmKinematics& arm, const Stage1S
   if (!fractions.empty()) envelope.setRotationFractions(f_pos, f_neg);
   envelope.setStopDecelerations(b_pos, b_neg);
   envelope.setStopShares(turn_pos, turn_neg, along_pos, along_neg);
+  envelope.setRampAccelerations(ramp_pos, ramp_neg);
   return envelope;
 }
 

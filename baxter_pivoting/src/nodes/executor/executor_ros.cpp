@@ -563,6 +563,11 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured(), delivered.commanded);
   }
+  // Stage 1's ramp as driven, in the closed grip: the estimator predicts the slip it causes where
+  // the grip holds less than its inertial torque (its own release/ramp_slip decides).
+  if (motion.profile.ramp_time > 0.0)
+    out.stop = out.stop.withRamp(std::abs(delivered.value) / motion.profile.ramp_time,
+                                 settings_.gripper_mapping.distanceFromPercent(settings_.grip_percent));
   // The stop as the joints did it (the release model the estimator fits with).
   const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
   const double resolution = stopResolution(stopped.samples);
@@ -782,6 +787,8 @@ FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Re
   o.stop_deceleration = stop.deceleration;
   o.stop_turn_share = stop.turn_share;
   o.stop_along_share = stop.along_share;
+  o.ramp_acceleration = stop.ramp_acceleration;
+  o.grip_distance = stop.grip_distance;
   const AddObservation out =
       callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
   if (!out.response.success)

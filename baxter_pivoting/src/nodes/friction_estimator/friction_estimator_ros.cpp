@@ -27,6 +27,9 @@ FrictionObservation fromMsg(const PivotObservation& m, double default_stop_decel
   // 0 and 0 (a client that sends no split): the whole push across the tool.
   o.stop_turn_share = m.stop_turn_share;
   o.stop_along_share = m.stop_along_share;
+  // 0 (a client that does not report stage 1's ramp): the grip taken to hold during it.
+  o.ramp_acceleration = m.ramp_acceleration;
+  o.grip_distance = m.grip_distance;
   return o;
 }
 

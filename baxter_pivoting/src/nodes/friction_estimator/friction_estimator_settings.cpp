@@ -79,15 +79,16 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
   p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
                 {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});
   c.limits = loadLimits(nh, p, planner);
-  c.opening_speed = loadReleaseBelief(nh).stop.opening_speed;
+  const ReleaseBelief belief = loadReleaseBelief(nh);
+  c.opening_speed = belief.stop.opening_speed;
+  c.ramp_slip = belief.ramp_slip;
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them
   } catch (const std::invalid_argument& e) {
     throw ParameterError("parameters of " + p.handle().getNamespace() + ": " + e.what());
   }
   s.observations_file = p.require<std::string>("observations_file");
-  const ReleaseBelief release = loadReleaseBelief(nh);
-  s.default_stop_deceleration = release.stop.deceleration;
+  s.default_stop_deceleration = belief.stop.deceleration;
   return s;
 }
 

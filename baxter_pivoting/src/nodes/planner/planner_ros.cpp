@@ -55,8 +55,13 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
                                   ? "; the fingers open at " + formatNumber(config.mdp.stop.opening_speed) +
                                         " m/s under the cruise's curve"
                                   : std::string();
-  ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)%s", stop.c_str(), toString(release.coupling),
-           opening.c_str());
+  const std::string ramp = config.mdp.stop_from_envelope && config.mdp.stop.grip_distance > 0.0 &&
+                                   config.mdp.envelope.hasRampAccelerations()
+                               ? "; stage 1's ramp slips the tool where the grip at " +
+                                     formatNumber(config.mdp.stop.grip_distance * 1e3) + " mm holds less than it"
+                               : std::string();
+  ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)%s%s", stop.c_str(),
+           toString(release.coupling), opening.c_str(), ramp.c_str());
   ROS_INFO("planner: %s by default, states %g..%g step %g, velocities %g..%g step %g x %zu finger distances, delta %g; "
            "mu %g xi %g until %s publishes",
            config.method.c_str(), config.mdp.states.min, config.mdp.states.max, config.mdp.states.step, v.min(), v.max(),

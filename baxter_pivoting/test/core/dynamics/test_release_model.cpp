@@ -11,6 +11,7 @@
 #include <ceres/jet.h>
 
 #include "baxter_pivoting/dynamics/release_model.h"
+#include "baxter_pivoting/execution/pivot_execution.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/sim/sim_tool.h"
 #include "baxter_pivoting/testing/baxter_arm.h"
@@ -359,4 +360,121 @@ TEST(ReleaseModel, TheGripperTurnsThroughItsShareDuringTheStop) {
   EXPECT_EQ(StopProfile::instantaneous().turnedAt(0.01, 15.0), 0.0);
   // The tool meets the pivot's deceleration at theta - theta0 + turned.
   EXPECT_NEAR(s.pushFactor(0.2, 0.1, 0.05), 0.75 * std::cos(0.15) - 0.5 * std::sin(0.15) + 0.25, 1e-15);
+}
+
+// ---- Stage 1's ramp in the closed grip ------------------------------------------------------------
+namespace {
+
+// The whole attempt on Baxter's kinematics from rest: the executor's cosine ramp (stage1RampTime,
+// the grip-torque bound among its limits) and cruise by the eq7 law with the tool in the closed
+// grip (16 mm), the fingers opening to d at `opening_speed` to arrive as the stop begins, then
+// every joint braking at its own limit. *ramp_acceleration: theta_dot_0 over the ramp time, as the
+// executor reports it.
+double armWorldFromRest(const ArmKinematics& arm, const Stage1Setup& setup, const FrictionParameters<double>& friction,
+                        double theta0, double theta_dot0, double d, double opening_speed, double* ramp_acceleration) {
+  SimTool tool(kTool, friction, setup.coupling, theta0);
+  PivotMotionTracker tracker;
+  Stage1Profile profile;
+  profile.ramp_time = stage1RampTime(arm, setup, theta0, theta_dot0);
+  profile.cruise_time = setup.stage1.cruise_time;
+  *ramp_acceleration = std::abs(theta_dot0) / profile.ramp_time;
+  Eigen::VectorXd q = setup.start_pose, qd = Eigen::VectorXd::Zero(arm.dof());
+  const double dt = 1e-4, grip = 0.016;
+  auto twist = [&]() -> Eigen::Matrix<double, 6, 1> { return arm.jacobianAt(q, setup.tip_T_pivot) * qd; };
+  tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt);
+  const double stop_at = profile.stopTime(), open_from = stop_at - (d - grip) / opening_speed;
+  for (double t = 0.0; t + 1e-12 < stop_at; t += dt) {
+    double scale = 1.0;
+    qd = stage1JointVelocities(arm, q, setup, theta0, theta_dot0, profile.scaleAt(t + dt), &scale);
+    q += qd * dt;
+    const double finger = t + dt > open_from ? std::min(d, grip + opening_speed * (t + dt - open_from)) : grip;
+    tool.step(dt, finger, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
+  }
+  for (int k = 0; k < 400000; ++k) {
+    Eigen::VectorXd next = qd;
+    for (Eigen::Index i = 0; i < qd.size(); ++i) {
+      const double slower = std::max(0.0, std::abs(qd[i]) - kJointAccelerations[static_cast<std::size_t>(i)] * dt);
+      next[i] = std::copysign(slower, qd[i]);
+    }
+    q += 0.5 * (qd + next) * dt;
+    qd = next;
+    tool.step(dt, d, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
+    if (qd.isZero() && tool.atRest()) break;
+  }
+  EXPECT_TRUE(tool.atRest());
+  return tool.theta();
+}
+
+}  // namespace
+
+TEST(ReleaseOnBaxter, TheRampSlipsAToolTheClosedGripHoldsLessThanItsTorque) {
+  // The ramp's inertial torque peaks at (pi/2) J theta_dot_0 / T_r: envelope/max_grip_torque's
+  // 0.028 N m for the paper tool, which the closed grip (2.9 mm squeeze) holds at the paper's xi
+  // (0.035 N m) but not at xi = 6 (0.017 N m): the tool slips back before the release, and the
+  // landing comes out short (upward) or long (downward: the velocity's growing curve pushes it on).
+  // The model with the ramp (StopProfile::withRamp) follows the world from rest; without it the
+  // model misses by the slip.
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxter_pivoting::testing::baxterUrdf(), "base", "left_gripper");
+  const Stage1Setup setup = executorSetup();
+  constexpr double kOpening = 0.0833, kGrip = 0.016;
+  struct Case { double theta0, velocity, d; };
+  for (const double xi : {11.976, 6.0}) {
+    const auto friction = FrictionParameters<double>::make(0.00568, xi);
+    PivotModel<double> m;
+    m.tool = kTool;
+    m.friction = friction;
+    for (const Case c : {Case{0.0, 14.0, 0.0179}, Case{0.4, 10.0, 0.0183}, Case{0.79, -15.0, 0.0179}}) {
+      const Stage1Check check = checkStage1(arm, setup, c.theta0, c.velocity);
+      ASSERT_TRUE(check.feasible) << describe(check, arm);
+      const double beta = std::abs(check.delivered) / check.stop_time;
+      double ramp = 0.0;
+      const double world = armWorldFromRest(arm, setup, friction, c.theta0, c.velocity, c.d, kOpening, &ramp);
+      const StopProfile release = StopProfile::finite(beta, check.turn_share, check.along_share, kOpening);
+      const double with_ramp = simulateRelease(m, c.theta0, check.delivered, c.d, release.withRamp(ramp, kGrip)).final_angle;
+      const double held = simulateRelease(m, c.theta0, check.delivered, c.d, release).final_angle;
+      const double peak = 0.5 * M_PI * kTool.pivotInertia() * ramp;
+      std::printf("xi %.3f theta0 %.2f v %.1f d %.4f: ramp %.0f rad/s^2 (peak %.4f N m, grip holds %.4f); world %.4f, "
+                  "model with the ramp %.4f, held %.4f\n",
+                  xi, c.theta0, c.velocity, c.d, ramp, peak, m.holdingTorque(kGrip), world, with_ramp, held);
+      EXPECT_NEAR(peak, 0.028, 0.0015) << "the ramp runs at the grip-torque bound";
+      const double travel = std::abs(world - c.theta0);
+      // Measured 2026-12-24: at xi 6 the model with the ramp is off by -0.0010 / +0.0000 / +0.0090 rad
+      // (held: +0.0976 / +0.0609 / -0.0744); at the paper's xi by the stop's own -0.0004 / +0.0001
+      // / +0.0037 (the joints' braking curve, docs/model.md).
+      EXPECT_NEAR(with_ramp, world, 0.025 * travel) << xi << " " << c.theta0;
+      if (xi > 10.0) {
+        EXPECT_DOUBLE_EQ(with_ramp, held) << "the grip holds: the ramp changes nothing";
+      } else {
+        EXPECT_GT(std::abs(held - world), 0.04) << "the slip is large at xi 6";
+        EXPECT_GT(std::abs(held - world), 4.0 * std::abs(with_ramp - world)) << c.theta0;
+      }
+    }
+  }
+}
+
+TEST(ReleaseModel, TheRampsSlipHasDerivativesAndRefusesBadValues) {
+  using Jet = ceres::Jet<double, 2>;
+  const StopProfile release = StopProfile::finite(1200.0, 0.25, 0.3, 0.0833).withRamp(70.0, 0.016);
+  PivotModel<Jet> jm;
+  jm.tool = kTool;
+  jm.friction = FrictionParameters<Jet>::make(Jet(0.00568, 0), Jet(6.0, 1));
+  const Jet landing = simulateRelease(jm, Jet(0.1), Jet(14.0), 0.0179, release).final_angle;
+  auto at = [&](double mu, double xi) {
+    PivotModel<double> m = model();
+    m.friction = FrictionParameters<double>::make(mu, xi);
+    return simulateRelease(m, 0.1, 14.0, 0.0179, release).final_angle;
+  };
+  EXPECT_NEAR(landing.a, at(0.00568, 6.0), 1e-12);
+  const double h_mu = 1e-7, h_xi = 1e-5;
+  EXPECT_NEAR(landing.v[0], (at(0.00568 + h_mu, 6.0) - at(0.00568 - h_mu, 6.0)) / (2 * h_mu), 2e-3 * std::abs(landing.v[0]));
+  EXPECT_NEAR(landing.v[1], (at(0.00568, 6.0 + h_xi) - at(0.00568, 6.0 - h_xi)) / (2 * h_xi), 2e-3 * std::abs(landing.v[1]));
+  // The slip costs distance, and more the less the grip holds.
+  EXPECT_LT(at(0.00568, 6.0), simulateRelease(model(), 0.1, 14.0, 0.0179, release.withRamp(0.0, 0.0)).final_angle + 0.0);
+  // The paper's model has no stage 1 to slip in.
+  EXPECT_DOUBLE_EQ(simulateRelease(model(), 0.1, 14.0, 0.0179, StopProfile::instantaneous().withRamp(70.0, 0.016)).final_angle,
+                   simulate(model(), 0.1, 14.0, 0.0179).final_angle);
+  for (const auto& [a, g] : {std::pair{-1.0, 0.016}, std::pair{70.0, -0.016}, std::pair{double(NAN), 0.016},
+                             std::pair{70.0, double(INFINITY)}})
+    EXPECT_THROW(simulateRelease(model(), 0.0, 10.0, 0.0179, StopProfile::finite(1000.0).withRamp(a, g)), std::invalid_argument)
+        << a << " " << g;
 }

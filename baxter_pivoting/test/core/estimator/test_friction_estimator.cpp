@@ -358,6 +358,50 @@ TEST(FrictionFit, TheFingersOpeningBeforeTheStopIsTheConfigsOpeningSpeed) {
   EXPECT_THROW(held.validate(), std::invalid_argument);
 }
 
+TEST(FrictionFit, StageOnesRampSlipIsFittedWhereTheGripHoldsLess) {
+  // A tool whose friction (xi 6) holds less in the closed grip (16 mm: 0.017 N m) than stage 1's
+  // ramp passes (0.028 N m at 79 rad/s^2): each pivot slipped back before its release. With the
+  // ramp each observation reports the fit recovers the friction; with the ramp left out
+  // (FrictionEstimatorConfig::ramp_slip false, the paper's stage 1) the same data give another.
+  constexpr double kXi = 6.0;
+  const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kXi, {});
+  FrictionEstimatorConfig config = wrongPriorConfig();
+  config.opening_speed = 0.0833;
+  std::vector<FrictionObservation> obs;
+  const auto up = spreadActions();
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    const bool down = i % 2 == 0;
+    FrictionObservation o;
+    o.start_angle = down ? 1.0 : 0.2;
+    o.initial_velocity = down ? -up[i].velocity * 0.6 : up[i].velocity * 0.6;
+    o.finger_distance = up[i].distance;
+    o.stop_deceleration = 1100.0;
+    o.stop_turn_share = 0.3;
+    o.stop_along_share = down ? 1.1 : 0.45;
+    o.ramp_acceleration = 79.0;
+    o.grip_distance = 0.016;
+    o.observed_angle =
+        simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop(config.opening_speed)).final_angle;
+    obs.push_back(o);
+  }
+  const auto fit = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_TRUE(fit.converged) << fit.message;
+  EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
+  EXPECT_LT(relativeError(fit.xi, kXi), 0.01) << fit.message;
+  FrictionEstimatorConfig held = config;
+  held.ramp_slip = false;
+  const auto blind = fitFriction(obs, held, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_GT(std::max(relativeError(blind.mu, kTrueMu), relativeError(blind.xi, kXi)), 0.1) << blind.message;
+  EXPECT_GT(blind.rms, 3.0 * fit.rms + 1e-4) << blind.message;
+  // A ramp that is not a number is refused with a reason.
+  FrictionObservation bad = obs[0];
+  bad.ramp_acceleration = -1.0;
+  EXPECT_NE(invalidObservationReason(bad, config).find("ramp"), std::string::npos);
+  bad.ramp_acceleration = 79.0;
+  bad.grip_distance = std::numeric_limits<double>::infinity();
+  EXPECT_NE(invalidObservationReason(bad, config).find("ramp"), std::string::npos);
+}
+
 TEST(FrictionFit, TheFingerErrorWeighsLeastWhereItMovesTheAngleMost) {
   // The effective variance of each observation: angle_sigma alone without finger_sigma; with the
   // gripper's 0.1 mm, a pivot at the widest grip (0.2 mm squeeze: the error halves or doubles the

@@ -31,6 +31,8 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   o.stop_deceleration = 1234.5;
   o.stop_turn_share = 0.2681234567;
   o.stop_along_share = -0.8091234567;
+  o.ramp_acceleration = 78.91234567;
+  o.grip_distance = 0.0160001234;
   data.observations = {goodObservation(), o};
   const std::string path = tempPath("friction_roundtrip.yaml");
   saveFrictionObservations(path, data);
@@ -47,6 +49,9 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   EXPECT_EQ(back.observations[1].stop_turn_share, o.stop_turn_share);
   EXPECT_EQ(back.observations[1].stop_along_share, o.stop_along_share);
   EXPECT_EQ(back.observations[0].stop_along_share, 0.0);
+  EXPECT_EQ(back.observations[1].ramp_acceleration, o.ramp_acceleration);
+  EXPECT_EQ(back.observations[1].grip_distance, o.grip_distance);
+  EXPECT_EQ(back.observations[0].ramp_acceleration, 0.0);
   data.observations.clear();
   saveFrictionObservations(path, data);
   EXPECT_TRUE(loadFrictionObservations(path).observations.empty());

@@ -463,3 +463,41 @@ TEST(VelocityEnvelopeBaxter, TheTableSplitsThetaDot0AsTheJointsMakeIt) {
                   slower.along_share, 1e-9);
     }
 }
+
+TEST(VelocityEnvelopeTable, TheStopOfAnActionCarriesTheRampWhereAGripIsConfigured) {
+  VelocityEnvelope e({0.0, 0.5}, {20.0, 10.0}, {22.0, 12.0});
+  e.setStopDecelerations({1200.0, 1000.0}, {1300.0, 1100.0});
+  e.setRampAccelerations({80.0, 75.0}, {70.0, 65.0});
+  const StopProfile gripped = StopProfile::finite(900.0).withRamp(0.0, 0.016);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, gripped, 0.5, -5.0).ramp_acceleration, 65.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, gripped, 0.0, 5.0).ramp_acceleration, 80.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, true, gripped, 0.0, 5.0).grip_distance, 0.016);
+  // No grip configured (release/ramp_slip false, or no executor): no ramp; not from the envelope:
+  // the configured one.
+  EXPECT_DOUBLE_EQ(stopFor(e, true, StopProfile::finite(900.0), 0.5, -5.0).ramp_acceleration, 0.0);
+  EXPECT_DOUBLE_EQ(stopFor(e, false, gripped, 0.5, -5.0).ramp_acceleration, 0.0);
+  EXPECT_THROW(e.setRampAccelerations({80.0}, {70.0, 65.0}), std::invalid_argument);
+  EXPECT_THROW(e.setRampAccelerations({80.0, -1.0}, {70.0, 65.0}), std::invalid_argument);
+  EXPECT_THROW(e.setRampAccelerations({80.0, INFINITY}, {70.0, 65.0}), std::invalid_argument);
+}
+
+TEST(VelocityEnvelopeBaxter, TheTablesRampIsTheStage1RampAtAnySpeed) {
+  // theta_dot_0 over the ramp time, at the grip-torque bound J beta_r pi / 2 = max_grip_torque for
+  // the paper tool, and the same at 60 % of the limit (every ramp limit scales with the speed).
+  const ArmKinematics arm = ArmKinematics::fromUrdf(baxterUrdf(), "base", "left_gripper");
+  Stage1Setup eq7 = baxterEq7Setup(0.084);
+  eq7.stage1.max_stop_time = 0.05;
+  eq7.coupling = InertialCoupling::kRigidBody;
+  eq7.tool_mass = 0.024;
+  eq7.tool_inertia = 0.000057248;
+  const VelocityEnvelope e = computeVelocityEnvelope(arm, eq7, {0.0, 0.8});
+  ASSERT_TRUE(e.hasRampAccelerations());
+  const double j = eq7.tool_inertia + eq7.tool_mass * 0.084 * 0.084;
+  for (double theta : {0.0, 0.8})
+    for (double dir : {1.0, -1.0}) {
+      const double ramp = e.rampAcceleration(theta, dir, NAN);
+      const double slower = 0.6 * e.limit(theta, dir);
+      EXPECT_NEAR(slower / stage1RampTime(arm, eq7, theta, dir * slower), ramp, 1e-6 * ramp) << theta << " " << dir;
+      EXPECT_NEAR(0.5 * M_PI * j * ramp, eq7.stage1.max_grip_torque, 1e-3 * eq7.stage1.max_grip_torque) << theta << " " << dir;
+    }
+}
