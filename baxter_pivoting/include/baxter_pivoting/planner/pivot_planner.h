@@ -243,6 +243,15 @@ class PivotPlanner {
   const FrictionParameters<double>& friction() const { return friction_; }
   const PlannerConfig& config() const { return config_; }
 
+  /// Whether the transitions model stage 1's ramp slip (StopProfile::withRamp) with the configured
+  /// grip (config().mdp.stop.grip_distance at construction; on when there is one). The node turns
+  /// it on only for an identified estimate: whether the closed grip holds is a matter of xi, and
+  /// from a guess (the paper's xi = 1 holds a tenth of the ramp's torque) the slip it predicts
+  /// would leave every goal unreachable that the first pivots show to be easy. Drops every table,
+  /// policy and answer when it changes.
+  void setRampSlip(bool on);
+  bool rampSlip() const { return config_.mdp.stop.grip_distance > 0.0; }
+
   struct Stats {
     std::size_t tables_built = 0;
     std::size_t dp_solves = 0;
@@ -289,6 +298,7 @@ class PivotPlanner {
   std::string unreachableMessage(const ModelCache& m, double current, const GoalRegion& goal) const;
 
   PlannerConfig config_;
+  double ramp_grip_ = 0.0;  ///< the configured stage-1 grip (m), kept while setRampSlip(false)
   ToolParameters tool_;
   FrictionParameters<double> friction_;
   NoiseModel noise_;

@@ -37,9 +37,19 @@ void PlannerConfig::validate(const ToolParameters& tool) const {
 PivotPlanner::PivotPlanner(const PlannerConfig& config, const ToolParameters& tool,
                            const FrictionParameters<double>& friction)
     : config_(config), tool_(tool), friction_(friction), noise_(config.noise) {
+  ramp_grip_ = config_.mdp.stop.grip_distance;
   tool_.validate();
   config_.validate(tool_);
   friction_.validate();
+}
+
+void PivotPlanner::setRampSlip(bool on) {
+  const double grip = on ? ramp_grip_ : 0.0;
+  if (grip == config_.mdp.stop.grip_distance) return;
+  config_.mdp.stop.grip_distance = grip;
+  models_.clear();
+  model_use_.clear();
+  answers_.clear();
 }
 
 void PivotPlanner::setFriction(const FrictionParameters<double>& friction) {

@@ -42,6 +42,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
     // The core names the setting by its key under the node's namespace.
     throw ParameterError("invalid parameter under " + pnh.getNamespace() + ": " + e.what());
   }
+  // The initial friction is a guess until the estimator identifies one (PivotPlanner::setRampSlip).
+  planner_->setRampSlip(false);
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
   friction_sub_ = nh.subscribe("friction", 1, &PlannerRos::onFriction, this);
   const UniformGrid v(config.mdp.velocities, "velocities");
@@ -58,7 +60,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const std::string ramp = config.mdp.stop_from_envelope && config.mdp.stop.grip_distance > 0.0 &&
                                    config.mdp.envelope.hasRampAccelerations()
                                ? "; stage 1's ramp slips the tool where the grip at " +
-                                     formatNumber(config.mdp.stop.grip_distance * 1e3) + " mm holds less than it"
+                                     formatNumber(config.mdp.stop.grip_distance * 1e3) +
+                                     " mm holds less than it, once the estimate is identified"
                                : std::string();
   ROS_INFO("planner: stage 2 modelled with %s (the executor's coupling: %s)%s%s", stop.c_str(),
            toString(release.coupling), opening.c_str(), ramp.c_str());
@@ -84,8 +87,11 @@ void PlannerRos::onFriction(const FrictionEstimate::ConstPtr& msg) {
   try {
     const auto f = FrictionParameters<double>::withStaticOrXi(msg->mu, msg->xi, static_friction_);
     planner_->setFriction(f);
-    ROS_INFO("planner: friction estimate mu %g xi %g (%u observations): used from the next plan", msg->mu, msg->xi,
-             msg->observations_used);
+    // Stage 1's slip in the closed grip only from an identified xi (PivotPlanner::setRampSlip).
+    planner_->setRampSlip(msg->identified);
+    ROS_INFO("planner: friction estimate mu %g xi %g (%u observations, %s): used from the next plan%s", msg->mu, msg->xi,
+             msg->observations_used, msg->identified ? "identified" : "not identified",
+             planner_->rampSlip() ? ", with stage 1's ramp slip" : "");
   } catch (const std::invalid_argument& e) {
     ROS_WARN("planner: ignoring friction estimate (%s); keeping mu %g xi %g", e.what(), planner_->friction().mu,
              planner_->friction().xi);

@@ -328,3 +328,36 @@ TEST(PlannerPlan, BadExploreAwayFromIsRefused) {
   EXPECT_NE(a.message.find("dp only"), std::string::npos) << a.message;
   EXPECT_TRUE(p.plan(request(0.0, 0.52)).success);
 }
+
+TEST(PlannerPlan, StageOnesRampSlipIsModelledWhenOnAndDroppedWhenOff) {
+  // xi 6 holds 0.017 N m in the closed grip (16 mm), less than the ramp's 0.028 N m (79 rad/s^2):
+  // with the ramp on, the plan's prediction includes the slip (the core's simulateRelease with it),
+  // and the plan differs from the one that takes the grip to hold; off, it is that plan exactly.
+  const auto m = paperModel();
+  const auto xi6 = FrictionParameters<double>::make(0.00568, 6.0);
+  PlannerConfig c = paperConfig(21.0);
+  c.mdp.stop = StopProfile::finite(1200.0, 0.25, 0.13, 0.0833).withRamp(79.0, 0.016);
+  PivotPlanner with_ramp(c, m.tool, xi6);
+  EXPECT_TRUE(with_ramp.rampSlip());
+  PlannerConfig held = c;
+  held.mdp.stop.grip_distance = 0.0;
+  PivotPlanner without(held, m.tool, xi6);
+  EXPECT_FALSE(without.rampSlip());
+  const PlanAnswer a = with_ramp.plan(request(0.0, 0.52)), b = without.plan(request(0.0, 0.52));
+  ASSERT_TRUE(a.success) << a.message;
+  ASSERT_TRUE(b.success) << b.message;
+  PivotModel<double> truth = m;
+  truth.friction = xi6;
+  EXPECT_NEAR(a.predicted_angle,
+              simulateRelease(truth, 0.0, a.initial_velocity, a.finger_distance, c.mdp.stop).final_angle, 1e-9);
+  EXPECT_GT(std::abs(simulateRelease(truth, 0.0, a.initial_velocity, a.finger_distance, c.mdp.stop).final_angle -
+                     simulateRelease(truth, 0.0, a.initial_velocity, a.finger_distance, held.mdp.stop).final_angle),
+            0.03)
+      << "the slip must matter here";
+  EXPECT_TRUE(a.initial_velocity != b.initial_velocity || a.finger_distance != b.finger_distance);
+  with_ramp.setRampSlip(false);
+  EXPECT_FALSE(with_ramp.rampSlip());
+  expectSame(with_ramp.plan(request(0.0, 0.52)), b);
+  with_ramp.setRampSlip(true);
+  expectSame(with_ramp.plan(request(0.0, 0.52)), a);
+}
