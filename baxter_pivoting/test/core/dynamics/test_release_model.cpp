@@ -193,6 +193,26 @@ Stage1Setup executorSetup() {
   return s;
 }
 
+// The stop as Baxter's joints do it: each braking at its own limit from (q, qd) while the tool, at
+// finger distance d, feels the pivot frame's accelerations; the tool's angle once all is at rest.
+double brakeToRest(const ArmKinematics& arm, const Stage1Setup& setup, Eigen::VectorXd q, Eigen::VectorXd qd, double d,
+                   SimTool* tool, PivotMotionTracker* tracker) {
+  const double dt = 1e-4;
+  for (int k = 0; k < 400000; ++k) {
+    Eigen::VectorXd next = qd;
+    for (Eigen::Index i = 0; i < qd.size(); ++i) {
+      const double slower = std::max(0.0, std::abs(qd[i]) - kJointAccelerations[static_cast<std::size_t>(i)] * dt);
+      next[i] = std::copysign(slower, qd[i]);
+    }
+    q += 0.5 * (qd + next) * dt;
+    qd = next;
+    tool->step(dt, d, tracker->update(arm.forward(q) * setup.tip_T_pivot, arm.jacobianAt(q, setup.tip_T_pivot) * qd, dt));
+    if (qd.isZero() && tool->atRest()) break;
+  }
+  EXPECT_TRUE(tool->atRest());
+  return tool->theta();
+}
+
 // Where the world's tool lands: at rest relative to the gripper at theta0 when the stop begins,
 // the joints at the end of the cruise (check), each braking at its own limit, then holding.
 double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const Stage1Check& check, double theta0,
@@ -212,19 +232,7 @@ double armWorldLanding(const ArmKinematics& arm, const Stage1Setup& setup, const
     q += qd * dt;
     tool.step(dt, std::min(d, grip + opening_speed * (t + dt)), tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
   }
-  for (int k = 0; k < 400000; ++k) {
-    Eigen::VectorXd next = qd;
-    for (Eigen::Index i = 0; i < qd.size(); ++i) {
-      const double slower = std::max(0.0, std::abs(qd[i]) - kJointAccelerations[static_cast<std::size_t>(i)] * dt);
-      next[i] = std::copysign(slower, qd[i]);
-    }
-    q += 0.5 * (qd + next) * dt;
-    qd = next;
-    tool.step(dt, d, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
-    if (qd.isZero() && tool.atRest()) break;
-  }
-  EXPECT_TRUE(tool.atRest());
-  return tool.theta();
+  return brakeToRest(arm, setup, q, qd, d, &tool, &tracker);
 }
 
 }  // namespace
@@ -390,19 +398,7 @@ double armWorldFromRest(const ArmKinematics& arm, const Stage1Setup& setup, cons
     const double finger = t + dt > open_from ? std::min(d, grip + opening_speed * (t + dt - open_from)) : grip;
     tool.step(dt, finger, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
   }
-  for (int k = 0; k < 400000; ++k) {
-    Eigen::VectorXd next = qd;
-    for (Eigen::Index i = 0; i < qd.size(); ++i) {
-      const double slower = std::max(0.0, std::abs(qd[i]) - kJointAccelerations[static_cast<std::size_t>(i)] * dt);
-      next[i] = std::copysign(slower, qd[i]);
-    }
-    q += 0.5 * (qd + next) * dt;
-    qd = next;
-    tool.step(dt, d, tracker.update(arm.forward(q) * setup.tip_T_pivot, twist(), dt));
-    if (qd.isZero() && tool.atRest()) break;
-  }
-  EXPECT_TRUE(tool.atRest());
-  return tool.theta();
+  return brakeToRest(arm, setup, q, qd, d, &tool, &tracker);
 }
 
 }  // namespace
