@@ -324,6 +324,35 @@ TEST(FrictionFit, TheStopsSplitIsFittedWithEachObservation) {
   EXPECT_NE(invalidObservationReason(bad, wrongPriorConfig()).find("stop shares"), std::string::npos);
 }
 
+namespace {
+// The spread actions as Baxter's stage 1 makes them, alternately down from 1.0 rad and up from
+// `up_start`, at `speed_scale` of their velocity: the stop's split (turn 0.3, along 1.1 down and
+// 0.45 up) at 1100 rad/s^2, the fingers opening at `opening_speed`, stage 1's ramp as given; each
+// landing from `truth`.
+std::vector<FrictionObservation> splitPivots(const PivotModel<double>& truth, double up_start, double speed_scale,
+                                             double opening_speed, double ramp_acceleration = 0.0,
+                                             double grip_distance = 0.0) {
+  std::vector<FrictionObservation> obs;
+  const auto up = spreadActions();
+  for (std::size_t i = 0; i < up.size(); ++i) {
+    const bool down = i % 2 == 0;
+    FrictionObservation o;
+    o.start_angle = down ? 1.0 : up_start;
+    o.initial_velocity = (down ? -1.0 : 1.0) * up[i].velocity * speed_scale;
+    o.finger_distance = up[i].distance;
+    o.stop_deceleration = 1100.0;
+    o.stop_turn_share = 0.3;
+    o.stop_along_share = down ? 1.1 : 0.45;
+    o.ramp_acceleration = ramp_acceleration;
+    o.grip_distance = grip_distance;
+    o.observed_angle =
+        simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop(opening_speed)).final_angle;
+    obs.push_back(o);
+  }
+  return obs;
+}
+}  // namespace
+
 TEST(FrictionFit, TheFingersOpeningBeforeTheStopIsTheConfigsOpeningSpeed) {
   // The same split pivots, the fingers opening at 83 mm/s under the cruise's curve: fitted with
   // that opening speed (the executor's gripper/speed) the friction comes back; fitted as if the
@@ -331,21 +360,7 @@ TEST(FrictionFit, TheFingersOpeningBeforeTheStopIsTheConfigsOpeningSpeed) {
   const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kTrueXi, {});
   FrictionEstimatorConfig config = wrongPriorConfig();
   config.opening_speed = 0.0833;
-  std::vector<FrictionObservation> obs;
-  const auto up = spreadActions();
-  for (std::size_t i = 0; i < up.size(); ++i) {
-    const bool down = i % 2 == 0;
-    FrictionObservation o;
-    o.start_angle = down ? 1.0 : 0.4;
-    o.initial_velocity = down ? -up[i].velocity * 0.7 : up[i].velocity * 0.7;
-    o.finger_distance = up[i].distance;
-    o.stop_deceleration = 1100.0;
-    o.stop_turn_share = 0.3;
-    o.stop_along_share = down ? 1.1 : 0.45;
-    o.observed_angle =
-        simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop(config.opening_speed)).final_angle;
-    obs.push_back(o);
-  }
+  const std::vector<FrictionObservation> obs = splitPivots(truth, 0.4, 0.7, config.opening_speed);
   const auto fit = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
   EXPECT_TRUE(fit.converged) << fit.message;
   EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
@@ -367,23 +382,7 @@ TEST(FrictionFit, StageOnesRampSlipIsFittedWhereTheGripHoldsLess) {
   const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kXi, {});
   FrictionEstimatorConfig config = wrongPriorConfig();
   config.opening_speed = 0.0833;
-  std::vector<FrictionObservation> obs;
-  const auto up = spreadActions();
-  for (std::size_t i = 0; i < up.size(); ++i) {
-    const bool down = i % 2 == 0;
-    FrictionObservation o;
-    o.start_angle = down ? 1.0 : 0.2;
-    o.initial_velocity = down ? -up[i].velocity * 0.6 : up[i].velocity * 0.6;
-    o.finger_distance = up[i].distance;
-    o.stop_deceleration = 1100.0;
-    o.stop_turn_share = 0.3;
-    o.stop_along_share = down ? 1.1 : 0.45;
-    o.ramp_acceleration = 79.0;
-    o.grip_distance = 0.016;
-    o.observed_angle =
-        simulateRelease(truth, o.start_angle, o.initial_velocity, o.finger_distance, o.stop(config.opening_speed)).final_angle;
-    obs.push_back(o);
-  }
+  const std::vector<FrictionObservation> obs = splitPivots(truth, 0.2, 0.6, config.opening_speed, 79.0, 0.016);
   const auto fit = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
   EXPECT_TRUE(fit.converged) << fit.message;
   EXPECT_LT(relativeError(fit.mu, kTrueMu), 0.01) << fit.message;
