@@ -33,6 +33,13 @@ noise:
   finger_sigma: 0.0001
 max_iterations: 50          # Ceres iterations per fit
 min_rotation: 0.005         # rad: |observed - start| below this = the tool did not move (rejected)
+stage1_slip:                # stage 1's ramp slipping the tool in the closed grip (docs/model.md, "Stage 1's ramp")
+  min_measured: 0.01        # rad: an observation whose angle in the cruise (PivotObservation.release_angle, the
+                            # camera on the gripper) lies further than this from its start is predicted from that
+                            # angle; closer (a single frame's noise is ~0.003 rad), as held in the grip
+  model_unmeasured: false   # true: an observation without that angle gets the slip modelled from its ramp
+                            # (with /pivot/release/ramp_slip); from the paper's guess the fit then finds a second,
+                            # slipping minimum at low xi and mu; false: as held
 identifiability_log_sigma: 1.0  # a data-only sd of ln(mu), ln(xi) above this = unconstrained
 # What the configuration makes physically possible for an observation; anything outside is refused
 # with a reason (invalid) and the estimate does not move.

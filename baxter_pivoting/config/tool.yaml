@@ -33,12 +33,10 @@ release:
                               # pivots go ~7 % further without it), and the fingers opening at the executor's
                               # gripper/speed under the cruise's curve; false: the whole push across the tool,
                               # held until the stop
-  ramp_slip: false            # true: stage 1's ramp, in the closed grip (the executor's gripper/grip_percent),
-                              # slips the tool where its inertial torque, up to (pi/2) J theta_dot_0 / ramp time
-                              # (the envelope's ramp per angle and direction, envelope/max_grip_torque),
-                              # exceeds what friction holds, gamma (d0 - grip): a world with xi below ~9.7 on
-                              # the paper tool. The estimator predicts it from the ramp each observation
-                              # reports, the planner once the estimate is identified. Off by default: from the
-                              # paper's guess (xi 1) the fit then finds a second minimum, low xi and mu with a
-                              # large slip, and in the paper's world ended Fig. 9 at xi -85 % in 4 of 6 runs
-                              # (docs/model.md, "Stage 1's ramp"); false: the grip taken to hold (the paper)
+  ramp_slip: true             # stage 1's ramp, in the closed grip (the executor's gripper/grip_percent), slips the
+                              # tool where its inertial torque, up to (pi/2) J theta_dot_0 / ramp time (the
+                              # envelope's ramp per angle and direction, envelope/max_grip_torque), exceeds what
+                              # friction holds, gamma (d0 - grip): a world with xi below ~9.7 on the paper tool.
+                              # The planner predicts it once the estimate is identified; the estimator takes the
+                              # slip the camera saw in the cruise (config/estimator.yaml stage1_slip/*); false:
+                              # the grip taken to hold (the paper)

@@ -18,3 +18,5 @@ float64 ramp_acceleration    # rad/s^2, stage 1's ramp as driven: theta_dot_0 ov
                              # (pi/2) J ramp_acceleration, exceeds what the grip holds the tool slips back
 float64 grip_distance        # m, the finger separation gripping the tool during stage 1; either 0: the grip
                              # taken to hold during the ramp
+float64 release_angle        # rad, the tool's angle in the cruise before the fingers opened, as the camera on the
+bool release_angle_measured  # gripper saw it (how far stage 1's ramp slipped it); false: not measured

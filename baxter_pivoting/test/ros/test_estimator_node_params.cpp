@@ -23,7 +23,7 @@ using test::yamlValue;
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot"), own("~");
   const FrictionEstimatorSettings s =
-      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 22u);
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 24u);
 
   // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
   EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
@@ -35,6 +35,7 @@ TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   own.getParam("prior_loss", tails);
   EXPECT_EQ(toString(s.config.prior_loss), tails);
   EXPECT_DOUBLE_EQ(s.config.xi_max, yamlValue("bounds/xi_max"));
+  EXPECT_DOUBLE_EQ(s.config.min_release_slip, yamlValue("stage1_slip/min_measured"));
   // No planner under /pivot here: the yaml's own finger error.
   EXPECT_DOUBLE_EQ(s.config.finger_sigma, yamlValue("noise/finger_sigma"));
   // No planner grid under /pivot here: the yaml's own limits apply.

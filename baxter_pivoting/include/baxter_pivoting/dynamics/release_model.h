@@ -87,6 +87,10 @@ struct StopProfile {
   /// stage 1, and observations from clients that do not report it).
   double ramp_acceleration = 0.0;
   double grip_distance = 0.0;
+  /// rad, the tool's angle relative to the gripper as measured in the cruise, before the fingers
+  /// open (the executor's camera rides with the gripper): where it is finite the release starts
+  /// from it, whatever stage 1 did, and the ramp is not modelled. NaN: not measured.
+  double release_angle = std::numeric_limits<double>::quiet_NaN();
 
   static StopProfile instantaneous() { return {}; }
   static StopProfile finite(double deceleration, double turn_share = 0.0, double along_share = 0.0,
@@ -203,7 +207,8 @@ T slipDuringRamp(const PivotModel<T>& model, const T& theta0, double theta_dot0,
 
 /// The tool's whole motion after a stage 1 that would give theta_dot_0 on an instantaneous stop:
 /// first stage 1's ramp, which slips it back where the closed grip holds less than the ramp's
-/// inertial torque (stop.ramp_acceleration; detail::slipDuringRamp), then
+/// inertial torque (stop.ramp_acceleration; detail::slipDuringRamp; or from stop.release_angle as
+/// measured), then
 /// at rest relative to the gripper at theta0 until the opening fingers (stop.opening_speed, arriving
 /// at d when the stop begins) hold less than the cruise's inertial torque (cruiseFactor), which then
 /// turns it while they open on; during the stop at d, pushed by the
@@ -229,8 +234,11 @@ RotationResult<T> simulateRelease(const PivotModel<T>& model, const NonDeduced<T
   const T push = T(model.tool.pivotInertia() * stop.deceleration * (detail::value(theta_dot0) < 0 ? -1.0 : 1.0));
   const double velocity = detail::value(theta_dot0);
   // theta0 stays the reference of the pivot's motion (the executor's law is set from the angle
-  // measured before the attempt); the ramp may have left the tool elsewhere relative to it.
-  PivotState<T> state{detail::slipDuringRamp(model, T(theta0), velocity, stop, options), T(0)};
+  // measured before the attempt); the ramp may have left the tool elsewhere relative to it, as
+  // measured or as modelled.
+  PivotState<T> state{std::isfinite(stop.release_angle) ? T(stop.release_angle)
+                                                        : detail::slipDuringRamp(model, T(theta0), velocity, stop, options),
+                      T(0)};
   const T curve = T(-model.tool.pivotInertia() * velocity * velocity);  // times cruiseFactor
   if (stop.hasCruiseTorque() && stop.opening_speed > 0.0) {
     // The last of the opening, while the arm cruises: from the squeeze that just holds the cruise's

@@ -44,6 +44,9 @@ struct FrictionObservation {
   /// the grip taken to hold during the ramp.
   double ramp_acceleration = 0.0;
   double grip_distance = 0.0;
+  /// rad, the tool's angle as measured in the cruise before the fingers opened (NaN: not measured):
+  /// how far stage 1's ramp slipped it (FrictionEstimatorConfig::min_release_slip).
+  double release_angle = std::numeric_limits<double>::quiet_NaN();
 
   /// The stop the prediction of this observation uses, with the fingers opening at `opening_speed`
   /// (m/s, FrictionEstimatorConfig::opening_speed) before it.
@@ -121,10 +124,13 @@ struct FrictionEstimatorConfig {
   /// m/s the fingers open at before each stop (StopProfile::opening_speed: the executor's
   /// gripper/speed); 0: the tool held until the stop.
   double opening_speed = 0.0;
-  /// Stage 1's ramp slip in each prediction, from the ramp each observation reports
-  /// (FrictionObservation::ramp_acceleration; the node's release/ramp_slip); false: ignored, the grip
-  /// taken to hold.
-  bool ramp_slip = true;
+  /// Stage 1's ramp slip: an observation whose measured release angle lies more than
+  /// `min_release_slip` (rad) from its start is predicted from that angle (the slip observed); one
+  /// measured closer, as held. One without a measurement: with the slip modelled from the ramp it
+  /// reports (FrictionObservation::ramp_acceleration) when `ramp_slip`, else as held. Modelled, the
+  /// slip gives the fit a second minimum at low xi and mu from a far guess (docs/model.md).
+  double min_release_slip = 0.01;
+  bool ramp_slip = false;
   ObservationLimits limits;        ///< observations outside them are invalid
 
   /// Throws std::invalid_argument naming the first bad setting.

@@ -181,6 +181,17 @@ double stopResolution(const std::vector<StopSample>& samples);
 /// instantaneous belief stays.
 double reportedStopDeceleration(double measured, double expected, double speed, double resolution);
 
+/// One detected tool angle and its image's time (s, on any one clock).
+struct AngleSample {
+  double time;
+  double angle;
+};
+/// The tool's angle in the cruise before the fingers opened, from the camera on the gripper: the
+/// latest sample with `from` <= time <= `until` (s: the cruise's start and the fingers' first
+/// motion), NaN when none lies there. Stage 1's ramp may have slipped the tool back in the closed
+/// grip; the estimator then predicts the release from this angle (PivotObservation.release_angle).
+double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until);
+
 // ---- Observation --------------------------------------------------------------------------------
 
 /// Whether a failed measurement right after a pivot means the tool left the fingers, judged from

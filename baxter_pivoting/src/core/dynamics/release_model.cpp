@@ -42,6 +42,7 @@ void StopProfile::validate() const {
                                     std::pair{grip_distance, "stage 1's grip distance (m)"}})
     if (!(value >= 0.0) || !std::isfinite(value))
       throw std::invalid_argument(std::string(name) + " must be finite and >= 0 (got " + formatNumber(value) + ")");
+  if (std::isinf(release_angle)) throw std::invalid_argument("the measured release angle must be finite or NaN");
 }
 
 void validateOpeningSpeed(double opening_speed) {

@@ -31,10 +31,12 @@ T predictedAngle(const FrictionObservation& obs, const ToolParameters& tool, con
 }
 
 /// The release an observation is predicted with: its stop, the configuration's opening speed, and
-/// its stage-1 ramp unless the configuration leaves the ramp out.
+/// stage 1's slip as measured, or as modelled from its ramp (FrictionEstimatorConfig::ramp_slip).
 StopProfile releaseOf(const FrictionObservation& obs, const FrictionEstimatorConfig& c) {
-  const StopProfile stop = obs.stop(c.opening_speed);
-  return c.ramp_slip ? stop : stop.withRamp(0.0, 0.0);
+  StopProfile stop = obs.stop(c.opening_speed);
+  const bool measured = std::isfinite(obs.release_angle);
+  if (measured && std::abs(obs.release_angle - obs.start_angle) > c.min_release_slip) stop.release_angle = obs.release_angle;
+  return measured || !c.ramp_slip ? stop.withRamp(0.0, 0.0) : stop;
 }
 
 /// The same for double, with the configuration's tool, release and integrator.
@@ -316,6 +318,8 @@ void FrictionEstimatorConfig::validate() const {
     throw std::invalid_argument("finger sigma must be >= 0 and below d0 (got " + formatNumber(finger_sigma) + ")");
   if (max_iterations < 1) throw std::invalid_argument("max iterations must be >= 1");
   if (!std::isfinite(min_rotation) || min_rotation < 0.0) throw std::invalid_argument("min rotation must be >= 0");
+  if (!std::isfinite(min_release_slip) || min_release_slip < 0.0)
+    throw std::invalid_argument("min release slip must be >= 0 (got " + formatNumber(min_release_slip) + ")");
   requireFinitePositive(identifiability_log_sigma, "identifiability log sigma");
   limits.validate();
 }
@@ -354,6 +358,9 @@ std::string invalidObservationReason(const FrictionObservation& o, const Frictio
        << l.max_angle << "] rad";
   } else if (!std::isnan(o.observed_angle) && (o.observed_angle < l.min_angle || o.observed_angle > l.max_angle)) {
     os << "observed angle " << o.observed_angle << " rad is outside the measurable range [" << l.min_angle << ", "
+       << l.max_angle << "] rad";
+  } else if (!std::isnan(o.release_angle) && (o.release_angle < l.min_angle || o.release_angle > l.max_angle)) {
+    os << "release angle " << o.release_angle << " rad is outside the measurable range [" << l.min_angle << ", "
        << l.max_angle << "] rad";
   } else if (!std::isnan(o.observed_angle) &&
              std::abs(o.observed_angle - o.start_angle) > maxZeroFrictionRotation(o, c)) {
@@ -394,6 +401,7 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
   }
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.
   if (std::isinf(o.observed_angle)) return "observed angle must not be infinite";
+  if (std::isinf(o.release_angle)) return "release angle must not be infinite (NaN: not measured)";
   // Its sign is the pivot's direction (the model is mirror-symmetric; a downward pivot is as
   // informative about mu and xi as an upward one); zero moves nothing.
   if (o.initial_velocity == 0.0) {

@@ -68,7 +68,7 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
           << ", gravity_direction: " << o.gravity.direction << ", observed_angle: " << o.observed_angle
           << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << ", stop_turn_share: " << o.stop_turn_share
           << ", stop_along_share: " << o.stop_along_share << ", ramp_acceleration: " << o.ramp_acceleration
-          << ", grip_distance: " << o.grip_distance << "}\n";
+          << ", grip_distance: " << o.grip_distance << ", release_angle: " << o.release_angle << "}\n";
     }
     out.flush();
     if (!out) throw ObservationStoreError("cannot write " + tmp);
@@ -116,6 +116,7 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         // Files written before stage 1's ramp was modelled carry none: the grip taken to hold.
         if (m.count("ramp_acceleration")) o.ramp_acceleration = field(m, "ramp_acceleration");
         if (m.count("grip_distance")) o.grip_distance = field(m, "grip_distance");
+        if (m.count("release_angle")) o.release_angle = field(m, "release_angle");
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

@@ -200,6 +200,16 @@ double reportedStopDeceleration(double measured, double expected, double speed, 
   return measured;
 }
 
+double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until) {
+  double best_time = -std::numeric_limits<double>::infinity(), angle = std::numeric_limits<double>::quiet_NaN();
+  for (const AngleSample& s : samples)
+    if (s.time >= from && s.time <= until && s.time > best_time && std::isfinite(s.angle)) {
+      best_time = s.time;
+      angle = s.angle;
+    }
+  return angle;
+}
+
 // ---- Observation --------------------------------------------------------------------------------
 bool failedObservationMeansLostTool(const std::string& message) {
   for (const char* prefix : {"tag not seen", "tool never still"})

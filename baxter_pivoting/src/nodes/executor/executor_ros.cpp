@@ -70,6 +70,7 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
   plan_client_ = nh_.serviceClient<PlanPivot>("plan");
   observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
   friction_sub_ = nh_.subscribe("friction", 1, &PivotExecutor::onFriction, this);
+  angle_sub_ = nh_.subscribe("tool_angle", 50, &PivotExecutor::onToolAngle, this);
   server_.registerGoalCallback([this](GoalHandle gh) { onGoal(gh); });
   server_.registerCancelCallback([this](GoalHandle gh) { onCancel(gh); });
   server_.start();
@@ -346,7 +347,13 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
   entry.mu = action.mu;
   entry.xi = action.xi;
   try {
-    observeAndEstimate(executed, pivot.stop, gravity, entry, run);
+    // Where the camera on the gripper saw the tool before the fingers opened: stage 1's slip.
+    StopProfile stop = pivot.stop;
+    stop.release_angle = cruiseAngleOf(pivot);
+    if (std::isfinite(stop.release_angle))
+      ROS_INFO("executor: in the cruise the tool was at %.4f rad (%+.4f from the start)", stop.release_angle,
+               stop.release_angle - start);
+    observeAndEstimate(executed, stop, gravity, entry, run);
   } catch (...) {
     recordAttempt(entry, run);
     throw;
@@ -537,6 +544,8 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
   stage3Rotate(action, stopped, motion.arm_stop_duration);
   ExecutedPivot out;
+  out.cruise_from = accelerated.cruise_from;
+  out.fingers_from = accelerated.fingers_from;
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
@@ -662,8 +671,13 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
       arm_.gripperGo(m.release_percent);
       fingers_closed_ = false;
       out.released = true;
+      out.fingers_from = ros::Time::now() + ros::Duration(settings_.gripper_timing.latency);
     }
-    if (cycle.stop) break;
+    if (cycle.stop) {
+      const ros::Time now = ros::Time::now();
+      if (!out.released || out.fingers_from > now) out.fingers_from = now;
+      break;
+    }
     const double t = timing.clock();
     const Eigen::VectorXd q = currentJoints();
     double scale = 1.0;
@@ -696,8 +710,10 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
              timing.travel(), timing.plannedTravel());
   // What the stop hands the tool, from the joints' own velocities at full speed.
   const double cruise_start = timing.cruiseStart();
-  if (!std::isnan(cruise_start))
-    out.shares = measuredCruiseShares(m.angle, m.tip_T_pivot, start + ros::Duration(cruise_start));
+  if (!std::isnan(cruise_start)) {
+    out.cruise_from = start + ros::Duration(cruise_start);
+    out.shares = measuredCruiseShares(m.angle, m.tip_T_pivot, out.cruise_from);
+  }
   return out;
 }
 
@@ -751,6 +767,21 @@ void PivotExecutor::stage3Rotate(const PlanPivot::Response& action, const Stage2
   if (settle > 0.0) holdFor(stopped.hold, settle);
 }
 
+void PivotExecutor::onToolAngle(const ToolAngle::ConstPtr& msg) {
+  if (!msg->detected || !std::isfinite(msg->angle)) return;
+  std::lock_guard<std::mutex> lock(angles_mutex_);
+  const double t = msg->header.stamp.toSec();
+  angles_.push_back({t, msg->angle});
+  while (!angles_.empty() && angles_.front().time < t - 10.0) angles_.pop_front();
+}
+
+double PivotExecutor::cruiseAngleOf(const ExecutedPivot& pivot) {
+  if (pivot.cruise_from.isZero() || pivot.fingers_from < pivot.cruise_from) return std::numeric_limits<double>::quiet_NaN();
+  std::lock_guard<std::mutex> lock(angles_mutex_);
+  return cruiseAngle(std::vector<AngleSample>(angles_.begin(), angles_.end()), pivot.cruise_from.toSec(),
+                     pivot.fingers_from.toSec());
+}
+
 std::optional<PivotMotionShares> PivotExecutor::measuredCruiseShares(double angle, const Eigen::Isometry3d& tip_T_pivot,
                                                                      const ros::Time& cruise_start) const {
   const BaxterArm::JointSnapshot joints = arm_.joints();
@@ -789,6 +820,8 @@ FrictionEstimate PivotExecutor::addObservation(double start, const PlanPivot::Re
   o.stop_along_share = stop.along_share;
   o.ramp_acceleration = stop.ramp_acceleration;
   o.grip_distance = stop.grip_distance;
+  o.release_angle_measured = std::isfinite(stop.release_angle);
+  o.release_angle = o.release_angle_measured ? stop.release_angle : 0.0;
   const AddObservation out =
       callService(observation_client_, srv, settings_.timeouts.estimate, "the friction estimator (add_observation)");
   if (!out.response.success)

@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <atomic>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -24,6 +25,7 @@
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PivotAction.h"
+#include "baxter_pivoting/ToolAngle.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/execution/algorithm1.h"
@@ -88,6 +90,9 @@ class PivotExecutor {
     std::optional<PivotMotionShares> shares;
     /// rad/s from those joint velocities (Eq. 7: across + turn; NaN: none)
     double measured() const { return shares ? shares->across + shares->turn : std::numeric_limits<double>::quiet_NaN(); }
+    /// The cruise in the closed grip: from its start to the fingers' first motion (the release
+    /// command plus the gripper's latency, or the stop command).
+    ros::Time cruise_from, fingers_from;
   };
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out
@@ -101,9 +106,14 @@ class PivotExecutor {
     /// and the split of theta_dot_0 at the stop command (measured with the velocity, else the
     /// envelope's; both 0 with release/stop_split false).
     StopProfile stop;
+    ros::Time cruise_from, fingers_from;  ///< Stage1Outcome's: where the camera sees stage 1's slip
   };
 
   void onGoal(GoalHandle gh);
+  /// Keeps the detected tool angles of the last seconds (the tool's angle during the cruise).
+  void onToolAngle(const ToolAngle::ConstPtr& msg);
+  /// The tool's angle in the cruise of `pivot` (cruiseAngle over the kept samples); NaN: none.
+  double cruiseAngleOf(const ExecutedPivot& pivot);
   void onCancel(GoalHandle gh);
   void onFriction(const FrictionEstimate::ConstPtr& msg);
 
@@ -252,7 +262,9 @@ class PivotExecutor {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::ServiceClient measure_client_, plan_client_, observation_client_;
-  ros::Subscriber friction_sub_;
+  ros::Subscriber friction_sub_, angle_sub_;
+  std::mutex angles_mutex_;
+  std::deque<AngleSample> angles_;  // detected tool angles, s of ros::Time
   Server server_;
 
   std::mutex goal_mutex_;

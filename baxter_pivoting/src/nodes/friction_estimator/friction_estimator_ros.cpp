@@ -30,6 +30,7 @@ FrictionObservation fromMsg(const PivotObservation& m, double default_stop_decel
   // 0 (a client that does not report stage 1's ramp): the grip taken to hold during it.
   o.ramp_acceleration = m.ramp_acceleration;
   o.grip_distance = m.grip_distance;
+  o.release_angle = m.release_angle_measured ? m.release_angle : std::numeric_limits<double>::quiet_NaN();
   return o;
 }
 

@@ -382,6 +382,7 @@ TEST(FrictionFit, StageOnesRampSlipIsFittedWhereTheGripHoldsLess) {
   const auto truth = estimator_sim::modelWith(ToolParameters{}, kTrueMu, kXi, {});
   FrictionEstimatorConfig config = wrongPriorConfig();
   config.opening_speed = 0.0833;
+  config.ramp_slip = true;
   const std::vector<FrictionObservation> obs = splitPivots(truth, 0.2, 0.6, config.opening_speed, 79.0, 0.016);
   const auto fit = fitFriction(obs, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
   EXPECT_TRUE(fit.converged) << fit.message;
@@ -392,6 +393,24 @@ TEST(FrictionFit, StageOnesRampSlipIsFittedWhereTheGripHoldsLess) {
   const auto blind = fitFriction(obs, held, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
   EXPECT_GT(std::max(relativeError(blind.mu, kTrueMu), relativeError(blind.xi, kXi)), 0.1) << blind.message;
   EXPECT_GT(blind.rms, 3.0 * fit.rms + 1e-4) << blind.message;
+  // Measured in the cruise instead (the camera on the gripper), the slip needs no model: fitted
+  // from each observation's release angle the friction comes back too, even with the model off.
+  std::vector<FrictionObservation> measured = obs;
+  PivotModel<double> ramp_world = truth;
+  for (FrictionObservation& o : measured) {
+    o.release_angle = detail::slipDuringRamp(ramp_world, o.start_angle, o.initial_velocity, o.stop(config.opening_speed), {});
+    EXPECT_GT(std::abs(o.release_angle - o.start_angle), config.min_release_slip) << "xi 6 slips in every one";
+  }
+  const auto seen = fitFriction(measured, held, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_LT(relativeError(seen.mu, kTrueMu), 0.01) << seen.message;
+  EXPECT_LT(relativeError(seen.xi, kXi), 0.01) << seen.message;
+  // A release angle within min_release_slip of the start says "held": the slip is not modelled
+  // then, even with ramp_slip on (the measurement wins over the model).
+  std::vector<FrictionObservation> still = obs;
+  for (FrictionObservation& o : still) o.release_angle = o.start_angle + 0.5 * config.min_release_slip;
+  const auto as_held = fitFriction(still, config, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_NEAR(as_held.mu, blind.mu, 1e-6 * blind.mu);
+  EXPECT_NEAR(as_held.xi, blind.xi, 1e-6 * blind.xi);
   // A ramp that is not a number is refused with a reason.
   FrictionObservation bad = obs[0];
   bad.ramp_acceleration = -1.0;
@@ -399,6 +418,12 @@ TEST(FrictionFit, StageOnesRampSlipIsFittedWhereTheGripHoldsLess) {
   bad.ramp_acceleration = 79.0;
   bad.grip_distance = std::numeric_limits<double>::infinity();
   EXPECT_NE(invalidObservationReason(bad, config).find("ramp"), std::string::npos);
+  bad.grip_distance = 0.016;
+  bad.release_angle = std::numeric_limits<double>::infinity();
+  EXPECT_NE(invalidObservationReason(bad, config).find("release angle"), std::string::npos);
+  FrictionEstimatorConfig negative = config;
+  negative.min_release_slip = -0.1;
+  EXPECT_THROW(negative.validate(), std::invalid_argument);
 }
 
 TEST(FrictionFit, TheFingerErrorWeighsLeastWhereItMovesTheAngleMost) {

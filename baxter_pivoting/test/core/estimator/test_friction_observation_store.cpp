@@ -1,6 +1,7 @@
 // Unit tests for the observations file: exact round trip, malformed files rejected with the line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -33,6 +34,7 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   o.stop_along_share = -0.8091234567;
   o.ramp_acceleration = 78.91234567;
   o.grip_distance = 0.0160001234;
+  o.release_angle = 0.1134567890123;
   data.observations = {goodObservation(), o};
   const std::string path = tempPath("friction_roundtrip.yaml");
   saveFrictionObservations(path, data);
@@ -52,6 +54,8 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   EXPECT_EQ(back.observations[1].ramp_acceleration, o.ramp_acceleration);
   EXPECT_EQ(back.observations[1].grip_distance, o.grip_distance);
   EXPECT_EQ(back.observations[0].ramp_acceleration, 0.0);
+  EXPECT_EQ(back.observations[1].release_angle, o.release_angle);
+  EXPECT_TRUE(std::isnan(back.observations[0].release_angle)) << "not measured stays not measured";
   data.observations.clear();
   saveFrictionObservations(path, data);
   EXPECT_TRUE(loadFrictionObservations(path).observations.empty());

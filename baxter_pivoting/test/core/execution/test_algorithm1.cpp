@@ -396,3 +396,13 @@ TEST(EstimateDistances, AResetForgetsAndObservationsFromElsewhereKeep) {
   kept.accepted(0.0179, 1);
   EXPECT_EQ(kept.distances(), std::vector<double>({0.0179}));
 }
+
+TEST(CruiseAngle, TheLatestDetectedSampleInTheCruiseWindow) {
+  const std::vector<AngleSample> samples{{0.90, 0.10}, {1.00, 0.08}, {1.03, 0.07}, {1.07, NAN}, {1.12, 0.30}};
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 0.95, 1.10), 0.07);  // not the NaN, not the one after the window
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 1.00, 1.00), 0.08);  // inclusive ends
+  EXPECT_TRUE(std::isnan(cruiseAngle(samples, 1.04, 1.10)));  // none detected in it
+  EXPECT_TRUE(std::isnan(cruiseAngle({}, 0.0, 10.0)));
+  // Order does not matter (the callback's queue may interleave).
+  EXPECT_DOUBLE_EQ(cruiseAngle({{1.03, 0.07}, {0.90, 0.10}, {1.00, 0.08}}, 0.0, 2.0), 0.07);
+}
