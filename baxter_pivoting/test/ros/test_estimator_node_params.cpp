@@ -86,6 +86,22 @@ TEST(EstimatorParams, ThePlannersFingerErrorIsTheOneTheFitAssumes) {
   shared.deleteParam("planner");
 }
 
+TEST(EstimatorParams, EveryKeyIsReadWithTheRampSlipOffToo) {
+  // stage1_slip/model_unmeasured only matters with /pivot/release/ramp_slip on, but is read either
+  // way: an unread key stops the node at start-up (release_ramp_slip:=false once did).
+  ros::NodeHandle shared("/pivot");
+  bool before = true;
+  ASSERT_TRUE(shared.getParam("release/ramp_slip", before));
+  for (const bool on : {false, true}) {
+    shared.setParam("release/ramp_slip", on);
+    ParamReader reader{ros::NodeHandle("~")};
+    const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
+    EXPECT_TRUE(reader.unknownKeys().empty()) << on << ": " << reader.unknownKeys().front();
+    EXPECT_FALSE(s.config.ramp_slip) << "the yaml's model_unmeasured is false";
+  }
+  shared.setParam("release/ramp_slip", before);
+}
+
 TEST(EstimatorParams, AMissingKeyNamesItself) {
   ros::NodeHandle shared("/pivot");
   expectMissingKeyRefused([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); },

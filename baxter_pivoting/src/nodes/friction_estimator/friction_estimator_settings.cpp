@@ -82,7 +82,9 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
   const ReleaseBelief belief = loadReleaseBelief(nh);
   c.opening_speed = belief.stop.opening_speed;
   c.min_release_slip = p.inRange("stage1_slip/min_measured", 0.0, 1.0);
-  c.ramp_slip = belief.ramp_slip && p.require<bool>("stage1_slip/model_unmeasured");
+  // Read whatever release/ramp_slip says (an unread key is refused at start-up).
+  const bool model_unmeasured = p.require<bool>("stage1_slip/model_unmeasured");
+  c.ramp_slip = belief.ramp_slip && model_unmeasured;
   try {
     c.validate();  // the cross-checks: bounds ordered, prior inside them
   } catch (const std::invalid_argument& e) {
