@@ -19,6 +19,7 @@ import pivot_bench
 
 RUNS = int(os.environ.get("BENCH_MISMATCH_RUNS", "10"))
 WORLD_MU, WORLD_XI = 0.00568, 11.976  # config/sim.yaml world/friction
+LOW_XI = 6.0  # a world whose closed grip holds less than stage 1's ramp passes: the tool slips in it
 WORLDS = [
     ("default (rigid body, URDF joint accelerations)", []),
     ("coupling eq7", ["world_coupling:=eq7"]),
@@ -29,9 +30,12 @@ WORLDS = [
     ("static 1.5 xi", ["world_static:=%r" % (1.5 * WORLD_XI)]),
     ("finger offset + 0.2 mm", ["world_finger_offset:=0.0002"]),
     ("finger offset - 0.2 mm", ["world_finger_offset:=-0.0002"]),
+    ("xi 6: the ramp slips the tool", ["world_xi:=%r" % LOW_XI]),
 ]
+# The world's friction where a row changes it (errors are against it).
+TRUTH = {"xi 6: the ramp slips the tool": (WORLD_MU, LOW_XI)}
 MODELS = [("paper (Eq. 7, instantaneous stop)", ["release_coupling:=eq7", "release_stop:=instantaneous"]),
-          ("release model (rigid body, finite stop)", [])]
+          ("release model (rigid body, finite stop, stage 1's slip)", [])]
 
 
 def main():
@@ -74,10 +78,10 @@ def report(cells):
     print("The Fig. 9 case (guess mu 0.1, xi 1; tool at 0; target 0.79 +- 0.1 rad; up to 8 attempts), %d runs per "
           "cell, one launch of pivot_demo.launch per cell (the simulator's noise continues across its runs). The "
           "world differs from the nodes' configuration as the first column says; its friction is mu %g, xi %g "
-          "(errors are of the final estimate against these). The nodes run the paper's model or the release model "
+          "(xi %g in the row that says so; errors are of the final estimate against these). The nodes run the paper's model or the release model "
           "(docs/model.md). \"identified\": the estimator's own verdict after the run (FrictionEstimate.identified: "
           "the observations alone fix both mu and xi); a run that reaches the goal in one attempt leaves one "
-          "direction to the prior, and the estimator says so.\n" % (RUNS, WORLD_MU, WORLD_XI))
+          "direction to the prior, and the estimator says so.\n" % (RUNS, WORLD_MU, WORLD_XI, LOW_XI))
     print("| world | nodes' model | reached | median attempts | mu error median (max) | xi error median (max) | "
           "mu and xi within 20 % | identified | identified and within 20 % |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
@@ -86,8 +90,9 @@ def report(cells):
             print("| %s | %s | no server | - | - | - | - | - | - |" % (WORLDS[w][0], MODELS[m][0]))
             continue
         reached = [r for r in runs if r["succeeded"]]
-        mu_err = [100.0 * (r["mu"] / WORLD_MU - 1.0) for r in runs]
-        xi_err = [100.0 * (r["xi"] / WORLD_XI - 1.0) for r in runs]
+        true_mu, true_xi = TRUTH.get(WORLDS[w][0], (WORLD_MU, WORLD_XI))
+        mu_err = [100.0 * (r["mu"] / true_mu - 1.0) for r in runs]
+        xi_err = [100.0 * (r["xi"] / true_xi - 1.0) for r in runs]
         good = [abs(a) <= 20.0 and abs(b) <= 20.0 for a, b in zip(mu_err, xi_err)]
         identified = [r["identified"] for r in runs]
         worst = lambda e: max(e, key=abs)
