@@ -175,12 +175,12 @@ namespace detail {
 template <typename T>
 T slipDuringRamp(const PivotModel<T>& model, const T& theta0, double theta_dot0, const StopProfile& stop,
                  const IntegrationOptions& options) {
+  using std::cos;
   using std::sin;
   // A grip at or beyond d0 holds nothing: no stage 1 to model (the planner never commands one).
   if (!stop.hasRamp() || theta_dot0 == 0.0 || !(model.squeeze(stop.grip_distance) > 0.0)) return theta0;
   const double j = model.tool.pivotInertia();
   constexpr double kHalfPi = 1.5707963267948966;
-  using std::cos;
   const double peak = kHalfPi * j * stop.ramp_acceleration;
   const T curve = T(-j * theta_dot0 * theta_dot0);  // times cruiseFactor, at full speed
   const double holding = detail::value(model.holdingTorque(stop.grip_distance));

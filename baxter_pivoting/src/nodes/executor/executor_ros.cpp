@@ -572,8 +572,8 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
     ROS_WARN("executor: no usable joint velocities from the cruise (%.3f rad/s); the observation uses the commanded "
              "%.3f rad/s", accelerated.measured(), delivered.commanded);
   }
-  // Stage 1's ramp as driven, in the closed grip: the estimator predicts the slip it causes where
-  // the grip holds less than its inertial torque (its own release/ramp_slip decides).
+  // Stage 1's ramp as driven, in the closed grip (with the cruise angle the camera saw, in
+  // runAttempt): what the estimator needs to tell a slip in the closed grip from friction.
   if (motion.profile.ramp_time > 0.0)
     out.stop = out.stop.withRamp(std::abs(delivered.value) / motion.profile.ramp_time,
                                  settings_.gripper_mapping.distanceFromPercent(settings_.grip_percent));
