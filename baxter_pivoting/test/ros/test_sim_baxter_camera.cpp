@@ -41,9 +41,12 @@ class SimCameraTest : public SimBaxterFixture {
     EXPECT_TRUE(nh_.getParam(name, v)) << name;
     return v;
   }
-  ros::Subscriber image_sub_, info_sub_;
   sensor_msgs::Image::ConstPtr image_;
   sensor_msgs::CameraInfo::ConstPtr info_;
+  // Last, so destroyed first: the spinner's threads may still deliver an image while the fixture
+  // goes, and one assigned into an already destroyed image_ corrupted the heap ("free(): corrupted
+  // unsorted chunks", once in a make test run).
+  ros::Subscriber image_sub_, info_sub_;
 };
 
 TEST_F(SimCameraTest, TagIsDetectedWhereTheToolsPoseProjectsIt) {

@@ -58,8 +58,8 @@ class SimToolTest : public SimBaxterFixture {
     std::lock_guard<std::mutex> lock(mutex_);
     finger_distance_ = m.data;
   }
-  ros::Subscriber finger_sub_;
   double finger_distance_ = NAN;
+  ros::Subscriber finger_sub_;  // last, so unsubscribed before the data it writes goes
 };
 
 TEST_F(SimToolTest, StopHandsTheToolTheWorldsVelocity) {

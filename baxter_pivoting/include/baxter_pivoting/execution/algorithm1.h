@@ -188,9 +188,12 @@ struct AngleSample {
 };
 /// The tool's angle in the cruise before the fingers opened, from the camera on the gripper: the
 /// latest sample with `from` <= time <= `until` (s: the cruise's start and the fingers' first
-/// motion), NaN when none lies there. Stage 1's ramp may have slipped the tool back in the closed
-/// grip; the estimator then predicts the release from this angle (PivotObservation.release_angle).
-double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until);
+/// motion); with none there, the earliest with `until` < time <= `latest` (the stop command: the
+/// opening fingers still hold the tool most of the way, and a 30 Hz camera often has no frame in
+/// the 20-35 ms before they move); NaN when neither has one. Stage 1's ramp may have slipped the
+/// tool back in the closed grip; the estimator then predicts the release from this angle
+/// (PivotObservation.release_angle).
+double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until, double latest);
 
 // ---- Observation --------------------------------------------------------------------------------
 

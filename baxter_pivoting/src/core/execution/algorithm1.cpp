@@ -200,14 +200,20 @@ double reportedStopDeceleration(double measured, double expected, double speed, 
   return measured;
 }
 
-double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until) {
-  double best_time = -std::numeric_limits<double>::infinity(), angle = std::numeric_limits<double>::quiet_NaN();
-  for (const AngleSample& s : samples)
-    if (s.time >= from && s.time <= until && s.time > best_time && std::isfinite(s.angle)) {
-      best_time = s.time;
-      angle = s.angle;
+double cruiseAngle(const std::vector<AngleSample>& samples, double from, double until, double latest) {
+  double held_time = -std::numeric_limits<double>::infinity(), held = std::numeric_limits<double>::quiet_NaN();
+  double opening_time = std::numeric_limits<double>::infinity(), opening = std::numeric_limits<double>::quiet_NaN();
+  for (const AngleSample& s : samples) {
+    if (!std::isfinite(s.angle) || s.time < from) continue;
+    if (s.time <= until && s.time > held_time) {
+      held_time = s.time;
+      held = s.angle;
+    } else if (s.time > until && s.time <= latest && s.time < opening_time) {
+      opening_time = s.time;
+      opening = s.angle;
     }
-  return angle;
+  }
+  return std::isfinite(held) ? held : opening;
 }
 
 // ---- Observation --------------------------------------------------------------------------------

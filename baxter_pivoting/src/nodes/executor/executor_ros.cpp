@@ -546,6 +546,7 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   ExecutedPivot out;
   out.cruise_from = accelerated.cruise_from;
   out.fingers_from = accelerated.fingers_from;
+  out.stop_at = accelerated.stop_at;
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
@@ -674,8 +675,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
       out.fingers_from = ros::Time::now() + ros::Duration(settings_.gripper_timing.latency);
     }
     if (cycle.stop) {
-      const ros::Time now = ros::Time::now();
-      if (!out.released || out.fingers_from > now) out.fingers_from = now;
+      out.stop_at = ros::Time::now();
+      if (!out.released || out.fingers_from > out.stop_at) out.fingers_from = out.stop_at;
       break;
     }
     const double t = timing.clock();
@@ -779,7 +780,7 @@ double PivotExecutor::cruiseAngleOf(const ExecutedPivot& pivot) {
   if (pivot.cruise_from.isZero() || pivot.fingers_from < pivot.cruise_from) return std::numeric_limits<double>::quiet_NaN();
   std::lock_guard<std::mutex> lock(angles_mutex_);
   return cruiseAngle(std::vector<AngleSample>(angles_.begin(), angles_.end()), pivot.cruise_from.toSec(),
-                     pivot.fingers_from.toSec());
+                     pivot.fingers_from.toSec(), pivot.stop_at.toSec());
 }
 
 std::optional<PivotMotionShares> PivotExecutor::measuredCruiseShares(double angle, const Eigen::Isometry3d& tip_T_pivot,

@@ -91,8 +91,8 @@ class PivotExecutor {
     /// rad/s from those joint velocities (Eq. 7: across + turn; NaN: none)
     double measured() const { return shares ? shares->across + shares->turn : std::numeric_limits<double>::quiet_NaN(); }
     /// The cruise in the closed grip: from its start to the fingers' first motion (the release
-    /// command plus the gripper's latency, or the stop command).
-    ros::Time cruise_from, fingers_from;
+    /// command plus the gripper's latency, or the stop command), and the stop command.
+    ros::Time cruise_from, fingers_from, stop_at;
   };
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out
@@ -106,7 +106,7 @@ class PivotExecutor {
     /// and the split of theta_dot_0 at the stop command (measured with the velocity, else the
     /// envelope's; both 0 with release/stop_split false).
     StopProfile stop;
-    ros::Time cruise_from, fingers_from;  ///< Stage1Outcome's: where the camera sees stage 1's slip
+    ros::Time cruise_from, fingers_from, stop_at;  ///< Stage1Outcome's: where the camera sees stage 1's slip
   };
 
   void onGoal(GoalHandle gh);

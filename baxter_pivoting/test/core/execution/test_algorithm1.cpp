@@ -399,10 +399,16 @@ TEST(EstimateDistances, AResetForgetsAndObservationsFromElsewhereKeep) {
 
 TEST(CruiseAngle, TheLatestDetectedSampleInTheCruiseWindow) {
   const std::vector<AngleSample> samples{{0.90, 0.10}, {1.00, 0.08}, {1.03, 0.07}, {1.07, NAN}, {1.12, 0.30}};
-  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 0.95, 1.10), 0.07);  // not the NaN, not the one after the window
-  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 1.00, 1.00), 0.08);  // inclusive ends
-  EXPECT_TRUE(std::isnan(cruiseAngle(samples, 1.04, 1.10)));  // none detected in it
-  EXPECT_TRUE(std::isnan(cruiseAngle({}, 0.0, 10.0)));
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 0.95, 1.10, 1.10), 0.07);  // not the NaN, not the one after the window
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 1.00, 1.00, 1.00), 0.08);  // inclusive ends
+  EXPECT_TRUE(std::isnan(cruiseAngle(samples, 1.04, 1.10, 1.10)));  // none detected in it
+  EXPECT_TRUE(std::isnan(cruiseAngle({}, 0.0, 10.0, 10.0)));
+  // None before the fingers move: the earliest while they open, up to the stop command.
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 1.04, 1.06, 1.20), 0.30);
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 0.95, 0.99, 1.20), 0.08);
+  EXPECT_DOUBLE_EQ(cruiseAngle(samples, 0.95, 1.00, 1.20), 0.08) << "one before the fingers move wins";
   // Order does not matter (the callback's queue may interleave).
-  EXPECT_DOUBLE_EQ(cruiseAngle({{1.03, 0.07}, {0.90, 0.10}, {1.00, 0.08}}, 0.0, 2.0), 0.07);
+  EXPECT_DOUBLE_EQ(cruiseAngle({{1.03, 0.07}, {0.90, 0.10}, {1.00, 0.08}}, 0.0, 2.0, 2.0), 0.07);
+  EXPECT_DOUBLE_EQ(cruiseAngle({{1.03, 0.07}, {1.01, 0.06}, {0.90, 0.10}}, 0.0, 0.95, 2.0), 0.10);
+  EXPECT_DOUBLE_EQ(cruiseAngle({{1.03, 0.07}, {1.01, 0.06}}, 0.0, 0.95, 2.0), 0.06);
 }
