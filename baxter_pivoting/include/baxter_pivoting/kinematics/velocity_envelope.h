@@ -105,6 +105,10 @@ class VelocityEnvelope {
 
  private:
   std::size_t nearestAngle(double theta) const;
+  /// The entry of a per-angle table (positive or negative by `direction`'s sign) at the table
+  /// angle nearest to `theta`; `fallback` when the table is empty or theta is not finite.
+  double atNearestAngle(const std::vector<double>& positive, const std::vector<double>& negative, double theta,
+                        double direction, double fallback) const;
 
   std::vector<double> angles_, max_positive_, max_negative_;
   std::vector<double> fraction_positive_, fraction_negative_;

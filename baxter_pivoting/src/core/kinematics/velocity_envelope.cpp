@@ -94,10 +94,15 @@ std::size_t VelocityEnvelope::nearestAngle(double theta) const {
   return best;
 }
 
-double VelocityEnvelope::rotationFraction(double theta, double direction, double fallback) const {
-  if (fraction_positive_.empty() || !std::isfinite(theta)) return fallback;
+double VelocityEnvelope::atNearestAngle(const std::vector<double>& positive, const std::vector<double>& negative,
+                                        double theta, double direction, double fallback) const {
+  if (positive.empty() || !std::isfinite(theta)) return fallback;
   const std::size_t best = nearestAngle(theta);
-  return direction >= 0.0 ? fraction_positive_[best] : fraction_negative_[best];
+  return direction >= 0.0 ? positive[best] : negative[best];
+}
+
+double VelocityEnvelope::rotationFraction(double theta, double direction, double fallback) const {
+  return atNearestAngle(fraction_positive_, fraction_negative_, theta, direction, fallback);
 }
 
 void VelocityEnvelope::setStopDecelerations(std::vector<double> positive, std::vector<double> negative) {
@@ -107,9 +112,7 @@ void VelocityEnvelope::setStopDecelerations(std::vector<double> positive, std::v
 }
 
 double VelocityEnvelope::stopDeceleration(double theta, double direction, double fallback) const {
-  if (stop_positive_.empty() || !std::isfinite(theta)) return fallback;
-  const std::size_t best = nearestAngle(theta);
-  return direction >= 0.0 ? stop_positive_[best] : stop_negative_[best];
+  return atNearestAngle(stop_positive_, stop_negative_, theta, direction, fallback);
 }
 
 void VelocityEnvelope::setStopShares(std::vector<double> turn_positive, std::vector<double> turn_negative,
@@ -132,9 +135,7 @@ void VelocityEnvelope::setRampAccelerations(std::vector<double> positive, std::v
 }
 
 double VelocityEnvelope::rampAcceleration(double theta, double direction, double fallback) const {
-  if (ramp_positive_.empty() || !std::isfinite(theta)) return fallback;
-  const std::size_t best = nearestAngle(theta);
-  return direction >= 0.0 ? ramp_positive_[best] : ramp_negative_[best];
+  return atNearestAngle(ramp_positive_, ramp_negative_, theta, direction, fallback);
 }
 
 void VelocityEnvelope::clearStopShares() {
