@@ -101,6 +101,10 @@ identification:               # paper Eq. 10 needs attempts that tell viscous (m
   max_contact_loss: 0.01      # ... and at most this likely to lose the tool (PlanPivot contact_loss_probability,
                               # P(d + finger error >= d0)): the planner's noise/max_contact_loss, the limit its
                               # own choices keep to; the widest grip, 18.7 mm, loses it 2.3 % at 0.1 mm
+  closest_if_unreachable: true  # while the estimate is not identified, a target it says no plan reaches gets the
+                              # pivot landing closest to it (PlanPivot closest_if_unreachable), whose observation
+                              # corrects the estimate: the paper's guess (mu 0.1) turns a light tool (m 0.015 kg,
+                              # r 0.05 m) 0.012 rad per pivot at most; false (or identified): abort, as before
 timeouts:                     # s; every wait is bounded
   joint_states: 0.5           # without a complete joint state, abort
   robot_state: 3.0            # for the first /robot/state, joint state and gripper state of a goal

@@ -45,6 +45,9 @@
   <!-- Extra executor settings loaded over config/executor.yaml (e.g. a tilted start pose). -->
   <arg name="executor_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
+  <!-- The nodes' belief of another tool: a yaml file with the keys of config/tool.yaml (e.g. only
+       tool: {inertia, mass, radius, d0}), loaded into /pivot over it. The world's tool is world_*'s. -->
+  <arg name="tool_overrides" default=""/>
   <arg name="tag_decimation" default="2.0"/>
 
   <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
@@ -93,6 +96,7 @@
   </include>
 
   <!-- Last, so that no included file's tool.yaml load puts the paper's values back. -->
+  <rosparam if="$(eval tool_overrides != '')" command="load" file="$(arg tool_overrides)" ns="/pivot"/>
   <param name="/pivot/side" value="$(arg side)"/>
   <param name="/pivot/initial_friction/mu" value="$(arg mu)"/>
   <param name="/pivot/initial_friction/xi" value="$(arg xi)"/>

@@ -21,6 +21,7 @@ TEST(MessageCopies, PlanPivotRequestBecomesAPlanRequest) {
   req.gravity_direction = 0.3;
   req.method = "q_learning";
   req.explore_away_from = {0.0171, 0.0183};
+  req.closest_if_unreachable = true;
   const PlanRequest r = toPlanRequest(req);
   EXPECT_EQ(r.current_angle, 0.11);
   EXPECT_EQ(r.target_angle, 0.79);
@@ -29,6 +30,7 @@ TEST(MessageCopies, PlanPivotRequestBecomesAPlanRequest) {
   EXPECT_EQ(r.gravity_direction, 0.3);
   EXPECT_EQ(r.method, "q_learning");
   EXPECT_EQ(r.explore_away_from, (std::vector<double>{0.0171, 0.0183}));
+  EXPECT_TRUE(r.closest_if_unreachable);
 }
 
 TEST(MessageCopies, PlanAnswerFillsTheResponsesActionFields) {

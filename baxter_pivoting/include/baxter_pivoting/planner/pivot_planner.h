@@ -183,6 +183,11 @@ struct PlanRequest {
   /// only the configured finger distance farthest from all of these, so that successive attempts
   /// tell the viscous (mu) and Coulomb (xi) friction apart. Method dp only.
   std::vector<double> explore_away_from;
+  /// When no plan reaches the target under the model, answer the first step's action whose
+  /// predicted landing lies closest to it (steps_to_goal kUnreachable, success true) instead of
+  /// failing; still a failure when no action moves the tool closer. For a model that may be wrong
+  /// (a friction estimate not yet identified): the pivot teaches the estimator what the world does.
+  bool closest_if_unreachable = false;
 };
 
 struct PlanAnswer {
@@ -215,7 +220,8 @@ To& copyPlannedAction(const From& from, To& to) {
 
 /// A PlanRequest from the PlanPivot service request (or any type with its fields).
 #define BAXTER_PIVOTING_PLAN_REQUEST_FIELDS(X) \
-  X(current_angle) X(target_angle) X(tolerance) X(gravity) X(gravity_direction) X(method) X(explore_away_from)
+  X(current_angle) X(target_angle) X(tolerance) X(gravity) X(gravity_direction) X(method) X(explore_away_from) \
+  X(closest_if_unreachable)
 
 template <typename From>
 PlanRequest toPlanRequest(const From& from) {
@@ -280,14 +286,20 @@ class PivotPlanner {
     std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
     std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
   };
-  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double>;
+  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double, bool>;
 
   ModelCache& model(const InPlaneGravity& gravity);
   /// `only_distance`: NaN = any finger distance, else the first step must use this one.
+  /// `closest`: PlanRequest::closest_if_unreachable.
   PlanAnswer solve(const std::string& method, double current, const GoalRegion& goal, const InPlaneGravity& gravity,
-                   double only_distance);
-  PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance);
-  PlanAnswer planQLearning(ModelCache& m, double current, const GoalRegion& goal);
+                   double only_distance, bool closest);
+  PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance, bool closest);
+  PlanAnswer planQLearning(ModelCache& m, double current, const GoalRegion& goal, bool closest);
+  /// The unreachable target's answer: the failure `why`, or with `closest` the action of `row`
+  /// (restricted to `only_distance` unless NaN) landing closest to the target, if closer than `current`.
+  PlanAnswer unreachableAnswer(const ModelCache& m, double current, const GoalRegion& goal,
+                               const std::vector<Transition>& row, double only_distance, bool closest,
+                               const std::string& why) const;
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
   /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds
   /// (the goal, or grid states needing at most budget - 1 more), rad; negative outside.

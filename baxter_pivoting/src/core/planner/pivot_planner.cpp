@@ -137,7 +137,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
 
   // NaN never compares equal: key "any distance" as -1.
   const AnswerKey key{method, request.current_angle, goal.target, goal.tolerance, gravity.g_p,
-                      gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance};
+                      gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance,
+                      request.closest_if_unreachable};
   const auto cached = answers_.find(key);
   if (cached != answers_.end()) {
     ++stats_.answer_cache_hits;
@@ -145,7 +146,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   }
   PlanAnswer answer;
   try {
-    answer = solve(method, request.current_angle, goal, gravity, only_distance);
+    answer = solve(method, request.current_angle, goal, gravity, only_distance, request.closest_if_unreachable);
   } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
     return failure(std::string("planning failed: ") + e.what());
   }
@@ -156,7 +157,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
 }
 
 PlanAnswer PivotPlanner::solve(const std::string& method, double current, const GoalRegion& goal,
-                               const InPlaneGravity& gravity, double only_distance) {
+                               const InPlaneGravity& gravity, double only_distance, bool closest) {
   ModelCache& m = model(gravity);
   if (goal.contains(current)) {
     // Nothing to do: report the firmest grip holding the tool where it is.
@@ -165,7 +166,7 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
     a.message = "already within tolerance of the target";
     return a;
   }
-  return method == "dp" ? planDp(m, current, goal, only_distance) : planQLearning(m, current, goal);
+  return method == "dp" ? planDp(m, current, goal, only_distance, closest) : planQLearning(m, current, goal, closest);
 }
 
 double PivotPlanner::successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,
@@ -200,7 +201,8 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
   return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
-PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance) {
+PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance,
+                                bool closest) {
   // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
   // compute the table only that far (the rows of the states up to the goal).
   const double upper = goal.target + goal.tolerance;
@@ -226,7 +228,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   if (best == kUnreachable) {
     std::string why = unreachableMessage(m, current, goal);
     if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
-    return failure(why);
+    return unreachableAnswer(m, current, goal, row, only_distance, closest, why);
   }
   // Among the equally short actions: the most likely to succeed under the noise, then the one whose
   // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
@@ -264,7 +266,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   return answer;
 }
 
-PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const GoalRegion& goal) {
+PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const GoalRegion& goal, bool closest) {
   const std::size_t start = static_cast<std::size_t>(m.mdp.states().nearest(current));
   const auto key = std::make_tuple(goal.target, goal.tolerance, start);
   auto it = m.q.find(key);
@@ -280,7 +282,9 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
   if (steps == kUnreachable) {
     // Unreachable for DP too? Then say so; otherwise Q-learning is under-trained.
     const StepsToGoal exact = solveShortestPath(m.table, goal);
-    if (exact.steps[start] == kUnreachable) return failure(unreachableMessage(m, current, goal));
+    if (exact.steps[start] == kUnreachable)
+      return unreachableAnswer(m, current, goal, rowFrom(m, current, std::numeric_limits<double>::infinity()),
+                               std::numeric_limits<double>::quiet_NaN(), closest, unreachableMessage(m, current, goal));
     return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
                    formatNumber(policy.episodes) + " episodes (dp reaches it in " + formatNumber(exact.steps[start]) +
                    " steps; raise q_learning/max_episodes or use method dp)");
@@ -293,6 +297,39 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
                                : "first of " + formatNumber(steps) + " steps") +
                    " (Q-learning, " + formatNumber(policy.episodes) + " episodes, greedy from the grid state " +
                    formatNumber(m.mdp.states().value(start)) + " rad)";
+  return answer;
+}
+
+PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, const GoalRegion& goal,
+                                           const std::vector<Transition>& row, double only_distance, bool closest,
+                                           const std::string& why) const {
+  if (!closest) return failure(why);
+  // The landing nearest the target, among the actions that keep the tool (the planner's contact
+  // limit) when one does; it must bring the tool closer than it is, by more than the landing
+  // error a model can be trusted with anyway (a tenth of the tolerance), or it teaches nothing.
+  const double required = std::abs(current - goal.target) - 0.1 * goal.tolerance;
+  std::size_t chosen = row.size();
+  double chosen_gap = std::numeric_limits<double>::infinity();
+  bool chosen_safe = false;
+  for (std::size_t a = 0; a < row.size(); ++a) {
+    const PivotCommand& action = m.mdp.actions()[a];
+    if (!std::isnan(only_distance) && action.finger_distance != only_distance) continue;
+    if (row[a].failed() || !row[a].stopped() || action.velocity == 0.0) continue;
+    const double gap = std::abs(row[a].final_angle - goal.target);
+    if (!(gap < required)) continue;
+    const bool safe = noise_.contactLoss(tool_.d0 - action.finger_distance) <= config_.noise.max_contact_loss;
+    if (chosen_safe && !safe) continue;
+    if ((safe && !chosen_safe) || gap < chosen_gap - 1e-9) {
+      chosen = a;
+      chosen_gap = gap;
+      chosen_safe = safe;
+    }
+  }
+  if (chosen == row.size()) return failure(why + "; no action brings the tool closer to it");
+  PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], kUnreachable, 0.0);
+  answer.message = why + " under this friction estimate (mu " + formatNumber(friction_.mu) + ", xi " +
+                   formatNumber(friction_.xi) + "): the closest landing instead, " +
+                   formatNumber(answer.predicted_angle - goal.target) + " rad from the target";
   return answer;
 }
 

@@ -474,7 +474,8 @@ InPlaneGravity PivotExecutor::gravityAt(const Eigen::Isometry3d& base_T_pivot) c
 }
 
 PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                                               const std::vector<double>& explore_away_from) {
+                                               const std::vector<double>& explore_away_from,
+                                               bool closest_if_unreachable) {
   PlanPivot srv;
   srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance, goal.target_angle);
   srv.request.target_angle = goal.target_angle;
@@ -483,6 +484,7 @@ PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal&
   srv.request.gravity_direction = gravity.direction;
   srv.request.method = settings_.plan_method;
   srv.request.explore_away_from = explore_away_from;
+  srv.request.closest_if_unreachable = closest_if_unreachable;
   return callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)").response;
 }
 
@@ -495,13 +497,18 @@ PlannedPivot plannedPivot(const PlanPivot::Response& a) {
 
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                         const std::vector<double>& tried, bool at_start_pose) {
-  PlanPivot::Response a = requestPlan(angle, goal, gravity, {});
-  if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
   bool identified;
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     identified = identified_;
   }
+  // An estimate not yet identified may be far off (the paper's guess): a target it cannot reach
+  // is approached as closely as it allows, and the observation corrects it.
+  const bool closest = settings_.closest_if_unreachable && !identified;
+  PlanPivot::Response a = requestPlan(angle, goal, gravity, {}, closest);
+  if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
+  if (a.steps_to_goal == kUnreachable)
+    ROS_WARN("executor: %s (friction not yet identified: pivoting to learn it)", a.message.c_str());
   // Identification: a pivot at another finger distance, when it is as short a plan and nearly as
   // likely to succeed (the order: algorithm1.h). Q-learning has no such choice (the planner
   // refuses explore_away_from); then the plain answer stands.
@@ -509,7 +516,7 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
     IdentificationProbe probe(plannedPivot(a), tried, settings_.gripper_mapping.closed_distance,
                               settings_.max_probability_loss, settings_.max_contact_loss);
     while (!probe.finished()) {
-      const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom());
+      const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom(), closest);
       if (probe.offer(plannedPivot(candidate))) {
         ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (P(contact loss) %.4f instead of "
                  "%.4f; %s)", candidate.finger_distance, a.finger_distance, candidate.contact_loss_probability,

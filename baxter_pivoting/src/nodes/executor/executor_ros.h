@@ -151,7 +151,7 @@ class PivotExecutor {
                            const std::vector<double>& tried, bool at_start_pose);
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                                  const std::vector<double>& explore_away_from);
+                                  const std::vector<double>& explore_away_from, bool closest_if_unreachable);
   /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity) and
   /// the stop's deceleration (reportedStopDeceleration).
   ExecutedPivot executePivot(double angle, const PlanPivot::Response& action, GoalRun& run);

@@ -70,6 +70,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
                 {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0}});
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
+  s.closest_if_unreachable = p.require<bool>("identification/closest_if_unreachable");
   s.moves_in_velocity_mode = p.require<bool>("moves_in_velocity_mode");
 
   ExecutorTimeouts& t = s.timeouts;

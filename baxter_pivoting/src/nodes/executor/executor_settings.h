@@ -64,6 +64,7 @@ struct ExecutorSettings {
   GripperTiming gripper_timing;    ///< gripper/latency, gripper/speed
   std::string plan_method;
   bool vary_finger_distance = false;  ///< identification/vary_finger_distance
+  bool closest_if_unreachable = false;  ///< identification/closest_if_unreachable
   bool moves_in_velocity_mode = false;  ///< moves_in_velocity_mode
   ExecutorTimeouts timeouts;
   std::string csv_path;

@@ -361,3 +361,63 @@ TEST(PlannerPlan, StageOnesRampSlipIsModelledWhenOnAndDroppedWhenOff) {
   with_ramp.setRampSlip(true);
   expectSame(with_ramp.plan(request(0.0, 0.52)), a);
 }
+
+TEST(PlannerPlan, AnUnreachableTargetGetsTheClosestLandingOnlyWhenAskedFor) {
+  // The paper's guess (mu 0.1, xi 1) on a light tool turns it ~0.012 rad per pivot at most: in
+  // this model no plan reaches 0.79 rad (every landing stays in the start's grid cell).
+  ToolParameters light;
+  light.inertia = 0.00002;
+  light.mass = 0.015;
+  light.radius = 0.05;
+  PlannerConfig c = paperConfig(21.0);
+  c.noise.max_contact_loss = 1.0;  // every grip may be chosen: the closest is then the farthest landing
+  const auto guess = FrictionParameters<double>::make(0.1, 1.0);
+  PivotPlanner p(c, light, guess);
+  const PlanAnswer plain = p.plan(request(0.0, 0.79));
+  EXPECT_FALSE(plain.success);
+  EXPECT_NE(plain.message.find("unreachable"), std::string::npos) << plain.message;
+
+  PivotModel<double> m;
+  m.tool = light;
+  m.friction = guess;
+  double farthest = -1.0;
+  for (double d : c.mdp.finger_distances)
+    for (double v = 0.28; v <= 21.0 + 1e-9; v += 0.28) farthest = std::max(farthest, simulate(m, 0.0, v, d).final_angle);
+  ASSERT_GT(farthest, 0.005);
+  ASSERT_LT(farthest, 0.025);
+  PlanRequest r = request(0.0, 0.79);
+  r.closest_if_unreachable = true;
+  for (const char* method : {"dp", "q_learning"}) {
+    r.method = method;
+    const PlanAnswer a = p.plan(r);
+    ASSERT_TRUE(a.success) << method << ": " << a.message;
+    EXPECT_EQ(a.steps_to_goal, kUnreachable) << method;
+    EXPECT_EQ(a.success_probability, 0.0) << method;
+    EXPECT_GT(a.initial_velocity, 20.0) << method;
+    EXPECT_NEAR(a.predicted_angle, simulate(m, 0.0, a.initial_velocity, a.finger_distance).final_angle, 1e-9) << method;
+    EXPECT_NEAR(a.predicted_angle, farthest, 1e-9) << method;
+    EXPECT_NE(a.message.find("the closest landing instead"), std::string::npos) << a.message;
+    EXPECT_NE(a.message.find("mu 0.1, xi 1"), std::string::npos) << a.message;
+  }
+  // The flag is part of the cached request: the plain one still fails.
+  EXPECT_FALSE(p.plan(request(0.0, 0.79)).success);
+  // Identification's restriction holds for the closest landing too.
+  r.method = "dp";
+  r.explore_away_from = {0.0187};
+  const PlanAnswer probe = p.plan(r);
+  ASSERT_TRUE(probe.success) << probe.message;
+  EXPECT_EQ(probe.finger_distance, 0.0171);
+  EXPECT_EQ(probe.steps_to_goal, kUnreachable);
+
+  // Nothing brings the tool closer (forward-only velocities, a lower target): still a failure.
+  PivotPlanner paper = paperPlanner();
+  PlanRequest down = request(1.0, 0.3);
+  down.closest_if_unreachable = true;
+  const PlanAnswer none = paper.plan(down);
+  EXPECT_FALSE(none.success);
+  EXPECT_NE(none.message.find("no action brings the tool closer"), std::string::npos) << none.message;
+  // A reachable target is planned as before, the flag or not.
+  PlanRequest up = request(0.0, 0.52);
+  up.closest_if_unreachable = true;
+  expectSame(paper.plan(up), paper.plan(request(0.0, 0.52)));
+}
