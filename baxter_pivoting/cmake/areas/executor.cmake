@@ -16,7 +16,8 @@ if(CATKIN_ENABLE_TESTING)
   pivot_add_params_test(executor src/nodes/executor/executor_settings.cpp)
   # End to end: every node of the package on the simulated Baxter.
   pivot_add_e2e_rostest(
-    e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_low_friction e2e_multi_step
+    e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_light_tool e2e_low_friction
+    e2e_multi_step
     e2e_one_step
     e2e_reach e2e_reach_limits e2e_reach_mismatch e2e_reach_tilted e2e_reach_velocity_moves e2e_safety e2e_startup_race
     e2e_world_mismatch)

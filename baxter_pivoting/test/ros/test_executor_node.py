@@ -74,6 +74,7 @@ class ScriptedBaxter:
         self.plan = None            # None: /pivot/plan never answers; else req -> PlanPivotResponse
         self.measure = None         # None: the tool at rest at 0; else () -> MeasureAngleResponse
         self.observations = []
+        self.identified = False     # what the scripted estimator answers each observation with
         self.tip_published = False
         self.state_pub = rospy.Publisher("/robot/state", AssemblyState, queue_size=1)
         self.joint_pub = rospy.Publisher("/robot/joint_states", JointState, queue_size=1)
@@ -126,8 +127,9 @@ class ScriptedBaxter:
     def on_observation(self, req):
         with self.lock:
             self.observations.append(req.observation)
+            identified = self.identified
         return AddObservationResponse(success=True, message="scripted",
-                                      estimate=FrictionEstimate(mu=0.01, xi=1.0, converged=True, identified=False))
+                                      estimate=FrictionEstimate(mu=0.01, xi=1.0, converged=True, identified=identified))
 
     def on_command(self, msg):
         with self.lock:
@@ -410,6 +412,47 @@ class ExecutorNode(unittest.TestCase):
             observations = self.robot.observations[seen:]
         self.assertEqual(len(observations), 1)
         self.assertGreater(observations[0].initial_velocity, 0.8 * limit)
+
+    def test_unidentified_friction_asks_for_the_closest_landing(self):
+        # While the estimate is not identified the executor asks the planner for the closest landing
+        # of a target the estimate cannot reach, and pivots with it (steps_to_goal -1); once the
+        # estimator says identified, an unreachable target is the planner's failure again.
+        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        self.scripted_pivot(limit / 2.0, lambda: MeasureAngleResponse(
+            success=True, message="", angle=0.5, spread=0.001, samples=10))
+        requests = []
+
+        def plan(req):
+            with self.robot.lock:
+                requests.append(req)
+            return plan_response(limit / 2.0, steps=-1)
+
+        with self.robot.lock:
+            self.robot.plan = plan
+            self.robot.identified = True  # the answer to this goal's observation
+        try:
+            state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=1), 60.0)
+            self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+            self.assertEqual(result.attempts, 1)
+            with self.robot.lock:
+                asked = list(requests)
+                del requests[:]
+            self.assertGreaterEqual(len(asked), 1)
+            self.assertTrue(all(r.closest_if_unreachable for r in asked), [r.closest_if_unreachable for r in asked])
+            self.assertTrue(any(r.explore_away_from for r in asked), "no identification probe while unidentified")
+            self.scripted_pivot(limit / 2.0, lambda: MeasureAngleResponse(
+                success=True, message="", angle=0.5, spread=0.001, samples=10))
+            with self.robot.lock:
+                self.robot.plan = plan
+            state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=1), 60.0)
+            with self.robot.lock:
+                asked = list(requests)
+            self.assertGreaterEqual(len(asked), 1)
+            self.assertFalse(any(r.closest_if_unreachable for r in asked))
+            self.assertFalse(any(r.explore_away_from for r in asked))
+        finally:
+            with self.robot.lock:
+                self.robot.identified = False
 
     def start_executor_with(self, name, key, value):
         """Runs a second executor whose private parameters are the first one's plus key: value."""
