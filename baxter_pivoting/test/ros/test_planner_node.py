@@ -79,7 +79,7 @@ class PlannerNodeTest(unittest.TestCase):
         cases = [
             (request(NAN, 0.52), 'current_angle must be finite'),
             (request(0.0, float('inf')), 'target_angle must be finite'),
-            (request(-0.5, 0.52), 'outside the state range'),
+            (request(-3.5, 0.52), 'current_angle must satisfy |x| <= pi'),
             (request(0.0, 3.0), 'outside the state range'),
             (request(0.0, 0.52, tolerance=-0.1), 'tolerance must be >= 0'),
             (request(0.0, 0.52, tolerance=5.0), 'wider than the state range'),

@@ -94,8 +94,11 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   const std::string range = "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] rad";
   if (!std::isfinite(request.current_angle)) return failure("current_angle must be finite (got " + formatNumber(request.current_angle) + ")");
   if (!std::isfinite(request.target_angle)) return failure("target_angle must be finite (got " + formatNumber(request.target_angle) + ")");
-  if (request.current_angle < lo - kAngleSlack || request.current_angle > hi + kAngleSlack)
-    return failure("current_angle " + formatNumber(request.current_angle) + " rad is outside the state range " + range);
+  // The tool may be anywhere a pivot left it, also beyond the grid (a downward pivot that overshot
+  // its lowest state): the first step is predicted exactly from there, the rest of the plan from
+  // where it lands. Refusing it would leave every later goal stuck until someone moved the tool.
+  if (std::abs(request.current_angle) > M_PI)
+    return failure("current_angle must satisfy |x| <= pi rad (got " + formatNumber(request.current_angle) + ")");
   if (request.target_angle < lo - kAngleSlack || request.target_angle > hi + kAngleSlack)
     return failure("target_angle " + formatNumber(request.target_angle) + " rad is outside the state range " + range);
   if (!std::isfinite(request.tolerance) || request.tolerance < 0.0)
@@ -267,7 +270,10 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
 }
 
 PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const GoalRegion& goal, bool closest) {
-  const std::size_t start = static_cast<std::size_t>(m.mdp.states().nearest(current));
+  // Q-learning's episodes start on the grid: from beyond it, at its nearest edge (the answer's
+  // prediction below is still the exact one from `current`).
+  const UniformGrid& grid = m.mdp.states();
+  const std::size_t start = static_cast<std::size_t>(grid.nearest(std::clamp(current, grid.min(), grid.max())));
   const auto key = std::make_tuple(goal.target, goal.tolerance, start);
   auto it = m.q.find(key);
   if (it == m.q.end()) {

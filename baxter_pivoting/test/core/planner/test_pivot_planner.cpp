@@ -135,7 +135,8 @@ TEST(PlannerPlan, BadRequestsNameTheProblemAndLeaveThePlannerServing) {
   std::vector<Case> cases;
   cases.push_back({request(std::nan(""), 0.52), "current_angle must be finite"});
   cases.push_back({request(0.0, std::numeric_limits<double>::infinity()), "target_angle must be finite"});
-  cases.push_back({request(-0.3, 0.52), "current_angle -0.3 rad is outside the state range"});
+  cases.push_back({request(-3.2, 0.52), "current_angle must satisfy |x| <= pi rad (got -3.2)"});
+  cases.push_back({request(4.0, 0.52), "current_angle must satisfy |x| <= pi rad (got 4)"});
   cases.push_back({request(0.0, 2.0), "target_angle 2 rad is outside the state range"});
   Case c{request(0.0, 0.52), "tolerance must be >= 0"};
   c.r.tolerance = -0.1;
@@ -420,4 +421,33 @@ TEST(PlannerPlan, AnUnreachableTargetGetsTheClosestLandingOnlyWhenAskedFor) {
   PlanRequest up = request(0.0, 0.52);
   up.closest_if_unreachable = true;
   expectSame(paper.plan(up), paper.plan(request(0.0, 0.52)));
+}
+
+TEST(PlannerPlan, ACurrentAngleBeyondTheGridIsPlannedFromExactly) {
+  // A downward pivot that overshot the lowest state (-0.1 with this grid) leaves the tool below
+  // it: the next goal is planned from there, the first step predicted exactly.
+  PlannerConfig c = paperConfig();
+  c.mdp.states = {-0.1, 1.75, 0.05};
+  const auto m = paperModel();
+  PivotPlanner p(c, m.tool, m.friction);
+  for (double current : {-0.13, -0.3}) {
+    PlanRequest r = request(current, 0.52);
+    for (const char* method : {"dp", "q_learning"}) {
+      r.method = method;
+      const PlanAnswer a = p.plan(r);
+      ASSERT_TRUE(a.success) << current << " " << method << ": " << a.message;
+      EXPECT_GT(a.initial_velocity, 0.0);
+      EXPECT_NEAR(a.predicted_angle, simulate(m, current, a.initial_velocity, a.finger_distance).final_angle, 1e-9);
+      // Q-learning's steps count from the grid's edge state (its episodes start on the grid).
+      if (a.steps_to_goal == 1 && std::string(method) == "dp") {
+        EXPECT_NEAR(a.predicted_angle, 0.52, 0.1) << current << " " << method;
+      }
+    }
+  }
+  PlanRequest small = request(-0.13, 0.0);
+  small.tolerance = 0.05;
+  const PlanAnswer a = p.plan(small);
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_EQ(a.steps_to_goal, 1);
+  EXPECT_NEAR(a.predicted_angle, 0.0, 0.05);
 }
