@@ -138,7 +138,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 # (catkin_lint would have them in bin/: deliberately not).
 #catkin_lint: ignore_once wrong_bin_install_destination
 catkin_install_python(PROGRAMS bench/bench_e2e.py bench/bench_mismatch_e2e.py bench/bench_session_e2e.py bench/bench_planner_contact_e2e.py bench/bench_planner_service.py
-  bench/bench_reach_e2e.py bench/bench_direction_e2e.py
+  bench/bench_reach_e2e.py bench/bench_direction_e2e.py bench/bench_tools_e2e.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 # The module the end-to-end benches import from their own folder (not a program).
 install(FILES bench/pivot_bench.py bench/reset_at_reach_limits.yaml bench/reset_at_reach_limits_velocity_mode.yaml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)

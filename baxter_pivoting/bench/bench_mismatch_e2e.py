@@ -11,7 +11,6 @@ or a comma-separated subset of the world names below.
 """
 import json
 import os
-import statistics
 import subprocess
 import sys
 
@@ -62,15 +61,7 @@ def measure(world, model):
         client = pivot_bench.PivotClient("bench_mismatch")
         if not client.connected():
             return None
-        runs = []
-        for _ in range(RUNS):
-            client.start_from_zero(0.1, 1.0)
-            o = client.outcome(0.79, 8)
-            last = o["records"][-1] if o["records"] else dict(mu=float("nan"), xi=float("nan"))
-            estimate = client.estimate()
-            runs.append(dict(succeeded=o["succeeded"], attempts=o["attempts"], mu=last["mu"], xi=last["xi"],
-                             identified=bool(estimate and estimate.identified)))
-        return runs
+        return client.fig9_runs(RUNS)
 
 
 def report(cells):
@@ -82,25 +73,14 @@ def report(cells):
           "(docs/model.md). \"identified\": the estimator's own verdict after the run (FrictionEstimate.identified: "
           "the observations alone fix both mu and xi); a run that reaches the goal in one attempt leaves one "
           "direction to the prior, and the estimator says so.\n" % (RUNS, WORLD_MU, WORLD_XI, LOW_XI))
-    print("| world | nodes' model | reached | median attempts | mu error median (max) | xi error median (max) | "
-          "mu and xi within 20 % | identified | identified and within 20 % |")
+    print("| world | nodes' model | %s |" % pivot_bench.FIG9_COLUMNS)
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for w, m, runs in cells:
         if runs is None:
             print("| %s | %s | no server | - | - | - | - | - | - |" % (WORLDS[w][0], MODELS[m][0]))
             continue
-        reached = [r for r in runs if r["succeeded"]]
         true_mu, true_xi = TRUTH.get(WORLDS[w][0], (WORLD_MU, WORLD_XI))
-        mu_err = [100.0 * (r["mu"] / true_mu - 1.0) for r in runs]
-        xi_err = [100.0 * (r["xi"] / true_xi - 1.0) for r in runs]
-        good = [abs(a) <= 20.0 and abs(b) <= 20.0 for a, b in zip(mu_err, xi_err)]
-        identified = [r["identified"] for r in runs]
-        worst = lambda e: max(e, key=abs)
-        print("| %s | %s | %d / %d | %s | %+.0f %% (%+.0f %%) | %+.0f %% (%+.0f %%) | %d / %d | %d | %d / %d |" % (
-            WORLDS[w][0], MODELS[m][0], len(reached), len(runs),
-            "%g" % statistics.median(r["attempts"] for r in reached) if reached else "-",
-            statistics.median(mu_err), worst(mu_err), statistics.median(xi_err), worst(xi_err), sum(good), len(runs),
-            sum(identified), sum(1 for g, i in zip(good, identified) if g and i), sum(identified)))
+        print("| %s | %s | %s |" % (WORLDS[w][0], MODELS[m][0], pivot_bench.fig9_cells(runs, true_mu, true_xi)))
 
 
 if __name__ == "__main__":

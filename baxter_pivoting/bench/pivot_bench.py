@@ -150,3 +150,37 @@ class PivotClient:
         return dict(target=target, succeeded=succeeded, attempts=r.attempts if r else 0,
                     final_angle=r.final_angle if r else float("nan"), message=r.message if r else "no result",
                     records=records, seconds=time.time() - start)
+
+    def fig9_runs(self, runs, target=0.79, max_attempts=8, guess=(0.1, 1.0)):
+        """`runs` goals of the Fig. 9 case, each from the tool at 0 and the estimate reset to `guess`:
+        a list of dicts of succeeded, attempts, the final estimate's mu and xi, and identified (the
+        estimator's own verdict after the goal)."""
+        out = []
+        for _ in range(runs):
+            self.start_from_zero(*guess)
+            o = self.outcome(target, max_attempts)
+            last = o["records"][-1] if o["records"] else dict(mu=float("nan"), xi=float("nan"))
+            estimate = self.estimate()
+            out.append(dict(succeeded=o["succeeded"], attempts=o["attempts"], mu=last["mu"], xi=last["xi"],
+                            identified=bool(estimate and estimate.identified)))
+        return out
+
+
+FIG9_COLUMNS = ("reached | median attempts | mu error median (max) | xi error median (max) | mu and xi within 20 % | "
+                "identified | identified and within 20 %")
+
+
+def fig9_cells(runs, true_mu, true_xi):
+    """The FIG9_COLUMNS cells ("a | b | ...") of fig9_runs' runs against the world's friction."""
+    import statistics
+
+    reached = [r for r in runs if r["succeeded"]]
+    mu_err = [100.0 * (r["mu"] / true_mu - 1.0) for r in runs]
+    xi_err = [100.0 * (r["xi"] / true_xi - 1.0) for r in runs]
+    good = [abs(a) <= 20.0 and abs(b) <= 20.0 for a, b in zip(mu_err, xi_err)]
+    identified = [r["identified"] for r in runs]
+    worst = lambda e: max(e, key=abs)
+    return "%d / %d | %s | %+.0f %% (%+.0f %%) | %+.0f %% (%+.0f %%) | %d / %d | %d | %d / %d" % (
+        len(reached), len(runs), "%g" % statistics.median(r["attempts"] for r in reached) if reached else "-",
+        statistics.median(mu_err), worst(mu_err), statistics.median(xi_err), worst(xi_err), sum(good), len(runs),
+        sum(identified), sum(1 for g, i in zip(good, identified) if g and i), sum(identified))

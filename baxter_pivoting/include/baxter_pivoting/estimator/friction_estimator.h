@@ -179,9 +179,18 @@ double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimator
 /// One weighted least-squares fit of (mu, xi) to `observations` (all assumed usable), with prior
 /// residuals toward (centre_mu, centre_xi), starting from (start_mu, start_xi). Never returns a
 /// non-finite or non-positive coefficient: if Ceres fails, or the final cost or RMS is not finite,
-/// the start is returned, with converged = false and failed = true.
+/// the start is returned, with converged = false and failed = true. When that fit leaves a
+/// direction free with two or more observations (a plateau: xi far too low moves no angle), fits
+/// from starts 2 and 4 ln units along it either way are tried too, and the one with the lowest
+/// fitObjective is returned.
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
                         double centre_mu, double centre_xi, double start_mu, double start_xi);
+
+/// What the fit minimises at (mu, xi), up to a constant: the robust cost of the angle residuals,
+/// weighted by the finger error at (mu, xi), plus their normaliser -sum ln(factor), plus the
+/// prior's cost toward (centre_mu, centre_xi). Infinite where a prediction cannot be made.
+double fitObjective(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
+                    double centre_mu, double centre_xi, double mu, double xi);
 
 /// The stateful estimator behind the node: the accepted observations, the prior, the estimate.
 class FrictionEstimator {

@@ -101,6 +101,10 @@ struct DirectionPriorResidual {
 /// How firmly the prior holds a direction the data leave unconstrained: as a measurement of that
 /// coordinate with standard deviation 0.1 in ln units, against the data's > identifiability_log_sigma.
 constexpr double kWeakDirectionWeight = 10.0;
+/// Starts (ln units along the weak direction, from the first fit) of the fits that look for another
+/// basin when the first leaves a direction free, and the objective a fit must gain to win.
+constexpr double kPlateauStarts[] = {-4.0, -2.0, 2.0, 4.0};
+constexpr double kPlateauMinGain = 1e-3;
 
 ceres::LossFunction* makeLoss(LossType type, double scale_rad, double sigma) {
   // The residuals are in units of sigma, so the loss scale is too.
@@ -457,8 +461,10 @@ double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimator
   }
 }
 
-FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
-                        double centre_mu, double centre_xi, double start_mu, double start_xi) {
+namespace {
+/// fitFriction from one start.
+FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                            double centre_mu, double centre_xi, double start_mu, double start_xi) {
   FrictionFit fit;
   fit.observations_used = observations.size();
   std::vector<double> factors(observations.size(), 1.0);
@@ -582,6 +588,46 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
        << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
   }
   fit.message = os.str();
+  return fit;
+}
+}  // namespace
+
+double fitObjective(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                    double centre_mu, double centre_xi, double mu, double xi) {
+  double p[2] = {std::log(mu), std::log(xi)};
+  const std::vector<double> factors = noiseFactors(observations, c, p);
+  auto problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, p);
+  double cost = 0.0;
+  if (!problem->Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr) || !std::isfinite(cost))
+    return std::numeric_limits<double>::infinity();
+  // Each residual's sd is angle_sigma / factor: its normaliser, so that a point where the finger
+  // error makes the angles noisier does not explain them better merely by expecting more noise.
+  for (double f : factors) cost -= std::log(f);
+  return cost;
+}
+
+FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                        double centre_mu, double centre_xi, double start_mu, double start_xi) {
+  FrictionFit fit = fitFrictionFrom(observations, c, centre_mu, centre_xi, start_mu, start_xi);
+  if (!fit.rank_deficient || fit.failed || observations.size() < 2) return fit;
+  // A direction the data seem to leave free may be a plateau, not the data's verdict: with xi far
+  // too low the Coulomb term moves no angle, so ln xi has no gradient there and the fit stays where
+  // the paper's guess (xi 1) put it, whatever the pivots at other grips say (mu 2x, xi 1.5x the
+  // paper's: 3 pivots at 3 grips ended at xi -95 %, rms 0.022 rad against the world's 0.005).
+  // Fits from starts along that direction find another basin if there is one; the likelier wins.
+  double best = fitObjective(observations, c, centre_mu, centre_xi, fit.mu, fit.xi);
+  const std::array<double, 2> w = fit.weak_direction;
+  for (double k : kPlateauStarts) {
+    const double mu = fit.mu * std::exp(k * w[0]), xi = fit.xi * std::exp(k * w[1]);
+    FrictionFit other = fitFrictionFrom(observations, c, centre_mu, centre_xi, mu, xi);
+    if (other.failed) continue;
+    const double objective = fitObjective(observations, c, centre_mu, centre_xi, other.mu, other.xi);
+    if (objective < best - kPlateauMinGain) {
+      best = objective;
+      other.iterations += fit.iterations;
+      fit = std::move(other);
+    }
+  }
   return fit;
 }
 

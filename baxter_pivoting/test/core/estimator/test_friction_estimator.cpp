@@ -592,6 +592,59 @@ TEST(FrictionFit, BoundsHoldEvenWhenTheDataAskForMore) {
   EXPECT_LE(fit.mu, config.mu_max * (1 + 1e-9));
 }
 
+TEST(FrictionFit, AFitStuckOnTheLowXiPlateauLooksAlongItsFreeDirection) {
+  // Two pivots the simulated Baxter made (2026-12-24) in a world of mu 0.01136, xi 17.96 (2x and
+  // 1.5x the paper's), from the paper's guess: at 18.3 mm, then at 17.1 mm. After the first the
+  // estimate sits at xi ~1, where the Coulomb term moves no angle: ln xi has no gradient there,
+  // and a fit from it alone went further down (xi 0.08, rms 0.016 rad) and said identified. The
+  // fits from starts along the free direction find the data's basin.
+  FrictionEstimatorConfig c = wrongPriorConfig();  // as config/estimator.yaml
+  c.prior_weight = 1.0;
+  c.prior_loss = LossType::kCauchy;
+  c.angle_sigma = 0.005;
+  c.finger_sigma = 0.0001;
+  c.opening_speed = 0.0833;
+  auto pivot = [](double start, double velocity, double d, double observed, double deceleration, double turn,
+                  double along, double ramp, double release) {
+    FrictionObservation o;
+    o.start_angle = start;
+    o.initial_velocity = velocity;
+    o.finger_distance = d;
+    o.observed_angle = observed;
+    o.stop_deceleration = deceleration;
+    o.stop_turn_share = turn;
+    o.stop_along_share = along;
+    o.ramp_acceleration = ramp;
+    o.grip_distance = 0.016;
+    o.release_angle = release;
+    return o;
+  };
+  const std::vector<FrictionObservation> pivots{
+      pivot(0.00040118, 20.3275, 0.0183, 0.330257, 1316.72, 0.222639, 0.135583, 78.2343, -0.0010976),
+      pivot(0.330059, 18.06987, 0.0171, 0.557942, 1168.87, 0.240556, 0.381044, 76.9213, 0.329182)};
+  for (const bool look : {true, false}) {
+    FrictionEstimatorConfig k = c;
+    if (!look) k.identifiability_log_sigma = 1e9;  // every direction counted as fixed: no second look
+    FrictionEstimator estimator(k);
+    ASSERT_EQ(estimator.add(pivots[0]).verdict, FrictionEstimator::Verdict::kAccepted);
+    EXPECT_TRUE(estimator.estimate().rank_deficient) << "one pivot leaves a direction free";
+    EXPECT_LT(estimator.estimate().xi, 2.0) << estimator.estimate().message;
+    ASSERT_EQ(estimator.add(pivots[1]).verdict, FrictionEstimator::Verdict::kAccepted);
+    const FrictionFit& fit = estimator.estimate();
+    if (look) {
+      EXPECT_FALSE(fit.rank_deficient) << fit.message;
+      EXPECT_LT(relativeError(fit.mu, 0.01136), 0.1) << fit.message;
+      EXPECT_LT(relativeError(fit.xi, 17.964), 0.25) << fit.message;
+      EXPECT_LT(fit.rms, 0.002) << fit.message;
+      EXPECT_LT(fitObjective(pivots, c, kWrongMu, kWrongXi, fit.mu, fit.xi),
+                fitObjective(pivots, c, kWrongMu, kWrongXi, 0.01363, 0.083));
+    } else {
+      EXPECT_LT(fit.xi, 1.0) << fit.message;
+      EXPECT_GT(fit.rms, 0.01) << fit.message;
+    }
+  }
+}
+
 TEST(FrictionFit, PreviousEstimateAsCentreAlsoConverges) {
   auto config = wrongPriorConfig();
   config.prior_centre = PriorCentre::kPreviousEstimate;
