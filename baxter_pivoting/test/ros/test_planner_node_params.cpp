@@ -49,6 +49,35 @@ TEST(PlannerParams, AMissingKeyNamesItselfAndAnOutOfRangeOneIsRefused) {
   own.setParam("max_cached_models", cached);
 }
 
+TEST(PlannerParams, AKeyOfTheWrongTypeIsRefusedNamingWhatItHolds) {
+  // YAML 1.1 reads 1e-1 (no decimal point) as a string: refused as such, not as "missing".
+  ros::NodeHandle own("~");
+  const double tolerance = yamlValue("tolerance");
+  own.setParam("tolerance", std::string("1e-1"));
+  try {
+    ParamReader reader(own);
+    loadPlannerConfig(reader);
+    ADD_FAILURE() << "a string tolerance was accepted";
+  } catch (const ParameterError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("tolerance must be a number (got the string \"1e-1\")"), std::string::npos) << what;
+    EXPECT_NE(what.find("decimal point"), std::string::npos) << what;
+  }
+  own.setParam("tolerance", tolerance);
+  // The shared tool too: a string inertia names itself.
+  ros::NodeHandle shared("/pivot");
+  double inertia = 0.0;
+  ASSERT_TRUE(shared.getParam("tool/inertia", inertia));
+  shared.setParam("tool/inertia", std::string("2e-05"));
+  try {
+    loadToolParameters(shared);
+    ADD_FAILURE() << "a string inertia was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("/pivot/tool/inertia must be a number"), std::string::npos) << e.what();
+  }
+  shared.setParam("tool/inertia", inertia);
+}
+
 }  // namespace
 }  // namespace baxter_pivoting
 

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -23,19 +24,56 @@ struct ParameterError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The parameter `name` (resolved in `nh`), which must exist.
+namespace detail {
+template <typename T>
+const char* expectedParamType() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_integral_v<T>) return "an integer";
+  else if constexpr (std::is_floating_point_v<T>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "a list or map of the expected types";
+}
+
+/// A parameter that is set but not of the type asked for: named, with what it holds. A string
+/// where a number belongs is most often YAML 1.1 reading a number without a decimal point
+/// (2e-05) as a string: the message says so.
+inline ParameterError wrongParamType(const ros::NodeHandle& nh, const std::string& name, const char* expected) {
+  XmlRpc::XmlRpcValue v;
+  std::string got = "another type";
+  if (nh.getParam(name, v)) {
+    switch (v.getType()) {
+      case XmlRpc::XmlRpcValue::TypeString: got = "the string \"" + static_cast<std::string&>(v) + "\""; break;
+      case XmlRpc::XmlRpcValue::TypeBoolean: got = "a boolean"; break;
+      case XmlRpc::XmlRpcValue::TypeInt: got = "an integer"; break;
+      case XmlRpc::XmlRpcValue::TypeDouble: got = "a number"; break;
+      case XmlRpc::XmlRpcValue::TypeArray: got = "a list"; break;
+      case XmlRpc::XmlRpcValue::TypeStruct: got = "a map"; break;
+      default: break;
+    }
+  }
+  std::string message = "parameter " + nh.resolveName(name) + " must be " + expected + " (got " + got + ")";
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString && std::string(expected) == "a number")
+    message += "; YAML 1.1 reads a number without a decimal point, such as 2e-05, as a string: write 2.0e-05";
+  return ParameterError(message);
+}
+}  // namespace detail
+
+/// The parameter `name` (resolved in `nh`), which must exist and be of type T.
 template <typename T>
 T requireParam(const ros::NodeHandle& nh, const std::string& name) {
   T value;
-  if (!nh.getParam(name, value)) throw ParameterError("missing parameter " + nh.resolveName(name));
-  return value;
+  if (nh.getParam(name, value)) return value;
+  if (nh.hasParam(name)) throw detail::wrongParamType(nh, name, detail::expectedParamType<T>());
+  throw ParameterError("missing parameter " + nh.resolveName(name));
 }
 
-/// The parameter `name`, or `fallback` when it is not set.
+/// The parameter `name`, or `fallback` when it is not set; set but of another type, refused.
 template <typename T>
 T optionalParam(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
   T value;
-  return nh.getParam(name, value) ? value : fallback;
+  if (nh.getParam(name, value)) return value;
+  if (nh.hasParam(name)) throw detail::wrongParamType(nh, name, detail::expectedParamType<T>());
+  return fallback;
 }
 
 /// A finite double parameter inside [lo, hi].
@@ -74,6 +112,7 @@ class ParamReader {
     read_.insert(name);
     T value;
     if (nh_.getParam(name, value)) return value;
+    if (nh_.hasParam(name)) throw detail::wrongParamType(nh_, name, detail::expectedParamType<T>());
     fallbacks_.insert(name);
     return fallback;
   }
