@@ -37,12 +37,14 @@ def main():
 def measure(row):
     _, tool, (mu, xi) = ROWS[row]
     args = ["mu:=0.1", "xi:=1.0", "world_mu:=%r" % mu, "world_xi:=%r" % xi]
-    with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
-        if tool:
+    tool_file = None
+    if tool:
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
             # Fixed point: YAML 1.1 reads 2e-05 (no dot) as a string.
             f.write("tool:\n  inertia: %.9f\n  mass: %.9f\n  radius: %.9f\n" % tool)
-            args += ["tool_overrides:=" + f.name, "world_inertia:=%r" % tool[0], "world_mass:=%r" % tool[1],
-                     "world_r:=%r" % tool[2]]
+        tool_file = f.name
+        args += ["tool_overrides:=" + tool_file, "world_inertia:=%r" % tool[0], "world_mass:=%r" % tool[1],
+                 "world_r:=%r" % tool[2]]
     try:
         port = pivot_bench.use_free_master()
         with pivot_bench.demo_launch(port, "bench_tools", args):
@@ -51,7 +53,8 @@ def measure(row):
                 return None
             return client.fig9_runs(RUNS)
     finally:
-        os.unlink(f.name)
+        if tool_file:
+            os.unlink(tool_file)
 
 
 def report(measured):

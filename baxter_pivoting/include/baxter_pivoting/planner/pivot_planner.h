@@ -301,6 +301,8 @@ class PivotPlanner {
                                const std::vector<Transition>& row, double only_distance, bool closest,
                                const std::string& why) const;
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
+  /// Whether a pivot at `finger_distance` loses the tool at most noise/max_contact_loss of the time.
+  bool keepsTheTool(double finger_distance) const;
   /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds
   /// (the goal, or grid states needing at most budget - 1 more), rad; negative outside.
   double successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,

@@ -34,10 +34,11 @@ const char* expectedParamType() {
   else return "a list or map of the expected types";
 }
 
-/// A parameter that is set but not of the type asked for: named, with what it holds. A string
-/// where a number belongs is most often YAML 1.1 reading a number without a decimal point
-/// (2e-05) as a string: the message says so.
-inline ParameterError wrongParamType(const ros::NodeHandle& nh, const std::string& name, const char* expected) {
+/// A parameter that is set but not of type T: named, with what it holds. A string where a number
+/// belongs is most often YAML 1.1 reading a number without a decimal point (2e-05) as a string:
+/// the message says so.
+template <typename T>
+ParameterError wrongParamType(const ros::NodeHandle& nh, const std::string& name) {
   XmlRpc::XmlRpcValue v;
   std::string got = "another type";
   if (nh.getParam(name, v)) {
@@ -51,10 +52,18 @@ inline ParameterError wrongParamType(const ros::NodeHandle& nh, const std::strin
       default: break;
     }
   }
-  std::string message = "parameter " + nh.resolveName(name) + " must be " + expected + " (got " + got + ")";
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeString && std::string(expected) == "a number")
+  std::string message = "parameter " + nh.resolveName(name) + " must be " + expectedParamType<T>() + " (got " + got + ")";
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString && std::is_floating_point_v<T>)
     message += "; YAML 1.1 reads a number without a decimal point, such as 2e-05, as a string: write 2.0e-05";
   return ParameterError(message);
+}
+
+/// Reads `name` into `value`: true when set, false when not; set but not of type T, refused.
+template <typename T>
+bool readParam(const ros::NodeHandle& nh, const std::string& name, T& value) {
+  if (nh.getParam(name, value)) return true;
+  if (nh.hasParam(name)) throw wrongParamType<T>(nh, name);
+  return false;
 }
 }  // namespace detail
 
@@ -62,18 +71,15 @@ inline ParameterError wrongParamType(const ros::NodeHandle& nh, const std::strin
 template <typename T>
 T requireParam(const ros::NodeHandle& nh, const std::string& name) {
   T value;
-  if (nh.getParam(name, value)) return value;
-  if (nh.hasParam(name)) throw detail::wrongParamType(nh, name, detail::expectedParamType<T>());
-  throw ParameterError("missing parameter " + nh.resolveName(name));
+  if (!detail::readParam(nh, name, value)) throw ParameterError("missing parameter " + nh.resolveName(name));
+  return value;
 }
 
 /// The parameter `name`, or `fallback` when it is not set; set but of another type, refused.
 template <typename T>
 T optionalParam(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
   T value;
-  if (nh.getParam(name, value)) return value;
-  if (nh.hasParam(name)) throw detail::wrongParamType(nh, name, detail::expectedParamType<T>());
-  return fallback;
+  return detail::readParam(nh, name, value) ? value : fallback;
 }
 
 /// A finite double parameter inside [lo, hi].
@@ -111,8 +117,7 @@ class ParamReader {
   T optional(const std::string& name, const T& fallback) {
     read_.insert(name);
     T value;
-    if (nh_.getParam(name, value)) return value;
-    if (nh_.hasParam(name)) throw detail::wrongParamType(nh_, name, detail::expectedParamType<T>());
+    if (detail::readParam(nh_, name, value)) return value;
     fallbacks_.insert(name);
     return fallback;
   }

@@ -249,7 +249,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   bool chosen_safe = false;
   for (const auto& [margin, a] : candidates) {
     const PivotCommand& action = m.mdp.actions()[a];
-    const bool safe = noise_.contactLoss(tool_.d0 - action.finger_distance) <= config_.noise.max_contact_loss;
+    const bool safe = keepsTheTool(action.finger_distance);
     if (chosen_safe && !safe) continue;
     const bool safer = safe && !chosen_safe;
     const double p = successProbability(m.mdp, current, action, goal, best, steps, noise_, safer ? 0.0 : chosen_p);
@@ -323,7 +323,7 @@ PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, 
     if (row[a].failed() || !row[a].stopped() || action.velocity == 0.0) continue;
     const double gap = std::abs(row[a].final_angle - goal.target);
     if (!(gap < required)) continue;
-    const bool safe = noise_.contactLoss(tool_.d0 - action.finger_distance) <= config_.noise.max_contact_loss;
+    const bool safe = keepsTheTool(action.finger_distance);
     if (chosen_safe && !safe) continue;
     if ((safe && !chosen_safe) || gap < chosen_gap - 1e-9) {
       chosen = a;
@@ -337,6 +337,10 @@ PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, 
                    formatNumber(friction_.xi) + "): the closest landing instead, " +
                    formatNumber(answer.predicted_angle - goal.target) + " rad from the target";
   return answer;
+}
+
+bool PivotPlanner::keepsTheTool(double finger_distance) const {
+  return noise_.contactLoss(tool_.d0 - finger_distance) <= config_.noise.max_contact_loss;
 }
 
 double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried) {
