@@ -102,9 +102,10 @@ class E2EGoals(unittest.TestCase):
                            "the guess predicted the first attempt within %.3f rad" % first_error)
         self.assertGreater(len(set(r.finger_distance for r in records)), 1, "every attempt at one finger distance")
         self.assertTrue(estimate.identified, estimate.message)
-        summary = "final estimate mu %.5g xi %.5g (true %.5g, %.5g), rms %.4f after %d attempt(s)" % (
-            estimate.mu, estimate.xi, rospy.get_param("~world_mu"), rospy.get_param("~world_xi"), estimate.rms,
-            len(records))
+        summary = "final estimate mu %.5g xi %.5g (sd %.2g, %.2g; true %.5g, %.5g), rms %.4f after %d attempt(s)" % (
+            estimate.mu, estimate.xi, math.sqrt(max(estimate.covariance[0], 0.0)),
+            math.sqrt(max(estimate.covariance[3], 0.0)), rospy.get_param("~world_mu"), rospy.get_param("~world_xi"),
+            estimate.rms, len(records))
         rospy.loginfo(summary)
         for name, est in (("mu", estimate.mu), ("xi", estimate.xi)):
             truth = rospy.get_param("~world_" + name)

@@ -8,7 +8,8 @@ Private parameters (lists of the same length, one entry per goal):
   tolerances        rad (0 = the executor's default)
   max_attempts      per goal (0 = the executor's default)
   exact_attempts    the goal must take exactly this many attempts (0 = any)
-  world_mu, world_xi  (optional) after the first goal, the estimate must be within 20 % of these
+  world_mu, world_xi  (optional) after goal estimate_after (1 = the first; default), the estimate
+                    must be within 20 % of these
   goal_timeout      s per goal
 A goal whose target lies below the tool's angle must start with a downward pivot (theta_dot_0 < 0),
 and every record's start must be the previous goal's final angle or a later attempt's observation:
@@ -43,6 +44,7 @@ class E2ESequence(unittest.TestCase):
         self.assertTrue(len(tolerances) == len(max_attempts) == len(exact) == n, "the lists differ in length")
         default_tolerance = rospy.get_param("/pivot/executor/default_tolerance")
         previous = None  # the tool's angle after the previous goal
+        records = 0  # attempts so far, in every goal
         for i, target in enumerate(targets):
             state, result = self.client.run(target, timeout, tolerance=tolerances[i], max_attempts=max_attempts[i])
             rospy.loginfo("goal %d (%.3f rad): %s", i + 1, target, describe(state, result))
@@ -54,6 +56,7 @@ class E2ESequence(unittest.TestCase):
             tol = tolerances[i] if tolerances[i] > 0 else default_tolerance
             self.assertLessEqual(abs(result.final_angle - target), tol + 1e-9)
             self.assertEqual(result.attempts, len(result.records))
+            records += len(result.records)
             if exact[i]:
                 self.assertEqual(result.attempts, exact[i], "goal %d took %d attempt(s), the scenario needs %d"
                                  % (i + 1, result.attempts, exact[i]))
@@ -70,13 +73,20 @@ class E2ESequence(unittest.TestCase):
             for a, b in zip(result.records, result.records[1:]):
                 self.assertLess(abs(b.start_angle - a.observed_angle), 0.03)
             previous = result.final_angle
-            if i == 0 and rospy.has_param("~world_mu"):
+            if i + 1 == rospy.get_param("~estimate_after", 1) and rospy.has_param("~world_mu"):
                 estimate = rospy.wait_for_message("/pivot/friction", FrictionEstimate, timeout=10.0)
+                rospy.loginfo("after goal %d: estimate mu %.5g xi %.5g (sd %.2g, %.2g), rms %.4f, %d observations",
+                              i + 1, estimate.mu, estimate.xi, math.sqrt(max(estimate.covariance[0], 0.0)),
+                              math.sqrt(max(estimate.covariance[3], 0.0)), estimate.rms, estimate.observations_used)
+                # Every attempt so far was used, the fit explains them and fixes both coefficients.
+                self.assertEqual(estimate.observations_used, records)
+                self.assertLess(estimate.rms, 0.5 * default_tolerance)
+                self.assertTrue(estimate.identified, estimate.message)
                 for name, est in (("mu", estimate.mu), ("xi", estimate.xi)):
                     truth = rospy.get_param("~world_" + name)
                     self.assertTrue(math.isfinite(est) and est > 0, "%s estimate %r" % (name, est))
-                    self.assertLessEqual(abs(est - truth), 0.2 * truth, "%s %.5g not within 20 %% of %.5g"
-                                         % (name, est, truth))
+                    self.assertLessEqual(abs(est - truth), 0.2 * truth, "%s %.5g not within 20 %% of %.5g after goal %d"
+                                         % (name, est, truth, i + 1))
 
 
 if __name__ == "__main__":
