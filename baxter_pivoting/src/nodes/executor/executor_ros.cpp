@@ -551,9 +551,7 @@ PivotExecutor::ExecutedPivot PivotExecutor::executePivot(double angle, const Pla
   const Stage2Outcome stopped = stage2Release(motion, accelerated.released);
   stage3Rotate(action, stopped, motion.arm_stop_duration);
   ExecutedPivot out;
-  out.cruise_from = accelerated.cruise_from;
-  out.fingers_from = accelerated.fingers_from;
-  out.stop_at = accelerated.stop_at;
+  out.cruise = accelerated.cruise;
   const DeliveredVelocity delivered =
       deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
@@ -679,11 +677,11 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
       arm_.gripperGo(m.release_percent);
       fingers_closed_ = false;
       out.released = true;
-      out.fingers_from = ros::Time::now() + ros::Duration(settings_.gripper_timing.latency);
+      out.cruise.fingers_from = ros::Time::now() + ros::Duration(settings_.gripper_timing.latency);
     }
     if (cycle.stop) {
-      out.stop_at = ros::Time::now();
-      if (!out.released || out.fingers_from > out.stop_at) out.fingers_from = out.stop_at;
+      out.cruise.stop_at = ros::Time::now();
+      if (!out.released || out.cruise.fingers_from > out.cruise.stop_at) out.cruise.fingers_from = out.cruise.stop_at;
       break;
     }
     const double t = timing.clock();
@@ -719,8 +717,8 @@ PivotExecutor::Stage1Outcome PivotExecutor::stage1Accelerate(const PivotMotion& 
   // What the stop hands the tool, from the joints' own velocities at full speed.
   const double cruise_start = timing.cruiseStart();
   if (!std::isnan(cruise_start)) {
-    out.cruise_from = start + ros::Duration(cruise_start);
-    out.shares = measuredCruiseShares(m.angle, m.tip_T_pivot, out.cruise_from);
+    out.cruise.from = start + ros::Duration(cruise_start);
+    out.shares = measuredCruiseShares(m.angle, m.tip_T_pivot, out.cruise.from);
   }
   return out;
 }
@@ -784,10 +782,11 @@ void PivotExecutor::onToolAngle(const ToolAngle::ConstPtr& msg) {
 }
 
 double PivotExecutor::cruiseAngleOf(const ExecutedPivot& pivot) {
-  if (pivot.cruise_from.isZero() || pivot.fingers_from < pivot.cruise_from) return std::numeric_limits<double>::quiet_NaN();
+  const CruiseWindow& w = pivot.cruise;
+  if (w.from.isZero() || w.fingers_from < w.from) return std::numeric_limits<double>::quiet_NaN();
   std::lock_guard<std::mutex> lock(angles_mutex_);
-  return cruiseAngle(std::vector<AngleSample>(angles_.begin(), angles_.end()), pivot.cruise_from.toSec(),
-                     pivot.fingers_from.toSec(), pivot.stop_at.toSec());
+  return cruiseAngle(std::vector<AngleSample>(angles_.begin(), angles_.end()), w.from.toSec(), w.fingers_from.toSec(),
+                     w.stop_at.toSec());
 }
 
 std::optional<PivotMotionShares> PivotExecutor::measuredCruiseShares(double angle, const Eigen::Isometry3d& tip_T_pivot,

@@ -83,6 +83,12 @@ class PivotExecutor {
     bool envelope_law = false;  ///< stage 1 by the envelope's law (stage1JointVelocities), else the fixed twist
     double arm_stop_duration = 0.0;  ///< s the stop takes (the envelope's check, else stage2/arm_stop_duration)
   };
+  /// Stage 1's cruise in the closed grip, where the camera sees its slip: from the cruise's start
+  /// to the fingers' first motion (the release command plus the gripper's latency, or the stop
+  /// command), and the stop command. `from` zero: no cruise was timed.
+  struct CruiseWindow {
+    ros::Time from, fingers_from, stop_at;
+  };
   struct Stage1Outcome {
     bool released = false;   ///< the release command went out during the cruise
     double twist_scale = 1.0;  ///< smallest fraction of the twist the limits allowed at full speed
@@ -90,9 +96,7 @@ class PivotExecutor {
     std::optional<PivotMotionShares> shares;
     /// rad/s from those joint velocities (Eq. 7: across + turn; NaN: none)
     double measured() const { return shares ? shares->across + shares->turn : std::numeric_limits<double>::quiet_NaN(); }
-    /// The cruise in the closed grip: from its start to the fingers' first motion (the release
-    /// command plus the gripper's latency, or the stop command), and the stop command.
-    ros::Time cruise_from, fingers_from, stop_at;
+    CruiseWindow cruise;
   };
   struct Stage2Outcome {
     ros::Time stop;  ///< when the stop command went out
@@ -106,7 +110,7 @@ class PivotExecutor {
     /// and the split of theta_dot_0 at the stop command (measured with the velocity, else the
     /// envelope's; both 0 with release/stop_split false).
     StopProfile stop;
-    ros::Time cruise_from, fingers_from, stop_at;  ///< Stage1Outcome's: where the camera sees stage 1's slip
+    CruiseWindow cruise;  ///< Stage1Outcome's
   };
 
   void onGoal(GoalHandle gh);
