@@ -55,6 +55,10 @@ struct NoiseConfig {
   /// The robust choice avoids actions whose probability of losing the tool, P(d + error >= d0),
   /// exceeds this, whenever an equally short action stays below it.
   double max_contact_loss = 0.01;
+  /// Method dp: a plan whose every grip stays within max_contact_loss comes before a shorter one
+  /// that does not, when it fits the request's max_steps (false: the shortest plan first, the
+  /// paper's objective, then the safest of its equally short actions).
+  bool keep_tool_first = true;
   /// The identification probe (explore_away_from) is chosen among the finger distances whose
   /// P(d + error >= d0) stays below this (all of them if none does). Looser than the robust
   /// choice's limit: a probe far from the distances tried is what separates mu from xi.
@@ -90,7 +94,9 @@ struct StepsToGoal {
 
 /// Shortest path (unit-cost value iteration) over the table: sweep k = 1, 2, ... assigns k to the
 /// states with an action whose outcome needs k - 1 more; stops when a sweep assigns nothing.
-StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& goal);
+/// `usable` (one flag per action; empty: all): the actions the paths may take.
+StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& goal,
+                              const std::vector<bool>& usable = {});
 
 // ---- Q-learning -------------------------------------------------------------------------------
 
@@ -188,6 +194,10 @@ struct PlanRequest {
   /// failing; still a failure when no action moves the tool closer. For a model that may be wrong
   /// (a friction estimate not yet identified): the pivot teaches the estimator what the world does.
   bool closest_if_unreachable = false;
+  /// The steps the plan may take (the executor: the goal's attempts left); 0 = any. A plan that
+  /// keeps the tool (NoiseConfig::keep_tool_first) is preferred only within it; a shorter plan
+  /// is still answered when it alone fits.
+  int max_steps = 0;
 };
 
 struct PlanAnswer {
@@ -221,7 +231,7 @@ To& copyPlannedAction(const From& from, To& to) {
 /// A PlanRequest from the PlanPivot service request (or any type with its fields).
 #define BAXTER_PIVOTING_PLAN_REQUEST_FIELDS(X) \
   X(current_angle) X(target_angle) X(tolerance) X(gravity) X(gravity_direction) X(method) X(explore_away_from) \
-  X(closest_if_unreachable)
+  X(closest_if_unreachable) X(max_steps)
 
 template <typename From>
 PlanRequest toPlanRequest(const From& from) {
@@ -284,16 +294,19 @@ class PivotPlanner {
     PivotMdp mdp;
     TransitionTable table;
     std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
+    std::map<std::pair<double, double>, StepsToGoal> dp_keeping;     // the same, by grips that keep the tool
     std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
   };
-  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double, bool>;
+  using AnswerKey = std::tuple<std::string, double, double, double, double, double, double, bool, int>;
 
   ModelCache& model(const InPlaneGravity& gravity);
   /// `only_distance`: NaN = any finger distance, else the first step must use this one.
   /// `closest`: PlanRequest::closest_if_unreachable.
+  /// `max_steps`: PlanRequest's (0 = any).
   PlanAnswer solve(const std::string& method, double current, const GoalRegion& goal, const InPlaneGravity& gravity,
-                   double only_distance, bool closest);
-  PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance, bool closest);
+                   double only_distance, bool closest, int max_steps);
+  PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance, bool closest,
+                    int max_steps);
   PlanAnswer planQLearning(ModelCache& m, double current, const GoalRegion& goal, bool closest);
   /// The unreachable target's answer: the failure `why`, or with `closest` the action of `row`
   /// (restricted to `only_distance` unless NaN) landing closest to the target, if closer than `current`.

@@ -105,6 +105,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
     return failure("tolerance must be >= 0 (got " + formatNumber(request.tolerance) + "; 0 = the configured " + formatNumber(config_.mdp.tolerance) + ")");
   if (request.tolerance > hi - lo)
     return failure("tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range);
+  if (request.max_steps < 0)
+    return failure("max_steps must be >= 0 (got " + formatNumber(request.max_steps) + "; 0 = any number of steps)");
   const std::string method = request.method.empty() ? config_.method : request.method;
   if (method != "dp" && method != "q_learning") return failure("unknown method '" + request.method + "' (dp | q_learning)");
   // A direction is an angle: beyond one turn either way it is garbage, not a direction (NaN
@@ -141,7 +143,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   // NaN never compares equal: key "any distance" as -1.
   const AnswerKey key{method, request.current_angle, goal.target, goal.tolerance, gravity.g_p,
                       gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance,
-                      request.closest_if_unreachable};
+                      request.closest_if_unreachable, config_.noise.keep_tool_first ? request.max_steps : 0};
   const auto cached = answers_.find(key);
   if (cached != answers_.end()) {
     ++stats_.answer_cache_hits;
@@ -149,7 +151,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   }
   PlanAnswer answer;
   try {
-    answer = solve(method, request.current_angle, goal, gravity, only_distance, request.closest_if_unreachable);
+    answer = solve(method, request.current_angle, goal, gravity, only_distance, request.closest_if_unreachable,
+                   request.max_steps);
   } catch (const std::exception& e) {  // a model that cannot be built (should not happen after validation)
     return failure(std::string("planning failed: ") + e.what());
   }
@@ -160,7 +163,7 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
 }
 
 PlanAnswer PivotPlanner::solve(const std::string& method, double current, const GoalRegion& goal,
-                               const InPlaneGravity& gravity, double only_distance, bool closest) {
+                               const InPlaneGravity& gravity, double only_distance, bool closest, int max_steps) {
   ModelCache& m = model(gravity);
   if (goal.contains(current)) {
     // Nothing to do: report the firmest grip holding the tool where it is.
@@ -169,7 +172,8 @@ PlanAnswer PivotPlanner::solve(const std::string& method, double current, const 
     a.message = "already within tolerance of the target";
     return a;
   }
-  return method == "dp" ? planDp(m, current, goal, only_distance, closest) : planQLearning(m, current, goal, closest);
+  return method == "dp" ? planDp(m, current, goal, only_distance, closest, max_steps)
+                        : planQLearning(m, current, goal, closest);
 }
 
 double PivotPlanner::successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,
@@ -205,7 +209,7 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
 }
 
 PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance,
-                                bool closest) {
+                                bool closest, int max_steps) {
   // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
   // compute the table only that far (the rows of the states up to the goal).
   const double upper = goal.target + goal.tolerance;
@@ -233,17 +237,42 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
     if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
     return unreachableAnswer(m, current, goal, row, only_distance, closest, why);
   }
+  // A plan whose every grip keeps the tool (noise/max_contact_loss) comes before a shorter one that
+  // risks it, when it fits max_steps: a lost tool ends the task (and on the robot falls), one step
+  // more does not. A finger offset the configuration does not know makes the widest grips far
+  // riskier than modelled (a world 0.2 mm wider lost the tool in 2 of 3 downward pivots at
+  // 18.7 mm). Otherwise the shortest plan goes, the safest of its equally short actions first.
+  const std::size_t n_actions = m.mdp.actions().size();
+  std::vector<bool> keeps(n_actions);
+  for (std::size_t a = 0; a < n_actions; ++a) keeps[a] = keepsTheTool(m.mdp.actions()[a].finger_distance);
+  int best_keeping = kUnreachable;
+  const StepsToGoal* keeping = nullptr;
+  if (config_.noise.keep_tool_first && (max_steps <= 0 || best < max_steps)) {
+    auto kit = m.dp_keeping.find(policy_key);
+    if (kit == m.dp_keeping.end()) kit = m.dp_keeping.emplace(policy_key, solveShortestPath(m.table, goal, keeps)).first;
+    keeping = &kit->second;
+    for (std::size_t a = 0; a < row.size(); ++a) {
+      if (!allowed(a) || !keeps[a]) continue;
+      const int k = keeping->via(row[a], goal);
+      if (k != kUnreachable && (best_keeping == kUnreachable || k < best_keeping)) best_keeping = k;
+    }
+  }
+  const bool keep_the_tool = best_keeping != kUnreachable && (max_steps <= 0 || best_keeping <= max_steps);
+  const int shortest = best;
+  const StepsToGoal& plan = keep_the_tool ? *keeping : steps;
+  if (keep_the_tool) best = best_keeping;
+  auto candidate = [&](std::size_t a) { return allowed(a) && (!keep_the_tool || keeps[a]) && plan.via(row[a], goal) == best; };
   // Among the equally short actions: the most likely to succeed under the noise, then the one whose
   // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
   // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
   // few noise samples (the result does not depend on the order).
   std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
   for (std::size_t a = 0; a < row.size(); ++a)
-    if (allowed(a) && steps.via(row[a], goal) == best) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, steps), a);
+    if (candidate(a)) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, plan), a);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
-  // An action likelier than max_contact_loss to lose the tool is taken only when every equally
-  // short one is.
+  // Without a plan that keeps the tool: an action likelier than max_contact_loss to lose it is
+  // taken only when every equally short one is.
   std::size_t chosen = row.size();
   double chosen_p = -1.0, chosen_margin = 0.0;
   bool chosen_safe = false;
@@ -252,7 +281,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
     const bool safe = keepsTheTool(action.finger_distance);
     if (chosen_safe && !safe) continue;
     const bool safer = safe && !chosen_safe;
-    const double p = successProbability(m.mdp, current, action, goal, best, steps, noise_, safer ? 0.0 : chosen_p);
+    const double p = successProbability(m.mdp, current, action, goal, best, plan, noise_, safer ? 0.0 : chosen_p);
     const bool better = safer || p > chosen_p + 1e-12 ||
                         (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
     if (better) {
@@ -263,8 +292,13 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
     }
   }
   PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
-  answer.message = best == 1 ? "reaches the target in one step"
-                             : "first of " + formatNumber(best) + " steps: the target is not reachable in one";
+  if (best == 1)
+    answer.message = "reaches the target in one step";
+  else if (shortest < best)
+    answer.message = "first of " + formatNumber(best) + " steps by grips that keep the tool (" + formatNumber(shortest) +
+                     " by a grip likelier than noise/max_contact_loss to lose it)";
+  else
+    answer.message = "first of " + formatNumber(best) + " steps: the target is not reachable in one";
   if (restricted) answer.message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
   return answer;
 }

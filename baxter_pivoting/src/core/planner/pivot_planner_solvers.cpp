@@ -48,7 +48,10 @@ void NoiseConfig::validate() const {
 
 // ---- Dynamic programming ----------------------------------------------------------------------
 
-StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& goal) {
+StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& goal, const std::vector<bool>& usable) {
+  if (!usable.empty() && usable.size() != table.actions())
+    throw std::invalid_argument("solveShortestPath: " + std::to_string(usable.size()) + " usable flags for " +
+                                std::to_string(table.actions()) + " actions");
   StepsToGoal out;
   out.steps.assign(table.states(), kUnreachable);
   // A shortest path visits distinct states, so at most states() sweeps can assign anything.
@@ -57,6 +60,7 @@ StepsToGoal solveShortestPath(const TransitionTable& table, const GoalRegion& go
     for (std::size_t s = 0; s < table.states(); ++s) {
       if (out.steps[s] != kUnreachable) continue;
       for (std::size_t a = 0; a < table.actions(); ++a) {
+        if (!usable.empty() && !usable[a]) continue;
         const Transition& t = table.at(s, a);
         if (t.failed()) continue;
         // States assigned k in this sweep never match k - 1, so updating in place is safe.

@@ -312,7 +312,9 @@ bool PivotExecutor::runAttempt(unsigned attempt, GoalRun& run) {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     tried = estimate_distances_.together(run.tried);
   }
-  const PlanPivot::Response action = plan(start, goal, gravity, tried, at_start_pose);
+  // The attempts left bound the plan: a longer one that keeps the tool only where it fits.
+  const unsigned attempts_left = goal.max_attempts >= attempt ? goal.max_attempts - attempt + 1 : 1;
+  const PlanPivot::Response action = plan(start, goal, gravity, tried, at_start_pose, attempts_left);
   run.tried.push_back(action.finger_distance);
   feedback_.initial_velocity = action.initial_velocity;
   feedback_.finger_distance = action.finger_distance;
@@ -475,7 +477,7 @@ InPlaneGravity PivotExecutor::gravityAt(const Eigen::Isometry3d& base_T_pivot) c
 
 PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
                                                const std::vector<double>& explore_away_from,
-                                               bool closest_if_unreachable) {
+                                               bool closest_if_unreachable, unsigned attempts_left) {
   PlanPivot srv;
   srv.request.current_angle = planningStartAngle(angle, settings_.limits.min_target, goal.tolerance, goal.target_angle);
   srv.request.target_angle = goal.target_angle;
@@ -485,6 +487,7 @@ PlanPivot::Response PivotExecutor::requestPlan(double angle, const ResolvedGoal&
   srv.request.method = settings_.plan_method;
   srv.request.explore_away_from = explore_away_from;
   srv.request.closest_if_unreachable = closest_if_unreachable;
+  srv.request.max_steps = static_cast<int>(attempts_left);
   return callService(plan_client_, srv, settings_.timeouts.plan, "the planner (plan)").response;
 }
 
@@ -496,7 +499,8 @@ PlannedPivot plannedPivot(const PlanPivot::Response& a) {
 }  // namespace
 
 PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                                        const std::vector<double>& tried, bool at_start_pose) {
+                                        const std::vector<double>& tried, bool at_start_pose,
+                                        unsigned attempts_left) {
   bool identified;
   {
     std::lock_guard<std::mutex> lock(friction_mutex_);
@@ -505,7 +509,7 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
   // An estimate not yet identified may be far off (the paper's guess): a target it cannot reach
   // is approached as closely as it allows, and the observation corrects it.
   const bool closest = settings_.closest_if_unreachable && !identified;
-  PlanPivot::Response a = requestPlan(angle, goal, gravity, {}, closest);
+  PlanPivot::Response a = requestPlan(angle, goal, gravity, {}, closest, attempts_left);
   if (!a.success) throw Aborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
   if (a.steps_to_goal == kUnreachable)
     ROS_WARN("executor: %s (friction not yet identified: pivoting to learn it)", a.message.c_str());
@@ -516,7 +520,7 @@ PlanPivot::Response PivotExecutor::plan(double angle, const ResolvedGoal& goal, 
     IdentificationProbe probe(plannedPivot(a), tried, settings_.gripper_mapping.closed_distance,
                               settings_.max_probability_loss, settings_.max_contact_loss);
     while (!probe.finished()) {
-      const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom(), closest);
+      const PlanPivot::Response candidate = requestPlan(angle, goal, gravity, probe.awayFrom(), closest, attempts_left);
       if (probe.offer(plannedPivot(candidate))) {
         ROS_INFO("executor: friction not yet identified: d %.4f m instead of %.4f m (P(contact loss) %.4f instead of "
                  "%.4f; %s)", candidate.finger_distance, a.finger_distance, candidate.contact_loss_probability,

@@ -151,11 +151,13 @@ class PivotExecutor {
   /// estimate is unidentified: this goal's so far and those the estimate rests on.
   /// `at_start_pose`: the plan is checked against the velocity envelope (computed for the start
   /// pose); a combined reach checks stage 1 at the target pose instead.
+  /// `attempts_left`: this one included (the plan's max_steps).
   PlanPivot::Response plan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                           const std::vector<double>& tried, bool at_start_pose);
+                           const std::vector<double>& tried, bool at_start_pose, unsigned attempts_left);
   /// One /pivot/plan call (throws only when the planner does not answer).
   PlanPivot::Response requestPlan(double angle, const ResolvedGoal& goal, const InPlaneGravity& gravity,
-                                  const std::vector<double>& explore_away_from, bool closest_if_unreachable);
+                                  const std::vector<double>& explore_away_from, bool closest_if_unreachable,
+                                  unsigned attempts_left);
   /// Stages 1-3; returns the initial angular velocity delivered (deliveredInitialVelocity) and
   /// the stop's deceleration (reportedStopDeceleration).
   ExecutedPivot executePivot(double angle, const PlanPivot::Response& action, GoalRun& run);

@@ -37,6 +37,7 @@ PlannerConfig loadPlannerConfig(ParamReader& p) {
   q.seed = static_cast<std::uint64_t>(p.intInRange("q_learning/seed", 0, 2147483647));
   p.requireAll<double>({{"noise/velocity_sigma", &noise.velocity_sigma}, {"noise/finger_sigma", &noise.finger_sigma}});
   noise.samples = p.require<int>("noise/samples");
+  noise.keep_tool_first = p.require<bool>("noise/keep_tool_first");
   p.requireAll<double>({{"noise/max_contact_loss", &noise.max_contact_loss},
                         {"noise/max_probe_contact_loss", &noise.max_probe_contact_loss},
                         {"gravity/g_p", &c.gravity.g_p},

@@ -17,6 +17,9 @@ inline PivotModel<double> paperModel(double g_p = 0.0, double direction = 0.0) {
 inline PlannerConfig paperConfig(double v_max = 15.0) {
   PlannerConfig c;
   c.mdp.velocities = {0.0, v_max, v_max == 15.0 ? 0.2 : v_max / 75.0};
+  // The paper's objective: the shortest plan (at its 0.5 mm finger accuracy every grip above
+  // 17.7 mm risks the tool more than max_contact_loss, and keeping it would lengthen most plans).
+  c.noise.keep_tool_first = false;
   return c;
 }
 

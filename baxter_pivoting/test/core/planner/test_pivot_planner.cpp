@@ -305,6 +305,65 @@ TEST(PlannerPlan, TheRobustChoiceAvoidsALikelyLossOfContact) {
   EXPECT_LE(wide.success_probability, 1.0 - 0.0227501 + 1e-9);
 }
 
+// 0 -> 0.85 at the paper's friction on the 21 rad/s grid (Eq. 7), the configured 0.1 mm finger sd:
+// one step needs the widest grip (at 21 rad/s 18.3 mm lands at 0.69, 18.7 mm at 0.77), which loses
+// the tool 2.3 % of the time (and most of the time if
+// the fingers close 0.2 mm wider than configured). With keep_tool_first, two steps at grips that
+// keep it come first, unless max_steps allows only one; without it, the shortest plan.
+TEST(PlannerPlan, APlanThatKeepsTheToolComesBeforeAShorterOneThatRisksIt) {
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig(21.0);
+  c.noise.finger_sigma = 0.0001;
+  c.noise.keep_tool_first = true;
+  PivotPlanner keeping(c, m.tool, m.friction);
+  const PlanAnswer safe = keeping.plan(request(0.0, 0.85));
+  ASSERT_TRUE(safe.success) << safe.message;
+  EXPECT_EQ(safe.steps_to_goal, 2) << safe.message;
+  EXPECT_LE(safe.contact_loss_probability, c.noise.max_contact_loss);
+  EXPECT_NE(safe.message.find("keep the tool"), std::string::npos) << safe.message;
+  // Its landing needs one more step that keeps the tool, too.
+  PlanRequest next = request(safe.predicted_angle, 0.85);
+  const PlanAnswer second = keeping.plan(next);
+  ASSERT_TRUE(second.success) << second.message;
+  EXPECT_EQ(second.steps_to_goal, 1);
+  EXPECT_LE(second.contact_loss_probability, c.noise.max_contact_loss);
+
+  // One attempt left: only the risky grip reaches it, and it is answered.
+  PlanRequest one = request(0.0, 0.85);
+  one.max_steps = 1;
+  const PlanAnswer risky = keeping.plan(one);
+  ASSERT_TRUE(risky.success) << risky.message;
+  EXPECT_EQ(risky.steps_to_goal, 1);
+  EXPECT_EQ(risky.finger_distance, 0.0187);
+  EXPECT_NEAR(risky.contact_loss_probability, 0.0227501, 1e-6);
+  // max_steps 2 fits the plan that keeps the tool (and the cache tells the requests apart).
+  PlanRequest two = request(0.0, 0.85);
+  two.max_steps = 2;
+  expectSame(keeping.plan(two), safe);
+
+  // The paper's objective: the shortest plan, whatever max_steps allows.
+  c.noise.keep_tool_first = false;
+  PivotPlanner shortest(c, m.tool, m.friction);
+  const PlanAnswer paper = shortest.plan(request(0.0, 0.85));
+  ASSERT_TRUE(paper.success) << paper.message;
+  EXPECT_EQ(paper.steps_to_goal, 1);
+  EXPECT_EQ(paper.finger_distance, 0.0187);
+
+  // No grip keeps the tool (a limit of 0): the shortest plan, as before.
+  c.noise.keep_tool_first = true;
+  c.noise.max_contact_loss = 0.0;
+  PivotPlanner none(c, m.tool, m.friction);
+  const PlanAnswer fallback = none.plan(request(0.0, 0.85));
+  ASSERT_TRUE(fallback.success) << fallback.message;
+  EXPECT_EQ(fallback.steps_to_goal, 1);
+
+  PlanRequest bad = request(0.0, 0.85);
+  bad.max_steps = -1;
+  const PlanAnswer refused = keeping.plan(bad);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.message.find("max_steps"), std::string::npos) << refused.message;
+}
+
 TEST(PlannerPlan, BadExploreAwayFromIsRefused) {
   PivotPlanner p = paperPlanner();
   PlanRequest r = request(0.0, 0.52);

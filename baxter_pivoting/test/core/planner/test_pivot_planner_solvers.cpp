@@ -68,6 +68,36 @@ TEST(PlannerSolvers, DpStepsEqualBruteForceOnSmallGrids) {
   EXPECT_GT(unreachable, 0);
 }
 
+// The shortest path over a subset of the actions: never shorter than over all of them, equal when
+// the subset is all, and unreachable with none; a mask of the wrong size is refused.
+TEST(PlannerSolvers, ShortestPathOverUsableActions) {
+  const auto model = paperModel();
+  const PlannerConfig config = paperConfig(21.0);
+  const PivotMdp mdp(config.mdp, model);
+  const TransitionTable table(mdp);
+  const GoalRegion goal{0.85, 0.1};
+  const StepsToGoal all = solveShortestPath(table, goal);
+  std::vector<bool> firm(table.actions()), every(table.actions(), true), none(table.actions(), false);
+  for (std::size_t a = 0; a < table.actions(); ++a) firm[a] = mdp.actions()[a].finger_distance < 0.0185;
+  const StepsToGoal restricted = solveShortestPath(table, goal, firm);
+  EXPECT_EQ(solveShortestPath(table, goal, every).steps, all.steps);
+  int longer = 0;
+  for (std::size_t s = 0; s < table.states(); ++s) {
+    if (all.steps[s] == kUnreachable) {
+      EXPECT_EQ(restricted.steps[s], kUnreachable);
+      continue;
+    }
+    if (restricted.steps[s] == kUnreachable) continue;
+    EXPECT_GE(restricted.steps[s], all.steps[s]) << s;
+    longer += restricted.steps[s] > all.steps[s];
+  }
+  EXPECT_GT(longer, 0);  // 0 -> 0.85 among them: one step only at 18.7 mm (0.77; 18.3 mm: 0.69)
+  EXPECT_EQ(all.steps[0], 1);
+  EXPECT_EQ(restricted.steps[0], 2);
+  for (int k : solveShortestPath(table, goal, none).steps) EXPECT_EQ(k, kUnreachable);
+  EXPECT_THROW(solveShortestPath(table, goal, std::vector<bool>(3, true)), std::invalid_argument);
+}
+
 TEST(PlannerSolvers, BothMethodsReachPaperTarget052InOneStep) {
   const auto model = paperModel();
   PivotPlanner planner(paperConfig(15.0), model.tool, model.friction);
