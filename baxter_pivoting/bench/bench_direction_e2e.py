@@ -13,6 +13,7 @@ single attempts by a few per cent. BENCH_DIRECTION_ARGS adds pivot_demo.launch a
 example "world_velocity_error:=0 world_finger_sigma:=0" for a noise-free world, or
 "world_coupling:=eq7 release_coupling:=eq7").
 """
+import math
 import os
 import statistics
 import sys
@@ -76,8 +77,13 @@ def report(measured):
     print("|---|---|---:|---:|---:|---:|---:|---:|")
     for case in measured:
         recs = [r for r in case["attempts"] if abs(r["predicted_angle"] - r["start_angle"]) > 0.05]
+        # An attempt without an observation (the tag not seen after the pivot) has no travel: counted
+        # beside the attempts, left out of the ratios (one NaN made the whole regression NaN).
+        unseen = sum(1 for r in recs if not math.isfinite(r["observed_angle"]))
+        recs = [r for r in recs if math.isfinite(r["observed_angle"])]
+        count = "%d" % len(recs) + (" (+%d unobserved)" % unseen if unseen else "")
         if len(recs) < 3:
-            print("| %.2f -> %.2f | - | %d | - | - | - | - | - |" % (case["start"], case["target"], len(recs)))
+            print("| %.2f -> %.2f | - | %s | - | - | - | - | - |" % (case["start"], case["target"], count))
             continue
         v_mid = statistics.median(r["initial_velocity"] for r in recs)
         x = [r["initial_velocity"] / v_mid - 1.0 for r in recs]
@@ -89,8 +95,8 @@ def report(measured):
         else:
             at_zero = "%.3f (%.3f)" % (statistics.mean(y), statistics.stdev(y) / len(y) ** 0.5)
             slope = "-"
-        print("| %.2f -> %.2f | %s | %d | %+.2f | %+.3f | %.3f (%.3f, %.3f) | %s | %s |" % (
-            case["start"], case["target"], "upward" if v_mid > 0 else "downward", len(recs), v_mid,
+        print("| %.2f -> %.2f | %s | %s | %+.2f | %+.3f | %.3f (%.3f, %.3f) | %s | %s |" % (
+            case["start"], case["target"], "upward" if v_mid > 0 else "downward", count, v_mid,
             statistics.median(r["predicted_angle"] - r["start_angle"] for r in recs), statistics.median(y), min(y),
             max(y), at_zero, slope))
     print()
