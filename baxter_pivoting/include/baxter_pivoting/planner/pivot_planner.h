@@ -295,6 +295,7 @@ class PivotPlanner {
     TransitionTable table;
     std::map<std::pair<double, double>, StepsToGoal> dp;             // by (target, tolerance)
     std::map<std::pair<double, double>, StepsToGoal> dp_keeping;     // the same, by grips that keep the tool
+    std::vector<bool> keeps;  // per action of mdp: keepsTheTool(its finger distance), set once with the table
     std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
   };
   using AnswerKey = std::tuple<std::string, double, double, double, double, double, double, bool, int>;

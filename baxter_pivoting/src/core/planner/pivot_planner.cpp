@@ -81,6 +81,8 @@ PivotPlanner::ModelCache& PivotPlanner::model(const InPlaneGravity& gravity) {
   m.friction = friction_;
   m.gravity = {key.first, key.second};
   auto cache = std::make_unique<ModelCache>(config_.mdp, m);
+  for (std::size_t a = 0; a < cache->mdp.actions().size(); ++a)
+    cache->keeps.push_back(keepsTheTool(cache->mdp.actions()[a].finger_distance));
   ++stats_.tables_built;
   ModelCache& ref = *cache;
   models_.emplace(key, std::move(cache));
@@ -242,9 +244,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   // more does not. A finger offset the configuration does not know makes the widest grips far
   // riskier than modelled (a world 0.2 mm wider lost the tool in 2 of 3 downward pivots at
   // 18.7 mm). Otherwise the shortest plan goes, the safest of its equally short actions first.
-  const std::size_t n_actions = m.mdp.actions().size();
-  std::vector<bool> keeps(n_actions);
-  for (std::size_t a = 0; a < n_actions; ++a) keeps[a] = keepsTheTool(m.mdp.actions()[a].finger_distance);
+  const std::vector<bool>& keeps = m.keeps;
   int best_keeping = kUnreachable;
   const StepsToGoal* keeping = nullptr;
   if (config_.noise.keep_tool_first && (max_steps <= 0 || best < max_steps)) {
@@ -278,7 +278,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   bool chosen_safe = false;
   for (const auto& [margin, a] : candidates) {
     const PivotCommand& action = m.mdp.actions()[a];
-    const bool safe = keepsTheTool(action.finger_distance);
+    const bool safe = keeps[a];
     if (chosen_safe && !safe) continue;
     const bool safer = safe && !chosen_safe;
     const double p = successProbability(m.mdp, current, action, goal, best, plan, noise_, safer ? 0.0 : chosen_p);
@@ -357,7 +357,7 @@ PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, 
     if (row[a].failed() || !row[a].stopped() || action.velocity == 0.0) continue;
     const double gap = std::abs(row[a].final_angle - goal.target);
     if (!(gap < required)) continue;
-    const bool safe = keepsTheTool(action.finger_distance);
+    const bool safe = m.keeps[a];
     if (chosen_safe && !safe) continue;
     if ((safe && !chosen_safe) || gap < chosen_gap - 1e-9) {
       chosen = a;

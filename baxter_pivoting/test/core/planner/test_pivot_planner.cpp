@@ -307,9 +307,9 @@ TEST(PlannerPlan, TheRobustChoiceAvoidsALikelyLossOfContact) {
 
 // 0 -> 0.85 at the paper's friction on the 21 rad/s grid (Eq. 7), the configured 0.1 mm finger sd:
 // one step needs the widest grip (at 21 rad/s 18.3 mm lands at 0.69, 18.7 mm at 0.77), which loses
-// the tool 2.3 % of the time (and most of the time if
-// the fingers close 0.2 mm wider than configured). With keep_tool_first, two steps at grips that
-// keep it come first, unless max_steps allows only one; without it, the shortest plan.
+// the tool 2.3 % of the time (and most of the time if the fingers close 0.2 mm wider than
+// configured). With keep_tool_first, two steps at grips that keep it come first, unless max_steps
+// allows only one; without it, the shortest plan.
 TEST(PlannerPlan, APlanThatKeepsTheToolComesBeforeAShorterOneThatRisksIt) {
   const auto m = paperModel();
   PlannerConfig c = paperConfig(21.0);
