@@ -77,6 +77,14 @@ gripper:
   start_calibrated: false     # as on the robot: calibrate first
   start_position: 0.0         # %, closed on the tool
 
+head:
+  # Baxter's head pan (HeadPanCommand's speed_ratio is a fraction of max_velocity). Rethink documents
+  # neither number; these are a choice, not a measurement: 2 rad/s sweeps the +-1.3963 rad range
+  # (the URDF's head_pan limits, which the sim takes from /robot_description) in 1.4 s at ratio 1.
+  max_velocity: 2.0           # rad/s
+  max_acceleration: 8.0       # rad/s^2
+  nod_duration: 1.0           # s one nod (command_head_nod) lasts; HeadState.isNodding meanwhile
+
 camera:
   rate: 30.0                  # Hz
   frame: pivot_camera         # optical frame (z forward, x right, y down), child of <side>_gripper

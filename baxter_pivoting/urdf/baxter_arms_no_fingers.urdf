@@ -11,6 +11,15 @@
   <link name="base"/>
   <link name="torso"><visual><origin xyz="0 0 -0.3"/><geometry><box size="0.3 0.4 0.7"/></geometry><material name="grey"/></visual></link>
   <joint name="torso_t0" type="fixed"><parent link="base"/><child link="torso"/><origin xyz="0 0 0" rpy="0 0 0"/></joint>
+  <!-- ==================== head ==================== -->
+  <!-- head_pan's origin, axis and limits as baxter_description's baxter_base.urdf.xacro (1.2.0);
+       head_nod is a fixed joint there too: the nod is a gesture, not a position the URDF follows. -->
+  <link name="head"><visual><origin xyz="0.06 0 0"/><geometry><box size="0.12 0.3 0.2"/></geometry><material name="black"/></visual></link>
+  <joint name="head_pan" type="revolute"><parent link="torso"/><child link="head"/><origin xyz="0.06 0 0.686" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-1.3963" upper="1.3963" effort="50000" velocity="10000"/><dynamics damping="0.7" friction="0.0"/></joint>
+  <link name="screen"/>
+  <joint name="head_nod" type="fixed"><parent link="head"/><child link="screen"/><origin xyz="0.1227 0 0" rpy="1.75057 0 1.57079632679"/></joint>
+  <link name="head_camera"/>
+  <joint name="head_camera" type="fixed"><parent link="head"/><child link="head_camera"/><origin xyz="0.12839 0 0.06368" rpy="1.75057 0 1.57079632679"/></joint>
   <!-- ==================== left arm ==================== -->
   <link name="left_arm_mount"/>
   <joint name="left_torso_arm_mount" type="fixed"><parent link="torso"/><child link="left_arm_mount"/><origin xyz="0.024645 0.219645 0.118588" rpy="0 0 0.7854"/></joint>

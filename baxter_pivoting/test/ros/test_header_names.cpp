@@ -25,6 +25,8 @@
 #include "baxter_pivoting/sim/flat_json.h"
 #include "baxter_pivoting/sim/sim_arm.h"
 #include "baxter_pivoting/sim/sim_gripper.h"
+#include "baxter_pivoting/sim/sim_head.h"
+#include "baxter_pivoting/sim/sim_io.h"
 #include "baxter_pivoting/sim/sim_tool.h"
 #include "baxter_pivoting/sim/sim_world.h"
 #include "baxter_pivoting/tag/tag_detector.h"
@@ -55,6 +57,7 @@
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/ReplayObservations.h"
 #include "baxter_pivoting/ResetFriction.h"
+#include "baxter_pivoting/SetSimInput.h"
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/PivotAction.h"
 
@@ -65,7 +68,11 @@
 #include "baxter_core_msgs/EndEffectorProperties.h"
 #include "baxter_core_msgs/EndEffectorState.h"
 #include "baxter_core_msgs/EndpointState.h"
+#include "baxter_core_msgs/HeadPanCommand.h"
+#include "baxter_core_msgs/HeadState.h"
 #include "baxter_core_msgs/JointCommand.h"
+#include "baxter_core_msgs/NavigatorState.h"
+#include "baxter_core_msgs/SolvePositionIK.h"
 
 namespace baxter_pivoting {
 namespace {

@@ -92,6 +92,33 @@ class SdkGripper(unittest.TestCase):
         # Leave the tool held for whatever runs next.
         g.command('go', '{"position": 0.0}', test=lambda s: s.moving == 0, timeout=5.0)
 
+    def test_4_action_server_resends_reach_the_target(self):
+        """The SDK's gripper action server (and MoveIt-style gripper control) re-sends go at 20 Hz,
+        each time with a new sequence: the fingers must start after one latency and arrive."""
+        g = self.gripper
+        if g.latest().calibrated != 1:
+            self.assertTrue(self.calibrate()[0])
+        ok, _, _ = g.command('go', '{"position": 0.0}', test=lambda s: s.moving == 0, timeout=5.0)
+        self.assertTrue(ok)
+        start_position = g.latest().position
+        start = g.latest().timestamp.to_sec()
+        deadline = rospy.get_time() + 5.0
+        rate = rospy.Rate(20)
+        arrived = None
+        while not rospy.is_shutdown() and rospy.get_time() < deadline:
+            s = g.latest()
+            if abs(s.position - 100.0) < 0.5:
+                arrived = s
+                break
+            g.command('go', '{"position": 100.0}', block=False)  # a new sequence every time
+            rate.sleep()
+        self.assertIsNotNone(arrived, 'the fingers stopped at %.2f %% with go re-sent at 20 Hz' % g.latest().position)
+        expected = self.latency + abs(100.0 - start_position) / (self.max_speed * 0.5)
+        took = stamp(arrived) - start
+        print('sdk_gripper: go 100 re-sent at 20 Hz took %.3f s (expected %.3f s)' % (took, expected))
+        self.assertLessEqual(took, expected + MARGIN)
+        g.command('go', '{"position": 0.0}', test=lambda s: s.moving == 0, timeout=5.0)
+
 
 if __name__ == '__main__':
     rospy.init_node('test_sdk_gripper')

@@ -75,7 +75,10 @@ class SimRobotModel(unittest.TestCase):
             self.assertEqual(sorted(fingers), ['l_gripper_l_finger_joint', 'r_gripper_l_finger_joint'])
         else:
             self.assertEqual(fingers, [])
-        self.assertEqual(len(names), 14 + len(fingers))
+        # Both URDFs have Baxter's head_pan joint: the head's pan is reported with the arms.
+        head = [n for n in names if n.startswith('head')]
+        self.assertEqual(head, ['head_pan'])
+        self.assertEqual(len(names), 14 + len(fingers) + len(head))
 
     def test_efforts_hold_the_arm_against_gravity(self):
         with self.lock:

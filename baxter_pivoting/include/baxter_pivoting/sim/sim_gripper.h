@@ -3,7 +3,9 @@
 // command, the echo of the last command handled), finite finger speed after a command latency,
 // and the finger distance the tool actually feels, which carries a systematic offset (the error the
 // paper's Sec. III-D absorbs into xi) and an actuation error drawn once per `go` (the gripper's
-// repeatability). ROS-free; the node translates messages.
+// repeatability). A `go` to a new target while the fingers move continues the motion towards it
+// without a new latency, as the robot updates a moving gripper; the latency applies from rest.
+// ROS-free; the node translates messages.
 #pragma once
 
 #include <cstdint>

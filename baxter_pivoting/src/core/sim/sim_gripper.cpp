@@ -125,11 +125,17 @@ GripperCommandResult SimGripper::go(const std::string& args, double now) {
   const double p = values["position"];
   if (p < 0.0 || p > 100.0)
     return {GripperCommandStatus::kRejected, "go: position " + formatNumber(p) + " is outside [0, 100]"};
+  // As on the robot, a new target updates a moving gripper instead of restarting it: the SDK's
+  // gripper action server re-sends go every 50 ms with a new sequence, and a latency restarted on
+  // each would never let the fingers start. The latency runs from rest only; a go arriving while
+  // one waits out its latency keeps that start.
+  const bool under_way = position_ != target_;
+  if (under_way && p == target_) return {GripperCommandStatus::kAccepted, ""};  // the same move, continued
   std::normal_distribution<double> noise(0.0, 1.0);
   error_start_ = randomError();
   error_end_ = config_.finger_sigma > 0.0 ? config_.finger_sigma * noise(rng_) : 0.0;
   move_start_position_ = position_;
-  move_start_time_ = now + config_.latency;
+  if (!under_way) move_start_time_ = now + config_.latency;
   target_ = p;
   return {GripperCommandStatus::kAccepted, ""};
 }

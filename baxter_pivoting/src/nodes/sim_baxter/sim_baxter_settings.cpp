@@ -115,6 +115,10 @@ SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
     s.start_positions[side] = finiteVector(p, "arm/start_positions/" + side, 7);
 
   s.camera = loadCamera(p, static_cast<unsigned>(s.seed) + 7);
+
+  s.head.max_velocity = p.inRange("head/max_velocity", 1e-3, 100.0);
+  s.head.max_acceleration = p.inRange("head/max_acceleration", 1e-3, 1e4);
+  s.head.nod_duration = p.inRange("head/nod_duration", 1e-3, 60.0);
   return s;
 }
 

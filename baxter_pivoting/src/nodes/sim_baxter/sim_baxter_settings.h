@@ -15,6 +15,7 @@
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/sim/sim_arm.h"
 #include "baxter_pivoting/sim/sim_gripper.h"
+#include "baxter_pivoting/sim/sim_head.h"
 #include "baxter_pivoting/sim/sim_tool.h"
 #include "baxter_pivoting/tag/tag_renderer.h"
 
@@ -59,6 +60,8 @@ struct SimBaxterSettings {
   std::map<std::string, std::vector<double>> start_positions;  ///< arm/start_positions/{left,right}
 
   SimCameraConfig camera;  ///< camera/*, tag/*; seed = seed + 7
+  /// head/*. Left for the node: the pan limits (the URDF's head_pan, where it has one).
+  SimHeadConfig head;
 };
 
 /// Reads every key of config/sim.yaml through `p` (all required: the yaml holds the defaults),

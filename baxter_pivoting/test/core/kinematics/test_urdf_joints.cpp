@@ -7,6 +7,7 @@
 
 #include "baxter_pivoting/kinematics/urdf_joints.h"
 
+using baxter_pivoting::urdfJointLimits;
 using baxter_pivoting::urdfJointNames;
 
 namespace {
@@ -34,4 +35,19 @@ TEST(UrdfJoints, FingersOnlyWhereTheUrdfHasThem) {
 TEST(UrdfJoints, UnparsableThrows) {
   EXPECT_THROW(urdfJointNames(""), std::invalid_argument);
   EXPECT_THROW(urdfJointNames("<robot name='x'><joint"), std::invalid_argument);
+}
+
+TEST(UrdfJoints, LimitsOfTheHeadAndAnArmJoint) {
+  const std::string urdf = readUrdf("baxter_arms.urdf");
+  const auto pan = urdfJointLimits(urdf, "head_pan");
+  ASSERT_TRUE(pan.has_value());
+  EXPECT_DOUBLE_EQ(pan->lower, -1.3963);
+  EXPECT_DOUBLE_EQ(pan->upper, 1.3963);
+  const auto w1 = urdfJointLimits(urdf, "left_w1");
+  ASSERT_TRUE(w1.has_value());
+  EXPECT_DOUBLE_EQ(w1->upper, 2.094);
+  EXPECT_DOUBLE_EQ(w1->velocity, 4.0);
+  EXPECT_FALSE(urdfJointLimits(urdf, "head_nod").has_value()) << "a fixed joint has no limits";
+  EXPECT_FALSE(urdfJointLimits(urdf, "no_such_joint").has_value());
+  EXPECT_THROW(urdfJointLimits("", "head_pan"), std::invalid_argument);
 }

@@ -275,3 +275,55 @@ TEST(SimGripper, AnOpeningGoClearsGrippingAtOnce) {
   run(g, 1.2, 2.4);
   EXPECT_TRUE(g.gripping());
 }
+
+// The SDK's gripper action server re-sends go every 50 ms, each with a new sequence: on the robot a
+// new command updates a moving gripper, so the fingers arrive after one latency plus the travel.
+TEST(SimGripper, NewSequencesEvery50MsDoNotRestartTheLatency) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);  // 100 %/s at velocity 50, latency 0.05 s
+  g.step(0.0, true);
+  std::uint32_t sequence = 1;
+  int k = 0;
+  for (double t = 0.0; t <= 1.06 + 1e-9; t += 1e-3, ++k) {
+    if (k % 50 == 0) ASSERT_EQ(g.handle(sdk("go", "{\"position\": 100.0}", sequence++), t).status,
+                               GripperCommandStatus::kAccepted);
+    g.step(t, true);
+  }
+  EXPECT_DOUBLE_EQ(g.position(), 100.0) << "0.05 s latency + 1.0 s of travel";
+  EXPECT_FALSE(g.moving());
+}
+
+TEST(SimGripper, ANewTargetWhileMovingContinuesWithoutLatency) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 100.0}", 1), 0.0).status, GripperCommandStatus::kAccepted);
+  run(g, 0.0, 0.25);  // 0.05 s latency, then 0.2 s at 100 %/s
+  ASSERT_NEAR(g.position(), 20.0, 0.2);
+  // Back towards 0: it turns at once, no second latency.
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 0.0}", 2), 0.25).status, GripperCommandStatus::kAccepted);
+  run(g, 0.25, 0.35);
+  EXPECT_NEAR(g.position(), 10.0, 0.2);
+  run(g, 0.35, 0.46);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  // From rest, the latency applies again.
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 50.0}", 3), 1.0).status, GripperCommandStatus::kAccepted);
+  run(g, 1.0, 1.04);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0) << "inside the latency from rest";
+  run(g, 1.04, 1.15);
+  EXPECT_NEAR(g.position(), 10.0, 0.2);
+}
+
+TEST(SimGripper, AGoWhileWaitingOutTheLatencyKeepsItsStart) {
+  auto cfg = quietGripper();
+  cfg.start_calibrated = true;
+  SimGripper g(cfg);
+  g.step(0.0, true);
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 100.0}", 1), 0.0).status, GripperCommandStatus::kAccepted);
+  run(g, 0.0, 0.03);
+  ASSERT_EQ(g.handle(sdk("go", "{\"position\": 80.0}", 2), 0.03).status, GripperCommandStatus::kAccepted);
+  run(g, 0.03, 0.15);  // moving since 0.05 s, not since 0.08 s
+  EXPECT_NEAR(g.position(), 10.0, 0.2);
+}
