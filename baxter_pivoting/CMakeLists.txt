@@ -24,7 +24,8 @@ find_package(Threads REQUIRED)  # the planner fills its table on every hardware 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
 add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg PivotObservation.msg ToolAngle.msg)
 add_service_files(FILES
-  AddObservation.srv MeasureAngle.srv PlanPivot.srv ReplayObservations.srv ResetFriction.srv SetToolAngle.srv)
+  AddObservation.srv MeasureAngle.srv PlanPivot.srv ReplayObservations.srv ResetFriction.srv SetSimInput.srv
+  SetToolAngle.srv)
 add_action_files(FILES Pivot.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 
@@ -53,6 +54,7 @@ set(PIVOT_CORE_SOURCES
   src/core/kinematics/arm_kinematics.cpp
   src/core/kinematics/finger_geometry.cpp
   src/core/kinematics/joint_acceleration_limits.cpp
+  src/core/kinematics/position_ik.cpp
   src/core/kinematics/urdf_chain.cpp
   src/core/kinematics/urdf_joints.cpp
   src/core/kinematics/velocity_envelope.cpp
@@ -62,6 +64,8 @@ set(PIVOT_CORE_SOURCES
   src/core/sim/flat_json.cpp
   src/core/sim/sim_arm.cpp
   src/core/sim/sim_gripper.cpp
+  src/core/sim/sim_head.cpp
+  src/core/sim/sim_io.cpp
   src/core/sim/sim_tool.cpp
   src/core/sim/sim_world.cpp
   src/core/tag/tag_detector.cpp
@@ -99,6 +103,7 @@ if(CATKIN_ENABLE_TESTING)
     kinematics/test_arm_kinematics
     kinematics/test_finger_geometry
     kinematics/test_joint_acceleration_limits
+    kinematics/test_position_ik
     kinematics/test_urdf_joints
     kinematics/test_velocity_envelope
     planner/test_pivot_mdp
@@ -107,6 +112,8 @@ if(CATKIN_ENABLE_TESTING)
     sim/test_flat_json
     sim/test_sim_arm
     sim/test_sim_gripper
+    sim/test_sim_head
+    sim/test_sim_io
     sim/test_sim_tool
     sim/test_sim_world
     tag/test_tag_detector

@@ -55,6 +55,9 @@ world:
     # (xi (d0 - d) / J is up to ~95 rad/s^2 at d = 17.1 mm): w1's 245 rad/s^2 stops it from 4 rad/s
     # in ~16 ms; the envelope's max_stop_time (config/robot.yaml) bounds the rest.
     max_acceleration: [20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0]
+    # N m s/rad, every joint's viscous damping in TORQUE_MODE (the URDF's <dynamics damping="0.7">
+    # on every arm joint of Baxter's URDF). Position and velocity modes are servoed and feel none.
+    joint_damping: 0.7
 
 tool_start_angle: 0.0         # rad
 
@@ -63,6 +66,9 @@ arm:
   speed_ratio: 0.3            # position-mode speed ratio, Baxter's default
   position_acceleration: 4.0  # rad/s^2 of position mode's smoothed motion (raw position mode, velocity
                               # mode and stops use world/arm/max_acceleration)
+  # s one /robot/limb/<side>/suppress_gravity_compensation message switches the torque mode's
+  # gravity compensation off: Rethink asks for the messages at more than 5 Hz, so one lasts 1/5 Hz.
+  gravity_suppress_window: 0.2
   # Start joint angles: gripper approach axis along base x, pivot axis vertical (the tool turns in
   # the horizontal plane), pivot point at about (0.75, +-0.35, 0.15) m.
   start_positions:

@@ -3,6 +3,8 @@ pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_node.cpp
   src/nodes/sim_baxter/sim_baxter_ros.cpp
   src/nodes/sim_baxter/sim_baxter_camera.cpp
+  src/nodes/sim_baxter/sim_baxter_ik.cpp
+  src/nodes/sim_baxter/sim_baxter_peripherals.cpp
   src/nodes/sim_baxter/sim_baxter_settings.cpp)
 # tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
 pivot_add_node(static_frame_publisher src/nodes/static_frame_publisher/static_frame_publisher_node.cpp)
@@ -25,6 +27,8 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
   sim_baxter_rostest(sim_arm test/ros/sim_arm.test test/ros/test_sim_baxter_arm.cpp)
   sim_baxter_rostest(sim_gripper test/ros/sim_gripper.test test/ros/test_sim_baxter_gripper.cpp)
+  # TORQUE_MODE streamed like joint_torque_springs.py (C++: the expectation needs ArmDynamics).
+  sim_baxter_rostest(sim_torque test/ros/sim_torque.test test/ros/test_sim_baxter_torque.cpp)
   sim_baxter_rostest(sim_tool test/ros/sim_tool_abrupt.test test/ros/test_sim_baxter_tool.cpp)
   add_rostest(test/ros/sim_tool_gentle.test DEPENDENCIES ${PROJECT_NAME}_test_sim_tool ${PIVOT_SIM_NODES})
   # The world differs from the belief (world_r, world_finger_offset): the tool follows the world.
@@ -37,6 +41,10 @@ if(CATKIN_ENABLE_TESTING)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # The head, IO and navigators as baxter_interface's Head, DigitalIO, AnalogIO and Navigator use them.
+  add_rostest(test/ros/sim_peripherals.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # Baxter's IK service as Rethink's ik_service_client.py calls it.
+  add_rostest(test/ros/sim_ik_service.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # Either URDF (with our extended fingers, or fingerless like Rethink's baxter.urdf).
   add_rostest(test/ros/sim_urdf_fingers.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sim_urdf_no_fingers.test DEPENDENCIES ${PIVOT_SIM_NODES})

@@ -18,6 +18,7 @@
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/finger_geometry.h"
 #include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
+#include "baxter_pivoting/kinematics/position_ik.h"
 #include "baxter_pivoting/kinematics/urdf_joints.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/planner/pivot_mdp.h"

@@ -122,9 +122,9 @@ TEST_F(SimArmTest, BadCommandsMoveNothing) {
   bad[3] = bad[1];  // the other limb's joints on this limb's topic
   bad[3].command[3] = 0.3;
   for (auto& n : bad[3].names) n = (side_ == "left" ? "right" : "left") + n.substr(n.find('_'));
-  bad[4] = bad[1];  // torque mode is not simulated
+  bad[4] = bad[1];  // an unknown mode (TORQUE_MODE is simulated: rostest sim_torque)
   bad[4].command[3] = 0.3;
-  bad[4].mode = JointCommand::TORQUE_MODE;
+  bad[4].mode = 7;
   for (int k = 0; k < 30; ++k) {
     for (const auto& c : bad) command_pub_.publish(c);
     sleep(0.01);

@@ -25,7 +25,7 @@ namespace baxter_pivoting {
 struct SimLimb {
   std::string side;                         ///< left | right
   std::unique_ptr<ArmKinematics> kinematics;
-  std::unique_ptr<ArmDynamics> dynamics;    ///< optional: without it, efforts read 0
+  std::unique_ptr<ArmDynamics> dynamics;    ///< optional: without it, efforts read 0 and TORQUE_MODE is refused
   std::unique_ptr<SimArm> arm;
   std::unique_ptr<SimGripper> gripper;
 };
@@ -38,7 +38,9 @@ struct ToolSnapshot {
 class SimWorld {
  public:
   /// Throws std::invalid_argument on no limbs, a limb without kinematics/arm/gripper, a joint count
-  /// that differs between the arm and its kinematics, tool_limb out of range or no tool.
+  /// that differs between the arm and its kinematics, tool_limb out of range or no tool. Hands each
+  /// arm its limb's dynamics (SimArm::attachDynamics, gravity (0, 0, -9.81) in base) for torque
+  /// mode; do not replace a limb's dynamics afterwards.
   SimWorld(std::vector<SimLimb> limbs, std::size_t tool_limb, std::unique_ptr<SimTool> tool,
            const Eigen::Isometry3d& gripper_T_pivot, bool start_enabled);
 

@@ -2,8 +2,11 @@
 #include "baxter_pivoting/sim/sim_arm.h"
 #include "baxter_pivoting/util/format.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -23,6 +26,10 @@ void SimArmConfig::validate() const {
     throw std::invalid_argument("arm: position_acceleration must be finite and > 0");
   if (!std::isfinite(velocity_error_sigma) || velocity_error_sigma < 0.0)
     throw std::invalid_argument("arm: velocity_error_sigma must be >= 0");
+  if (!std::isfinite(joint_damping) || joint_damping < 0.0)
+    throw std::invalid_argument("arm: joint_damping must be finite and >= 0");
+  if (!std::isfinite(gravity_suppress_window) || gravity_suppress_window <= 0.0)
+    throw std::invalid_argument("arm: gravity_suppress_window must be finite and > 0");
 }
 
 SimArm::SimArm(const SimArmConfig& config, const Eigen::VectorXd& q0) : config_(config), rng_(config.seed) {
@@ -32,22 +39,35 @@ SimArm::SimArm(const SimArmConfig& config, const Eigen::VectorXd& q0) : config_(
   if (!q0.allFinite()) throw std::invalid_argument("arm: start position is not finite");
   q_ = q0;
   for (int i = 0; i < n; ++i) q_[i] = std::min(std::max(q_[i], config_.limits[i].lower), config_.limits[i].upper);
-  qd_ = qdd_ = Eigen::VectorXd::Zero(n);
+  qd_ = qdd_ = tau_ = Eigen::VectorXd::Zero(n);
   target_ = q_;
 }
+
+void SimArm::attachDynamics(const ArmDynamics* dynamics, const Eigen::Vector3d& gravity) {
+  if (!dynamics) throw std::invalid_argument("arm: no dynamics model");
+  if (dynamics->jointNames() != config_.names)
+    throw std::invalid_argument("arm: the dynamics model's joints are not this arm's");
+  if (!gravity.allFinite()) throw std::invalid_argument("arm: gravity is not finite");
+  dynamics_ = dynamics;
+  gravity_ = gravity;
+  efforts_ = dynamics->kinematics().efforts();
+}
+
+void SimArm::suppressGravityCompensation(double now) { last_suppress_ = std::max(last_suppress_, now); }
 
 void SimArm::holdHere() {
   mode_ = kPositionMode;
   raw_ = false;
   stopping_ = false;
   target_ = q_;
+  tau_.setZero();
 }
 
 std::string SimArm::command(int mode, const std::vector<std::string>& names, const std::vector<double>& values,
                             double now) {
-  if (mode == kTorqueMode) return "TORQUE_MODE is not simulated";
-  if (mode != kPositionMode && mode != kVelocityMode && mode != kRawPositionMode)
+  if (mode != kPositionMode && mode != kVelocityMode && mode != kTorqueMode && mode != kRawPositionMode)
     return "unknown mode " + formatNumber(mode);
+  if (mode == kTorqueMode && !dynamics_) return "TORQUE_MODE needs a dynamics model, and this limb has none";
   if (names.empty()) return "no joint names";
   if (names.size() != values.size())
     return formatNumber(names.size()) + " names but " + formatNumber(values.size()) + " values";
@@ -62,6 +82,20 @@ std::string SimArm::command(int mode, const std::vector<std::string>& names, con
   }
   const bool velocity = mode == kVelocityMode;
   const bool was_velocity = mode_ == kVelocityMode && !stopping_;
+  if (mode == kTorqueMode) {
+    // As on the robot: joints not named get no torque of the user's (gravity compensation still
+    // holds them); the rest are clamped to the URDF effort limits.
+    tau_.setZero();
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const double e = efforts_[index[k]];
+      tau_[index[k]] = std::min(std::max(values[k], -e), e);
+    }
+    mode_ = kTorqueMode;
+    raw_ = false;
+    stopping_ = false;
+    last_command_ = now;
+    return "";
+  }
   if (velocity) {
     if (!was_velocity) {
       // A new velocity session: its actuation error is drawn once, like a miscalibrated speed.
@@ -105,7 +139,14 @@ void SimArm::step(double dt, double now, bool enabled) {
     holdHere();  // no lunge back to an old goal after re-enabling
     return;
   }
-  if (velocityCommandStale(now)) stopping_ = true;
+  // Baxter's command timeout ends velocity and torque mode alike: the arm stops at what its joints
+  // can do and holds where it came to rest. (The SDK's changelog says the robot may disable
+  // instead; the sim follows the wiki's Arm_Control_Modes, back to position mode.)
+  if (velocityCommandStale(now) || torqueCommandStale(now)) stopping_ = true;
+  if (mode_ == kTorqueMode && !stopping_) {
+    stepTorque(dt, now);
+    return;
+  }
   const int n = static_cast<int>(q_.size());
   bool at_rest = true;
   for (int i = 0; i < n; ++i) {
@@ -152,6 +193,80 @@ void SimArm::step(double dt, double now, bool enabled) {
     at_rest = at_rest && v_end == 0.0;
   }
   if (stopping_ && at_rest) holdHere();  // as on the robot: back to position mode, holding here
+}
+
+void SimArm::stepTorque(double dt, double now) {
+  // The robot adds its gravity model's torques to the user's (wiki Gravity_Compensation) unless
+  // suppressed; the sim's model is the same ArmDynamics, so compensation cancels gravity exactly.
+  // The held tool's weight is left out: the compensation is taken to cover it.
+  const bool compensated = gravityCompensated(now);
+  // h = C(q, qd) qd + g(q) - g_comp(q): with compensation, inverse dynamics without gravity.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
+  const Eigen::Vector3d gravity = compensated ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : gravity_;
+  const Eigen::VectorXd h = dynamics_->inverseDynamics(q_, qd_, zero, gravity);
+  const Eigen::MatrixXd m = dynamics_->massMatrix(q_);
+  // Implicit in the damping: (M + dt b) qd' = M qd + dt (tau - h). The wrist's light links
+  // (M/b of a few ms) would make explicit damping ring at 1 kHz; this is stable for any dt.
+  Eigen::MatrixXd a = m;
+  a.diagonal().array() += dt * config_.joint_damping;
+  const Eigen::VectorXd rhs = m * qd_ + dt * (tau_ - h);
+  const int n = static_cast<int>(q_.size());
+  // Joint limits act inside the joint, between its two links: a joint at a hard stop (or at its
+  // velocity limit) gets the velocity the limit sets, and the others are solved with that joint's
+  // velocity prescribed, so the stop's reaction stays internal. Clamping each joint after an
+  // unconstrained solve instead would let w2's torque against its stop spin the forearm forever.
+  std::vector<bool> locked(static_cast<std::size_t>(n), false);
+  // The position limit a joint arrives at this step (NaN: none).
+  std::vector<double> stop_at(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+  for (int pass = 0; pass <= n; ++pass) {
+    std::vector<int> free;
+    for (int i = 0; i < n; ++i)
+      if (!locked[static_cast<std::size_t>(i)]) free.push_back(i);
+    if (free.empty()) break;
+    const int nf = static_cast<int>(free.size());
+    Eigen::MatrixXd aff(nf, nf);
+    Eigen::VectorXd bf(nf);
+    for (int r = 0; r < nf; ++r) {
+      bf[r] = rhs[free[r]];
+      for (int c = 0; c < n; ++c)
+        if (locked[static_cast<std::size_t>(c)]) bf[r] -= a(free[r], c) * v[c];
+      for (int c = 0; c < nf; ++c) aff(r, c) = a(free[r], free[c]);
+    }
+    const Eigen::VectorXd vf = aff.ldlt().solve(bf);
+    bool changed = false;
+    for (int r = 0; r < nf; ++r) {
+      const int i = free[r];
+      const JointLimits& lim = config_.limits[i];
+      v[i] = vf[r];
+      const double q_next = q_[i] + 0.5 * (qd_[i] + v[i]) * dt;
+      double prescribed = v[i];
+      if ((q_next > lim.upper && v[i] > 0.0) || (q_next < lim.lower && v[i] < 0.0)) {
+        prescribed = 0.0;  // an inelastic stop
+        stop_at[static_cast<std::size_t>(i)] = v[i] > 0.0 ? lim.upper : lim.lower;
+      } else if (std::abs(v[i]) > lim.velocity) {
+        prescribed = std::copysign(lim.velocity, v[i]);
+      } else {
+        continue;
+      }
+      locked[static_cast<std::size_t>(i)] = true;
+      v[i] = prescribed;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& lim = config_.limits[i];
+    const double v_end = v[i];
+    double q_new = q_[i] + 0.5 * (qd_[i] + v_end) * dt;
+    // A joint headed across its limit this step lands on it (from rest it would otherwise stop
+    // short by up to a dt^2 / 2).
+    if (!std::isnan(stop_at[static_cast<std::size_t>(i)])) q_new = stop_at[static_cast<std::size_t>(i)];
+    q_new = std::min(std::max(q_new, lim.lower), lim.upper);
+    qdd_[i] = (v_end - qd_[i]) / dt;
+    qd_[i] = v_end;
+    q_[i] = q_new;
+  }
 }
 
 }  // namespace baxter_pivoting

@@ -31,6 +31,15 @@ SimWorld::SimWorld(std::vector<SimLimb> limbs, std::size_t tool_limb, std::uniqu
     require(!l.dynamics || l.dynamics->dof() == l.kinematics->dof(),
             "limb '" + l.side + "': the dynamics and the kinematics have different joint counts");
   }
+  // Torque mode runs on the limb's own model (the pointee stays put: limbs_ holds it by unique_ptr).
+  for (SimLimb& l : limbs_) {
+    if (!l.dynamics) continue;
+    try {
+      l.arm->attachDynamics(l.dynamics.get(), kGravity);
+    } catch (const std::invalid_argument& e) {
+      require(false, "limb '" + l.side + "': " + e.what());
+    }
+  }
   require(tool_limb_ < limbs_.size(), "tool_limb out of range");
   require(static_cast<bool>(tool_), "no tool");
 }

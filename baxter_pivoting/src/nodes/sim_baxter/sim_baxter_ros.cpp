@@ -29,10 +29,8 @@ double monotonicNow() {
 // Stroke of one electric-gripper finger joint at 100 % (rethink_electric_gripper.xacro).
 constexpr double kFingerStroke = 0.020833;
 
-// The digital inputs of each arm that SDK 1.2 programs wait for at start-up: the joint trajectory
-// action server needs <side>_lower_cuff (it aborts without it), the cuff examples the two cuff
-// buttons. All input-only and released: the sim has no cuff to squeeze.
-const char* const kDigitalInputs[] = {"lower_cuff", "upper_button", "lower_button", "shoulder_button"};
+// Baxter's head_pan limits (baxter_description 1.2.0) for a URDF without the joint.
+constexpr double kHeadPanLimit = 1.3963;
 
 geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const std::string& parent,
                                             const std::string& child, const ros::Time& stamp) {
@@ -76,10 +74,31 @@ SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     throw ParameterError(e.what());
   }
   camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot, [this] { return cameraSnapshot(); });
+  // The head pans within the URDF's head_pan limits, and is reported only where the URDF has it.
+  SimHeadConfig head = settings.head;
+  const auto pan_limits = urdfJointLimits(requireParam<std::string>(nh, "/robot_description"), "head_pan");
+  head.lower = pan_limits ? pan_limits->lower : -kHeadPanLimit;
+  head.upper = pan_limits ? pan_limits->upper : kHeadPanLimit;
+  head.start_pan = std::min(std::max(0.0, head.lower), head.upper);
+  try {
+    peripherals_ = std::make_unique<SimBaxterPeripherals>(nh, head, urdf_joints.count("head_pan") > 0);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(std::string("parameter /robot_description (head_pan) or ") + pnh.resolveName("head") + ": " +
+                         e.what());
+  }
   // The camera's frame rides with the tool's gripper.
   static_tf_.sendTransform(
       toTransform(camera.gripper_T_camera, tool_side_ + "_gripper", camera.frame, ros::Time::now()));
   advertise(nh);
+  // The arm models are fixed after start-up (copied); the joints are read under the world's lock.
+  ik_ = std::make_unique<SimBaxterIk>(
+      nh, base_frame_,
+      std::vector<SimBaxterIk::Limb>{{world_->limb(0).side, *world_->limb(0).kinematics},
+                                     {world_->limb(1).side, *world_->limb(1).kinematics}},
+      [this](std::size_t k) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return Eigen::VectorXd(world_->limb(k).arm->q());
+      });
 }
 
 SimBaxterNode::~SimBaxterNode() {
@@ -176,14 +195,14 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
         arm + "joint_command_timeout", 10, [this, l](const std_msgs::Float64::ConstPtr& m) { onCommandTimeout(l, m); });
     limb.speed_sub = nh.subscribe<std_msgs::Float64>(
         arm + "set_speed_ratio", 10, [this, l](const std_msgs::Float64::ConstPtr& m) { onSpeedRatio(l, m); });
+    limb.suppress_gravity_sub = nh.subscribe<std_msgs::Empty>(
+        arm + "suppress_gravity_compensation", 10,
+        [this, l](const std_msgs::Empty::ConstPtr&) { onSuppressGravityCompensation(l); });
     limb.gripper_sub = nh.subscribe<EndEffectorCommand>(
         ee + "command", 10, [this, l](const EndEffectorCommand::ConstPtr& m) { onGripperCommand(l, m); });
     limb.endpoint_pub = nh.advertise<EndpointState>(arm + "endpoint_state", 10);
     limb.gripper_state_pub = nh.advertise<EndEffectorState>(ee + "state", 10);
     limb.gripper_properties_pub = nh.advertise<EndEffectorProperties>(ee + "properties", 1, true);
-    for (const char* io : kDigitalInputs)
-      limb.digital_io_pubs.push_back(
-          nh.advertise<DigitalIOState>("/robot/digital_io/" + limb.side + "_" + io + "/state", 1, true));
   }
 }
 
@@ -213,9 +232,12 @@ void SimBaxterNode::physicsLoop() {
     }
     Snapshot snap;
     const bool fast = step % publish_every_.load() == 0;
+    const double now = monotonicNow();
+    bool enabled = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      world_->step(dt, monotonicNow());
+      world_->step(dt, now);
+      enabled = world_->enabled();
       if (fast) {
         for (std::size_t k = 0; k < world_->limbCount(); ++k) {
           const SimLimb& limb = world_->limb(k);
@@ -229,6 +251,7 @@ void SimBaxterNode::physicsLoop() {
         snap.finger_distance = world_->limb(world_->toolLimb()).gripper->fingerDistance();
       }
     }
+    peripherals_->step(dt, now, enabled);
     const ros::Time stamp = ros::Time::now();
     if (fast) publishFast(snap, stamp);
     if (step % state_every == 0) publishSlow(stamp);
@@ -282,7 +305,9 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
     ep.wrench.torque.z = s.wrench[k][5];
     limb.endpoint_pub.publish(ep);
   }
+  peripherals_->appendJointStates(&js);
   joint_state_pub_.publish(js);
+  peripherals_->publishFast(stamp);
 
   std_msgs::Float64 angle;
   angle.data = s.tool.theta;
@@ -349,15 +374,7 @@ void SimBaxterNode::publishSlow(const ros::Time&) {
     p.properties = "{}";
     limb.gripper_properties_pub.publish(p);
   }
-  publishDigitalIo();
-}
-
-void SimBaxterNode::publishDigitalIo() {
-  DigitalIOState released;
-  released.state = DigitalIOState::UNPRESSED;
-  released.isInputOnly = true;
-  for (Limb& limb : limbs_)
-    for (ros::Publisher& pub : limb.digital_io_pubs) pub.publish(released);
+  peripherals_->publishSlow(ros::Time::now());
 }
 
 // ---- callbacks ----------------------------------------------------------------------------------
@@ -381,6 +398,13 @@ void SimBaxterNode::onSpeedRatio(Limb* limb, const std_msgs::Float64::ConstPtr& 
   if (!world_->limb(limb->index).arm->setSpeedRatio(msg->data))
     ROS_ERROR_THROTTLE(1.0, "sim_baxter: set_speed_ratio %f for %s dropped: must be in [0, 1]", msg->data,
                        limb->side.c_str());
+}
+
+void SimBaxterNode::onSuppressGravityCompensation(Limb* limb) {
+  // As on the robot: each message switches the compensation off for a short window (SimArmConfig::
+  // gravity_suppress_window); only torque mode feels it.
+  std::lock_guard<std::mutex> lock(mutex_);
+  world_->limb(limb->index).arm->suppressGravityCompensation(monotonicNow());
 }
 
 void SimBaxterNode::onGripperCommand(Limb* limb, const EndEffectorCommand::ConstPtr& msg) {

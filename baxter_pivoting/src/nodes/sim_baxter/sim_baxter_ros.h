@@ -1,5 +1,6 @@
 // The simulated Baxter node: Baxter's own ROS interface (joint commands, joint/endpoint/gripper
-// state, enable) over the ROS-free world sim_world.h (arms, grippers, tool), plus the
+// state, enable; the head, IO and navigators in sim_baxter_peripherals.h) over the ROS-free world
+// sim_world.h (arms, grippers, tool), plus the
 // simulator-only truth (/pivot/sim/true_angle, /pivot/sim/true_finger_distance, the sim_tool
 // frame) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
 #pragma once
@@ -23,6 +24,8 @@
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/sim/sim_world.h"
 #include "sim_baxter_camera.h"
+#include "sim_baxter_ik.h"
+#include "sim_baxter_peripherals.h"
 #include "sim_baxter_settings.h"
 
 namespace baxter_pivoting {
@@ -42,8 +45,8 @@ class SimBaxterNode {
     std::string side;               // left | right
     std::string finger_joint;       // l_gripper_l_finger_joint | r_gripper_l_finger_joint; empty when the URDF has none
     ros::Subscriber command_sub, timeout_sub, speed_sub, gripper_sub;
+    ros::Subscriber suppress_gravity_sub;  // suppress_gravity_compensation (torque mode)
     ros::Publisher endpoint_pub, gripper_state_pub, gripper_properties_pub;
-    std::vector<ros::Publisher> digital_io_pubs;  // /robot/digital_io/<side>_<component>/state
   };
   /// What the publishers need, copied under the lock.
   struct Snapshot {
@@ -63,12 +66,12 @@ class SimBaxterNode {
   void physicsLoop();
   void publishFast(const Snapshot& s, const ros::Time& stamp);
   void publishSlow(const ros::Time& stamp);
-  void publishDigitalIo();
   CameraSnapshot cameraSnapshot();
 
   void onJointCommand(Limb* limb, const JointCommand::ConstPtr& msg);
   void onCommandTimeout(Limb* limb, const std_msgs::Float64::ConstPtr& msg);
   void onSpeedRatio(Limb* limb, const std_msgs::Float64::ConstPtr& msg);
+  void onSuppressGravityCompensation(Limb* limb);
   void onGripperCommand(Limb* limb, const EndEffectorCommand::ConstPtr& msg);
   void onEnable(const std_msgs::Bool::ConstPtr& msg);
   void onReset(const std_msgs::Empty::ConstPtr&);
@@ -92,6 +95,8 @@ class SimBaxterNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::unique_ptr<SimBaxterCamera> camera_;
+  std::unique_ptr<SimBaxterPeripherals> peripherals_;  ///< head, IO, navigators: their own lock
+  std::unique_ptr<SimBaxterIk> ik_;  ///< the IK service; reads the joints under mutex_
 
   std::atomic<int> publish_every_{10};  ///< physics steps per joint_states message
   std::atomic<bool> running_{false};

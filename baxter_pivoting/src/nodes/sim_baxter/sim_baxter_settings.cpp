@@ -106,6 +106,8 @@ SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
   a.command_timeout = p.inRange("arm/command_timeout", 1e-3, 1e3);
   a.speed_ratio = p.inRange("arm/speed_ratio", 0.0, 1.0);
   a.position_acceleration = p.inRange("arm/position_acceleration", 1e-3, 1e4);
+  a.gravity_suppress_window = p.inRange("arm/gravity_suppress_window", 1e-3, 10.0);
+  a.joint_damping = p.inRange("world/arm/joint_damping", 0.0, 100.0);
   const double velocity_error = p.inRange("world/arm/velocity_error_sigma", 0.0, 1.0);
   a.velocity_error_sigma = s.noise ? velocity_error : 0.0;
   a.max_acceleration = finiteVector(p, "world/arm/max_acceleration", 7);

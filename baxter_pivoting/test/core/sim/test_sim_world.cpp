@@ -1,6 +1,7 @@
 // SimWorld: the robot's enable/stop state, stepping arms, grippers and tool together (the tool
 // feels the pivot's motion and the fingers of the moment), gripping only where the tool is, and the
 // efforts and endpoint wrench from the arm model.
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -171,6 +172,43 @@ TEST(SimWorld, EffortsIncludeTheMotionsInertia) {
                                   left.kinematics->jacobian(left.arm->q()).transpose() * w.endpointWrench(0);
   // 10 rad/s^2 about s1 moves the whole arm: over 1 kg m^2 of inertia about that axis.
   EXPECT_GT(std::abs(w.jointEfforts(0)[1] - at_rest[1]), 10.0);
+}
+
+TEST(SimWorld, TorqueModeRunsOnEachLimbsDynamics) {
+  // The world hands each arm its limb's ArmDynamics and gravity: zero torque holds still under the
+  // gravity compensation, and a w2 torque's first step is (M + dt b)^-1 tau.
+  SimWorld w = makeWorld(0.0);
+  ASSERT_TRUE(w.limb(0).arm->hasDynamics());
+  ASSERT_TRUE(w.limb(1).arm->hasDynamics());
+  const auto& names = w.limb(1).arm->config().names;
+  const Eigen::VectorXd q0 = w.limb(1).arm->q();
+  double t = 0.0;
+  for (; t < 0.1; t += 1e-3) {
+    ASSERT_EQ(w.limb(1).arm->command(kTorqueMode, names, std::vector<double>(7, 0.0), t), "");
+    w.step(1e-3, t + 1e-3);
+  }
+  EXPECT_EQ(w.limb(1).arm->mode(), kTorqueMode);
+  EXPECT_LT((w.limb(1).arm->q() - q0).cwiseAbs().maxCoeff(), 1e-12);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+  tau[6] = 0.2;
+  Eigen::MatrixXd a = w.limb(1).dynamics->massMatrix(q0);
+  a.diagonal().array() += 1e-3 * w.limb(1).arm->config().joint_damping;
+  const Eigen::VectorXd expected = a.ldlt().solve(tau);
+  ASSERT_EQ(w.limb(1).arm->command(kTorqueMode, {names[6]}, {0.2}, t), "");
+  w.step(1e-3, t + 1e-3);
+  EXPECT_LT((w.limb(1).arm->qdd() - expected).norm(), 1e-9 * expected.norm());
+  // Disabled: nothing moves, torque mode ends.
+  w.setEnabled(false);
+  const Eigen::VectorXd q1 = w.limb(1).arm->q();
+  ASSERT_EQ(w.limb(1).arm->command(kTorqueMode, {names[6]}, {0.2}, t + 0.002), "");
+  w.step(1e-3, t + 0.003);
+  EXPECT_DOUBLE_EQ((w.limb(1).arm->q() - q1).norm(), 0.0);
+  EXPECT_EQ(w.limb(1).arm->mode(), kPositionMode);
+  // Without a dynamics model the limb refuses TORQUE_MODE, saying why.
+  SimWorld bare = makeWorld(0.0, true, false);
+  EXPECT_FALSE(bare.limb(0).arm->hasDynamics());
+  const std::string left_w2 = bare.limb(0).arm->config().names[6];
+  EXPECT_NE(bare.limb(0).arm->command(kTorqueMode, {left_w2}, {0.2}, 0.0).find("dynamics"), std::string::npos);
 }
 
 TEST(SimWorld, BadAssemblyThrows) {
