@@ -14,6 +14,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
   # config/executor.yaml against the loader: every key read, every key read there.
   pivot_add_params_test(executor src/nodes/executor/executor_settings.cpp)
+  # scripts/plot_attempts on a made-up attempt CSV (no other node).
+  add_rostest(test/ros/plot_attempts.test)
   # End to end: every node of the package on the simulated Baxter.
   pivot_add_e2e_rostest(
     e2e_camera_fault e2e_downward e2e_fig9 e2e_fig9_repeat e2e_gravity e2e_known_friction e2e_light_tool e2e_low_friction
