@@ -44,17 +44,34 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 set(PIVOT_CORE_SOURCES
   src/core/dynamics/pivot_dynamics.cpp
   src/core/dynamics/release_model.cpp
+  src/core/estimator/friction_config.cpp
   src/core/estimator/friction_estimator.cpp
+  src/core/estimator/friction_fit.cpp
+  src/core/estimator/friction_observation.cpp
   src/core/estimator/friction_observation_store.cpp
+  src/core/estimator/friction_residuals.cpp
   src/core/execution/algorithm1.cpp
-  src/core/execution/pivot_execution.cpp
+  src/core/execution/attempt_log.cpp
+  src/core/execution/grip_torque.cpp
+  src/core/execution/gripper_mapping.cpp
+  src/core/execution/gripper_timing.cpp
+  src/core/execution/joint_move.cpp
+  src/core/execution/pivot_goal.cpp
+  src/core/execution/plane_gravity.cpp
+  src/core/execution/reach_fallback.cpp
   src/core/execution/reach_motion.cpp
+  src/core/execution/stage1_profile.cpp
   src/core/execution/stage1_timing.cpp
+  src/core/execution/target_pose.cpp
   src/core/kinematics/arm_dynamics.cpp
   src/core/kinematics/arm_kinematics.cpp
+  src/core/kinematics/envelope_computation.cpp
   src/core/kinematics/finger_geometry.cpp
   src/core/kinematics/joint_acceleration_limits.cpp
+  src/core/kinematics/pose_ik.cpp
   src/core/kinematics/position_ik.cpp
+  src/core/kinematics/stage1_check.cpp
+  src/core/kinematics/stage1_law.cpp
   src/core/kinematics/urdf_chain.cpp
   src/core/kinematics/urdf_joints.cpp
   src/core/kinematics/velocity_envelope.cpp
@@ -93,17 +110,34 @@ if(CATKIN_ENABLE_TESTING)
     dynamics/test_pivot_dynamics
     dynamics/test_pivot_dynamics_impl
     dynamics/test_release_model
+    estimator/test_friction_config
     estimator/test_friction_estimator
+    estimator/test_friction_fit
+    estimator/test_friction_observation
     estimator/test_friction_observation_store
+    estimator/test_friction_residuals
     execution/test_algorithm1
-    execution/test_pivot_execution
+    execution/test_attempt_log
+    execution/test_grip_torque
+    execution/test_gripper_mapping
+    execution/test_gripper_timing
+    execution/test_joint_move
+    execution/test_pivot_goal
+    execution/test_plane_gravity
+    execution/test_reach_fallback
     execution/test_reach_motion
+    execution/test_stage1_profile
     execution/test_stage1_timing
+    execution/test_target_pose
     kinematics/test_arm_dynamics
     kinematics/test_arm_kinematics
+    kinematics/test_envelope_computation
     kinematics/test_finger_geometry
     kinematics/test_joint_acceleration_limits
+    kinematics/test_pose_ik
     kinematics/test_position_ik
+    kinematics/test_stage1_check
+    kinematics/test_stage1_law
     kinematics/test_urdf_joints
     kinematics/test_velocity_envelope
     planner/test_pivot_mdp

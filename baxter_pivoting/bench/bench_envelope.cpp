@@ -21,6 +21,9 @@
 #include <vector>
 
 #include "baxter_pivoting/kinematics/joint_acceleration_limits.h"
+#include "baxter_pivoting/kinematics/envelope_computation.h"
+#include "baxter_pivoting/kinematics/stage1_check.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/testing/baxter_arm.h"
 

@@ -2,14 +2,16 @@
 // finger distances the identification probe asks the planner for, whether the executor can carry a
 // plan out, where the plan starts from, the tip twist that drives the pivot point in stage 1 and
 // the theta_dot_0 the stop handed the tool, and the per-attempt record. The executor node calls
-// these between its service calls and joint commands; the stage timing lives in pivot_execution.h.
+// these between its service calls and joint commands; the stage timing lives in stage1_profile.h and gripper_timing.h.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/attempt_log.h"
+#include "baxter_pivoting/execution/gripper_mapping.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/util/copy_fields.h"
 

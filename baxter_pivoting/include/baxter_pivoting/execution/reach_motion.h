@@ -14,6 +14,10 @@
 // approach direction is the one stage 1 needs there; the stop point lies short of the target by
 // what each joint travels while it decelerates. Every limit is checked on the model (checkStage1
 // for the final segment and the stop), and an infeasible reach names the limit that binds.
+//
+// The pose IK is kinematics/pose_ik.h, the grip torque along the approach grip_torque.h, the check of
+// a goal's target pose target_pose.h, and what runs when stage 1 cannot end the reach
+// reach_fallback.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,44 +26,13 @@
 #include <string>
 #include <vector>
 
-#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/joint_move.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
-#include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/kinematics/pose_ik.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 
 namespace baxter_pivoting {
-
-/// Distance between two poses of the same frame: metres between the origins, radians of the
-/// rotation from one orientation to the other.
-struct PoseError {
-  double position = 0.0;
-  double orientation = 0.0;
-};
-PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
-
-/// Damped least-squares inverse kinematics of the tip pose, iterated from a seed (the current
-/// joints, so the answer is the nearby configuration and the approach stays short).
-struct IkSettings {
-  double damping = 0.05;             ///< lambda of the damped least squares (m / rad)
-  double max_step = 0.2;             ///< rad, largest joint change per iteration (keeps the linearisation valid)
-  int max_iterations = 300;
-  double position_tolerance = 1e-4;  ///< m
-  double orientation_tolerance = 1e-3;  ///< rad
-  /// Joints are kept this far (rad) inside their position limits: a target exactly at a limit
-  /// would leave the stop no room.
-  double limit_margin = 0.01;
-};
-
-struct IkSolution {
-  bool converged = false;
-  Eigen::VectorXd q;       ///< the last iterate (clamped into the limits)
-  PoseError error;         ///< of FK(q) from the target
-  /// Joints held at a position limit (minus the margin) in the last iterate: when the solution did
-  /// not converge, these are why.
-  std::vector<int> limited_joints;
-};
-/// Throws std::invalid_argument on a seed of the wrong size, a non-finite seed or target, bad settings.
-IkSolution solvePoseIk(const ArmKinematics& arm, const Eigen::VectorXd& seed, const Eigen::Isometry3d& base_T_tip,
-                       const IkSettings& settings);
 
 /// The approach's limits: the tool is held by friction only, so the joint move is gentle.
 struct ReachSettings {
@@ -138,18 +111,6 @@ JointMove reachApproach(const ReachPlan& plan);
 ReachPlan planReach(const ArmKinematics& arm, const Eigen::VectorXd& current, const Eigen::Isometry3d& base_T_tip,
                     const Stage1Setup& setup, double theta, double theta_dot0, const ReachSettings& settings);
 
-/// The largest torque (N m) about the pivot axis that the closed grip passes to the tool at
-/// `theta` along a joint move, sampled `samples` times: J alpha + m r (a - g) . r_perp, a and alpha
-/// the pivot point's acceleration and the gripper's angular one (setup's tool and tip_T_pivot).
-/// `motion` is the part from the arm's accelerations, which scales with 1 / duration^2 when the
-/// same path is slowed down; `weight` the part from gravity, which does not.
-struct GripTorque {
-  double motion = 0.0;
-  double weight = 0.0;
-};
-GripTorque approachGripTorque(const ArmKinematics& arm, const JointMove& move, const Stage1Setup& setup, double theta,
-                              const Eigen::Vector3d& gravity, int samples = 100);
-
 /// One instant of a planned reach.
 struct ReachSample {
   double t = 0.0;  ///< s from the start of the approach
@@ -161,48 +122,5 @@ struct ReachSample {
 /// executor drives it (with the approach's velocity added during the blend), up to the stop command.
 std::vector<ReachSample> sampleReach(const ArmKinematics& arm, const ReachPlan& plan, const Stage1Setup& setup,
                                      const ReachSettings& settings, double theta, double theta_dot0, double time_step);
-
-/// What runs when stage 1 cannot be the reach's final segment and the goal may fall back.
-enum class ReachFallback {
-  kNone,            ///< neither order can run
-  kPivotThenReach,  ///< to the start pose, pivot there (the envelope's pose), then to the target pose
-  kReachThenPivot,  ///< to the target pose, pivot there with stage 1 from the pose, then back onto it
-};
-/// "pivot then reach", "reach then pivot", "" (none): the words the result's `fallback` carries.
-std::string toString(ReachFallback fallback);
-
-/// One fallback order: whether it can run, why not, and the seconds of joint moves it needs
-/// besides the pivot itself (stage 1 takes the same time either way).
-struct FallbackOption {
-  bool feasible = false;
-  std::string problem;     ///< why it cannot run (empty when it can)
-  double motion_time = 0.0;  ///< s
-  Eigen::VectorXd target;  ///< rad, the joints at the target pose it ends at
-};
-
-/// The order with the shorter moves of those that can run (reach then pivot on a tie: it pivots in
-/// the plane the tool ends in, the plane the plan was made for); kNone when neither can.
-ReachFallback chooseFallback(const FallbackOption& reach_then_pivot, const FallbackOption& pivot_then_reach);
-
-/// Reach then pivot from `current` (at rest): the joints at the pose (IK as planReach seeds it),
-/// stage 1 for `theta_dot0` from there by checkStage1 (its limits name the problem), and the move
-/// there plus the move back onto the pose from where stage 1 comes to rest (`settings`' limits).
-FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorXd& current,
-                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
-                                  double theta_dot0, const ReachSettings& settings);
-
-/// Pivot then reach from `current`: the move to `setup.start_pose` at `reset_velocities` (rad/s,
-/// one per joint) / `reset_acceleration`, stage 1 there (checkStage1: the pivot the envelope was computed for), then
-/// the move to the pose's joints (IK from where stage 1 comes to rest) at `settings`' limits.
-FallbackOption planPivotThenReach(const ArmKinematics& arm, const Eigen::VectorXd& current,
-                                  const Eigen::Isometry3d& base_T_tip, const Stage1Setup& setup, double theta,
-                                  double theta_dot0, const std::vector<double>& reset_velocities,
-                                  double reset_acceleration, const ReachSettings& settings);
-
-/// Why a goal's target pose cannot be used (empty when it can): an empty frame, a non-finite
-/// position, a quaternion (x, y, z, w) that is not finite or not of unit length within 1e-3, a
-/// reach mode other than 0 (must combine) or 1 (may fall back).
-std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
-                              const Eigen::Vector4d& quaternion_xyzw, unsigned reach_mode);
 
 }  // namespace baxter_pivoting

@@ -16,7 +16,7 @@
 //    keeps that lead time (the fingers move in real time), and never comes before the full velocity.
 #pragma once
 
-#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
 
 namespace baxter_pivoting {
 

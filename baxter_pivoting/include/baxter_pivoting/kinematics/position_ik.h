@@ -1,6 +1,6 @@
 // Baxter's IK service (baxter_core_msgs/SolvePositionIK) without ROS: one gripper pose, solved from
 // the seeds the robot tries, in the robot's order and with its result codes. The solve itself is
-// the executor's (solvePoseIk, reach_motion.h), so the simulated Baxter answers with the same
+// the executor's (solvePoseIk, pose_ik.h), so the simulated Baxter answers with the same
 // kinematics the reach planner uses.
 #pragma once
 
@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "baxter_pivoting/execution/reach_motion.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/pose_ik.h"
 
 namespace baxter_pivoting {
 

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/envelope_computation.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/ros/params.h"
 #include "baxter_pivoting/ros/release_params.h"

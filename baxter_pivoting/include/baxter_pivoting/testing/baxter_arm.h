@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 
 namespace baxter_pivoting {
 namespace testing {

@@ -27,10 +27,20 @@
 #include "baxter_pivoting/PivotAction.h"
 #include "baxter_pivoting/ToolAngle.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
+#include "baxter_pivoting/kinematics/pose_ik.h"
+#include "baxter_pivoting/kinematics/stage1_check.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/execution/algorithm1.h"
-#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/attempt_log.h"
+#include "baxter_pivoting/execution/gripper_timing.h"
+#include "baxter_pivoting/execution/joint_move.h"
+#include "baxter_pivoting/execution/pivot_goal.h"
+#include "baxter_pivoting/execution/plane_gravity.h"
+#include "baxter_pivoting/execution/reach_fallback.h"
 #include "baxter_pivoting/execution/reach_motion.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
+#include "baxter_pivoting/execution/target_pose.h"
 #include "executor_settings.h"
 
 namespace baxter_pivoting {
@@ -188,7 +198,7 @@ class PivotExecutor {
   std::vector<double> jointVelocityLimits(double arm, double wrist) const;
   Stage1Setup reachStage1Setup(const PlanPivot::Response& action);
   /// After combining proved infeasible (`why`): reach then pivot or pivot then reach, whichever can
-  /// run with the shorter moves (reach_motion.h chooseFallback), the arm moved to where the pivot
+  /// run with the shorter moves (reach_fallback.h chooseFallback), the arm moved to where the pivot
   /// happens; throws Aborted naming both problems when neither can.
   void fallBack(double angle, const PlanPivot::Response& action, const std::string& why, GoalRun& run);
   /// Between the attempts of a goal: back to where the next pivot starts (nothing when combined:

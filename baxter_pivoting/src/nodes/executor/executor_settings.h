@@ -9,7 +9,9 @@
 #include <limits>
 #include <string>
 
-#include "baxter_pivoting/execution/pivot_execution.h"
+#include "baxter_pivoting/execution/gripper_mapping.h"
+#include "baxter_pivoting/execution/gripper_timing.h"
+#include "baxter_pivoting/execution/pivot_goal.h"
 
 namespace baxter_pivoting {
 

@@ -11,8 +11,9 @@
 #include <ceres/jet.h>
 
 #include "baxter_pivoting/dynamics/release_model.h"
-#include "baxter_pivoting/execution/pivot_execution.h"
-#include "baxter_pivoting/kinematics/velocity_envelope.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
+#include "baxter_pivoting/kinematics/stage1_check.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"
 #include "baxter_pivoting/sim/sim_tool.h"
 #include "baxter_pivoting/testing/baxter_arm.h"
 

@@ -1,88 +1,21 @@
 // Unit tests for the reach whose final segment is stage 1 (reach_motion.h), on Baxter's left arm
-// with the executor's start pose and config/robot.yaml's stage-1 law (eq7) and limits: the IK,
-// the trajectory's end (pose and velocity), the limits at every sample, and the named limit of an
+// with the executor's start pose and config/robot.yaml's stage-1 law (eq7) and limits: the
+// trajectory's end (pose and velocity), the limits at every sample, and the named limit of an
 // infeasible reach.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "baxter_pivoting/execution/algorithm1.h"
+#include "baxter_pivoting/execution/grip_torque.h"
 #include "baxter_pivoting/execution/reach_motion.h"
-#include "baxter_pivoting/testing/baxter_arm.h"
+#include "baxter_pivoting/kinematics/stage1_check.h"
+
+#include "reach_test_helpers.h"
 
 using namespace baxter_pivoting;
+using namespace baxter_pivoting::reach_test;
 namespace bt = baxter_pivoting::testing;
-
-namespace {
-
-// config/executor.yaml reset/*: 0.6 rad/s for every joint (the wrist's too).
-const std::vector<double> kResetVelocities(7, 0.6);
-const std::vector<double> kJointAccelerations = {20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0};
-
-const ArmKinematics& arm() {
-  static const ArmKinematics a =
-      ArmKinematics::fromUrdf(bt::baxterUrdf(), "base", "left_gripper");
-  return a;
-}
-
-/// config/robot.yaml envelope/*: law eq7 and its limits, the paper tool.
-Stage1Setup eq7Setup() {
-  Stage1Setup s = bt::executorStage1Setup(0.084, kJointAccelerations);
-  s.stage1.law = Stage1Law::kEq7;
-  s.stage1.max_grip_torque = 0.028;
-  s.stage1.max_stop_time = 0.05;
-  return s;
-}
-
-/// The start pose's gripper moved by `offset` (m, base frame) and turned `yaw` rad about the
-/// vertical through the gripper.
-Eigen::Isometry3d movedGripper(const Eigen::Vector3d& offset, double yaw) {
-  Eigen::Isometry3d t = arm().forward(bt::executorStartPose());
-  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * t.linear();
-  t.translation() += offset;
-  return t;
-}
-
-const Eigen::Vector3d kAway(-0.1, 0.2, 0.2);  // 0.3 m from the start pose
-constexpr double kTheta = 0.0;
-constexpr double kThetaDot0 = 8.0;
-}  // namespace
-
-TEST(PoseError, MetresAndRadians) {
-  Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = a;
-  b.translation() = Eigen::Vector3d(0.03, 0.04, 0.0);
-  b.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
-  const PoseError e = poseError(a, b);
-  EXPECT_NEAR(e.position, 0.05, 1e-12);
-  EXPECT_NEAR(e.orientation, 0.3, 1e-12);
-}
-
-TEST(SolvePoseIk, ReachesAPoseAwayFromTheSeedWithinTheLimits) {
-  const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
-  const IkSolution s = solvePoseIk(arm(), bt::executorStartPose(), target, IkSettings());
-  ASSERT_TRUE(s.converged);
-  const PoseError e = poseError(arm().forward(s.q), target);
-  EXPECT_LT(e.position, 1e-4);
-  EXPECT_LT(e.orientation, 1e-3);
-  for (int i = 0; i < arm().dof(); ++i) {
-    EXPECT_GE(s.q[i], arm().limits()[static_cast<std::size_t>(i)].lower);
-    EXPECT_LE(s.q[i], arm().limits()[static_cast<std::size_t>(i)].upper);
-  }
-}
-
-TEST(SolvePoseIk, AFarPoseDoesNotConverge) {
-  const IkSolution s = solvePoseIk(arm(), bt::executorStartPose(), movedGripper({1.5, 0.0, 0.0}, 0.0), IkSettings());
-  EXPECT_FALSE(s.converged);
-  EXPECT_GT(s.error.position, 0.3);
-}
-
-TEST(SolvePoseIk, RejectsBadInput) {
-  EXPECT_THROW(solvePoseIk(arm(), Eigen::VectorXd::Zero(3), movedGripper(kAway, 0.0), IkSettings()),
-               std::invalid_argument);
-  Eigen::Isometry3d nan = movedGripper(kAway, 0.0);
-  nan.translation().x() = std::nan("");
-  EXPECT_THROW(solvePoseIk(arm(), bt::executorStartPose(), nan, IkSettings()), std::invalid_argument);
-}
 
 class PlannedReach : public ::testing::Test {
  protected:
@@ -302,19 +235,6 @@ TEST(PlanReach, ATooFastPivotNamesTheVelocityOrStopLimit) {
   EXPECT_GE(plan.joint, 0) << plan.reason;
 }
 
-TEST(TargetPoseProblem, NamesWhatIsWrongWithThePose) {
-  const Eigen::Vector3d p(0.7, 0.3, 0.2);
-  const Eigen::Vector4d q(0.0, 0.0, 0.0, 1.0);
-  EXPECT_EQ(targetPoseProblem("base", p, q, 0), "");
-  EXPECT_EQ(targetPoseProblem("base", p, Eigen::Vector4d(0.0, 0.0, 0.70710678, 0.70710678), 1), "");
-  EXPECT_NE(targetPoseProblem("", p, q, 0).find("frame_id"), std::string::npos);
-  EXPECT_NE(targetPoseProblem("base", Eigen::Vector3d(std::nan(""), 0, 0), q, 0).find("position"), std::string::npos);
-  EXPECT_NE(targetPoseProblem("base", p, Eigen::Vector4d(std::nan(""), 0, 0, 1), 0).find("orientation"),
-            std::string::npos);
-  EXPECT_NE(targetPoseProblem("base", p, Eigen::Vector4d::Zero(), 0).find("length 0"), std::string::npos);
-  EXPECT_NE(targetPoseProblem("base", p, q, 2).find("reach_mode 2"), std::string::npos);
-}
-
 TEST(PlanReach, OfTheSeedsTakesTheConfigurationWithTheShorterApproach) {
   // The arm is redundant: moving along the Jacobian's null space from the nearer configuration
   // (here the wrist, w1 nearly straight: w0 and w2 turning against each other) keeps the gripper at
@@ -363,28 +283,6 @@ TEST(PlanReach, OfTheSeedsTakesTheConfigurationWithTheShorterApproach) {
   }
 }
 
-TEST(ApproachGripTorque, TheMotionsPartFallsWithTheSquareOfTheDurationTheWeightsDoesNot) {
-  const Eigen::VectorXd start = bt::executorStartPose();
-  Eigen::VectorXd to = start;
-  to[1] += 0.3;  // s1 and e1: the gripper swings, so the pivot point accelerates along r_perp
-  to[3] -= 0.4;
-  const auto v = [](const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); };
-  const JointMove fast(v(start), v(to), 10.0, 4.0), slow(v(start), v(to), 10.0, 1.0);  // accelerations bind
-  ASSERT_NEAR(slow.duration(), 2.0 * fast.duration(), 1e-9);
-  const Eigen::Vector3d g(0.0, 0.0, -9.81);
-  const GripTorque a = approachGripTorque(arm(), fast, eq7Setup(), 0.3, g);
-  const GripTorque b = approachGripTorque(arm(), slow, eq7Setup(), 0.3, g);
-  EXPECT_GT(a.motion, 1e-3);
-  EXPECT_NEAR(b.motion, a.motion / 4.0, 0.02 * a.motion);
-  EXPECT_NEAR(b.weight, a.weight, 1e-12);
-  // The tool's weight about a pivot axis that tilts away from the vertical: m g r at most.
-  EXPECT_GT(a.weight, 0.0);
-  EXPECT_LE(a.weight, eq7Setup().tool_mass * 9.81 * eq7Setup().tool_radius + 1e-12);
-  // Without gravity only the motion is left.
-  EXPECT_EQ(approachGripTorque(arm(), fast, eq7Setup(), 0.3, Eigen::Vector3d::Zero()).weight, 0.0);
-  EXPECT_THROW(approachGripTorque(arm(), fast, eq7Setup(), 0.3, g, 1), std::invalid_argument);
-}
-
 TEST(PlanReach, SlowsTheApproachWhereTheGripWouldNotHoldTheTool) {
   const Eigen::Isometry3d target = movedGripper(kAway, 0.5);
   const Stage1Setup setup = eq7Setup();  // max_grip_torque 0.028 N m
@@ -421,107 +319,6 @@ TEST(PlanReach, SlowsTheApproachWhereTheGripWouldNotHoldTheTool) {
   EXPECT_FALSE(dropped.feasible);
   EXPECT_EQ(dropped.limit, ReachLimit::kGripTorque);
   EXPECT_NE(dropped.reason.find("grip torque limit binds"), std::string::npos) << dropped.reason;
-}
-
-TEST(ChooseFallback, TheShorterOfTheOrdersThatCanRun) {
-  FallbackOption rtp, ptr;
-  rtp.feasible = ptr.feasible = true;
-  rtp.motion_time = 1.0;
-  ptr.motion_time = 3.0;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
-  rtp.motion_time = 4.0;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
-  rtp.motion_time = 3.0;  // a tie: pivot in the plane the tool ends in
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
-  // Only one can run: that one, however long.
-  rtp.motion_time = 100.0;
-  ptr.feasible = false;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
-  rtp.feasible = false;
-  ptr.feasible = true;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
-  ptr.feasible = false;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kNone);
-  EXPECT_EQ(toString(ReachFallback::kReachThenPivot), "reach then pivot");
-  EXPECT_EQ(toString(ReachFallback::kPivotThenReach), "pivot then reach");
-  EXPECT_EQ(toString(ReachFallback::kNone), "");
-}
-
-namespace {
-/// The start pose with the wrist pitch w1 `margin` rad inside its lower (or upper) limit.
-Eigen::VectorXd startPoseWithW1AtLimit(bool upper, double margin = 0.02) {
-  Eigen::VectorXd q = bt::executorStartPose();
-  const JointLimits& l = arm().limits()[5];
-  q[5] = upper ? l.upper - margin : l.lower + margin;
-  return q;
-}
-constexpr double kPlannedVelocity = 16.24;  // 0 -> 0.52 at known friction (e2e_reach_limits)
-}  // namespace
-
-TEST(ReachFallbacks, AtTheLowerWristLimitStage1FromThePoseRunsWhereTheReachCannotEndInIt) {
-  // Stage 1 towards larger angles turns w1 up: a reach must come into the pose from below, past
-  // w1's lower limit, but stage 1 from the pose itself turns away from it.
-  const Eigen::VectorXd at_pose = startPoseWithW1AtLimit(false);
-  const Eigen::Isometry3d pose = arm().forward(at_pose);
-  ReachSettings settings;
-  settings.ik_seeds = {bt::executorStartPose()};
-  for (const Eigen::VectorXd& from : {at_pose, bt::executorStartPose()}) {
-    const ReachPlan combined = planReach(arm(), from, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
-    EXPECT_FALSE(combined.feasible);
-    EXPECT_EQ(combined.limit, ReachLimit::kJointPosition) << combined.reason;
-    EXPECT_NE(combined.reason.find("left_w1"), std::string::npos) << combined.reason;
-  }
-  // Already at the pose: pivoting there and settling back costs a fraction of the trip to the start
-  // pose and back.
-  const FallbackOption rtp = planReachThenPivot(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
-  const FallbackOption ptr =
-      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, kResetVelocities, 1.5, settings);
-  ASSERT_TRUE(rtp.feasible) << rtp.problem;
-  ASSERT_TRUE(ptr.feasible) << ptr.problem;
-  EXPECT_LT((rtp.target - at_pose).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_LT(rtp.motion_time, 1.5);
-  EXPECT_GT(ptr.motion_time, 2.0 * rtp.motion_time);
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kReachThenPivot);
-  // The IK of the last move finds the pose.
-  EXPECT_LT(poseError(arm().forward(ptr.target), pose).position, 1e-3);
-}
-
-TEST(ReachFallbacks, AtTheUpperWristLimitOnlyPivotThenReachRuns) {
-  // Stage 1 from the pose would turn w1 past its upper limit: the pivot must happen elsewhere.
-  const Eigen::VectorXd at_pose = startPoseWithW1AtLimit(true);
-  const Eigen::Isometry3d pose = arm().forward(at_pose);
-  ReachSettings settings;
-  settings.ik_seeds = {bt::executorStartPose()};
-  const FallbackOption rtp = planReachThenPivot(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, settings);
-  EXPECT_FALSE(rtp.feasible);
-  EXPECT_NE(rtp.problem.find("stage 1 from the target pose"), std::string::npos) << rtp.problem;
-  EXPECT_NE(rtp.problem.find("left_w1"), std::string::npos) << rtp.problem;
-  const FallbackOption ptr =
-      planPivotThenReach(arm(), at_pose, pose, eq7Setup(), kTheta, kPlannedVelocity, kResetVelocities, 1.5, settings);
-  ASSERT_TRUE(ptr.feasible) << ptr.problem;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kPivotThenReach);
-}
-
-TEST(ReachFallbacks, APoseOutOfReachLeavesNeither) {
-  const Eigen::Isometry3d far = movedGripper({1.5, 0.0, 0.0}, 0.0);
-  const FallbackOption rtp =
-      planReachThenPivot(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings());
-  const FallbackOption ptr = planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
-                                                kResetVelocities, 1.5, ReachSettings());
-  EXPECT_FALSE(rtp.feasible);
-  EXPECT_FALSE(ptr.feasible);
-  EXPECT_NE(rtp.problem.find("pose unreachable"), std::string::npos) << rtp.problem;
-  EXPECT_NE(ptr.problem.find("pose unreachable"), std::string::npos) << ptr.problem;
-  EXPECT_EQ(chooseFallback(rtp, ptr), ReachFallback::kNone);
-  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
-                                  std::vector<double>(7, 0.0), 1.5, ReachSettings()),
-               std::invalid_argument);
-  EXPECT_THROW(planPivotThenReach(arm(), bt::executorStartPose(), far, eq7Setup(), kTheta, kThetaDot0,
-                                  std::vector<double>(6, 0.6), 1.5, ReachSettings()),
-               std::invalid_argument)
-      << "one velocity per joint";
-  EXPECT_THROW(planReachThenPivot(arm(), Eigen::VectorXd::Zero(3), far, eq7Setup(), kTheta, kThetaDot0, ReachSettings()),
-               std::invalid_argument);
 }
 
 TEST(PlanReach, TheWristsOwnVelocityLimitShortensAWristBoundApproach) {

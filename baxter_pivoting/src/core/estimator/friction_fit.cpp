@@ -1,0 +1,289 @@
+// The friction fit (paper Eq. 10) with Ceres: the solve within the bounds, graduated robustness,
+// the finger error's re-weighting, covariance, identifiability, and the plateau search (see
+// friction_fit.h).
+#include "baxter_pivoting/estimator/friction_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "friction_residuals.h"
+
+namespace baxter_pivoting {
+
+using namespace friction_residuals;
+
+namespace {
+
+/// How firmly the prior holds a direction the data leave unconstrained: as a measurement of that
+/// coordinate with standard deviation 0.1 in ln units, against the data's > identifiability_log_sigma.
+constexpr double kWeakDirectionWeight = 10.0;
+/// Starts (ln units along the weak direction, from the first fit) of the fits that look for another
+/// basin when the first leaves a direction free, and the objective a fit must gain to win.
+constexpr double kPlateauStarts[] = {-4.0, -2.0, 2.0, 4.0};
+constexpr double kPlateauMinGain = 1e-3;
+
+/// Re-weightings of the finger error at most per fit, and the change of every factor that ends them.
+constexpr int kMaxWeightingPasses = 10;
+constexpr double kWeightTolerance = 1e-9;
+
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+std::string describeDirection(const std::array<double, 2>& v) {
+  std::ostringstream os;
+  os.precision(2);
+  if (std::abs(v[0]) >= 0.9) {
+    os << "mu (xi is determined)";
+  } else if (std::abs(v[1]) >= 0.9) {
+    os << "xi (mu is determined)";
+  } else {
+    os << "the combination (d ln mu, d ln xi) = (" << v[0] << ", " << v[1]
+       << "): the data fix only a trade-off between mu and xi";
+  }
+  return os.str();
+}
+
+/// Data-only information about (ln mu, ln xi): J^T J of the scaled angle residuals at p, and its
+/// weakest direction. Without observations both directions are unconstrained.
+void assessIdentifiability(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                           const std::vector<double>& factors, const double* p, FrictionFit* fit) {
+  Eigen::Matrix2d info = Eigen::Matrix2d::Zero();
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const FrictionObservation& obs = observations[i];
+    ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
+        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c)));
+    double r = 0.0, jac[2] = {0.0, 0.0};
+    const double* params[] = {p};
+    double* jacobians[] = {jac};
+    if (!cost.Evaluate(params, &r, jacobians)) continue;
+    const Eigen::Vector2d g(jac[0], jac[1]);
+    info += g * g.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(info);
+  const double lambda_min = std::max(eig.eigenvalues()(0), 0.0);
+  Eigen::Vector2d v = eig.eigenvectors().col(0);
+  if (v(0) < 0 || (v(0) == 0 && v(1) < 0)) v = -v;
+  fit->weak_direction = {v(0), v(1)};
+  fit->weak_direction_log_sigma =
+      lambda_min > 0.0 ? 1.0 / std::sqrt(lambda_min) : std::numeric_limits<double>::infinity();
+  fit->rank_deficient = !(fit->weak_direction_log_sigma <= c.identifiability_log_sigma);
+}
+
+/// Covariance of (mu, xi) from Ceres (in ln space, prior included), mapped by diag(mu, xi).
+void computeCovariance(ceres::Problem& problem, double* p, FrictionFit* fit) {
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{p, p}};
+  double c_log[4];
+  fit->covariance_valid = covariance.Compute(blocks, &problem) && covariance.GetCovarianceBlock(p, p, c_log);
+  if (!fit->covariance_valid) return;
+  const double s[2] = {fit->mu, fit->xi};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) fit->covariance[2 * i + j] = s[i] * s[j] * c_log[2 * i + j];
+  for (double x : fit->covariance) fit->covariance_valid = fit->covariance_valid && std::isfinite(x);
+}
+
+struct SolveOutcome {
+  bool usable = false, converged = false;
+  int iterations = 0;
+};
+
+/// Builds the problem (angle residuals with `loss`, prior residuals) over p and solves it in place.
+SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, double* p) {
+  problem.SetParameterLowerBound(p, 0, std::log(c.mu_min));
+  problem.SetParameterUpperBound(p, 0, std::log(c.mu_max));
+  problem.SetParameterLowerBound(p, 1, std::log(c.xi_min));
+  problem.SetParameterUpperBound(p, 1, std::log(c.xi_max));
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = c.max_iterations;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+  // Tight: the finger error's re-weighting (fitFriction) moves the cost by less than 1e-10 of it, and
+  // a looser stop would end each pass where it began, leaving the fit dependent on its start.
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  SolveOutcome out;
+  // A non-finite cost (an absurd observation) can still end in "convergence": the cost cannot
+  // change. Such a solution is never usable.
+  out.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost) && std::isfinite(p[0]) &&
+               std::isfinite(p[1]);
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  return out;
+}
+
+double clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+}  // namespace
+
+namespace {
+/// fitFriction from one start.
+FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                            double centre_mu, double centre_xi, double start_mu, double start_xi) {
+  FrictionFit fit;
+  fit.observations_used = observations.size();
+  std::vector<double> factors(observations.size(), 1.0);
+  double p[2] = {std::log(clamp(start_mu, c.mu_min, c.mu_max)), std::log(clamp(start_xi, c.xi_min, c.xi_max))};
+  const double start[2] = {p[0], p[1]};
+  if (observations.empty()) {
+    p[0] = std::log(centre_mu);
+    p[1] = std::log(centre_xi);
+    fit.converged = true;
+  } else {
+    // Graduated robustness: far from the solution every residual looks like an outlier to a
+    // Cauchy loss of a few centiradians, which flattens the cost and stalls the solver. A first
+    // solve with a 10x wider scale finds the basin; the configured loss then down-weights the
+    // observations that still disagree.
+    SolveOutcome outcome;
+    if (c.loss != LossType::kNone) {
+      auto wide = buildProblem(observations, c, noiseFactors(observations, c, p), centre_mu, centre_xi, c.loss,
+                               10.0 * c.loss_scale, p);
+      outcome = solve(*wide, c, p);
+      fit.iterations += outcome.iterations;
+      if (!outcome.usable) {
+        p[0] = start[0];
+        p[1] = start[1];
+      }
+    }
+    // The finger error's share of each residual's sd depends on the estimate: weighted where the
+    // last solve ended, then again from each solution until the weights stand still, so that the
+    // fit is the same whichever start it came from (a restart's restore and the live updates).
+    std::unique_ptr<ceres::Problem> problem;
+    const int passes = c.finger_sigma > 0.0 ? kMaxWeightingPasses : 1;
+    for (int pass = 0; pass < passes; ++pass) {
+      const double before[2] = {p[0], p[1]};
+      const SolveOutcome previous = outcome;
+      const std::vector<double> next = noiseFactors(observations, c, p);
+      if (pass > 0 && maxDifference(next, factors) < kWeightTolerance) break;
+      factors = next;
+      problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, p);
+      outcome = solve(*problem, c, p);
+      fit.iterations += outcome.iterations;
+      if (!outcome.usable) {
+        p[0] = pass == 0 ? start[0] : before[0];
+        p[1] = pass == 0 ? start[1] : before[1];
+        if (pass > 0) outcome = previous;  // the previous pass's solution stands
+        break;
+      }
+    }
+    fit.converged = outcome.usable && outcome.converged;
+    fit.failed = !outcome.usable;
+    fit.mu = std::exp(p[0]);
+    fit.xi = std::exp(p[1]);
+    if (!fit.failed) computeCovariance(*problem, p, &fit);
+  }
+  fit.mu = std::exp(p[0]);
+  fit.xi = std::exp(p[1]);
+  if (observations.empty()) {
+    // Prior only: ln mu and ln xi independent with standard deviation 1/prior_weight.
+    const double v = 1.0 / (c.prior_weight * c.prior_weight);
+    fit.covariance = {fit.mu * fit.mu * v, 0.0, 0.0, fit.xi * fit.xi * v};
+    fit.covariance_valid = true;
+  }
+
+  fit.rms = rmsResidual(observations, c, fit.mu, fit.xi);
+  if (!std::isfinite(fit.rms) && !fit.failed) {
+    // A solution whose residuals are not finite is no solution: back to the start.
+    fit.failed = true;
+    p[0] = start[0];
+    p[1] = start[1];
+    fit.mu = std::exp(p[0]);
+    fit.xi = std::exp(p[1]);
+    fit.rms = rmsResidual(observations, c, fit.mu, fit.xi);
+  }
+  if (fit.failed) {
+    fit.converged = false;
+    fit.covariance_valid = false;
+  }
+  if (!fit.failed && c.finger_sigma > 0.0) factors = noiseFactors(observations, c, p);
+  assessIdentifiability(observations, c, factors, p, &fit);
+  if (fit.rank_deficient && !fit.failed && !observations.empty()) {
+    // Along the direction the data leave unconstrained the fit wanders with their noise (data-only
+    // sd above identifiability_log_sigma: two pivots at one finger distance moved it by a factor
+    // of 8 in mu and 3.5 in xi, and the next plan missed by 0.28 rad). The prior decides it: the
+    // same fit with the prior's coordinate along that direction held. The data-determined
+    // combination stays the data's; the verdict, the direction and the covariance stay those of
+    // the free fit (the uncertainty along it is the data's, not the prior's).
+    double held[2] = {p[0], p[1]};
+    auto problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, held);
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<DirectionPriorResidual, 1, 2>(new DirectionPriorResidual(
+                                  fit.weak_direction, std::log(centre_mu), std::log(centre_xi), kWeakDirectionWeight)),
+                              nullptr, held);
+    const SolveOutcome outcome = solve(*problem, c, held);
+    fit.iterations += outcome.iterations;
+    const double rms = outcome.usable ? rmsResidual(observations, c, std::exp(held[0]), std::exp(held[1]))
+                                      : std::numeric_limits<double>::infinity();
+    if (outcome.usable && std::isfinite(rms)) {
+      // The free fit's covariance in ln units, carried to the held point: scaled by diag(mu, xi).
+      const double rm = std::exp(held[0] - p[0]), rx = std::exp(held[1] - p[1]);
+      fit.covariance = {fit.covariance[0] * rm * rm, fit.covariance[1] * rm * rx, fit.covariance[2] * rm * rx,
+                        fit.covariance[3] * rx * rx};
+      p[0] = held[0];
+      p[1] = held[1];
+      fit.mu = std::exp(p[0]);
+      fit.xi = std::exp(p[1]);
+      fit.rms = rms;
+      fit.converged = fit.converged && outcome.converged;
+    }
+  }
+
+  std::ostringstream os;
+  os.precision(4);
+  if (observations.empty()) {
+    os << "no observations: the prior";
+  } else if (fit.failed) {
+    os << "fit of " << observations.size() << " observation(s) failed (non-finite cost or residuals): mu " << fit.mu
+       << ", xi " << fit.xi << " kept";
+  } else {
+    os << "fit of " << observations.size() << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms "
+       << fit.rms << " rad" << (fit.converged ? "" : " (not converged)");
+  }
+  if (fit.rank_deficient && !fit.failed) {
+    os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
+       << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
+  }
+  fit.message = os.str();
+  return fit;
+}
+}  // namespace
+
+FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                        double centre_mu, double centre_xi, double start_mu, double start_xi) {
+  FrictionFit fit = fitFrictionFrom(observations, c, centre_mu, centre_xi, start_mu, start_xi);
+  if (!fit.rank_deficient || fit.failed || observations.size() < 2) return fit;
+  // A direction the data seem to leave free may be a plateau, not the data's verdict: with xi far
+  // too low the Coulomb term moves no angle, so ln xi has no gradient there and the fit stays where
+  // the paper's guess (xi 1) put it, whatever the pivots at other grips say (mu 2x, xi 1.5x the
+  // paper's: 3 pivots at 3 grips ended at xi -95 %, rms 0.022 rad against the world's 0.005).
+  // Fits from starts along that direction find another basin if there is one; the likelier wins.
+  double best = fitObjective(observations, c, centre_mu, centre_xi, fit.mu, fit.xi);
+  const std::array<double, 2> w = fit.weak_direction;
+  for (double k : kPlateauStarts) {
+    const double mu = fit.mu * std::exp(k * w[0]), xi = fit.xi * std::exp(k * w[1]);
+    FrictionFit other = fitFrictionFrom(observations, c, centre_mu, centre_xi, mu, xi);
+    if (other.failed) continue;
+    const double objective = fitObjective(observations, c, centre_mu, centre_xi, other.mu, other.xi);
+    if (objective < best - kPlateauMinGain) {
+      best = objective;
+      other.iterations += fit.iterations;
+      fit = std::move(other);
+    }
+  }
+  return fit;
+}
+
+}  // namespace baxter_pivoting
