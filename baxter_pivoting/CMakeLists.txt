@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 
 set(PIVOT_CATKIN_COMPONENTS
   actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport message_generation
-  roscpp sensor_msgs std_msgs std_srvs tf2 tf2_eigen tf2_geometry_msgs tf2_ros urdf)
+  roscpp sensor_msgs std_msgs std_srvs tf2 tf2_eigen tf2_geometry_msgs tf2_ros urdf visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
@@ -22,7 +22,7 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)  # the planner fills its table on every hardware thread
 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
-add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg PivotObservation.msg ToolAngle.msg)
+add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg PivotObservation.msg PlanAnswered.msg ToolAngle.msg)
 add_service_files(FILES
   AddObservation.srv MeasureAngle.srv PlanPivot.srv ReplayObservations.srv ResetFriction.srv SetSimInput.srv
   SetToolAngle.srv)
@@ -34,7 +34,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport
-                 message_runtime roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros urdf
+                 message_runtime roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros urdf visualization_msgs
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -88,7 +88,8 @@ set(PIVOT_CORE_SOURCES
   src/core/tag/tag_detector.cpp
   src/core/tag/tag_family.cpp
   src/core/tag/tag_geometry.cpp
-  src/core/tag/tag_renderer.cpp)
+  src/core/tag/tag_renderer.cpp
+  src/core/viz/pivot_scene.cpp)
 add_library(${PROJECT_NAME}_core ${PIVOT_CORE_SOURCES})
 # Eigen reaches every target through include_directories() above; urdfdom only the core's sources.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${urdfdom_INCLUDE_DIRS})
@@ -100,7 +101,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 endif()
 include(cmake/pivot_functions.cmake)
-foreach(area dynamics planner estimator sim_baxter tag_angle executor envelope)
+foreach(area dynamics planner estimator sim_baxter tag_angle executor envelope viz)
   include(cmake/areas/${area}.cmake)
 endforeach()
 
@@ -152,7 +153,8 @@ if(CATKIN_ENABLE_TESTING)
     sim/test_sim_world
     tag/test_tag_detector
     tag/test_tag_geometry
-    tag/test_tag_renderer)
+    tag/test_tag_renderer
+    viz/test_pivot_scene)
   foreach(test_path ${PIVOT_CORE_TESTS})
     get_filename_component(test_name ${test_path} NAME)
     catkin_add_gtest(${PROJECT_NAME}_core_${test_name} test/core/${test_path}.cpp)

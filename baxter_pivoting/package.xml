@@ -29,6 +29,7 @@
   <depend>cv_bridge</depend>
   <depend>image_transport</depend>
   <depend>urdf</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>ceres-solver</depend>
   <depend>libopencv-dev</depend>

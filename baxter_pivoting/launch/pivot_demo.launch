@@ -117,5 +117,6 @@
        machine, too slow for the stillness window; decimation 2 keeps ~20 Hz (the tag is ~45 px). -->
   <param name="/pivot/tag_angle/detector/decimation" value="$(arg tag_decimation)"/>
 
+  <include if="$(arg rviz)" file="$(find baxter_pivoting)/launch/pivot_markers.launch"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find baxter_pivoting)/config/pivot.rviz"/>
 </launch>

@@ -58,6 +58,7 @@
 #include "baxter_pivoting/util/format.h"
 #include "baxter_pivoting/util/copy_fields.h"
 #include "baxter_pivoting/util/validation.h"
+#include "baxter_pivoting/viz/pivot_scene.h"
 
 // The node-side helpers.
 #include "baxter_pivoting/ros/baxter_msgs.h"
@@ -69,6 +70,7 @@
 #include "baxter_pivoting/AttemptRecord.h"
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PivotObservation.h"
+#include "baxter_pivoting/PlanAnswered.h"
 #include "baxter_pivoting/ToolAngle.h"
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/MeasureAngle.h"

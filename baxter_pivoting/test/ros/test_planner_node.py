@@ -6,7 +6,7 @@ import unittest
 import rospy
 import rostest
 
-from baxter_pivoting.msg import FrictionEstimate
+from baxter_pivoting.msg import FrictionEstimate, PlanAnswered
 from baxter_pivoting.srv import PlanPivot, PlanPivotRequest
 
 NAN = float('nan')
@@ -39,6 +39,35 @@ class PlannerNodeTest(unittest.TestCase):
             self.assertGreater(r.success_probability, 0.0)
             self.assertAlmostEqual(r.mu, rospy.get_param('/pivot/initial_friction/mu'))
             self.assertAlmostEqual(r.xi, rospy.get_param('/pivot/initial_friction/xi'))
+
+    def test_1b_every_answer_is_published_for_viewers(self):
+        got = []
+        sub = rospy.Subscriber('/pivot/planned', PlanAnswered, got.append)
+        try:
+            r = self.plan(request(0.1, 0.52, tolerance=0.04))
+            deadline = rospy.get_time() + 5.0
+            while rospy.get_time() < deadline and not any(abs(m.current_angle - 0.1) < 1e-12 for m in got):
+                rospy.sleep(0.02)
+            mine = [m for m in got if abs(m.current_angle - 0.1) < 1e-12]
+            self.assertTrue(mine, 'no /pivot/planned message for the plan')
+            m = mine[-1]
+            self.assertEqual(m.success, r.success)
+            self.assertAlmostEqual(m.target_angle, 0.52)
+            self.assertAlmostEqual(m.tolerance, 0.04)
+            self.assertAlmostEqual(m.predicted_angle, r.predicted_angle)
+            self.assertAlmostEqual(m.initial_velocity, r.initial_velocity)
+            self.assertAlmostEqual(m.finger_distance, r.finger_distance)
+            self.assertEqual(m.steps_to_goal, r.steps_to_goal)
+            # A request's tolerance 0 is reported as the configured delta.
+            self.plan(request(0.2, 0.52))
+            deadline = rospy.get_time() + 5.0
+            while rospy.get_time() < deadline and not any(abs(m.current_angle - 0.2) < 1e-12 for m in got):
+                rospy.sleep(0.02)
+            last = [m for m in got if abs(m.current_angle - 0.2) < 1e-12][-1]
+            self.assertAlmostEqual(last.tolerance, rospy.get_param('/pivot/planner/tolerance'))
+            self.assertGreater(last.tolerance, 0.0)
+        finally:
+            sub.unregister()
 
     def test_2_multi_step_and_gravity(self):
         r = self.plan(request(0.0, 0.79))

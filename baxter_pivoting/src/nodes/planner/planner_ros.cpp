@@ -44,6 +44,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   // The initial friction is a guess until the estimator identifies one (PivotPlanner::setRampSlip).
   planner_->setRampSlip(false);
+  tolerance_ = config.mdp.tolerance;
+  planned_pub_ = nh.advertise<PlanAnswered>("planned", 1, true);
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
   friction_sub_ = nh.subscribe("friction", 1, &PlannerRos::onFriction, this);
   const UniformGrid v(config.mdp.velocities, "velocities");
@@ -80,6 +82,19 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
   res.mu = planner_->friction().mu;
   res.xi = planner_->friction().xi;
   if (!a.success) ROS_WARN("planner: %.4f -> %.4f rad: %s", req.current_angle, req.target_angle, a.message.c_str());
+  PlanAnswered planned;
+  planned.header.stamp = ros::Time::now();
+  planned.current_angle = req.current_angle;
+  planned.target_angle = req.target_angle;
+  planned.tolerance = req.tolerance > 0.0 ? req.tolerance : tolerance_;
+  planned.success = res.success;
+  planned.initial_velocity = res.initial_velocity;
+  planned.finger_distance = res.finger_distance;
+  planned.predicted_angle = res.predicted_angle;
+  planned.predicted_stop_time = res.predicted_stop_time;
+  planned.steps_to_goal = res.steps_to_goal;
+  planned.success_probability = res.success_probability;
+  planned_pub_.publish(planned);
   return true;  // a refused request is still an answered one: success = false carries the reason
 }
 

@@ -1,5 +1,6 @@
 // The planner node's wrapper: parameters in, /pivot/plan requests <-> PivotPlanner, friction
-// estimates from /pivot/friction into the planner.
+// estimates from /pivot/friction into the planner; every answered plan out on /pivot/planned
+// (latched, for viewers).
 #pragma once
 
 #include <ros/ros.h>
@@ -8,6 +9,7 @@
 
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PlanPivot.h"
+#include "baxter_pivoting/PlanAnswered.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 
 namespace baxter_pivoting {
@@ -27,7 +29,9 @@ class PlannerRos {
 
   std::unique_ptr<PivotPlanner> planner_;
   double static_friction_ = 0.0;  // tool/static_friction: 0 = equal to xi
+  double tolerance_ = 0.0;        // rad, the configured delta: a request's tolerance 0
   ros::ServiceServer service_;
+  ros::Publisher planned_pub_;
   ros::Subscriber friction_sub_;
 };
 
