@@ -317,6 +317,9 @@ class PivotPlanner {
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
   /// Whether a pivot at `finger_distance` loses the tool at most noise/max_contact_loss of the time.
   bool keepsTheTool(double finger_distance) const;
+  /// The identification probe's finger distance: farthest from `tried` among those within
+  /// noise/max_probe_contact_loss of losing the tool (among all when none is).
+  double probeDistance(const std::vector<double>& tried) const;
   /// How deep `angle` lies inside the region where a first step of a `budget`-step plan succeeds
   /// (the goal, or grid states needing at most budget - 1 more), rad; negative outside.
   double successMargin(const ModelCache& m, double angle, const GoalRegion& goal, int budget,

@@ -128,12 +128,125 @@ SolveOutcome solve(ceres::Problem& problem, const FrictionEstimatorConfig& c, do
 
 double clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
 
-}  // namespace
+/// The data and the prior's centre every solve of one fit shares.
+struct FitInputs {
+  const std::vector<FrictionObservation>& observations;
+  const FrictionEstimatorConfig& c;
+  double centre_mu, centre_xi;
+};
 
-namespace {
+/// Graduated robustness: far from the solution every residual looks like an outlier to a Cauchy
+/// loss of a few centiradians, which flattens the cost and stalls the solver. A first solve with
+/// a 10x wider scale finds the basin; the configured loss then down-weights the observations that
+/// still disagree. Back to `start` when that solve is not usable.
+SolveOutcome solveWide(const FitInputs& in, const double* start, double* p, FrictionFit* fit) {
+  SolveOutcome outcome;
+  if (in.c.loss == LossType::kNone) return outcome;
+  auto wide = buildProblem(in.observations, in.c, noiseFactors(in.observations, in.c, p), in.centre_mu, in.centre_xi,
+                           in.c.loss, 10.0 * in.c.loss_scale, p);
+  outcome = solve(*wide, in.c, p);
+  fit->iterations += outcome.iterations;
+  if (!outcome.usable) {
+    p[0] = start[0];
+    p[1] = start[1];
+  }
+  return outcome;
+}
+
+/// The finger error's share of each residual's sd depends on the estimate: weighted where the
+/// last solve ended, then again from each solution until the weights stand still, so that the
+/// fit is the same whichever start it came from (a restart's restore and the live updates).
+/// Returns the last problem solved; `outcome` is the standing solution's.
+std::unique_ptr<ceres::Problem> solveReweighted(const FitInputs& in, const double* start, double* p,
+                                                std::vector<double>* factors, SolveOutcome* outcome, FrictionFit* fit) {
+  std::unique_ptr<ceres::Problem> problem;
+  const int passes = in.c.finger_sigma > 0.0 ? kMaxWeightingPasses : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    const double before[2] = {p[0], p[1]};
+    const SolveOutcome previous = *outcome;
+    const std::vector<double> next = noiseFactors(in.observations, in.c, p);
+    if (pass > 0 && maxDifference(next, *factors) < kWeightTolerance) break;
+    *factors = next;
+    problem = buildProblem(in.observations, in.c, *factors, in.centre_mu, in.centre_xi, in.c.loss, in.c.loss_scale, p);
+    *outcome = solve(*problem, in.c, p);
+    fit->iterations += outcome->iterations;
+    if (!outcome->usable) {
+      p[0] = pass == 0 ? start[0] : before[0];
+      p[1] = pass == 0 ? start[1] : before[1];
+      if (pass > 0) *outcome = previous;  // the previous pass's solution stands
+      break;
+    }
+  }
+  return problem;
+}
+
+/// Along the direction the data leave unconstrained the fit wanders with their noise (data-only
+/// sd above identifiability_log_sigma: two pivots at one finger distance moved it by a factor of 8
+/// in mu and 3.5 in xi, and the next plan missed by 0.28 rad). The prior decides it: the same fit
+/// with the prior's coordinate along that direction held. The data-determined combination stays
+/// the data's; the verdict, the direction and the covariance stay those of the free fit (the
+/// uncertainty along it is the data's, not the prior's). `fit` and `p` are left as they are when
+/// the held fit is not usable.
+void holdWeakDirection(const FitInputs& in, const std::vector<double>& factors, double* p, FrictionFit* fit) {
+  double held[2] = {p[0], p[1]};
+  auto problem =
+      buildProblem(in.observations, in.c, factors, in.centre_mu, in.centre_xi, in.c.loss, in.c.loss_scale, held);
+  auto* direction_prior = new DirectionPriorResidual(fit->weak_direction, std::log(in.centre_mu), std::log(in.centre_xi),
+                                                     kWeakDirectionWeight);
+  problem->AddResidualBlock(new ceres::AutoDiffCostFunction<DirectionPriorResidual, 1, 2>(direction_prior), nullptr, held);
+  const SolveOutcome outcome = solve(*problem, in.c, held);
+  fit->iterations += outcome.iterations;
+  const double rms = outcome.usable ? rmsResidual(in.observations, in.c, std::exp(held[0]), std::exp(held[1]))
+                                    : std::numeric_limits<double>::infinity();
+  if (!(outcome.usable && std::isfinite(rms))) return;
+  // The free fit's covariance in ln units, carried to the held point: scaled by diag(mu, xi).
+  const double rm = std::exp(held[0] - p[0]), rx = std::exp(held[1] - p[1]);
+  fit->covariance = {fit->covariance[0] * rm * rm, fit->covariance[1] * rm * rx, fit->covariance[2] * rm * rx,
+                     fit->covariance[3] * rx * rx};
+  p[0] = held[0];
+  p[1] = held[1];
+  fit->mu = std::exp(p[0]);
+  fit->xi = std::exp(p[1]);
+  fit->rms = rms;
+  fit->converged = fit->converged && outcome.converged;
+}
+
+std::string fitMessage(const FrictionFit& fit, std::size_t observations) {
+  std::ostringstream os;
+  os.precision(4);
+  if (observations == 0) {
+    os << "no observations: the prior";
+  } else if (fit.failed) {
+    os << "fit of " << observations << " observation(s) failed (non-finite cost or residuals): mu " << fit.mu
+       << ", xi " << fit.xi << " kept";
+  } else {
+    os << "fit of " << observations << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms " << fit.rms
+       << " rad" << (fit.converged ? "" : " (not converged)");
+  }
+  if (fit.rank_deficient && !fit.failed) {
+    os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
+       << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
+  }
+  return os.str();
+}
+
+/// The fit of at least one observation from p (ln mu, ln xi), solved in place; `factors` end as
+/// the last weighting's.
+void fitObservations(const FitInputs& in, const double* start, double* p, std::vector<double>* factors,
+                     FrictionFit* fit) {
+  SolveOutcome outcome = solveWide(in, start, p, fit);
+  const std::unique_ptr<ceres::Problem> problem = solveReweighted(in, start, p, factors, &outcome, fit);
+  fit->converged = outcome.usable && outcome.converged;
+  fit->failed = !outcome.usable;
+  fit->mu = std::exp(p[0]);
+  fit->xi = std::exp(p[1]);
+  if (!fit->failed) computeCovariance(*problem, p, fit);
+}
+
 /// fitFriction from one start.
 FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
                             double centre_mu, double centre_xi, double start_mu, double start_xi) {
+  const FitInputs in{observations, c, centre_mu, centre_xi};
   FrictionFit fit;
   fit.observations_used = observations.size();
   std::vector<double> factors(observations.size(), 1.0);
@@ -144,47 +257,7 @@ FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations
     p[1] = std::log(centre_xi);
     fit.converged = true;
   } else {
-    // Graduated robustness: far from the solution every residual looks like an outlier to a
-    // Cauchy loss of a few centiradians, which flattens the cost and stalls the solver. A first
-    // solve with a 10x wider scale finds the basin; the configured loss then down-weights the
-    // observations that still disagree.
-    SolveOutcome outcome;
-    if (c.loss != LossType::kNone) {
-      auto wide = buildProblem(observations, c, noiseFactors(observations, c, p), centre_mu, centre_xi, c.loss,
-                               10.0 * c.loss_scale, p);
-      outcome = solve(*wide, c, p);
-      fit.iterations += outcome.iterations;
-      if (!outcome.usable) {
-        p[0] = start[0];
-        p[1] = start[1];
-      }
-    }
-    // The finger error's share of each residual's sd depends on the estimate: weighted where the
-    // last solve ended, then again from each solution until the weights stand still, so that the
-    // fit is the same whichever start it came from (a restart's restore and the live updates).
-    std::unique_ptr<ceres::Problem> problem;
-    const int passes = c.finger_sigma > 0.0 ? kMaxWeightingPasses : 1;
-    for (int pass = 0; pass < passes; ++pass) {
-      const double before[2] = {p[0], p[1]};
-      const SolveOutcome previous = outcome;
-      const std::vector<double> next = noiseFactors(observations, c, p);
-      if (pass > 0 && maxDifference(next, factors) < kWeightTolerance) break;
-      factors = next;
-      problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, p);
-      outcome = solve(*problem, c, p);
-      fit.iterations += outcome.iterations;
-      if (!outcome.usable) {
-        p[0] = pass == 0 ? start[0] : before[0];
-        p[1] = pass == 0 ? start[1] : before[1];
-        if (pass > 0) outcome = previous;  // the previous pass's solution stands
-        break;
-      }
-    }
-    fit.converged = outcome.usable && outcome.converged;
-    fit.failed = !outcome.usable;
-    fit.mu = std::exp(p[0]);
-    fit.xi = std::exp(p[1]);
-    if (!fit.failed) computeCovariance(*problem, p, &fit);
+    fitObservations(in, start, p, &factors, &fit);
   }
   fit.mu = std::exp(p[0]);
   fit.xi = std::exp(p[1]);
@@ -211,54 +284,11 @@ FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations
   }
   if (!fit.failed && c.finger_sigma > 0.0) factors = noiseFactors(observations, c, p);
   assessIdentifiability(observations, c, factors, p, &fit);
-  if (fit.rank_deficient && !fit.failed && !observations.empty()) {
-    // Along the direction the data leave unconstrained the fit wanders with their noise (data-only
-    // sd above identifiability_log_sigma: two pivots at one finger distance moved it by a factor
-    // of 8 in mu and 3.5 in xi, and the next plan missed by 0.28 rad). The prior decides it: the
-    // same fit with the prior's coordinate along that direction held. The data-determined
-    // combination stays the data's; the verdict, the direction and the covariance stay those of
-    // the free fit (the uncertainty along it is the data's, not the prior's).
-    double held[2] = {p[0], p[1]};
-    auto problem = buildProblem(observations, c, factors, centre_mu, centre_xi, c.loss, c.loss_scale, held);
-    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<DirectionPriorResidual, 1, 2>(new DirectionPriorResidual(
-                                  fit.weak_direction, std::log(centre_mu), std::log(centre_xi), kWeakDirectionWeight)),
-                              nullptr, held);
-    const SolveOutcome outcome = solve(*problem, c, held);
-    fit.iterations += outcome.iterations;
-    const double rms = outcome.usable ? rmsResidual(observations, c, std::exp(held[0]), std::exp(held[1]))
-                                      : std::numeric_limits<double>::infinity();
-    if (outcome.usable && std::isfinite(rms)) {
-      // The free fit's covariance in ln units, carried to the held point: scaled by diag(mu, xi).
-      const double rm = std::exp(held[0] - p[0]), rx = std::exp(held[1] - p[1]);
-      fit.covariance = {fit.covariance[0] * rm * rm, fit.covariance[1] * rm * rx, fit.covariance[2] * rm * rx,
-                        fit.covariance[3] * rx * rx};
-      p[0] = held[0];
-      p[1] = held[1];
-      fit.mu = std::exp(p[0]);
-      fit.xi = std::exp(p[1]);
-      fit.rms = rms;
-      fit.converged = fit.converged && outcome.converged;
-    }
-  }
-
-  std::ostringstream os;
-  os.precision(4);
-  if (observations.empty()) {
-    os << "no observations: the prior";
-  } else if (fit.failed) {
-    os << "fit of " << observations.size() << " observation(s) failed (non-finite cost or residuals): mu " << fit.mu
-       << ", xi " << fit.xi << " kept";
-  } else {
-    os << "fit of " << observations.size() << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms "
-       << fit.rms << " rad" << (fit.converged ? "" : " (not converged)");
-  }
-  if (fit.rank_deficient && !fit.failed) {
-    os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
-       << fit.weak_direction_log_sigma << " in ln units), the prior decides it";
-  }
-  fit.message = os.str();
+  if (fit.rank_deficient && !fit.failed && !observations.empty()) holdWeakDirection(in, factors, p, &fit);
+  fit.message = fitMessage(fit, observations.size());
   return fit;
 }
+
 }  // namespace
 
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,

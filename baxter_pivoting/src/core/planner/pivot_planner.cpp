@@ -23,6 +23,56 @@ PlanAnswer failure(const std::string& message) {
 // The tolerance on "inside the state range" and "is a grid value": rounding of YAML decimals.
 constexpr double kAngleSlack = 1e-9;
 constexpr std::size_t kMaxCachedAnswers = 4096;
+
+/// Why the request's angles, tolerance or step budget cannot be planned for ("" when they can),
+/// on a state grid over [lo, hi].
+std::string anglesProblem(const PlanRequest& request, double lo, double hi, double configured_tolerance) {
+  const std::string range = "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] rad";
+  if (!std::isfinite(request.current_angle)) return "current_angle must be finite (got " + formatNumber(request.current_angle) + ")";
+  if (!std::isfinite(request.target_angle)) return "target_angle must be finite (got " + formatNumber(request.target_angle) + ")";
+  // The tool may be anywhere a pivot left it, also beyond the grid (a downward pivot that overshot
+  // its lowest state): the first step is predicted exactly from there, the rest of the plan from
+  // where it lands. Refusing it would leave every later goal stuck until someone moved the tool.
+  if (std::abs(request.current_angle) > M_PI)
+    return "current_angle must satisfy |x| <= pi rad (got " + formatNumber(request.current_angle) + ")";
+  if (request.target_angle < lo - kAngleSlack || request.target_angle > hi + kAngleSlack)
+    return "target_angle " + formatNumber(request.target_angle) + " rad is outside the state range " + range;
+  if (!std::isfinite(request.tolerance) || request.tolerance < 0.0)
+    return "tolerance must be >= 0 (got " + formatNumber(request.tolerance) + "; 0 = the configured " + formatNumber(configured_tolerance) + ")";
+  if (request.tolerance > hi - lo)
+    return "tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range;
+  if (request.max_steps < 0)
+    return "max_steps must be >= 0 (got " + formatNumber(request.max_steps) + "; 0 = any number of steps)";
+  return "";
+}
+
+/// The request's gravity into `gravity` when it gives one (else `gravity` is left as it is); why
+/// it is invalid, or "".
+std::string requestedGravity(const PlanRequest& request, InPlaneGravity* gravity) {
+  // A direction is an angle: beyond one turn either way it is garbage, not a direction (NaN
+  // passes here: it is refused below when a gravity is given, and unused otherwise).
+  if (std::abs(request.gravity_direction) > 2.0 * M_PI)
+    return "gravity_direction must satisfy |x| <= 2 pi rad (got " + formatNumber(request.gravity_direction) + ")";
+  if (std::isnan(request.gravity)) return "";
+  *gravity = {request.gravity, request.gravity_direction};
+  try {
+    gravity->validate();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Why `explore_away_from` holds something other than finger distances in [0, d0) ("" if it does not).
+std::string explorationProblem(const std::vector<double>& explore_away_from, double d0) {
+  for (double d : explore_away_from) {
+    if (!std::isfinite(d)) return "explore_away_from must hold finite finger distances (got " + formatNumber(d) + ")";
+    if (d < 0.0 || d >= d0)
+      return "explore_away_from entries must be finger distances in [0, d0 = " + formatNumber(d0) + ") m (got " +
+             formatNumber(d) + ")";
+  }
+  return "";
+}
 }  // namespace
 
 void PlannerConfig::validate(const ToolParameters& tool) const {
@@ -92,54 +142,20 @@ PivotPlanner::ModelCache& PivotPlanner::model(const InPlaneGravity& gravity) {
 
 PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   const UniformGrid states(config_.mdp.states, "states");
-  const double lo = states.min(), hi = states.max();
-  const std::string range = "[" + formatNumber(lo) + ", " + formatNumber(hi) + "] rad";
-  if (!std::isfinite(request.current_angle)) return failure("current_angle must be finite (got " + formatNumber(request.current_angle) + ")");
-  if (!std::isfinite(request.target_angle)) return failure("target_angle must be finite (got " + formatNumber(request.target_angle) + ")");
-  // The tool may be anywhere a pivot left it, also beyond the grid (a downward pivot that overshot
-  // its lowest state): the first step is predicted exactly from there, the rest of the plan from
-  // where it lands. Refusing it would leave every later goal stuck until someone moved the tool.
-  if (std::abs(request.current_angle) > M_PI)
-    return failure("current_angle must satisfy |x| <= pi rad (got " + formatNumber(request.current_angle) + ")");
-  if (request.target_angle < lo - kAngleSlack || request.target_angle > hi + kAngleSlack)
-    return failure("target_angle " + formatNumber(request.target_angle) + " rad is outside the state range " + range);
-  if (!std::isfinite(request.tolerance) || request.tolerance < 0.0)
-    return failure("tolerance must be >= 0 (got " + formatNumber(request.tolerance) + "; 0 = the configured " + formatNumber(config_.mdp.tolerance) + ")");
-  if (request.tolerance > hi - lo)
-    return failure("tolerance " + formatNumber(request.tolerance) + " rad is wider than the state range " + range);
-  if (request.max_steps < 0)
-    return failure("max_steps must be >= 0 (got " + formatNumber(request.max_steps) + "; 0 = any number of steps)");
+  const std::string angles = anglesProblem(request, states.min(), states.max(), config_.mdp.tolerance);
+  if (!angles.empty()) return failure(angles);
   const std::string method = request.method.empty() ? config_.method : request.method;
   if (method != "dp" && method != "q_learning") return failure("unknown method '" + request.method + "' (dp | q_learning)");
-  // A direction is an angle: beyond one turn either way it is garbage, not a direction (NaN
-  // passes here: it is refused below when a gravity is given, and unused otherwise).
-  if (std::abs(request.gravity_direction) > 2.0 * M_PI)
-    return failure("gravity_direction must satisfy |x| <= 2 pi rad (got " + formatNumber(request.gravity_direction) + ")");
   InPlaneGravity gravity = config_.gravity;
-  if (!std::isnan(request.gravity)) {
-    gravity = {request.gravity, request.gravity_direction};
-    try {
-      gravity.validate();
-    } catch (const std::invalid_argument& e) {
-      return failure(e.what());
-    }
-  }
+  const std::string gravity_problem = requestedGravity(request, &gravity);
+  if (!gravity_problem.empty()) return failure(gravity_problem);
   const GoalRegion goal{request.target_angle, request.tolerance > 0.0 ? request.tolerance : config_.mdp.tolerance};
-  for (double d : request.explore_away_from) {
-    if (!std::isfinite(d)) return failure("explore_away_from must hold finite finger distances (got " + formatNumber(d) + ")");
-    if (d < 0.0 || d >= tool_.d0)
-      return failure("explore_away_from entries must be finger distances in [0, d0 = " + formatNumber(tool_.d0) +
-                     ") m (got " + formatNumber(d) + ")");
-  }
+  const std::string explore = explorationProblem(request.explore_away_from, tool_.d0);
+  if (!explore.empty()) return failure(explore);
   double only_distance = std::numeric_limits<double>::quiet_NaN();
   if (!request.explore_away_from.empty()) {
     if (method != "dp") return failure("explore_away_from is supported by method dp only (got " + method + ")");
-    // The probe is the distance farthest from those tried among the ones that keep the tool (the
-    // widest grip is the likeliest to lose it); all of them if none does.
-    std::vector<double> safe;
-    for (double d : config_.mdp.finger_distances)
-      if (noise_.contactLoss(tool_.d0 - d) <= config_.noise.max_probe_contact_loss) safe.push_back(d);
-    only_distance = farthestFingerDistance(safe.empty() ? config_.mdp.finger_distances : safe, request.explore_away_from);
+    only_distance = probeDistance(request.explore_away_from);
   }
 
   // NaN never compares equal: key "any distance" as -1.
@@ -162,6 +178,15 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   if (answers_.size() >= kMaxCachedAnswers) answers_.clear();
   answers_.emplace(key, answer);
   return answer;
+}
+
+double PivotPlanner::probeDistance(const std::vector<double>& tried) const {
+  // The probe is the distance farthest from those tried among the ones that keep the tool (the
+  // widest grip is the likeliest to lose it); all of them if none does.
+  std::vector<double> safe;
+  for (double d : config_.mdp.finger_distances)
+    if (noise_.contactLoss(tool_.d0 - d) <= config_.noise.max_probe_contact_loss) safe.push_back(d);
+  return farthestFingerDistance(safe.empty() ? config_.mdp.finger_distances : safe, tried);
 }
 
 PlanAnswer PivotPlanner::solve(const std::string& method, double current, const GoalRegion& goal,
@@ -210,6 +235,78 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
   return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
+namespace {
+/// The fewest steps to the goal by the plan `steps` over the first steps of `row` that `usable`
+/// admits (kUnreachable if none reaches it).
+template <typename Usable>
+int fewestSteps(const std::vector<Transition>& row, const StepsToGoal& steps, const GoalRegion& goal, Usable usable) {
+  int best = kUnreachable;
+  for (std::size_t a = 0; a < row.size(); ++a) {
+    if (!usable(a)) continue;
+    const int k = steps.via(row[a], goal);
+    if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
+  }
+  return best;
+}
+
+using PolicyCache = std::map<std::pair<double, double>, StepsToGoal>;
+
+/// The shortest plans by the actions that keep the tool, solved on first use.
+const StepsToGoal& keepingPolicy(PolicyCache& cache, const std::pair<double, double>& key, const TransitionTable& table,
+                                 const GoalRegion& goal, const std::vector<bool>& keeps) {
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, solveShortestPath(table, goal, keeps)).first;
+  return it->second;
+}
+
+struct DpChoice {
+  std::size_t action;
+  double probability;
+};
+
+/// Among `candidates` (margin, action), deepest first: the most likely to succeed under the
+/// noise, then the deepest margin, then the lowest index. An action likelier than
+/// max_contact_loss to lose the tool wins only when every candidate is. `none` when empty.
+DpChoice likeliestAction(const PivotMdp& mdp, const std::vector<bool>& keeps, const NoiseModel& noise, double current,
+                         const GoalRegion& goal, int budget, const StepsToGoal& plan,
+                         const std::vector<std::pair<double, std::size_t>>& candidates, std::size_t none) {
+  std::size_t chosen = none;
+  double chosen_p = -1.0, chosen_margin = 0.0;
+  bool chosen_safe = false;
+  for (const auto& [margin, a] : candidates) {
+    const PivotCommand& action = mdp.actions()[a];
+    const bool safe = keeps[a];
+    if (chosen_safe && !safe) continue;
+    const bool safer = safe && !chosen_safe;
+    // Once one candidate is chosen, a weaker one stops after a few noise samples (at_least).
+    const double p = successProbability(mdp, current, action, goal, budget, plan, noise, safer ? 0.0 : chosen_p);
+    const bool better = safer || p > chosen_p + 1e-12 ||
+                        (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
+    if (better) {
+      chosen = a;
+      chosen_p = p;
+      chosen_margin = margin;
+      chosen_safe = safe;
+    }
+  }
+  return {chosen, chosen_p};
+}
+
+/// The DP answer's message: a plan of `steps` steps, `shortest` without the keep-the-tool rule.
+std::string dpMessage(int steps, int shortest, double only_distance) {
+  std::string message;
+  if (steps == 1)
+    message = "reaches the target in one step";
+  else if (shortest < steps)
+    message = "first of " + formatNumber(steps) + " steps by grips that keep the tool (" + formatNumber(shortest) +
+              " by a grip likelier than noise/max_contact_loss to lose it)";
+  else
+    message = "first of " + formatNumber(steps) + " steps: the target is not reachable in one";
+  if (!std::isnan(only_distance)) message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
+  return message;
+}
+}  // namespace
+
 PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance,
                                 bool closest, int max_steps) {
   // Turning forwards only, nothing beyond the grid state just above the goal can lead into it:
@@ -228,13 +325,8 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   // Identification restricts the first step's finger distance (the rest of the plan is free).
   const bool restricted = !std::isnan(only_distance);
   auto allowed = [&](std::size_t a) { return !restricted || m.mdp.actions()[a].finger_distance == only_distance; };
-  int best = kUnreachable;
-  for (std::size_t a = 0; a < row.size(); ++a) {
-    if (!allowed(a)) continue;
-    const int k = steps.via(row[a], goal);
-    if (k != kUnreachable && (best == kUnreachable || k < best)) best = k;
-  }
-  if (best == kUnreachable) {
+  const int shortest = fewestSteps(row, steps, goal, allowed);
+  if (shortest == kUnreachable) {
     std::string why = unreachableMessage(m, current, goal);
     if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
     return unreachableAnswer(m, current, goal, row, only_distance, closest, why);
@@ -247,59 +339,24 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   const std::vector<bool>& keeps = m.keeps;
   int best_keeping = kUnreachable;
   const StepsToGoal* keeping = nullptr;
-  if (config_.noise.keep_tool_first && (max_steps <= 0 || best < max_steps)) {
-    auto kit = m.dp_keeping.find(policy_key);
-    if (kit == m.dp_keeping.end()) kit = m.dp_keeping.emplace(policy_key, solveShortestPath(m.table, goal, keeps)).first;
-    keeping = &kit->second;
-    for (std::size_t a = 0; a < row.size(); ++a) {
-      if (!allowed(a) || !keeps[a]) continue;
-      const int k = keeping->via(row[a], goal);
-      if (k != kUnreachable && (best_keeping == kUnreachable || k < best_keeping)) best_keeping = k;
-    }
+  if (config_.noise.keep_tool_first && (max_steps <= 0 || shortest < max_steps)) {
+    keeping = &keepingPolicy(m.dp_keeping, policy_key, m.table, goal, keeps);
+    best_keeping = fewestSteps(row, *keeping, goal, [&](std::size_t a) { return allowed(a) && keeps[a]; });
   }
   const bool keep_the_tool = best_keeping != kUnreachable && (max_steps <= 0 || best_keeping <= max_steps);
-  const int shortest = best;
+  const int best = keep_the_tool ? best_keeping : shortest;
   const StepsToGoal& plan = keep_the_tool ? *keeping : steps;
-  if (keep_the_tool) best = best_keeping;
   auto candidate = [&](std::size_t a) { return allowed(a) && (!keep_the_tool || keeps[a]) && plan.via(row[a], goal) == best; };
-  // Among the equally short actions: the most likely to succeed under the noise, then the one whose
-  // prediction lies deepest inside the region where it succeeds, then the lowest index. Candidates
-  // are tried deepest first, so that a likely winner comes early and the weaker ones stop after a
-  // few noise samples (the result does not depend on the order).
+  // Candidates are tried deepest first (their prediction inside the region where they succeed),
+  // so that a likely winner comes early (the result does not depend on the order).
   std::vector<std::pair<double, std::size_t>> candidates;  // (margin, action)
   for (std::size_t a = 0; a < row.size(); ++a)
     if (candidate(a)) candidates.emplace_back(successMargin(m, row[a].final_angle, goal, best, plan), a);
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
-  // Without a plan that keeps the tool: an action likelier than max_contact_loss to lose it is
-  // taken only when every equally short one is.
-  std::size_t chosen = row.size();
-  double chosen_p = -1.0, chosen_margin = 0.0;
-  bool chosen_safe = false;
-  for (const auto& [margin, a] : candidates) {
-    const PivotCommand& action = m.mdp.actions()[a];
-    const bool safe = keeps[a];
-    if (chosen_safe && !safe) continue;
-    const bool safer = safe && !chosen_safe;
-    const double p = successProbability(m.mdp, current, action, goal, best, plan, noise_, safer ? 0.0 : chosen_p);
-    const bool better = safer || p > chosen_p + 1e-12 ||
-                        (std::abs(p - chosen_p) <= 1e-12 && (margin > chosen_margin || (margin == chosen_margin && a < chosen)));
-    if (better) {
-      chosen = a;
-      chosen_p = p;
-      chosen_margin = margin;
-      chosen_safe = safe;
-    }
-  }
-  PlanAnswer answer = answerFor(m, current, row[chosen], m.mdp.actions()[chosen], best, chosen_p);
-  if (best == 1)
-    answer.message = "reaches the target in one step";
-  else if (shortest < best)
-    answer.message = "first of " + formatNumber(best) + " steps by grips that keep the tool (" + formatNumber(shortest) +
-                     " by a grip likelier than noise/max_contact_loss to lose it)";
-  else
-    answer.message = "first of " + formatNumber(best) + " steps: the target is not reachable in one";
-  if (restricted) answer.message += " (finger distance " + formatNumber(only_distance) + " m, for identification)";
+  const DpChoice choice = likeliestAction(m.mdp, keeps, noise_, current, goal, best, plan, candidates, row.size());
+  PlanAnswer answer = answerFor(m, current, row[choice.action], m.mdp.actions()[choice.action], best, choice.probability);
+  answer.message = dpMessage(best, shortest, only_distance);
   return answer;
 }
 

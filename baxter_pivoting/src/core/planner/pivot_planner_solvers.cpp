@@ -315,19 +315,12 @@ void interpolateRow(const std::vector<double>& zf, const std::vector<std::vector
     (*row)[i] = finite ? v : rows[win.nearest][i];
   }
 }
-}  // namespace
 
-double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
-                          int budget, const StepsToGoal& rest, const NoiseModel& noise, double at_least) {
-  const double d0 = mdp.model().tool.d0, d = action.finger_distance;
-  const std::vector<Interval> set = successAngles(mdp, goal, budget, rest);
-  const std::vector<double>& zv = noise.velocityNodes();
-  const double sv = noise.velocitySigma(), sf = noise.fingerSigma();
-
-  // The finger nodes that keep contact (0 < d' < d0), ascending. A node that loses the tool cannot
-  // be evaluated, yet the angle curves up steeply towards d0 (the grip weakens): one node halfway
-  // between the last that keeps contact and d0 samples that curve instead of extrapolating past it.
-  std::vector<double> nodes = noise.fingerNodes();
+/// The finger nodes (sd units, ascending) at which the fingers keep contact (0 < d' < d0). A node
+/// that loses the tool cannot be evaluated, yet the angle curves up steeply towards d0 (the grip
+/// weakens): one node halfway between the last that keeps contact and d0 samples that curve
+/// instead of extrapolating past it.
+std::vector<double> contactNodes(std::vector<double> nodes, double d, double d0, double sf) {
   if (sf > 0.0) {
     const double z_contact = (d0 - d) / sf;
     double last = -std::numeric_limits<double>::infinity();
@@ -342,21 +335,80 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   std::vector<double> zf;
   for (const double z : nodes)
     if (d + sf * z > 0.0 && d + sf * z < d0) zf.push_back(z);
+  return zf;
+}
+
+/// The landing angles of `action` from `theta` at finger error `z` (sd units) and each velocity
+/// node of `zv` (NaN: never stopped).
+std::vector<double> landingRow(const PivotMdp& mdp, double theta, const PivotCommand& action, double sv, double sf,
+                               const std::vector<double>& zv, double z) {
+  std::vector<double> row;
+  for (const double x : zv) {
+    const PivotCommand noisy{action.velocity * std::max(0.0, 1.0 + sv * x), action.finger_distance + sf * z};
+    const Transition t = mdp.evaluate(theta, noisy);
+    row.push_back(t.stopped() && std::isfinite(t.final_angle) ? t.final_angle : std::numeric_limits<double>::quiet_NaN());
+  }
+  return row;
+}
+
+/// A cell of the finger error's range, integrated by its midpoint.
+struct FingerCell {
+  double mass, mid;
+  Window window;
+  bool done;
+};
+
+/// The range (z_lo, z_hi) cut at the nodes of `zf` inside it, each piece into kFingerCells cells;
+/// `pending` gets their total mass.
+std::vector<FingerCell> fingerCells(const std::vector<double>& zf, double z_lo, double z_hi, double* pending) {
+  std::vector<double> breaks{z_lo};
+  for (const double z : zf)
+    if (z > z_lo && z < z_hi) breaks.push_back(z);
+  breaks.push_back(z_hi);
+  std::vector<FingerCell> cells;
+  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+    const double step = (breaks[k + 1] - breaks[k]) / kFingerCells;
+    double phi_a = normalCdf(breaks[k]);  // each boundary's mass below it, once
+    for (int c = 0; c < kFingerCells; ++c) {
+      const double a = breaks[k] + c * step, b = a + step, mid = 0.5 * (a + b), phi_b = normalCdf(b);
+      cells.push_back({phi_b - phi_a, mid, windowAt(zf, mid), false});
+      *pending += cells.back().mass;
+      phi_a = phi_b;
+    }
+  }
+  return cells;
+}
+
+/// The indices of `zf` from the centre out (the heaviest first).
+std::vector<std::size_t> centreOut(const std::vector<double>& zf) {
+  std::vector<std::size_t> order(zf.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(zf[a]) < std::abs(zf[b]); });
+  return order;
+}
+
+bool windowEvaluated(const std::vector<std::vector<double>>& rows, const Window& window) {
+  bool ready = true;
+  for (std::size_t a = 0; a < window.count; ++a) ready = ready && !rows[window.first + a].empty();
+  return ready;
+}
+}  // namespace
+
+double successProbability(const PivotMdp& mdp, double theta, const PivotCommand& action, const GoalRegion& goal,
+                          int budget, const StepsToGoal& rest, const NoiseModel& noise, double at_least) {
+  const double d0 = mdp.model().tool.d0, d = action.finger_distance;
+  const std::vector<Interval> set = successAngles(mdp, goal, budget, rest);
+  const std::vector<double>& zv = noise.velocityNodes();
+  const double sv = noise.velocitySigma(), sf = noise.fingerSigma();
+  const std::vector<double> zf = contactNodes(noise.fingerNodes(), d, d0, sf);
   if (zf.empty()) return 0.0;
   // rows[j][i]: the landing angle at finger node j and velocity node i (NaN: never stopped),
   // evaluated on demand.
   std::vector<std::vector<double>> rows(zf.size());
-  auto evaluateRow = [&](std::size_t j) {
-    for (const double x : zv) {
-      const Transition t = mdp.evaluate(theta, {action.velocity * std::max(0.0, 1.0 + sv * x), d + sf * zf[j]});
-      rows[j].push_back(t.stopped() && std::isfinite(t.final_angle) ? t.final_angle
-                                                                    : std::numeric_limits<double>::quiet_NaN());
-    }
-  };
   std::vector<double> phi_v;
   for (const double z : zv) phi_v.push_back(normalCdf(z));
   if (sf == 0.0) {
-    evaluateRow(0);
+    rows[0] = landingRow(mdp, theta, action, sv, sf, zv, zf[0]);
     return std::min(1.0, velocityMass(zv, phi_v, rows[0], set));
   }
 
@@ -364,42 +416,17 @@ double successProbability(const PivotMdp& mdp, double theta, const PivotCommand&
   // nodes (and in the tails), each integrated by its midpoint with the angles interpolated
   // between the nearest nodes (interpolateRow; extrapolated beyond the outer ones).
   const double z_lo = std::max(-kNormalSpan, -d / sf), z_hi = std::min(kNormalSpan, (d0 - d) / sf);
-  std::vector<double> breaks{z_lo};
-  for (const double z : zf)
-    if (z > z_lo && z < z_hi) breaks.push_back(z);
-  breaks.push_back(z_hi);
-  struct Cell {
-    double mass, mid;
-    Window window;
-    bool done;
-  };
-  std::vector<Cell> cells;
   double pending = 0.0;  // the mass of the cells not integrated yet
-  for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
-    const double step = (breaks[k + 1] - breaks[k]) / kFingerCells;
-    double phi_a = normalCdf(breaks[k]);  // each boundary's mass below it, once
-    for (int c = 0; c < kFingerCells; ++c) {
-      const double a = breaks[k] + c * step, b = a + step, mid = 0.5 * (a + b), phi_b = normalCdf(b);
-      cells.push_back({phi_b - phi_a, mid, windowAt(zf, mid), false});
-      pending += cells.back().mass;
-      phi_a = phi_b;
-    }
-  }
+  std::vector<FingerCell> cells = fingerCells(zf, z_lo, z_hi, &pending);
   // The rows are evaluated from the centre out (the heaviest first); each cell is integrated as
   // soon as its window is. With `at_least`, a candidate stops once even full success of every
   // cell still pending could not lift it there: usually after the central three rows.
-  std::vector<std::size_t> order(zf.size());
-  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(zf[a]) < std::abs(zf[b]); });
   double p = 0.0;
   std::vector<double> row(zv.size());
-  for (const std::size_t j : order) {
-    evaluateRow(j);
-    for (Cell& c : cells) {
-      if (c.done) continue;
-      bool ready = true;
-      for (std::size_t a = 0; a < c.window.count; ++a) ready = ready && !rows[c.window.first + a].empty();
-      if (!ready) continue;
+  for (const std::size_t j : centreOut(zf)) {
+    rows[j] = landingRow(mdp, theta, action, sv, sf, zv, zf[j]);
+    for (FingerCell& c : cells) {
+      if (c.done || !windowEvaluated(rows, c.window)) continue;
       interpolateRow(zf, rows, c.window, c.mid, &row);
       p += c.mass * velocityMass(zv, phi_v, row, set);
       pending -= c.mass;

@@ -16,9 +16,6 @@
 
 namespace baxter_pivoting {
 using validation::require;
-namespace {
-
-}  // namespace
 
 void CameraIntrinsics::validate() const {
   require(width > 0 && height > 0, "camera size must be positive, got " + formatNumber(width) + "x" +
@@ -76,72 +73,82 @@ TagDetector::TagDetector(const TagDetectorConfig& config) : config_(config), imp
 
 TagDetector::~TagDetector() = default;
 
-TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics& camera) const {
+namespace {
+
+void checkImage(const cv::Mat& mono8, const CameraIntrinsics& camera) {
   camera.validate();
   if (mono8.type() != CV_8UC1) throw std::invalid_argument("TagDetector::detect needs a mono8 image");
   if (mono8.cols != camera.width || mono8.rows != camera.height)
     throw std::invalid_argument("image size " + formatNumber(mono8.cols) + "x" + formatNumber(mono8.rows) +
                                 " differs from the camera's " + formatNumber(camera.width) + "x" +
                                 formatNumber(camera.height));
-  TagObservation obs;
+}
 
+struct TagCount {
+  int matches = 0;    ///< detections of the configured id
+  int other_ids = 0;  ///< detections of any other id
+};
+
+/// Runs the detector; the first detection of `id` gives `obs` its corners and decision margin.
+TagCount findTag(apriltag_detector_t* detector, const cv::Mat& mono8, int id, TagObservation* obs) {
   image_u8_t im{mono8.cols, mono8.rows, static_cast<int32_t>(mono8.step), mono8.data};
-  zarray_t* detections = apriltag_detector_detect(impl_->detector, &im);
-  int matches = 0;
-  int other_ids = 0;
+  zarray_t* detections = apriltag_detector_detect(detector, &im);
+  TagCount count;
   for (int i = 0; i < zarray_size(detections); ++i) {
     apriltag_detection_t* det = nullptr;
     zarray_get(detections, i, &det);
-    if (det->id != config_.id) {
-      ++other_ids;
+    if (det->id != id) {
+      ++count.other_ids;
       continue;
     }
-    if (++matches > 1) continue;
-    obs.decision_margin = det->decision_margin;
+    if (++count.matches > 1) continue;
+    obs->decision_margin = det->decision_margin;
     for (int k = 0; k < 4; ++k)
-      obs.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]) - Eigen::Vector2d::Constant(kAprilTagPixelOffset);
+      obs->corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]) - Eigen::Vector2d::Constant(kAprilTagPixelOffset);
   }
   apriltag_detections_destroy(detections);
+  return count;
+}
 
-  if (matches == 0) {
-    obs.reason = "tag " + formatNumber(config_.id) + " not seen" +
-                 (other_ids > 0 ? " (" + formatNumber(other_ids) + " other tag(s) ignored)" : "");
-    return obs;
-  }
-  if (matches > 1) {
-    obs.reason = "tag " + formatNumber(config_.id) + " seen " + formatNumber(matches) + " times";
-    return obs;
-  }
-  if (obs.decision_margin < config_.min_decision_margin) {
-    obs.reason = "tag decoded with a low decision margin " + formatNumber(obs.decision_margin) +
-                 " (partly covered or blurred?)";
-    return obs;
-  }
+/// Why the detections do not give one well-decoded tag ("" when they do).
+std::string detectionProblem(const TagCount& count, const TagObservation& obs, const TagDetectorConfig& config) {
+  if (count.matches == 0)
+    return "tag " + formatNumber(config.id) + " not seen" +
+           (count.other_ids > 0 ? " (" + formatNumber(count.other_ids) + " other tag(s) ignored)" : "");
+  if (count.matches > 1) return "tag " + formatNumber(config.id) + " seen " + formatNumber(count.matches) + " times";
+  if (obs.decision_margin < config.min_decision_margin)
+    return "tag decoded with a low decision margin " + formatNumber(obs.decision_margin) + " (partly covered or blurred?)";
+  return "";
+}
 
-  // Whole tag in view: the outer edge of the white border (the black square's corners scaled
-  // about the centre through the tag's homography) must keep edge_margin px inside the image.
-  // Corner accuracy depends on that border, and a cut tag must not give an angle.
+/// Whole tag in view: the outer edge of the white border (the black square's corners scaled
+/// about the centre through the tag's homography) must keep edge_margin px inside the image.
+/// Corner accuracy depends on that border, and a cut tag must not give an angle.
+bool cutByImageEdge(const std::array<Eigen::Vector2d, 4>& corners, double outer_scale, const CameraIntrinsics& camera,
+                    double edge_margin) {
   std::vector<cv::Point2f> ideal = {{-1.f, 1.f}, {1.f, 1.f}, {1.f, -1.f}, {-1.f, -1.f}};
   std::vector<cv::Point2f> image_corners;
-  for (const Eigen::Vector2d& c : obs.corners) image_corners.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
+  for (const Eigen::Vector2d& c : corners) image_corners.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
   const cv::Mat H = cv::getPerspectiveTransform(ideal, image_corners);
   std::vector<cv::Point2f> outer_ideal, outer;
-  for (const cv::Point2f& p : ideal) outer_ideal.emplace_back(p * static_cast<float>(impl_->outer_scale));
+  for (const cv::Point2f& p : ideal) outer_ideal.emplace_back(p * static_cast<float>(outer_scale));
   cv::perspectiveTransform(outer_ideal, outer, H);
-  const double lo = -0.5 + config_.edge_margin;
+  const double lo = -0.5 + edge_margin;
   for (const cv::Point2f& p : outer) {
-    if (p.x < lo || p.y < lo || p.x > camera.width - 0.5 - config_.edge_margin ||
-        p.y > camera.height - 0.5 - config_.edge_margin) {
-      obs.reason = "tag cut by the image edge";
-      return obs;
-    }
+    if (p.x < lo || p.y < lo || p.x > camera.width - 0.5 - edge_margin || p.y > camera.height - 0.5 - edge_margin)
+      return true;
   }
+  return false;
+}
 
-  // Both planar pose hypotheses (IPPE), undistorting through the camera's own model.
+/// Both planar pose hypotheses (IPPE), undistorting through the camera's own model: those in front
+/// of the camera, the best fit first.
+std::vector<TagPoseHypothesis> poseHypotheses(const std::array<Eigen::Vector2d, 4>& corners, double edge_size,
+                                              const CameraIntrinsics& camera) {
   std::vector<cv::Point3d> object;
-  for (const Eigen::Vector3d& p : tagCornerPoints(config_.edge_size)) object.emplace_back(p.x(), p.y(), p.z());
+  for (const Eigen::Vector3d& p : tagCornerPoints(edge_size)) object.emplace_back(p.x(), p.y(), p.z());
   std::vector<cv::Point2d> pixels;
-  for (const Eigen::Vector2d& c : obs.corners) pixels.emplace_back(c.x(), c.y());
+  for (const Eigen::Vector2d& c : corners) pixels.emplace_back(c.x(), c.y());
   const cv::Matx33d K(camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0);
   cv::Mat distortion = camera.distortion.empty() ? cv::Mat() : cv::Mat(camera.distortion, true).reshape(1, 1);
   std::vector<cv::Mat> rvecs, tvecs;
@@ -149,6 +156,7 @@ TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics&
   const int solutions =
       cv::solvePnPGeneric(object, pixels, K, distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE,
                           cv::noArray(), cv::noArray(), errors);
+  std::vector<TagPoseHypothesis> poses;
   for (int s = 0; s < solutions; ++s) {
     cv::Mat R;
     cv::Rodrigues(rvecs[s], R);
@@ -158,10 +166,26 @@ TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics&
       hyp.camera_T_tag.translation()(r) = tvecs[s].at<double>(r);
     }
     hyp.reprojection_error = errors.at<double>(s);
-    if (hyp.camera_T_tag.translation().z() > 0.0) obs.poses.push_back(hyp);
+    if (hyp.camera_T_tag.translation().z() > 0.0) poses.push_back(hyp);
   }
-  std::sort(obs.poses.begin(), obs.poses.end(),
+  std::sort(poses.begin(), poses.end(),
             [](const TagPoseHypothesis& a, const TagPoseHypothesis& b) { return a.reprojection_error < b.reprojection_error; });
+  return poses;
+}
+
+}  // namespace
+
+TagObservation TagDetector::detect(const cv::Mat& mono8, const CameraIntrinsics& camera) const {
+  checkImage(mono8, camera);
+  TagObservation obs;
+  const TagCount count = findTag(impl_->detector, mono8, config_.id, &obs);
+  obs.reason = detectionProblem(count, obs, config_);
+  if (!obs.reason.empty()) return obs;
+  if (cutByImageEdge(obs.corners, impl_->outer_scale, camera, config_.edge_margin)) {
+    obs.reason = "tag cut by the image edge";
+    return obs;
+  }
+  obs.poses = poseHypotheses(obs.corners, config_.edge_size, camera);
   if (obs.poses.empty()) {
     obs.reason = "no pose in front of the camera";
     return obs;
