@@ -84,6 +84,15 @@ class SimArm {
   const SimArmConfig& config() const { return config_; }
 
  private:
+  /// The limb's index of each named joint; an empty string, or why the command is dropped.
+  std::string jointIndices(const std::vector<std::string>& names, const std::vector<double>& values,
+                           std::vector<int>* index) const;
+  void takeTorques(const std::vector<int>& index, const std::vector<double>& values);
+  void takeVelocities(const std::vector<int>& index, const std::vector<double>& values);
+  void takePositions(const std::vector<int>& index, const std::vector<double>& values);
+  /// rad/s^2 joint i may use this step, and the velocity it heads for (position, velocity, stop).
+  double accelerationLimit(int i) const;
+  double desiredVelocity(int i, double a_max, double dt) const;
   void holdHere();
   /// One torque-mode step: M(q) qdd = tau + tau_gc - C(q, qd) qd - g(q) - b qd, damping implicit.
   void stepTorque(double dt, double now);

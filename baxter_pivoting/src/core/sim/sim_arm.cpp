@@ -63,57 +63,68 @@ void SimArm::holdHere() {
   tau_.setZero();
 }
 
-std::string SimArm::command(int mode, const std::vector<std::string>& names, const std::vector<double>& values,
-                            double now) {
-  if (mode != kPositionMode && mode != kVelocityMode && mode != kTorqueMode && mode != kRawPositionMode)
-    return "unknown mode " + formatNumber(mode);
-  if (mode == kTorqueMode && !dynamics_) return "TORQUE_MODE needs a dynamics model, and this limb has none";
+std::string SimArm::jointIndices(const std::vector<std::string>& names, const std::vector<double>& values,
+                                 std::vector<int>* index) const {
   if (names.empty()) return "no joint names";
   if (names.size() != values.size())
     return formatNumber(names.size()) + " names but " + formatNumber(values.size()) + " values";
-  std::vector<int> index;
   std::set<std::string> seen;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const auto it = std::find(config_.names.begin(), config_.names.end(), names[k]);
     if (it == config_.names.end()) return "unknown joint '" + names[k] + "' for this limb";
     if (!seen.insert(names[k]).second) return "joint '" + names[k] + "' named twice";
     if (!std::isfinite(values[k])) return "value for '" + names[k] + "' is not finite";
-    index.push_back(static_cast<int>(it - config_.names.begin()));
+    index->push_back(static_cast<int>(it - config_.names.begin()));
   }
-  const bool velocity = mode == kVelocityMode;
-  const bool was_velocity = mode_ == kVelocityMode && !stopping_;
+  return "";
+}
+
+void SimArm::takeTorques(const std::vector<int>& index, const std::vector<double>& values) {
+  // As on the robot: joints not named get no torque of the user's (gravity compensation still
+  // holds them); the rest are clamped to the URDF effort limits.
+  tau_.setZero();
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    const double e = efforts_[index[k]];
+    tau_[index[k]] = std::min(std::max(values[k], -e), e);
+  }
+}
+
+void SimArm::takeVelocities(const std::vector<int>& index, const std::vector<double>& values) {
+  if (!(mode_ == kVelocityMode && !stopping_)) {
+    // A new velocity session: its actuation error is drawn once, like a miscalibrated speed.
+    std::normal_distribution<double> noise(0.0, 1.0);
+    velocity_scale_ = config_.velocity_error_sigma > 0.0 ? 1.0 + config_.velocity_error_sigma * noise(rng_) : 1.0;
+  }
+  // Joints not named stop; named ones take the new velocity.
+  target_.setZero();
+  for (std::size_t k = 0; k < index.size(); ++k) target_[index[k]] = values[k];
+}
+
+void SimArm::takePositions(const std::vector<int>& index, const std::vector<double>& values) {
+  // Joints not named keep their target (or hold where they are after a mode change).
+  if (mode_ != kPositionMode || stopping_) target_ = q_;
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    const JointLimits& lim = config_.limits[index[k]];
+    target_[index[k]] = std::min(std::max(values[k], lim.lower), lim.upper);
+  }
+}
+
+std::string SimArm::command(int mode, const std::vector<std::string>& names, const std::vector<double>& values,
+                            double now) {
+  if (mode != kPositionMode && mode != kVelocityMode && mode != kTorqueMode && mode != kRawPositionMode)
+    return "unknown mode " + formatNumber(mode);
+  if (mode == kTorqueMode && !dynamics_) return "TORQUE_MODE needs a dynamics model, and this limb has none";
+  std::vector<int> index;
+  const std::string problem = jointIndices(names, values, &index);
+  if (!problem.empty()) return problem;
   if (mode == kTorqueMode) {
-    // As on the robot: joints not named get no torque of the user's (gravity compensation still
-    // holds them); the rest are clamped to the URDF effort limits.
-    tau_.setZero();
-    for (std::size_t k = 0; k < index.size(); ++k) {
-      const double e = efforts_[index[k]];
-      tau_[index[k]] = std::min(std::max(values[k], -e), e);
-    }
-    mode_ = kTorqueMode;
-    raw_ = false;
-    stopping_ = false;
-    last_command_ = now;
-    return "";
-  }
-  if (velocity) {
-    if (!was_velocity) {
-      // A new velocity session: its actuation error is drawn once, like a miscalibrated speed.
-      std::normal_distribution<double> noise(0.0, 1.0);
-      velocity_scale_ = config_.velocity_error_sigma > 0.0 ? 1.0 + config_.velocity_error_sigma * noise(rng_) : 1.0;
-    }
-    // Joints not named stop; named ones take the new velocity.
-    target_.setZero();
-    for (std::size_t k = 0; k < index.size(); ++k) target_[index[k]] = values[k];
+    takeTorques(index, values);
+  } else if (mode == kVelocityMode) {
+    takeVelocities(index, values);
   } else {
-    // Joints not named keep their target (or hold where they are after a mode change).
-    if (mode_ != kPositionMode || stopping_) target_ = q_;
-    for (std::size_t k = 0; k < index.size(); ++k) {
-      const JointLimits& lim = config_.limits[index[k]];
-      target_[index[k]] = std::min(std::max(values[k], lim.lower), lim.upper);
-    }
+    takePositions(index, values);
   }
-  mode_ = velocity ? kVelocityMode : kPositionMode;
+  mode_ = mode == kRawPositionMode ? kPositionMode : mode;
   raw_ = mode == kRawPositionMode;
   stopping_ = false;
   last_command_ = now;
@@ -130,6 +141,24 @@ bool SimArm::setSpeedRatio(double ratio) {
   if (!(ratio >= 0.0 && ratio <= 1.0)) return false;
   config_.speed_ratio = ratio;
   return true;
+}
+
+double SimArm::accelerationLimit(int i) const {
+  // Position mode moves smoothly (a gentle interpolation); velocity mode, raw position mode and
+  // the stop after a timeout use what the joint can do.
+  const bool smoothed = mode_ == kPositionMode && !raw_ && !stopping_;
+  return smoothed ? std::min(config_.max_acceleration[i], config_.position_acceleration) : config_.max_acceleration[i];
+}
+
+double SimArm::desiredVelocity(int i, double a_max, double dt) const {
+  if (stopping_) return 0.0;
+  const JointLimits& lim = config_.limits[i];
+  if (mode_ == kVelocityMode) return std::min(std::max(target_[i] * velocity_scale_, -lim.velocity), lim.velocity);
+  // Near time-optimal approach under the acceleration limit, capped by the speed ratio. The
+  // braking curve uses 80 % of the limit so that the discrete steps never overshoot.
+  const double e = target_[i] - q_[i];
+  const double v_cap = lim.velocity * config_.speed_ratio;
+  return std::copysign(std::min({v_cap, std::sqrt(2.0 * 0.8 * a_max * std::abs(e)), std::abs(e) / dt}), e);
 }
 
 void SimArm::step(double dt, double now, bool enabled) {
@@ -151,23 +180,8 @@ void SimArm::step(double dt, double now, bool enabled) {
   bool at_rest = true;
   for (int i = 0; i < n; ++i) {
     const JointLimits& lim = config_.limits[i];
-    // Position mode moves smoothly (a gentle interpolation); velocity mode, raw position mode and
-    // the stop after a timeout use what the joint can do.
-    const bool smoothed = mode_ == kPositionMode && !raw_ && !stopping_;
-    const double a_max = smoothed ? std::min(config_.max_acceleration[i], config_.position_acceleration)
-                                  : config_.max_acceleration[i];
-    double v_des = 0.0;
-    if (stopping_) {
-      v_des = 0.0;
-    } else if (mode_ == kVelocityMode) {
-      v_des = std::min(std::max(target_[i] * velocity_scale_, -lim.velocity), lim.velocity);
-    } else {
-      // Near time-optimal approach under the acceleration limit, capped by the speed ratio. The
-      // braking curve uses 80 % of the limit so that the discrete steps never overshoot.
-      const double e = target_[i] - q_[i];
-      const double v_cap = lim.velocity * config_.speed_ratio;
-      v_des = std::copysign(std::min({v_cap, std::sqrt(2.0 * 0.8 * a_max * std::abs(e)), std::abs(e) / dt}), e);
-    }
+    const double a_max = accelerationLimit(i);
+    const double v_des = desiredVelocity(i, a_max, dt);
     const double dv = std::min(std::max(v_des - qd_[i], -a_max * dt), a_max * dt);
     const double v_new = qd_[i] + dv;
     double q_new = q_[i] + 0.5 * (qd_[i] + v_new) * dt;
