@@ -46,7 +46,11 @@ std::string invalidObservationReason(const FrictionObservation& o, const Frictio
   return os.str();
 }
 
-std::string invalidObservationReason(const FrictionObservation& o, const ToolParameters& tool) {
+namespace {
+
+// The checks of the numbers themselves (finite, signs, the stop's and the ramp's ranges), before
+// those against the tool and the world; the first that fails is named.
+std::string numericProblem(const FrictionObservation& o) {
   std::ostringstream os;
   auto finite = [&](double x, const char* name) {
     if (std::isfinite(x)) return true;
@@ -75,6 +79,15 @@ std::string invalidObservationReason(const FrictionObservation& o, const ToolPar
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.
   if (std::isinf(o.observed_angle)) return "observed angle must not be infinite";
   if (std::isinf(o.release_angle)) return "release angle must not be infinite (NaN: not measured)";
+  return "";
+}
+
+}  // namespace
+
+std::string invalidObservationReason(const FrictionObservation& o, const ToolParameters& tool) {
+  const std::string numeric = numericProblem(o);
+  if (!numeric.empty()) return numeric;
+  std::ostringstream os;
   // Its sign is the pivot's direction (the model is mirror-symmetric; a downward pivot is as
   // informative about mu and xi as an upward one); zero moves nothing.
   if (o.initial_velocity == 0.0) {
