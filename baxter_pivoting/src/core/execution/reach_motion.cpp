@@ -196,6 +196,26 @@ void blendApproach(const ArmKinematics& arm, const Stage1Setup& setup, double th
   plan.approach_grip_torque = best.approach_grip_torque;
 }
 
+/// The joint whose speed in qd is the largest share of its velocity limit (the first of equals).
+int mostLimitedJoint(const ArmKinematics& arm, const Eigen::VectorXd& qd) {
+  const std::vector<JointLimits>& lim = arm.limits();
+  int worst = 0;
+  for (int i = 1; i < arm.dof(); ++i)
+    if (std::abs(qd[i]) / lim[static_cast<std::size_t>(i)].velocity >
+        std::abs(qd[worst]) / lim[static_cast<std::size_t>(worst)].velocity)
+      worst = i;
+  return worst;
+}
+
+/// The first joint of q outside its position range, or -1.
+int firstOutsideRange(const ArmKinematics& arm, const Eigen::VectorXd& q) {
+  for (int i = 0; i < arm.dof(); ++i) {
+    const JointLimits& l = arm.limits()[static_cast<std::size_t>(i)];
+    if (q[i] < l.lower || q[i] > l.upper) return i;
+  }
+  return -1;
+}
+
 /// The reach to the joints `ik` found for the pose (planReach's checks, in its order).
 ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& current, const IkSolution& ik,
                            const Stage1Setup& setup_in, double theta, double theta_dot0, const ReachSettings& settings) {
@@ -250,11 +270,7 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
   // scaled-down law is meaningless and would only report a position limit.
   if (scale < setup.stage1.min_twist_scale - 1e-9 && scale > 0.0) {
     const Eigen::VectorXd raw = plan.end_velocity / scale;
-    int worst = 0;
-    for (int i = 1; i < arm.dof(); ++i)
-      if (std::abs(raw[i]) / lim[static_cast<std::size_t>(i)].velocity >
-          std::abs(raw[worst]) / lim[static_cast<std::size_t>(worst)].velocity)
-        worst = i;
+    const int worst = mostLimitedJoint(arm, raw);
     if (std::abs(raw[worst]) > lim[static_cast<std::size_t>(worst)].velocity)
       return infeasible(ReachLimit::kJointVelocity, worst,
                         "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at the target pose needs " +
@@ -264,12 +280,12 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
 
   // The via point must lie inside the joint ranges (the approach is a straight line in joint space
   // between two points inside them, so it does too).
-  for (int i = 0; i < arm.dof(); ++i) {
-    const JointLimits& l = lim[static_cast<std::size_t>(i)];
-    if (via[i] < l.lower || via[i] > l.upper)
-      return infeasible(ReachLimit::kJointPosition, i,
-                        "stage 1 would have to start at " + fmt(via[i]) + " rad, outside [" + fmt(l.lower) + ", " +
-                            fmt(l.upper) + "]");
+  const int outside = firstOutsideRange(arm, via);
+  if (outside >= 0) {
+    const JointLimits& l = lim[static_cast<std::size_t>(outside)];
+    return infeasible(ReachLimit::kJointPosition, outside,
+                      "stage 1 would have to start at " + fmt(via[outside]) + " rad, outside [" + fmt(l.lower) + ", " +
+                          fmt(l.upper) + "]");
   }
   // The final segment and its stop, checked as the executor checks stage 1 before it starts.
   setup.start_pose = via;

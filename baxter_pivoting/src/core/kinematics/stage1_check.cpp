@@ -104,7 +104,10 @@ Eigen::VectorXd restAfterStop(const Eigen::VectorXd& position, const Eigen::Vect
   return rest;
 }
 
-Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
+namespace {
+
+// Throws std::invalid_argument naming the first bad input of checkStage1.
+void checkStage1Inputs(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
   const Stage1Settings& s = setup.stage1;
   s.validate(arm.dof());
   if (setup.start_pose.size() != arm.dof()) fail("the start pose has " + formatNumber(setup.start_pose.size()) + " joints");
@@ -114,7 +117,42 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
   if (s.law == Stage1Law::kEq7 && !(s.max_grip_torque < std::numeric_limits<double>::infinity()) &&
       !std::isfinite(s.max_linear_acceleration) && s.joint_accelerations.empty())
     fail("law kEq7 needs a ramp limit (joint accelerations, grip torque or pivot acceleration)");
+}
 
+// Stage 2: every joint decelerates at its limit from qd at q; the stop must stay inside the
+// position limits and be quick enough for Eq. 7. Sets check's stop time, and its limit and joint
+// when one binds; true when none does.
+bool checkStop(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+               const Stage1Settings& s, Stage1Check* check) {
+  int slowest = -1;
+  const Eigen::VectorXd rest = restAfterStop(q, qd, s.joint_accelerations);
+  for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double a = s.joint_accelerations[i];
+    if (std::abs(qd[k]) / a > check->stop_time) {
+      check->stop_time = std::abs(qd[k]) / a;
+      slowest = static_cast<int>(i);
+    }
+    const JointLimits& l = arm.limits()[i];
+    if (rest[k] > l.upper || rest[k] < l.lower) {
+      check->limit = Stage1Limit::kJointPosition;
+      check->joint = static_cast<int>(i);
+      return false;
+    }
+  }
+  if (check->stop_time > s.max_stop_time) {
+    check->limit = Stage1Limit::kStopTime;
+    check->joint = slowest;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0) {
+  checkStage1Inputs(arm, setup, theta, theta_dot0);
+  const Stage1Settings& s = setup.stage1;
   Stage1Check check;
   Stage1Profile profile;
   profile.ramp_time = stage1RampTime(arm, setup, theta, theta_dot0);
@@ -160,30 +198,7 @@ Stage1Check checkStage1(const ArmKinematics& arm, const Stage1Setup& setup, doub
     check.limit = Stage1Limit::kTracking;
     return check;
   }
-  // Stage 2: every joint decelerates at its limit; the stop must stay inside the position limits
-  // and be quick enough for Eq. 7.
-  int slowest = -1;
-  const Eigen::VectorXd rest = restAfterStop(q, qd, s.joint_accelerations);
-  for (std::size_t i = 0; i < s.joint_accelerations.size(); ++i) {
-    const Eigen::Index k = static_cast<Eigen::Index>(i);
-    const double a = s.joint_accelerations[i];
-    if (std::abs(qd[k]) / a > check.stop_time) {
-      check.stop_time = std::abs(qd[k]) / a;
-      slowest = static_cast<int>(i);
-    }
-    const JointLimits& l = arm.limits()[i];
-    if (rest[k] > l.upper || rest[k] < l.lower) {
-      check.limit = Stage1Limit::kJointPosition;
-      check.joint = static_cast<int>(i);
-      return check;
-    }
-  }
-  if (check.stop_time > s.max_stop_time) {
-    check.limit = Stage1Limit::kStopTime;
-    check.joint = slowest;
-    return check;
-  }
-  check.feasible = true;
+  check.feasible = checkStop(arm, q, qd, s, &check);
   return check;
 }
 
