@@ -57,6 +57,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/gripper_timing.cpp
   src/core/execution/joint_move.cpp
   src/core/execution/pivot_goal.cpp
+  src/core/execution/pivot_session.cpp
   src/core/execution/plane_gravity.cpp
   src/core/execution/reach_fallback.cpp
   src/core/execution/reach_motion.cpp
@@ -124,6 +125,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_gripper_timing
     execution/test_joint_move
     execution/test_pivot_goal
+    execution/test_pivot_session
     execution/test_plane_gravity
     execution/test_reach_fallback
     execution/test_reach_motion

@@ -21,6 +21,7 @@
 #include "baxter_pivoting/execution/gripper_timing.h"
 #include "baxter_pivoting/execution/joint_move.h"
 #include "baxter_pivoting/execution/pivot_goal.h"
+#include "baxter_pivoting/execution/pivot_session.h"
 #include "baxter_pivoting/execution/plane_gravity.h"
 #include "baxter_pivoting/execution/reach_fallback.h"
 #include "baxter_pivoting/execution/reach_motion.h"

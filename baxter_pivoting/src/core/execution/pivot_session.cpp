@@ -1,0 +1,583 @@
+#include "baxter_pivoting/execution/pivot_session.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <exception>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "baxter_pivoting/util/format.h"
+
+namespace baxter_pivoting {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Longest quote of another node's message in a result.
+constexpr size_t kEchoedMessage = 300;
+
+std::string fmt(double x, int precision = 4) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << x;
+  return os.str();
+}
+
+// A log line as printf formats it.
+std::string formatted(const char* format, ...) {
+  char buffer[1024];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof(buffer), format, args);
+  va_end(args);
+  return buffer;
+}
+
+PlannedPivot plannedPivot(const PlanAnswer& a) {
+  PlannedPivot p;
+  return copyPlannedAction(a, p);
+}
+}  // namespace
+
+const char* stageName(PivotStage stage) {
+  switch (stage) {
+    case PivotStage::kMeasuring: return "measuring";
+    case PivotStage::kPlanning: return "planning";
+    case PivotStage::kAccelerating: return "stage 1 accelerating";
+    case PivotStage::kReleasing: return "stage 2 releasing";
+    case PivotStage::kRotating: return "stage 3 rotating";
+    case PivotStage::kObserving: return "observing";
+    case PivotStage::kEstimating: return "estimating";
+    case PivotStage::kResetting: return "resetting";
+    case PivotStage::kReaching: return "reaching";
+    case PivotStage::kStartup: return "start-up checks";
+  }
+  return "unknown";
+}
+
+const char* stateName(SessionState state) {
+  switch (state) {
+    case SessionState::kStartup: return "startup";
+    case SessionState::kResetting: return "resetting";
+    case SessionState::kReaching: return "reaching";
+    case SessionState::kMeasuring: return "measuring";
+    case SessionState::kPlanning: return "planning";
+    case SessionState::kPivoting: return "pivoting";
+    case SessionState::kObserving: return "observing";
+    case SessionState::kEstimating: return "estimating";
+    case SessionState::kCorrecting: return "correcting";
+    case SessionState::kDone: return "done";
+  }
+  return "unknown";
+}
+
+std::string fallbackName(ReachStrategy s) {
+  switch (s) {
+    case ReachStrategy::kReachThenPivot: return toString(ReachFallback::kReachThenPivot);
+    case ReachStrategy::kPivotThenReach: return toString(ReachFallback::kPivotThenReach);
+    default: return toString(ReachFallback::kNone);
+  }
+}
+
+SessionFeedback::SessionFeedback() : pose_distance(kNaN) {}
+SessionOutcome::SessionOutcome() : pose_position_error(kNaN), pose_orientation_error(kNaN) {}
+
+PivotSession::PivotSession(PivotSessionPorts& ports, PivotSessionSettings settings)
+    : ports_(ports), settings_(std::move(settings)), angle_(kNaN), pose_position_error_(kNaN),
+      pose_orientation_error_(kNaN) {}
+
+// ---- Thread-safe ---------------------------------------------------------------------------------
+void PivotSession::cancel() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // The goal stops at its next check, which may fall in the next stage: the result names the
+  // stage the cancel arrived in.
+  if (!cancel_) cancelled_during_ = stage_name_;
+  cancel_ = true;
+}
+
+bool PivotSession::cancelRequested() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return cancel_;
+}
+
+void PivotSession::throwIfCancelled() const {
+  if (cancelRequested()) throw SessionCancelled{};
+}
+
+std::string PivotSession::status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return "attempt " + formatNumber(status_attempt_) + ", " + stage_name_;
+}
+
+std::string PivotSession::stageNow() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stage_name_;
+}
+
+void PivotSession::enterStage(PivotStage stage) {
+  feedback_.stage = stage;
+  stage_log_.emplace_back(stageName(stage), ports_.now());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stage_name_ = stageName(stage);
+    status_attempt_ = feedback_.attempt;
+  }
+  publishFeedback();
+}
+
+void PivotSession::estimatePublished(double mu, double xi, bool identified, unsigned observations_used) {
+  std::lock_guard<std::mutex> lock(friction_mutex_);
+  mu_ = mu;
+  xi_ = xi;
+  identified_ = identified;
+  estimate_distances_.estimateChanged(observations_used);
+}
+
+bool PivotSession::hasKeptObservation() const {
+  std::lock_guard<std::mutex> lock(friction_mutex_);
+  return !kept_.empty();
+}
+
+std::string PivotSession::stageTimes() const {
+  const double now = ports_.now();
+  std::string s;
+  for (std::size_t i = 0; i < stage_log_.size(); ++i) {
+    const double end = i + 1 < stage_log_.size() ? stage_log_[i + 1].second : now;
+    s += (i > 0 ? ", " : "") + stage_log_[i].first + " " + fmt(end - stage_log_[i].second, 3) + " s";
+  }
+  if (!stage_log_.empty()) s += "; total " + fmt(now - stage_log_.front().second, 3) + " s";
+  return s;
+}
+
+// ---- The goal ------------------------------------------------------------------------------------
+void PivotSession::begin(const SessionGoal& goal) {
+  goal_ = goal;
+  state_ = SessionState::kStartup;
+  reach_ = goal.reach;
+  target_.reset();
+  target_joints_.resize(0);
+  attempt_ = 1;
+  reached_ = false;
+  log_.clear();
+  tried_.clear();
+  angle_ = kNaN;
+  pending_.reset();
+  reach_limit_.clear();
+  pose_position_error_ = pose_orientation_error_ = kNaN;
+  delivered_note_.clear();
+  feedback_ = SessionFeedback();
+  std::lock_guard<std::mutex> lock(mutex_);
+  cancel_ = false;
+  cancelled_during_.clear();
+  stage_name_ = stageName(PivotStage::kStartup);
+  status_attempt_ = 1;
+}
+
+SessionOutcome PivotSession::run() {
+  stage_log_ = {{stageName(PivotStage::kStartup), ports_.now()}};
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    feedback_.mu = mu_;
+    feedback_.xi = xi_;
+  }
+  const ResolvedGoal& g = goal_.goal;
+  info(formatted("goal %.4f rad (tolerance %.4f, up to %u attempts)", g.target_angle, g.tolerance, g.max_attempts));
+  try {
+    while (state_ != SessionState::kDone) {
+      // A cancel that arrived outside a port's wait is seen here, before the next state.
+      throwIfCancelled();
+      state_ = step(state_);
+    }
+  } catch (const SessionCancelled&) {
+    recordPending();
+    std::string stage;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stage = cancelled_during_.empty() ? stage_name_ : cancelled_during_;
+    }
+    return finish(SessionOutcome::kPreempted, "cancelled during " + stage + "; arm stopped, tool gripped");
+  } catch (const SessionAborted& a) {
+    recordPending();
+    return finish(SessionOutcome::kAborted, "aborted during " + stageNow() + ": " + a.message);
+  } catch (const std::exception& e) {
+    recordPending();
+    return finish(SessionOutcome::kAborted, "aborted during " + stageNow() + ": " + e.what());
+  }
+  const std::string attempts = formatNumber(log_.size()) + " attempt(s)";
+  if (reached_)
+    return finish(SessionOutcome::kSucceeded, "reached " + fmt(angle_) + " rad (target " + fmt(g.target_angle) +
+                                                  " +- " + fmt(g.tolerance) + ") in " + attempts);
+  return finish(SessionOutcome::kAborted, "not within " + fmt(g.tolerance) + " rad of " + fmt(g.target_angle) +
+                                              " after " + attempts + "; final angle " + fmt(angle_) + " rad");
+}
+
+SessionOutcome PivotSession::finish(SessionOutcome::End end, const std::string& message) {
+  state_ = SessionState::kDone;
+  SessionOutcome out;
+  out.end = end;
+  out.message = message + delivered_note_;
+  out.attempts = log_;
+  out.final_angle = angle_;
+  // After a lost tool the angle is unknown (NaN), not the attempt's start.
+  if (end != SessionOutcome::kSucceeded) out.final_angle = log_.empty() ? feedback_.current_angle : log_.back().observed_angle;
+  out.target = target_;
+  out.combined = isCombined(reach_) && target_.has_value();
+  out.reach_limit = reach_limit_;
+  out.fallback = fallbackName(reach_);
+  out.pose_position_error = pose_position_error_;
+  out.pose_orientation_error = pose_orientation_error_;
+  return out;
+}
+
+SessionState PivotSession::step(SessionState state) {
+  switch (state) {
+    case SessionState::kStartup: return startup();
+    case SessionState::kResetting:
+      enterStage(PivotStage::kResetting);
+      ports_.resetToStart();
+      return SessionState::kMeasuring;
+    case SessionState::kReaching:
+      enterStage(PivotStage::kReaching);
+      ports_.moveToJoints(target_joints_, true);
+      return SessionState::kMeasuring;
+    case SessionState::kMeasuring: return measuring();
+    case SessionState::kPlanning: return planning();
+    case SessionState::kPivoting: return pivoting();
+    case SessionState::kObserving: return observing();
+    case SessionState::kEstimating: return estimating();
+    case SessionState::kCorrecting: return correcting();
+    case SessionState::kDone: break;
+  }
+  return SessionState::kDone;
+}
+
+SessionState PivotSession::startup() {
+  ports_.prepare();
+  deliverKept();
+  feedback_.attempt = 1;
+  if (!hasTargetPose(reach_)) return SessionState::kResetting;
+  // Combined: each attempt's reach starts where the arm is (the first from wherever the client
+  // left it, later ones from the target pose), so there is no return to the start pose.
+  target_ = ports_.locateTarget();
+  return SessionState::kMeasuring;
+}
+
+void PivotSession::deliverKept() {
+  std::vector<FrictionObservation> kept;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    kept = kept_;
+  }
+  if (kept.empty()) return;
+  std::size_t delivered = 0, refused = 0;
+  std::string problem;
+  for (const FrictionObservation& o : kept) {
+    const EstimateAnswer a = ports_.addObservation(o);
+    if (a.status == EstimateAnswer::kUnavailable) {
+      problem = a.message;
+      break;
+    }
+    if (a.status == EstimateAnswer::kAccepted) accepted(a, o.finger_distance);
+    if (a.status == EstimateAnswer::kRefused) {
+      ++refused;
+      ports_.log(LogLevel::kWarn, "the estimator refused a kept observation: " + clipEchoed(a.message, kEchoedMessage));
+    }
+    ++delivered;
+    // Taken off the list at once: a cancel or fault during the next delivery must not send it twice.
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    kept_.erase(kept_.begin());
+  }
+  const std::string n = formatNumber(delivered);
+  if (delivered > 0)
+    delivered_note_ = "; " + n + " observation(s) of an earlier goal, kept while the estimator was unavailable, " +
+                      (delivered == 1 ? "was" : "were") + " delivered at this goal's start" +
+                      (refused > 0 ? " (" + formatNumber(refused) + " refused)" : "");
+  if (!problem.empty()) {
+    delivered_note_ += "; " + formatNumber(kept.size() - delivered) + " observation(s) of an earlier goal still kept (" +
+                       problem + ")";
+    ports_.log(LogLevel::kWarn, "kept observations not delivered: " + problem);
+  }
+  if (!delivered_note_.empty()) info(delivered_note_.substr(2));
+}
+
+SessionState PivotSession::measuring() {
+  const ResolvedGoal& goal = goal_.goal;
+  feedback_.attempt = attempt_;
+  // Measure theta (the tool still); done when it is there already.
+  enterStage(PivotStage::kMeasuring);
+  const AngleMeasurement m = ports_.measure();
+  if (m.success && !std::isfinite(m.angle)) throw SessionAborted{"measure_angle returned a non-finite angle"};
+  if (!m.success)
+    throw SessionAborted{"the tool angle could not be measured: " + clipEchoed(m.message, kEchoedMessage)};
+  angle_ = m.angle;
+  feedback_.current_angle = m.angle;
+  publishFeedback();
+  if (GoalRegion{goal.target_angle, goal.tolerance}.contains(m.angle)) {
+    reached_ = true;
+    return hasTargetPose(reach_) ? SessionState::kCorrecting : SessionState::kDone;
+  }
+  return SessionState::kPlanning;
+}
+
+SessionState PivotSession::planning() {
+  // Plan (theta_dot_0*, d*) under the latest estimate, for the plane of rotation where stage 1
+  // ends: the target pose's when combined (its pivot plane may be tilted), else the start pose's.
+  gravity_ = ports_.gravity(isCombined(reach_) ? &*target_ : nullptr);
+  enterStage(PivotStage::kPlanning);
+  std::vector<double> tried;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    tried = estimate_distances_.together(tried_);
+  }
+  plan_ = plan(angle_, gravity_, tried);
+  tried_.push_back(plan_.finger_distance);
+  feedback_.initial_velocity = plan_.initial_velocity;
+  feedback_.finger_distance = plan_.finger_distance;
+  return SessionState::kPivoting;
+}
+
+PlanAnswer PivotSession::requestPlan(double angle, const InPlaneGravity& gravity, const std::vector<double>& away_from,
+                                     bool closest) {
+  const ResolvedGoal& goal = goal_.goal;
+  PlanRequest r;
+  r.current_angle = planningStartAngle(angle, settings_.min_target, goal.tolerance, goal.target_angle);
+  r.target_angle = goal.target_angle;
+  r.tolerance = goal.tolerance;
+  r.gravity = gravity.g_p;
+  r.gravity_direction = gravity.direction;
+  r.method = settings_.plan_method;
+  r.explore_away_from = away_from;
+  r.closest_if_unreachable = closest;
+  // The attempts left bound the plan: a longer one that keeps the tool only where it fits.
+  r.max_steps = static_cast<int>(goal.max_attempts >= attempt_ ? goal.max_attempts - attempt_ + 1 : 1);
+  return ports_.plan(r);
+}
+
+PlanAnswer PivotSession::plan(double angle, const InPlaneGravity& gravity, const std::vector<double>& tried) {
+  bool identified;
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    identified = identified_;
+  }
+  // An estimate not yet identified may be far off (the paper's guess): a target it cannot reach
+  // is approached as closely as it allows, and the observation corrects it.
+  const bool closest = settings_.closest_if_unreachable && !identified;
+  PlanAnswer a = requestPlan(angle, gravity, {}, closest);
+  if (!a.success) throw SessionAborted{"the planner found no action: " + clipEchoed(a.message, kEchoedMessage)};
+  if (a.steps_to_goal == kUnreachable)
+    ports_.log(LogLevel::kWarn, a.message + " (friction not yet identified: pivoting to learn it)");
+  // Identification: a pivot at another finger distance, when it is as short a plan and nearly as
+  // likely to succeed (the order: algorithm1.h). Q-learning has no such choice (the planner
+  // refuses explore_away_from); then the plain answer stands.
+  if (needsIdentification(settings_.vary_finger_distance, identified)) {
+    IdentificationProbe probe(plannedPivot(a), tried, settings_.gripper.closed_distance,
+                              settings_.max_probability_loss, settings_.max_contact_loss);
+    while (!probe.finished()) {
+      const PlanAnswer candidate = requestPlan(angle, gravity, probe.awayFrom(), closest);
+      if (probe.offer(plannedPivot(candidate))) {
+        info(formatted("friction not yet identified: d %.4f m instead of %.4f m (P(contact loss) %.4f instead of "
+                       "%.4f; %s)", candidate.finger_distance, a.finger_distance, candidate.contact_loss_probability,
+                       a.contact_loss_probability, candidate.message.c_str()));
+        a = candidate;
+      }
+    }
+  }
+  // With the envelope, it alone bounds theta_dot_0 (per angle and direction, tolerantly), and only
+  // where it was computed: at the start pose. Combined, stage 1 is checked into the target pose;
+  // reaching then pivoting, from it.
+  const bool envelope = !settings_.envelope.empty();
+  const double cap = envelope ? std::numeric_limits<double>::infinity() : settings_.max_initial_velocity;
+  const bool at_start_pose = !isCombined(reach_) && reach_ != ReachStrategy::kReachThenPivot;
+  std::string problem = plannedPivotProblem(plannedPivot(a), cap, settings_.gripper);
+  if (problem.empty() && at_start_pose) problem = envelopeProblem(settings_.envelope, angle, a.initial_velocity);
+  if (!problem.empty()) throw SessionAborted{problem};
+  {
+    std::lock_guard<std::mutex> lock(friction_mutex_);
+    mu_ = a.mu;
+    xi_ = a.xi;
+  }
+  feedback_.mu = a.mu;
+  feedback_.xi = a.xi;
+  return a;
+}
+
+SessionState PivotSession::pivoting() {
+  // Stages 1-3. The observation carries the velocity the arm delivered (the limits may have scaled it).
+  try {
+    executed_ = ports_.executePivot(angle_, plan_, isCombined(reach_) ? &*target_ : nullptr);
+  } catch (const CombineInfeasible& c) {
+    tried_.pop_back();
+    return fallBack(c.reason);
+  }
+  if (executed_.reach_target.size() > 0) target_joints_ = executed_.reach_target;
+  // The pivot is executed: it counts, and is recorded, whatever happens to its observation (the
+  // observed angle stays NaN and the estimate the plan's until they are known).
+  AttemptEntry entry;
+  entry.attempt = attempt_;
+  entry.target_angle = goal_.goal.target_angle;
+  entry.tolerance = goal_.goal.tolerance;
+  entry.start_angle = angle_;
+  entry.initial_velocity = executed_.initial_velocity;
+  entry.finger_distance = plan_.finger_distance;
+  entry.gravity = gravity_.g_p;
+  entry.predicted_angle = plan_.predicted_angle;
+  entry.observed_angle = kNaN;
+  entry.mu = plan_.mu;
+  entry.xi = plan_.xi;
+  pending_ = entry;
+  const double release = executed_.stop.release_angle;
+  if (std::isfinite(release))
+    info(formatted("in the cruise the tool was at %.4f rad (%+.4f from the start)", release, release - angle_));
+  return SessionState::kObserving;
+}
+
+SessionState PivotSession::fallBack(const std::string& why) {
+  // Nothing has moved yet: when the goal allows it, reach then pivot or pivot then reach; this
+  // attempt starts over where the pivot happens (its plane's gravity, a new measurement).
+  reach_limit_ = why;
+  if (reach_ != ReachStrategy::kCombineOrFallBack) {
+    reach_ = ReachStrategy::kInfeasible;
+    throw SessionAborted{"cannot pivot while reaching the target pose: " + why};
+  }
+  reach_ = ReachStrategy::kInfeasible;
+  const std::pair<FallbackOption, FallbackOption> options = ports_.planFallbacks(angle_, plan_, *target_);
+  const FallbackOption& rtp = options.first;
+  const FallbackOption& ptr = options.second;
+  const ReachFallback order = chooseFallback(rtp, ptr);
+  const auto seconds = [](const FallbackOption& o) { return o.feasible ? fmt(o.motion_time, 3) + " s of moves" : o.problem; };
+  ports_.log(LogLevel::kWarn, "cannot pivot while reaching (" + why + "); reach then pivot: " + seconds(rtp) +
+                                  "; pivot then reach: " + seconds(ptr) + ": " +
+                                  (order == ReachFallback::kNone ? "neither" : toString(order)));
+  switch (order) {
+    case ReachFallback::kNone:
+      throw SessionAborted{"cannot pivot while reaching the target pose (" + why + "), nor reach it and pivot there (" +
+                           rtp.problem + "), nor pivot at the start pose and reach it then (" + ptr.problem + ")"};
+    case ReachFallback::kReachThenPivot:
+      reach_ = ReachStrategy::kReachThenPivot;
+      target_joints_ = rtp.target;
+      return SessionState::kReaching;
+    case ReachFallback::kPivotThenReach:
+      reach_ = ReachStrategy::kPivotThenReach;
+      return SessionState::kResetting;
+  }
+  return SessionState::kDone;
+}
+
+SessionState PivotSession::observing() {
+  // Measure where the tool stopped, then hold it for the estimate and the reset.
+  enterStage(PivotStage::kObserving);
+  const AngleMeasurement m = ports_.measure();
+  if (m.success && !std::isfinite(m.angle)) throw SessionAborted{"measure_angle returned a non-finite angle"};
+  if (!m.success) {
+    // The camera works but the tool is not where the fingers hold it: a lost tool, not a camera fault.
+    if (failedObservationMeansLostTool(m.message))
+      throw SessionAborted{"tool lost: no tag after the pivot (" + clipEchoed(m.message, kEchoedMessage) + ")"};
+    throw SessionAborted{"the tool angle could not be measured after the pivot: " +
+                         clipEchoed(m.message, kEchoedMessage)};
+  }
+  AttemptEntry& entry = *pending_;
+  entry.observed_angle = m.angle;
+  entry.reached = GoalRegion{entry.target_angle, entry.tolerance}.contains(m.angle);
+  angle_ = m.angle;
+  feedback_.current_angle = m.angle;
+  ports_.grip();
+  return SessionState::kEstimating;
+}
+
+SessionState PivotSession::estimating() {
+  // Refit mu, xi: the planner uses the new estimate from its next call.
+  enterStage(PivotStage::kEstimating);
+  AttemptEntry& entry = *pending_;
+  FrictionObservation o;
+  o.start_angle = entry.start_angle;
+  o.initial_velocity = executed_.initial_velocity;
+  o.finger_distance = plan_.finger_distance;
+  o.gravity = gravity_;
+  o.observed_angle = entry.observed_angle;
+  o.weight = 1.0;
+  o.stop_deceleration = executed_.stop.deceleration;
+  o.stop_turn_share = executed_.stop.turn_share;
+  o.stop_along_share = executed_.stop.along_share;
+  o.ramp_acceleration = executed_.stop.ramp_acceleration;
+  o.grip_distance = executed_.stop.grip_distance;
+  o.release_angle = executed_.stop.release_angle;
+  const EstimateAnswer estimate = ports_.addObservation(o);
+  if (estimate.status == EstimateAnswer::kUnavailable) {
+    // Nothing measured is lost: the estimator gets it at the next goal's start.
+    {
+      std::lock_guard<std::mutex> lock(friction_mutex_);
+      kept_.push_back(o);
+    }
+    throw SessionAborted{estimate.message + "; the pivot's observation is kept and goes to the estimator at the "
+                                            "next goal's start"};
+  }
+  if (estimate.status == EstimateAnswer::kRefused)
+    throw SessionAborted{"the estimator refused the observation: " + clipEchoed(estimate.message, kEchoedMessage)};
+  entry.mu = feedback_.mu = estimate.mu;
+  entry.xi = feedback_.xi = estimate.xi;
+  accepted(estimate, plan_.finger_distance);
+  publishFeedback();
+  const AttemptEntry done = entry;
+  recordPending();
+  info(formatted("attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
+                 done.attempt, done.start_angle, done.observed_angle, plan_.predicted_angle, plan_.initial_velocity,
+                 plan_.finger_distance, done.mu, done.xi));
+  if (done.reached) {
+    reached_ = true;
+    return hasTargetPose(reach_) ? SessionState::kCorrecting : SessionState::kDone;
+  }
+  if (attempt_ >= goal_.goal.max_attempts) return SessionState::kDone;
+  return nextAttempt();
+}
+
+void PivotSession::accepted(const EstimateAnswer& estimate, double finger_distance) {
+  std::lock_guard<std::mutex> lock(friction_mutex_);
+  identified_ = estimate.identified;
+  estimate_distances_.accepted(finger_distance, estimate.observations_used);
+}
+
+void PivotSession::recordPending() {
+  if (!pending_) return;
+  log_.push_back(*pending_);
+  pending_.reset();
+}
+
+SessionState PivotSession::nextAttempt() {
+  // Back to where the next pivot starts: nothing when combined (each reach starts where the arm
+  // is), the pose with reach then pivot, else the start pose.
+  ++attempt_;
+  if (isCombined(reach_)) return SessionState::kMeasuring;
+  if (reach_ == ReachStrategy::kReachThenPivot) return SessionState::kReaching;
+  return SessionState::kResetting;
+}
+
+SessionState PivotSession::correcting() {
+  // The gripper moved to (or corrected onto) the target pose, the pose error in the result.
+  enterStage(PivotStage::kReaching);
+  PoseError e = ports_.poseError(*target_);
+  if (target_joints_.size() == 0 || (!isCombined(reach_) && reach_ != ReachStrategy::kReachThenPivot)) {
+    // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
+    const IkSolution ik = ports_.solveIk(*target_);
+    if (!ik.converged)
+      throw SessionAborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +
+                           fmt(ik.error.orientation) + " rad from it)"};
+    target_joints_ = ik.q;
+  }
+  if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
+    info(formatted("the gripper is %.2f mm / %.4f rad from the target pose: a last move onto it", 1e3 * e.position,
+                   e.orientation));
+    // Closed on the tool after the last observation already: waiting for the fingers again is idle time.
+    ports_.moveToJoints(target_joints_, false);
+    e = ports_.poseError(*target_);
+  }
+  pose_position_error_ = e.position;
+  pose_orientation_error_ = e.orientation;
+  feedback_.pose_distance = e.position;
+  publishFeedback();
+  if (e.position > settings_.reach_position_tolerance || e.orientation > settings_.reach_orientation_tolerance)
+    throw SessionAborted{"the gripper ended " + fmt(e.position) + " m / " + fmt(e.orientation) +
+                         " rad from the target pose (reach/position_tolerance, reach/orientation_tolerance)"};
+  return SessionState::kDone;
+}
+
+}  // namespace baxter_pivoting
