@@ -1,8 +1,9 @@
 // The decisions of one attempt of Algorithm 1 (Cruciani & Smith) that do not depend on ROS: which
 // finger distances the identification probe asks the planner for, whether the executor can carry a
 // plan out, where the plan starts from, the tip twist that drives the pivot point in stage 1 and
-// the theta_dot_0 the stop handed the tool, and the per-attempt record. The executor node calls
-// these between its service calls and joint commands; the stage timing lives in stage1_profile.h and gripper_timing.h.
+// the theta_dot_0 the stop handed the tool, and the per-attempt record. The pivot session
+// (pivot_session.h: the attempt loop) and the executor node's stages 1-3 call these; the stage
+// timing lives in stage1_profile.h and gripper_timing.h.
 #pragma once
 
 #include <Eigen/Geometry>
