@@ -35,6 +35,8 @@ struct FakePorts : PivotSessionPorts {
   /// each cycle when `plan_polls`.
   std::function<void(double)> during_plan;
   bool plan_polls = true;
+  /// Called between stage 1 and stage 2 of a pivot (which checks for a cancel only in stage 2).
+  std::function<void()> during_pivot;
   // The reach.
   bool combine_feasible = true;
   FallbackOption rtp, ptr;
@@ -97,6 +99,9 @@ struct FakePorts : PivotSessionPorts {
     calls.push_back(target ? "pivot@target" : "pivot");
     if (target && !combine_feasible) throw CombineInfeasible{"joint position limit of left_w1 binds"};
     session->enterStage(PivotStage::kAccelerating);  // as the node names stages 1-3
+    if (during_pivot) during_pivot();
+    session->enterStage(PivotStage::kReleasing);
+    session->throwIfCancelled();
     t += 0.5;
     angle = from + k_true * a.initial_velocity;
     ExecutedPivot e;
@@ -394,6 +399,14 @@ TEST_F(SessionTest, CancelArrivingAsAPlanReturnsStopsBeforeThePivot) {
   EXPECT_EQ(o.end, SessionOutcome::kPreempted);
   EXPECT_NE(o.message.find("cancelled during planning"), std::string::npos) << o.message;
   EXPECT_EQ(ports.count("pivot"), 0);
+}
+
+TEST_F(SessionTest, ACancelNamesTheStageItArrivedInNotTheOneThatSawIt) {
+  ports.during_pivot = [&] { session.cancel(); };
+  const SessionOutcome o = run(goal(0.79, 5));
+  EXPECT_EQ(o.end, SessionOutcome::kPreempted);
+  EXPECT_NE(o.message.find("cancelled during stage 1 accelerating"), std::string::npos) << o.message;
+  EXPECT_TRUE(o.attempts.empty());  // stopped before the pivot was executed: not an attempt
 }
 
 TEST_F(SessionTest, CombinedReachPivotsIntoThePoseWithoutTheStartPose) {
