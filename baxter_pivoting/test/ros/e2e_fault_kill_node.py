@@ -5,7 +5,8 @@ master and the executor must live on, the node must respawn (the estimator with 
 restored from its file), and the next goal must succeed.
 
 Parameters: ~node (e.g. /pivot/planner), ~kill_stage (the feedback stage at which it is killed),
-~expect (a fragment the abort message must hold), ~target, ~goal_timeout."""
+~expect (a fragment the abort message must hold), ~expect_next (one the next goal's result must hold,
+e.g. that it delivered a kept observation), ~target, ~goal_timeout."""
 import os
 import signal
 import sys
@@ -55,6 +56,7 @@ class E2EFaultKillNode(unittest.TestCase):
         node = rospy.get_param("~node")
         kill_stage = rospy.get_param("~kill_stage")
         expect = rospy.get_param("~expect")
+        expect_next = rospy.get_param("~expect_next", "")
         target = rospy.get_param("~target", 0.79)
         timeout = rospy.get_param("~goal_timeout", 180.0)
         client = PivotClient(wait=120.0)
@@ -116,6 +118,7 @@ class E2EFaultKillNode(unittest.TestCase):
         tool_reset.reset_tool_angle(0.0)
         state, result = client.run(target, timeout, max_attempts=5)
         self.assertEqual(state, GoalStatus.SUCCEEDED, "goal after the respawn: " + describe(state, result))
+        self.assertIn(expect_next, result.message)
 
 
 if __name__ == "__main__":
