@@ -58,6 +58,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/joint_move.cpp
   src/core/execution/pivot_goal.cpp
   src/core/execution/pivot_session.cpp
+  src/core/execution/pivot_session_estimating.cpp
   src/core/execution/plane_gravity.cpp
   src/core/execution/reach_fallback.cpp
   src/core/execution/reach_motion.cpp

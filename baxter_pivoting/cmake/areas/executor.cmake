@@ -5,7 +5,8 @@ pivot_add_node(executor
   src/nodes/executor/baxter_arm.cpp
   src/nodes/executor/executor_settings.cpp
   src/nodes/executor/executor_ros.cpp
-  src/nodes/executor/executor_robot.cpp)
+  src/nodes/executor/executor_robot.cpp
+  src/nodes/executor/executor_reach.cpp)
 
 catkin_install_python(PROGRAMS scripts/pivot_client scripts/plot_attempts
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

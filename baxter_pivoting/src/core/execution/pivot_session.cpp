@@ -9,28 +9,19 @@
 #include <sstream>
 
 #include "baxter_pivoting/util/format.h"
+#include "session_text.h"
 
 namespace baxter_pivoting {
 
+using session_text::formatted;
+using session_text::kEchoedMessage;
+
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Longest quote of another node's message in a result.
-constexpr size_t kEchoedMessage = 300;
-
 std::string fmt(double x, int precision = 4) {
   std::ostringstream os;
   os << std::setprecision(precision) << x;
   return os.str();
-}
-
-// A log line as printf formats it.
-std::string formatted(const char* format, ...) {
-  char buffer[1024];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof(buffer), format, args);
-  va_end(args);
-  return buffer;
 }
 
 PlannedPivot plannedPivot(const PlanAnswer& a) {
@@ -262,44 +253,6 @@ SessionState PivotSession::startup() {
   return SessionState::kMeasuring;
 }
 
-void PivotSession::deliverKept() {
-  std::vector<FrictionObservation> kept;
-  {
-    std::lock_guard<std::mutex> lock(friction_mutex_);
-    kept = kept_;
-  }
-  if (kept.empty()) return;
-  std::size_t delivered = 0, refused = 0;
-  std::string problem;
-  for (const FrictionObservation& o : kept) {
-    const EstimateAnswer a = ports_.addObservation(o);
-    if (a.status == EstimateAnswer::kUnavailable) {
-      problem = a.message;
-      break;
-    }
-    if (a.status == EstimateAnswer::kAccepted) accepted(a, o.finger_distance);
-    if (a.status == EstimateAnswer::kRefused) {
-      ++refused;
-      ports_.log(LogLevel::kWarn, "the estimator refused a kept observation: " + clipEchoed(a.message, kEchoedMessage));
-    }
-    ++delivered;
-    // Taken off the list at once: a cancel or fault during the next delivery must not send it twice.
-    std::lock_guard<std::mutex> lock(friction_mutex_);
-    kept_.erase(kept_.begin());
-  }
-  const std::string n = formatNumber(delivered);
-  if (delivered > 0)
-    delivered_note_ = "; " + n + " observation(s) of an earlier goal, kept while the estimator was unavailable, " +
-                      (delivered == 1 ? "was" : "were") + " delivered at this goal's start" +
-                      (refused > 0 ? " (" + formatNumber(refused) + " refused)" : "");
-  if (!problem.empty()) {
-    delivered_note_ += "; " + formatNumber(kept.size() - delivered) + " observation(s) of an earlier goal still kept (" +
-                       problem + ")";
-    ports_.log(LogLevel::kWarn, "kept observations not delivered: " + problem);
-  }
-  if (!delivered_note_.empty()) info(delivered_note_.substr(2));
-}
-
 SessionState PivotSession::measuring() {
   const ResolvedGoal& goal = goal_.goal;
   feedback_.attempt = attempt_;
@@ -482,64 +435,6 @@ SessionState PivotSession::observing() {
   feedback_.current_angle = m.angle;
   ports_.grip();
   return SessionState::kEstimating;
-}
-
-SessionState PivotSession::estimating() {
-  // Refit mu, xi: the planner uses the new estimate from its next call.
-  enterStage(PivotStage::kEstimating);
-  AttemptEntry& entry = *pending_;
-  FrictionObservation o;
-  o.start_angle = entry.start_angle;
-  o.initial_velocity = executed_.initial_velocity;
-  o.finger_distance = plan_.finger_distance;
-  o.gravity = gravity_;
-  o.observed_angle = entry.observed_angle;
-  o.weight = 1.0;
-  o.stop_deceleration = executed_.stop.deceleration;
-  o.stop_turn_share = executed_.stop.turn_share;
-  o.stop_along_share = executed_.stop.along_share;
-  o.ramp_acceleration = executed_.stop.ramp_acceleration;
-  o.grip_distance = executed_.stop.grip_distance;
-  o.release_angle = executed_.stop.release_angle;
-  const EstimateAnswer estimate = ports_.addObservation(o);
-  if (estimate.status == EstimateAnswer::kUnavailable) {
-    // Nothing measured is lost: the estimator gets it at the next goal's start.
-    {
-      std::lock_guard<std::mutex> lock(friction_mutex_);
-      kept_.push_back(o);
-    }
-    throw SessionAborted{estimate.message + "; the pivot's observation is kept and goes to the estimator at the "
-                                            "next goal's start"};
-  }
-  if (estimate.status == EstimateAnswer::kRefused)
-    throw SessionAborted{"the estimator refused the observation: " + clipEchoed(estimate.message, kEchoedMessage)};
-  entry.mu = feedback_.mu = estimate.mu;
-  entry.xi = feedback_.xi = estimate.xi;
-  accepted(estimate, plan_.finger_distance);
-  publishFeedback();
-  const AttemptEntry done = entry;
-  recordPending();
-  info(formatted("attempt %u: %.4f -> %.4f rad (predicted %.4f) with %.3f rad/s, d %.5f m; mu %.5g xi %.4g",
-                 done.attempt, done.start_angle, done.observed_angle, plan_.predicted_angle, plan_.initial_velocity,
-                 plan_.finger_distance, done.mu, done.xi));
-  if (done.reached) {
-    reached_ = true;
-    return hasTargetPose(reach_) ? SessionState::kCorrecting : SessionState::kDone;
-  }
-  if (attempt_ >= goal_.goal.max_attempts) return SessionState::kDone;
-  return nextAttempt();
-}
-
-void PivotSession::accepted(const EstimateAnswer& estimate, double finger_distance) {
-  std::lock_guard<std::mutex> lock(friction_mutex_);
-  identified_ = estimate.identified;
-  estimate_distances_.accepted(finger_distance, estimate.observations_used);
-}
-
-void PivotSession::recordPending() {
-  if (!pending_) return;
-  log_.push_back(*pending_);
-  pending_.reset();
 }
 
 SessionState PivotSession::nextAttempt() {

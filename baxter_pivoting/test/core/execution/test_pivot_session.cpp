@@ -213,7 +213,9 @@ TEST_F(SessionTest, Fig9SequenceTakesSeveralAttemptsFromAWrongGuessThenOneBack) 
   for (unsigned i = 0; i < 3; ++i) {
     EXPECT_EQ(up.attempts[i].attempt, i + 1);
     // Each attempt starts where the last one ended, and records the estimate after its update.
-    if (i > 0) EXPECT_DOUBLE_EQ(up.attempts[i].start_angle, up.attempts[i - 1].observed_angle);
+    if (i > 0) {
+      EXPECT_DOUBLE_EQ(up.attempts[i].start_angle, up.attempts[i - 1].observed_angle);
+    }
   }
   EXPECT_DOUBLE_EQ(up.attempts[0].mu, 1.5);
   EXPECT_DOUBLE_EQ(up.final_angle, up.attempts[2].observed_angle);
