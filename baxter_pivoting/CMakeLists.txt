@@ -51,6 +51,7 @@ set(PIVOT_CORE_SOURCES
   src/core/estimator/friction_observation_store.cpp
   src/core/estimator/friction_residuals.cpp
   src/core/execution/algorithm1.cpp
+  src/core/execution/arm_motions.cpp
   src/core/execution/attempt_log.cpp
   src/core/execution/grip_torque.cpp
   src/core/execution/gripper_mapping.cpp
@@ -59,6 +60,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/pivot_goal.cpp
   src/core/execution/pivot_session.cpp
   src/core/execution/pivot_session_estimating.cpp
+  src/core/execution/pivot_stages.cpp
   src/core/execution/plane_gravity.cpp
   src/core/execution/reach_fallback.cpp
   src/core/execution/reach_motion.cpp
@@ -127,6 +129,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_joint_move
     execution/test_pivot_goal
     execution/test_pivot_session
+    execution/test_pivot_session_sim
     execution/test_plane_gravity
     execution/test_reach_fallback
     execution/test_reach_motion

@@ -7,7 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/paper_action_grid.h"
+#include "baxter_pivoting/testing/session_sim_world.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
 
 using namespace baxter_pivoting;
@@ -71,44 +72,38 @@ void solveTable(const char* title, const InPlaneGravity& gravity, LossType loss)
 }
 
 void attemptsTable() {
-  std::printf("\n### Attempts to reach the goal (simulated Algorithm 1, 20 seeds)\n\n");
-  std::printf("Start mu 0.1, xi 1 (prior and first estimate); truth mu 0.00568, xi 11.976; angle noise "
-              "0.02 rad; delta 0.1 rad; theta0 = 0. Each attempt starts where the last ended (put back at "
-              "theta0 after an overshoot). The action is the best one-step action on the paper's grid under "
-              "the current estimate (a stand-in for the planner); grids of the paper's 0.79 rad (5 distances x 0.28-21 "
-              "rad/s) and 0.52 rad (0.2-15 rad/s, two attempts needed for 0.79) experiments. Paper (pySMAC, "
-              "0.79 rad): 8 attempts.\n\n");
-  std::printf("| grid | goal rad | median attempts | max attempts | reached | first attempt already within delta |\n");
+  constexpr unsigned kSeeds = 20;
+  std::printf("\n### Attempts to reach the goal (Algorithm 1: the core PivotSession on the core SimWorld, %u seeds)\n\n",
+              kSeeds);
+  std::printf("From the paper's wrong guess mu 0.1, xi 1 (prior and first estimate) in a world of mu 0.00568, "
+              "xi 11.976; the tool at 0 rad, delta 0.1 rad, at most 10 attempts. Stages 1-3, the planner (dp) and "
+              "the estimator are the core's, as the nodes run them (testing/session_sim_world.h); the seed varies "
+              "the world's finger and arm velocity errors and the tag's noise. Paper (pySMAC, 0.79 rad): 8 "
+              "attempts.\n\n");
+  std::printf("| goal rad | median attempts | max attempts | reached | median mu error | median xi error |\n");
   std::printf("|---|---|---|---|---|---|\n");
-  FrictionEstimatorConfig config;
-  config.prior_mu = kWrongMu;
-  config.prior_xi = kWrongXi;
-  struct Case {
-    const char* grid_name;
-    std::vector<estimator_sim::GridAction> grid;
-    double goal;
-  };
-  const Case cases[] = {{"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.79},
-                        {"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.52},
-                        {"0.28-21 rad/s", estimator_sim::paperActionGrid(), 0.35},
-                        {"0.2-15 rad/s", estimator_sim::paperActionGrid15(), 0.79}};
-  for (const auto& c : cases) {
-    const double goal = c.goal;
-    std::vector<double> attempts;
-    int reached = 0, first = 0;
-    for (unsigned seed = 1; seed <= 20; ++seed) {
-      FrictionEstimator estimator(config);
-      estimator_sim::LoopSettings s;
-      s.goal = goal;
-      s.grid = c.grid;
-      std::mt19937 rng(seed);
-      const auto run = estimator_sim::runAlgorithm1(estimator, s, rng);
-      attempts.push_back(run.attempts);
-      reached += run.reached;
-      first += run.reached && run.attempts == 1;
+  for (const double goal : {0.79, 0.52, 0.35}) {
+    std::vector<double> attempts, mu_err, xi_err;
+    unsigned reached = 0;
+    for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+      sim_session::WorldSpec spec;
+      spec.seed = seed;
+      sim_session::SimSessionWorld world(spec);
+      PivotSession session(world, world.sessionSettings());
+      world.attach(session);
+      SessionGoal g;
+      g.goal = resolveGoal(PivotGoalRequest{goal, 0.1, 10, ""}, PivotGoalLimits{}, 0.1, 8);
+      session.begin(g);
+      const SessionOutcome out = session.run();
+      attempts.push_back(static_cast<double>(out.attempts.size()));
+      reached += out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - goal) <= 0.1;
+      const FrictionFit& fit = world.estimator().estimate();
+      mu_err.push_back(std::abs(fit.mu - spec.true_mu) / spec.true_mu);
+      xi_err.push_back(std::abs(fit.xi - spec.true_xi) / spec.true_xi);
     }
-    std::printf("| %s | %.2f | %.1f | %.0f | %d/20 | %d/20 |\n", c.grid_name, goal, median(attempts),
-                *std::max_element(attempts.begin(), attempts.end()), reached, first);
+    std::printf("| %.2f | %.1f | %.0f | %u/%u | %.0f %% | %.0f %% |\n", goal, median(attempts),
+                *std::max_element(attempts.begin(), attempts.end()), reached, kSeeds, 100 * median(mu_err),
+                100 * median(xi_err));
   }
 }
 }  // namespace

@@ -16,7 +16,7 @@ limits:                       # goals outside these are rejected with the reason
 # Start pose, chain order s0 s1 e0 e1 w0 w1 w2 (rad): the pivot axis (finger-closing axis) vertical,
 # so the tool turns in the horizontal plane, and parallel to the wrist pitch w1, whose turn both
 # swings the pivot point along r_perp and turns the gripper about the pivot axis (a wrist flick,
-# with rotation_fraction = r / (r + lever)); the gripper points 45 degrees outward, pivot point at
+# with a share r / (r + lever) of theta_dot_0 from the gripper's turn); the gripper points 45 degrees outward, pivot point at
 # (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
 # at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md, "Start pose").
 start_pose:
@@ -60,16 +60,10 @@ command_rate: 800.0           # Hz of velocity commands in stages 1-2 (Baxter's 
                               # reliable up to 800). Each command is a velocity step the joints take
                               # at their acceleration limit: at 200 Hz those jolts let the gripped tool
                               # slip back ~0.013 rad during the ramp (simulator), at 800 Hz ~0.001
-kinematics:
-  damping: 0.005              # damped least squares lambda
-  horizon: 0.1                # s: scale down before a joint would cross its position limit
+kinematics:                   # stage 1 follows the envelope's law and limits (config/robot.yaml envelope/*)
   min_twist_scale: 0.85       # below this fraction of the twist the joint limits bind: abort (above it the
                               # observation reports the velocity actually delivered)
-stage1:
-  rotation_fraction: 0.15     # of theta_dot_0 from turning the gripper about the pivot axis (the wrist flick)
-  max_linear_acceleration: 8.0    # m/s^2 of the pivot point: (J/r) a + J alpha stays below the grip torque
-  max_angular_acceleration: 30.0  # rad/s^2 of the gripper
-  cruise_time: 0.05           # s at full speed before the stop (at least the fingers' lead time)
+stage1:                       # its law, cruise and room are the envelope's (config/robot.yaml envelope/*)
   late_step: 0.004            # s of the ramp one late command cycle may catch up at once (at least 1.5
                               # command periods). A loaded machine runs the loop late (4-9 ms gaps at
                               # 800 Hz, stalls of tens of ms) while the arm holds the last command: the
@@ -78,10 +72,7 @@ stage1:
                               # grip would not hold); the stop comes at the planned travel
                               # (execution/stage1_timing.h), so a stretched ramp does not carry the arm
                               # towards its joint limits or past a reach's pose
-  max_initial_velocity: 15.0  # rad/s the arm delivers from the start pose (= the planner's limit)
-  max_distance: 0.4           # m of room for the pivot point in front of the start pose
 stage2:
-  arm_stop_duration: 0.005    # s from the zero-velocity command to the arm at rest (used only with the envelope off; with it, the stop time of its check)
   stop_hold_time: 0.2         # s of zero velocities before position hold (the arm is at rest by then)
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:

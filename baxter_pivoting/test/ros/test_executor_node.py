@@ -52,6 +52,12 @@ def transform(parent, child, translation, rotation):
     return t
 
 
+def velocity_limit():
+    """theta_dot_0 the executor's envelope allows at the start pose: the search's cap (executor_node.test
+    sets it below what the joints deliver at 0 rad), less the envelope's margin."""
+    return rospy.get_param("/pivot/envelope/max_velocity") * (1.0 - rospy.get_param("/pivot/envelope/margin"))
+
+
 def plan_response(velocity, distance=0.0175, steps=1):
     return PlanPivotResponse(success=True, message="scripted", initial_velocity=velocity, finger_distance=distance,
                              predicted_angle=0.5, predicted_stop_time=0.2, held_at_stop=True, steps_to_goal=steps,
@@ -341,7 +347,7 @@ class ExecutorNode(unittest.TestCase):
         # pivot (here: waits for the gripper's tf, which appears 0.3 s later); the stage that
         # starts next must not be named as the one cancelled.
         self.assertFalse(self.robot.tip_published, "this test needs the gripper frame to appear late")
-        velocity = rospy.get_param("/pivot/executor/stage1/max_initial_velocity") / 2.0
+        velocity = velocity_limit() / 2.0
 
         def plan(req):
             if req.explore_away_from:  # the identification probe, the last request: cancel after it
@@ -380,7 +386,7 @@ class ExecutorNode(unittest.TestCase):
             self.robot.measure = measure
 
     def test_lost_tool_is_counted_and_named(self):
-        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        limit = velocity_limit()
         self.scripted_pivot(limit / 2.0, lambda: MeasureAngleResponse(
             success=False, message="tag not seen: no detection in 40 frames within 1 s"))
         state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=3), 60.0)
@@ -399,8 +405,8 @@ class ExecutorNode(unittest.TestCase):
         self.wait_for_hold()
 
     def test_plan_at_the_velocity_limit_is_accepted(self):
-        # The planner's grid may hold the limit as 15.000000000000002: that is the limit.
-        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        # The planner's grid may hold the envelope's limit a rounding above it: that is the limit.
+        limit = velocity_limit()
         with self.robot.lock:
             seen = len(self.robot.observations)
         self.scripted_pivot(math.nextafter(limit, math.inf), lambda: MeasureAngleResponse(
@@ -417,7 +423,7 @@ class ExecutorNode(unittest.TestCase):
         # While the estimate is not identified the executor asks the planner for the closest landing
         # of a target the estimate cannot reach, and pivots with it (steps_to_goal -1); once the
         # estimator says identified, an unreachable target is the planner's failure again.
-        limit = rospy.get_param("/pivot/executor/stage1/max_initial_velocity")
+        limit = velocity_limit()
         self.scripted_pivot(limit / 2.0, lambda: MeasureAngleResponse(
             success=True, message="", angle=0.5, spread=0.001, samples=10))
         requests = []

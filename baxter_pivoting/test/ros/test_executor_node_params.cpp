@@ -26,20 +26,20 @@ using test::yamlValue;
 TEST(ExecutorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot");
   const ExecutorSettings s =
-      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, 41u);
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, 32u);
 
   EXPECT_DOUBLE_EQ(s.default_tolerance, yamlValue("default_tolerance"));
   EXPECT_DOUBLE_EQ(s.timeouts.plan, yamlValue("timeouts/plan"));
   EXPECT_DOUBLE_EQ(s.timeouts.estimate, yamlValue("timeouts/estimate"));
   EXPECT_DOUBLE_EQ(s.timeouts.reset, yamlValue("timeouts/reset"));
-  EXPECT_DOUBLE_EQ(s.max_initial_velocity, yamlValue("stage1/max_initial_velocity"));
+  EXPECT_DOUBLE_EQ(s.late_step, yamlValue("stage1/late_step"));
   EXPECT_DOUBLE_EQ(s.gripper_timing.speed, yamlValue("gripper/speed"));
   EXPECT_DOUBLE_EQ(s.limits.max_target, yamlValue("limits/max_target"));
 }
 
 TEST(ExecutorParams, AMisspeltKeyIsRefusedNamingIt) {
   ros::NodeHandle shared("/pivot");
-  expectMisspeltKeyRefused([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "stage1/max_inital_velocity", 21.0);
+  expectMisspeltKeyRefused([&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "stage1/late_stpe", 0.004);
 }
 
 TEST(ExecutorParams, AMissingKeyNamesItself) {

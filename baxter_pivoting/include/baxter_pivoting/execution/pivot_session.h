@@ -27,28 +27,12 @@
 #include "baxter_pivoting/execution/gripper_mapping.h"
 #include "baxter_pivoting/execution/pivot_goal.h"
 #include "baxter_pivoting/execution/reach_fallback.h"
+#include "baxter_pivoting/execution/session_types.h"
 #include "baxter_pivoting/kinematics/pose_ik.h"
 #include "baxter_pivoting/kinematics/velocity_envelope.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 
 namespace baxter_pivoting {
-
-/// Where a goal is, as the action's feedback names it: the values are PivotFeedback's STAGE_*
-/// (kStartup, before the first measurement, is reported as 0 with the name "start-up checks").
-enum class PivotStage : std::uint8_t {
-  kMeasuring = 0,
-  kPlanning = 1,
-  kAccelerating = 2,
-  kReleasing = 3,
-  kRotating = 4,
-  kObserving = 5,
-  kEstimating = 6,
-  kResetting = 7,
-  kReaching = 8,
-  kStartup = 255,
-};
-/// "measuring", "stage 1 accelerating", ..., "start-up checks".
-const char* stageName(PivotStage stage);
 
 /// How a goal treats its target pose: one value instead of the four flags (has a pose, may fall
 /// back, combined, which fallback).
@@ -82,30 +66,11 @@ enum class SessionState {
 };
 const char* stateName(SessionState state);
 
-/// Thrown by a port (or the session) when the goal is cancelled: it ends preempted.
-struct SessionCancelled {};
-/// Thrown by a port (or the session): the goal ends aborted, "aborted during <stage>: message".
-struct SessionAborted {
-  std::string message;
-};
-/// Thrown by PivotSessionPorts::executePivot before anything moves: stage 1 cannot be the reach's
-/// final segment (`reason` names the limit).
-struct CombineInfeasible {
-  std::string reason;
-};
-
 /// A measure_angle answer.
 struct AngleMeasurement {
   bool success = false;
   double angle = 0.0;   ///< rad
   std::string message;  ///< the tag node's reason when it failed
-};
-
-/// What stages 1-3 did, for the observation.
-struct ExecutedPivot {
-  double initial_velocity = 0.0;  ///< rad/s the arm delivered
-  StopProfile stop;               ///< the stop for the observation (with release_angle: the cruise's)
-  Eigen::VectorXd reach_target;   ///< combined: the joints the reach ends at (else empty)
 };
 
 /// The estimator's answer to an observation.
@@ -129,8 +94,6 @@ struct SessionFeedback {
   double pose_distance;  ///< m; NaN: not the session's (the node's moves report it)
   SessionFeedback();
 };
-
-enum class LogLevel { kInfo, kWarn };
 
 /// The world as the session sees it. Every call may throw SessionCancelled or SessionAborted (a
 /// fault: the robot disabled, a node silent); a port that waits checks for both every cycle

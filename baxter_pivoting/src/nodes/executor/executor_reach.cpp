@@ -1,5 +1,6 @@
 // The executor node's reach (the robot side of pivoting while reaching, see executor_robot.cpp):
-// the combined reach whose final segment is stage 1, the approach along its joint move, the
+// the combined reach whose final segment is stage 1, the approach along its joint move (followed by
+// the core's ArmMotions), the
 // fallbacks' plans, and the joint-velocity limits of the reach and the return to the start pose.
 #include <algorithm>
 #include <string>
@@ -11,15 +12,12 @@
 namespace baxter_pivoting {
 
 ReachPlan PivotExecutor::planCombinedReach(double angle, const PlanAnswer& action, const Eigen::Isometry3d& target) {
-  setStage(PivotStage::kReaching);
-  // Stage 1 by the envelope's law is what the reach plans with (the fixed twist has no checked
-  // model of its own at another pose).
-  if (envelope_.empty()) throw CombineInfeasible{"pivoting while reaching needs the velocity envelope (envelope/enabled)"};
+  enterStage(PivotStage::kReaching);
   const Stage1Setup setup = reachStage1Setup(action);
   const ReachSettings reach = reachSettings();
   ReachPlan plan;
   try {
-    plan = planReach(kinematics_, currentJoints(), target, setup, angle, action.initial_velocity, reach);
+    plan = planReach(kinematics_, joints().position, target, setup, angle, action.initial_velocity, reach);
   } catch (const std::invalid_argument& e) {
     throw SessionAborted{std::string("the reach cannot be planned: ") + e.what()};
   }
@@ -37,48 +35,7 @@ void PivotExecutor::approach(const ReachPlan& plan) {
   // 0.1-0.3 s after its end). The tool is held by friction only; the trajectory bounds what it
   // feels (planReach checked it). Without a blend the arm settles at the via point first.
   const JointMove move = reachApproach(plan);
-  followMove(move, move.duration() - plan.blend_time, plan.via, true, "the reach's via point", true);
-}
-
-void PivotExecutor::followMove(const JointMove& move, double hand_over, const Eigen::VectorXd& to, bool velocity,
-                               const std::string& what, bool pose_feedback) {
-  constexpr double kGain = 10.0;          // 1/s; a 10 ms old joint state leaves the loop well damped
-  constexpr double kMaxCorrection = 0.2;  // rad/s of pull per joint
-  const auto vec = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
-  const bool settle = hand_over >= move.duration();
-  const ros::WallTime start = ros::WallTime::now();
-  ros::Rate rate(velocity ? settings_.command_rate : 100.0);
-  double next_feedback = 0.0;
-  while (true) {
-    checkCancelAndFaults();
-    const double t = (ros::WallTime::now() - start).toSec();
-    const BaxterArm::JointSnapshot now = arm_.joints();
-    const double error = (now.position - to).cwiseAbs().maxCoeff();
-    if (pose_feedback && target_ && t >= next_feedback) {
-      feedback_.pose_distance = baxter_pivoting::poseError(kinematics_.forward(now.position), *target_).position;
-      publishFeedback();
-      next_feedback = t + 0.1;
-    }
-    if (t >= hand_over &&
-        (!settle || (error < settings_.start_pose_tolerance && now.velocity.cwiseAbs().maxCoeff() < 0.05)))
-      break;
-    if (t > settings_.timeouts.reset)
-      throw SessionAborted{"the arm did not reach " + what + " within " + fmt(settings_.timeouts.reset) +
-                    " s (largest joint error " + fmt(error) + " rad)"};
-    // The tool is held by friction only, so the arm must never lunge at a distant target: position
-    // mode gets the trajectory's next waypoint (the last is the target itself), velocity mode its
-    // velocity and a pull towards it.
-    const Eigen::VectorXd q_ref = vec(move.at(std::min(t, move.duration())));
-    if (velocity) {
-      const Eigen::VectorXd pull = (kGain * (q_ref - now.position)).cwiseMax(-kMaxCorrection).cwiseMin(kMaxCorrection);
-      arm_.commandVelocities(vec(move.velocityAt(std::min(t, move.duration()))) + pull);
-    } else {
-      arm_.commandPositions(q_ref);
-    }
-    rate.sleep();
-  }
+  motions_.follow(move, move.duration() - plan.blend_time, plan.via, true, "the reach's via point", poseFeedback());
 }
 
 ReachSettings PivotExecutor::reachSettings() const {
@@ -112,25 +69,16 @@ std::vector<double> PivotExecutor::jointVelocityLimits(double arm, double wrist)
 }
 
 Stage1Setup PivotExecutor::reachStage1Setup(const PlanAnswer& action) {
-  Stage1Setup setup = stage1_setup_;
-  setup.start_pose = settings_.start_pose;
-  setup.tip_T_pivot = lookup(settings_.tip_link, settings_.pivot_frame);
-  setup.stage1.cruise_time = stage1CruiseTime(releaseAt(action.finger_distance));
-  return setup;
+  return stages_.setupFrom(settings_.start_pose, lookup(settings_.tip_link, settings_.pivot_frame),
+                           action.finger_distance);
 }
 
 std::pair<FallbackOption, FallbackOption> PivotExecutor::planFallbacks(double angle, const PlanAnswer& action,
                                                                        const Eigen::Isometry3d& target) {
   FallbackOption rtp, ptr;
-  if (envelope_.empty()) {
-    // Stage 1 away from the start pose has no checked model without the envelope's law.
-    rtp.problem = "stage 1 away from the start pose needs the velocity envelope";
-    ptr.feasible = true;
-    return {rtp, ptr};
-  }
   const Stage1Setup setup = reachStage1Setup(action);
   const ReachSettings reach = reachSettings();
-  const Eigen::VectorXd now = currentJoints();
+  const Eigen::VectorXd now = joints().position;
   try {
     rtp = planReachThenPivot(kinematics_, now, target, setup, angle, action.initial_velocity, reach);
     ptr = planPivotThenReach(kinematics_, now, target, setup, angle, action.initial_velocity, resetVelocities(),

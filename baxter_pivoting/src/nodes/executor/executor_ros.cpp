@@ -32,6 +32,40 @@ namespace {
 std::vector<double> startPose(const ExecutorSettings& s) {
   return std::vector<double>(s.start_pose.data(), s.start_pose.data() + s.start_pose.size());
 }
+ArmMotionSettings armMotionSettings(const ExecutorSettings& s) {
+  ArmMotionSettings out;
+  out.command_rate = s.command_rate;
+  out.arrived_tolerance = s.start_pose_tolerance;
+  out.max_duration = s.timeouts.reset;
+  out.position_speed_ratio = s.position_speed_ratio;
+  out.velocity_mode = s.moves_in_velocity_mode;
+  out.grip_percent = s.grip_percent;
+  out.gripper = s.gripper_mapping;
+  out.gripper_timing = s.gripper_timing;
+  return out;
+}
+PivotStagesSettings stagesSettings(const ExecutorSettings& s, const Stage1Setup& setup) {
+  PivotStagesSettings out;
+  out.command_rate = s.command_rate;
+  out.late_step = s.late_step;
+  out.min_twist_scale = s.min_twist_scale;
+  out.cruise_time = setup.stage1.cruise_time;  // the envelope's: the cruise the planner's table assumed
+  out.release_sync_offset = s.release_sync_offset;
+  out.stop_hold_time = s.stop_hold_time;
+  out.settle = s.timeouts.settle;
+  out.coupling_length = s.coupling_length;
+  out.stop_deceleration = s.stop_deceleration;
+  out.stop_from_envelope = s.stop_from_envelope;
+  out.stop_split = s.stop_split;
+  return out;
+}
+VelocityEnvelope requiredEnvelope(const ros::NodeHandle& nh, const ExecutorSettings& s) {
+  VelocityEnvelope envelope = loadVelocityEnvelope(nh, startPose(s));
+  if (envelope.empty())
+    throw ParameterError("parameter " + nh.resolveName("envelope/enabled") +
+                         " must be true: the executor drives stage 1 by the envelope's law");
+  return envelope;
+}
 PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEnvelope& envelope) {
   PivotSessionSettings out;
   out.min_target = s.limits.min_target;
@@ -41,7 +75,6 @@ PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEn
   out.max_probability_loss = s.max_probability_loss;
   out.max_contact_loss = s.max_contact_loss;
   out.gripper = s.gripper_mapping;
-  out.max_initial_velocity = s.max_initial_velocity;
   out.envelope = envelope;
   out.reach_correct_position = s.reach_correct_position;
   out.reach_correct_orientation = s.reach_correct_orientation;
@@ -56,16 +89,16 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
       settings_(settings),
       kinematics_(std::move(kinematics)),
       // The same table the planner plans within (ros/envelope_params.h), for the configured start pose.
-      envelope_(loadVelocityEnvelope(nh_, startPose(settings_))),
+      envelope_(requiredEnvelope(nh_, settings_)),
       arm_(nh_, settings.side, kinematics_.jointNames()),
+      motions_(*this, armMotionSettings(settings_)),
+      stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)),
+              stagesSettings(settings_, loadStage1Setup(nh_, startPose(settings_)))),
       tf_listener_(tf_buffer_),
       session_(*this, sessionSettings(settings_, envelope_)),
       server_(nh_, "pivot", false) {
-  if (!envelope_.empty()) {
-    stage1_setup_ = loadStage1Setup(nh_, startPose(settings_));
-    ROS_INFO("executor: velocity envelope over %zu tool angles (at least %.2f rad/s towards larger, %.2f towards "
-             "smaller angles)", envelope_.angles().size(), envelope_.minimum(1.0), envelope_.minimum(-1.0));
-  }
+  ROS_INFO("executor: velocity envelope over %zu tool angles (at least %.2f rad/s towards larger, %.2f towards "
+           "smaller angles)", envelope_.angles().size(), envelope_.minimum(1.0), envelope_.minimum(-1.0));
   measure_client_ = nh_.serviceClient<MeasureAngle>("measure_angle");
   plan_client_ = nh_.serviceClient<PlanPivot>("plan");
   observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
@@ -225,7 +258,7 @@ void PivotExecutor::waitForHelpers() {
   for (const auto& h : helpers) {
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(h.second);
     while (!h.first->exists()) {
-      checkCancelAndFaults();
+      check();
       if (ros::WallTime::now() > until)
         throw SessionAborted{h.first->getService() + " is not available after " + fmt(h.second) + " s"};
       ros::WallDuration(0.05).sleep();
@@ -314,11 +347,11 @@ EstimateAnswer PivotExecutor::addObservation(const FrictionObservation& from) {
 }
 
 PoseError PivotExecutor::poseError(const Eigen::Isometry3d& target) {
-  return baxter_pivoting::poseError(kinematics_.forward(currentJoints()), target);
+  return baxter_pivoting::poseError(kinematics_.forward(joints().position), target);
 }
 
 IkSolution PivotExecutor::solveIk(const Eigen::Isometry3d& target) {
-  return solvePoseIk(kinematics_, currentJoints(), target, IkSettings());
+  return solvePoseIk(kinematics_, joints().position, target, IkSettings());
 }
 
 // ---- The tool angles, tf and the service calls -------------------------------------------------------
@@ -338,15 +371,6 @@ Eigen::Isometry3d PivotExecutor::targetInBase(const geometry_msgs::PoseStamped& 
   return lookup(settings_.base_frame, pose.header.frame_id) * frame_T_tip;
 }
 
-void PivotExecutor::checkCancelAndFaults() {
-  session_.throwIfCancelled();
-  std::string why;
-  if (!arm_.enabled(&why)) throw SessionAborted{why};
-  const double age = arm_.jointStateAge();
-  if (age > settings_.timeouts.joint_states)
-    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
-}
-
 template <typename Service>
 Service PivotExecutor::callService(ros::ServiceClient& client, const Service& request, double timeout,
                                    const std::string& what, bool* unavailable) {
@@ -355,7 +379,7 @@ Service PivotExecutor::callService(ros::ServiceClient& client, const Service& re
   const BaxterArm::JointSnapshot now = arm_.joints();
   int cycle = 0;
   while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
-    checkCancelAndFaults();
+    check();
     if (ros::WallTime::now() > until) throw SessionAborted{what + " did not answer within " + fmt(timeout) + " s"};
     if (cycle++ % 5 == 0 && !now.stamp.isZero()) arm_.commandPositions(now.position);
   }
@@ -363,13 +387,6 @@ Service PivotExecutor::callService(ros::ServiceClient& client, const Service& re
   if (!outcome.called && unavailable) *unavailable = true;
   else if (!outcome.called) throw SessionAborted{what + " is not available (" + client.getService() + ")"};
   return outcome.service;
-}
-
-Eigen::VectorXd PivotExecutor::currentJoints() {
-  const double age = arm_.jointStateAge();
-  if (age > settings_.timeouts.joint_states)
-    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
-  return arm_.joints().position;
 }
 
 Eigen::Isometry3d PivotExecutor::lookup(const std::string& target, const std::string& source) {
@@ -387,11 +404,6 @@ void PivotExecutor::publishFeedback() {
     gh = active_;
   }
   gh.publishFeedback(feedback_);
-}
-
-double PivotExecutor::fingerDistanceNow() const {
-  const double percent = arm_.gripperPercent();
-  return settings_.gripper_mapping.distanceFromPercent(std::isfinite(percent) ? percent : settings_.grip_percent);
 }
 
 }  // namespace baxter_pivoting

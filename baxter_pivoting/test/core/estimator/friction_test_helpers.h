@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "baxter_pivoting/estimator/friction_estimator.h"
-#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/paper_action_grid.h"
 
 namespace baxter_pivoting {
 namespace friction_test {

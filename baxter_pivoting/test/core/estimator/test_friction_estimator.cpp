@@ -8,7 +8,7 @@
 #include <random>
 
 #include "baxter_pivoting/estimator/friction_estimator.h"
-#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/paper_action_grid.h"
 
 #include "friction_test_helpers.h"
 

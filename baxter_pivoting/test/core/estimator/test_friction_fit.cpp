@@ -10,7 +10,7 @@
 #include <random>
 
 #include "baxter_pivoting/estimator/friction_fit.h"
-#include "baxter_pivoting/testing/estimator_loop_sim.h"
+#include "baxter_pivoting/testing/paper_action_grid.h"
 
 #include "friction_test_helpers.h"
 
@@ -91,35 +91,10 @@ TEST(FrictionFit, EveryLossConvergesFromTheWrongStart) {
   }
 }
 
-TEST(FrictionFit, ThreeAttemptsOfAlgorithm1ThenTheNextPlannedActionReachesTheGoal) {
-  // Plan (one-step grid search standing in for the planner) -> observe (true friction + noise)
-  // -> refit, three times from theta0 = 0; the fourth planned action must land within delta.
-  // 0.79 rad is the paper's goal; 0.52 and 0.35 rad (its other goals) are added because there
-  // the wrong prior's first action misses (see the next test).
-  for (double goal : {0.79, 0.52, 0.35}) {
-    estimator_sim::LoopSettings s;
-    s.goal = goal;
-    s.restart_each_attempt = true;
-    s.stop_at_goal = false;
-    s.max_attempts = 3;
-    for (unsigned seed = 1; seed <= 10; ++seed) {
-      FrictionEstimator estimator(wrongPriorConfig());
-      std::mt19937 rng(seed);
-      const auto run = estimator_sim::runAlgorithm1(estimator, s, rng);
-      ASSERT_EQ(run.attempts, 3);
-      ASSERT_EQ(estimator.observations().size(), 3u);
-      const auto& est = estimator.estimate();
-      const GridAction next = estimator_sim::bestOneStepAction(ToolParameters{}, est.mu, est.xi, 0.0, s.goal);
-      const double landed = estimator_sim::trueFinalAngle(ToolParameters{}, kTrueMu, kTrueXi, 0.0, next);
-      EXPECT_NEAR(landed, s.goal, s.tolerance) << "goal " << goal << " seed " << seed << ": " << est.message;
-    }
-  }
-}
-
 TEST(FrictionFit, TheWrongPriorAloneMissesTheShorterGoals) {
-  // The premise of the test above. (For 0.79 rad the wrong prior, which believes no action
-  // reaches it, picks the farthest-reaching one, and with the true friction that one happens to
-  // land within delta: the one-step search needs no estimate there.)
+  // Why Algorithm 1 needs the estimator from the paper's wrong guess (for 0.79 rad the wrong prior,
+  // which believes no action reaches it, picks the farthest-reaching one, and with the true friction
+  // that one happens to land within delta: the one-step search needs no estimate there).
   for (double goal : {0.52, 0.35}) {
     const GridAction first = estimator_sim::bestOneStepAction(ToolParameters{}, kWrongMu, kWrongXi, 0.0, goal);
     const double landed = estimator_sim::trueFinalAngle(ToolParameters{}, kTrueMu, kTrueXi, 0.0, first);

@@ -1,0 +1,68 @@
+// Algorithm 1 end to end without ROS: the core PivotSession runs the paper's Fig. 9 case (0.79 rad
+// from the wrong guess mu 0.1, xi 1, then back to 0.05) against the core SimWorld on a simulated
+// clock, with the core's stages 1-3, planner and estimator (testing/session_sim_world.h). The world's
+// friction is its own (config/sim.yaml's truth); only what the session measures reaches the estimator.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "baxter_pivoting/testing/session_sim_world.h"
+
+using namespace baxter_pivoting;
+using sim_session::SimSessionWorld;
+using sim_session::WorldSpec;
+
+namespace {
+
+SessionOutcome runGoal(SimSessionWorld& world, PivotSession& session, double target, unsigned max_attempts) {
+  SessionGoal goal;
+  goal.goal = resolveGoal(PivotGoalRequest{target, 0.1, max_attempts, ""}, PivotGoalLimits{}, 0.1, 8);
+  EXPECT_TRUE(goal.goal.valid) << goal.goal.reason;
+  session.begin(goal);
+  return session.run();
+}
+
+std::size_t countStage(const std::vector<PivotStage>& stages, PivotStage stage) {
+  return static_cast<std::size_t>(std::count(stages.begin(), stages.end(), stage));
+}
+
+}  // namespace
+
+class PivotSessionSim : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(PivotSessionSim, Fig9FromTheWrongGuessThenBack) {
+  WorldSpec spec;
+  spec.seed = GetParam();  // the world's finger and velocity errors, the tag's noise
+  SimSessionWorld world(spec);
+  PivotSession session(world, world.sessionSettings());
+  world.attach(session);
+
+  const SessionOutcome up = runGoal(world, session, 0.79, 10);
+  ASSERT_EQ(up.end, SessionOutcome::kSucceeded) << up.message;
+  EXPECT_NEAR(world.trueAngle(), 0.79, 0.1 + 0.01) << up.message;
+  EXPECT_GE(up.attempts.size(), 1u);
+  EXPECT_LE(up.attempts.size(), 8u) << up.message;  // the paper's Fig. 9 needed 8
+  // Every attempt ran stages 1-3 on the arm, and each was observed and handed to the estimator.
+  EXPECT_EQ(countStage(world.stagesEntered, PivotStage::kAccelerating), up.attempts.size());
+  EXPECT_EQ(countStage(world.stagesEntered, PivotStage::kRotating), up.attempts.size());
+  EXPECT_EQ(world.estimator().observations().size(), up.attempts.size());
+  const FrictionFit after_up = world.estimator().estimate();
+  // The guess is 18 times the world's mu: the estimate has moved most of the way to the truth.
+  EXPECT_LT(std::abs(std::log(after_up.mu / spec.true_mu)), std::log(2.0)) << after_up.message;
+
+  world.stagesEntered.clear();
+  const SessionOutcome down = runGoal(world, session, 0.05, 10);
+  ASSERT_EQ(down.end, SessionOutcome::kSucceeded) << down.message;
+  EXPECT_NEAR(world.trueAngle(), 0.05, 0.1 + 0.01) << down.message;
+  EXPECT_LE(down.attempts.size(), 3u) << down.message;
+  for (const AttemptEntry& a : down.attempts) EXPECT_LT(a.initial_velocity, 0.0) << "a downward pivot";
+  const FrictionFit after_down = world.estimator().estimate();
+  EXPECT_LT(std::abs(std::log(after_down.mu / spec.true_mu)), std::log(1.5)) << after_down.message;
+  EXPECT_LT(std::abs(std::log(after_down.xi / spec.true_xi)), std::log(1.5)) << after_down.message;
+  std::printf("Fig. 9 on the core SimWorld: up %zu attempts, down %zu; mu %.5f xi %.3f (world %.5f %.3f); %.1f s "
+              "simulated\n", up.attempts.size(), down.attempts.size(), after_down.mu, after_down.xi, spec.true_mu,
+              spec.true_xi, world.time());
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PivotSessionSim, ::testing::Values(1u, 2u, 3u));
