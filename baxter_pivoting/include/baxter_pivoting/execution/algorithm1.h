@@ -120,14 +120,6 @@ double planningStartAngle(double measured, double min_target, double tolerance, 
 
 using Twist = Eigen::Matrix<double, 6, 1>;  ///< linear (m/s) then angular (rad/s), base frame
 
-/// The twist of the tip link's origin (what the arm's kinematics takes) that moves the pivot point
-/// at `scale` times `velocity`. The velocity is the pivot point's in the pivot frame *as it turns
-/// with the gripper*: Eq. 7 takes v . r_perp at the stop, and r_perp turns with the gripper's
-/// rotation (omega_z), so a velocity fixed in the base frame would have lost cos(omega_z t) of it
-/// by then (~3 % at 15 rad/s).
-Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
-                               const PivotPointVelocity& velocity, double scale);
-
 /// theta_dot_0 an instantaneous stop hands the tool (Eq. 7) when the pivot point moves with
 /// `pivot_twist` (base frame) and the pivot frame has orientation `base_R_pivot`, the tool at
 /// `theta` (rad) with its centre of mass at `radius` (m).

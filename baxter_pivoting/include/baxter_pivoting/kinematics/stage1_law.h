@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/release_model.h"
+#include "baxter_pivoting/execution/stage1_profile.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 
 namespace baxter_pivoting {
@@ -82,6 +83,14 @@ Eigen::VectorXd stage1JointVelocities(const ArmKinematics& arm, const Eigen::Vec
 /// The stage-1 ramp time (s) for `theta_dot0` from the joint velocities it needs at the start pose
 /// and the settings' joint, pivot-point and grip limits (a cosine ramp peaks at pi/2 its mean).
 double stage1RampTime(const ArmKinematics& arm, const Stage1Setup& setup, double theta, double theta_dot0);
+
+/// The twist of the tip link's origin (what the arm's kinematics takes) that moves the pivot point
+/// at `scale` times `velocity`. The velocity is the pivot point's in the pivot frame *as it turns
+/// with the gripper*: Eq. 7 takes v . r_perp at the stop, and r_perp turns with the gripper's
+/// rotation (omega_z), so a velocity fixed in the base frame would have lost cos(omega_z t) of it
+/// by then (~3 % at 15 rad/s).
+Eigen::Matrix<double, 6, 1> tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
+                                                     const PivotPointVelocity& velocity, double scale);
 
 /// The pivot frame's z axis in the base frame at q (for keeping the pivot plane horizontal).
 Eigen::Vector3d pivotAxis(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_T_pivot);

@@ -113,19 +113,6 @@ double planningStartAngle(double measured, double min_target, double tolerance, 
 }
 
 // ---- Stage 1 --------------------------------------------------------------------------------------
-Twist tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
-                               const PivotPointVelocity& velocity, double scale) {
-  const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
-  const Eigen::Matrix3d& base_R_pivot = base_T_pivot.linear();
-  const Eigen::Vector3d w = scale * (base_R_pivot * Eigen::Vector3d(0.0, 0.0, velocity.omega_z));
-  const Eigen::Vector3d v_pivot = scale * (base_R_pivot * Eigen::Vector3d(velocity.v_x, velocity.v_y, 0.0));
-  // A rigid body's point velocities: v_tip = v_pivot + w x (p_tip - p_pivot).
-  Twist twist;
-  twist.head<3>() = v_pivot + w.cross(base_T_tip.translation() - base_T_pivot.translation());
-  twist.tail<3>() = w;
-  return twist;
-}
-
 double initialVelocityFromPivotTwist(const Eigen::Matrix3d& base_R_pivot, const Twist& pivot_twist, double theta,
                                      double radius) {
   const Eigen::Matrix3d pivot_R_base = base_R_pivot.transpose();

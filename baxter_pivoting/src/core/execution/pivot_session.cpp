@@ -18,11 +18,6 @@ using session_text::kEchoedMessage;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-std::string fmt(double x, int precision = 4) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << x;
-  return os.str();
-}
 
 PlannedPivot plannedPivot(const PlanAnswer& a) {
   PlannedPivot p;
@@ -134,9 +129,9 @@ std::string PivotSession::stageTimes() const {
   std::string s;
   for (std::size_t i = 0; i < stage_log_.size(); ++i) {
     const double end = i + 1 < stage_log_.size() ? stage_log_[i + 1].second : now;
-    s += (i > 0 ? ", " : "") + stage_log_[i].first + " " + fmt(end - stage_log_[i].second, 3) + " s";
+    s += (i > 0 ? ", " : "") + stage_log_[i].first + " " + formatShort(end - stage_log_[i].second, 3) + " s";
   }
-  if (!stage_log_.empty()) s += "; total " + fmt(now - stage_log_.front().second, 3) + " s";
+  if (!stage_log_.empty()) s += "; total " + formatShort(now - stage_log_.front().second, 3) + " s";
   return s;
 }
 
@@ -196,10 +191,10 @@ SessionOutcome PivotSession::run() {
   }
   const std::string attempts = formatNumber(log_.size()) + " attempt(s)";
   if (reached_)
-    return finish(SessionOutcome::kSucceeded, "reached " + fmt(angle_) + " rad (target " + fmt(g.target_angle) +
-                                                  " +- " + fmt(g.tolerance) + ") in " + attempts);
-  return finish(SessionOutcome::kAborted, "not within " + fmt(g.tolerance) + " rad of " + fmt(g.target_angle) +
-                                              " after " + attempts + "; final angle " + fmt(angle_) + " rad");
+    return finish(SessionOutcome::kSucceeded, "reached " + formatShort(angle_) + " rad (target " + formatShort(g.target_angle) +
+                                                  " +- " + formatShort(g.tolerance) + ") in " + attempts);
+  return finish(SessionOutcome::kAborted, "not within " + formatShort(g.tolerance) + " rad of " + formatShort(g.target_angle) +
+                                              " after " + attempts + "; final angle " + formatShort(angle_) + " rad");
 }
 
 SessionOutcome PivotSession::finish(SessionOutcome::End end, const std::string& message) {
@@ -397,7 +392,7 @@ SessionState PivotSession::fallBack(const std::string& why) {
   const FallbackOption& rtp = options.first;
   const FallbackOption& ptr = options.second;
   const ReachFallback order = chooseFallback(rtp, ptr);
-  const auto seconds = [](const FallbackOption& o) { return o.feasible ? fmt(o.motion_time, 3) + " s of moves" : o.problem; };
+  const auto seconds = [](const FallbackOption& o) { return o.feasible ? formatShort(o.motion_time, 3) + " s of moves" : o.problem; };
   ports_.log(LogLevel::kWarn, "cannot pivot while reaching (" + why + "); reach then pivot: " + seconds(rtp) +
                                   "; pivot then reach: " + seconds(ptr) + ": " +
                                   (order == ReachFallback::kNone ? "neither" : toString(order)));
@@ -454,8 +449,8 @@ SessionState PivotSession::correcting() {
     // Pivoted at the start pose (the fallback), or reached the angle before any reach: move there now.
     const IkSolution ik = ports_.solveIk(*target_);
     if (!ik.converged)
-      throw SessionAborted{"the target pose is out of reach (IK ends " + fmt(ik.error.position) + " m / " +
-                           fmt(ik.error.orientation) + " rad from it)"};
+      throw SessionAborted{"the target pose is out of reach (IK ends " + formatShort(ik.error.position) + " m / " +
+                           formatShort(ik.error.orientation) + " rad from it)"};
     target_joints_ = ik.q;
   }
   if (e.position > settings_.reach_correct_position || e.orientation > settings_.reach_correct_orientation) {
@@ -470,7 +465,7 @@ SessionState PivotSession::correcting() {
   feedback_.pose_distance = e.position;
   publishFeedback();
   if (e.position > settings_.reach_position_tolerance || e.orientation > settings_.reach_orientation_tolerance)
-    throw SessionAborted{"the gripper ended " + fmt(e.position) + " m / " + fmt(e.orientation) +
+    throw SessionAborted{"the gripper ended " + formatShort(e.position) + " m / " + formatShort(e.orientation) +
                          " rad from the target pose (reach/position_tolerance, reach/orientation_tolerance)"};
   return SessionState::kDone;
 }

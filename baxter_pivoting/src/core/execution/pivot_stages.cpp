@@ -15,7 +15,6 @@ namespace baxter_pivoting {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double x) { return formatNumber(x); }
 
 template <typename... Args>
 std::string printed(const char* format, Args... args) {
@@ -132,7 +131,7 @@ PivotStages::Motion PivotStages::prepare(double angle, const PlanAnswer& action,
     throw SessionAborted{std::string("stage 1 cannot be checked: ") + e.what()};
   }
   if (!c.feasible)
-    throw SessionAborted{"theta_dot_0 = " + fmt(m.initial_velocity) + " rad/s at " + fmt(angle) +
+    throw SessionAborted{"theta_dot_0 = " + formatShort(m.initial_velocity) + " rad/s at " + formatShort(angle) +
                          " rad is not deliverable from the current pose: " + describe(c, kinematics_)};
   m.profile.ramp_time = c.ramp_time;
   m.profile.cruise_time = setup.stage1.cruise_time;
@@ -232,7 +231,7 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
     }
     if (c.ramp_scale > 0.0 && c.twist_scale < settings_.min_twist_scale)
       throw SessionAborted{"the joint limits bind in stage 1: only " + formatNumber(100.0 * c.twist_scale) +
-                           " % of theta_dot_0 = " + fmt(m.initial_velocity) +
+                           " % of theta_dot_0 = " + formatShort(m.initial_velocity) +
                            " rad/s is deliverable from the start pose (lower the planner's velocity limit or choose "
                            "a start pose with more room)"};
     port_.commandVelocities(c.qdot);

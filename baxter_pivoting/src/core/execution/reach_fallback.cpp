@@ -70,7 +70,7 @@ IkSolution nearestIk(const ArmKinematics& arm, const Eigen::VectorXd& from, cons
 
 std::string unreachable(const ArmKinematics& arm, const IkSolution& ik) {
   return toString(ReachLimit::kUnreachable) + ": the closest configuration leaves the gripper " +
-         fmt(ik.error.position) + " m / " + fmt(ik.error.orientation) + " rad from the pose" +
+         formatShort(ik.error.position) + " m / " + formatShort(ik.error.orientation) + " rad from the pose" +
          (ik.limited_joints.empty() ? std::string() : ", " + jointList(arm, ik.limited_joints) + " at a position limit");
 }
 
@@ -107,8 +107,8 @@ FallbackOption planReachThenPivot(const ArmKinematics& arm, const Eigen::VectorX
   const double there = moveTime(current, ik.q, v, settings.max_acceleration);
   const double back = moveTime(rest, ik.q, v, settings.max_acceleration);
   if (std::max(there, back) > settings.max_duration) {
-    out.problem = toString(ReachLimit::kDuration) + ": the move to the pose would take " + fmt(std::max(there, back)) +
-                  " s, more than " + fmt(settings.max_duration) + " s";
+    out.problem = toString(ReachLimit::kDuration) + ": the move to the pose would take " + formatShort(std::max(there, back)) +
+                  " s, more than " + formatShort(settings.max_duration) + " s";
     return out;
   }
   out.feasible = true;

@@ -17,18 +17,13 @@
 #include "baxter_pivoting/execution/stage1_profile.h"
 #include "baxter_pivoting/kinematics/arm_kinematics.h"
 #include "baxter_pivoting/kinematics/stage1_law.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 namespace reach_internal {
 
 inline void fail(const std::string& what) { throw std::invalid_argument("reach: " + what); }
 
-inline std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(4);
-  os << x;
-  return os.str();
-}
 
 inline std::string jointList(const ArmKinematics& arm, const std::vector<int>& joints) {
   std::string s;

@@ -240,8 +240,8 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
                                ? "no joint is at a limit (the pose is beyond the arm's reach)"
                                : jointList(arm, ik.limited_joints) + " at a position limit";
     return infeasible(ReachLimit::kUnreachable, ik.limited_joints.empty() ? -1 : ik.limited_joints.front(),
-                      "the closest configuration leaves the gripper " + fmt(ik.error.position) + " m / " +
-                          fmt(ik.error.orientation) + " rad from the pose, " + at);
+                      "the closest configuration leaves the gripper " + formatShort(ik.error.position) + " m / " +
+                          formatShort(ik.error.orientation) + " rad from the pose, " + at);
   }
 
   // The stop point, short of the target by each joint's travel while it decelerates, and the
@@ -273,9 +273,9 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
     const int worst = mostLimitedJoint(arm, raw);
     if (std::abs(raw[worst]) > lim[static_cast<std::size_t>(worst)].velocity)
       return infeasible(ReachLimit::kJointVelocity, worst,
-                        "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at the target pose needs " +
-                            fmt(std::abs(raw[worst])) + " rad/s, the limit is " +
-                            fmt(lim[static_cast<std::size_t>(worst)].velocity) + " rad/s");
+                        "theta_dot_0 = " + formatShort(theta_dot0) + " rad/s at the target pose needs " +
+                            formatShort(std::abs(raw[worst])) + " rad/s, the limit is " +
+                            formatShort(lim[static_cast<std::size_t>(worst)].velocity) + " rad/s");
   }
 
   // The via point must lie inside the joint ranges (the approach is a straight line in joint space
@@ -284,8 +284,8 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
   if (outside >= 0) {
     const JointLimits& l = lim[static_cast<std::size_t>(outside)];
     return infeasible(ReachLimit::kJointPosition, outside,
-                      "stage 1 would have to start at " + fmt(via[outside]) + " rad, outside [" + fmt(l.lower) + ", " +
-                          fmt(l.upper) + "]");
+                      "stage 1 would have to start at " + formatShort(via[outside]) + " rad, outside [" + formatShort(l.lower) + ", " +
+                          formatShort(l.upper) + "]");
   }
   // The final segment and its stop, checked as the executor checks stage 1 before it starts.
   setup.start_pose = via;
@@ -293,7 +293,7 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
   plan.stop_time = check.stop_time;
   if (!check.feasible)
     return infeasible(fromStage1(check.limit), check.joint,
-                      "theta_dot_0 = " + fmt(theta_dot0) + " rad/s at " + fmt(theta) +
+                      "theta_dot_0 = " + formatShort(theta_dot0) + " rad/s at " + formatShort(theta) +
                           " rad is not deliverable into the target pose (" + describe(check, arm) + ")");
   plan.approach_velocities = settings.velocities(arm.dof());
   plan.approach_acceleration = settings.max_acceleration;
@@ -306,8 +306,8 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
   if (std::isfinite(max_torque)) {
     if (torque.weight >= max_torque)
       return infeasible(ReachLimit::kGripTorque, -1,
-                        "the tool's weight alone needs " + fmt(torque.weight) + " N m on the way to the via point, "
-                        "the grip passes " + fmt(max_torque) + " N m");
+                        "the tool's weight alone needs " + formatShort(torque.weight) + " N m on the way to the via point, "
+                        "the grip passes " + formatShort(max_torque) + " N m");
     if (torque.motion + torque.weight > max_torque && approach.duration() > 0.0) {
       // The same move slowed uniformly in time: velocities / stretch, accelerations / stretch^2
       // (either of JointMove's profiles then takes stretch times as long).
@@ -322,8 +322,8 @@ ReachPlan planToIkSolution(const ArmKinematics& arm, const Eigen::VectorXd& curr
   plan.approach_duration = approach.duration();
   if (plan.approach_duration > settings.max_duration)
     return infeasible(ReachLimit::kDuration, -1,
-                      "the approach would take " + fmt(plan.approach_duration) + " s, more than " +
-                          fmt(settings.max_duration) + " s");
+                      "the approach would take " + formatShort(plan.approach_duration) + " s, more than " +
+                          formatShort(settings.max_duration) + " s");
   blendApproach(arm, setup, theta, theta_dot0, settings, plan);
   plan.feasible = true;
   return plan;

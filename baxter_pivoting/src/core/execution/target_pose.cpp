@@ -8,7 +8,6 @@
 
 namespace baxter_pivoting {
 
-using reach_internal::fmt;
 
 std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d& position,
                               const Eigen::Vector4d& quaternion_xyzw, unsigned reach_mode) {
@@ -17,7 +16,7 @@ std::string targetPoseProblem(const std::string& frame_id, const Eigen::Vector3d
   if (!quaternion_xyzw.allFinite()) return "the target pose's orientation is not finite";
   // A client's quaternion is rounded, but one far from unit length is a mistake, not a rotation.
   if (std::abs(quaternion_xyzw.norm() - 1.0) > 1e-3)
-    return "the target pose's quaternion has length " + fmt(quaternion_xyzw.norm()) + ", not 1";
+    return "the target pose's quaternion has length " + formatShort(quaternion_xyzw.norm()) + ", not 1";
   if (reach_mode > 1) return "reach_mode " + formatNumber(reach_mode) + " is neither 0 (must combine) nor 1 (may fall back)";
   return "";
 }

@@ -57,22 +57,18 @@ void Stage1Settings::validate(int dof) const {
   }
 }
 
-namespace {
-
-/// The tip twist (base frame) that moves the pivot frame by `v` / `omega` given in the pivot frame.
-Eigen::Matrix<double, 6, 1> tipTwist(const ArmKinematics& arm, const Eigen::VectorXd& q, const Eigen::Isometry3d& tip_T_pivot,
-                                     const PivotPointVelocity& v, double scale) {
-  const Eigen::Isometry3d base_T_tip = arm.forward(q);
+Eigen::Matrix<double, 6, 1> tipTwistForPivotVelocity(const Eigen::Isometry3d& base_T_tip, const Eigen::Isometry3d& tip_T_pivot,
+                                                     const PivotPointVelocity& velocity, double scale) {
   const Eigen::Isometry3d base_T_pivot = base_T_tip * tip_T_pivot;
-  const Eigen::Vector3d w = scale * (base_T_pivot.linear() * Eigen::Vector3d(0.0, 0.0, v.omega_z));
+  const Eigen::Matrix3d& base_R_pivot = base_T_pivot.linear();
+  const Eigen::Vector3d w = scale * (base_R_pivot * Eigen::Vector3d(0.0, 0.0, velocity.omega_z));
+  const Eigen::Vector3d v_pivot = scale * (base_R_pivot * Eigen::Vector3d(velocity.v_x, velocity.v_y, 0.0));
+  // A rigid body's point velocities: v_tip = v_pivot + w x (p_tip - p_pivot).
   Eigen::Matrix<double, 6, 1> twist;
-  twist.head<3>() = scale * (base_T_pivot.linear() * Eigen::Vector3d(v.v_x, v.v_y, 0.0)) +
-                    w.cross(base_T_tip.translation() - base_T_pivot.translation());
+  twist.head<3>() = v_pivot + w.cross(base_T_tip.translation() - base_T_pivot.translation());
   twist.tail<3>() = w;
   return twist;
 }
-
-}  // namespace
 
 namespace stage1_law_detail {
 
@@ -138,7 +134,7 @@ Eigen::VectorXd rawJointVelocities(const ArmKinematics& arm, const Eigen::Vector
   const Stage1Settings& s = setup.stage1;
   if (s.law == Stage1Law::kEq7) return eq7JointVelocities(arm, q, setup, theta, ramp_scale * theta_dot0);
   const PivotPointVelocity v = stage1Velocity(theta_dot0, theta, setup.couplingLength(), s.rotation_fraction);
-  const Eigen::Matrix<double, 6, 1> twist = tipTwist(arm, q, setup.tip_T_pivot, v, ramp_scale);
+  const Eigen::Matrix<double, 6, 1> twist = tipTwistForPivotVelocity(arm.forward(q), setup.tip_T_pivot, v, ramp_scale);
   // ArmKinematics::twistToJointVelocities's damped least squares, before its scaling (which
   // limitScale applies with the binding joint known).
   const Eigen::Matrix<double, 6, Eigen::Dynamic> jac = arm.jacobian(q);

@@ -59,7 +59,7 @@ void PivotExecutor::calibrateGripper() {
     const bool echoed = sent > 0 && arm_.gripperHandled(EndEffectorCommand::CMD_CALIBRATE, sequence);
     const bool error = arm_.gripperError();
     if (now > until) {
-      throw SessionAborted{"the gripper did not report calibrated and ready within " + fmt(settings_.timeouts.gripper) +
+      throw SessionAborted{"the gripper did not report calibrated and ready within " + formatShort(settings_.timeouts.gripper) +
                            " s (timeouts/gripper) of calibrate, sent " + formatNumber(sent) + " time(s); " +
                            (echoed ? "its state echoed the command" : "its state never echoed the command") +
                            (errors > 0 ? "; it reported an error " + formatNumber(errors) + " time(s)" : std::string())};
@@ -143,13 +143,13 @@ void PivotExecutor::check() {
   if (!arm_.enabled(&why)) throw SessionAborted{why};
   const double age = arm_.jointStateAge();
   if (age > settings_.timeouts.joint_states)
-    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
+    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + formatShort(age, 3) + " s)"};
 }
 
 JointReading PivotExecutor::joints() {
   const double age = arm_.jointStateAge();
   if (age > settings_.timeouts.joint_states)
-    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + fmt(age, 3) + " s)"};
+    throw SessionAborted{"joint states stopped arriving on /robot/joint_states (none for " + formatShort(age, 3) + " s)"};
   const BaxterArm::JointSnapshot now = arm_.joints();
   return {now.position, now.velocity, now.stamp.toSec()};
 }

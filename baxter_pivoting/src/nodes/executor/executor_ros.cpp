@@ -19,14 +19,10 @@
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 #include "baxter_pivoting/ros/envelope_params.h"
+#include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
-std::string PivotExecutor::fmt(double x, int precision) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << x;
-  return os.str();
-}
 
 namespace {
 std::vector<double> startPose(const ExecutorSettings& s) {
@@ -260,7 +256,7 @@ void PivotExecutor::waitForHelpers() {
     while (!h.first->exists()) {
       check();
       if (ros::WallTime::now() > until)
-        throw SessionAborted{h.first->getService() + " is not available after " + fmt(h.second) + " s"};
+        throw SessionAborted{h.first->getService() + " is not available after " + formatShort(h.second) + " s"};
       ros::WallDuration(0.05).sleep();
     }
   }
@@ -380,7 +376,7 @@ Service PivotExecutor::callService(ros::ServiceClient& client, const Service& re
   int cycle = 0;
   while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
     check();
-    if (ros::WallTime::now() > until) throw SessionAborted{what + " did not answer within " + fmt(timeout) + " s"};
+    if (ros::WallTime::now() > until) throw SessionAborted{what + " did not answer within " + formatShort(timeout) + " s"};
     if (cycle++ % 5 == 0 && !now.stamp.isZero()) arm_.commandPositions(now.position);
   }
   const ServiceOutcome<Service> outcome = future.get();

@@ -148,8 +148,6 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   void stopArm();
   Eigen::Isometry3d lookup(const std::string& target, const std::string& source);
   void publishFeedback();
-  /// A number in a message: `precision` significant digits.
-  static std::string fmt(double x, int precision = 4);
 
   ros::NodeHandle nh_;
   ExecutorSettings settings_;

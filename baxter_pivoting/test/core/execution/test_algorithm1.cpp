@@ -9,6 +9,7 @@
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/execution/algorithm1.h"
+#include "baxter_pivoting/kinematics/stage1_law.h"  // tipTwistForPivotVelocity, with the Eq. 7 helpers tested here
 
 using namespace baxter_pivoting;
 
