@@ -75,7 +75,6 @@ struct PivotStagesSettings {
   double late_step = 0.004;     ///< s, stage1/late_step
   double command_timeout = 0.2; ///< s the robot keeps moving on a velocity command (Baxter's default)
   double min_twist_scale = 0.85;  ///< kinematics/min_twist_scale: below it the joint limits bind, abort
-  double cruise_time = 0.05;    ///< s, the envelope's stage1 cruise
   double release_sync_offset = 0.0;  ///< s after the stop command at which the fingers reach d*
   double stop_hold_time = 0.2;  ///< s of zero velocities before the position hold
   double settle = 0.2;          ///< s after the predicted stop before the pivot counts as done (timeouts/settle)
@@ -100,8 +99,9 @@ class PivotStages {
     double arm_stop_duration = 0.0;  ///< s the stop takes (stage 1's check, or the reach's plan)
   };
 
-  /// `setup`: the envelope's stage-1 set-up for the start pose (ros/envelope_params.h); `envelope`
-  /// the planner's table (the stop the plan predicted). Both must outlive this.
+  /// `setup`: the envelope's stage-1 set-up for the start pose (ros/envelope_params.h), whose
+  /// cruise the planner's table assumed; `envelope` the planner's table (the stop the plan
+  /// predicted), which must outlive this.
   PivotStages(ArmMotions& motions, const ArmKinematics& kinematics, const VelocityEnvelope& envelope,
               Stage1Setup setup, PivotStagesSettings settings);
 

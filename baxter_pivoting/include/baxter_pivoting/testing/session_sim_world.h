@@ -281,7 +281,6 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   PivotStagesSettings stagesSettings() const {
     PivotStagesSettings s;
-    s.cruise_time = setup_.stage1.cruise_time;
     s.coupling_length = couplingLength(tool_, InertialCoupling::kRigidBody);
     s.stop_deceleration = 1200.0;
     return s;

@@ -89,7 +89,7 @@ double PivotStages::cruiseTime(double release_at) const {
   // before the cruise begins (one command period to spare). Counting the latency too would stretch
   // the cruise past what the envelope tabulates, and plans at the table's edge would then travel
   // past stage 1's room.
-  return std::max(settings_.cruise_time,
+  return std::max(setup_.stage1.cruise_time,
                   -release_at - motions_.settings().gripper_timing.latency + 1.0 / settings_.command_rate);
 }
 

@@ -19,66 +19,11 @@
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
 #include "baxter_pivoting/ros/envelope_params.h"
+#include "executor_core_settings.h"
 #include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
-
-namespace {
-std::vector<double> startPose(const ExecutorSettings& s) {
-  return std::vector<double>(s.start_pose.data(), s.start_pose.data() + s.start_pose.size());
-}
-ArmMotionSettings armMotionSettings(const ExecutorSettings& s) {
-  ArmMotionSettings out;
-  out.command_rate = s.command_rate;
-  out.arrived_tolerance = s.start_pose_tolerance;
-  out.max_duration = s.timeouts.reset;
-  out.position_speed_ratio = s.position_speed_ratio;
-  out.velocity_mode = s.moves_in_velocity_mode;
-  out.grip_percent = s.grip_percent;
-  out.gripper = s.gripper_mapping;
-  out.gripper_timing = s.gripper_timing;
-  return out;
-}
-PivotStagesSettings stagesSettings(const ExecutorSettings& s, const Stage1Setup& setup) {
-  PivotStagesSettings out;
-  out.command_rate = s.command_rate;
-  out.late_step = s.late_step;
-  out.min_twist_scale = s.min_twist_scale;
-  out.cruise_time = setup.stage1.cruise_time;  // the envelope's: the cruise the planner's table assumed
-  out.release_sync_offset = s.release_sync_offset;
-  out.stop_hold_time = s.stop_hold_time;
-  out.settle = s.timeouts.settle;
-  out.coupling_length = s.coupling_length;
-  out.stop_deceleration = s.stop_deceleration;
-  out.stop_from_envelope = s.stop_from_envelope;
-  out.stop_split = s.stop_split;
-  return out;
-}
-VelocityEnvelope requiredEnvelope(const ros::NodeHandle& nh, const ExecutorSettings& s) {
-  VelocityEnvelope envelope = loadVelocityEnvelope(nh, startPose(s));
-  if (envelope.empty())
-    throw ParameterError("parameter " + nh.resolveName("envelope/enabled") +
-                         " must be true: the executor drives stage 1 by the envelope's law");
-  return envelope;
-}
-PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEnvelope& envelope) {
-  PivotSessionSettings out;
-  out.min_target = s.limits.min_target;
-  out.plan_method = s.plan_method;
-  out.vary_finger_distance = s.vary_finger_distance;
-  out.closest_if_unreachable = s.closest_if_unreachable;
-  out.max_probability_loss = s.max_probability_loss;
-  out.max_contact_loss = s.max_contact_loss;
-  out.gripper = s.gripper_mapping;
-  out.envelope = envelope;
-  out.reach_correct_position = s.reach_correct_position;
-  out.reach_correct_orientation = s.reach_correct_orientation;
-  out.reach_position_tolerance = s.reach_position_tolerance;
-  out.reach_orientation_tolerance = s.reach_orientation_tolerance;
-  return out;
-}
-}  // namespace
 
 PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settings, ArmKinematics kinematics)
     : nh_(nh),
@@ -88,8 +33,7 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
       envelope_(requiredEnvelope(nh_, settings_)),
       arm_(nh_, settings.side, kinematics_.jointNames()),
       motions_(*this, armMotionSettings(settings_)),
-      stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)),
-              stagesSettings(settings_, loadStage1Setup(nh_, startPose(settings_)))),
+      stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)), stagesSettings(settings_)),
       tf_listener_(tf_buffer_),
       session_(*this, sessionSettings(settings_, envelope_)),
       server_(nh_, "pivot", false) {
