@@ -14,6 +14,38 @@ state_rate: 20.0              # Hz, /robot/state and gripper properties
 pivot_lookup_timeout: 10.0    # s to wait at start-up for the <side>_gripper -> pivot transform
 
 world:
+  # Which physics runs the world (docs/sim_baxter.md, "Two worlds"):
+  #   analytic: the tool turns by the release model's own equations (Eq. 4 friction from
+  #             world/friction below, world/coupling): fast, and what most tests use;
+  #   mujoco:   MuJoCo's rigid-body physics (world/mujoco below): the arms from /robot_description,
+  #             the tool a free body between two finger pads, its friction MuJoCo's contact
+  #             friction; world/friction and world/coupling are not used.
+  physics: analytic
+  # The MuJoCo world's physical settings. Fixed from the physics and MuJoCo's documentation before
+  # any end-to-end run, never tuned to fit the planner's model: docs/sim_baxter.md gives each reason.
+  mujoco:
+    timestep: 0.0005            # s; each 1 kHz physics step runs 2 MuJoCo steps
+    noslip_iterations: 3        # NoSlip sweeps: friction without the soft model's slow slip (MuJoCo: 1-3)
+    pad:
+      shape: sphere             # sphere | box (a flat square pad, 2 mm thick)
+      size: 0.004               # m, sphere radius or the box's half-edge
+      mass: 0.1                 # kg, each finger's moving mass on its slide
+    finger:
+      stiffness: 33000.0        # N/m, each finger's position servo (a stiff lead-screw drive)
+      damping_ratio: 0.8        # of that servo with the finger's mass
+      force_limit: 35.0         # N, each finger's force clamp (the electric gripper's grip force)
+    contact:
+      sliding_friction: 1.0     # Coulomb coefficient, rubber-like pad on the tool
+      torsional_friction: 0.0005  # m, torque per normal force: (2/3) mu a for a ~0.75 mm contact patch
+      timeconst: 0.001          # s, solref of the normal direction (critically damped)
+      friction_timeconst: 0.001 # s, solreffriction (elliptic cones only)
+      solimp: [0.95, 0.99, 0.001]  # impedance d0, d_width, width (m)
+    arm:
+      armature: 0.1             # kg m^2, each arm joint's reflected rotor inertia
+      bandwidth: 20.0           # Hz, the joints' tracking servo (critically damped, gravity compensated)
+    tool:
+      length: 0.25              # m along the tool's x, centred on its centre of mass
+      width: 0.02               # m along its y; its thickness along the pivot axis is tool/d0
   # The true tool. Default: the paper's Table I, the numbers config/tool.yaml gives the other nodes.
   tool:
     inertia: 0.000057248      # I about the centre of mass, kg m^2

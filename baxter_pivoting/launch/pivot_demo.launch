@@ -7,7 +7,9 @@
      world_*: the simulated world where it differs from config/sim.yaml's world/ section (the true
      tool, friction, coupling, gripper and arm errors; empty = the yaml's value), e.g.
        roslaunch baxter_pivoting pivot_demo.launch world_r:=0.094 world_finger_offset:=0.0001
-     the other nodes still believe config/tool.yaml; noise: the simulator's random actuation errors. -->
+     the other nodes still believe config/tool.yaml; noise: the simulator's random actuation errors;
+     physics: the simulated world, analytic | mujoco (empty: config/sim.yaml's world/physics), e.g.
+       roslaunch baxter_pivoting pivot_demo.launch physics:=mujoco world_torsional_friction:=0.0008 -->
 <launch>
   <arg name="target" default="0.79"/>   <!-- for scripts/run_demo; the launch itself sends no goal -->
   <arg name="side" default="left"/>
@@ -22,6 +24,14 @@
   <arg name="release_stop" default=""/>
   <arg name="release_stop_split" default=""/>
   <arg name="release_ramp_slip" default=""/>
+  <arg name="physics" default=""/>
+  <!-- The MuJoCo world's materials (sim_baxter.launch; empty = config/sim.yaml world/mujoco). -->
+  <arg name="world_pad_shape" default=""/>
+  <arg name="world_pad_size" default=""/>
+  <arg name="world_pad_stiffness" default=""/>
+  <arg name="world_grip_force" default=""/>
+  <arg name="world_sliding_friction" default=""/>
+  <arg name="world_torsional_friction" default=""/>
   <arg name="world_mu" default=""/>
   <arg name="world_xi" default=""/>
   <arg name="world_static" default=""/>
@@ -64,6 +74,13 @@
   <include file="$(find baxter_pivoting)/launch/sim_baxter.launch">
     <arg name="side" value="$(arg side)"/>
     <arg name="output" value="log"/>
+    <arg name="physics" value="$(arg physics)"/>
+    <arg name="world_pad_shape" value="$(arg world_pad_shape)"/>
+    <arg name="world_pad_size" value="$(arg world_pad_size)"/>
+    <arg name="world_pad_stiffness" value="$(arg world_pad_stiffness)"/>
+    <arg name="world_grip_force" value="$(arg world_grip_force)"/>
+    <arg name="world_sliding_friction" value="$(arg world_sliding_friction)"/>
+    <arg name="world_torsional_friction" value="$(arg world_torsional_friction)"/>
     <arg name="world_mu" value="$(arg world_mu)"/>
     <arg name="world_xi" value="$(arg world_xi)"/>
     <arg name="world_static" value="$(arg world_static)"/>

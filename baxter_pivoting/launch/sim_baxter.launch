@@ -6,13 +6,23 @@
      baxter.urdf's layout (no fingers): the pivot stays where config/gripper.yaml puts it.
      world_*: the simulated world where it differs from sim_config's world/ section (empty, the
      default: the yaml's value), e.g. world_r:=0.094 world_finger_offset:=0.0001. The other nodes'
-     beliefs (config/tool.yaml, robot.yaml) stay as they are. -->
+     beliefs (config/tool.yaml, robot.yaml) stay as they are.
+     physics: the world behind the robot, analytic | mujoco (config/sim.yaml world/physics; empty =
+     the yaml's); the MuJoCo world's common materials as world_pad_*, world_*_friction,
+     world_grip_force (docs/sim_baxter.md). -->
 <launch>
   <arg name="side" default="left"/>
   <arg name="sim_config" default="$(find baxter_pivoting)/config/sim.yaml"/>
   <arg name="output" default="screen"/>
   <arg name="urdf" default="$(find baxter_pivoting)/urdf/baxter_arms.urdf"/>
   <!-- The world (config/sim.yaml world/*); empty = the yaml's value. -->
+  <arg name="physics" default=""/>                   <!-- world/physics: analytic | mujoco -->
+  <arg name="world_pad_shape" default=""/>           <!-- world/mujoco/pad/shape: sphere | box -->
+  <arg name="world_pad_size" default=""/>            <!-- world/mujoco/pad/size, m -->
+  <arg name="world_pad_stiffness" default=""/>       <!-- world/mujoco/finger/stiffness, N/m -->
+  <arg name="world_grip_force" default=""/>          <!-- world/mujoco/finger/force_limit, N -->
+  <arg name="world_sliding_friction" default=""/>    <!-- world/mujoco/contact/sliding_friction -->
+  <arg name="world_torsional_friction" default=""/>  <!-- world/mujoco/contact/torsional_friction, m -->
   <arg name="world_mu" default=""/>                  <!-- world/friction/mu, N m s / rad -->
   <arg name="world_xi" default=""/>                  <!-- world/friction/xi, N -->
   <arg name="world_static" default=""/>              <!-- world/friction/static, N (0 = xi) -->
@@ -43,6 +53,17 @@
   <group ns="pivot">
     <node pkg="baxter_pivoting" type="sim_baxter" name="sim_baxter" output="$(arg output)" required="true">
       <rosparam command="load" file="$(arg sim_config)"/>
+      <param if="$(eval physics != '')" name="world/physics" type="str" value="$(arg physics)"/>
+      <param if="$(eval world_pad_shape != '')" name="world/mujoco/pad/shape" type="str" value="$(arg world_pad_shape)"/>
+      <param if="$(eval world_pad_size != '')" name="world/mujoco/pad/size" type="double" value="$(arg world_pad_size)"/>
+      <param if="$(eval world_pad_stiffness != '')" name="world/mujoco/finger/stiffness" type="double"
+             value="$(arg world_pad_stiffness)"/>
+      <param if="$(eval world_grip_force != '')" name="world/mujoco/finger/force_limit" type="double"
+             value="$(arg world_grip_force)"/>
+      <param if="$(eval world_sliding_friction != '')" name="world/mujoco/contact/sliding_friction" type="double"
+             value="$(arg world_sliding_friction)"/>
+      <param if="$(eval world_torsional_friction != '')" name="world/mujoco/contact/torsional_friction" type="double"
+             value="$(arg world_torsional_friction)"/>
       <param if="$(eval world_mu != '')" name="world/friction/mu" type="double" value="$(arg world_mu)"/>
       <param if="$(eval world_xi != '')" name="world/friction/xi" type="double" value="$(arg world_xi)"/>
       <param if="$(eval world_static != '')" name="world/friction/static" type="double" value="$(arg world_static)"/>

@@ -1,4 +1,39 @@
 # Simulated Baxter: node `sim_baxter`, the frame publisher the launch files use, rostests, bench.
+
+# MuJoCo (world/physics: mujoco): the PyPI wheel's libmujoco and C headers, pinned; scripts/install_deps
+# (scripts/install_mujoco) puts the wheel in a venv at /opt/baxter_pivoting/mujoco-<version>
+# (docs/sim_baxter.md). Another copy: -Dbaxter_pivoting_MUJOCO_ROOT=<the wheel's mujoco/ folder>.
+set(${PROJECT_NAME}_MUJOCO_VERSION 4.0.0)
+set(${PROJECT_NAME}_MUJOCO_ROOT "" CACHE PATH "folder with libmujoco.so.<version> and include/mujoco/mujoco.h")
+if(NOT ${PROJECT_NAME}_MUJOCO_ROOT)
+  file(GLOB ${PROJECT_NAME}_MUJOCO_ROOTS
+    "/opt/${PROJECT_NAME}/mujoco-${${PROJECT_NAME}_MUJOCO_VERSION}/lib/python3*/site-packages/mujoco")
+  if(${PROJECT_NAME}_MUJOCO_ROOTS)
+    list(GET ${PROJECT_NAME}_MUJOCO_ROOTS 0 ${PROJECT_NAME}_MUJOCO_FOUND)
+    set(${PROJECT_NAME}_MUJOCO_ROOT "${${PROJECT_NAME}_MUJOCO_FOUND}" CACHE PATH "" FORCE)
+  endif()
+endif()
+set(PIVOT_MUJOCO_ROOT "${${PROJECT_NAME}_MUJOCO_ROOT}")
+set(PIVOT_MUJOCO_VERSION "${${PROJECT_NAME}_MUJOCO_VERSION}")
+if(NOT EXISTS "${PIVOT_MUJOCO_ROOT}/libmujoco.so.${PIVOT_MUJOCO_VERSION}" OR
+   NOT EXISTS "${PIVOT_MUJOCO_ROOT}/include/mujoco/mujoco.h")
+  message(FATAL_ERROR "MuJoCo ${PIVOT_MUJOCO_VERSION} not found (${PROJECT_NAME}_MUJOCO_ROOT='${PIVOT_MUJOCO_ROOT}'): run scripts/install_deps")
+endif()
+add_library(pivot_mujoco SHARED IMPORTED)
+set_target_properties(pivot_mujoco PROPERTIES
+  IMPORTED_LOCATION "${PIVOT_MUJOCO_ROOT}/libmujoco.so.${PIVOT_MUJOCO_VERSION}"
+  IMPORTED_SONAME "libmujoco.so.${PIVOT_MUJOCO_VERSION}"
+  INTERFACE_INCLUDE_DIRECTORIES "${PIVOT_MUJOCO_ROOT}/include")
+# The MuJoCo world, apart from the ROS-free core so that only what runs it needs libmujoco.
+add_library(${PROJECT_NAME}_mujoco_world src/core/sim/mujoco_world.cpp)
+target_link_libraries(${PROJECT_NAME}_mujoco_world PUBLIC ${PROJECT_NAME}_core PRIVATE pivot_mujoco)
+# libmujoco stays in its venv: the install space finds it through the RPATH.
+set_target_properties(${PROJECT_NAME}_mujoco_world PROPERTIES INSTALL_RPATH "${PIVOT_MUJOCO_ROOT}"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
+install(TARGETS ${PROJECT_NAME}_mujoco_world
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
 pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_node.cpp
   src/nodes/sim_baxter/sim_baxter_ros.cpp
@@ -6,13 +41,20 @@ pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_ik.cpp
   src/nodes/sim_baxter/sim_baxter_peripherals.cpp
   src/nodes/sim_baxter/sim_baxter_settings.cpp)
+target_link_libraries(${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_mujoco_world)
+set_target_properties(${PROJECT_NAME}_sim_baxter PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 # tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
 pivot_add_node(static_frame_publisher src/nodes/static_frame_publisher/static_frame_publisher_node.cpp)
 # The pivot frame from config/gripper.yaml's finger geometry (launch/pivot_frames.launch).
 pivot_add_node(pivot_frame_publisher src/nodes/static_frame_publisher/pivot_frame_publisher_node.cpp)
 pivot_add_bench(sim_baxter bench/bench_sim_baxter.cpp)
+pivot_add_bench(mujoco_world bench/bench_mujoco_world.cpp)
+target_link_libraries(${PROJECT_NAME}_bench_mujoco_world ${PROJECT_NAME}_mujoco_world)
 
 if(CATKIN_ENABLE_TESTING)
+  # The MuJoCo world itself: pivoting emerges from the pads' friction (a core-style gtest).
+  catkin_add_gtest(${PROJECT_NAME}_core_test_mujoco_world test/core/sim/test_mujoco_world.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test_mujoco_world ${PROJECT_NAME}_mujoco_world gtest_main)
   # md5sums of the Baxter messages (needs the generated headers, so not a core test).
   catkin_add_gtest(${PROJECT_NAME}_test_sim_message_md5 test/ros/test_sim_message_md5.cpp)
   target_link_libraries(${PROJECT_NAME}_test_sim_message_md5 ${catkin_LIBRARIES} gtest_main)
@@ -38,6 +80,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # config/sim.yaml against the loader: every key read, every key read there.
   pivot_add_params_test(sim_baxter src/nodes/sim_baxter/sim_baxter_settings.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_sim_baxter_node_params ${PROJECT_NAME}_mujoco_world)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})

@@ -53,6 +53,25 @@ class SimBaxterBadParameter(unittest.TestCase):
         self.assertEqual(status, 1, out)
         self.assertIn('world/coupling', out)
 
+    def test_unknown_physics(self):
+        status, out = self.run_with('bad_physics', lambda s: s['world'].update(physics='bullet'))
+        self.assertEqual(status, 1, out)
+        self.assertIn('world/physics', out)
+
+    def test_bad_mujoco_pad_shape(self):
+        status, out = self.run_with('bad_pad', lambda s: s['world']['mujoco']['pad'].update(shape='cone'))
+        self.assertEqual(status, 1, out)
+        self.assertIn('world/mujoco/pad/shape', out)
+
+    def test_mujoco_world_too_short_a_tool(self):
+        # Read and checked when MuJoCo builds the world: the tool must reach past the pads.
+        def change(s):
+            s['world']['physics'] = 'mujoco'
+            s['world']['mujoco']['tool']['length'] = 0.1
+        status, out = self.run_with('bad_mujoco_tool', change)
+        self.assertEqual(status, 1, out)
+        self.assertIn('world/mujoco/tool/length', out)
+
     def test_negative_world_radius(self):
         status, out = self.run_with('bad_radius', lambda s: s['world']['tool'].update(radius=-0.084))
         self.assertEqual(status, 1, out)

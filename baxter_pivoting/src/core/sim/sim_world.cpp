@@ -16,13 +16,19 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
+WorldPhysics parseWorldPhysics(const std::string& text, const std::string& what) {
+  if (text == "analytic") return WorldPhysics::kAnalytic;
+  if (text == "mujoco") return WorldPhysics::kMujoco;
+  throw std::invalid_argument(what + " must be analytic or mujoco (got '" + text + "')");
+}
+
 SimWorld::SimWorld(std::vector<SimLimb> limbs, std::size_t tool_limb, std::unique_ptr<SimTool> tool,
                    const Eigen::Isometry3d& gripper_T_pivot, bool start_enabled)
-    : limbs_(std::move(limbs)),
+    : PhysicsWorld(start_enabled),
+      limbs_(std::move(limbs)),
       tool_limb_(tool_limb),
       tool_(std::move(tool)),
-      gripper_T_pivot_(gripper_T_pivot),
-      enabled_(start_enabled) {
+      gripper_T_pivot_(gripper_T_pivot) {
   require(!limbs_.empty(), "no limbs");
   for (const SimLimb& l : limbs_) {
     require(l.kinematics && l.arm && l.gripper, "limb '" + l.side + "' lacks kinematics, arm or gripper");
@@ -56,22 +62,6 @@ void SimWorld::step(double dt, double now) {
   const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobianAt(limb.arm->q(), gripper_T_pivot_) * limb.arm->qd();
   const PivotMotion motion = tracker_.update(base_T_pivot, twist, dt);
   tool_->step(dt, limb.gripper->fingerDistance(), motion);
-}
-
-bool SimWorld::setEnabled(bool on) {
-  if (on && stopped_) return false;
-  enabled_ = on;
-  return true;
-}
-
-void SimWorld::reset() {
-  stopped_ = false;
-  enabled_ = false;
-}
-
-void SimWorld::stop() {
-  stopped_ = true;
-  enabled_ = false;
 }
 
 Eigen::Isometry3d SimWorld::basePivot() const {

@@ -15,6 +15,7 @@
 #include "baxter_pivoting/kinematics/urdf_joints.h"
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/sim/mujoco_world.h"
 #include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
@@ -67,12 +68,25 @@ SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (urdf_joints.count(finger)) limb.finger_joint = finger;
     limbs_.push_back(limb);
   }
-  try {
-    world_ = std::make_unique<SimWorld>(std::move(limbs), tool_side_ == "left" ? 0 : 1, std::move(tool),
-                                        gripper_T_pivot, settings.start_enabled);
-  } catch (const std::invalid_argument& e) {
-    throw ParameterError(e.what());
+  const std::size_t tool_limb = tool_side_ == "left" ? 0 : 1;
+  if (settings.physics == WorldPhysics::kMujoco) {
+    try {
+      world_ = std::make_unique<MujocoWorld>(settings.mujoco, std::move(limbs), tool_limb,
+                                             requireParam<std::string>(nh, "/robot_description"), base_frame_,
+                                             gripper_T_pivot, settings.tool, settings.tool_start_angle,
+                                             settings.start_enabled);
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError("parameters " + pnh.resolveName("world") + ", /robot_description: " + e.what());
+    }
+  } else {
+    try {
+      world_ = std::make_unique<SimWorld>(std::move(limbs), tool_limb, std::move(tool), gripper_T_pivot,
+                                          settings.start_enabled);
+    } catch (const std::invalid_argument& e) {
+      throw ParameterError(e.what());
+    }
   }
+  ROS_INFO("sim_baxter: world/physics %s", world_->physicsName().c_str());
   camera_ = std::make_unique<SimBaxterCamera>(nh, camera, gripper_T_pivot, [this] { return cameraSnapshot(); });
   // The head pans within the URDF's head_pan limits, and is reported only where the URDF has it.
   SimHeadConfig head = settings.head;
@@ -97,7 +111,7 @@ SimBaxterNode::SimBaxterNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                                      {world_->limb(1).side, *world_->limb(1).kinematics}},
       [this](std::size_t k) {
         std::lock_guard<std::mutex> lock(mutex_);
-        return Eigen::VectorXd(world_->limb(k).arm->q());
+        return world_->jointPositions(k);
       });
 }
 
@@ -241,14 +255,14 @@ void SimBaxterNode::physicsLoop() {
       if (fast) {
         for (std::size_t k = 0; k < world_->limbCount(); ++k) {
           const SimLimb& limb = world_->limb(k);
-          snap.q.push_back(limb.arm->q());
-          snap.qd.push_back(limb.arm->qd());
+          snap.q.push_back(world_->jointPositions(k));
+          snap.qd.push_back(world_->jointVelocities(k));
           snap.gripper_position.push_back(limb.gripper->position());
           snap.effort.push_back(world_->jointEfforts(k));
           snap.wrench.push_back(world_->endpointWrench(k));
         }
         snap.tool = world_->snapshotTool();
-        snap.finger_distance = world_->limb(world_->toolLimb()).gripper->fingerDistance();
+        snap.finger_distance = world_->fingerDistance();
       }
     }
     peripherals_->step(dt, now, enabled);
@@ -461,7 +475,7 @@ bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Res
     res.message = "angle must be finite";
     return true;
   }
-  world_->tool().setAngle(req.angle);
+  world_->setToolAngle(req.angle);
   res.success = true;
   res.message = "tool set to " + formatNumber(req.angle) + " rad, at rest";
   return true;

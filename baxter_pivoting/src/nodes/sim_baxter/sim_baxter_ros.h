@@ -1,6 +1,6 @@
 // The simulated Baxter node: Baxter's own ROS interface (joint commands, joint/endpoint/gripper
 // state, enable; the head, IO and navigators in sim_baxter_peripherals.h) over the ROS-free world
-// sim_world.h (arms, grippers, tool), plus the
+// physics_world.h (arms, grippers, tool; analytic or MuJoCo, world/physics), plus the
 // simulator-only truth (/pivot/sim/true_angle, /pivot/sim/true_finger_distance, the sim_tool
 // frame) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
 #pragma once
@@ -22,6 +22,7 @@
 
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "baxter_pivoting/SetToolAngle.h"
+#include "baxter_pivoting/sim/physics_world.h"
 #include "baxter_pivoting/sim/sim_world.h"
 #include "sim_baxter_camera.h"
 #include "sim_baxter_ik.h"
@@ -85,7 +86,7 @@ class SimBaxterNode {
 
   // World state, guarded by mutex_
   std::mutex mutex_;
-  std::unique_ptr<SimWorld> world_;
+  std::unique_ptr<PhysicsWorld> world_;  ///< SimWorld or MujocoWorld (world/physics)
   std::vector<Limb> limbs_;
 
   // ROS side

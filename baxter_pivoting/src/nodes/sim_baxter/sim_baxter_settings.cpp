@@ -55,6 +55,37 @@ SimCameraConfig loadCamera(ParamReader& p, unsigned seed) {
   return c;
 }
 
+MujocoWorldConfig loadMujoco(ParamReader& p) {
+  MujocoWorldConfig m;
+  m.timestep = p.inRange("world/mujoco/timestep", 1e-5, 0.01);
+  m.noslip_iterations = p.intInRange("world/mujoco/noslip_iterations", 0, 1000);
+  m.pad_shape = p.require<std::string>("world/mujoco/pad/shape");
+  if (m.pad_shape != "sphere" && m.pad_shape != "box")
+    throw ParameterError("parameter " + p.resolve("world/mujoco/pad/shape") + " must be sphere or box (got '" +
+                         m.pad_shape + "')");
+  m.pad_size = p.inRange("world/mujoco/pad/size", 1e-4, 0.05);
+  m.pad_mass = p.inRange("world/mujoco/pad/mass", 1e-3, 10.0);
+  m.finger_stiffness = p.inRange("world/mujoco/finger/stiffness", 1.0, 1e7);
+  m.finger_damping_ratio = p.inRange("world/mujoco/finger/damping_ratio", 0.0, 10.0);
+  m.grip_force_limit = p.inRange("world/mujoco/finger/force_limit", 0.0, 1e4);
+  m.sliding_friction = p.inRange("world/mujoco/contact/sliding_friction", 0.0, 10.0);
+  m.torsional_friction = p.inRange("world/mujoco/contact/torsional_friction", 0.0, 0.1);
+  m.contact_timeconst = p.inRange("world/mujoco/contact/timeconst", 0.0, 1.0);
+  m.friction_timeconst = p.inRange("world/mujoco/contact/friction_timeconst", 0.0, 1.0);
+  const auto solimp = finiteVector(p, "world/mujoco/contact/solimp", 3);
+  m.solimp = {solimp[0], solimp[1], solimp[2]};
+  m.armature = p.inRange("world/mujoco/arm/armature", 0.0, 100.0);
+  m.arm_bandwidth = p.inRange("world/mujoco/arm/bandwidth", 0.1, 200.0);
+  m.tool_length = p.inRange("world/mujoco/tool/length", 1e-3, 5.0);
+  m.tool_width = p.inRange("world/mujoco/tool/width", 1e-4, 1.0);
+  try {
+    m.validate();
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("parameters " + p.resolve("world/mujoco") + ": " + e.what());
+  }
+  return m;
+}
+
 }  // namespace
 
 SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
@@ -67,6 +98,14 @@ SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
   s.start_enabled = p.require<bool>("start_enabled");
   s.pivot_lookup_timeout = p.inRange("pivot_lookup_timeout", 1e-3, 600.0);
   s.tool_start_angle = p.inRange("tool_start_angle", -M_PI, M_PI);
+
+  // Which physics runs the world, and MuJoCo's settings (always read: the yaml is checked whole).
+  try {
+    s.physics = parseWorldPhysics(p.require<std::string>("world/physics"), "parameter " + p.resolve("world/physics"));
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(e.what());
+  }
+  s.mujoco = loadMujoco(p);
 
   // The true tool, its friction and how the pivot's motion drives it.
   s.tool.inertia = p.inRange("world/tool/inertia", 0.0, 1.0);

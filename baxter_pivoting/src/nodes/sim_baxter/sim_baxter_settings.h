@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/sim/mujoco_world.h"
+#include "baxter_pivoting/sim/physics_world.h"
 #include "baxter_pivoting/sim/sim_arm.h"
 #include "baxter_pivoting/sim/sim_gripper.h"
 #include "baxter_pivoting/sim/sim_head.h"
@@ -48,6 +50,8 @@ struct SimBaxterSettings {
   double tool_start_angle = 0.0;      ///< rad
 
   // The world (world/*).
+  WorldPhysics physics = WorldPhysics::kAnalytic;  ///< world/physics
+  MujocoWorldConfig mujoco;                        ///< world/mujoco/* (read whichever physics runs)
   ToolParameters tool;                 ///< world/tool
   FrictionParameters<double> friction;  ///< world/friction
   InertialCoupling coupling = InertialCoupling::kRigidBody;  ///< world/coupling
