@@ -84,6 +84,10 @@ if(CATKIN_ENABLE_TESTING)
   # Clients that behave like Rethink's SDK 1.2 (test/ros/sdk_client.py, test_sdk_*.py).
   add_rostest(test/ros/sdk_gripper.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sdk_trajectory.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # The same trajectory follower on the MuJoCo world (world/physics: mujoco).
+  add_rostest(test/ros/sdk_trajectory_mujoco.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # 0.79 rad end to end on the MuJoCo world, from its calibrated friction.
+  pivot_add_e2e_rostest(e2e_mujoco_calibrated)
   # The head, IO and navigators as baxter_interface's Head, DigitalIO, AnalogIO and Navigator use them.
   add_rostest(test/ros/sim_peripherals.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # Baxter's IK service as Rethink's ik_service_client.py calls it.
