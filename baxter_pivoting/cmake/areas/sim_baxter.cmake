@@ -28,8 +28,7 @@ set_target_properties(pivot_mujoco PROPERTIES
 add_library(${PROJECT_NAME}_mujoco_world src/core/sim/mujoco_world.cpp)
 target_link_libraries(${PROJECT_NAME}_mujoco_world PUBLIC ${PROJECT_NAME}_core PRIVATE pivot_mujoco)
 # libmujoco stays in its venv: the install space finds it through the RPATH.
-set_target_properties(${PROJECT_NAME}_mujoco_world PROPERTIES INSTALL_RPATH "${PIVOT_MUJOCO_ROOT}"
-  INSTALL_RPATH_USE_LINK_PATH TRUE)
+set_target_properties(${PROJECT_NAME}_mujoco_world PROPERTIES INSTALL_RPATH "${PIVOT_MUJOCO_ROOT}")
 install(TARGETS ${PROJECT_NAME}_mujoco_world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -42,7 +41,6 @@ pivot_add_node(sim_baxter
   src/nodes/sim_baxter/sim_baxter_peripherals.cpp
   src/nodes/sim_baxter/sim_baxter_settings.cpp)
 target_link_libraries(${PROJECT_NAME}_sim_baxter ${PROJECT_NAME}_mujoco_world)
-set_target_properties(${PROJECT_NAME}_sim_baxter PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 # tf2_ros's static_transform_publisher is not packaged on Debian 12: launch/pivot_frames.launch uses this.
 pivot_add_node(static_frame_publisher src/nodes/static_frame_publisher/static_frame_publisher_node.cpp)
 # The pivot frame from config/gripper.yaml's finger geometry (launch/pivot_frames.launch).
