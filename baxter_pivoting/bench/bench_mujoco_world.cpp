@@ -28,7 +28,14 @@ Eigen::VectorXd startPose(const std::string& side) {
   return q;
 }
 
-std::unique_ptr<MujocoWorld> makeWorld() {
+// config/fig8_tilted_pose.yaml's left pose: the approach axis 0.1742 rad below horizontal, g_p -1.7 m/s^2.
+Eigen::VectorXd tiltedPose() {
+  Eigen::VectorXd q(7);
+  q << 1.2883, 0.7042, -1.2392, 1.7815, 0.8975, 0.9041, 0.0;
+  return q;
+}
+
+std::unique_ptr<MujocoWorld> makeWorld(bool tilted = false, const MujocoWorldConfig& config = {}) {
   const std::string& urdf = baxter_pivoting::testing::baxterUrdf();
   std::vector<SimLimb> limbs;
   for (const std::string side : {"left", "right"}) {
@@ -40,28 +47,31 @@ std::unique_ptr<MujocoWorld> makeWorld() {
     a.names = l.kinematics->jointNames();
     a.limits = l.kinematics->limits();
     a.max_acceleration = {20.0, 60.0, 30.0, 50.0, 450.0, 245.0, 450.0};
-    l.arm = std::make_unique<SimArm>(a, startPose(side));
+    l.arm = std::make_unique<SimArm>(a, tilted && side == "left" ? tiltedPose() : startPose(side));
     SimGripperConfig g;
     g.finger_sigma = 0.0;
     g.start_calibrated = true;
     l.gripper = std::make_unique<SimGripper>(g);
     limbs.push_back(std::move(l));
   }
-  return std::make_unique<MujocoWorld>(MujocoWorldConfig{}, std::move(limbs), 0, urdf, "base",
+  return std::make_unique<MujocoWorld>(config, std::move(limbs), 0, urdf, "base",
                                        baxter_pivoting::testing::baxterTipToPivot(), ToolParameters{}, 0.0, true);
 }
 
 struct Run {
   double omega0, d, turned, drift;
   bool lost;
+  double pads = 0.0, grip = 0.0;  ///< at the end: the pads' separation (m), their normal force (N)
 };
 
 void run(MujocoWorld& w, double& t, double seconds) {
   for (const double end = t + seconds - 1e-9; t < end; t += 1e-3) w.step(1e-3, t);
 }
 
-Run release(double omega0, double d) {
-  auto w = makeWorld();
+Run release(double omega0, double d, bool tilted = false, double theta_start = 0.0,
+            const MujocoWorldConfig& config = {}) {
+  auto w = makeWorld(tilted, config);
+  w->setToolAngle(theta_start);
   double t = 0.0;
   run(*w, t, 0.2);
   w->limb(0).gripper->handle(65538, "go", "{\"position\": " + std::to_string((d - kClosed) / kMetresPerPercent) + "}", t);
@@ -75,7 +85,8 @@ Run release(double omega0, double d) {
     still = std::abs(w->snapshotTool().omega) < 1e-3 ? still + 1 : 0;
   }
   const Eigen::Vector3d drift = w->toolOffset() - offset0;
-  return {omega0, d, w->snapshotTool().theta - theta0, drift.head<2>().norm(), w->toolOffset().norm() > 0.005 || !w->gripping(0)};
+  return {omega0, d, w->snapshotTool().theta - theta0, drift.head<2>().norm(),
+          w->toolOffset().norm() > 0.005 || !w->gripping(0), w->fingerDistance(), w->gripForce()};
 }
 
 // Eq. 4 from rest at the stop: the landing of a tool at theta_dot_0 under viscous mu and Coulomb
@@ -88,6 +99,25 @@ double eq4(double mu, double xi, double omega0, double d) {
   const double a = mu / j;
   const double theta = a < 1e-9 ? w * w / (2.0 * b) : w / a - b / (a * a) * std::log1p(a * w / b);
   return std::copysign(theta, omega0);
+}
+
+// Eq. 4 with in-plane gravity (g in the pivot frame), integrated: J theta_dd = -mu theta_dot -
+// xi (d0 - d) sgn(theta_dot) + m r (cos theta g_y - sin theta g_x), until it stops (then it stays
+// if gravity is within the holding torque).
+double eq4Gravity(double mu, double xi, double omega0, double d, double theta0, const Eigen::Vector3d& g) {
+  const ToolParameters tool;
+  const double j = tool.pivotInertia(), h = 1e-5, coulomb = xi * (tool.d0 - d);
+  double th = theta0, w = omega0;
+  for (int i = 0; i < 500000; ++i) {
+    const double grav = tool.mass * tool.radius * (std::cos(th) * g.y() - std::sin(th) * g.x());
+    const double next = w + h * (-mu * w - coulomb * (w > 0 ? 1.0 : -1.0) + grav) / j;
+    if (next * w <= 0.0) {
+      if (std::abs(grav) <= coulomb) break;  // held where it stopped
+    }
+    w = next;
+    th += h * w;
+  }
+  return th - theta0;
 }
 
 double rms(const std::vector<Run>& runs, double mu, double xi, double* worst = nullptr) {
@@ -140,6 +170,41 @@ int main() {
               "the same runs: %.0f mrad rms, %.0f max.\n\n",
               fit_runs.size(), best_mu, best_xi, r * 1e3, worst * 1e3, paper * 1e3, paper_worst * 1e3);
 
+  // The tilted plane: in-plane gravity along the tool at 0, across it at +-pi/2.
+  {
+    auto probe = makeWorld(true);
+    const Eigen::Vector3d g = probe->basePivot().linear().transpose() * Eigen::Vector3d(0, 0, -9.81);
+    std::printf("Tilted plane (config/fig8_tilted_pose.yaml, in-plane gravity (%.2f, %.2f) m/s^2 in the pivot "
+                "frame), from the tool at pi/2 (gravity across it), against Eq. 4 + gravity with the fitted mu_eff, "
+                "xi_eff:\n\n| theta_dot_0 (rad/s) | d (mm) | turned (rad) | Eq. 4 + gravity (rad) | lost |\n|---|---|---|---|---|\n",
+                g.x(), g.y());
+    double s2 = 0.0;
+    int n = 0;
+    for (const double d : {0.0175, 0.0183})
+      for (const double w : {9.0, -9.0}) {
+        const Run r = release(w, d, true, M_PI / 2.0);
+        const double model = eq4Gravity(best_mu, best_xi, w, d, M_PI / 2.0, g);
+        std::printf("| %.0f | %.1f | %.4f | %.4f | %s |\n", w, d * 1e3, r.turned, model, r.lost ? "yes" : "no");
+        s2 += (r.turned - model) * (r.turned - model);
+        ++n;
+      }
+    std::printf("\nTilted residual %.1f mrad rms over %d runs.\n\n", 1e3 * std::sqrt(s2 / n), n);
+  }
+  // Where the tool is lost: the widest openings at the fastest kick.
+  {
+    MujocoWorldConfig box;
+    box.pad_shape = "box";
+    box.pad_size = 0.005;
+    for (const MujocoWorldConfig& c : {MujocoWorldConfig{}, box}) {
+      std::printf("Losing the tool (13 rad/s, %s pads):", c.pad_shape.c_str());
+      for (const double d : {0.0188, 0.0189, 0.0192}) {
+        const Run r = release(13.0, d, false, 0.0, c);
+        std::printf(" d %.2f mm: %s (turned %.2f rad, pads %.2f mm apart, %.1f N);", d * 1e3, r.lost ? "lost" : "kept",
+                    r.turned, r.pads * 1e3, r.grip);
+      }
+      std::printf("\n\n");
+    }
+  }
   // A held tool: closed fingers, 2 s.
   {
     auto w = makeWorld();
