@@ -64,6 +64,8 @@ class MujocoWorld : public PhysicsWorld {
               const std::string& urdf, const std::string& base_frame, const Eigen::Isometry3d& gripper_T_pivot,
               const ToolParameters& tool, double theta0, bool start_enabled);
   ~MujocoWorld() override;
+  MujocoWorld(const MujocoWorld&) = delete;  // owns MuJoCo's model and data
+  MujocoWorld& operator=(const MujocoWorld&) = delete;
 
   std::string physicsName() const override { return "mujoco"; }
   void step(double dt, double now) override;

@@ -47,8 +47,12 @@ class PhysicsWorld {
  public:
   explicit PhysicsWorld(bool start_enabled) : enabled_(start_enabled) {}
   virtual ~PhysicsWorld() = default;
+  // Movable (SimWorld is, as before); never copied. MujocoWorld, which owns MuJoCo's model and
+  // data, declares its destructor and so is neither.
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+  PhysicsWorld(PhysicsWorld&&) = default;
+  PhysicsWorld& operator=(PhysicsWorld&&) = default;
 
   /// "analytic" | "mujoco".
   virtual std::string physicsName() const = 0;

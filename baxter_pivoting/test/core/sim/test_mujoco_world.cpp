@@ -7,10 +7,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <type_traits>
+
 #include "baxter_pivoting/sim/mujoco_world.h"
+#include "baxter_pivoting/sim/sim_world.h"
 #include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
+
+// The analytic world stays movable behind the interface (returned by value from test helpers);
+// the MuJoCo world, which owns MuJoCo's buffers, is neither copied nor moved.
+static_assert(std::is_move_constructible<SimWorld>::value && std::is_move_assignable<SimWorld>::value, "");
+static_assert(!std::is_copy_constructible<MujocoWorld>::value && !std::is_move_constructible<MujocoWorld>::value, "");
 
 namespace {
 
