@@ -122,6 +122,7 @@ if(CATKIN_ENABLE_TESTING)
     estimator/test_friction_observation_store
     estimator/test_friction_residuals
     execution/test_algorithm1
+    execution/test_arm_motions
     execution/test_attempt_log
     execution/test_grip_torque
     execution/test_gripper_mapping
@@ -130,6 +131,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_pivot_goal
     execution/test_pivot_session
     execution/test_pivot_session_sim
+    execution/test_pivot_stages
     execution/test_plane_gravity
     execution/test_reach_fallback
     execution/test_reach_motion

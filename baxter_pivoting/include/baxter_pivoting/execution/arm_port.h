@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
 #include <string>
 
 #include "baxter_pivoting/execution/session_types.h"
@@ -39,6 +41,25 @@ struct ArmPort {
   /// Stages 1-3 entered (the action's feedback and the stage log).
   virtual void enterStage(PivotStage stage) = 0;
   virtual void note(LogLevel level, const std::string& line) = 0;
+};
+
+/// Command cycles at a fixed period on an ArmPort's clock, kept as ros::Rate keeps them: each sleep
+/// ends a period after the last one ended, and after an overrun of more than a period (a stalled
+/// loop) the cycles start again from now instead of firing the missed ones in a burst.
+class CommandCycle {
+ public:
+  CommandCycle(ArmPort& port, double period) : port_(port), period_(period), next_(port.clock()) {}
+  /// Sleeps until the next cycle, at most `until` on the port's clock.
+  void sleep(double until = std::numeric_limits<double>::infinity()) {
+    next_ += period_;
+    const double now = port_.clock();
+    if (now > next_ + period_) next_ = now;
+    port_.sleepUntil(std::min(next_, until));
+  }
+
+ private:
+  ArmPort& port_;
+  double period_, next_;
 };
 
 }  // namespace baxter_pivoting

@@ -147,8 +147,12 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   void attach(PivotSession& session) { session_ = &session; }
 
   double trueAngle() const { return world_.tool().theta(); }
+  PivotStages& stages() { return stages_; }
+  const Eigen::Isometry3d& tipTPivot() const { return world_.gripperTPivot(); }
+  std::vector<std::pair<double, double>> gripperCommands;  ///< (time, percent) of every go
   const FrictionEstimator& estimator() const { return estimator_; }
   double time() const { return t_; }
+  std::vector<std::pair<double, PivotStage>> stageTimes;  ///< when each of stages 1-3 was entered
   std::vector<PivotStage> stagesEntered;
   std::vector<std::string> lines;
 
@@ -223,12 +227,15 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   void sleepUntil(double time) override {
     while (t_ < time) advance();  // strictly: a clock a rounding short of `time` has not reached it
   }
-  void check() override { session_->throwIfCancelled(); }
+  void check() override {
+    if (session_) session_->throwIfCancelled();
+  }
   JointReading joints() override { return joints_; }
   void commandVelocities(const Eigen::VectorXd& qdot) override { command(kVelocityMode, qdot); }
   void commandPositions(const Eigen::VectorXd& q) override { command(kPositionMode, q); }
   void setPositionSpeedRatio(double ratio) override { arm().setSpeedRatio(ratio); }
   void gripperGo(double percent) override {
+    gripperCommands.emplace_back(t_, percent);
     GripperCommand c;
     c.id = gripper().id();
     c.command = "go";
@@ -243,8 +250,9 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   void enterStage(PivotStage stage) override {
     stagesEntered.push_back(stage);
+    stageTimes.emplace_back(t_, stage);
     if (std::getenv("PIVOT_SIM_VERBOSE")) std::fprintf(stderr, "[%.3f] stage %s\n", t_, stageName(stage));
-    session_->enterStage(stage);
+    if (session_) session_->enterStage(stage);
   }
   void note(LogLevel level, const std::string& line) override { log(level, line); }
 

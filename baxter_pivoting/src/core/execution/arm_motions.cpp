@@ -24,9 +24,9 @@ ArmMotions::ArmMotions(ArmPort& port, ArmMotionSettings settings) : port_(port),
 void ArmMotions::follow(const JointMove& move, double hand_over, const Eigen::VectorXd& to, bool velocity,
                         const std::string& what, const OnCycle& on_cycle) {
   const bool settle = hand_over >= move.duration();
-  const double period = 1.0 / (velocity ? settings_.command_rate : settings_.position_rate);
+  CommandCycle cycle(port_, 1.0 / (velocity ? settings_.command_rate : settings_.position_rate));
   const double start = port_.clock();
-  for (long cycle = 1;; ++cycle) {
+  while (true) {
     port_.check();
     const double t = port_.clock() - start;
     const JointReading now = port_.joints();
@@ -44,7 +44,7 @@ void ArmMotions::follow(const JointMove& move, double hand_over, const Eigen::Ve
       port_.commandVelocities(trackingVelocity(vec(move.at(on_move)), vec(move.velocityAt(on_move)), now.position));
     else
       port_.commandPositions(vec(move.at(on_move)));
-    port_.sleepUntil(start + static_cast<double>(cycle) * period);
+    cycle.sleep();
   }
 }
 
@@ -61,15 +61,14 @@ void ArmMotions::moveTo(const Eigen::VectorXd& to, const std::vector<double>& ma
 }
 
 void ArmMotions::holdFor(const Eigen::VectorXd& hold, double seconds) {
-  const double start = port_.clock();
-  const double until = start + std::max(0.0, seconds);
-  const double period = 1.0 / settings_.command_rate;
+  const double until = port_.clock() + std::max(0.0, seconds);
+  CommandCycle cycle(port_, 1.0 / settings_.command_rate);
   // Position mode never times out on Baxter; resending at 20 Hz keeps a late subscriber informed.
   const long resend = std::max(1L, static_cast<long>(settings_.command_rate / 20.0));
-  for (long cycle = 0; port_.clock() < until; ++cycle) {
+  for (long k = 0; port_.clock() < until; ++k) {
     port_.check();
-    if (cycle % resend == 0) port_.commandPositions(hold);
-    port_.sleepUntil(std::min(until, start + static_cast<double>(cycle + 1) * period));
+    if (k % resend == 0) port_.commandPositions(hold);
+    cycle.sleep(until);
   }
 }
 

@@ -214,8 +214,9 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
                               blend > 0.0 ? std::optional<JointMove>(reachApproach(*reach)) : std::nullopt, blend);
   const double latency = motions_.settings().gripper_timing.latency;
   const double start = port_.clock();
+  CommandCycle cycle(port_, period);
   Stage1Outcome out;
-  for (long cycle = 1;; ++cycle) {
+  while (true) {
     port_.check();
     const double now = port_.clock();
     const Stage1Controller::Command c = controller.step(now - start, port_.joints().position);
@@ -235,7 +236,7 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
                            " rad/s is deliverable from the start pose (lower the planner's velocity limit or choose "
                            "a start pose with more room)"};
     port_.commandVelocities(c.qdot);
-    port_.sleepUntil(start + static_cast<double>(cycle) * period);
+    cycle.sleep();
   }
   out.twist_scale = controller.fullSpeedTwistScale();
   const Stage1Timing& timing = controller.timing();
@@ -258,13 +259,13 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
 PivotStages::Stage2Outcome PivotStages::stage2(const Motion& m, bool released) {
   // Stage 2: stop as abruptly as the arm allows; the fingers reach d* at the sync point.
   port_.enterStage(PivotStage::kReleasing);
-  const double period = 1.0 / settings_.command_rate;
   Stage2Outcome out;
   out.stop = port_.clock();
+  CommandCycle cycle(port_, 1.0 / settings_.command_rate);
   const double zero_until = std::max(settings_.stop_hold_time, m.release_at);
   double last_stamp = -std::numeric_limits<double>::infinity();
   Eigen::VectorXd zero;
-  for (long cycle = 1;; ++cycle) {
+  while (true) {
     port_.check();
     const double t = port_.clock() - out.stop;
     const JointReading joints = port_.joints();
@@ -281,7 +282,7 @@ PivotStages::Stage2Outcome PivotStages::stage2(const Motion& m, bool released) {
     }
     if (t >= zero_until) break;
     port_.commandVelocities(zero);
-    port_.sleepUntil(out.stop + static_cast<double>(cycle) * period);
+    cycle.sleep();
   }
   out.hold = port_.joints().position;
   port_.commandPositions(out.hold);
