@@ -32,6 +32,10 @@ struct FrictionFit {
   std::array<double, 4> covariance{{0, 0, 0, 0}};  ///< of (mu, xi), row-major; prior included
   bool covariance_valid = false;
   double rms = 0.0;  ///< rad, RMS of (predicted - observed) over the used observations
+  /// The residuals' noise over the one believed (angle_sigma and finger_sigma), estimated from the
+  /// fit's own residuals with the belief as a prior worth kNoisePriorObservations observations;
+  /// the covariance is widened by its square when it exceeds 1 (never narrowed). 1: as believed.
+  double noise_scale = 1.0;
   std::size_t observations_used = 0;
   bool converged = false;  ///< Ceres reported convergence with a finite cost (or nothing to fit)
   bool failed = false;     ///< no usable solution (non-finite cost or RMS): the start was returned
@@ -43,6 +47,15 @@ struct FrictionFit {
   double weak_direction_log_sigma = 0.0;  ///< data-only standard deviation along it (inf: none)
   std::string message;  ///< human-readable summary, naming the unconstrained direction if any
 };
+
+/// How many observations the believed noise (angle_sigma, finger_sigma) is worth against the
+/// residuals when FrictionFit::noise_scale is estimated: a few, so that a handful of residuals larger
+/// than believed widens the covariance, while one unlucky residual does not.
+constexpr double kNoisePriorObservations = 3.0;
+
+/// The noise scale of `normalised` residuals (each (predicted - observed) / its believed sd, capped
+/// at the outlier scale): sqrt((k0 + sum r^2) / (k0 + n)) with k0 = kNoisePriorObservations.
+double noiseScale(const std::vector<double>& normalised);
 
 /// angle_sigma / (the observation's whole sd): 1 without finger_sigma, less where the finger error
 /// moves the predicted angle (FrictionEstimatorConfig::finger_sigma), at (mu, xi). 1 when the

@@ -222,6 +222,8 @@ std::string fitMessage(const FrictionFit& fit, std::size_t observations) {
   } else {
     os << "fit of " << observations << " observation(s): mu " << fit.mu << ", xi " << fit.xi << ", rms " << fit.rms
        << " rad" << (fit.converged ? "" : " (not converged)");
+    if (fit.noise_scale > 1.0)
+      os << "; the residuals are " << fit.noise_scale << " x the believed noise, the covariance widened by it";
   }
   if (fit.rank_deficient && !fit.failed) {
     os << "; the observations leave " << describeDirection(fit.weak_direction) << " unconstrained (data-only sd "
@@ -241,6 +243,34 @@ void fitObservations(const FitInputs& in, const double* start, double* p, std::v
   fit->mu = std::exp(p[0]);
   fit->xi = std::exp(p[1]);
   if (!fit->failed) computeCovariance(*problem, p, fit);
+}
+
+/// Each observation's residual at the fit over its believed sd (residualScale with its finger-noise
+/// factor), capped at the robust loss's scale: an outlier the loss set aside does not widen the rest.
+std::vector<double> normalisedResiduals(const std::vector<FrictionObservation>& observations,
+                                        const FrictionEstimatorConfig& c, const std::vector<double>& factors,
+                                        double mu, double xi) {
+  std::vector<double> out;
+  const double cap = c.loss == LossType::kNone ? std::numeric_limits<double>::infinity() : c.loss_scale / c.angle_sigma;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const FrictionObservation& obs = observations[i];
+    try {
+      const double e =
+          predictedAngle(obs, c.tool, releaseOf(obs, c), c.integration, mu, xi, obs.finger_distance) - obs.observed_angle;
+      out.push_back(std::min(std::abs(e * residualScale(obs, c, factors[i])), cap));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return out;
+}
+
+/// The noise scale from the residuals; the covariance widened by its square when above 1.
+void calibrateCovariance(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                         const std::vector<double>& factors, FrictionFit* fit) {
+  fit->noise_scale = noiseScale(normalisedResiduals(observations, c, factors, fit->mu, fit->xi));
+  if (!fit->covariance_valid || fit->noise_scale <= 1.0) return;
+  const double widen = fit->noise_scale * fit->noise_scale;
+  for (double& x : fit->covariance) x *= widen;
 }
 
 /// fitFriction from one start.
@@ -285,11 +315,18 @@ FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations
   if (!fit.failed && c.finger_sigma > 0.0) factors = noiseFactors(observations, c, p);
   assessIdentifiability(observations, c, factors, p, &fit);
   if (fit.rank_deficient && !fit.failed && !observations.empty()) holdWeakDirection(in, factors, p, &fit);
+  if (!fit.failed && !observations.empty()) calibrateCovariance(observations, c, factors, &fit);
   fit.message = fitMessage(fit, observations.size());
   return fit;
 }
 
 }  // namespace
+
+double noiseScale(const std::vector<double>& normalised) {
+  double sum = kNoisePriorObservations;
+  for (double r : normalised) sum += r * r;
+  return std::sqrt(sum / (kNoisePriorObservations + static_cast<double>(normalised.size())));
+}
 
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
                         double centre_mu, double centre_xi, double start_mu, double start_xi) {

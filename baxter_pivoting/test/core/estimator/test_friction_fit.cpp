@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "baxter_pivoting/estimator/friction_fit.h"
@@ -571,4 +572,76 @@ TEST(FrictionFitFailure, ANonFiniteCostIsNotConvergedAndReturnsTheStart) {
   EXPECT_DOUBLE_EQ(fit.mu, 0.006);
   EXPECT_DOUBLE_EQ(fit.xi, 12.0);
   EXPECT_NE(fit.message.find("failed"), std::string::npos) << fit.message;
+}
+
+namespace {
+// A pivot in a world whose fingers stand N(0, finger_sd) off the commanded distance (kept in
+// contact), its landing read with the tag's 5 mrad.
+FrictionObservation noisyFingerObservation(const GridAction& a, double finger_sd, std::mt19937& rng) {
+  std::normal_distribution<double> finger(0.0, finger_sd), tag(0.0, 0.005);
+  const double d = std::min(a.distance + finger(rng), ToolParameters{}.d0 - 5e-5);
+  FrictionObservation o;
+  o.initial_velocity = a.velocity;
+  o.finger_distance = a.distance;
+  o.observed_angle = estimator_sim::trueFinalAngle(ToolParameters{}, kTrueMu, kTrueXi, 0.0, {a.velocity, d}) + tag(rng);
+  return o;
+}
+
+struct Coverage {
+  int covered = 0, runs = 0;
+  int covered_unwidened = 0;  ///< by the covariance before the noise scale widened it
+  double median_scale = 0.0;
+};
+
+// How often the fit's 2-sigma interval of xi holds the world's, over `runs` seeds of the spread
+// actions twice, with the fingers' true repeatability `world_sd` and the believed 0.1 mm.
+Coverage xiCoverage(double world_sd, int runs) {
+  Coverage out;
+  std::vector<double> scales;
+  for (int seed = 1; seed <= runs; ++seed) {
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::vector<FrictionObservation> obs;
+    for (int k = 0; k < 2; ++k)
+      for (const auto& a : spreadActions()) obs.push_back(noisyFingerObservation(a, world_sd, rng));
+    FrictionEstimatorConfig c = wrongPriorConfig();
+    c.angle_sigma = 0.005;
+    c.finger_sigma = 1e-4;
+    c.prior_weight = 1.0;
+    c.prior_loss = LossType::kCauchy;
+    const FrictionFit fit = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+    EXPECT_TRUE(fit.covariance_valid) << fit.message;
+    const double sd = std::sqrt(fit.covariance[3]), scale = std::max(1.0, fit.noise_scale);
+    out.covered += std::abs(fit.xi - kTrueXi) <= 2.0 * sd;
+    out.covered_unwidened += std::abs(fit.xi - kTrueXi) <= 2.0 * sd / scale;
+    ++out.runs;
+    scales.push_back(fit.noise_scale);
+  }
+  std::sort(scales.begin(), scales.end());
+  out.median_scale = scales[scales.size() / 2];
+  return out;
+}
+}  // namespace
+
+TEST(FrictionFit, TheReportedUncertaintyCoversXiWhenTheFingersAreNoisierThanBelieved) {
+  // Fingers three times less repeatable than the estimator believes (0.3 mm against 0.1 mm): the
+  // residuals say so, the noise scale rises above 1 and widens the covariance until its 2-sigma
+  // interval of xi holds the world's value in at least 9 of 10 runs.
+  const Coverage noisy = xiCoverage(3e-4, 20);
+  EXPECT_GT(noisy.median_scale, 1.3);
+  EXPECT_GE(noisy.covered, 18) << noisy.covered << "/" << noisy.runs << " runs";
+  EXPECT_LT(noisy.covered_unwidened, 16) << "the premise: the believed noise alone under-covers";
+  std::printf("xi's 2-sigma interval held the world's in %d/%d runs (%d/%d without the noise scale, median %.2f)\n",
+              noisy.covered, noisy.runs, noisy.covered_unwidened, noisy.runs, noisy.median_scale);
+  // As believed, the scale stays near 1: nothing is widened for nothing.
+  const Coverage believed = xiCoverage(1e-4, 20);
+  EXPECT_LT(believed.median_scale, 1.3);
+  EXPECT_GE(believed.covered, 18) << believed.covered << "/" << believed.runs << " runs";
+}
+
+TEST(FrictionFit, TheNoiseScaleHasThePriorOfTheBelievedNoise) {
+  EXPECT_DOUBLE_EQ(noiseScale({}), 1.0);
+  EXPECT_DOUBLE_EQ(noiseScale({1.0, 1.0, 1.0}), 1.0);
+  // One residual of 3 sd among none else: sqrt((3 + 9) / 4) = 1.73, not 3.
+  EXPECT_NEAR(noiseScale({3.0}), std::sqrt(12.0 / 4.0), 1e-12);
+  EXPECT_NEAR(noiseScale({2.0, 2.0, 2.0, 2.0, 2.0, 2.0}), std::sqrt((3.0 + 24.0) / 9.0), 1e-12);
 }
