@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "baxter_pivoting/testing/paper_action_grid.h"
 #include "baxter_pivoting/testing/session_sim_world.h"
+#include "baxter_pivoting/util/format.h"
 #include "baxter_pivoting/estimator/friction_estimator.h"
 
 using namespace baxter_pivoting;
@@ -82,6 +84,7 @@ void attemptsTable() {
               "attempts.\n\n");
   std::printf("| goal rad | median attempts | max attempts | reached | median mu error | median xi error |\n");
   std::printf("|---|---|---|---|---|---|\n");
+  std::vector<std::string> misses;
   for (const double goal : {0.79, 0.52, 0.35}) {
     std::vector<double> attempts, mu_err, xi_err;
     unsigned reached = 0;
@@ -96,7 +99,11 @@ void attemptsTable() {
       session.begin(g);
       const SessionOutcome out = session.run();
       attempts.push_back(static_cast<double>(out.attempts.size()));
-      reached += out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - goal) <= 0.1;
+      const bool hit = out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - goal) <= 0.1;
+      reached += hit;
+      if (!hit)
+        misses.push_back("goal " + formatShort(goal) + ", seed " + std::to_string(seed) + ": true angle " +
+                         formatShort(world.trueAngle()) + "; " + out.message);
       const FrictionFit& fit = world.estimator().estimate();
       mu_err.push_back(std::abs(fit.mu - spec.true_mu) / spec.true_mu);
       xi_err.push_back(std::abs(fit.xi - spec.true_xi) / spec.true_xi);
@@ -105,6 +112,8 @@ void attemptsTable() {
                 *std::max_element(attempts.begin(), attempts.end()), reached, kSeeds, 100 * median(mu_err),
                 100 * median(xi_err));
   }
+  if (!misses.empty()) std::printf("\nThe runs that missed:\n");
+  for (const std::string& m : misses) std::printf("- %s\n", m.c_str());
 }
 }  // namespace
 
