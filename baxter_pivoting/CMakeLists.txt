@@ -100,6 +100,16 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include PRIVATE ${urdfdom
 target_link_libraries(${PROJECT_NAME}_core PUBLIC
   Ceres::ceres ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils ${urdfdom_LIBRARIES} Threads::Threads)
 
+# ---- The parameter schema (config/schema.yaml) -----------------------------------------------------
+# scripts/param_schema turns it into the C++ table the nodes' parameter tests check the loaders
+# against (every key just outside its range refused by name).
+set(PIVOT_SCHEMA_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/schema_include)
+add_custom_command(OUTPUT ${PIVOT_SCHEMA_INCLUDE_DIR}/${PROJECT_NAME}/param_schema.h
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/param_schema cxx ${PIVOT_SCHEMA_INCLUDE_DIR}/${PROJECT_NAME}/param_schema.h
+  DEPENDS ${PROJECT_SOURCE_DIR}/config/schema.yaml ${PROJECT_SOURCE_DIR}/scripts/param_schema
+  COMMENT "param_schema.h from config/schema.yaml")
+add_custom_target(${PROJECT_NAME}_param_schema DEPENDS ${PIVOT_SCHEMA_INCLUDE_DIR}/${PROJECT_NAME}/param_schema.h)
+
 # ---- Nodes, their launch tests and benches: one CMake file per area in cmake/areas/. -------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -175,6 +185,9 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   # Every node and test type the launch and test files name exists (after `catkin_make tests`).
   add_rostest(test/ros/launch_executables.test)
+  # config/*.yaml and docs/parameters.md hold what config/schema.yaml says (no ROS master).
+  catkin_run_tests_target(schema param_schema param_schema.xml
+    COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/param_schema check ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/param_schema.xml")
 endif()
 
 # ---- Install ---------------------------------------------------------------------------------------

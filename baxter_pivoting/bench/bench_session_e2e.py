@@ -46,7 +46,7 @@ def measure(case):
     port = use_free_master()
     args = ["world_mu:=%r" % TRUE_MU, "world_xi:=%r" % TRUE_XI]
     if case == "tilted":
-        args.append("executor_overrides:=" + os.path.join(package_path(), "config", "fig8_tilted_pose.yaml"))
+        args.append("shared_overrides:=" + os.path.join(package_path(), "config", "fig8_tilted_pose.yaml"))
     with demo_launch(port, "bench_session_" + case, args):
         return run(case)
 

@@ -32,10 +32,13 @@ function(pivot_add_test_node name)
 endfunction()
 
 # pivot_add_params_test(<node> <loader sources...>): config/<yaml> against the node's loader (every
-# key read, every key read there): the test node test_<node>_node_params built from
+# key read, every key read there, every config/schema.yaml range enforced): the test node test_<node>_node_params built from
 # test/ros/test_<node>_node_params.cpp and the loader's sources, and test/ros/<node>_node_params.test.
 function(pivot_add_params_test node)
   pivot_add_test_node(test_${node}_node_params test/ros/test_${node}_node_params.cpp ${ARGN})
+  # The schema's table (baxter_pivoting/param_schema.h), generated from config/schema.yaml.
+  target_include_directories(${PROJECT_NAME}_test_${node}_node_params PRIVATE ${PIVOT_SCHEMA_INCLUDE_DIR})
+  add_dependencies(${PROJECT_NAME}_test_${node}_node_params ${PROJECT_NAME}_param_schema)
   add_rostest(test/ros/${node}_node_params.test DEPENDENCIES ${PROJECT_NAME}_test_${node}_node_params)
 endfunction()
 

@@ -1,11 +1,9 @@
 # The executor (private parameters of node /pivot/executor; launch/executor.launch).
-# Shared settings come from /pivot: side, tool/* (config/tool.yaml), gripper mapping and frames
-# (config/robot.yaml).
-# This file is the one source of each key's meaning and default; the code has no defaults of its
-# own. Each key's valid range sits in src/nodes/executor/executor_parameters.def (the plain
-# numbers, a line each in this file's order) or the loader (executor_settings.cpp: the rest).
-# Every key is required, and the node refuses at start-up a private key it does not read
-# (test/ros/executor_node_params.test checks both ways).
+# Shared settings come from /pivot: side, tool/* (config/tool.yaml), the start pose, the gripper's
+# mapping and timing, and frames (config/robot.yaml).
+# config/schema.yaml defines every key (type, unit, range, meaning); this file holds the defaults,
+# and the test param_schema checks that they agree. Every key is required, and the node refuses at
+# start-up a private key it does not read (test/ros/executor_node_params.test checks both ways).
 default_tolerance: 0.1        # rad, when a goal's tolerance is 0 (the paper's delta)
 default_max_attempts: 8       # when a goal's max_attempts is 0 (the paper's Fig. 9 needed 8)
 limits:                       # goals outside these are rejected with the reason
@@ -13,15 +11,6 @@ limits:                       # goals outside these are rejected with the reason
   max_target: 1.75
   max_tolerance: 0.5          # rad
   max_attempts: 50
-# Start pose, chain order s0 s1 e0 e1 w0 w1 w2 (rad): the pivot axis (finger-closing axis) vertical,
-# so the tool turns in the horizontal plane, and parallel to the wrist pitch w1, whose turn both
-# swings the pivot point along r_perp and turns the gripper about the pivot axis (a wrist flick,
-# with a share r / (r + lever) of theta_dot_0 from the gripper's turn); the gripper points 45 degrees outward, pivot point at
-# (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
-# at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md, "Start pose").
-start_pose:
-  left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
-  right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
 start_pose_tolerance: 0.01    # rad per joint: arrived
 position_speed_ratio: 0.6     # /robot/limb/<side>/set_speed_ratio for the return to the start pose
 moves_in_velocity_mode: false # the return to the start pose and the moves onto a target pose: streamed as
@@ -77,9 +66,6 @@ stage2:
   release_sync_offset: 0.0    # s after the stop command at which the fingers reach d*
 gripper:
   configure_velocity: 100.0   # % of the maximum finger speed, sent with `configure` before each goal
-  latency: 0.05               # s from a command to the fingers moving
-  speed: 0.0833               # m/s of finger separation at that velocity (200 %/s x 0.4167 mm/%)
-  grip_percent: 0.0           # position that grips the tool firmly (fingers stop on it)
 gravity: 9.81                 # m/s^2 along -z of the base frame
 horizontal_threshold: 0.05    # m/s^2: less in-plane gravity than this counts as the horizontal plane
 plan_method: ""               # empty: the planner's default

@@ -1,4 +1,4 @@
-# The robot side shared by the simulated Baxter and the executor (loaded into /pivot).
+# The robot side shared by the simulated Baxter, the executor and the planner (loaded into /pivot).
 # Electric gripper, extended_narrow fingers: each percent of Baxter's gripper position widens the
 # finger separation by 0.4167 mm (2 x 0.020833 m stroke over 100 %). closed_distance is the
 # separation at 0 %: 16 mm (the inner-face gap of extended_narrow slot 2, paddle tips), so the
@@ -7,8 +7,23 @@
 gripper:
   closed_distance: 0.016      # m at position 0 %
   metres_per_percent: 0.0004167
+  latency: 0.05               # s from a command to the fingers moving
+  speed: 0.0833               # m/s of finger separation at the executor's gripper/configure_velocity
+                              # (200 %/s x 0.4167 mm/%)
+  grip_percent: 0.0           # % position that grips the tool firmly in stage 1 (fingers stop on it)
 base_frame: base              # root of /robot_description
 pivot_frame: pivot            # fixed to <side>_gripper at the finger contact point (launch/pivot_frames.launch)
+
+# The executor's start pose (the planner computes the velocity envelope from it too), chain order
+# s0 s1 e0 e1 w0 w1 w2 (rad): the pivot axis (finger-closing axis) vertical, so the tool turns in the
+# horizontal plane, and parallel to the wrist pitch w1, whose turn both swings the pivot point along
+# r_perp and turns the gripper about the pivot axis (a wrist flick, with a share r / (r + lever) of
+# theta_dot_0 from the gripper's turn); the gripper points 45 degrees outward, pivot point at
+# (0.80, +-0.27, 0.22) m. Over the whole stage-1 motion the joint limits allow theta_dot_0 = 17 rad/s
+# at any tool angle 0 .. 0.9 rad (found by a search over poses; see docs/executor.md, "Start pose").
+start_pose:
+  left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
+  right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
 
 # Joint acceleration limits, rad/s^2, chain order s0 s1 e0 e1 w0 w1 w2: what each joint can do at
 # the executor's start pose with the gripper and the paper's tool, (effort - |gravity torque|) / M_ii

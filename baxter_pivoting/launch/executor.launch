@@ -5,7 +5,7 @@
   <arg name="side" default="left"/>
   <arg name="csv_path" default=""/>
   <arg name="config" default="$(find baxter_pivoting)/config/executor.yaml"/>
-  <!-- A second file loaded on top (e.g. config/fig8_tilted_pose.yaml). -->
+  <!-- A second file loaded over config/executor.yaml (e.g. test/ros/moves_in_velocity_mode.yaml). -->
   <arg name="overrides" default=""/>
   <rosparam command="load" file="$(find baxter_pivoting)/config/tool.yaml" ns="/pivot"/>
   <rosparam command="load" file="$(find baxter_pivoting)/config/robot.yaml" ns="/pivot"/>

@@ -13,8 +13,9 @@
 <launch>
   <arg name="target" default="0.79"/>   <!-- for scripts/run_demo; the launch itself sends no goal -->
   <arg name="side" default="left"/>
-  <arg name="mu" default="0.00568"/>
-  <arg name="xi" default="11.976"/>
+  <!-- empty: config/tool.yaml's initial_friction -->
+  <arg name="mu" default=""/>
+  <arg name="xi" default=""/>
   <!-- The simulated world (launch/sim_baxter.launch's args; empty = config/sim.yaml's world/ value). -->
   <!-- The nodes' belief of stage 2 where it differs from config/tool.yaml's release/*: e.g. the
        paper's model, release_coupling:=eq7 release_stop:=instantaneous; the stop across the tool only,
@@ -52,13 +53,16 @@
   <arg name="csv_path" default=""/>
   <!-- Where tag_angle reads its camera (the fault test puts a relay in between). -->
   <arg name="camera" default="camera"/>
-  <!-- Extra executor settings loaded over config/executor.yaml (e.g. a tilted start pose). -->
+  <!-- Extra executor settings loaded over config/executor.yaml (e.g. test/ros/moves_in_velocity_mode.yaml). -->
   <arg name="executor_overrides" default=""/>
+  <!-- Shared /pivot settings loaded last, over config/tool.yaml and robot.yaml (e.g. a tilted start
+       pose: config/fig8_tilted_pose.yaml). -->
+  <arg name="shared_overrides" default=""/>
   <arg name="planner_overrides" default=""/>
   <!-- The nodes' belief of another tool: a yaml file with the keys of config/tool.yaml (e.g. only
        tool: {inertia, mass, radius, d0}), loaded into /pivot over it. The world's tool is world_*'s. -->
   <arg name="tool_overrides" default=""/>
-  <arg name="tag_decimation" default="2.0"/>
+  <arg name="tag_decimation" default=""/>  <!-- empty: config/camera.yaml's detector/decimation -->
 
   <!-- Which nodes are required (their loss ends the whole launch) and which respawn:
        - required: the simulator (sim_baxter, in sim_baxter.launch): it is the robot; without it
@@ -114,9 +118,10 @@
 
   <!-- Last, so that no included file's tool.yaml load puts the paper's values back. -->
   <rosparam if="$(eval tool_overrides != '')" command="load" file="$(arg tool_overrides)" ns="/pivot"/>
+  <rosparam if="$(eval shared_overrides != '')" command="load" file="$(arg shared_overrides)" ns="/pivot"/>
   <param name="/pivot/side" value="$(arg side)"/>
-  <param name="/pivot/initial_friction/mu" value="$(arg mu)"/>
-  <param name="/pivot/initial_friction/xi" value="$(arg xi)"/>
+  <param if="$(eval mu != '')" name="/pivot/initial_friction/mu" type="double" value="$(arg mu)"/>
+  <param if="$(eval xi != '')" name="/pivot/initial_friction/xi" type="double" value="$(arg xi)"/>
   <param if="$(eval release_coupling != '')" name="/pivot/release/coupling" value="$(arg release_coupling)"/>
   <param if="$(eval release_stop != '')" name="/pivot/release/stop" value="$(arg release_stop)"/>
   <param if="$(eval release_stop_split != '')" name="/pivot/release/stop_split" type="bool" value="$(arg release_stop_split)"/>
@@ -130,9 +135,8 @@
     left: [0.7138, 0.5059, -1.4892, 1.7169, 0.5119, 0.5462, 0.0]
     right: [-0.7138, 0.5059, 1.4892, 1.7169, -0.5119, 0.5462, 0.0]
   </rosparam>
-  <!-- The simulated camera's 960x540 frames at decimation 1 cost ~0.3 s each on a busy 2-core
-       machine, too slow for the stillness window; decimation 2 keeps ~20 Hz (the tag is ~45 px). -->
-  <param name="/pivot/tag_angle/detector/decimation" value="$(arg tag_decimation)"/>
+  <param if="$(eval tag_decimation != '')" name="/pivot/tag_angle/detector/decimation" type="double"
+         value="$(arg tag_decimation)"/>
 
   <include if="$(arg rviz)" file="$(find baxter_pivoting)/launch/pivot_markers.launch"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find baxter_pivoting)/config/pivot.rviz"/>

@@ -73,7 +73,7 @@ class E2ESafety(unittest.TestCase):
             rospy.sleep(0.02)
         self.assertIsNotNone(g)
         self.assertEqual(g.gripping, 1, "gripper not gripping after the cancel (position %.1f %%)" % g.position)
-        self.assertLessEqual(g.position, rospy.get_param("/pivot/executor/gripper/grip_percent") + 1.0)
+        self.assertLessEqual(g.position, rospy.get_param("/pivot/gripper/grip_percent") + 1.0)
 
         # And the executor takes a new goal afterwards (it is no longer busy).
         state3, result3 = self.client.run(10.0, 10.0)

@@ -108,6 +108,16 @@ TEST(EstimatorParams, AMissingKeyNamesItself) {
                           "identifiability_log_sigma");
 }
 
+// config/schema.yaml's ranges are the loader's, the shared gripper mapping's too (one range for every
+// node: the estimator's once differed from the executor's).
+TEST(EstimatorParams, EverySchemaRangeIsTheLoaders) {
+  ros::NodeHandle shared("/pivot");
+  const std::size_t checked = test::expectSchemaRangesEnforced(
+      [&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "/pivot/friction_estimator",
+      {"release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent"});
+  EXPECT_GE(checked, 18u);
+}
+
 }  // namespace
 }  // namespace baxter_pivoting
 

@@ -246,7 +246,7 @@ class ExecutorNode(unittest.TestCase):
         while self.robot.last_command().mode != JointCommand.POSITION_MODE and time.time() < deadline:
             time.sleep(0.01)
         self.assertEqual(self.robot.last_command().mode, JointCommand.POSITION_MODE)
-        pose = rospy.get_param("/pivot/executor/start_pose/left")
+        pose = rospy.get_param("/pivot/start_pose/left")
         with self.robot.lock:
             for q, p in zip(self.robot.q, pose):
                 self.assertAlmostEqual(q, p, delta=0.02)

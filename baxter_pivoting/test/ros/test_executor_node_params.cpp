@@ -33,7 +33,7 @@ TEST(ExecutorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(s.timeouts.estimate, yamlValue("timeouts/estimate"));
   EXPECT_DOUBLE_EQ(s.timeouts.reset, yamlValue("timeouts/reset"));
   EXPECT_DOUBLE_EQ(s.late_step, yamlValue("stage1/late_step"));
-  EXPECT_DOUBLE_EQ(s.gripper_timing.speed, yamlValue("gripper/speed"));
+  EXPECT_DOUBLE_EQ(s.gripper_timing.speed, test::sharedValue("gripper/speed"));
   EXPECT_DOUBLE_EQ(s.limits.max_target, yamlValue("limits/max_target"));
 }
 
@@ -108,6 +108,17 @@ TEST(ParamReader, TablesReadEveryRowAndNameTheBadOne) {
   EXPECT_EQ(validated(own, "checked", Checked{2.0}).x, 2.0);
   expectNamed([&] { validated(own, "checked", Checked{-1.0}); }, "parameter /reader_tables/checked: x < 0");
   ros::NodeHandle("/").deleteParam("reader_tables");
+}
+
+// config/schema.yaml's ranges are the loader's: every private key and every shared one it reads is
+// refused just outside its range, naming the key.
+TEST(ExecutorParams, EverySchemaRangeIsTheLoaders) {
+  ros::NodeHandle shared("/pivot");
+  const std::size_t checked = test::expectSchemaRangesEnforced(
+      [&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "/pivot/executor",
+      {"tool/radius", "release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent",
+       "gripper/latency", "gripper/speed", "gripper/grip_percent"});
+  EXPECT_GE(checked, 40u);
 }
 
 }  // namespace

@@ -78,6 +78,11 @@ TEST(PlannerParams, AKeyOfTheWrongTypeIsRefusedNamingWhatItHolds) {
   shared.setParam("tool/inertia", inertia);
 }
 
+// config/schema.yaml's ranges are the loader's (the rest the core checks).
+TEST(PlannerParams, EverySchemaRangeIsTheLoaders) {
+  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadPlannerConfig(r); }, "/pivot/planner"), 2u);
+}
+
 }  // namespace
 }  // namespace baxter_pivoting
 

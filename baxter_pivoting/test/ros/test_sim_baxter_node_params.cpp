@@ -116,9 +116,15 @@ TEST(SimBaxterParams, AMissingOrInvalidKeyNamesItself) {
   own.setParam("world/tool/radius", -0.01);
   expectLoadRefusedNaming(load, "world/tool/radius");
   own.setParam("world/tool/radius", radius);
+  const auto accelerations = yamlParam<std::vector<double>>("world/arm/max_acceleration", {});
   own.setParam("world/arm/max_acceleration", std::vector<double>(6, 20.0));
   expectLoadRefusedNaming(load, "world/arm/max_acceleration");
-  own.setParam("world/arm/max_acceleration", yamlParam<std::vector<double>>("world/arm/max_acceleration", {}));
+  own.setParam("world/arm/max_acceleration", accelerations);
+}
+
+// config/schema.yaml's ranges are the loader's.
+TEST(SimBaxterParams, EverySchemaRangeIsTheLoaders) {
+  EXPECT_GE(test::expectSchemaRangesEnforced(load, "/pivot/sim_baxter"), 40u);
 }
 
 }  // namespace

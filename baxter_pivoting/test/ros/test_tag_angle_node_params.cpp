@@ -42,6 +42,11 @@ TEST(TagAngleParams, AMissingKeyNamesItself) {
   expectMissingKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r); }, "tool_frame");
 }
 
+// config/schema.yaml's ranges are the loader's.
+TEST(TagAngleParams, EverySchemaRangeIsTheLoaders) {
+  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadTagAngleConfig(r); }, "/pivot/tag_angle"), 20u);
+}
+
 }  // namespace
 }  // namespace baxter_pivoting
 

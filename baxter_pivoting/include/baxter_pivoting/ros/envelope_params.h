@@ -3,7 +3,7 @@
 //
 // Reads, under `nh` (the /pivot namespace): side, base_frame, tool/{mass,radius,inertia}, release/coupling,
 // joint_acceleration_limits and envelope/* (config/robot.yaml), and /robot_description. The start
-// pose is the caller's (the executor's own start_pose/<side>; the planner reads the executor's).
+// pose is the caller's (both read the shared start_pose/<side>).
 #pragma once
 
 #include <ros/ros.h>
@@ -23,9 +23,11 @@
 
 namespace baxter_pivoting {
 
-/// Whether the configuration asks for an envelope (envelope/enabled, false when absent: the
-/// planner on its own, with only its velocity grid).
-inline bool envelopeEnabled(const ros::NodeHandle& nh) { return optionalParam<bool>(nh, "envelope/enabled", false); }
+/// Whether the configuration asks for an envelope: envelope/enabled, when config/robot.yaml is loaded
+/// (without it, the planner on its own has only its velocity grid).
+inline bool envelopeEnabled(const ros::NodeHandle& nh) {
+  return nh.hasParam("envelope") && requireParam<bool>(nh, "envelope/enabled");
+}
 
 /// envelope/law: "eq7" | "fixed_twist".
 inline Stage1Law loadStage1Law(const ros::NodeHandle& nh) {
@@ -72,7 +74,7 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
   if (!ros::param::get("/robot_description", urdf))
     throw ParameterError("envelope/enabled is true but /robot_description is not set");
   const std::string side = requireParam<std::string>(nh, "side");
-  const std::string base = optionalParam<std::string>(nh, "base_frame", "base");
+  const std::string base = requireParam<std::string>(nh, "base_frame");
   const double lo = requireParam<double>(nh, "envelope/angles/min"), hi = requireParam<double>(nh, "envelope/angles/max"),
                step = requireParam<double>(nh, "envelope/angles/step");
   if (!(step > 0.0) || !(hi >= lo) || (hi - lo) / step > 1000.0)

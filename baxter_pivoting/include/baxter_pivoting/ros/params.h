@@ -217,6 +217,17 @@ T validated(const ros::NodeHandle& nh, const std::string& name, T value) {
   return value;
 }
 
+/// The gripper's position mapping shared by every node (config/robot.yaml, /pivot/gripper): the
+/// finger separation at 0 % and per percent, each with the one range config/schema.yaml gives it.
+struct GripperMappingParams {
+  double closed_distance;     ///< m, gripper/closed_distance
+  double metres_per_percent;  ///< m/%, gripper/metres_per_percent
+};
+inline GripperMappingParams loadGripperMappingParams(const ros::NodeHandle& nh) {
+  return {requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2),
+          requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002)};
+}
+
 /// The shared tool description, `tool/{inertia,mass,radius,d0}` under `nh` (config/tool.yaml,
 /// loaded into /pivot), validated by the core.
 inline ToolParameters loadToolParameters(const ros::NodeHandle& nh) {
@@ -228,12 +239,15 @@ inline ToolParameters loadToolParameters(const ros::NodeHandle& nh) {
   return validated(nh, "tool", tool);
 }
 
-/// Friction from `<prefix>/{mu,xi}` plus the shared static coefficient `tool/static_friction`
-/// (0 or absent = equal to xi).
+/// The shared static coefficient `tool/static_friction` (0 = equal to xi), required like the rest of
+/// config/tool.yaml.
+inline double loadStaticFriction(const ros::NodeHandle& nh) { return requireParam<double>(nh, "tool/static_friction"); }
+
+/// Friction from `<prefix>/{mu,xi}` plus the shared static coefficient `tool/static_friction`.
 inline FrictionParameters<double> loadFriction(const ros::NodeHandle& nh, const std::string& prefix) {
   const double mu = requireParam<double>(nh, prefix + "/mu");
   const double xi = requireParam<double>(nh, prefix + "/xi");
-  const double gamma = optionalParam<double>(nh, "tool/static_friction", 0.0);
+  const double gamma = loadStaticFriction(nh);
   return validated(nh, prefix, FrictionParameters<double>::withStaticOrXi(mu, xi, gamma));
 }
 

@@ -1,4 +1,4 @@
-// The release model's belief from the parameter server (ROS side only): config/robot.yaml release/*,
+// The release model's belief from the parameter server (ROS side only): config/tool.yaml release/*,
 // read by the planner, the friction estimator and the executor through this one reader.
 #pragma once
 
@@ -27,6 +27,9 @@ struct ReleaseBelief {
   bool ramp_slip = true;
 };
 
+/// gripper/grip_percent (config/robot.yaml): the position that grips the tool in stage 1.
+inline double loadGripPercent(const ros::NodeHandle& nh) { return requireParamInRange(nh, "gripper/grip_percent", 0.0, 100.0); }
+
 /// Throws ParameterError naming the bad key.
 inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
   ReleaseBelief b;
@@ -39,20 +42,19 @@ inline ReleaseBelief loadReleaseBelief(const ros::NodeHandle& nh) {
   const std::string stop = requireParam<std::string>(nh, "release/stop");
   const double deceleration = requireParamInRange(nh, "release/stop_deceleration", 1.0, 1e6);
   b.stop_split = requireParam<bool>(nh, "release/stop_split");
-  // The fingers open to d* at the executor's gripper speed while the arm still cruises (the cruise's
-  // curve then slips the tool: StopProfile::opening_speed); without the executor's parameters (a
-  // planner on its own) the tool is taken as held until the stop.
-  const double opening = nh.hasParam("executor/gripper/speed")
-                             ? requireParamInRange(nh, "executor/gripper/speed", 1e-4, 10.0)
-                             : 0.0;
+  // The fingers open to d* at the gripper's speed while the arm still cruises (the cruise's curve then
+  // slips the tool: StopProfile::opening_speed); without the robot's parameters (config/robot.yaml:
+  // a planner on its own) the tool is taken as held until the stop.
+  const bool robot = nh.hasParam("gripper/speed");
+  const double opening = robot ? requireParamInRange(nh, "gripper/speed", 1e-4, 10.0) : 0.0;
   b.ramp_slip = requireParam<bool>(nh, "release/ramp_slip");
-  // Stage 1 grips the tool at the executor's grip_percent (config/robot.yaml's mapping); without the
-  // executor's parameters, or without the envelope's ramp per angle, the grip is taken to hold.
-  const double grip = b.ramp_slip && nh.hasParam("executor/gripper/grip_percent")
-                          ? requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2) +
-                                requireParamInRange(nh, "executor/gripper/grip_percent", 0.0, 100.0) *
-                                    requireParamInRange(nh, "gripper/metres_per_percent", 1e-7, 0.01)
-                          : 0.0;
+  // Stage 1 grips the tool at gripper/grip_percent (config/robot.yaml's mapping); without the robot's
+  // parameters, or without the envelope's ramp per angle, the grip is taken to hold.
+  double grip = 0.0;
+  if (b.ramp_slip && robot) {
+    const GripperMappingParams mapping = loadGripperMappingParams(nh);
+    grip = mapping.closed_distance + loadGripPercent(nh) * mapping.metres_per_percent;
+  }
   if (stop == "instantaneous") {
     b.stop = StopProfile::instantaneous();
   } else if (stop == "fixed" || stop == "envelope") {

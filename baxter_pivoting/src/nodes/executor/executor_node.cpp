@@ -31,7 +31,7 @@ baxter_pivoting::ArmKinematics loadKinematics(const ros::NodeHandle& nh, const b
   for (size_t i = 0; i < limits.size(); ++i) {
     const double q = s.start_pose[static_cast<long>(i)];
     if (q < limits[i].lower || q > limits[i].upper)
-      throw std::runtime_error("parameter ~start_pose/" + s.side + ": " + kinematics.jointNames()[i] + " = " +
+      throw std::runtime_error("parameter /pivot/start_pose/" + s.side + ": " + kinematics.jointNames()[i] + " = " +
                                baxter_pivoting::formatNumber(q) + " is outside its limits");
   }
   return kinematics;

@@ -14,13 +14,13 @@
 namespace baxter_pivoting {
 
 namespace {
-Eigen::VectorXd startPose(ParamReader& p, const std::string& side) {
-  // One pose per side in the yaml; a launch may override it (e.g. the tilted-gripper test).
+Eigen::VectorXd startPose(const ros::NodeHandle& nh, const std::string& side) {
+  // Shared (config/robot.yaml: the planner computes the envelope from it too), one pose per side; a
+  // launch may override it (e.g. the tilted-gripper test).
   const std::string name = "start_pose/" + side;
-  p.allow(std::string("start_pose/") + (side == "left" ? "right" : "left"));
-  std::vector<double> pose = p.require<std::vector<double>>(name);
+  std::vector<double> pose = requireParam<std::vector<double>>(nh, name);
   if (pose.size() != 7)
-    throw ParameterError("parameter " + p.resolve(name) + " must list 7 joint angles (got " +
+    throw ParameterError("parameter " + nh.resolveName(name) + " must list 7 joint angles (got " +
                          formatNumber(pose.size()) + ")");
   return Eigen::Map<Eigen::VectorXd>(pose.data(), static_cast<Eigen::Index>(pose.size()));
 }
@@ -45,10 +45,14 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.base_frame = requireParam<std::string>(nh, "base_frame");
   s.pivot_frame = requireParam<std::string>(nh, "pivot_frame");
   s.tip_link = s.side + "_gripper";
-  s.gripper_mapping.closed_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
-  s.gripper_mapping.open_distance =
-      s.gripper_mapping.closed_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002);
+  const GripperMappingParams mapping = loadGripperMappingParams(nh);
+  s.gripper_mapping.closed_distance = mapping.closed_distance;
+  s.gripper_mapping.open_distance = mapping.closed_distance + 100.0 * mapping.metres_per_percent;
   s.gripper_mapping = validated(nh, "gripper", s.gripper_mapping);
+  s.grip_percent = loadGripPercent(nh);
+  s.gripper_timing.latency = requireParamInRange(nh, "gripper/latency", 0.0, 2.0);
+  s.gripper_timing.speed = requireParamInRange(nh, "gripper/speed", 1e-4, 10.0);
+  s.start_pose = startPose(nh, s.side);
 
   // ---- Private (config/executor.yaml) ----
   s.default_tolerance = p.inRange("default_tolerance", 1e-4, 1.0);
@@ -60,14 +64,11 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
       static_cast<unsigned>(p.intInRange("limits/max_attempts", static_cast<int>(s.default_max_attempts), 1000));
   s.limits.configured_side = s.side;
 
-  s.start_pose = startPose(p, s.side);
   // Every line of executor_parameters.def, one {key, &field, min, max} row each.
   p.inRangeAll({
 #define BAXTER_PIVOTING_EXECUTOR_PARAMETER(field, key, min, max) {key, &s.field, min, max},
 #include "executor_parameters.def"
   });
-  p.inRangeAll({{"gripper/latency", &s.gripper_timing.latency, 0.0, 2.0},
-                {"gripper/speed", &s.gripper_timing.speed, 1e-4, 10.0}});
   s.plan_method = p.require<std::string>("plan_method");
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
   s.closest_if_unreachable = p.require<bool>("identification/closest_if_unreachable");

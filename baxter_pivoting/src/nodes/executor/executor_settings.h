@@ -58,12 +58,14 @@ struct ExecutorSettings {
   unsigned default_max_attempts = 0;
   PivotGoalLimits limits;  ///< limits/*; configured_side = side
 
-  Eigen::VectorXd start_pose;  ///< start_pose/<side>, chain order
+
   // One double per line of executor_parameters.def, NaN until the loader sets it.
 #define BAXTER_PIVOTING_EXECUTOR_PARAMETER(field, key, min, max) double field = kFromYaml;
 #include "executor_parameters.def"
-  GripperMapping gripper_mapping;  ///< /pivot/gripper/* (shared)
-  GripperTiming gripper_timing;    ///< gripper/latency, gripper/speed
+  GripperMapping gripper_mapping;  ///< /pivot/gripper/{closed_distance,metres_per_percent} (shared)
+  GripperTiming gripper_timing;    ///< /pivot/gripper/{latency,speed} (shared)
+  double grip_percent = kFromYaml;  ///< /pivot/gripper/grip_percent (shared)
+  Eigen::VectorXd start_pose;       ///< /pivot/start_pose/<side> (shared), chain order
   std::string plan_method;
   bool vary_finger_distance = false;  ///< identification/vary_finger_distance
   bool closest_if_unreachable = false;  ///< identification/closest_if_unreachable

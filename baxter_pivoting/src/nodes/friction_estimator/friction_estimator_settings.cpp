@@ -32,9 +32,9 @@ ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p, const st
   l.max_angle = max_angle + angle_margin;
   l.max_weight = p.inRange("limits/max_weight", 1e-9, 1e12);
   if (nh.hasParam("gripper/closed_distance")) {
-    l.min_finger_distance = requireParamInRange(nh, "gripper/closed_distance", 0.0, 1.0);
-    l.max_finger_distance =
-        l.min_finger_distance + 100.0 * requireParamInRange(nh, "gripper/metres_per_percent", 1e-9, 1.0);
+    const GripperMappingParams mapping = loadGripperMappingParams(nh);
+    l.min_finger_distance = mapping.closed_distance;
+    l.max_finger_distance = mapping.closed_distance + 100.0 * mapping.metres_per_percent;
   }
   return l;
 }

@@ -30,7 +30,7 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a) {
 PivotMarkers::PivotMarkers(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   frame_ = requireParam<std::string>(nh, "pivot_frame");
   // The bar is drawn 2 r long: the centre of mass mid-bar, as for the paper's tool.
-  drawing_.length = 2.0 * requireParamInRange(nh, "tool/radius", 1e-3, 2.0);
+  drawing_.length = 2.0 * requireParamInRange(nh, "tool/radius", 1e-4, 1.0);
   const double rate = requireParamInRange(pnh, "rate", 0.1, 100.0);
   true_angle_timeout_ = requireParamInRange(pnh, "true_angle_timeout", 0.01, 60.0);
   tool_sub_ = nh.subscribe("tool_angle", 10, &PivotMarkers::onToolAngle, this);

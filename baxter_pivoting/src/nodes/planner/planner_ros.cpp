@@ -14,7 +14,7 @@ namespace baxter_pivoting {
 VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh) {
   if (!envelopeEnabled(nh)) return VelocityEnvelope();
   const std::string side = requireParam<std::string>(nh, "side");
-  const std::vector<double> start = requireParam<std::vector<double>>(nh, "executor/start_pose/" + side);
+  const std::vector<double> start = requireParam<std::vector<double>>(nh, "start_pose/" + side);
   const VelocityEnvelope envelope = loadVelocityEnvelope(nh, start);
   ROS_INFO("planner: velocity envelope over %zu tool angles: theta_dot_0 at most %.2f..%.2f rad/s towards larger, "
            "%.2f..%.2f towards smaller angles",
@@ -27,7 +27,7 @@ VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh) {
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const ToolParameters tool = loadToolParameters(nh);
   const FrictionParameters<double> friction = loadFriction(nh, "initial_friction");
-  static_friction_ = optionalParam<double>(nh, "tool/static_friction", 0.0);
+  static_friction_ = loadStaticFriction(nh);
   ParamReader private_params(pnh);
   PlannerConfig config = loadPlannerConfig(private_params);
   // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.

@@ -21,7 +21,7 @@ class PlannerRos {
 
  private:
   /// The arm's velocity envelope for the configured tool (ros/envelope_params.h) at the executor's
-  /// start pose (/pivot/executor/start_pose/<side>); empty (the grid alone) when /pivot/envelope/enabled is
+  /// start pose (/pivot/start_pose/<side>); empty (the grid alone) when /pivot/envelope/enabled is
   /// not set, as for the planner on its own.
   static VelocityEnvelope loadEnvelope(const ros::NodeHandle& nh);
   bool onPlan(PlanPivot::Request& req, PlanPivot::Response& res);
