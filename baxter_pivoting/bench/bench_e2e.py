@@ -49,11 +49,11 @@ def measure(finger_sigma, out):
     csv = os.path.join(out, "e2e_attempts.csv" if default else "e2e_attempts_stress.csv")
     if os.path.exists(csv):
         os.remove(csv)
-    # The planner's noise model matches the simulated gripper, as a user would configure it.
-    planner_noise = os.path.join(out, "planner_finger_sigma.yaml")
-    with open(planner_noise, "w") as f:
-        f.write("noise:\n  finger_sigma: %r\n" % finger_sigma)
-    args = ["csv_path:=" + csv, "world_finger_sigma:=%g" % finger_sigma, "planner_overrides:=" + planner_noise]
+    # The nodes' finger error (/pivot/finger_sigma) matches the simulated gripper, as a user would configure it.
+    shared_noise = os.path.join(out, "shared_finger_sigma.yaml")
+    with open(shared_noise, "w") as f:
+        f.write("finger_sigma: %r\n" % finger_sigma)
+    args = ["csv_path:=" + csv, "world_finger_sigma:=%g" % finger_sigma, "shared_overrides:=" + shared_noise]
     with demo_launch(port, "bench_e2e", args):
         result = run()
         # Figures like the paper's Figs. 6-9 from every attempt of the bench (bench/out/*.png).

@@ -39,9 +39,9 @@ def measure(sigma):
     port = use_free_master()
     overrides = os.path.join(os.environ.get("TMPDIR", "/tmp"), "bench_planner_contact_%d.yaml" % port)
     with open(overrides, "w") as f:
-        f.write("noise:\n  finger_sigma: %r\n" % sigma)
+        f.write("finger_sigma: %r\n" % sigma)
     with demo_launch(port, "bench_planner_contact", ["world_finger_sigma:=%g" % sigma,
-                                                        "planner_overrides:=" + overrides]):
+                                                        "shared_overrides:=" + overrides]):
         return run(sigma)
 
 
@@ -67,7 +67,7 @@ def run(sigma):
         probe = plan(current_angle=0.0, target_angle=TARGET, gravity=float("nan"),
                      explore_away_from=[rospy.get_param("/pivot/gripper/closed_distance")])
         max_loss = rospy.get_param("/pivot/executor/identification/max_probability_loss")
-        max_contact_loss = rospy.get_param("/pivot/executor/identification/max_contact_loss")
+        max_contact_loss = rospy.get_param("/pivot/max_contact_loss")
         takes_probe = (probe.success and probe.steps_to_goal == plain.steps_to_goal
                        and probe.success_probability >= plain.success_probability - max_loss
                        and probe.contact_loss_probability <= max_contact_loss)

@@ -24,13 +24,9 @@ loss:
 angle_sigma: 0.005          # rad, standard deviation of a measured tool angle: the tag node's error on
                             # rendered frames (bench/RESULTS.md, Tag angle: mean |error| 0.0006-0.001,
                             # max 0.006 rad); the finger error (noise/) comes on top per observation
-noise:
-  # m, the gripper's per-command finger error (repeatability), which every observation's commanded d
-  # carries: an observation whose final angle it moves much (a small squeeze: 0.1 mm of the widest
-  # grip's 0.2 mm) counts for less (residual sd sqrt(angle_sigma^2 + (d theta / d d finger_sigma)^2)).
-  # The planner's noise/finger_sigma replaces it when limits/planner names a planner that has one.
-  # 0: every observation counts alike.
-  finger_sigma: 0.0001
+# The gripper's per-command finger error is the shared /pivot/finger_sigma (config/tool.yaml): an
+# observation whose final angle it moves much (a small squeeze) counts for less (residual sd
+# sqrt(angle_sigma^2 + (d theta / d d finger_sigma)^2)).
 max_iterations: 50          # Ceres iterations per fit
 min_rotation: 0.005         # rad: |observed - start| below this = the tool did not move (rejected)
 stage1_slip:                # stage 1's ramp slipping the tool in the closed grip (docs/model.md, "Stage 1's ramp")

@@ -74,10 +74,8 @@ identification:               # paper Eq. 10 needs attempts that tell viscous (m
                               # identified = false), plan at the widest grip first, then at the finger
                               # distance farthest from this goal's earlier ones (the next farthest when
                               # one is refused), if that is as few steps and ...
-  max_probability_loss: 0.2   # ... at most this much less likely to succeed (planner's noise model)
-  max_contact_loss: 0.01      # ... and at most this likely to lose the tool (PlanPivot contact_loss_probability,
-                              # P(d + finger error >= d0)): the planner's noise/max_contact_loss, the limit its
-                              # own choices keep to; the widest grip, 18.7 mm, loses it 2.3 % at 0.1 mm
+  max_probability_loss: 0.2   # ... at most this much less likely to succeed (planner's noise model), and
+                              # no likelier to lose the tool than /pivot/max_contact_loss (config/tool.yaml)
   closest_if_unreachable: true  # while the estimate is not identified, a target it says no plan reaches gets the
                               # pivot landing closest to it (PlanPivot closest_if_unreachable), whose observation
                               # corrects the estimate: the paper's guess (mu 0.1) turns a light tool (m 0.015 kg,

@@ -28,21 +28,15 @@ q_learning:                 # PyBrain's Q(alpha, gamma) and EpsilonGreedyExplore
   seed: 1
 noise:                      # actuation noise (Sec. III-D) for the robust choice and success_probability
   velocity_sigma: 0.05      # executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
-  finger_sigma: 0.0001      # m, finger distance error ~ N(0, finger_sigma): the gripper's repeatability
-                            # (config/sim.yaml explains why not the paper's 0.5 mm accuracy)
+                            # the finger error is the shared /pivot/finger_sigma (config/tool.yaml)
   samples: 5                # Gauss-Hermite nodes per dimension where the landing angle is evaluated
                             # (samples^2 pivots per action), integrated between them; the loss of
                             # contact (d + error >= d0) is counted exactly, not sampled
-  max_contact_loss: 0.01    # avoid actions likelier than this to lose the tool, P(d + finger error >= d0),
-                            # when an equally short one is not
-  keep_tool_first: true     # dp: a plan whose every grip stays within max_contact_loss comes before a shorter
+  keep_tool_first: true     # dp: a plan whose every grip stays within /pivot/max_contact_loss comes before a shorter
                             # one that does not, when it fits the request's max_steps (the executor: the
                             # attempts left). 0 -> 0.79 rad at the paper's friction then takes 2 steps at
                             # 18.3 mm, not 1 at 18.7 (a 2.3 % loss; > 50 % with fingers 0.2 mm wider than
                             # configured), unless the goal allows one attempt. false: the shortest plan first
-  max_probe_contact_loss: 0.01  # the identification probe's limit (explore_away_from): the widest grip
-                            # within it comes first (18.3 mm at 0.1 mm; 18.7 mm would lose the tool 2.3 %).
-                            # The executor refuses a probe above its identification/max_contact_loss (0.01)
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)

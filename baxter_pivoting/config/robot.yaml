@@ -45,13 +45,13 @@ envelope:
                               # motion by their velocity limits (a wrist flick with w1 at any tool angle);
                               # fixed_twist: the pivot point along r_perp, rotation_fraction of it turning
   rotation_fraction: 0.15     # fixed_twist only
-  damping: 0.005              # damped least squares lambda (executor kinematics/damping)
-  horizon: 0.1                # s: no joint may reach a position limit within it (executor kinematics/horizon)
-  cruise_time: 0.05           # s at full speed before the stop (executor stage1/cruise_time). The executor
+  damping: 0.005              # damped least squares lambda
+  horizon: 0.1                # s: no joint may reach a position limit within it
+  cruise_time: 0.05           # s at full speed before the stop. The executor
                               # cruises longer only when the fingers, which start to move a latency after
                               # the release command, would otherwise open before the cruise: (d0 - d*)/speed
                               # + one command period, 0.032 s at 17.1 mm, within these 0.05 s
-  max_distance: 0.4           # m of pivot-point travel in front of the start pose (executor stage1/max_distance)
+  max_distance: 0.4           # m of pivot-point travel in front of the start pose
   max_grip_torque: 0.028      # N m the closed grip may pass to the tool while stage 1 accelerates it: the
                               # executor's 8 m/s^2 and 30 rad/s^2 for the paper tool, (J/r) a + J alpha
   max_stop_time: 0.05         # s the stage-2 stop may take at joint_acceleration_limits. The release model

@@ -78,7 +78,8 @@
   default: 0.0
   level: operator
   meaning: >-
-    gamma, holding torque gamma (d0 - d); 0 = equal to xi
+    gamma of the holding torque gamma (d0 - d) the closed grip passes to the tool before it slips;
+    0 = equal to xi
 
 /pivot/initial_friction/mu:
   file: tool.yaml
@@ -98,6 +99,33 @@
   level: operator
   meaning: >-
     the Coulomb x stiffness coefficient likewise (the demo's wrong guess is mu 0.1, xi 1)
+
+/pivot/finger_sigma:
+  file: tool.yaml
+  type: double
+  unit: m
+  default: 0.0001
+  range: [0.0, 0.01]
+  level: operator
+  meaning: >-
+    the gripper's per-command finger error ~ N(0, finger_sigma), its repeatability (config/sim.yaml
+    explains why not the paper's 0.5 mm accuracy): the planner's noise model (robust choice,
+    success_probability) and the estimator's weight of each observation, whose final angle it moves
+    (residual sd sqrt(angle_sigma^2 + (d theta / d d finger_sigma)^2)); 0: every observation counts
+    alike
+
+/pivot/max_contact_loss:
+  file: tool.yaml
+  type: double
+  unit: ''
+  default: 0.01
+  range: [0.0, 1.0]
+  level: expert
+  meaning: >-
+    the probability P(d + finger error >= d0) of losing the tool a grip may risk: the planner avoids
+    likelier actions when an equally short one is not (noise/keep_tool_first), its identification
+    probe (explore_away_from) takes the widest grip within it (18.3 mm at 0.1 mm; 18.7 mm would lose
+    the tool 2.3 %), and the executor refuses a probe above it
 
 /pivot/release/coupling:
   file: tool.yaml
@@ -311,7 +339,7 @@
   range: [0.0, 1.0]
   level: expert
   meaning: >-
-    damped least squares lambda (executor kinematics/damping)
+    damped least squares lambda
 
 /pivot/envelope/horizon:
   file: robot.yaml
@@ -321,7 +349,7 @@
   range: [0.0, 10.0]
   level: expert
   meaning: >-
-    no joint may reach a position limit within it (executor kinematics/horizon)
+    no joint may reach a position limit within it
 
 /pivot/envelope/cruise_time:
   file: robot.yaml
@@ -331,7 +359,7 @@
   range: [0.0, 10.0]
   level: expert
   meaning: >-
-    s at full speed before the stop (executor stage1/cruise_time). The executor cruises longer only
+    s at full speed before the stop. The executor cruises longer only
     when the fingers, which start to move a latency after the release command, would otherwise open
     before the cruise: (d0 - d*)/speed + one command period, 0.032 s at 17.1 mm, within these 0.05 s
 
@@ -343,7 +371,7 @@
   range: [0.001, 10.0]
   level: expert
   meaning: >-
-    m of pivot-point travel in front of the start pose (executor stage1/max_distance)
+    m of pivot-point travel in front of the start pose
 
 /pivot/envelope/max_grip_torque:
   file: robot.yaml
@@ -457,7 +485,8 @@
   allowed: [standard_narrow, standard_wide, extended_narrow, extended_wide, custom]
   level: operator
   meaning: >-
-    standard_narrow | standard_wide | extended_narrow | extended_wide | custom
+    the fingers mounted, as Rethink's rethink_electric_gripper.xacro names them (with finger_length
+    they place the pivot frame, launch/pivot_frames.launch); custom: any finger_length
 
 /pivot/gripper/finger_length:
   file: gripper.yaml
@@ -828,17 +857,6 @@
   meaning: >-
     ... at most this much less likely to succeed (planner's noise model)
 
-/pivot/executor/identification/max_contact_loss:
-  file: executor.yaml
-  type: double
-  unit: ''
-  default: 0.01
-  range: [0.0, 1.0]
-  level: expert
-  meaning: >-
-    ... and at most this likely to lose the tool (PlanPivot contact_loss_probability, P(d + finger
-    error >= d0)): the planner's noise/max_contact_loss, the limit its own choices keep to; the
-    widest grip, 18.7 mm, loses it 2.3 % at 0.1 mm
 
 /pivot/executor/identification/closest_if_unreachable:
   file: executor.yaml
@@ -1133,15 +1151,6 @@
   meaning: >-
     executed velocity = alpha x commanded, alpha ~ N(1, velocity_sigma)
 
-/pivot/planner/noise/finger_sigma:
-  file: planner.yaml
-  type: double
-  unit: m
-  default: 0.0001
-  level: expert
-  meaning: >-
-    finger distance error ~ N(0, finger_sigma): the gripper's repeatability (config/sim.yaml
-    explains why not the paper's 0.5 mm accuracy)
 
 /pivot/planner/noise/samples:
   file: planner.yaml
@@ -1154,15 +1163,6 @@
     action), integrated between them; the loss of contact (d + error >= d0) is counted exactly, not
     sampled
 
-/pivot/planner/noise/max_contact_loss:
-  file: planner.yaml
-  type: double
-  unit: ''
-  default: 0.01
-  level: expert
-  meaning: >-
-    avoid actions likelier than this to lose the tool, P(d + finger error >= d0), when an equally
-    short one is not
 
 /pivot/planner/noise/keep_tool_first:
   file: planner.yaml
@@ -1177,16 +1177,6 @@
     fingers 0.2 mm wider than configured), unless the goal allows one attempt. false: the shortest
     plan first
 
-/pivot/planner/noise/max_probe_contact_loss:
-  file: planner.yaml
-  type: double
-  unit: ''
-  default: 0.01
-  level: expert
-  meaning: >-
-    the identification probe's limit (explore_away_from): the widest grip within it comes first
-    (18.3 mm at 0.1 mm; 18.7 mm would lose the tool 2.3 %). The executor refuses a probe above its
-    identification/max_contact_loss (0.01)
 
 /pivot/planner/gravity/g_p:
   file: planner.yaml
@@ -1322,19 +1312,6 @@
     (bench/RESULTS.md, Tag angle: mean |error| 0.0006-0.001, max 0.006 rad); the finger error
     (noise/) comes on top per observation
 
-/pivot/friction_estimator/noise/finger_sigma:
-  file: estimator.yaml
-  type: double
-  unit: m
-  default: 0.0001
-  range: [0.0, 0.01]
-  level: expert
-  meaning: >-
-    the gripper's per-command finger error (repeatability), which every observation's commanded d
-    carries: an observation whose final angle it moves much (a small squeeze: 0.1 mm of the widest
-    grip's 0.2 mm) counts for less (residual sd sqrt(angle_sigma^2 + (d theta / d d
-    finger_sigma)^2)). The planner's noise/finger_sigma replaces it when limits/planner names a
-    planner that has one. 0: every observation counts alike.
 
 /pivot/friction_estimator/max_iterations:
   file: estimator.yaml

@@ -13,6 +13,15 @@ initial_friction:
   mu: 0.00568               # viscous, N m s / rad
   xi: 11.976                # Coulomb x stiffness, N
 
+# The grip as every node believes it (config/sim.yaml world/gripper/* is the simulated truth).
+finger_sigma: 0.0001        # m, the gripper's per-command finger error ~ N(0, finger_sigma), its repeatability
+                            # (config/sim.yaml explains why not the paper's 0.5 mm accuracy): the planner's
+                            # noise model and the estimator's weight of each observation (0: all alike)
+max_contact_loss: 0.01      # P(d + finger error >= d0) a grip may risk losing the tool: the planner avoids
+                            # likelier actions when an equally short one is not, its identification probe
+                            # (explore_away_from) takes the widest grip within it (18.3 mm at 0.1 mm; 18.7 mm
+                            # would lose the tool 2.3 %), and the executor refuses a probe above it
+
 # Stage 2 as the arm performs it (dynamics/release_model.h, docs/model.md "The release"): how the
 # planner, the friction estimator and the executor believe the arm's motion becomes the released
 # tool's rotation. The simulated world has its own, config/sim.yaml world/*. The paper's model

@@ -23,7 +23,7 @@ using test::yamlValue;
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot"), own("~");
   const FrictionEstimatorSettings s =
-      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 24u);
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 23u);
 
   // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
   EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
@@ -36,8 +36,7 @@ TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_EQ(toString(s.config.prior_loss), tails);
   EXPECT_DOUBLE_EQ(s.config.xi_max, yamlValue("bounds/xi_max"));
   EXPECT_DOUBLE_EQ(s.config.min_release_slip, yamlValue("stage1_slip/min_measured"));
-  // No planner under /pivot here: the yaml's own finger error.
-  EXPECT_DOUBLE_EQ(s.config.finger_sigma, yamlValue("noise/finger_sigma"));
+  EXPECT_DOUBLE_EQ(s.config.finger_sigma, test::sharedValue("finger_sigma"));
   // No planner grid under /pivot here: the yaml's own limits apply.
   EXPECT_DOUBLE_EQ(s.config.limits.max_initial_velocity,
                    yamlValue("limits/max_initial_velocity") * (1.0 + yamlValue("limits/velocity_margin")));
@@ -68,22 +67,17 @@ TEST(EstimatorParams, ASetPriorIsReadAndAMisspeltKeyIsRefusedNamingIt) {
   own.deleteParam("prior");
 }
 
-TEST(EstimatorParams, ThePlannersFingerErrorIsTheOneTheFitAssumes) {
-  // One override of the planner's noise model (bench_e2e's planner_overrides) sets both.
+TEST(EstimatorParams, TheSharedFingerErrorIsTheOneTheFitAssumes) {
+  // One value, /pivot/finger_sigma, for the planner's noise model and the fit (bench_e2e sets it).
   ros::NodeHandle shared("/pivot");
-  shared.setParam("planner/noise/finger_sigma", 0.0005);
+  const double before = test::sharedValue("finger_sigma");
+  shared.setParam("finger_sigma", 0.0005);
   ParamReader reader{ros::NodeHandle("~")};
   const FrictionEstimatorSettings s = loadFrictionEstimatorSettings(shared, reader);
   EXPECT_DOUBLE_EQ(s.config.finger_sigma, 0.0005);
-  shared.setParam("planner/noise/finger_sigma", -1.0);
-  ParamReader bad{ros::NodeHandle("~")};
-  try {
-    loadFrictionEstimatorSettings(shared, bad);
-    ADD_FAILURE() << "a negative finger sigma was accepted";
-  } catch (const ParameterError& e) {
-    EXPECT_NE(std::string(e.what()).find("noise/finger_sigma"), std::string::npos) << e.what();
-  }
-  shared.deleteParam("planner");
+  shared.setParam("finger_sigma", -1.0);
+  test::expectLoadRefusedNaming([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "finger_sigma");
+  shared.setParam("finger_sigma", before);
 }
 
 TEST(EstimatorParams, EveryKeyIsReadWithTheRampSlipOffToo) {
@@ -114,7 +108,7 @@ TEST(EstimatorParams, EverySchemaRangeIsTheLoaders) {
   ros::NodeHandle shared("/pivot");
   const std::size_t checked = test::expectSchemaRangesEnforced(
       [&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "/pivot/friction_estimator",
-      {"release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent"});
+      {"release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent", "finger_sigma"});
   EXPECT_GE(checked, 18u);
 }
 

@@ -117,7 +117,7 @@ TEST(ExecutorParams, EverySchemaRangeIsTheLoaders) {
   const std::size_t checked = test::expectSchemaRangesEnforced(
       [&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "/pivot/executor",
       {"tool/radius", "release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent",
-       "gripper/latency", "gripper/speed", "gripper/grip_percent"});
+       "gripper/latency", "gripper/speed", "gripper/grip_percent", "max_contact_loss"});
   EXPECT_GE(checked, 40u);
 }
 

@@ -86,7 +86,7 @@ class PlannerNodeTest(unittest.TestCase):
     def test_2b_contact_loss_probability(self):
         # The identification probe picks the distance: away from the closed gripper the widest grip
         # (18.7 mm), away from that the firmest (17.1 mm).
-        sigma = rospy.get_param('/pivot/planner/noise/finger_sigma')
+        sigma = rospy.get_param('/pivot/finger_sigma')
         d0 = rospy.get_param('/pivot/tool/d0')
         tail = lambda d: 0.5 * math.erfc((d0 - d) / sigma / math.sqrt(2.0))  # P(d + error >= d0)
         wide = self.plan(request(0.0, 0.52, away=[0.016]))

@@ -22,7 +22,7 @@ using test::yamlParam;
 using test::yamlValue;
 
 TEST(PlannerParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  const PlannerConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadPlannerConfig(r); }, 26u);
+  const PlannerConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, 26u);
 
   // The yaml's numbers arrive, including max_cached_models (whose code default once duplicated it).
   EXPECT_NO_THROW(c.validate(loadToolParameters(ros::NodeHandle("/pivot"))));
@@ -30,22 +30,22 @@ TEST(PlannerParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(c.mdp.velocities.max, yamlValue("velocities/max"));
   EXPECT_DOUBLE_EQ(c.mdp.states.step, yamlValue("states/step"));
   EXPECT_DOUBLE_EQ(c.mdp.tolerance, yamlValue("tolerance"));
-  EXPECT_DOUBLE_EQ(c.noise.max_probe_contact_loss, yamlValue("noise/max_probe_contact_loss"));
+  EXPECT_DOUBLE_EQ(c.noise.max_probe_contact_loss, test::sharedValue("max_contact_loss"));
   EXPECT_DOUBLE_EQ(c.gravity.g_p, yamlValue("gravity/g_p"));
   EXPECT_EQ(static_cast<int>(c.max_cached_models), yamlParam<int>("max_cached_models", -1));
   EXPECT_EQ(static_cast<int>(c.q_learning.seed), yamlParam<int>("q_learning/seed", -1));
 }
 
 TEST(PlannerParams, AMisspeltKeyIsRefusedNamingIt) {
-  expectMisspeltKeyRefused([](ParamReader& r) { return loadPlannerConfig(r); }, "noise/velocity_sigmaa", 0.1);
+  expectMisspeltKeyRefused([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, "noise/velocity_sigmaa", 0.1);
 }
 
 TEST(PlannerParams, AMissingKeyNamesItselfAndAnOutOfRangeOneIsRefused) {
   ros::NodeHandle own("~");
   const int cached = yamlParam<int>("max_cached_models", -1);
-  expectMissingKeyRefused([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
+  expectMissingKeyRefused([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, "max_cached_models");
   own.setParam("max_cached_models", 0);
-  expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(r); }, "max_cached_models");
+  expectLoadRefusedNaming([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, "max_cached_models");
   own.setParam("max_cached_models", cached);
 }
 
@@ -56,7 +56,7 @@ TEST(PlannerParams, AKeyOfTheWrongTypeIsRefusedNamingWhatItHolds) {
   own.setParam("tolerance", std::string("1e-1"));
   try {
     ParamReader reader(own);
-    loadPlannerConfig(reader);
+    loadPlannerConfig(ros::NodeHandle("/pivot"), reader);
     ADD_FAILURE() << "a string tolerance was accepted";
   } catch (const ParameterError& e) {
     const std::string what = e.what();
@@ -80,7 +80,7 @@ TEST(PlannerParams, AKeyOfTheWrongTypeIsRefusedNamingWhatItHolds) {
 
 // config/schema.yaml's ranges are the loader's (the rest the core checks).
 TEST(PlannerParams, EverySchemaRangeIsTheLoaders) {
-  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadPlannerConfig(r); }, "/pivot/planner"), 2u);
+  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, "/pivot/planner", {"finger_sigma", "max_contact_loss"}), 4u);
 }
 
 }  // namespace

@@ -29,10 +29,10 @@ class PlannerV21Test(unittest.TestCase):
     def test_keep_the_tool_first(self):
         """That one step needs the widest grip (18.7 mm: a 2.3 % loss of the tool at the 0.1 mm finger
         sd). With more steps allowed (max_steps 0 = any, or 2), dp answers the first of two at grips
-        within noise/max_contact_loss (noise/keep_tool_first); a negative max_steps is refused."""
+        within /pivot/max_contact_loss (noise/keep_tool_first); a negative max_steps is refused."""
         rospy.wait_for_service('/pivot/plan', timeout=30.0)
         plan = rospy.ServiceProxy('/pivot/plan', PlanPivot)
-        limit = rospy.get_param('/pivot/planner/noise/max_contact_loss')
+        limit = rospy.get_param('/pivot/max_contact_loss')
         self.assertTrue(rospy.get_param('/pivot/planner/noise/keep_tool_first'))
         one = plan(PlanPivotRequest(current_angle=0.0, target_angle=0.79, gravity=float('nan'), method='dp',
                                     max_steps=1))

@@ -228,6 +228,11 @@ inline GripperMappingParams loadGripperMappingParams(const ros::NodeHandle& nh) 
           requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002)};
 }
 
+/// The grip as every node believes it (config/tool.yaml, /pivot): the gripper's per-command finger
+/// error (m) and the probability of losing the tool a grip may risk.
+inline double loadFingerSigma(const ros::NodeHandle& nh) { return requireParamInRange(nh, "finger_sigma", 0.0, 0.01); }
+inline double loadMaxContactLoss(const ros::NodeHandle& nh) { return requireParamInRange(nh, "max_contact_loss", 0.0, 1.0); }
+
 /// The shared tool description, `tool/{inertia,mass,radius,d0}` under `nh` (config/tool.yaml,
 /// loaded into /pivot), validated by the core.
 inline ToolParameters loadToolParameters(const ros::NodeHandle& nh) {

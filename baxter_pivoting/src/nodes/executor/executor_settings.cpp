@@ -50,6 +50,7 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.gripper_mapping.open_distance = mapping.closed_distance + 100.0 * mapping.metres_per_percent;
   s.gripper_mapping = validated(nh, "gripper", s.gripper_mapping);
   s.grip_percent = loadGripPercent(nh);
+  s.max_contact_loss = loadMaxContactLoss(nh);
   s.gripper_timing.latency = requireParamInRange(nh, "gripper/latency", 0.0, 2.0);
   s.gripper_timing.speed = requireParamInRange(nh, "gripper/speed", 1e-4, 10.0);
   s.start_pose = startPose(nh, s.side);

@@ -65,6 +65,7 @@ struct ExecutorSettings {
   GripperMapping gripper_mapping;  ///< /pivot/gripper/{closed_distance,metres_per_percent} (shared)
   GripperTiming gripper_timing;    ///< /pivot/gripper/{latency,speed} (shared)
   double grip_percent = kFromYaml;  ///< /pivot/gripper/grip_percent (shared)
+  double max_contact_loss = kFromYaml;  ///< /pivot/max_contact_loss (shared): a probe above it is refused
   Eigen::VectorXd start_pose;       ///< /pivot/start_pose/<side> (shared), chain order
   std::string plan_method;
   bool vary_finger_distance = false;  ///< identification/vary_finger_distance

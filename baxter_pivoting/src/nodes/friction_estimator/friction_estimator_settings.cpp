@@ -39,16 +39,6 @@ ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p, const st
   return l;
 }
 
-/// The gripper's per-command finger error (config/estimator.yaml, noise): the planner's own
-/// noise/finger_sigma when it has one, so that one override (bench_e2e's planner_overrides) sets
-/// the noise both the plans and the fit assume; the yaml's value is read (and checked) either way.
-double loadFingerSigma(const ros::NodeHandle& nh, ParamReader& p, const std::string& planner) {
-  double sigma = p.inRange("noise/finger_sigma", 0.0, 0.01);
-  if (!planner.empty() && nh.hasParam(planner + "/noise/finger_sigma"))
-    sigma = requireParamInRange(ros::NodeHandle(nh, planner), "noise/finger_sigma", 0.0, 0.01);
-  return sigma;
-}
-
 }  // namespace
 
 FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& nh, ParamReader& p) {
@@ -74,7 +64,7 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
   c.loss = p.parsed("loss/type", parseLossType);
   p.inRangeAll({{"loss/scale", &c.loss_scale, 1e-6, 10.0}, {"angle_sigma", &c.angle_sigma, 1e-6, 1.0}});
   const std::string planner = p.require<std::string>("limits/planner");
-  c.finger_sigma = loadFingerSigma(nh, p, planner);
+  c.finger_sigma = loadFingerSigma(nh);  // shared with the planner (config/tool.yaml)
   c.max_iterations = p.intInRange("max_iterations", 1, 10000);
   p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
                 {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});

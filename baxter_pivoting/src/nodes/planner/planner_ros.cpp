@@ -29,7 +29,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const FrictionParameters<double> friction = loadFriction(nh, "initial_friction");
   static_friction_ = loadStaticFriction(nh);
   ParamReader private_params(pnh);
-  PlannerConfig config = loadPlannerConfig(private_params);
+  PlannerConfig config = loadPlannerConfig(nh, private_params);
   // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
   private_params.refuseUnknownKeys();
   config.mdp.envelope = loadEnvelope(nh);

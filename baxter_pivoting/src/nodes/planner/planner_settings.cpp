@@ -14,8 +14,13 @@ GridSpec loadGrid(ParamReader& p, const std::string& name) {
 }
 }  // namespace
 
-PlannerConfig loadPlannerConfig(ParamReader& p) {
+PlannerConfig loadPlannerConfig(const ros::NodeHandle& shared, ParamReader& p) {
   PlannerConfig c;
+  // The grip, shared with the executor and the estimator (config/tool.yaml): one finger error and
+  // one limit on the risk of losing the tool, for plans and identification probes alike.
+  c.noise.finger_sigma = loadFingerSigma(shared);
+  c.noise.max_contact_loss = loadMaxContactLoss(shared);
+  c.noise.max_probe_contact_loss = c.noise.max_contact_loss;
   c.method = p.require<std::string>("method");
   c.mdp.states = loadGrid(p, "states");
   c.mdp.velocities = loadGrid(p, "velocities");
@@ -35,12 +40,10 @@ PlannerConfig loadPlannerConfig(ParamReader& p) {
                      {"q_learning/max_episodes", &q.max_episodes}});
   q.initial_value = p.require<double>("q_learning/initial_value");
   q.seed = static_cast<std::uint64_t>(p.intInRange("q_learning/seed", 0, 2147483647));
-  p.requireAll<double>({{"noise/velocity_sigma", &noise.velocity_sigma}, {"noise/finger_sigma", &noise.finger_sigma}});
+  noise.velocity_sigma = p.require<double>("noise/velocity_sigma");
   noise.samples = p.require<int>("noise/samples");
   noise.keep_tool_first = p.require<bool>("noise/keep_tool_first");
-  p.requireAll<double>({{"noise/max_contact_loss", &noise.max_contact_loss},
-                        {"noise/max_probe_contact_loss", &noise.max_probe_contact_loss},
-                        {"gravity/g_p", &c.gravity.g_p},
+  p.requireAll<double>({{"gravity/g_p", &c.gravity.g_p},
                         {"gravity/direction", &c.gravity.direction}});
   // Each cached table is states x actions x finger distances; more than a few dozen is a typo.
   c.max_cached_models = static_cast<std::size_t>(p.intInRange("max_cached_models", 1, 64));

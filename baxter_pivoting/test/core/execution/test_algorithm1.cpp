@@ -26,7 +26,7 @@ PlannedPivot plan(double d, int steps, double probability, double velocity = 10.
   return p;
 }
 const GripperMapping kGripper{0.016, 0.057666};
-constexpr double kMaxContactLoss = 0.01;  // config/executor.yaml identification/max_contact_loss
+constexpr double kMaxContactLoss = 0.01;  // /pivot/max_contact_loss (config/tool.yaml)
 }  // namespace
 
 TEST(NeedsIdentification, OnlyWhileUnidentifiedAndEnabled) {
