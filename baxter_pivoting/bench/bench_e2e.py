@@ -78,7 +78,7 @@ def run():
     fig9 = [goal(0.79, 8, 0.1, 1.0) for _ in range(RUNS)]
     one_step = {"%.2f" % t: [goal(t, 1, TRUE_MU, TRUE_XI) for _ in range(ONE_STEP)] for t in (0.52, 0.79)}
     return dict(tolerance=tolerance, fig9=fig9, one_step=one_step,
-                max_velocity=rospy.get_param("/pivot/planner/velocities/max"),
+                max_velocity=rospy.get_param("/pivot/grid/velocities/max"),
                 coupling=rospy.get_param("/pivot/sim_baxter/world/coupling"),
                 release=rospy.get_param("/pivot/release"))
 

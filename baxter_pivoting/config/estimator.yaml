@@ -40,13 +40,9 @@ identifiability_log_sigma: 1.0  # a data-only sd of ln(mu), ln(xi) above this = 
 # What the configuration makes physically possible for an observation; anything outside is refused
 # with a reason (invalid) and the estimate does not move.
 limits:
-  planner: planner          # the planner node (under /pivot) whose velocities/max and states/{min,max}
-                            # bound observations when it has them ("" = always the values below)
-  max_initial_velocity: 15.0  # rad/s, the fastest commanded theta_dot_0 without the planner's grid
-  min_angle: 0.0            # rad, the state range without the planner's
-  max_angle: 1.75
-  velocity_margin: 0.5      # refuse theta_dot_0 above (1 + margin) x the fastest (measured velocities overshoot)
-  angle_margin: 1.0         # rad: start and observed angles may lie this far outside the state range
+  # The fastest velocity and the state range are the planner's grid (/pivot/grid, config/tool.yaml).
+  velocity_margin: 0.5      # refuse theta_dot_0 above (1 + margin) x the grid's fastest (measured velocities overshoot)
+  angle_margin: 1.0         # rad: start and observed angles may lie this far outside the grid's state range
   max_weight: 100.0         # weights are relative, in (0, max_weight]
   # The finger distance must lie in (0, d0) and inside the gripper's range (/pivot/gripper from
   # config/robot.yaml, when loaded). An observed angle further from the start than the tool can

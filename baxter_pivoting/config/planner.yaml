@@ -1,16 +1,8 @@
 # The pivot planner (private parameters of node /pivot/planner; launch/planner.launch).
 # Defaults: both directions up to the paper's 21 rad/s (Figs. 7-9), within the arm's velocity envelope; the paper's
 # first set-up (Sec. V-B, 36 states x 380 actions, 0..15 rad/s) is config/planner_v15.yaml. delta 0.1 rad.
+# Its tool-angle and velocity grids are the shared /pivot/grid/* (config/tool.yaml).
 method: dp                  # default solver: dp (exact dynamic programming) | q_learning (the paper's)
-states:                     # tool-angle grid, rad: min, min + step, ..., max. Below the lowest target
-  min: -0.1                 # (executor limits/min_target 0): a downward pivot that overshoots a little
-                            # leaves the tool where the planner can still plan from
-  max: 1.75
-  step: 0.05
-velocities:                 # initial angular velocity grid, rad/s: the paper's Figs. 7-9 set (0..21 step
-  min: -21.0                # 0.28) in both directions (151 values; negative: pivots towards smaller
-  max: 21.0                 # angles, the mirrored stage 1). The velocity envelope (config/robot.yaml
-  step: 0.28                # envelope/*) removes per state and direction what the arm cannot deliver.
 finger_distances: [0.0171, 0.0175, 0.0179, 0.0183, 0.0187]   # m, each < tool/d0
 tolerance: 0.1              # delta of Eq. 9, rad: the goal is |theta - target| <= delta
 integration:                # the dynamics core's RK4, used only with in-plane gravity (horizontal: closed form)

@@ -100,6 +100,68 @@
   meaning: >-
     the Coulomb x stiffness coefficient likewise (the demo's wrong guess is mu 0.1, xi 1)
 
+/pivot/grid/states/min:
+  file: tool.yaml
+  type: double
+  unit: rad
+  default: -0.1
+  level: expert
+  meaning: >-
+    the planner's tool-angle grid min, min + step, ..., max: its first state, below the lowest
+    target (executor limits/min_target 0), so that a downward pivot that overshoots a little leaves
+    the tool where the planner can still plan from; the friction estimator refuses observations
+    further than limits/angle_margin outside the grid
+
+/pivot/grid/states/max:
+  file: tool.yaml
+  type: double
+  unit: rad
+  default: 1.75
+  level: expert
+  meaning: >-
+    the tool-angle grid's last state
+
+/pivot/grid/states/step:
+  file: tool.yaml
+  type: double
+  unit: rad
+  default: 0.05
+  level: expert
+  meaning: >-
+    the tool-angle grid's step
+
+/pivot/grid/velocities/min:
+  file: tool.yaml
+  type: double
+  unit: rad/s
+  default: -21.0
+  level: expert
+  meaning: >-
+    the planner's initial angular velocity grid: the paper's Figs. 7-9 set (0..21 step 0.28) in both
+    directions (151 values; negative: pivots towards smaller angles, the mirrored stage 1); the
+    velocity envelope (config/robot.yaml envelope/*) removes per state and direction what the arm
+    cannot deliver. config/planner_v15.yaml and planner_v21.yaml are the paper's set-ups
+
+/pivot/grid/velocities/max:
+  file: tool.yaml
+  type: double
+  unit: rad/s
+  default: 21.0
+  range: [1.0e-06, 1000000.0]
+  level: expert
+  meaning: >-
+    the velocity grid's fastest; the friction estimator refuses theta_dot_0 above (1 +
+    limits/velocity_margin) x the grid's fastest
+
+/pivot/grid/velocities/step:
+  file: tool.yaml
+  type: double
+  unit: rad/s
+  default: 0.28
+  level: expert
+  meaning: >-
+    the velocity grid's step
+
 /pivot/finger_sigma:
   file: tool.yaml
   type: double
@@ -969,60 +1031,11 @@
   meaning: >-
     default solver: dp (exact dynamic programming) | q_learning (the paper's)
 
-/pivot/planner/states/min:
-  file: planner.yaml
-  type: double
-  unit: rad
-  default: -0.1
-  level: expert
-  meaning: >-
-    (executor limits/min_target 0): a downward pivot that overshoots a little leaves the tool where
-    the planner can still plan from
 
-/pivot/planner/states/max:
-  file: planner.yaml
-  type: double
-  unit: rad
-  default: 1.75
-  level: expert
-  meaning: >-
-    the tool-angle grid's last state
 
-/pivot/planner/states/step:
-  file: planner.yaml
-  type: double
-  unit: rad
-  default: 0.05
-  level: expert
-  meaning: >-
-    the tool-angle grid's step
 
-/pivot/planner/velocities/min:
-  file: planner.yaml
-  type: double
-  unit: rad/s
-  default: -21.0
-  level: expert
-  meaning: >-
-    0.28) in both directions (151 values; negative: pivots towards smaller
 
-/pivot/planner/velocities/max:
-  file: planner.yaml
-  type: double
-  unit: rad/s
-  default: 21.0
-  level: expert
-  meaning: >-
-    angles, the mirrored stage 1). The velocity envelope (config/robot.yaml
 
-/pivot/planner/velocities/step:
-  file: planner.yaml
-  type: double
-  unit: rad/s
-  default: 0.28
-  level: expert
-  meaning: >-
-    envelope/*) removes per state and direction what the arm cannot deliver.
 
 /pivot/planner/finger_distances:
   file: planner.yaml
@@ -1366,45 +1379,9 @@
   meaning: >-
     a data-only sd of ln(mu), ln(xi) above this = unconstrained
 
-/pivot/friction_estimator/limits/planner:
-  file: estimator.yaml
-  type: string
-  unit: ''
-  default: planner
-  level: expert
-  meaning: >-
-    the planner node (under /pivot) whose velocities/max and states/{min,max} bound observations
-    when it has them ("" = always the values below)
 
-/pivot/friction_estimator/limits/max_initial_velocity:
-  file: estimator.yaml
-  type: double
-  unit: rad/s
-  default: 15.0
-  range: [1.0e-06, 1000000.0]
-  level: expert
-  meaning: >-
-    the fastest commanded theta_dot_0 without the planner's grid
 
-/pivot/friction_estimator/limits/min_angle:
-  file: estimator.yaml
-  type: double
-  unit: rad
-  default: 0.0
-  range: [-1000.0, 1000.0]
-  level: expert
-  meaning: >-
-    the state range without the planner's
 
-/pivot/friction_estimator/limits/max_angle:
-  file: estimator.yaml
-  type: double
-  unit: rad
-  default: 1.75
-  range: [-1000.0, 1000.0]
-  level: expert
-  meaning: >-
-    the state range's top without the planner's
 
 /pivot/friction_estimator/limits/velocity_margin:
   file: estimator.yaml

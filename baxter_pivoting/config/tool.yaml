@@ -13,6 +13,20 @@ initial_friction:
   mu: 0.00568               # viscous, N m s / rad
   xi: 11.976                # Coulomb x stiffness, N
 
+# The planner's model grids (Sec. V-B): the planner plans over them, the friction estimator refuses
+# observations beyond them (its limits/*_margin). config/planner_v15.yaml and planner_v21.yaml,
+# loaded over this into /pivot, are the paper's set-ups.
+grid:
+  states:                     # tool-angle grid, rad: min, min + step, ..., max. Below the lowest target
+    min: -0.1                 # (executor limits/min_target 0): a downward pivot that overshoots a little
+                              # leaves the tool where the planner can still plan from
+    max: 1.75
+    step: 0.05
+  velocities:                 # initial angular velocity grid, rad/s: the paper's Figs. 7-9 set (0..21 step
+    min: -21.0                # 0.28) in both directions (151 values; negative: pivots towards smaller
+    max: 21.0                 # angles, the mirrored stage 1). The velocity envelope (config/robot.yaml
+    step: 0.28                # envelope/*) removes per state and direction what the arm cannot deliver.
+
 # The grip as every node believes it (config/sim.yaml world/gripper/* is the simulated truth).
 finger_sigma: 0.0001        # m, the gripper's per-command finger error ~ N(0, finger_sigma), its repeatability
                             # (config/sim.yaml explains why not the paper's 0.5 mm accuracy): the planner's

@@ -23,7 +23,7 @@ using test::yamlValue;
 TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   ros::NodeHandle shared("/pivot"), own("~");
   const FrictionEstimatorSettings s =
-      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 23u);
+      expectYamlIsTheOnlySource([&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, 19u);
 
   // identifiability_log_sigma and observations_file once had code defaults beside the yaml's.
   EXPECT_DOUBLE_EQ(s.config.identifiability_log_sigma, yamlValue("identifiability_log_sigma"));
@@ -37,9 +37,10 @@ TEST(EstimatorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(s.config.xi_max, yamlValue("bounds/xi_max"));
   EXPECT_DOUBLE_EQ(s.config.min_release_slip, yamlValue("stage1_slip/min_measured"));
   EXPECT_DOUBLE_EQ(s.config.finger_sigma, test::sharedValue("finger_sigma"));
-  // No planner grid under /pivot here: the yaml's own limits apply.
+  // The planner's grid (shared) bounds the observations.
   EXPECT_DOUBLE_EQ(s.config.limits.max_initial_velocity,
-                   yamlValue("limits/max_initial_velocity") * (1.0 + yamlValue("limits/velocity_margin")));
+                   test::sharedValue("grid/velocities/max") * (1.0 + yamlValue("limits/velocity_margin")));
+  EXPECT_DOUBLE_EQ(s.config.limits.min_angle, test::sharedValue("grid/states/min") - yamlValue("limits/angle_margin"));
   // Absent prior = the shared initial guess.
   double mu = NAN;
   shared.getParam("initial_friction/mu", mu);
@@ -108,8 +109,9 @@ TEST(EstimatorParams, EverySchemaRangeIsTheLoaders) {
   ros::NodeHandle shared("/pivot");
   const std::size_t checked = test::expectSchemaRangesEnforced(
       [&](ParamReader& r) { return loadFrictionEstimatorSettings(shared, r); }, "/pivot/friction_estimator",
-      {"release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent", "finger_sigma"});
-  EXPECT_GE(checked, 18u);
+      {"release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent", "finger_sigma",
+       "grid/velocities/max"});
+  EXPECT_GE(checked, 17u);
 }
 
 }  // namespace

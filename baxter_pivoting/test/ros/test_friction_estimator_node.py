@@ -61,7 +61,7 @@ class Latest(object):
 
 def copy_params(src, dst):
     """Copies the node's shared and private parameters into another namespace."""
-    for name in ('tool', 'initial_friction', 'finger_sigma', 'side', 'gripper', 'release'):
+    for name in ('tool', 'initial_friction', 'grid', 'finger_sigma', 'side', 'gripper', 'release'):
         rospy.set_param(dst + '/' + name, rospy.get_param(src + '/' + name))
     rospy.set_param(dst + '/friction_estimator', rospy.get_param(src + '/friction_estimator'))
 

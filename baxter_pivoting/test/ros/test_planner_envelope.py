@@ -14,7 +14,7 @@ class PlannerEnvelopeTest(unittest.TestCase):
     def test_plans_within_the_envelope(self):
         rospy.wait_for_service('/pivot/plan', timeout=60.0)  # the envelope is computed at start-up
         plan = rospy.ServiceProxy('/pivot/plan', PlanPivot)
-        self.assertEqual(rospy.get_param('/pivot/planner/velocities/max'), 21.0)
+        self.assertEqual(rospy.get_param('/pivot/grid/velocities/max'), 21.0)
         for start in (0.0, 0.3):
             r = plan(PlanPivotRequest(current_angle=start, target_angle=0.79, gravity=float('nan'), method='dp'))
             self.assertTrue(r.success, r.message)

@@ -22,13 +22,13 @@ using test::yamlParam;
 using test::yamlValue;
 
 TEST(PlannerParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  const PlannerConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, 26u);
+  const PlannerConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadPlannerConfig(ros::NodeHandle("/pivot"), r); }, 20u);
 
   // The yaml's numbers arrive, including max_cached_models (whose code default once duplicated it).
   EXPECT_NO_THROW(c.validate(loadToolParameters(ros::NodeHandle("/pivot"))));
   EXPECT_EQ(c.method, [] { std::string m; ros::NodeHandle("~").getParam("method", m); return m; }());
-  EXPECT_DOUBLE_EQ(c.mdp.velocities.max, yamlValue("velocities/max"));
-  EXPECT_DOUBLE_EQ(c.mdp.states.step, yamlValue("states/step"));
+  EXPECT_DOUBLE_EQ(c.mdp.velocities.max, test::sharedValue("grid/velocities/max"));
+  EXPECT_DOUBLE_EQ(c.mdp.states.step, test::sharedValue("grid/states/step"));
   EXPECT_DOUBLE_EQ(c.mdp.tolerance, yamlValue("tolerance"));
   EXPECT_DOUBLE_EQ(c.noise.max_probe_contact_loss, test::sharedValue("max_contact_loss"));
   EXPECT_DOUBLE_EQ(c.gravity.g_p, yamlValue("gravity/g_p"));

@@ -12,7 +12,7 @@ class PlannerV21Test(unittest.TestCase):
     def test_079_is_one_step(self):
         rospy.wait_for_service('/pivot/plan', timeout=30.0)
         plan = rospy.ServiceProxy('/pivot/plan', PlanPivot)
-        v = rospy.get_param('/pivot/planner/velocities')
+        v = rospy.get_param('/pivot/grid/velocities')
         self.assertEqual(v['max'], 21.0)
         count = int(round((v['max'] - v['min']) / v['step'])) + 1
         self.assertEqual(count * len(rospy.get_param('/pivot/planner/finger_distances')), 380)

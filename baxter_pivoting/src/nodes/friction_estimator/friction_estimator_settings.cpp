@@ -4,6 +4,8 @@
 
 #include "baxter_pivoting/ros/release_params.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace baxter_pivoting {
@@ -11,20 +13,14 @@ namespace baxter_pivoting {
 namespace {
 
 /// What the configuration makes possible for an observation (config/estimator.yaml, limits): the
-/// fastest velocity and the state range of the planner the executor asks (its private parameters,
-/// when set, so that planner overrides such as planner_v21.yaml carry over), the gripper's range
-/// from the shared robot settings. The yaml's own values are read (and checked) either way.
-ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p, const std::string& planner) {
+/// fastest velocity and the state range of the planner's grids (the shared /pivot/grid, so that
+/// overrides such as planner_v21.yaml carry over), the gripper's range from the shared robot settings.
+ObservationLimits loadLimits(const ros::NodeHandle& nh, ParamReader& p) {
   ObservationLimits l;
-  double fastest = p.inRange("limits/max_initial_velocity", 1e-6, 1e6);
-  double min_angle = p.inRange("limits/min_angle", -1e3, 1e3);
-  double max_angle = p.inRange("limits/max_angle", -1e3, 1e3);
-  if (!planner.empty() && nh.hasParam(planner + "/velocities/max")) {
-    const ros::NodeHandle source(nh, planner);
-    fastest = requireParamInRange(source, "velocities/max", 1e-6, 1e6);
-    min_angle = requireParamInRange(source, "states/min", -1e3, 1e3);
-    max_angle = requireParamInRange(source, "states/max", -1e3, 1e3);
-  }
+  const double fastest = std::max(std::abs(requireParam<double>(nh, "grid/velocities/min")),
+                                  std::abs(requireParamInRange(nh, "grid/velocities/max", 1e-6, 1e6)));
+  const double min_angle = requireParam<double>(nh, "grid/states/min");
+  const double max_angle = requireParam<double>(nh, "grid/states/max");
   const double margin = p.inRange("limits/velocity_margin", 0.0, 10.0);
   l.max_initial_velocity = fastest * (1.0 + margin);
   const double angle_margin = p.inRange("limits/angle_margin", 0.0, 100.0);
@@ -63,12 +59,11 @@ FrictionEstimatorSettings loadFrictionEstimatorSettings(const ros::NodeHandle& n
                 {"bounds/xi_max", &c.xi_max, 1e-12, 1e9}});
   c.loss = p.parsed("loss/type", parseLossType);
   p.inRangeAll({{"loss/scale", &c.loss_scale, 1e-6, 10.0}, {"angle_sigma", &c.angle_sigma, 1e-6, 1.0}});
-  const std::string planner = p.require<std::string>("limits/planner");
   c.finger_sigma = loadFingerSigma(nh);  // shared with the planner (config/tool.yaml)
   c.max_iterations = p.intInRange("max_iterations", 1, 10000);
   p.inRangeAll({{"min_rotation", &c.min_rotation, 0.0, 1.0},
                 {"identifiability_log_sigma", &c.identifiability_log_sigma, 1e-6, 100.0}});
-  c.limits = loadLimits(nh, p, planner);
+  c.limits = loadLimits(nh, p);
   const ReleaseBelief belief = loadReleaseBelief(nh);
   c.opening_speed = belief.stop.opening_speed;
   c.min_release_slip = p.inRange("stage1_slip/min_measured", 0.0, 1.0);

@@ -9,8 +9,9 @@
 namespace baxter_pivoting {
 
 namespace {
-GridSpec loadGrid(ParamReader& p, const std::string& name) {
-  return {p.require<double>(name + "/min"), p.require<double>(name + "/max"), p.require<double>(name + "/step")};
+GridSpec loadGrid(const ros::NodeHandle& shared, const std::string& name) {
+  return {requireParam<double>(shared, name + "/min"), requireParam<double>(shared, name + "/max"),
+          requireParam<double>(shared, name + "/step")};
 }
 }  // namespace
 
@@ -22,8 +23,9 @@ PlannerConfig loadPlannerConfig(const ros::NodeHandle& shared, ParamReader& p) {
   c.noise.max_contact_loss = loadMaxContactLoss(shared);
   c.noise.max_probe_contact_loss = c.noise.max_contact_loss;
   c.method = p.require<std::string>("method");
-  c.mdp.states = loadGrid(p, "states");
-  c.mdp.velocities = loadGrid(p, "velocities");
+  // The grids are shared with the friction estimator (config/tool.yaml, /pivot/grid).
+  c.mdp.states = loadGrid(shared, "grid/states");
+  c.mdp.velocities = loadGrid(shared, "grid/velocities");
   c.mdp.finger_distances = p.require<std::vector<double>>("finger_distances");
   c.mdp.tolerance = p.require<double>("tolerance");
   IntegrationOptions& integration = c.mdp.integration;

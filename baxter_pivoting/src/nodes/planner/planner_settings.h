@@ -8,8 +8,8 @@
 
 namespace baxter_pivoting {
 
-/// Reads every key of config/planner.yaml (all required: the yaml holds the defaults) and the shared
-/// grip, /pivot/{finger_sigma,max_contact_loss} under `shared`; throws ParameterError naming a missing
+/// Reads every key of config/planner.yaml (all required: the yaml holds the defaults) and, under
+/// `shared` (/pivot), the grids grid/{states,velocities} and the grip {finger_sigma,max_contact_loss}; throws ParameterError naming a missing
 /// or out-of-range one. The grids, the Q-learning, noise and gravity settings are range-checked by
 /// PlannerConfig::validate when the planner is built.
 PlannerConfig loadPlannerConfig(const ros::NodeHandle& shared, ParamReader& p);
