@@ -7,8 +7,7 @@
 default_tolerance: 0.1        # rad, when a goal's tolerance is 0 (the paper's delta)
 default_max_attempts: 8       # when a goal's max_attempts is 0 (the paper's Fig. 9 needed 8)
 limits:                       # goals outside these are rejected with the reason
-  min_target: 0.0             # rad; the planner's state grid covers 0 .. 1.75
-  max_target: 1.75
+  min_target: 0.0             # rad; the highest target is the planner's grid's (/pivot/grid/states/max)
   max_tolerance: 0.5          # rad
   max_attempts: 50
 start_pose_tolerance: 0.01    # rad per joint: arrived

@@ -66,7 +66,7 @@ envelope:
   travel_margin: 0.1          # fraction of max_distance the table keeps in hand (the executor checks the real
                               # motion at the full max_distance): a downward plan below a travel-bound limit
                               # travelled 0.427 m from the arm's real pose, 0.4015 m with 3 % in hand
-  angles: {min: 0.0, max: 1.75, step: 0.05}   # rad: the planner's state grid
+  angles: {min: 0.0, step: 0.05}   # rad, up to the planner's grid's /pivot/grid/states/max (config/tool.yaml)
   # tip (<side>_gripper) -> pivot frame, as launch/pivot_frames.launch's defaults publish it
   pivot_offset:
     position: [0.0, 0.0, -0.015]

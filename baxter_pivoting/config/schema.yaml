@@ -117,9 +117,12 @@
   type: double
   unit: rad
   default: 1.75
+  range: [-3.2, 3.2]
+  check: at least /pivot/executor/limits/min_target
   level: expert
   meaning: >-
-    the tool-angle grid's last state
+    the tool-angle grid's last state: also the highest target the executor accepts and the last
+    angle of the velocity envelope
 
 /pivot/grid/states/step:
   file: tool.yaml
@@ -500,16 +503,7 @@
   default: 0.0
   level: expert
   meaning: >-
-    the envelope's tool-angle grid: first angle
-
-/pivot/envelope/angles/max:
-  file: robot.yaml
-  type: double
-  unit: rad
-  default: 1.75
-  level: expert
-  meaning: >-
-    the envelope's tool-angle grid: last angle
+    the envelope's tool-angle grid: first angle (its last is /pivot/grid/states/max)
 
 /pivot/envelope/angles/step:
   file: robot.yaml
@@ -614,18 +608,7 @@
   range: [-3.2, 3.2]
   level: expert
   meaning: >-
-    goals below this target are rejected
-
-/pivot/executor/limits/max_target:
-  file: executor.yaml
-  type: double
-  unit: rad
-  default: 1.75
-  range: [-3.2, 3.2]
-  level: expert
-  meaning: >-
-    goals above this target are rejected
-  check: at least limits/min_target
+    goals below this target are rejected (the highest target is /pivot/grid/states/max)
 
 /pivot/executor/limits/max_tolerance:
   file: executor.yaml

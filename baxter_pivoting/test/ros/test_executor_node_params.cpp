@@ -34,7 +34,7 @@ TEST(ExecutorParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(s.timeouts.reset, yamlValue("timeouts/reset"));
   EXPECT_DOUBLE_EQ(s.late_step, yamlValue("stage1/late_step"));
   EXPECT_DOUBLE_EQ(s.gripper_timing.speed, test::sharedValue("gripper/speed"));
-  EXPECT_DOUBLE_EQ(s.limits.max_target, yamlValue("limits/max_target"));
+  EXPECT_DOUBLE_EQ(s.limits.max_target, test::sharedValue("grid/states/max"));
 }
 
 TEST(ExecutorParams, AMisspeltKeyIsRefusedNamingIt) {
@@ -117,7 +117,7 @@ TEST(ExecutorParams, EverySchemaRangeIsTheLoaders) {
   const std::size_t checked = test::expectSchemaRangesEnforced(
       [&](ParamReader& r) { return loadExecutorSettings(shared, r); }, "/pivot/executor",
       {"tool/radius", "release/stop_deceleration", "gripper/closed_distance", "gripper/metres_per_percent",
-       "gripper/latency", "gripper/speed", "gripper/grip_percent", "max_contact_loss"});
+       "gripper/latency", "gripper/speed", "gripper/grip_percent", "max_contact_loss", "grid/states/max"});
   EXPECT_GE(checked, 40u);
 }
 

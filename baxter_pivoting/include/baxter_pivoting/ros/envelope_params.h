@@ -2,7 +2,8 @@
 // the executor share, so that both use the same table for the configured arm, start pose and tool.
 //
 // Reads, under `nh` (the /pivot namespace): side, base_frame, tool/{mass,radius,inertia}, release/coupling,
-// joint_acceleration_limits and envelope/* (config/robot.yaml), and /robot_description. The start
+// grid/states/max (config/tool.yaml), joint_acceleration_limits and envelope/* (config/robot.yaml), and
+// /robot_description. The start
 // pose is the caller's (both read the shared start_pose/<side>).
 #pragma once
 
@@ -66,7 +67,8 @@ inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<
   return s;
 }
 
-/// The envelope over the angles envelope/angles/{min,max,step} (rad) for the configured arm and
+/// The envelope over the angles envelope/angles/{min,step} up to grid/states/max, the planner's
+/// grid's top (rad), for the configured arm and
 /// tool, or an empty one when !envelopeEnabled(nh). Throws ParameterError naming the problem.
 inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const std::vector<double>& start_pose) {
   if (!envelopeEnabled(nh)) return VelocityEnvelope();
@@ -75,7 +77,7 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
     throw ParameterError("envelope/enabled is true but /robot_description is not set");
   const std::string side = requireParam<std::string>(nh, "side");
   const std::string base = requireParam<std::string>(nh, "base_frame");
-  const double lo = requireParam<double>(nh, "envelope/angles/min"), hi = requireParam<double>(nh, "envelope/angles/max"),
+  const double lo = requireParam<double>(nh, "envelope/angles/min"), hi = requireParam<double>(nh, "grid/states/max"),
                step = requireParam<double>(nh, "envelope/angles/step");
   if (!(step > 0.0) || !(hi >= lo) || (hi - lo) / step > 1000.0)
     throw ParameterError("parameter " + nh.resolveName("envelope/angles") + " needs min <= max and 0 < step, at most 1000 steps");

@@ -59,7 +59,8 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.default_tolerance = p.inRange("default_tolerance", 1e-4, 1.0);
   s.default_max_attempts = static_cast<unsigned>(p.intInRange("default_max_attempts", 1, 100));
   s.limits.min_target = p.inRange("limits/min_target", -3.2, 3.2);
-  s.limits.max_target = p.inRange("limits/max_target", s.limits.min_target, 3.2);
+  // The highest target is the top of the planner's grid (shared: config/tool.yaml), no copy of it.
+  s.limits.max_target = requireParamInRange(nh, "grid/states/max", s.limits.min_target, 3.2);
   s.limits.max_tolerance = p.inRange("limits/max_tolerance", s.default_tolerance, 3.2);
   s.limits.max_attempts =
       static_cast<unsigned>(p.intInRange("limits/max_attempts", static_cast<int>(s.default_max_attempts), 1000));
