@@ -223,9 +223,12 @@ struct GripperMappingParams {
   double closed_distance;     ///< m, gripper/closed_distance
   double metres_per_percent;  ///< m/%, gripper/metres_per_percent
 };
+inline double loadMetresPerPercent(const ros::NodeHandle& nh) {
+  return requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002);
+}
 inline GripperMappingParams loadGripperMappingParams(const ros::NodeHandle& nh) {
-  return {requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2),
-          requireParamInRange(nh, "gripper/metres_per_percent", 1e-6, 0.002)};
+  const double closed = requireParamInRange(nh, "gripper/closed_distance", 0.0, 0.2);
+  return {closed, loadMetresPerPercent(nh)};
 }
 
 /// The grip as every node believes it (config/tool.yaml, /pivot): the gripper's per-command finger

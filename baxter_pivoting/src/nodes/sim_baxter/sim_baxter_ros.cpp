@@ -135,7 +135,7 @@ void SimBaxterNode::buildWorld(ros::NodeHandle& nh, const ros::NodeHandle& pnh, 
   base_frame_ = requireParam<std::string>(nh, "base_frame");
   pivot_frame_ = requireParam<std::string>(nh, "pivot_frame");
   SimGripperConfig gripper = s.gripper;
-  gripper.metres_per_percent = loadGripperMappingParams(nh).metres_per_percent;
+  gripper.metres_per_percent = loadMetresPerPercent(nh);
 
   try {
     *tool = std::make_unique<SimTool>(s.tool, s.friction, s.coupling, s.tool_start_angle);
