@@ -145,7 +145,6 @@ class PivotStages {
   Stage1Outcome stage1(const Motion& m, const ReachPlan* reach);
   Stage2Outcome stage2(const Motion& m, bool released);
   void stage3(const PlanAnswer& action, const Stage2Outcome& stopped, double arm_stop_duration);
-  void releaseFingers(double percent);
   /// The observation's stop: the plan's, with the measured split, the ramp and the measured deceleration.
   StopProfile observedStop(const Motion& m, const Stage1Outcome& accelerated, const Stage2Outcome& stopped,
                            const DeliveredVelocity& delivered) const;

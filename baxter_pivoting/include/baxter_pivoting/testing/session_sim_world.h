@@ -153,7 +153,6 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   const FrictionEstimator& estimator() const { return estimator_; }
   double time() const { return t_; }
   std::vector<std::pair<double, PivotStage>> stageTimes;  ///< when each of stages 1-3 was entered
-  std::vector<PivotStage> stagesEntered;
   std::vector<std::string> lines;
 
   // ---- PivotSessionPorts ----
@@ -249,7 +248,6 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     return baxter_pivoting::cruiseAngle(camera_, from, fingers_from, stop_at);
   }
   void enterStage(PivotStage stage) override {
-    stagesEntered.push_back(stage);
     stageTimes.emplace_back(t_, stage);
     if (std::getenv("PIVOT_SIM_VERBOSE")) std::fprintf(stderr, "[%.3f] stage %s\n", t_, stageName(stage));
     if (session_) session_->enterStage(stage);

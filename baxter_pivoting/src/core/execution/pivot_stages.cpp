@@ -2,26 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "baxter_pivoting/kinematics/stage1_check.h"
 #include "baxter_pivoting/util/format.h"
+#include "session_text.h"
 
 namespace baxter_pivoting {
+
+using session_text::formatted;
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-
-template <typename... Args>
-std::string printed(const char* format, Args... args) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, format, args...);
-  return buffer;
-}
 }  // namespace
 
 PivotMotionShares jointMotionShares(const ArmKinematics& kinematics, const Eigen::VectorXd& q,
@@ -111,7 +106,6 @@ PivotStages::Motion PivotStages::prepare(double angle, const PlanAnswer& action,
   m.release_at = releaseAt(action.finger_distance);
   m.tip_T_pivot = tip_T_pivot;
   m.release_percent = motions_.settings().gripper.percentFromDistance(action.finger_distance);
-  setup_.tip_T_pivot = tip_T_pivot;
   if (reach) {
     // The reach's final segment as planned from its via point (the arm is not there yet): the same
     // law, the same cruise (the fingers' timing), checked by planReach.
@@ -123,6 +117,7 @@ PivotStages::Motion PivotStages::prepare(double angle, const PlanAnswer& action,
   // cruise the fingers need: the check gives the ramp and the stop time, or names what binds.
   Stage1Setup setup = setup_;
   setup.start_pose = port_.joints().position;
+  setup.tip_T_pivot = tip_T_pivot;
   setup.stage1.cruise_time = cruiseTime(m.release_at);
   Stage1Check c;
   try {
@@ -149,7 +144,7 @@ ExecutedPivot PivotStages::execute(const Motion& motion, const PlanAnswer& actio
       deliveredInitialVelocity(accelerated.measured(), action.initial_velocity, accelerated.twist_scale);
   out.initial_velocity = delivered.value;
   if (!delivered.measured)
-    port_.note(LogLevel::kWarn, printed("no usable joint velocities from the cruise (%.3f rad/s); the observation "
+    port_.note(LogLevel::kWarn, formatted("no usable joint velocities from the cruise (%.3f rad/s); the observation "
                                         "uses the commanded %.3f rad/s", accelerated.measured(), delivered.commanded));
   out.stop = observedStop(motion, accelerated, stopped, delivered);
   // Where the camera on the gripper saw the tool before the fingers opened: stage 1's slip.
@@ -166,7 +161,7 @@ StopProfile PivotStages::observedStop(const Motion& m, const Stage1Outcome& acce
                                        StopProfile::finite(settings_.stop_deceleration), m.angle, m.initial_velocity);
   StopProfile stop = expected;
   if (delivered.measured) {
-    port_.note(LogLevel::kInfo, printed("theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value,
+    port_.note(LogLevel::kInfo, formatted("theta_dot_0 delivered %.3f rad/s (commanded %.3f)", delivered.value,
                                         delivered.commanded));
     // The stop's push depends on how theta_dot_0 was made (dynamics/release_model.h StopProfile):
     // the gripper's turn and the pivot point's motion along the tool, measured here with it.
@@ -174,7 +169,7 @@ StopProfile PivotStages::observedStop(const Motion& m, const Stage1Outcome& acce
     if (delivered.value != 0.0) {
       const double turn = s.turn / delivered.value, along = s.along / delivered.value;
       port_.note(LogLevel::kInfo,
-                 printed("of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point also "
+                 formatted("of theta_dot_0, %.2f across the tool and %.2f from the gripper's turn; the pivot point also "
                          "moved along the tool at %.2f of it (the plan's split: turn %.2f, along %.2f)",
                          s.across / delivered.value, turn, along, expected.turn_share, expected.along_share));
       if (settings_.stop_split && std::abs(turn) <= kMaxStopShare && std::abs(along) <= kMaxStopShare) {
@@ -192,13 +187,11 @@ StopProfile PivotStages::observedStop(const Motion& m, const Stage1Outcome& acce
   const double measured = measuredStopDeceleration(stopped.samples, delivered.value);
   const double resolution = stopResolution(stopped.samples);
   stop.deceleration = reportedStopDeceleration(measured, expected.deceleration, delivered.value, resolution);
-  port_.note(LogLevel::kInfo, printed("stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states %.1f ms "
+  port_.note(LogLevel::kInfo, formatted("stop deceleration %.0f rad/s^2 (measured %.0f from %zu joint states %.1f ms "
                                       "apart, expected %.0f)", stop.deceleration, measured, stopped.samples.size(),
                                       resolution * 1e3, expected.deceleration));
   return stop;
 }
-
-void PivotStages::releaseFingers(double percent) { port_.gripperGo(percent); }
 
 PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan* reach) {
   // Stage 1: ramp up to the planned velocity and cruise; the fingers start opening during the
@@ -221,7 +214,7 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
     const double now = port_.clock();
     const Stage1Controller::Command c = controller.step(now - start, port_.joints().position);
     if (c.release) {
-      releaseFingers(m.release_percent);
+      port_.gripperGo(m.release_percent);
       out.released = true;
       out.cruise.fingers_from = now + latency;
     }
@@ -241,7 +234,7 @@ PivotStages::Stage1Outcome PivotStages::stage1(const Motion& m, const ReachPlan*
   out.twist_scale = controller.fullSpeedTwistScale();
   const Stage1Timing& timing = controller.timing();
   if (timing.lateCycles() > 0)
-    port_.note(LogLevel::kInfo, printed("stage 1 ran late: %d command cycles more than %.1f ms apart (the longest "
+    port_.note(LogLevel::kInfo, formatted("stage 1 ran late: %d command cycles more than %.1f ms apart (the longest "
                                         "%.1f ms); travel %.4f s at full speed, planned %.4f", timing.lateCycles(),
                                         1e3 * allowance, 1e3 * timing.largestGap(), timing.travel(),
                                         timing.plannedTravel()));
@@ -277,7 +270,7 @@ PivotStages::Stage2Outcome PivotStages::stage2(const Motion& m, bool released) {
       out.samples.push_back({joints.stamp - out.stop, s.across + s.turn});
     }
     if (!released && t >= m.release_at) {
-      releaseFingers(m.release_percent);
+      port_.gripperGo(m.release_percent);
       released = true;
     }
     if (t >= zero_until) break;

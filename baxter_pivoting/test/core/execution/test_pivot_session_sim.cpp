@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "baxter_pivoting/testing/session_sim_world.h"
 
@@ -15,7 +17,7 @@ using sim_session::WorldSpec;
 
 namespace {
 
-SessionOutcome runGoal(SimSessionWorld& world, PivotSession& session, double target, unsigned max_attempts) {
+SessionOutcome runGoal(PivotSession& session, double target, unsigned max_attempts) {
   SessionGoal goal;
   goal.goal = resolveGoal(PivotGoalRequest{target, 0.1, max_attempts, ""}, PivotGoalLimits{}, 0.1, 8);
   EXPECT_TRUE(goal.goal.valid) << goal.goal.reason;
@@ -23,8 +25,9 @@ SessionOutcome runGoal(SimSessionWorld& world, PivotSession& session, double tar
   return session.run();
 }
 
-std::size_t countStage(const std::vector<PivotStage>& stages, PivotStage stage) {
-  return static_cast<std::size_t>(std::count(stages.begin(), stages.end(), stage));
+std::size_t countStage(const std::vector<std::pair<double, PivotStage>>& stages, PivotStage stage) {
+  return static_cast<std::size_t>(
+      std::count_if(stages.begin(), stages.end(), [stage](const auto& s) { return s.second == stage; }));
 }
 
 }  // namespace
@@ -38,21 +41,21 @@ TEST_P(PivotSessionSim, Fig9FromTheWrongGuessThenBack) {
   PivotSession session(world, world.sessionSettings());
   world.attach(session);
 
-  const SessionOutcome up = runGoal(world, session, 0.79, 10);
+  const SessionOutcome up = runGoal(session, 0.79, 10);
   ASSERT_EQ(up.end, SessionOutcome::kSucceeded) << up.message;
   EXPECT_NEAR(world.trueAngle(), 0.79, 0.1 + 0.01) << up.message;
   EXPECT_GE(up.attempts.size(), 1u);
   EXPECT_LE(up.attempts.size(), 8u) << up.message;  // the paper's Fig. 9 needed 8
   // Every attempt ran stages 1-3 on the arm, and each was observed and handed to the estimator.
-  EXPECT_EQ(countStage(world.stagesEntered, PivotStage::kAccelerating), up.attempts.size());
-  EXPECT_EQ(countStage(world.stagesEntered, PivotStage::kRotating), up.attempts.size());
+  EXPECT_EQ(countStage(world.stageTimes, PivotStage::kAccelerating), up.attempts.size());
+  EXPECT_EQ(countStage(world.stageTimes, PivotStage::kRotating), up.attempts.size());
   EXPECT_EQ(world.estimator().observations().size(), up.attempts.size());
   const FrictionFit after_up = world.estimator().estimate();
   // The guess is 18 times the world's mu: the estimate has moved most of the way to the truth.
   EXPECT_LT(std::abs(std::log(after_up.mu / spec.true_mu)), std::log(2.0)) << after_up.message;
 
-  world.stagesEntered.clear();
-  const SessionOutcome down = runGoal(world, session, 0.05, 10);
+  world.stageTimes.clear();
+  const SessionOutcome down = runGoal(session, 0.05, 10);
   ASSERT_EQ(down.end, SessionOutcome::kSucceeded) << down.message;
   EXPECT_NEAR(world.trueAngle(), 0.05, 0.1 + 0.01) << down.message;
   EXPECT_LE(down.attempts.size(), 3u) << down.message;
