@@ -20,3 +20,5 @@ float64 grip_distance        # m, the finger separation gripping the tool during
                              # taken to hold during the ramp
 float64 release_angle        # rad, the tool's angle in the cruise before the fingers opened, as the camera on the
 bool release_angle_measured  # gripper saw it (how far stage 1's ramp slipped it); false: not measured
+float64 grasp_radius         # m, r (pivot point to centre of mass) the attempt was made with (/pivot/grasp)
+float64 grasp_d0             # m, d0 likewise; either 0: the configured /pivot/tool/{radius,d0}

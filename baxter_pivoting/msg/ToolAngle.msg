@@ -6,3 +6,4 @@ bool detected        # the configured tag was seen whole and its angle is valid
 bool stationary      # the angle stayed within the stillness threshold over the stillness window
 float64 spread       # rad, max - min of the angle over the stillness window
 int32 tag_id         # the id of the tag measured (-1 when none)
+float64 tag_distance   # m, the tag centre's place along the tool from the pivot axis (NaN when not detected)
