@@ -54,6 +54,7 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/arm_motions.cpp
   src/core/execution/attempt_log.cpp
   src/core/execution/grip_torque.cpp
+  src/core/execution/grasp_belief.cpp
   src/core/execution/gripper_mapping.cpp
   src/core/execution/gripper_timing.cpp
   src/core/execution/joint_move.cpp
@@ -79,6 +80,7 @@ set(PIVOT_CORE_SOURCES
   src/core/kinematics/urdf_chain.cpp
   src/core/kinematics/urdf_joints.cpp
   src/core/kinematics/velocity_envelope.cpp
+  src/core/planner/grasp_planners.cpp
   src/core/planner/pivot_mdp.cpp
   src/core/planner/pivot_planner.cpp
   src/core/planner/pivot_planner_solvers.cpp
@@ -89,6 +91,7 @@ set(PIVOT_CORE_SOURCES
   src/core/sim/sim_io.cpp
   src/core/sim/sim_tool.cpp
   src/core/sim/sim_world.cpp
+  src/core/tag/grasp_offset.cpp
   src/core/tag/tag_detector.cpp
   src/core/tag/tag_family.cpp
   src/core/tag/tag_geometry.cpp
@@ -135,6 +138,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_arm_motions
     execution/test_attempt_log
     execution/test_grip_torque
+    execution/test_grasp_belief
     execution/test_gripper_mapping
     execution/test_gripper_timing
     execution/test_joint_move
@@ -159,6 +163,7 @@ if(CATKIN_ENABLE_TESTING)
     kinematics/test_stage1_law
     kinematics/test_urdf_joints
     kinematics/test_velocity_envelope
+    planner/test_grasp_planners
     planner/test_pivot_mdp
     planner/test_pivot_planner
     planner/test_pivot_planner_solvers
@@ -169,6 +174,7 @@ if(CATKIN_ENABLE_TESTING)
     sim/test_sim_io
     sim/test_sim_tool
     sim/test_sim_world
+    tag/test_grasp_offset
     tag/test_tag_detector
     tag/test_tag_geometry
     tag/test_tag_renderer

@@ -22,6 +22,12 @@ geometry:
   reference_direction: [1.0, 0.0]  # (x, y) in the pivot frame where theta = 0 (design: pivot x)
   max_tilt: 0.35            # rad, largest angle between the tag normal and the pivot axis accepted
   ambiguity_tilt_margin: 0.02  # rad: pose hypotheses this close in tilt are resolved by continuity
+grasp:                      # r from the tag's place on the tool (tag/grasp_offset.h): the uncertainty's terms
+  calibration_sigma: 0.001  # m, the camera's position error in the pivot frame (a hand-eye calibration's)
+  depth_sigma: 0.005        # m, the error of the tag pose's depth from the camera (a 30 mm tag at 0.35 m
+                            # spans ~45 px: its depth is the pose's weakest coordinate)
+  min_tag_distance: 0.02    # m: a tag centre closer to the pivot axis along the tool overlaps the fingers
+                            # (pads ~ 10 mm, the tag's half-diagonal 21 mm): no measurement of the grasp
 stillness:
   threshold: 0.01           # rad, max - min of the angle over the window for "stationary" (the sim
                             # camera's noise alone spreads still angles by up to ~0.003 rad)

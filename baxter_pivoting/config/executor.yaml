@@ -89,3 +89,13 @@ timeouts:                     # s; every wait is bounded
   gripper: 3.0                # calibration
   settle: 0.2                 # after the predicted stop, before measuring
 csv_path: ""                  # append every attempt here (empty: none)
+grasp:                        # how the tool is held, measured (execution/grasp_belief.h): r from the tag's place
+                              # on the tool (tag_angle), d0 from where the gripper's force rises as it squeezes
+  measure: true               # plan and drive with the measured grasp once trusted (false: the configured tool)
+  max_radius_sigma: 0.003     # m: a measured r less certain than this is not used
+  max_d0_sigma: 0.0001        # m: a measured d0 less certain than this is not used
+  disagreement: 2.0           # sigmas from the configuration beyond which a trusted measurement replaces it
+  regrasp: 3.0                # sigmas between two measured r beyond which the grasp moved (force samples dropped)
+  min_force: 1.0              # %: the force reading's noise floor (a rest below it is not on the tool)
+  max_force: 99.0             # %: saturated at or above it
+  settle_time: 0.1            # s the gripper rests for one (position, force) sample

@@ -81,6 +81,28 @@
     gamma of the holding torque gamma (d0 - d) the closed grip passes to the tool before it slips;
     0 = equal to xi
 
+/pivot/tool/tag_offset:
+  file: tool.yaml
+  type: double
+  unit: 'm'
+  default: -0.034
+  range: [-2.0, 2.0]
+  level: operator
+  meaning: >-
+    the tag centre along the tool's x from its centre of mass (< 0: towards the pivot): where the
+    tag is fixed on the tool, so that its place seen from the pivot gives r (tag_angle's
+    grasp_radius)
+
+/pivot/tool/tag_offset_sigma:
+  file: tool.yaml
+  type: double
+  unit: 'm'
+  default: 0.0005
+  range: [0.0, 0.1]
+  level: expert
+  meaning: >-
+    how well the tag's place on the tool is known (a term of the measured r's uncertainty)
+
 /pivot/initial_friction/mu:
   file: tool.yaml
   type: double
@@ -903,6 +925,87 @@
     ... at most this much less likely to succeed (planner's noise model)
 
 
+/pivot/executor/grasp/measure:
+  file: executor.yaml
+  type: bool
+  unit: ''
+  default: true
+  level: operator
+  meaning: >-
+    plan and drive with the grasp the tag (r) and the gripper's force (d0) measure once trusted
+    (false: always the configured tool/radius and tool/d0)
+
+/pivot/executor/grasp/max_radius_sigma:
+  file: executor.yaml
+  type: double
+  unit: 'm'
+  default: 0.003
+  range: [1.0e-05, 0.1]
+  level: expert
+  meaning: >-
+    a measured r less certain than this is not used
+
+/pivot/executor/grasp/max_d0_sigma:
+  file: executor.yaml
+  type: double
+  unit: 'm'
+  default: 0.0001
+  range: [1.0e-06, 0.01]
+  level: expert
+  meaning: >-
+    a measured d0 less certain than this is not used
+
+/pivot/executor/grasp/disagreement:
+  file: executor.yaml
+  type: double
+  unit: ''
+  default: 2.0
+  range: [0.0, 10.0]
+  level: expert
+  meaning: >-
+    sigmas from the configuration beyond which a trusted measurement replaces it (and is reported)
+
+/pivot/executor/grasp/regrasp:
+  file: executor.yaml
+  type: double
+  unit: ''
+  default: 3.0
+  range: [0.5, 20.0]
+  level: expert
+  meaning: >-
+    sigmas between two measured r beyond which the grasp moved: the gripper's force samples of the
+    old place are dropped
+
+/pivot/executor/grasp/min_force:
+  file: executor.yaml
+  type: double
+  unit: '%'
+  default: 1.0
+  range: [0.0, 50.0]
+  level: expert
+  meaning: >-
+    the gripper's force reading below which a rest is not on the tool (its noise floor)
+
+/pivot/executor/grasp/max_force:
+  file: executor.yaml
+  type: double
+  unit: '%'
+  default: 99.0
+  range: [1.0, 100.0]
+  level: expert
+  meaning: >-
+    at or above this force reading the gripper saturates: the rest says nothing of d0
+
+/pivot/executor/grasp/settle_time:
+  file: executor.yaml
+  type: double
+  unit: 's'
+  default: 0.1
+  range: [0.0, 2.0]
+  level: expert
+  meaning: >-
+    the gripper at rest this long gives one sample (position, force) of where the force rises
+
 /pivot/executor/identification/closest_if_unreachable:
   file: executor.yaml
   type: bool
@@ -1555,6 +1658,39 @@
   level: expert
   meaning: >-
     pose hypotheses this close in tilt are resolved by continuity
+
+/pivot/tag_angle/grasp/calibration_sigma:
+  file: camera.yaml
+  type: double
+  unit: 'm'
+  default: 0.001
+  range: [0.0, 0.1]
+  level: expert
+  meaning: >-
+    the camera's position error in the pivot frame (a hand-eye calibration's): a term of the
+    measured r's uncertainty
+
+/pivot/tag_angle/grasp/depth_sigma:
+  file: camera.yaml
+  type: double
+  unit: 'm'
+  default: 0.005
+  range: [0.0, 0.5]
+  level: expert
+  meaning: >-
+    the error of the tag pose's depth from the camera, which scales the tag's place along its ray: a
+    term of the measured r's uncertainty
+
+/pivot/tag_angle/grasp/min_tag_distance:
+  file: camera.yaml
+  type: double
+  unit: 'm'
+  default: 0.02
+  range: [0.0, 1.0]
+  level: expert
+  meaning: >-
+    a tag centre closer to the pivot axis along the tool overlaps the fingers: no measurement of the
+    grasp (the configured tool/radius stays, with a warning)
 
 /pivot/tag_angle/stillness/threshold:
   file: camera.yaml

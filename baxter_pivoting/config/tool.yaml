@@ -7,6 +7,10 @@ tool:
   radius: 0.084             # r, pivot point to centre of mass, m
   d0: 0.0189                # finger distance at first contact (zero squeeze), m
   static_friction: 0.0      # gamma, holding torque gamma (d0 - d); 0 = equal to xi
+  tag_offset: -0.034        # m, the tag centre along the tool's x from its centre of mass (< 0: towards the
+                            # pivot): where the tag is fixed on the tool, so that its place seen from the
+                            # pivot gives r (tag_angle's grasp_radius; 0.05 m from the pivot at r 0.084)
+  tag_offset_sigma: 0.0005  # m, how well that place is known
 # Friction the planner uses until the estimator publishes /pivot/friction, and the estimator's
 # prior. The paper's pre-estimated values; the demo starts from its wrong guess (mu 0.1, xi 1).
 initial_friction:

@@ -5,6 +5,7 @@ pivot_add_node(executor
   src/nodes/executor/baxter_arm.cpp
   src/nodes/executor/executor_settings.cpp
   src/nodes/executor/executor_core_settings.cpp
+  src/nodes/executor/executor_grasp.cpp
   src/nodes/executor/executor_ros.cpp
   src/nodes/executor/executor_robot.cpp
   src/nodes/executor/executor_reach.cpp)

@@ -4,3 +4,4 @@ tool:
   inertia: 0.00002
   mass: 0.015
   radius: 0.05
+  tag_offset: 0.0           # the tag on the centre of mass, 0.05 m from the pivot (as the world's)

@@ -21,7 +21,7 @@ using test::yamlParam;
 using test::yamlValue;
 
 TEST(TagAngleParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  const TagAngleNodeConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadTagAngleConfig(r); }, 26u);
+  const TagAngleNodeConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, 29u);
 
   EXPECT_EQ(c.pivot_frame, yamlParam<std::string>("pivot_frame", "unset"));
   EXPECT_EQ(c.tool_frame, yamlParam<std::string>("tool_frame", "unset"));
@@ -32,19 +32,24 @@ TEST(TagAngleParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(static_cast<double>(c.max_image_pixels), yamlValue("max_image_pixels"));
   EXPECT_DOUBLE_EQ(c.detector.blur, yamlValue("detector/blur"));
   EXPECT_DOUBLE_EQ(c.stillness.jump_threshold, yamlValue("stillness/jump_threshold"));
+  EXPECT_DOUBLE_EQ(c.grasp.depth_sigma, yamlValue("grasp/depth_sigma"));
+  // The tag's place on the tool is the shared tool's (config/tool.yaml), not the camera's.
+  double tag_offset = 0.0;
+  ASSERT_TRUE(ros::param::get("/pivot/tool/tag_offset", tag_offset));
+  EXPECT_DOUBLE_EQ(c.grasp.tag_offset, tag_offset);
 }
 
 TEST(TagAngleParams, AMisspeltKeyIsRefusedNamingIt) {
-  expectMisspeltKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r); }, "detector/treads", 2);
+  expectMisspeltKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, "detector/treads", 2);
 }
 
 TEST(TagAngleParams, AMissingKeyNamesItself) {
-  expectMissingKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r); }, "tool_frame");
+  expectMissingKeyRefused([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, "tool_frame");
 }
 
 // config/schema.yaml's ranges are the loader's.
 TEST(TagAngleParams, EverySchemaRangeIsTheLoaders) {
-  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadTagAngleConfig(r); }, "/pivot/tag_angle"), 20u);
+  EXPECT_GE(test::expectSchemaRangesEnforced([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, "/pivot/tag_angle"), 20u);
 }
 
 }  // namespace

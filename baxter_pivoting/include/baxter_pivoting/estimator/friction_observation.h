@@ -35,6 +35,18 @@ struct FrictionObservation {
   /// rad, the tool's angle as measured in the cruise before the fingers opened (NaN: not measured):
   /// how far stage 1's ramp slipped it (FrictionEstimatorConfig::min_release_slip).
   double release_angle = std::numeric_limits<double>::quiet_NaN();
+  /// m, the grasp the attempt was made with (execution/grasp_belief.h): r (pivot point to centre of
+  /// mass) and d0 (first contact). 0: the configured tool's. The friction is the contact's, so the
+  /// fit keeps one (mu, xi) across grasps and predicts each observation with its own.
+  double grasp_radius = 0.0;
+  double grasp_d0 = 0.0;
+
+  /// The configured tool with this observation's grasp.
+  ToolParameters tool(ToolParameters configured) const {
+    if (grasp_radius > 0.0) configured.radius = grasp_radius;
+    if (grasp_d0 > 0.0) configured.d0 = grasp_d0;
+    return configured;
+  }
 
   /// The stop the prediction of this observation uses, with the fingers opening at `opening_speed`
   /// (m/s, FrictionEstimatorConfig::opening_speed) before it.

@@ -24,6 +24,7 @@
 #include "baxter_pivoting/estimator/friction_observation.h"
 #include "baxter_pivoting/execution/algorithm1.h"
 #include "baxter_pivoting/execution/attempt_log.h"
+#include "baxter_pivoting/execution/grasp_belief.h"
 #include "baxter_pivoting/execution/gripper_mapping.h"
 #include "baxter_pivoting/execution/pivot_goal.h"
 #include "baxter_pivoting/execution/reach_fallback.h"
@@ -71,6 +72,7 @@ struct AngleMeasurement {
   bool success = false;
   double angle = 0.0;   ///< rad
   std::string message;  ///< the tag node's reason when it failed
+  RadiusReading grasp;  ///< r from the tag's place on the tool (not measured: its reason)
 };
 
 /// The estimator's answer to an observation.
@@ -131,6 +133,12 @@ struct PivotSessionPorts {
   /// Inverse kinematics of `target` from the current joints.
   virtual IkSolution solveIk(const Eigen::Isometry3d& target) = 0;
   virtual EstimateAnswer addObservation(const FrictionObservation& observation) = 0;
+  /// The gripper's rests on the tool (reported position, force) since the last call: where the
+  /// force rises is d0 (GraspBelief). None from a gripper that reports no force.
+  virtual std::vector<ContactSample> takeContactSamples() = 0;
+  /// The grasp the next pivots are planned and driven with (stage 1's lever is r): the node
+  /// publishes it (/pivot/grasp) and returns the velocity envelope for it.
+  virtual VelocityEnvelope useGrasp(const GraspState& grasp) = 0;
 };
 
 struct PivotSessionSettings {
@@ -147,6 +155,10 @@ struct PivotSessionSettings {
   VelocityEnvelope envelope;
   double reach_correct_position = 0.0, reach_correct_orientation = 0.0;      ///< reach/correct_*
   double reach_position_tolerance = 0.0, reach_orientation_tolerance = 0.0;  ///< reach/*_tolerance
+  /// How the measured grasp is trusted (grasp/*); with measure_grasp false the configured tool
+  /// is used whatever the tag and the gripper say.
+  GraspBeliefConfig grasp;
+  bool measure_grasp = true;
 };
 
 struct SessionGoal {
@@ -193,6 +205,8 @@ class PivotSession {
   void estimatePublished(double mu, double xi, bool identified, unsigned observations_used);
   /// Whether observations are kept for the estimator (it was unavailable).
   bool hasKeptObservation() const;
+  /// The grasp in use (goal thread).
+  const GraspState& grasp() const { return grasp_.state(); }
 
   SessionState state() const { return state_; }
   /// "measuring 0.05 s, planning 0.02 s, ...; total T s": the stages in the order this goal ran them.
@@ -208,6 +222,8 @@ class PivotSession {
   SessionState observing();
   SessionState estimating();
   SessionState correcting();
+  /// The tag's and the gripper's news of the grasp; a changed grasp goes to the node (useGrasp).
+  void updateGrasp(const RadiusReading* reading);
   /// After a missed attempt with attempts left: where the next one starts.
   SessionState nextAttempt();
   /// Combining infeasible: the fallback order, or the abort.
@@ -248,6 +264,9 @@ class PivotSession {
   std::string delivered_note_;  ///< what happened to a kept observation at this goal's start
   SessionFeedback feedback_;
   std::vector<std::pair<std::string, double>> stage_log_;
+  GraspBelief grasp_;           ///< across goals: the tool stays in the fingers between them
+  GraspState plan_grasp_;       ///< the grasp the attempt under way was planned with
+  std::string grasp_note_;      ///< the last note logged (each logged once)
 
   // Shared with other threads.
   mutable std::mutex mutex_;

@@ -118,6 +118,10 @@ class PivotStages {
   double releaseAt(double finger_distance);
   /// The stage-1 cruise: the configured one, longer when the fingers need it to open in time.
   double cruiseTime(double release_at) const;
+  /// A measured grasp: stage 1's lever (the law's and the observation's split) for the grasp's r.
+  /// The envelope given at construction is the caller's to update for it.
+  void useRadius(double radius);
+
   /// The stage-1 set-up from `start_pose` with the pivot frame and the cruise for `finger_distance`
   /// (what a reach plans its final segment with).
   Stage1Setup setupFrom(const Eigen::VectorXd& start_pose, const Eigen::Isometry3d& tip_T_pivot,

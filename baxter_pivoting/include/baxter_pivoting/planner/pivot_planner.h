@@ -198,6 +198,10 @@ struct PlanRequest {
   /// keeps the tool (NoiseConfig::keep_tool_first) is preferred only within it; a shorter plan
   /// is still answered when it alone fits.
   int max_steps = 0;
+  /// m, the grasp to plan with (the executor's measured r and d0, execution/grasp_belief.h); either
+  /// 0: the configured tool's. Answered by GraspPlanners (planner/grasp_planners.h).
+  double grasp_radius = 0.0;
+  double grasp_d0 = 0.0;
 };
 
 struct PlanAnswer {
@@ -231,7 +235,7 @@ To& copyPlannedAction(const From& from, To& to) {
 /// A PlanRequest from the PlanPivot service request (or any type with its fields).
 #define BAXTER_PIVOTING_PLAN_REQUEST_FIELDS(X) \
   X(current_angle) X(target_angle) X(tolerance) X(gravity) X(gravity_direction) X(method) X(explore_away_from) \
-  X(closest_if_unreachable) X(max_steps)
+  X(closest_if_unreachable) X(max_steps) X(grasp_radius) X(grasp_d0)
 
 template <typename From>
 PlanRequest toPlanRequest(const From& from) {

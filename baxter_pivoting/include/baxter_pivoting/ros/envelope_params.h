@@ -39,8 +39,10 @@ inline Stage1Law loadStage1Law(const ros::NodeHandle& nh) {
                        "\")");
 }
 
-/// The stage-1 set-up for `start_pose` (rad, chain order) from the parameters above.
-inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<double>& start_pose) {
+/// The stage-1 set-up for `start_pose` (rad, chain order) from the parameters above; with `radius`
+/// (m, a measured grasp), that r instead of tool/radius.
+inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<double>& start_pose,
+                                   double radius = 0.0) {
   Stage1Setup s;
   s.start_pose = Eigen::Map<const Eigen::VectorXd>(start_pose.data(), static_cast<Eigen::Index>(start_pose.size()));
   const std::vector<double> p = requireParam<std::vector<double>>(nh, "envelope/pivot_offset/position");
@@ -50,7 +52,7 @@ inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<
   s.tip_T_pivot = Eigen::Isometry3d::Identity();
   s.tip_T_pivot.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   s.tip_T_pivot.linear() = Eigen::Quaterniond(o[3], o[0], o[1], o[2]).normalized().toRotationMatrix();
-  s.tool_radius = requireParam<double>(nh, "tool/radius");
+  s.tool_radius = radius > 0.0 ? radius : requireParam<double>(nh, "tool/radius");
   s.tool_mass = requireParam<double>(nh, "tool/mass");
   s.tool_inertia = requireParam<double>(nh, "tool/inertia");
   s.coupling = loadReleaseBelief(nh).coupling;  // the lever the law divides the pivot's speed by
@@ -69,8 +71,10 @@ inline Stage1Setup loadStage1Setup(const ros::NodeHandle& nh, const std::vector<
 
 /// The envelope over the angles envelope/angles/{min,step} up to grid/states/max, the planner's
 /// grid's top (rad), for the configured arm and
-/// tool, or an empty one when !envelopeEnabled(nh). Throws ParameterError naming the problem.
-inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const std::vector<double>& start_pose) {
+/// tool (with `radius` > 0: a measured grasp's r), or an empty one when !envelopeEnabled(nh). Throws
+/// ParameterError naming the problem.
+inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const std::vector<double>& start_pose,
+                                             double radius = 0.0) {
   if (!envelopeEnabled(nh)) return VelocityEnvelope();
   std::string urdf;
   if (!ros::param::get("/robot_description", urdf))
@@ -91,7 +95,7 @@ inline VelocityEnvelope loadVelocityEnvelope(const ros::NodeHandle& nh, const st
     // A margin on the pivot point's travel too, for the table only (the executor checks the real
     // motion against the full envelope/max_distance): from the arm's real pose a downward plan 3 %
     // below a travel-bound limit travelled 0.427 m against 0.4, and with 3 % less travel 0.4015.
-    Stage1Setup setup = loadStage1Setup(nh, start_pose);
+    Stage1Setup setup = loadStage1Setup(nh, start_pose, radius);
     setup.stage1.max_distance *= 1.0 - travel_margin;
     VelocityEnvelope envelope = computeVelocityEnvelope(arm, setup, angles, cap);
     envelope.scaleLimits(1.0 - margin);

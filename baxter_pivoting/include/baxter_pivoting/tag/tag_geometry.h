@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,7 +55,17 @@ struct ToolAngleEstimate {
   std::size_t hypothesis = 0;  // index of the chosen pose hypothesis
   bool ambiguous = false;   // chosen by continuity (both tilts within the margin)
   Eigen::Isometry3d pivot_T_tag = Eigen::Isometry3d::Identity();
+  /// m, the tag centre's place along the tool from the pivot axis: its position in the pivot frame
+  /// projected on the tool's direction at `angle` (the tag rides the tool, so this moves with the grasp).
+  double tag_distance = 0.0;
+  /// m of tag_distance per m of error in the camera's depth to the tag: a depth error scales the
+  /// tag's position along its viewing ray (the pose's translation), which the tool's direction sees
+  /// in proportion to the tag's offset from the optical axis.
+  double depth_sensitivity = 0.0;
 };
+
+/// The unit direction of the tool at `angle` in the pivot frame's x-y plane.
+Eigen::Vector2d toolDirection(double angle, const TagGeometryConfig& config);
 
 /// theta from the tag pose hypotheses (camera_T_tag, as the detector gives them) and the
 /// camera pose in the pivot frame. `last_angle`, when known, breaks ties between hypotheses.
@@ -88,8 +99,10 @@ class AngleTracker {
  public:
   explicit AngleTracker(const StillnessConfig& config);
 
-  /// Adds the angle measured at `stamp` (s); nullopt when the frame gave none.
-  SampleVerdict add(double stamp, std::optional<double> angle);
+  /// Adds the angle measured at `stamp` (s); nullopt when the frame gave none. `distance`: a value
+  /// that rides with the angle (the tag's place along the tool, m), averaged over the same window.
+  SampleVerdict add(double stamp, std::optional<double> angle,
+                    double distance = std::numeric_limits<double>::quiet_NaN());
 
   /// The window holds >= min_samples samples spanning >= window seconds within the threshold.
   bool stationary() const;
@@ -100,14 +113,21 @@ class AngleTracker {
   std::size_t size() const { return samples_.size(); }
   /// The last accepted angle (for continuity), or nullopt after a restart.
   std::optional<double> lastAngle() const;
+  /// The window's distances (those given): median, sample standard deviation, count.
+  struct DistanceStats {
+    double median = 0.0, stddev = 0.0;
+    std::size_t count = 0;
+  };
+  std::optional<DistanceStats> distanceStats() const;
   void reset();
 
  private:
   struct Sample {
     double stamp;
     double unwrapped;  // angle unwrapped against the previous sample, so the window never wraps
+    double distance;   // NaN: none given
   };
-  void push(double stamp, double angle);
+  void push(double stamp, double angle, double distance);
   void trim();
 
   StillnessConfig config_;

@@ -24,7 +24,8 @@
 #include "baxter_pivoting/execution/plane_gravity.h"
 #include "baxter_pivoting/kinematics/envelope_computation.h"
 #include "baxter_pivoting/kinematics/pose_ik.h"
-#include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/planner/grasp_planners.h"
+#include "baxter_pivoting/tag/grasp_offset.h"
 #include "baxter_pivoting/sim/sim_world.h"
 #include "baxter_pivoting/testing/baxter_arm.h"
 
@@ -39,7 +40,20 @@ struct WorldSpec {
   double velocity_error_sigma = 0.02;          ///< the world's arm velocity error
   double tag_sigma = 0.003;                    ///< rad, a still tool's measured angle
   unsigned seed = 1;
+  // The grasp: the world's (0: the belief's, config/tool.yaml) and how the stack measures it.
+  double world_radius = 0.0;     ///< m, r in the world
+  double world_d0 = 0.0;         ///< m, the tool's thickness at the grasp in the world
+  double finger_offset = 0.0;    ///< m, the world's systematic finger error
+  bool measure_grasp = true;     ///< executor grasp/measure
+  double tag_place_sigma = 0.0003;  ///< m, one still window's tag place, per frame (the camera's noise)
+  double calibration_sigma = 0.001; ///< m, the camera's position error, drawn once per world
 };
+
+/// The camera's grasp settings (config/camera.yaml grasp/*, tool.yaml tool/tag_offset*).
+inline GraspOffsetConfig graspOffsetConfig() { return GraspOffsetConfig{}; }
+
+/// Pads of 10 kN/m read on a 40 N scale, the world's gripper force (config/sim.yaml world/gripper/*).
+constexpr double kPadStiffness = 10000.0, kFullScaleForce = 40.0;
 
 inline GripperMapping robotGripper() {  // config/robot.yaml gripper/*
   GripperMapping g;
@@ -122,8 +136,10 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
         world_(makeWorld(spec)),
         motions_(*this, motionSettings()),
         stages_(motions_, kinematics_, envelope_, setup_, stagesSettings()),
-        planner_(plannerConfig(envelope_), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi)),
-        estimator_(estimatorConfig(tool_, spec.guess_mu, spec.guess_xi)) {
+        planner_(plannerConfig(envelope_), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi),
+                 [this](const ToolParameters& t) { return envelopeFor(kinematics_, envelopeSetup(t)); }),
+        estimator_(estimatorConfig(tool_, spec.guess_mu, spec.guess_xi)),
+        calibration_bias_(std::normal_distribution<double>(0.0, spec.calibration_sigma)(rng_)) {
     planner_.setRampSlip(false);
     refreshJoints();
   }
@@ -142,6 +158,9 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     s.reach_correct_orientation = 0.01;
     s.reach_position_tolerance = 0.01;
     s.reach_orientation_tolerance = 0.05;
+    s.grasp.radius = tool_.radius;
+    s.grasp.d0 = tool_.d0;
+    s.measure_grasp = spec_.measure_grasp;
     return s;
   }
   void attach(PivotSession& session) { session_ = &session; }
@@ -171,8 +190,43 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
       advance();
       still = std::abs(world_.tool().omega()) < 0.01 ? still + kDt : 0.0;
     }
-    if (still < 0.1) return {false, 0.0, "tool never still"};
-    return {true, trueAngle() + std::normal_distribution<double>(0.0, spec_.tag_sigma)(rng_), ""};
+    if (still < 0.1) return {false, 0.0, "tool never still", {}};
+    return {true, trueAngle() + std::normal_distribution<double>(0.0, spec_.tag_sigma)(rng_), "", radiusReading()};
+  }
+  /// The tag node's grasp offset: the tag's true place (r + tag_offset) seen through the camera's
+  /// calibration error and eight frames' noise.
+  RadiusReading radiusReading() {
+    const GraspOffsetConfig c = graspOffsetConfig();
+    TagDistanceWindow w;
+    w.count = 8;
+    w.stddev = spec_.tag_place_sigma;
+    w.median = worldTool().radius + c.tag_offset + calibration_bias_ +
+               std::normal_distribution<double>(0.0, spec_.tag_place_sigma / std::sqrt(8.0))(rng_);
+    w.depth_sensitivity = w.median / 0.35;
+    const GraspOffsetReading g = graspOffsetFromTag(w, c);
+    return RadiusReading{g.measured, g.radius, g.sigma, g.message};
+  }
+  std::vector<ContactSample> takeContactSamples() override {
+    std::vector<ContactSample> out;
+    out.swap(rests_);
+    return out;
+  }
+  VelocityEnvelope useGrasp(const GraspState& grasp) override {
+    graspsUsed.push_back(grasp);
+    if (grasp.radius != setup_.tool_radius) {
+      setup_.tool_radius = grasp.radius;
+      envelope_ = envelopeFor(kinematics_, setup_);
+      stages_.useRadius(grasp.radius);
+    }
+    return envelope_;
+  }
+  std::vector<GraspState> graspsUsed;
+  /// The world's tool: the belief's with the world's grasp.
+  ToolParameters worldTool() const {
+    ToolParameters t = tool_;
+    if (spec_.world_radius > 0.0) t.radius = spec_.world_radius;
+    if (spec_.world_d0 > 0.0) t.d0 = spec_.world_d0;
+    return t;
   }
   InPlaneGravity gravity(const Eigen::Isometry3d*) override {
     const Eigen::Vector3d g = world_.basePivot().linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -269,12 +323,14 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     limb.arm = std::make_unique<SimArm>(arm, testing::executorStartPose());
     SimGripperConfig g;
     g.finger_sigma = spec.finger_sigma;
+    g.finger_offset = spec.finger_offset;
+    g.object_width = worldTool().d0;
     g.start_calibrated = true;
     g.seed = spec.seed + 1000;
     limb.gripper = std::make_unique<SimGripper>(g);
     std::vector<SimLimb> limbs;
     limbs.push_back(std::move(limb));
-    auto tool = std::make_unique<SimTool>(tool_, FrictionParameters<double>::make(spec.true_mu, spec.true_xi),
+    auto tool = std::make_unique<SimTool>(worldTool(), FrictionParameters<double>::make(spec.true_mu, spec.true_xi),
                                           InertialCoupling::kRigidBody, 0.0);
     return SimWorld(std::move(limbs), 0, std::move(tool), testing::baxterTipToPivot(), true);
   }
@@ -301,6 +357,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     world_.step(kDt, t_);
     if (t_ >= next_joint_state_ - 1e-9) {
       refreshJoints();
+      watchGripper();
       next_joint_state_ += kJointStatePeriod;
     }
     if (t_ >= next_frame_ - 1e-9) {
@@ -309,6 +366,13 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     }
   }
   void refreshJoints() { joints_ = {arm().q(), arm().qd(), t_}; }
+  /// The gripper's state at 100 Hz: its reported position and the pads' force (compliant pads
+  /// squeezed by the true separation), its rests kept for takeContactSamples().
+  void watchGripper() {
+    const double squeeze = std::max(0.0, worldTool().d0 - gripper().fingerDistance());
+    const double force = std::min(100.0, 100.0 * kPadStiffness * squeeze / kFullScaleForce);
+    if (auto rest = settle_.add(t_, gripper().nominalDistance(), force, gripper().moving())) rests_.push_back(*rest);
+  }
 
   WorldSpec spec_;
   std::mt19937 rng_;
@@ -319,8 +383,11 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   SimWorld world_;
   ArmMotions motions_;
   PivotStages stages_;
-  PivotPlanner planner_;
+  GraspPlanners planner_;
   FrictionEstimator estimator_;
+  double calibration_bias_;  ///< m, the camera's position error in this world
+  GripperSettleWatch settle_{0.1, 2e-6};
+  std::vector<ContactSample> rests_;
   PivotSession* session_ = nullptr;
   double t_ = 0.0, next_joint_state_ = kJointStatePeriod, next_frame_ = kCameraPeriod;
   JointReading joints_;

@@ -59,7 +59,7 @@ void assessIdentifiability(const std::vector<FrictionObservation>& observations,
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const FrictionObservation& obs = observations[i];
     ceres::AutoDiffCostFunction<AngleResidual, 1, 2> cost(
-        new AngleResidual(obs, c.tool, c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c)));
+        new AngleResidual(obs, obs.tool(c.tool), c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c)));
     double r = 0.0, jac[2] = {0.0, 0.0};
     const double* params[] = {p};
     double* jacobians[] = {jac};
@@ -256,7 +256,7 @@ std::vector<double> normalisedResiduals(const std::vector<FrictionObservation>& 
     const FrictionObservation& obs = observations[i];
     try {
       const double e =
-          predictedAngle(obs, c.tool, releaseOf(obs, c), c.integration, mu, xi, obs.finger_distance) - obs.observed_angle;
+          predictedAngle(obs, obs.tool(c.tool), releaseOf(obs, c), c.integration, mu, xi, obs.finger_distance) - obs.observed_angle;
       out.push_back(std::min(std::abs(e * residualScale(obs, c, factors[i])), cap));
     } catch (const std::invalid_argument&) {
     }

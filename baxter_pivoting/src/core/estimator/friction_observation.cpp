@@ -9,14 +9,14 @@ namespace baxter_pivoting {
 double maxZeroFrictionRotation(const FrictionObservation& o, const FrictionEstimatorConfig& c) {
   // Without friction only gravity changes the speed: energy conservation bounds it by a fall of
   // the centre of mass through 2 r, and the model follows the tool for integration.max_time.
-  const ToolParameters& t = c.tool;
+  const ToolParameters t = o.tool(c.tool);
   const double speed =
       std::sqrt(o.initial_velocity * o.initial_velocity + 4.0 * t.mass * t.radius * std::abs(o.gravity.g_p) / t.pivotInertia());
   return speed * c.integration.max_time;
 }
 
 std::string invalidObservationReason(const FrictionObservation& o, const FrictionEstimatorConfig& c) {
-  std::string reason = invalidObservationReason(o, c.tool);
+  std::string reason = invalidObservationReason(o, o.tool(c.tool));
   if (!reason.empty()) return reason;
   const ObservationLimits& l = c.limits;
   std::ostringstream os;
@@ -74,6 +74,11 @@ std::string numericProblem(const FrictionObservation& o) {
       !std::isfinite(o.grip_distance)) {
     os << "stage 1's ramp acceleration and grip distance must be finite and >= 0 (got " << o.ramp_acceleration << ", "
        << o.grip_distance << ")";
+    return os.str();
+  }
+  if (!std::isfinite(o.grasp_radius) || !(o.grasp_radius >= 0.0) || !std::isfinite(o.grasp_d0) || !(o.grasp_d0 >= 0.0)) {
+    os << "the grasp's r and d0 must be finite and >= 0 (0: the configured tool's; got " << o.grasp_radius << ", "
+       << o.grasp_d0 << ")";
     return os.str();
   }
   // Infinite observed angles are invalid; NaN means "not measured" and is a rejection instead.

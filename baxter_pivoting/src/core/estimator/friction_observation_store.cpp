@@ -68,7 +68,8 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
           << ", gravity_direction: " << o.gravity.direction << ", observed_angle: " << o.observed_angle
           << ", weight: " << o.weight << ", stop_deceleration: " << o.stop_deceleration << ", stop_turn_share: " << o.stop_turn_share
           << ", stop_along_share: " << o.stop_along_share << ", ramp_acceleration: " << o.ramp_acceleration
-          << ", grip_distance: " << o.grip_distance << ", release_angle: " << o.release_angle << "}\n";
+          << ", grip_distance: " << o.grip_distance << ", release_angle: " << o.release_angle
+          << ", grasp_radius: " << o.grasp_radius << ", grasp_d0: " << o.grasp_d0 << "}\n";
     }
     out.flush();
     if (!out) throw ObservationStoreError("cannot write " + tmp);
@@ -117,6 +118,9 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         if (m.count("ramp_acceleration")) o.ramp_acceleration = field(m, "ramp_acceleration");
         if (m.count("grip_distance")) o.grip_distance = field(m, "grip_distance");
         if (m.count("release_angle")) o.release_angle = field(m, "release_angle");
+        // Files written before the grasp was measured carry none: the configured tool's.
+        if (m.count("grasp_radius")) o.grasp_radius = field(m, "grasp_radius");
+        if (m.count("grasp_d0")) o.grasp_d0 = field(m, "grasp_d0");
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

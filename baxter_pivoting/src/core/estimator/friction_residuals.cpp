@@ -19,7 +19,7 @@ StopProfile releaseOf(const FrictionObservation& obs, const FrictionEstimatorCon
 
 /// The same for double, with the configuration's tool, release and integrator.
 double predictedAngle(const FrictionObservation& obs, const FrictionEstimatorConfig& c, double mu, double xi, double d) {
-  return predictedAngle(obs, c.tool, releaseOf(obs, c), c.integration, mu, xi, d);
+  return predictedAngle(obs, obs.tool(c.tool), releaseOf(obs, c), c.integration, mu, xi, d);
 }
 
 namespace {
@@ -64,7 +64,7 @@ std::unique_ptr<ceres::Problem> buildProblem(const std::vector<FrictionObservati
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const FrictionObservation& obs = observations[i];
     problem->AddResidualBlock(new ceres::AutoDiffCostFunction<AngleResidual, 1, 2>(new AngleResidual(
-                                  obs, c.tool, c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c))),
+                                  obs, obs.tool(c.tool), c.integration, residualScale(obs, c, factors[i]), releaseOf(obs, c))),
                               loss_function, p);
   }
   // The prior residuals are in units of its sd: the tails begin one sd from the centre.
@@ -99,7 +99,7 @@ double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimator
   // Central difference over a step well inside the smallest squeeze the gripper makes (0.2 mm),
   // one-sided against first contact: the fingers must still touch the tool at d + h.
   const double d = obs.finger_distance;
-  const double h = std::min(1e-5, 0.5 * (c.tool.d0 - d));
+  const double h = std::min(1e-5, 0.5 * (obs.tool(c.tool).d0 - d));
   if (!(h > 0.0)) return 1.0;
   try {
     const double up = predictedAngle(obs, c, mu, xi, d + h), down = predictedAngle(obs, c, mu, xi, d - h);

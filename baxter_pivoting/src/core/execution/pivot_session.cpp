@@ -70,7 +70,7 @@ SessionOutcome::SessionOutcome() : pose_position_error(kNaN), pose_orientation_e
 
 PivotSession::PivotSession(PivotSessionPorts& ports, PivotSessionSettings settings)
     : ports_(ports), settings_(std::move(settings)), angle_(kNaN), pose_position_error_(kNaN),
-      pose_orientation_error_(kNaN) {}
+      pose_orientation_error_(kNaN), grasp_(settings_.grasp) {}
 
 // ---- Thread-safe ---------------------------------------------------------------------------------
 void PivotSession::cancel() {
@@ -260,6 +260,7 @@ SessionState PivotSession::measuring() {
   angle_ = m.angle;
   feedback_.current_angle = m.angle;
   publishFeedback();
+  updateGrasp(&m.grasp);
   if (GoalRegion{goal.target_angle, goal.tolerance}.contains(m.angle)) {
     reached_ = true;
     return hasTargetPose(reach_) ? SessionState::kCorrecting : SessionState::kDone;
@@ -277,6 +278,8 @@ SessionState PivotSession::planning() {
     std::lock_guard<std::mutex> lock(friction_mutex_);
     tried = estimate_distances_.together(tried_);
   }
+  updateGrasp(nullptr);
+  plan_grasp_ = grasp_.state();
   plan_ = plan(angle_, gravity_, tried);
   tried_.push_back(plan_.finger_distance);
   feedback_.initial_velocity = plan_.initial_velocity;
@@ -296,6 +299,8 @@ PlanAnswer PivotSession::requestPlan(double angle, const InPlaneGravity& gravity
   r.method = settings_.plan_method;
   r.explore_away_from = away_from;
   r.closest_if_unreachable = closest;
+  r.grasp_radius = plan_grasp_.radius;
+  r.grasp_d0 = plan_grasp_.d0;
   // The attempts left bound the plan: a longer one that keeps the tool only where it fits.
   r.max_steps = static_cast<int>(goal.max_attempts >= attempt_ ? goal.max_attempts - attempt_ + 1 : 1);
   return ports_.plan(r);
@@ -430,6 +435,24 @@ SessionState PivotSession::observing() {
   feedback_.current_angle = m.angle;
   ports_.grip();
   return SessionState::kEstimating;
+}
+
+void PivotSession::updateGrasp(const RadiusReading* reading) {
+  if (!settings_.measure_grasp) return;
+  bool changed = reading ? grasp_.observeRadius(*reading) : false;
+  std::string note = grasp_.note();
+  if (!reading) {
+    changed = grasp_.addContacts(ports_.takeContactSamples());
+    note = grasp_.note();
+  }
+  if (!note.empty() && note != grasp_note_) {
+    // A measurement the grasp cannot use is worth a warning: the configuration stands in for it.
+    const bool missing = note.find("not measured") != std::string::npos || note.find("no force") != std::string::npos ||
+                         note.find("not used") != std::string::npos;
+    ports_.log(missing ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + note);
+    grasp_note_ = note;
+  }
+  if (changed) settings_.envelope = ports_.useGrasp(grasp_.state());
 }
 
 SessionState PivotSession::nextAttempt() {

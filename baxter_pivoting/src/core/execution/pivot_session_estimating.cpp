@@ -69,6 +69,8 @@ SessionState PivotSession::estimating() {
   o.ramp_acceleration = executed_.stop.ramp_acceleration;
   o.grip_distance = executed_.stop.grip_distance;
   o.release_angle = executed_.stop.release_angle;
+  o.grasp_radius = plan_grasp_.radius;
+  o.grasp_d0 = plan_grasp_.d0;
   const EstimateAnswer estimate = ports_.addObservation(o);
   if (estimate.status == EstimateAnswer::kUnavailable) {
     // Nothing measured is lost: the estimator gets it at the next goal's start.

@@ -73,6 +73,12 @@ PivotStages::PivotStages(ArmMotions& motions, const ArmKinematics& kinematics, c
   if (envelope_.empty()) throw std::invalid_argument("stages 1-3 need the velocity envelope (its law drives stage 1)");
 }
 
+void PivotStages::useRadius(double radius) {
+  if (!(std::isfinite(radius) && radius > 0.0)) throw std::invalid_argument("the grasp's r must be > 0");
+  setup_.tool_radius = radius;
+  settings_.coupling_length = setup_.couplingLength();
+}
+
 double PivotStages::releaseAt(double finger_distance) {
   return releaseCommandTime(motions_.settings().gripper_timing, port_.fingerDistance(), finger_distance,
                             settings_.release_sync_offset);

@@ -31,6 +31,11 @@ double inPlaneAngle(const Eigen::Matrix3d& R, bool tag_z_along_axis) {
   return tag_z_along_axis ? std::atan2(x.y() - y.x(), x.x() + y.y()) : std::atan2(x.y() + y.x(), x.x() - y.y());
 }
 
+Eigen::Vector2d toolDirection(double angle, const TagGeometryConfig& config) {
+  const double reference_angle = std::atan2(config.reference_direction.y(), config.reference_direction.x());
+  return Eigen::Vector2d(std::cos(reference_angle + angle), std::sin(reference_angle + angle));
+}
+
 ToolAngleEstimate toolAngleFromTag(const std::vector<Eigen::Isometry3d>& hypotheses, const Eigen::Isometry3d& pivot_T_camera,
                                    const TagGeometryConfig& config, std::optional<double> last_angle) {
   ToolAngleEstimate best;
@@ -68,6 +73,11 @@ ToolAngleEstimate toolAngleFromTag(const std::vector<Eigen::Isometry3d>& hypothe
                   formatNumber(config.max_tilt) + "): not the tool's tag, or a wrong camera transform";
     return best;
   }
+  const Eigen::Vector2d along = toolDirection(best.angle, config);
+  best.tag_distance = along.dot(best.pivot_T_tag.translation().head<2>());
+  // A depth error dz scales the camera-frame position p by dz / p.z along its ray.
+  const Eigen::Vector3d p = hypotheses[best.hypothesis].translation();
+  if (p.z() > 0.0) best.depth_sensitivity = along.dot((pivot_T_camera.linear() * p).head<2>()) / p.z();
   best.valid = true;
   return best;
 }
@@ -86,7 +96,7 @@ void AngleTracker::reset() {
   suspect_.reset();
 }
 
-SampleVerdict AngleTracker::add(double stamp, std::optional<double> angle) {
+SampleVerdict AngleTracker::add(double stamp, std::optional<double> angle, double distance) {
   if (!angle || !std::isfinite(*angle) || !std::isfinite(stamp)) {
     reset();
     return SampleVerdict::kMissing;
@@ -99,8 +109,8 @@ SampleVerdict AngleTracker::add(double stamp, std::optional<double> angle) {
     if (std::abs(wrapAngle(*angle - suspect.unwrapped)) <= config_.jump_threshold && stamp >= suspect.stamp) {
       // Two samples agree on the new angle: the tool really moved.
       samples_.clear();
-      push(suspect.stamp, suspect.unwrapped);
-      push(stamp, *angle);
+      push(suspect.stamp, suspect.unwrapped, suspect.distance);
+      push(stamp, *angle, distance);
       return SampleVerdict::kAccepted;
     }
     // Otherwise the suspect was an outlier; judge this sample on its own.
@@ -108,18 +118,18 @@ SampleVerdict AngleTracker::add(double stamp, std::optional<double> angle) {
   if (stationary()) {
     const double still = *median();
     if (std::abs(wrapAngle(*angle - still)) > config_.jump_threshold) {
-      suspect_ = Sample{stamp, *angle};
+      suspect_ = Sample{stamp, *angle, distance};
       return SampleVerdict::kImplausibleJump;
     }
   }
-  push(stamp, *angle);
+  push(stamp, *angle, distance);
   return SampleVerdict::kAccepted;
 }
 
-void AngleTracker::push(double stamp, double angle) {
+void AngleTracker::push(double stamp, double angle, double distance) {
   const double unwrapped = samples_.empty() ? wrapAngle(angle)
                                             : samples_.back().unwrapped + wrapAngle(angle - samples_.back().unwrapped);
-  samples_.push_back(Sample{stamp, unwrapped});
+  samples_.push_back(Sample{stamp, unwrapped, distance});
   trim();
 }
 
@@ -152,6 +162,25 @@ std::optional<double> AngleTracker::median() const {
   const std::size_t n = values.size();
   const double m = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
   return wrapAngle(m);
+}
+
+std::optional<AngleTracker::DistanceStats> AngleTracker::distanceStats() const {
+  std::vector<double> values;
+  for (const Sample& s : samples_)
+    if (std::isfinite(s.distance)) values.push_back(s.distance);
+  if (values.empty()) return std::nullopt;
+  DistanceStats out;
+  out.count = values.size();
+  double mean = 0.0;
+  for (double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  double ss = 0.0;
+  for (double v : values) ss += (v - mean) * (v - mean);
+  out.stddev = values.size() > 1 ? std::sqrt(ss / static_cast<double>(values.size() - 1)) : 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  out.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return out;
 }
 
 std::optional<double> AngleTracker::lastAngle() const {

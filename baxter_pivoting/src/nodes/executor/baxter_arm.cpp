@@ -10,11 +10,20 @@
 
 namespace baxter_pivoting {
 
-BaxterArm::BaxterArm(ros::NodeHandle& nh, const std::string& side, const std::vector<std::string>& joint_names)
+namespace {
+// % of the gripper's position within which it counts as at rest (its reports are float32 %).
+constexpr double kRestTolerance = 0.05;
+// The most rests kept between two takeGripperRests() calls.
+constexpr std::size_t kMaxRests = 100;
+}  // namespace
+
+BaxterArm::BaxterArm(ros::NodeHandle& nh, const std::string& side, const std::vector<std::string>& joint_names,
+                     double settle_time)
     : names_(joint_names),
       position_(Eigen::VectorXd::Zero(joint_names.size())),
       velocity_(Eigen::VectorXd::Zero(joint_names.size())),
-      seen_(joint_names.size(), false) {
+      seen_(joint_names.size(), false),
+      settle_watch_(settle_time, kRestTolerance) {
   const std::string gripper = "/robot/end_effector/" + side + "_gripper/";
   // tcp_nodelay and queue 1, as baxter_interface does: only the newest state matters.
   joint_sub_ = nh.subscribe("/robot/joint_states", 1, &BaxterArm::onJointStates, this,
@@ -58,6 +67,17 @@ void BaxterArm::onGripperState(const EndEffectorState::ConstPtr& msg) {
   // The state's id is the one commands must carry (baxter_interface's hardware_id).
   gripper_id_ = msg->id;
   have_gripper_id_ = true;
+  const double stamp = msg->timestamp.isZero() ? ros::Time::now().toSec() : msg->timestamp.toSec();
+  const std::optional<ContactSample> rest =
+      settle_watch_.add(stamp, msg->position, msg->force, msg->moving == EndEffectorState::STATE_TRUE);
+  if (rest && rests_.size() < kMaxRests) rests_.push_back(*rest);
+}
+
+std::vector<ContactSample> BaxterArm::takeGripperRests() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<ContactSample> out;
+  out.swap(rests_);
+  return out;
 }
 
 void BaxterArm::onGripperProperties(const EndEffectorProperties::ConstPtr& msg) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "baxter_pivoting/execution/grasp_belief.h"
 #include "baxter_pivoting/ros/baxter_msgs.h"
 #include "sensor_msgs/JointState.h"
 
@@ -20,7 +21,9 @@ namespace baxter_pivoting {
 class BaxterArm {
  public:
   /// `joint_names` in the kinematics' chain order; `side` is "left" or "right".
-  BaxterArm(ros::NodeHandle& nh, const std::string& side, const std::vector<std::string>& joint_names);
+  /// `settle_time`: s the gripper must rest for one of takeGripperRests()'s samples.
+  BaxterArm(ros::NodeHandle& nh, const std::string& side, const std::vector<std::string>& joint_names,
+            double settle_time = 0.1);
 
   struct JointSnapshot {
     Eigen::VectorXd position, velocity;
@@ -43,6 +46,9 @@ class BaxterArm {
   /// The state's `ready` (ready for another command: not calibrating or moving) and `error` flags.
   bool gripperReady() const;
   bool gripperError() const;
+
+  /// The gripper's rests since the last call: (position %, force %) averaged over each (GripperSettleWatch).
+  std::vector<ContactSample> takeGripperRests();
 
   void commandVelocities(const Eigen::VectorXd& qdot);
   void commandPositions(const Eigen::VectorXd& q);
@@ -92,6 +98,8 @@ class BaxterArm {
   bool have_gripper_id_ = false;
   uint32_t gripper_id_ = 0;
   uint32_t gripper_sequence_ = 0;
+  GripperSettleWatch settle_watch_;   ///< in % of the gripper's position
+  std::vector<ContactSample> rests_;  ///< distance in % until the caller maps it
 };
 
 }  // namespace baxter_pivoting

@@ -60,6 +60,17 @@ PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEn
   out.reach_correct_orientation = s.reach_correct_orientation;
   out.reach_position_tolerance = s.reach_position_tolerance;
   out.reach_orientation_tolerance = s.reach_orientation_tolerance;
+  GraspBeliefConfig& g = out.grasp;
+  g.radius = s.tool_radius;
+  g.d0 = s.tool_d0;
+  g.max_radius_sigma = s.grasp_max_radius_sigma;
+  g.max_d0_sigma = s.grasp_max_d0_sigma;
+  g.disagreement = s.grasp_disagreement;
+  g.regrasp = s.grasp_regrasp;
+  g.min_force = s.grasp_min_force;
+  g.max_force = s.grasp_max_force;
+  g.finger_sigma = s.finger_sigma;
+  out.measure_grasp = s.measure_grasp;
   return out;
 }
 

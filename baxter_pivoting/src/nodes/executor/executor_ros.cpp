@@ -15,6 +15,7 @@
 
 #include "async_service_call.h"
 #include "baxter_pivoting/AddObservation.h"
+#include "baxter_pivoting/Grasp.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
@@ -31,7 +32,7 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
       kinematics_(std::move(kinematics)),
       // The same table the planner plans within (ros/envelope_params.h), for the configured start pose.
       envelope_(requiredEnvelope(nh_, settings_)),
-      arm_(nh_, settings.side, kinematics_.jointNames()),
+      arm_(nh_, settings.side, kinematics_.jointNames(), settings.grasp_settle_time),
       motions_(*this, armMotionSettings(settings_)),
       stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)), stagesSettings(settings_)),
       tf_listener_(tf_buffer_),
@@ -44,6 +45,9 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
   observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
   friction_sub_ = nh_.subscribe("friction", 1, &PivotExecutor::onFriction, this);
   angle_sub_ = nh_.subscribe("tool_angle", 50, &PivotExecutor::onToolAngle, this);
+  envelope_radius_ = settings_.tool_radius;
+  grasp_pub_ = nh_.advertise<Grasp>("grasp", 1, true);
+  publishGrasp(session_.grasp());
   server_.registerGoalCallback([this](GoalHandle gh) { onGoal(gh); });
   server_.registerCancelCallback([this](GoalHandle gh) { onCancel(gh); });
   server_.start();
@@ -219,8 +223,14 @@ AngleMeasurement PivotExecutor::measure() {
   // The tag node bounds its own wait; a margin on top covers a node that does not answer at all.
   const MeasureAngle out =
       callService(measure_client_, srv, settings_.timeouts.measure + 2.0, "the tag angle node (measure_angle)");
-  return {static_cast<bool>(out.response.success), out.response.angle, out.response.message};
+  AngleMeasurement m{static_cast<bool>(out.response.success), out.response.angle, out.response.message, {}};
+  m.grasp.measured = out.response.grasp_measured;
+  m.grasp.radius = out.response.grasp_radius;
+  m.grasp.sigma = out.response.grasp_radius_sigma;
+  m.grasp.message = out.response.grasp_message.empty() ? "the tag node reports no grasp" : out.response.grasp_message;
+  return m;
 }
+
 
 InPlaneGravity PivotExecutor::gravity(const Eigen::Isometry3d* target) {
   return target ? gravityAt(*target * lookup(settings_.tip_link, settings_.pivot_frame)) : gravityInPivotFrame();
@@ -268,6 +278,8 @@ EstimateAnswer PivotExecutor::addObservation(const FrictionObservation& from) {
   o.grip_distance = from.grip_distance;
   o.release_angle_measured = std::isfinite(from.release_angle);
   o.release_angle = o.release_angle_measured ? from.release_angle : 0.0;
+  o.grasp_radius = from.grasp_radius;
+  o.grasp_d0 = from.grasp_d0;
   const std::string what = "the friction estimator (add_observation)";
   bool unavailable = false;
   const AddObservation out = callService(observation_client_, srv, settings_.timeouts.estimate, what, &unavailable);

@@ -92,6 +92,11 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   PoseError poseError(const Eigen::Isometry3d& target) override;
   IkSolution solveIk(const Eigen::Isometry3d& target) override;
   EstimateAnswer addObservation(const FrictionObservation& observation) override;
+  /// The gripper's rests since the last call, the position mapped to metres (gripper/*).
+  std::vector<ContactSample> takeContactSamples() override;
+  /// Stage 1's lever and the envelope for the grasp's r (recomputed when r changed); publishes it.
+  VelocityEnvelope useGrasp(const GraspState& grasp) override;
+  void publishGrasp(const GraspState& grasp);
 
   /// Calibrates the gripper unless it reports calibrated, within timeouts/gripper.
   void calibrateGripper();
@@ -162,6 +167,8 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   tf2_ros::TransformListener tf_listener_;
   ros::ServiceClient measure_client_, plan_client_, observation_client_;
   ros::Subscriber friction_sub_, angle_sub_;
+  ros::Publisher grasp_pub_;  ///< /pivot/grasp, latched
+  double envelope_radius_;    ///< m, the r envelope_ was computed for
   std::mutex angles_mutex_;
   std::deque<AngleSample> angles_;  // detected tool angles, s of ros::Time
   /// Algorithm 1's loop, the friction state across goals and a kept observation.

@@ -75,6 +75,11 @@ ExecutorSettings loadExecutorSettings(const ros::NodeHandle& nh, ParamReader& p)
   s.vary_finger_distance = p.require<bool>("identification/vary_finger_distance");
   s.closest_if_unreachable = p.require<bool>("identification/closest_if_unreachable");
   s.moves_in_velocity_mode = p.require<bool>("moves_in_velocity_mode");
+  s.measure_grasp = p.require<bool>("grasp/measure");
+  if (!(s.grasp_min_force < s.grasp_max_force))
+    throw ParameterError("parameter " + p.resolve("grasp/min_force") + " must be below " + p.resolve("grasp/max_force"));
+  s.tool_d0 = requireParamInRange(nh, "tool/d0", 1e-4, 0.2);
+  s.finger_sigma = loadFingerSigma(nh);
 
   ExecutorTimeouts& t = s.timeouts;
   p.inRangeAll({{"timeouts/joint_states", &t.joint_states, 0.01, 10.0},

@@ -41,6 +41,8 @@ struct ExecutorSettings {
   std::string side;
   std::string base_frame, pivot_frame, tip_link;
   double tool_radius = kFromYaml;  ///< m, /pivot/tool/radius
+  double tool_d0 = kFromYaml;      ///< m, /pivot/tool/d0
+  double finger_sigma = kFromYaml; ///< m, /pivot/finger_sigma: the d0 fit's floor
   /// m, the lever L of /pivot/release/coupling for /pivot/tool (dynamics/release_model.h): the
   /// stage-1 law moves the pivot point at L theta_dot_0 (r for the paper's Eq. 7).
   double coupling_length = kFromYaml;
@@ -71,6 +73,7 @@ struct ExecutorSettings {
   bool vary_finger_distance = false;  ///< identification/vary_finger_distance
   bool closest_if_unreachable = false;  ///< identification/closest_if_unreachable
   bool moves_in_velocity_mode = false;  ///< moves_in_velocity_mode
+  bool measure_grasp = true;            ///< grasp/measure
   ExecutorTimeouts timeouts;
   std::string csv_path;
 };

@@ -31,6 +31,9 @@ FrictionObservation fromMsg(const PivotObservation& m, double default_stop_decel
   o.ramp_acceleration = m.ramp_acceleration;
   o.grip_distance = m.grip_distance;
   o.release_angle = m.release_angle_measured ? m.release_angle : std::numeric_limits<double>::quiet_NaN();
+  // 0 (a client that does not measure the grasp): the configured tool's.
+  o.grasp_radius = m.grasp_radius;
+  o.grasp_d0 = m.grasp_d0;
   return o;
 }
 

@@ -7,18 +7,19 @@
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/params.h"
 #include "baxter_pivoting/ros/release_params.h"
+#include "baxter_pivoting/util/format.h"
 #include "planner_settings.h"
 
 namespace baxter_pivoting {
 
-VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh) {
+VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh, double radius) {
   if (!envelopeEnabled(nh)) return VelocityEnvelope();
   const std::string side = requireParam<std::string>(nh, "side");
   const std::vector<double> start = requireParam<std::vector<double>>(nh, "start_pose/" + side);
-  const VelocityEnvelope envelope = loadVelocityEnvelope(nh, start);
-  ROS_INFO("planner: velocity envelope over %zu tool angles: theta_dot_0 at most %.2f..%.2f rad/s towards larger, "
+  const VelocityEnvelope envelope = loadVelocityEnvelope(nh, start, radius);
+  ROS_INFO("planner: velocity envelope%s over %zu tool angles: theta_dot_0 at most %.2f..%.2f rad/s towards larger, "
            "%.2f..%.2f towards smaller angles",
-           envelope.angles().size(), envelope.minimum(1.0),
+           radius > 0.0 ? (" for the grasp r " + formatNumber(radius) + " m").c_str() : "", envelope.angles().size(), envelope.minimum(1.0),
            *std::max_element(envelope.maxPositive().begin(), envelope.maxPositive().end()), envelope.minimum(-1.0),
            *std::max_element(envelope.maxNegative().begin(), envelope.maxNegative().end()));
   return envelope;
@@ -37,7 +38,15 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   config.mdp.stop = release.stop;
   config.mdp.stop_from_envelope = release.stop_from_envelope && !config.mdp.envelope.empty();
   try {
-    planner_ = std::make_unique<PivotPlanner>(config, tool, friction);
+    // A measured grasp's r changes J, the coupling and what the arm can give the tool: its envelope.
+    const ros::NodeHandle shared = nh;
+    planner_ = std::make_unique<GraspPlanners>(config, tool, friction, [shared](const ToolParameters& t) {
+      try {
+        return loadEnvelope(shared, t.radius);
+      } catch (const ParameterError& e) {
+        throw std::invalid_argument(e.what());
+      }
+    });
   } catch (const std::invalid_argument& e) {
     // The core names the setting by its key under the node's namespace.
     throw ParameterError("invalid parameter under " + pnh.getNamespace() + ": " + e.what());
@@ -75,7 +84,11 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
 }
 
 bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
+  const std::size_t built = planner_->graspsBuilt();
   const PlanAnswer a = planner_->plan(toPlanRequest(req));
+  if (planner_->graspsBuilt() != built)
+    ROS_INFO("planner: planning for the grasp r %g m, d0 %g m (requested; 0 = configured) from now on", req.grasp_radius,
+             req.grasp_d0);
   copyPlannedAction(a, res);
   res.predicted_angle = a.predicted_angle;
   res.held_at_stop = a.held_at_stop;

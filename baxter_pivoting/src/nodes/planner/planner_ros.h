@@ -10,7 +10,7 @@
 #include "baxter_pivoting/FrictionEstimate.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PlanAnswered.h"
-#include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/planner/grasp_planners.h"
 
 namespace baxter_pivoting {
 
@@ -21,13 +21,13 @@ class PlannerRos {
 
  private:
   /// The arm's velocity envelope for the configured tool (ros/envelope_params.h) at the executor's
-  /// start pose (/pivot/start_pose/<side>); empty (the grid alone) when /pivot/envelope/enabled is
-  /// not set, as for the planner on its own.
-  static VelocityEnvelope loadEnvelope(const ros::NodeHandle& nh);
+  /// start pose (/pivot/start_pose/<side>), with `radius` > 0 for a measured grasp's r; empty (the
+  /// grid alone) when /pivot/envelope/enabled is not set, as for the planner on its own.
+  static VelocityEnvelope loadEnvelope(const ros::NodeHandle& nh, double radius = 0.0);
   bool onPlan(PlanPivot::Request& req, PlanPivot::Response& res);
   void onFriction(const FrictionEstimate::ConstPtr& msg);
 
-  std::unique_ptr<PivotPlanner> planner_;
+  std::unique_ptr<GraspPlanners> planner_;  // one per grasp a request names
   double static_friction_ = 0.0;  // tool/static_friction: 0 = equal to xi
   double tolerance_ = 0.0;        // rad, the configured delta: a request's tolerance 0
   ros::ServiceServer service_;

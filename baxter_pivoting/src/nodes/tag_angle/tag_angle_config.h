@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "baxter_pivoting/ros/params.h"
+#include "baxter_pivoting/tag/grasp_offset.h"
 #include "baxter_pivoting/tag/tag_detector.h"
 #include "baxter_pivoting/tag/tag_geometry.h"
 
@@ -19,6 +20,7 @@ struct TagAngleNodeConfig {
   TagDetectorConfig detector;
   TagGeometryConfig geometry;
   StillnessConfig stillness;
+  GraspOffsetConfig grasp;  ///< tag_offset(_sigma) shared (/pivot/tool), the rest private (grasp/*)
   // Meanings and defaults: config/camera.yaml.
   std::string pivot_frame, tool_frame;
   std::string tag_frame;  // the measured tag, a child of the camera's frame
@@ -29,8 +31,9 @@ struct TagAngleNodeConfig {
 };
 
 /// Reads every key of config/camera.yaml through `p` (all required: the yaml holds the defaults),
-/// each with its range here.
-inline TagAngleNodeConfig loadTagAngleConfig(ParamReader& p) {
+/// each with its range here, and the tag's place on the tool from `shared` (/pivot/tool/tag_offset,
+/// tag_offset_sigma).
+inline TagAngleNodeConfig loadTagAngleConfig(ParamReader& p, const ros::NodeHandle& shared) {
   TagAngleNodeConfig c;
   TagDetectorConfig& d = c.detector;
   d.family = p.require<std::string>("tag/family");
@@ -52,6 +55,13 @@ inline TagAngleNodeConfig loadTagAngleConfig(ParamReader& p) {
   g.reference_direction = Eigen::Vector2d(ref[0], ref[1]);
   g.max_tilt = p.inRange("geometry/max_tilt", 1e-3, M_PI / 2);
   g.ambiguity_tilt_margin = p.inRange("geometry/ambiguity_tilt_margin", 0.0, 1.0);
+
+  GraspOffsetConfig& go = c.grasp;
+  go.tag_offset = requireParamInRange(shared, "tool/tag_offset", -2.0, 2.0);
+  go.tag_offset_sigma = requireParamInRange(shared, "tool/tag_offset_sigma", 0.0, 0.1);
+  p.inRangeAll({{"grasp/calibration_sigma", &go.calibration_sigma, 0.0, 0.1},
+                {"grasp/depth_sigma", &go.depth_sigma, 0.0, 0.5},
+                {"grasp/min_tag_distance", &go.min_tag_distance, 0.0, 1.0}});
 
   StillnessConfig& s = c.stillness;
   s.threshold = p.inRange("stillness/threshold", 1e-6, 1.0);

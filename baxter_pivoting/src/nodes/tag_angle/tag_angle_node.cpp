@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   try {
     baxter_pivoting::ParamReader private_params(pnh);
-    const baxter_pivoting::TagAngleNodeConfig config = baxter_pivoting::loadTagAngleConfig(private_params);
+    const baxter_pivoting::TagAngleNodeConfig config = baxter_pivoting::loadTagAngleConfig(private_params, nh);
     // A private key nothing read is a typo or a stale setting: refuse it rather than run without it.
     private_params.refuseUnknownKeys();
     baxter_pivoting::TagAngleRos node(nh, pnh, config);

@@ -107,6 +107,7 @@ void TagAngleRos::onFrame(const sensor_msgs::ImageConstPtr& image, const sensor_
   out.detected = false;
   out.stationary = false;
   out.tag_id = -1;
+  out.tag_distance = std::numeric_limits<double>::quiet_NaN();
   std::string reason;
   const FrameStatus status = measureFrame(image, *info, &out, &reason);
 
@@ -188,7 +189,8 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
     return FrameStatus::kRejected;
   }
-  if (tracker_.add(image->header.stamp.toSec(), estimate.angle) == SampleVerdict::kImplausibleJump) {
+  if (tracker_.add(image->header.stamp.toSec(), estimate.angle, estimate.tag_distance) ==
+      SampleVerdict::kImplausibleJump) {
     *reason = "angle " + formatNumber(estimate.angle) + " jumped more than " +
               formatNumber(config_.stillness.jump_threshold) + " rad from the still tool's " +
               formatNumber(tracker_.median().value_or(NAN)) + ": frame ignored";
@@ -199,6 +201,8 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
   out->angle = estimate.angle;
   out->stationary = tracker_.stationary();
   out->tag_id = obs.id;
+  out->tag_distance = estimate.tag_distance;
+  depth_sensitivity_ = estimate.depth_sensitivity;
   publishPoses(image->header, poses[estimate.hypothesis], estimate.angle);
   return FrameStatus::kMeasured;
 }
@@ -225,6 +229,9 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
   res.angle = std::numeric_limits<double>::quiet_NaN();
   res.spread = 0.0;
   res.samples = 0;
+  res.tag_distance = res.grasp_radius = std::numeric_limits<double>::quiet_NaN();
+  res.grasp_measured = false;
+  res.grasp_radius_sigma = 0.0;
   if (!std::isfinite(req.timeout) || req.timeout < 0.0) {
     res.message = "timeout must be >= 0 s (0 = the configured " + formatNumber(config_.measure_timeout) + " s)";
     return true;
@@ -249,6 +256,7 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
         res.spread = tracker_.spread();
         res.samples = static_cast<uint32_t>(tracker_.size());
         res.message = "still";
+        fillGrasp(res);
         return true;
       }
       if (ros::WallTime::now() >= deadline) {
@@ -260,6 +268,22 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
   }
   res.message = "shutting down";
   return true;
+}
+
+void TagAngleRos::fillGrasp(MeasureAngle::Response& res) const {
+  TagDistanceWindow window;
+  if (const auto stats = tracker_.distanceStats()) {
+    window.median = stats->median;
+    window.stddev = stats->stddev;
+    window.count = stats->count;
+  }
+  window.depth_sensitivity = depth_sensitivity_;
+  const GraspOffsetReading g = graspOffsetFromTag(window, config_.grasp);
+  res.tag_distance = g.tag_distance;
+  res.grasp_measured = g.measured;
+  res.grasp_radius = g.radius;
+  res.grasp_radius_sigma = g.sigma;
+  res.grasp_message = g.message;
 }
 
 std::string TagAngleRos::failureReason(bool frames_arrived, double timeout) const {

@@ -28,6 +28,7 @@
 
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/ToolAngle.h"
+#include "baxter_pivoting/tag/grasp_offset.h"
 #include "baxter_pivoting/tag/tag_detector.h"
 #include "baxter_pivoting/tag/tag_geometry.h"
 #include "tag_angle_config.h"
@@ -52,6 +53,8 @@ class TagAngleRos {
                            std::string* reason);
   void publishPoses(const std_msgs::Header& header, const Eigen::Isometry3d& camera_T_tag, double angle);
   bool onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& res);
+  /// The grasp offset from the still window's tag places (called with mutex_ held).
+  void fillGrasp(MeasureAngle::Response& res) const;
   /// Why measure_angle could not answer within `timeout` (called with mutex_ held).
   std::string failureReason(bool frames_arrived, double timeout) const;
 
@@ -66,6 +69,7 @@ class TagAngleRos {
   FrameStatus last_status_ = FrameStatus::kNotDetected;
   std::string last_reason_;
   bool last_stationary_ = false;
+  double depth_sensitivity_ = 0.0;  // of the latest measured frame (tag/grasp_offset.h)
   ros::WallTime last_info_;
   std::atomic<bool> trim_pending_{false};  // an oversized frame was refused: release its memory
 

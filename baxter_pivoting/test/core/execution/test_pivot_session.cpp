@@ -45,9 +45,25 @@ struct FakePorts : PivotSessionPorts {
   std::vector<std::string> calls;
   std::vector<SessionFeedback> feedback;
   PivotSession* session = nullptr;
+  // The grasp: what the tag says of r, the gripper's rests, what the session settled on.
+  RadiusReading radius_reading;
+  std::vector<ContactSample> rests;
+  std::vector<GraspState> grasps_used;
+  std::vector<std::string> warnings;
 
   double now() override { return t; }
-  void log(LogLevel, const std::string&) override {}
+  void log(LogLevel level, const std::string& line) override {
+    if (level == LogLevel::kWarn) warnings.push_back(line);
+  }
+  std::vector<ContactSample> takeContactSamples() override {
+    std::vector<ContactSample> out;
+    out.swap(rests);
+    return out;
+  }
+  VelocityEnvelope useGrasp(const GraspState& g) override {
+    grasps_used.push_back(g);
+    return VelocityEnvelope();
+  }
   void publish(const SessionFeedback& f) override { feedback.push_back(f); }
   void prepare() override { calls.push_back("prepare"); }
   Eigen::Isometry3d locateTarget() override {
@@ -57,7 +73,7 @@ struct FakePorts : PivotSessionPorts {
   AngleMeasurement measure() override {
     calls.push_back("measure");
     t += 0.05;
-    return {true, angle, ""};
+    return {true, angle, "", radius_reading};
   }
   InPlaneGravity gravity(const Eigen::Isometry3d* target) override {
     calls.push_back(target ? "gravity@target" : "gravity");
@@ -512,4 +528,53 @@ TEST_F(SessionTest, FeedbackNamesTheAttemptOfEachStage) {
   }
   EXPECT_TRUE(saw_second);
   EXPECT_EQ(session.status(), "attempt 3, estimating");
+}
+
+// ---- The measured grasp ----------------------------------------------------------------------------
+TEST_F(SessionTest, AMeasuredGraspOffTheConfigurationIsPlannedWithAndCarriedByEachObservation) {
+  ports.radius_reading = RadiusReading{true, 0.104, 0.0015, ""};  // configured 0.084
+  // Six rests on the tool, as three attempts' grips and releases give: the force rises at 18.6 mm
+  // (10 % per 0.25 mm); with the finger error of 0.1 mm per go, six fix d0 within 0.1 mm.
+  ports.rests = {{0.0171, 60.0}, {0.0181, 20.0}, {0.0171, 60.0}, {0.0181, 20.0}, {0.0171, 60.0}, {0.0181, 20.0}};
+  const SessionOutcome out = run(goal(0.79, 8));
+  ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << out.message;
+  ASSERT_FALSE(ports.grasps_used.empty());
+  EXPECT_TRUE(ports.grasps_used.back().radius_measured);
+  EXPECT_DOUBLE_EQ(ports.grasps_used.back().radius, 0.104);
+  EXPECT_TRUE(ports.grasps_used.back().d0_measured);
+  EXPECT_NEAR(ports.grasps_used.back().d0, 0.0186, 1e-9);
+  ASSERT_FALSE(ports.requests.empty());
+  EXPECT_DOUBLE_EQ(ports.requests.front().grasp_radius, 0.104);
+  EXPECT_NEAR(ports.requests.front().grasp_d0, 0.0186, 1e-9);
+  ASSERT_FALSE(ports.received.empty());
+  for (const FrictionObservation& o : ports.received) {
+    EXPECT_DOUBLE_EQ(o.grasp_radius, 0.104);
+    EXPECT_NEAR(o.grasp_d0, 0.0186, 1e-9);
+  }
+}
+
+TEST_F(SessionTest, WithoutAGraspMeasurementTheConfiguredToolIsUsedWithAWarningNamingIt) {
+  ports.radius_reading = RadiusReading{false, 0.0, 0.0, "the tag's centre lies 0.005 m from the pivot axis"};
+  const SessionOutcome out = run(goal(0.79, 8));
+  ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << out.message;
+  EXPECT_TRUE(ports.grasps_used.empty());  // nothing changed
+  EXPECT_DOUBLE_EQ(session.grasp().radius, settings().grasp.radius);
+  ASSERT_FALSE(ports.requests.empty());
+  EXPECT_DOUBLE_EQ(ports.requests.front().grasp_radius, settings().grasp.radius);
+  ASSERT_FALSE(ports.warnings.empty());
+  EXPECT_NE(ports.warnings.front().find("0.005 m from the pivot axis"), std::string::npos) << ports.warnings.front();
+  EXPECT_NE(ports.warnings.front().find("tool/radius"), std::string::npos) << ports.warnings.front();
+}
+
+TEST_F(SessionTest, AGraspMeasurementSwitchedOffLeavesTheConfiguredTool) {
+  PivotSessionSettings s = settings();
+  s.measure_grasp = false;
+  PivotSession off(ports, s);
+  ports.session = &off;
+  ports.radius_reading = RadiusReading{true, 0.104, 0.0015, ""};
+  off.begin(goal(0.79, 8));
+  ASSERT_EQ(off.run().end, SessionOutcome::kSucceeded);
+  EXPECT_TRUE(ports.grasps_used.empty());
+  ASSERT_FALSE(ports.requests.empty());
+  EXPECT_DOUBLE_EQ(ports.requests.front().grasp_radius, s.grasp.radius);
 }

@@ -69,3 +69,43 @@ TEST_P(PivotSessionSim, Fig9FromTheWrongGuessThenBack) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PivotSessionSim, ::testing::Values(1u, 2u, 3u));
+
+// The measured grasp: a world gripped 2 cm further out than configured, and a tool 0.3 mm thicker.
+// The session measures r from the tag and d0 from where the gripper's force rises, plans and
+// drives with them, and every observation carries them, so the friction comes out as the world's
+// (without the measurement, mu and xi absorb the grasp: about -25 % for r + 2 cm).
+struct GraspWorld {
+  double dr, dd0;
+};
+class PivotSessionSimGrasp : public ::testing::TestWithParam<GraspWorld> {};
+
+TEST_P(PivotSessionSimGrasp, TheMeasuredGraspKeepsTheFrictionTheContacts) {
+  WorldSpec spec;
+  spec.seed = 2;
+  spec.world_radius = 0.084 + GetParam().dr;
+  spec.world_d0 = 0.0189 + GetParam().dd0;
+  SimSessionWorld world(spec);
+  PivotSession session(world, world.sessionSettings());
+  world.attach(session);
+  for (const double target : {0.79, 0.05, 0.52}) {
+    const SessionOutcome out = runGoal(session, target, 10);
+    ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << target << ": " << out.message;
+  }
+  const GraspState& g = session.grasp();
+  EXPECT_NEAR(g.radius, spec.world_radius, 0.003) << g.message;
+  EXPECT_EQ(g.radius_measured, GetParam().dr != 0.0) << g.message;
+  if (GetParam().dd0 != 0.0) {
+    EXPECT_TRUE(g.d0_measured) << g.message;
+    EXPECT_NEAR(g.d0, spec.world_d0, 0.0001) << g.message;
+  }
+  for (const FrictionObservation& o : world.estimator().observations()) EXPECT_GT(o.grasp_radius, 0.0);
+  const FrictionFit fit = world.estimator().estimate();
+  EXPECT_LT(std::abs(fit.mu / spec.true_mu - 1.0), 0.2) << fit.message;
+  EXPECT_LT(std::abs(fit.xi / spec.true_xi - 1.0), 0.2) << fit.message;
+  std::printf("grasp r %+.3f d0 %+.4f: r %.4f (%s) d0 %.5f (%s); mu %.5f xi %.3f\n", GetParam().dr, GetParam().dd0,
+              g.radius, g.radius_measured ? "measured" : "configured", g.d0, g.d0_measured ? "measured" : "configured",
+              fit.mu, fit.xi);
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, PivotSessionSimGrasp,
+                         ::testing::Values(GraspWorld{0.02, 0.0}, GraspWorld{-0.02, 0.0}, GraspWorld{0.0, 0.0003}));

@@ -1,0 +1,108 @@
+// Unit tests for the grasp belief (grasp_belief.h): d0 from where the gripper's force rises, the
+// rests of a settling gripper, when a measurement replaces the configuration, a regrasp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "baxter_pivoting/execution/grasp_belief.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+// Pads of 10 kN/m read on a 40 N scale: 0.25 % per 0.01 mm of squeeze.
+constexpr double kPercentPerMetre = 10000.0 / 40.0 * 100.0;
+std::vector<ContactSample> rests(double d0, double sigma, unsigned n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> e(0.0, sigma);
+  std::vector<ContactSample> out;
+  const double grips[] = {0.016, 0.0171, 0.0175, 0.0179, 0.0183};
+  for (unsigned i = 0; i < n; ++i) {
+    const double nominal = grips[i % 5];
+    const double truth = nominal + e(rng);  // the finger error is in the true separation
+    out.push_back({nominal, std::max(0.0, kPercentPerMetre * (d0 - truth))});
+  }
+  return out;
+}
+}  // namespace
+
+TEST(FingerContact, TheForceRisingAtD0IsFoundWithinTheFingerError) {
+  int within = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const FingerContactFit fit = fitFingerContact(rests(0.0192, 0.0001, 10, seed), 1.0, 99.0, 0.0001);
+    ASSERT_TRUE(fit.valid) << fit.message;
+    EXPECT_GT(fit.sigma, 0.0);
+    if (std::abs(fit.d0 - 0.0192) < 2.0 * fit.sigma) ++within;
+    EXPECT_NEAR(fit.d0, 0.0192, 0.0002) << seed;
+  }
+  EXPECT_GE(within, 17);  // 2 sigma covers ~95 %
+}
+
+TEST(FingerContact, SaturatedAndUntouchedRestsSayNothing) {
+  // Every rest beyond d0 (no force) or saturated: no fit.
+  std::vector<ContactSample> s = {{0.020, 0.0}, {0.021, 0.0}, {0.016, 100.0}, {0.0165, 100.0}};
+  const FingerContactFit fit = fitFingerContact(s, 1.0, 99.0, 0.0001);
+  EXPECT_FALSE(fit.valid);
+  EXPECT_EQ(fit.samples, 0u);
+}
+
+TEST(GripperSettle, OneSamplePerRestAveragedOverIt) {
+  GripperSettleWatch w(0.1, 0.05);
+  int samples = 0;
+  ContactSample last;
+  for (int i = 0; i < 100; ++i) {  // 100 Hz: moving, then at rest at 20 %, moving, at rest at 30 %
+    const double t = 0.01 * i;
+    const bool moving = i < 10 || (i >= 50 && i < 60);
+    const double position = i < 50 ? 20.0 : 30.0;
+    if (auto s = w.add(t, position, i < 50 ? 40.0 : 30.0 + (i % 2), moving)) {
+      ++samples;
+      last = *s;
+    }
+  }
+  EXPECT_EQ(samples, 2);
+  EXPECT_DOUBLE_EQ(last.distance, 30.0);
+  EXPECT_NEAR(last.force, 30.5, 0.1);
+}
+
+TEST(GraspBelief, AMeasuredGraspThatDisagreesReplacesTheConfigurationAndAnAgreeingOneDoesNot) {
+  GraspBeliefConfig c;  // r 0.084, d0 0.0189
+  GraspBelief b(c);
+  EXPECT_FALSE(b.observeRadius({true, 0.0845, 0.001, ""}));  // within 2 sigma: the configuration stays
+  EXPECT_FALSE(b.state().radius_measured);
+  EXPECT_DOUBLE_EQ(b.state().measured_radius, 0.0845);
+  EXPECT_TRUE(b.observeRadius({true, 0.104, 0.001, ""}));
+  EXPECT_TRUE(b.state().radius_measured);
+  EXPECT_DOUBLE_EQ(b.state().radius, 0.104);
+  EXPECT_DOUBLE_EQ(b.state().applied(ToolParameters{}).radius, 0.104);
+
+  EXPECT_TRUE(b.addContacts(rests(0.0192, 0.0001, 12, 3)));
+  EXPECT_TRUE(b.state().d0_measured);
+  EXPECT_NEAR(b.state().d0, 0.0192, 0.0001);
+  EXPECT_LE(b.state().d0_sigma, c.max_d0_sigma);
+}
+
+TEST(GraspBelief, TooUncertainOrMissingMeasurementsLeaveTheConfigurationSayingWhy) {
+  GraspBelief b(GraspBeliefConfig{});
+  EXPECT_FALSE(b.observeRadius({true, 0.104, 0.01, ""}));  // sigma 1 cm > 3 mm
+  EXPECT_NE(b.note().find("max_radius_sigma"), std::string::npos) << b.note();
+  EXPECT_FALSE(b.observeRadius({false, 0.0, 0.0, "no tag position over the still window"}));
+  EXPECT_NE(b.note().find("no tag position"), std::string::npos) << b.note();
+  EXPECT_NE(b.note().find("tool/radius"), std::string::npos) << b.note();
+  // A gripper that reports no force.
+  EXPECT_FALSE(b.addContacts({{0.017, 0.0}, {0.018, 0.0}, {0.016, 0.0}}));
+  EXPECT_NE(b.state().message.find("no force"), std::string::npos) << b.state().message;
+  EXPECT_DOUBLE_EQ(b.state().d0, GraspBeliefConfig{}.d0);
+}
+
+TEST(GraspBelief, ARegraspDropsTheForceSamplesOfTheOldPlace) {
+  GraspBelief b(GraspBeliefConfig{});
+  b.observeRadius({true, 0.084, 0.001, ""});
+  b.addContacts(rests(0.0192, 0.0001, 12, 5));
+  ASSERT_TRUE(b.state().d0_measured);
+  // Gripped 1.5 cm further out, where the tool is thinner: the old rests no longer apply.
+  EXPECT_TRUE(b.observeRadius({true, 0.099, 0.001, ""}));
+  EXPECT_NE(b.note().find("grasp moved"), std::string::npos) << b.note();
+  EXPECT_FALSE(b.state().d0_measured);
+  b.addContacts(rests(0.0186, 0.0001, 12, 6));
+  EXPECT_NEAR(b.state().d0, 0.0186, 0.0001);
+}
