@@ -1777,6 +1777,18 @@
   meaning: >-
     finger distance at first contact (zero squeeze), m; narrower fingers grip
 
+/pivot/sim_baxter/world/tool/tag_offset:
+  file: sim.yaml
+  type: double
+  unit: m
+  default: -0.034
+  range: [-1.0, 1.0]
+  level: expert
+  meaning: >-
+    the tag centre along the tool's x from its centre of mass (negative: towards the pivot); the
+    camera sees it radius + tag_offset from the pivot (0.05 m at the default r), and a regrasp
+    moves it by the shift. Tag x = tool x, facing the camera
+
 /pivot/sim_baxter/world/friction/mu:
   file: sim.yaml
   type: double
@@ -1832,6 +1844,30 @@
   meaning: >-
     added to every commanded finger distance: the systematic error that Sec. III-D of the paper
     absorbs into xi (the robot still reports the commanded position).
+
+/pivot/sim_baxter/world/gripper/pad_stiffness:
+  file: sim.yaml
+  type: double
+  unit: N/m
+  default: 10000.0
+  range: [1.0, 10000000.0]
+  level: expert
+  meaning: >-
+    the compliant pads' squeeze stiffness: the gripper state's force is pad_stiffness (d0 - true
+    finger separation), 0 until the fingers reach the tool (analytic world; the MuJoCo world reports
+    its contact force). Rubber-like pads in series with the fingers' flex; the fingers stay position
+    servoed
+
+/pivot/sim_baxter/world/gripper/full_scale_force:
+  file: sim.yaml
+  type: double
+  unit: N
+  default: 35.0
+  range: [0.1, 1000.0]
+  level: expert
+  meaning: >-
+    the grip force the gripper state reports as 100 % (EndEffectorState.force saturates there):
+    Baxter's electric gripper's grip force
 
 /pivot/sim_baxter/world/gripper/finger_sigma:
   file: sim.yaml
@@ -2404,16 +2440,6 @@
   level: expert
   meaning: >-
     the black square
-
-/pivot/sim_baxter/tag/offset:
-  file: sim.yaml
-  type: double
-  unit: m
-  default: 0.05
-  range: [-1.0, 1.0]
-  level: expert
-  meaning: >-
-    tag centre along the tool's x from the pivot; tag x = tool x, facing the camera
 
 /pivot/pivot_markers/rate:
   file: markers.yaml

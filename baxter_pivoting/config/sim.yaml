@@ -52,6 +52,10 @@ world:
     mass: 0.024               # m, kg (also the weight in the arm's endpoint wrench)
     radius: 0.084             # r, pivot point to centre of mass, m
     d0: 0.0189                # finger distance at first contact (zero squeeze), m; narrower fingers grip
+    # m, the tag centre along the tool's x from its centre of mass (negative: towards the pivot).
+    # The tag is fixed on the tool, so the camera sees it radius + tag_offset from the pivot (0.05 m
+    # at the default r) and a regrasp (/pivot/sim/regrasp) moves it by the shift.
+    tag_offset: -0.034
   # The tool's true friction (the paper's values); the estimator must find these.
   friction:
     mu: 0.00568               # N m s / rad
@@ -78,6 +82,16 @@ world:
     # robot's belief). The fingers are at closed_distance + position * metres_per_percent
     # + finger_offset + the per-go error.
     closed_distance: 0.016
+    # N/m, the compliant pads' squeeze stiffness: the gripper's force (EndEffectorState.force) is
+    # pad_stiffness (d0 - true finger separation), 0 until the fingers reach the tool. The fingers
+    # are position servoed: the force never moves them. A rubber-like pad (E ~2 MPa) pressed over
+    # ~5 x 10 mm through ~3 mm is ~30 kN/m; two in series with the fingers' own flex, ~10 kN/m.
+    # Then the closed grip (2.9 mm squeeze) presses 29 N, inside full scale, and pivoting's grips
+    # (17.1-18.7 mm) 2-18 N. An order of magnitude, not a measurement.
+    pad_stiffness: 10000.0
+    # N that EndEffectorState.force reports as 100 % (it saturates there): Baxter's electric
+    # gripper's grip force, the 35 N world/mujoco/finger/force_limit also takes.
+    full_scale_force: 35.0
   arm:
     velocity_error_sigma: 0.02  # std of the velocity-mode scale error, drawn once per velocity session
     # rad/s^2, s0 s1 e0 e1 w0 w1 w2 (both arms). Finite, so the arm decelerates as a real one does:
@@ -143,5 +157,5 @@ camera:
 tag:
   family: tag36h11
   id: 0
-  edge_size: 0.03             # m, the black square
-  offset: 0.05                # m, tag centre along the tool's x from the pivot; tag x = tool x, facing the camera
+  edge_size: 0.03             # m, the black square; its place on the tool is world/tool/tag_offset
+                              # (tag x = tool x, facing the camera)

@@ -41,6 +41,7 @@
   <arg name="world_mass" default=""/>
   <arg name="world_inertia" default=""/>
   <arg name="world_d0" default=""/>
+  <arg name="world_tag_offset" default=""/>
   <arg name="world_finger_offset" default=""/>
   <arg name="world_finger_sigma" default=""/>
   <arg name="world_velocity_error" default=""/>
@@ -93,6 +94,7 @@
     <arg name="world_mass" value="$(arg world_mass)"/>
     <arg name="world_inertia" value="$(arg world_inertia)"/>
     <arg name="world_d0" value="$(arg world_d0)"/>
+    <arg name="world_tag_offset" value="$(arg world_tag_offset)"/>
     <arg name="world_finger_offset" value="$(arg world_finger_offset)"/>
     <arg name="world_finger_sigma" value="$(arg world_finger_sigma)"/>
     <arg name="world_velocity_error" value="$(arg world_velocity_error)"/>

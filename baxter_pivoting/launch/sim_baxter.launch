@@ -31,6 +31,7 @@
   <arg name="world_mass" default=""/>                <!-- world/tool/mass, kg -->
   <arg name="world_inertia" default=""/>             <!-- world/tool/inertia, kg m^2 -->
   <arg name="world_d0" default=""/>                  <!-- world/tool/d0, m -->
+  <arg name="world_tag_offset" default=""/>          <!-- world/tool/tag_offset, m from the centre of mass -->
   <arg name="world_finger_offset" default=""/>       <!-- world/gripper/finger_offset, m -->
   <arg name="world_finger_sigma" default=""/>        <!-- world/gripper/finger_sigma, m -->
   <arg name="world_velocity_error" default=""/>      <!-- world/arm/velocity_error_sigma -->
@@ -72,6 +73,8 @@
       <param if="$(eval world_mass != '')" name="world/tool/mass" type="double" value="$(arg world_mass)"/>
       <param if="$(eval world_inertia != '')" name="world/tool/inertia" type="double" value="$(arg world_inertia)"/>
       <param if="$(eval world_d0 != '')" name="world/tool/d0" type="double" value="$(arg world_d0)"/>
+      <param if="$(eval world_tag_offset != '')" name="world/tool/tag_offset" type="double"
+             value="$(arg world_tag_offset)"/>
       <param if="$(eval world_finger_offset != '')" name="world/gripper/finger_offset" type="double"
              value="$(arg world_finger_offset)"/>
       <param if="$(eval world_finger_sigma != '')" name="world/gripper/finger_sigma" type="double"

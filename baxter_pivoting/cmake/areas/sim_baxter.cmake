@@ -76,6 +76,10 @@ if(CATKIN_ENABLE_TESTING)
   sim_baxter_rostest(sim_camera test/ros/sim_camera.test test/ros/test_sim_baxter_camera.cpp)
   add_rostest(test/ros/sim_camera_hz.test DEPENDENCIES ${PIVOT_SIM_NODES})
   add_rostest(test/ros/sim_bad_parameter.test DEPENDENCIES ${PIVOT_SIM_NODES})
+  # /pivot/sim/regrasp (r and the tag as tag_angle sees it) and the gripper's force at d0.
+  pivot_add_test_node(test_sim_grasp test/ros/test_sim_baxter_grasp.cpp)
+  add_rostest(test/ros/sim_grasp.test DEPENDENCIES ${PROJECT_NAME}_test_sim_grasp ${PIVOT_SIM_NODES}
+              ${PROJECT_NAME}_tag_angle)
   # config/sim.yaml against the loader: every key read, every key read there.
   pivot_add_params_test(sim_baxter src/nodes/sim_baxter/sim_baxter_settings.cpp)
   target_link_libraries(${PROJECT_NAME}_test_sim_baxter_node_params ${PROJECT_NAME}_mujoco_world)

@@ -83,7 +83,8 @@ TEST_F(SimCameraTest, TagIsDetectedWhereTheToolsPoseProjectsIt) {
   detector_config.id = static_cast<int>(param("/pivot/sim_baxter/tag/id"));
   detector_config.edge_size = param("/pivot/sim_baxter/tag/edge_size");
   const TagDetector detector(detector_config);
-  const double offset = param("/pivot/sim_baxter/tag/offset");
+  // The tag sits tag_offset from the centre of mass, r from the pivot.
+  const double offset = param("/pivot/sim_baxter/world/tool/radius") + param("/pivot/sim_baxter/world/tool/tag_offset");
 
   ros::ServiceClient set_angle = nh_.serviceClient<SetToolAngle>("/pivot/sim/set_tool_angle");
   ASSERT_TRUE(set_angle.waitForExistence(ros::Duration(5.0)));
@@ -100,7 +101,7 @@ TEST_F(SimCameraTest, TagIsDetectedWhereTheToolsPoseProjectsIt) {
     const TagObservation seen = detector.detect(mono, camera);
     ASSERT_TRUE(seen.found) << "theta " << theta << ": " << seen.reason;
     EXPECT_EQ(seen.id, detector_config.id);
-    // Where the tag's corners should be: tag on the tool at `offset`, its z along -pivot z.
+    // Where the tag's corners should be: tag on the tool `offset` from the pivot, its z along -pivot z.
     Eigen::Isometry3d tool_T_tag = Eigen::Isometry3d::Identity();
     tool_T_tag.translation() = Eigen::Vector3d(offset, 0.0, 0.0);
     tool_T_tag.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();

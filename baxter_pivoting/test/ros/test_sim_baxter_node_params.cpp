@@ -54,7 +54,9 @@ TEST(SimBaxterParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(s.gripper.object_width, s.tool.d0);
   EXPECT_DOUBLE_EQ(s.arm.velocity_error_sigma, yamlValue("world/arm/velocity_error_sigma"));
   EXPECT_EQ(s.arm.max_acceleration, yamlParam<std::vector<double>>("world/arm/max_acceleration", {}));
-  EXPECT_DOUBLE_EQ(s.camera.tag_offset, yamlValue("tag/offset"));
+  EXPECT_DOUBLE_EQ(s.camera.tag_offset, yamlValue("world/tool/tag_offset"));
+  EXPECT_DOUBLE_EQ(s.gripper.pad_stiffness, yamlValue("world/gripper/pad_stiffness"));
+  EXPECT_DOUBLE_EQ(s.gripper.full_scale_force, yamlValue("world/gripper/full_scale_force"));
   EXPECT_EQ(s.start_positions.at("right"), yamlParam<std::vector<double>>("arm/start_positions/right", {}));
 }
 

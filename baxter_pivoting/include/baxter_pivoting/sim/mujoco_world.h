@@ -82,9 +82,19 @@ class MujocoWorld : public PhysicsWorld {
   Eigen::Matrix<double, 6, 1> endpointWrench(std::size_t k) const override;
   bool gripping(std::size_t k) const override;
   double fingerDistance() const override;
+  /// N, MuJoCo's contact normal force each pad presses on the tool (the mean of the two).
+  double padForce(std::size_t k) const override;
   Eigen::Isometry3d basePivot() const override;
   ToolSnapshot snapshotTool() const override;
   void setToolAngle(double theta) override;
+  /// Slides the free tool along its own x relative to the pads (the contact point moves along the
+  /// tool), with the pads' squeeze and the tool's orientation kept; refused while the tool turns
+  /// about the pivot axis or slips at the pads relative to them (faster than kRestRate, kRestSpeed)
+  /// or when a pad would leave the tool's box (r + pad size >= world/mujoco/tool/length / 2, the
+  /// constructor's check).
+  RegraspResult regrasp(double shift) override;
+  static constexpr double kRestRate = 0.01;    ///< rad/s about the pivot axis relative to the pads, at rest
+  static constexpr double kRestSpeed = 0.001;  ///< m/s, the grip point's slip at rest
 
   // ---- for tests and the bench ----
   /// Stage 2 without stage 1: the tool given `omega` (rad/s) about the pivot axis relative to the
@@ -110,6 +120,15 @@ class MujocoWorld : public PhysicsWorld {
   Eigen::Isometry3d bodyPose(int body) const;  ///< in the base frame
   /// Rotation of the tool about the pivot axis relative to the pivot frame, wrapped to (-pi, pi].
   double wrappedAngle() const;
+  /// The pivot frame's z (the finger-closing axis) in the world frame.
+  Eigen::Vector3d pivotAxis() const;
+  /// m, r now: the centre of mass along the tool's x from the pivot point (creep included).
+  double toolRadius() const;
+  /// The tool's angular velocity and the velocity of its material point at the pivot point, both
+  /// relative to the pivot frame's rigid motion (world frame).
+  void relativeToolVelocity(Eigen::Vector3d* omega, Eigen::Vector3d* slip) const;
+  /// Gives the tool the pivot frame's rigid motion (at rest relative to the pads).
+  void moveToolWithPivot();
 
   MujocoWorldConfig config_;
   std::vector<SimLimb> limbs_;

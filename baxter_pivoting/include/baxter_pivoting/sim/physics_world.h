@@ -36,6 +36,14 @@ struct SimLimb {
 /// The tool's true state relative to the pivot frame, for the camera and the truth topic.
 struct ToolSnapshot {
   double theta = 0.0, omega = 0.0;
+  double radius = 0.0;  ///< m, r now: the pivot point to the centre of mass along the tool's x
+};
+
+/// The outcome of PhysicsWorld::regrasp (the answer of /pivot/sim/regrasp).
+struct RegraspResult {
+  bool success = false;
+  std::string message;  ///< why it was refused, or what changed
+  double radius = 0.0;  ///< m, r after the call (unchanged when refused)
 };
 
 /// The physics names config/sim.yaml's world/physics accepts.
@@ -98,12 +106,19 @@ class PhysicsWorld {
   virtual bool gripping(std::size_t k) const = 0;
   /// m, the true separation of the tool gripper's fingers where they touch the tool.
   virtual double fingerDistance() const = 0;
+  /// N, the force limb k's pads press on what they hold (0 for a gripper that holds nothing).
+  virtual double padForce(std::size_t k) const = 0;
   /// base -> pivot frame of the tool's gripper now.
   virtual Eigen::Isometry3d basePivot() const = 0;
   virtual ToolSnapshot snapshotTool() const = 0;
   /// Test hook: the tool at `theta` about the pivot axis, at rest in the fingers. Throws
   /// std::invalid_argument when not finite.
   virtual void setToolAngle(double theta) = 0;
+  /// Test hook: re-grips the tool `shift` m further from its centre of mass (r becomes r + shift),
+  /// as a person re-gripping it between goals would: the tool keeps its angle, stays in the grip and
+  /// keeps its tag where it is on it; everything that depends on r follows. Refused (nothing
+  /// changes) for a non-finite shift, an r the tool does not allow, or a tool turning in the grip.
+  virtual RegraspResult regrasp(double shift) = 0;
 
  private:
   bool enabled_, stopped_ = false;

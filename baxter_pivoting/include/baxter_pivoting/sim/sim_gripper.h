@@ -24,6 +24,8 @@ struct SimGripperConfig {
   double finger_sigma = 0.0005;        ///< m, standard deviation of the finger-distance error per go
   double finger_offset = 0.0;          ///< m, systematic error added to every commanded distance
   double object_width = 0.0189;        ///< m, separation below which the fingers squeeze the object (gripping)
+  double pad_stiffness = 10000.0;      ///< N/m, the compliant pads' squeeze force per metre below object_width
+  double full_scale_force = 35.0;      ///< N, the grip force that reads 100 % (EndEffectorState.force)
   bool start_calibrated = false;
   double start_position = 0.0;         ///< %
   unsigned seed = 1;
@@ -48,6 +50,9 @@ struct GripperCommand {
   std::string sender;          ///< optional; echoed back once handled
   std::uint32_t sequence = 0;  ///< optional; echoed back once handled
 };
+
+/// EndEffectorState.force for a grip force (N): percent of full_scale (N), 0..100, saturating.
+double gripForcePercent(double force, double full_scale);
 
 class SimGripper {
  public:
@@ -74,6 +79,10 @@ class SimGripper {
   /// Squeezing the object: the fingers are narrower than it and not opening. An accepted opening
   /// go clears it at once (baxter_interface's open(block=True) would otherwise succeed at once).
   bool gripping() const { return position_ >= target_ && fingerDistance() < config_.object_width; }
+  /// N, what the compliant pads press on the object: pad_stiffness times the squeeze below
+  /// object_width of the true separation (fingerDistance()), 0 wider. The fingers are position
+  /// servoed: the force never moves them.
+  double padForce() const;
   double velocity() const { return velocity_; }        ///< configure parameters, %
   double movingForce() const { return moving_force_; }
   double holdingForce() const { return holding_force_; }

@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
+
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
 #include "baxter_pivoting/dynamics/release_model.h"
 
@@ -56,6 +58,10 @@ class SimTool {
   bool atRest() const { return at_rest_; }
   /// Test hook: put the tool at `theta`, at rest. Throws std::invalid_argument when not finite.
   void setAngle(double theta);
+  /// Test hook: the grip moves `shift` m along the tool away from the centre of mass (r += shift;
+  /// J = I + m r^2 and the coupling follow), the angle kept. Returns why it is refused (nothing
+  /// changes), empty when done: a non-finite shift, r + shift <= 0, or a tool not at rest.
+  std::string regrasp(double shift);
   const PivotModel<double>& model() const { return model_; }
   /// c of the inertial torque (J / couplingLength).
   double coupling() const { return model_.tool.pivotInertia() / couplingLength(model_.tool, coupling_); }

@@ -43,8 +43,11 @@ class SimWorld : public PhysicsWorld {
   std::size_t toolLimb() const override { return tool_limb_; }
   SimTool& tool() { return *tool_; }
   const SimTool& tool() const { return *tool_; }
-  ToolSnapshot snapshotTool() const override { return {tool_->theta(), tool_->omega()}; }
+  ToolSnapshot snapshotTool() const override {
+    return {tool_->theta(), tool_->omega(), tool_->model().tool.radius};
+  }
   void setToolAngle(double theta) override { tool_->setAngle(theta); }
+  RegraspResult regrasp(double shift) override;
   const Eigen::Isometry3d& gripperTPivot() const override { return gripper_T_pivot_; }
 
   /// Whether limb k's gripper holds something: only the tool's gripper has an object between its fingers.
@@ -52,6 +55,10 @@ class SimWorld : public PhysicsWorld {
   /// base -> pivot frame of the tool's gripper now.
   Eigen::Isometry3d basePivot() const override;
   double fingerDistance() const override { return limbs_[tool_limb_].gripper->fingerDistance(); }
+  /// The tool's gripper: its compliant pads' force (SimGripper::padForce); the other holds nothing.
+  double padForce(std::size_t k) const override {
+    return k == tool_limb_ ? limbs_.at(k).gripper->padForce() : 0.0;
+  }
   Eigen::VectorXd jointPositions(std::size_t k) const override { return limbs_.at(k).arm->q(); }
   Eigen::VectorXd jointVelocities(std::size_t k) const override { return limbs_.at(k).arm->qd(); }
 

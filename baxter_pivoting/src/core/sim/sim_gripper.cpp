@@ -27,8 +27,14 @@ void SimGripperConfig::validate() const {
   require(std::isfinite(finger_sigma) && finger_sigma >= 0.0, "finger_sigma must be >= 0");
   require(std::isfinite(finger_offset), "finger_offset must be finite");
   require(std::isfinite(object_width) && object_width >= 0.0, "object_width must be >= 0");
+  require(std::isfinite(pad_stiffness) && pad_stiffness > 0.0, "pad_stiffness must be > 0");
+  require(std::isfinite(full_scale_force) && full_scale_force > 0.0, "full_scale_force must be > 0");
   require(std::isfinite(start_position) && start_position >= 0.0 && start_position <= 100.0,
           "start_position must be in [0, 100]");
+}
+
+double gripForcePercent(double force, double full_scale) {
+  return 100.0 * std::clamp(force / full_scale, 0.0, 1.0);
 }
 
 SimGripper::SimGripper(const SimGripperConfig& config)
@@ -49,6 +55,10 @@ double SimGripper::randomError() const {
 }
 
 double SimGripper::fingerDistance() const { return distanceAt(position_) + config_.finger_offset + randomError(); }
+
+double SimGripper::padForce() const {
+  return config_.pad_stiffness * std::max(0.0, config_.object_width - fingerDistance());
+}
 
 bool SimGripper::moving() const {
   return calibration_done_ >= 0.0 || position_ != target_;

@@ -39,6 +39,18 @@ void SimTool::setAngle(double theta) {
   at_rest_ = true;
 }
 
+std::string SimTool::regrasp(double shift) {
+  if (!std::isfinite(shift)) return "shift must be finite (got " + formatNumber(shift) + ")";
+  const double radius = model_.tool.radius + shift;
+  if (!(radius > 0.0))
+    return "r would be " + formatNumber(radius) + " m: the grip must stay short of the centre of mass (r > 0)";
+  // A tool turning in the fingers cannot be re-gripped without deciding where it stops.
+  if (!at_rest_ || state_.omega != 0.0)
+    return "the tool is turning in the grip (" + formatNumber(state_.omega) + " rad/s): regrasp it at rest";
+  model_.tool.radius = radius;
+  return "";
+}
+
 double SimTool::inertialTorque(double theta, const PivotMotion& motion) const {
   const Eigen::Vector3d& a = motion.linear_acceleration;
   return baxter_pivoting::inertialTorque(model_.tool, coupling_, theta, a.x(), a.y(), motion.angular_acceleration.z());

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "baxter_pivoting/util/format.h"
+
 namespace baxter_pivoting {
 namespace {
 
@@ -62,6 +64,16 @@ void SimWorld::step(double dt, double now) {
   const Eigen::Matrix<double, 6, 1> twist = limb.kinematics->jacobianAt(limb.arm->q(), gripper_T_pivot_) * limb.arm->qd();
   const PivotMotion motion = tracker_.update(base_T_pivot, twist, dt);
   tool_->step(dt, limb.gripper->fingerDistance(), motion);
+}
+
+RegraspResult SimWorld::regrasp(double shift) {
+  RegraspResult out;
+  const double before = tool_->model().tool.radius;
+  out.message = tool_->regrasp(shift);
+  out.success = out.message.empty();
+  out.radius = tool_->model().tool.radius;
+  if (out.success) out.message = "r " + formatNumber(before) + " -> " + formatNumber(out.radius) + " m";
+  return out;
 }
 
 Eigen::Isometry3d SimWorld::basePivot() const {

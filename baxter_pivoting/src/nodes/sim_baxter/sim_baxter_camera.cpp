@@ -36,9 +36,10 @@ SimBaxterCamera::SimBaxterCamera(ros::NodeHandle& nh, const SimCameraConfig& con
       rng_(config.seed) {
   camera_T_pivot_ = config_.gripper_T_camera.inverse() * gripper_T_pivot;
   // The tag lies on the tool's face towards +z of the pivot frame, its x along the tool; its z
-  // (libapriltag: into the tag) therefore points along -z of the pivot frame.
+  // (libapriltag: into the tag) therefore points along -z of the pivot frame. It is fixed on the
+  // tool, tag_offset from the centre of mass: its distance from the pivot is r + tag_offset, and
+  // a regrasp (r changes) moves it.
   tool_T_tag_ = Eigen::Isometry3d::Identity();
-  tool_T_tag_.translation() = Eigen::Vector3d(config_.tag_offset, 0.0, 0.0);
   tool_T_tag_.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   if (config_.noise_sigma > 0.0) {
     noise_field_.create(config_.camera.height + kNoiseMargin, config_.camera.width + kNoiseMargin, CV_16S);
@@ -57,11 +58,13 @@ void SimBaxterCamera::start() {
   thread_ = std::thread(&SimBaxterCamera::loop, this);
 }
 
-Eigen::Isometry3d SimBaxterCamera::cameraTTag(double theta) const {
-  return camera_T_pivot_ * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * tool_T_tag_;
+Eigen::Isometry3d SimBaxterCamera::cameraTTag(double theta, double radius) const {
+  return camera_T_pivot_ * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+         Eigen::Translation3d(radius + config_.tag_offset, 0.0, 0.0) * tool_T_tag_;
 }
 
-cv::Mat SimBaxterCamera::renderFrame(double theta, double omega) {
+cv::Mat SimBaxterCamera::renderFrame(const CameraSnapshot& s) {
+  const double theta = s.theta, omega = s.omega;
   const auto bg = static_cast<unsigned char>(config_.background);
   // Motion blur: the tag sweeps omega * exposure during the exposure; average sub-frames about
   // 5 mrad apart (at most 4: each costs a full render, 4-5 ms).
@@ -69,13 +72,13 @@ cv::Mat SimBaxterCamera::renderFrame(double theta, double omega) {
   const int n = std::min(4, std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / 0.005))));
   cv::Mat frame;
   if (n == 1) {
-    frame = renderer_.render(config_.camera, cameraTTag(theta), bg);
+    frame = renderer_.render(config_.camera, cameraTTag(theta, s.radius), bg);
   } else {
     cv::Mat acc = cv::Mat::zeros(config_.camera.height, config_.camera.width, CV_32F);
     for (int k = 0; k < n; ++k) {
       const double a = theta - sweep * (1.0 - static_cast<double>(k) / (n - 1));
       cv::Mat sub;
-      renderer_.render(config_.camera, cameraTTag(a), bg).convertTo(sub, CV_32F);
+      renderer_.render(config_.camera, cameraTTag(a, s.radius), bg).convertTo(sub, CV_32F);
       acc += sub;
     }
     acc.convertTo(frame, CV_8U, 1.0 / n);
@@ -118,7 +121,7 @@ void SimBaxterCamera::loop() {
     image.header.frame_id = config_.frame;
     image.encoding = sensor_msgs::image_encodings::MONO8;
     try {
-      image.image = renderFrame(s.theta, s.omega);
+      image.image = renderFrame(s);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(5.0, "sim_baxter camera: rendering failed: %s", e.what());
       continue;

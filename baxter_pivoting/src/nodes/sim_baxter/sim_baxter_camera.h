@@ -33,17 +33,18 @@ class SimBaxterCamera {
   ~SimBaxterCamera();
   void start();
 
-  /// camera_T_tag for the tool at angle theta (exposed for tests of the geometry).
-  Eigen::Isometry3d cameraTTag(double theta) const;
-  /// One frame (mono8) for the tool at theta turning at omega.
-  cv::Mat renderFrame(double theta, double omega);
+  /// camera_T_tag for the tool at angle theta with its centre of mass `radius` m along it from the
+  /// pivot (exposed for tests of the geometry).
+  Eigen::Isometry3d cameraTTag(double theta, double radius) const;
+  /// One frame (mono8) of the tool in state `s` (its angle, rate and r).
+  cv::Mat renderFrame(const CameraSnapshot& s);
 
  private:
   void loop();
 
   SimCameraConfig config_;
   Eigen::Isometry3d camera_T_pivot_;
-  Eigen::Isometry3d tool_T_tag_;
+  Eigen::Isometry3d tool_T_tag_;  ///< its rotation; the place along the tool follows r
   TagRenderer renderer_;
   std::function<CameraSnapshot()> snapshot_;
   image_transport::ImageTransport it_;

@@ -198,6 +198,7 @@ void SimBaxterNode::advertise(ros::NodeHandle& nh) {
   stop_sub_ = nh.subscribe("/robot/set_super_stop", 10, &SimBaxterNode::onStop, this);
   publish_rate_sub_ = nh.subscribe("/robot/joint_state_publish_rate", 10, &SimBaxterNode::onPublishRate, this);
   set_angle_srv_ = nh.advertiseService("sim/set_tool_angle", &SimBaxterNode::onSetToolAngle, this);
+  regrasp_srv_ = nh.advertiseService("sim/regrasp", &SimBaxterNode::onRegrasp, this);
   for (Limb& limb : limbs_) {
     Limb* l = &limb;
     const std::string arm = "/robot/limb/" + limb.side + "/";
@@ -348,7 +349,8 @@ void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
     st.error = EndEffectorState::STATE_FALSE;
     st.reverse = EndEffectorState::STATE_FALSE;
     st.position = static_cast<float>(g.position());
-    st.force = static_cast<float>(st.gripping ? g.holdingForce() : 0.0);
+    // What the pads feel, whatever the fingers were asked: the fingers are position servoed.
+    st.force = static_cast<float>(gripForcePercent(world_->padForce(limb.index), g.config().full_scale_force));
     st.state = "{}";
     st.command = g.lastCommand();
     st.command_sender = g.lastSender();
@@ -478,6 +480,19 @@ bool SimBaxterNode::onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Res
   world_->setToolAngle(req.angle);
   res.success = true;
   res.message = "tool set to " + formatNumber(req.angle) + " rad, at rest";
+  return true;
+}
+
+bool SimBaxterNode::onRegrasp(Regrasp::Request& req, Regrasp::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const RegraspResult r = world_->regrasp(req.shift);
+  res.success = r.success;
+  res.message = r.message;
+  res.radius = r.radius;
+  if (r.success)
+    ROS_INFO("sim_baxter: regrasp by %s m: %s", formatNumber(req.shift).c_str(), r.message.c_str());
+  else
+    ROS_WARN("sim_baxter: regrasp by %s m refused: %s", formatNumber(req.shift).c_str(), r.message.c_str());
   return true;
 }
 

@@ -2,7 +2,7 @@
 // state, enable; the head, IO and navigators in sim_baxter_peripherals.h) over the ROS-free world
 // physics_world.h (arms, grippers, tool; analytic or MuJoCo, world/physics), plus the
 // simulator-only truth (/pivot/sim/true_angle, /pivot/sim/true_finger_distance, the sim_tool
-// frame) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
+// frame), its test hooks (/pivot/sim/set_tool_angle, /pivot/sim/regrasp) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
 #pragma once
 
 #include <ros/ros.h>
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "baxter_pivoting/ros/baxter_msgs.h"
+#include "baxter_pivoting/Regrasp.h"
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/sim/physics_world.h"
 #include "baxter_pivoting/sim/sim_world.h"
@@ -79,6 +80,7 @@ class SimBaxterNode {
   void onStop(const std_msgs::Empty::ConstPtr&);
   void onPublishRate(const std_msgs::UInt16::ConstPtr& msg);
   bool onSetToolAngle(SetToolAngle::Request& req, SetToolAngle::Response& res);
+  bool onRegrasp(Regrasp::Request& req, Regrasp::Response& res);
 
   // Settings
   double physics_rate_ = 1000.0, publish_rate_ = 100.0, state_rate_ = 20.0;
@@ -92,7 +94,7 @@ class SimBaxterNode {
   // ROS side
   ros::Publisher joint_state_pub_, robot_state_pub_, true_angle_pub_, true_finger_pub_;
   ros::Subscriber enable_sub_, reset_sub_, stop_sub_, publish_rate_sub_;
-  ros::ServiceServer set_angle_srv_;
+  ros::ServiceServer set_angle_srv_, regrasp_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::unique_ptr<SimBaxterCamera> camera_;

@@ -50,7 +50,7 @@ SimCameraConfig loadCamera(ParamReader& p, unsigned seed) {
   c.tag.family = p.require<std::string>("tag/family");
   c.tag.id = p.require<int>("tag/id");
   c.tag.edge_size = p.inRange("tag/edge_size", 1e-4, 1.0);
-  c.tag_offset = p.inRange("tag/offset", -1.0, 1.0);
+  c.tag_offset = p.inRange("world/tool/tag_offset", -1.0, 1.0);
   c.seed = seed;
   return c;
 }
@@ -139,6 +139,8 @@ SimBaxterSettings loadSimBaxterSettings(ParamReader& p) {
   g.finger_sigma = s.noise ? finger_sigma : 0.0;
   g.closed_distance = p.inRange("world/gripper/closed_distance", 0.0, 0.2);
   g.object_width = s.tool.d0;
+  g.pad_stiffness = p.inRange("world/gripper/pad_stiffness", 1.0, 1e7);
+  g.full_scale_force = p.inRange("world/gripper/full_scale_force", 0.1, 1e3);
 
   // The arms: Baxter's controller settings, then the world's joints.
   SimArmConfig& a = s.arm;

@@ -36,7 +36,7 @@ struct SimCameraConfig {
   bool motion_blur = false;
   double exposure = 0.01;
   TagAppearance tag;
-  double tag_offset = 0.05;  ///< m along the tool's x
+  double tag_offset = -0.034;  ///< m, the tag centre along the tool's x from its centre of mass (world/tool/tag_offset)
   unsigned seed = 1;
 };
 

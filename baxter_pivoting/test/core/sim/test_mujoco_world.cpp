@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <type_traits>
@@ -14,6 +15,8 @@
 #include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The analytic world stays movable behind the interface (returned by value from test helpers);
 // the MuJoCo world, which owns MuJoCo's buffers, is neither copied nor moved.
@@ -170,4 +173,75 @@ TEST(MujocoWorld, BoxPadsAlsoHold) {
   run(*w, t, 0.5);
   EXPECT_TRUE(w->gripping(0));
   EXPECT_LT(std::abs(w->snapshotTool().theta), 1e-3);
+}
+
+TEST(MujocoWorld, RegraspSlidesTheToolAlongItselfBetweenThePads) {
+  auto w = makeWorld();
+  double t = 0.0;
+  w->setToolAngle(0.4);
+  run(*w, t, 0.3);
+  const ToolSnapshot before = w->snapshotTool();
+  EXPECT_NEAR(before.radius, 0.084, 1e-3);
+  const Eigen::Vector3d torque_before = w->endpointWrench(0).tail<3>();
+  const RegraspResult r = w->regrasp(0.01);
+  ASSERT_TRUE(r.success) << r.message;
+  // 1e-6: the state read after a step lags its last substep (the tool creeps ~1e-7 m in it).
+  EXPECT_NEAR(r.radius, before.radius + 0.01, 1e-6);
+  EXPECT_NEAR(w->snapshotTool().radius, before.radius + 0.01, 1e-6);
+  EXPECT_NEAR(w->snapshotTool().theta, before.theta, 1e-9);
+  // The tool's frame (the first grip point) is now 10 mm from the pads, along the tool.
+  EXPECT_NEAR(w->toolOffset().norm(), 0.01, 1e-3);
+  // The weight's lever follows the centre of mass (the pivot axis is vertical).
+  EXPECT_NEAR((w->endpointWrench(0).tail<3>() - torque_before).norm(), 0.024 * 9.81 * 0.01, 1e-4);
+  // Still squeezed and held where it was: the contact point moved, not the tool's angle.
+  run(*w, t, 0.5);
+  EXPECT_TRUE(w->gripping(0));
+  EXPECT_NEAR(w->snapshotTool().theta, before.theta, 2e-3);
+  EXPECT_NEAR(w->snapshotTool().radius, before.radius + 0.01, 1e-3);
+  EXPECT_GT(w->gripForce(), 20.0);
+}
+
+TEST(MujocoWorld, RegraspRefusesBadShiftsPadsOffTheToolAndATurningTool) {
+  auto w = makeWorld();
+  double t = 0.0;
+  run(*w, t, 0.3);
+  const double r0 = w->snapshotTool().radius;
+  // NaN, r <= 0, and the pads past the tool's end (0.125 m from the centre of mass, less the pad).
+  for (double shift : {std::nan(""), kInf, -0.1, 0.04}) {
+    const RegraspResult r = w->regrasp(shift);
+    EXPECT_FALSE(r.success) << shift;
+    EXPECT_NEAR(r.radius, r0, 1e-6) << shift;  // the tool creeps a little along itself meanwhile
+    EXPECT_NEAR(w->snapshotTool().radius, r0, 1e-6) << shift;
+  }
+  EXPECT_NE(w->regrasp(0.04).message.find("leave the tool"), std::string::npos) << w->regrasp(0.04).message;
+  EXPECT_TRUE(w->regrasp(0.03).success) << "r 0.114 + 4 mm pads stay on the 0.125 m half-length";
+  ASSERT_TRUE(w->regrasp(-0.03).success);
+  // Turning in the grip (the kick of a stop): refused.
+  w->kickTool(3.0);
+  const RegraspResult turning = w->regrasp(0.01);
+  EXPECT_FALSE(turning.success);
+  EXPECT_NE(turning.message.find("moves in the grip"), std::string::npos) << turning.message;
+}
+
+TEST(MujocoWorld, PadForceIsTheContactsNormalForceAndZeroOffTheTool) {
+  auto w = makeWorld();
+  double t = 0.0;
+  run(*w, t, 0.3);
+  // Closed on the tool: each finger's servo pushes at its 35 N clamp.
+  EXPECT_DOUBLE_EQ(w->padForce(0), w->gripForce() / 2.0);
+  EXPECT_GT(w->padForce(0), 30.0);
+  EXPECT_LT(w->padForce(0), 36.0);
+  EXPECT_DOUBLE_EQ(w->padForce(1), 0.0);
+  // 0.4 mm of squeeze: each servo 0.2 mm short of its target, less the contact's penetration.
+  w->limb(0).gripper->handle(65538, "go", "{\"position\": " + std::to_string((0.0185 - kClosed) / kMetresPerPercent) + "}", t);
+  run(*w, t, 0.5);
+  const double light = w->padForce(0);
+  std::printf("pad force at 18.5 mm: %.3f N\n", light);
+  EXPECT_GT(light, 3.0);
+  EXPECT_LT(light, 0.2e-3 * w->config().finger_stiffness);
+  // Far wider than the tool (which can wedge between the pads tilted, up to its 27.5 mm diagonal
+  // across): it falls out, nothing presses on the pads.
+  w->limb(0).gripper->handle(65538, "go", "{\"position\": " + std::to_string((0.040 - kClosed) / kMetresPerPercent) + "}", t);
+  run(*w, t, 0.5);
+  EXPECT_DOUBLE_EQ(w->padForce(0), 0.0);
 }

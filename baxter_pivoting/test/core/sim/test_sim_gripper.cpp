@@ -327,3 +327,71 @@ TEST(SimGripper, AGoWhileWaitingOutTheLatencyKeepsItsStart) {
   run(g, 0.03, 0.15);  // moving since 0.05 s, not since 0.08 s
   EXPECT_NEAR(g.position(), 10.0, 0.2);
 }
+
+// ---- the pads' force (EndEffectorState.force) ------------------------------------------------------
+namespace {
+// Calibrated, at `percent` after the move.
+void goTo(SimGripper& g, double percent, double& t) {
+  ASSERT_EQ(g.handle(65538, "go", "{\"position\": " + std::to_string(percent) + "}", t).status,
+            GripperCommandStatus::kAccepted);
+  run(g, t, t + 1.5);
+  t += 1.5 + 1e-3;
+  ASSERT_DOUBLE_EQ(g.position(), percent);
+}
+}  // namespace
+
+TEST(SimGripper, PadForceIsZeroAboveTheToolAndTheSqueezeBelowIt) {
+  SimGripperConfig c = quietGripper();
+  c.start_calibrated = true;
+  c.object_width = 0.0189;  // d0
+  c.pad_stiffness = 10000.0;
+  c.full_scale_force = 35.0;
+  SimGripper g(c);
+  double t = 0.0;
+  g.step(t, true);
+  // 0 %: 16 mm, 2.9 mm of squeeze: 29 N, 82.9 % of 35 N.
+  EXPECT_NEAR(g.padForce(), 29.0, 1e-9);
+  EXPECT_NEAR(gripForcePercent(g.padForce(), c.full_scale_force), 100.0 * 29.0 / 35.0, 1e-9);
+  // Wider than the tool (d0 at 6.96 %): nothing to press on.
+  for (double p : {100.0, 20.0, 7.0}) {
+    goTo(g, p, t);
+    EXPECT_DOUBLE_EQ(g.padForce(), 0.0) << p << " %";
+  }
+  // Narrower: k (d0 - d), linear in the squeeze.
+  for (double p : {6.9, 5.0, 2.0}) {
+    goTo(g, p, t);
+    const double d = 0.016 + p * 0.0004167;
+    EXPECT_NEAR(g.padForce(), 10000.0 * (0.0189 - d), 1e-9) << p << " %";
+    EXPECT_GT(g.padForce(), 0.0);
+  }
+}
+
+TEST(SimGripper, PadForceFeelsTheTrueSeparationNotTheReportedPosition) {
+  // A finger offset moves where the force rises; the reported position does not show it.
+  SimGripperConfig c = quietGripper();
+  c.start_calibrated = true;
+  c.finger_offset = 0.0005;
+  SimGripper g(c);
+  g.step(0.0, true);
+  EXPECT_DOUBLE_EQ(g.position(), 0.0);
+  EXPECT_NEAR(g.padForce(), 10000.0 * (0.0189 - 0.0165), 1e-9);
+}
+
+TEST(SimGripper, ForcePercentSaturatesAtFullScale) {
+  SimGripperConfig c = quietGripper();
+  c.start_calibrated = true;
+  c.pad_stiffness = 20000.0;  // 58 N at the closed grip, beyond 35 N
+  SimGripper g(c);
+  g.step(0.0, true);
+  EXPECT_NEAR(g.padForce(), 58.0, 1e-9);
+  EXPECT_DOUBLE_EQ(gripForcePercent(g.padForce(), 35.0), 100.0);
+  EXPECT_DOUBLE_EQ(gripForcePercent(0.0, 35.0), 0.0);
+  EXPECT_DOUBLE_EQ(gripForcePercent(-1.0, 35.0), 0.0);
+  EXPECT_DOUBLE_EQ(gripForcePercent(17.5, 35.0), 50.0);
+  SimGripperConfig bad = quietGripper();
+  bad.pad_stiffness = 0.0;
+  EXPECT_THROW(SimGripper{bad}, std::invalid_argument);
+  bad = quietGripper();
+  bad.full_scale_force = NAN;
+  EXPECT_THROW(SimGripper{bad}, std::invalid_argument);
+}

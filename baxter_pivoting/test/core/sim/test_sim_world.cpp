@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +13,8 @@
 #include "baxter_pivoting/testing/baxter_arm.h"
 
 using namespace baxter_pivoting;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 namespace {
 
@@ -233,4 +236,76 @@ TEST(SimWorld, BadAssemblyThrows) {
     limbs[0].gripper.reset();
     EXPECT_THROW(SimWorld(std::move(limbs), 0, tool(), gripperTPivot(), true), std::invalid_argument);
   }
+}
+
+TEST(SimWorld, RegraspMovesTheGripAlongTheToolAndKeepsItsAngle) {
+  SimWorld w = makeWorld(0.0);
+  w.setToolAngle(0.4);
+  w.step(1e-3, 0.0);
+  const ToolParameters before = w.tool().model().tool;
+  const Eigen::Vector3d torque_before = w.endpointWrench(0).tail<3>();
+  const RegraspResult r = w.regrasp(0.01);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_NEAR(r.radius, before.radius + 0.01, 1e-12);
+  EXPECT_NE(r.message.find("0.084"), std::string::npos) << r.message;
+  // The camera's tag (r + tag_offset from the pivot) follows r; the angle stays.
+  EXPECT_NEAR(w.snapshotTool().radius, before.radius + 0.01, 1e-12);
+  EXPECT_DOUBLE_EQ(w.snapshotTool().theta, 0.4);
+  EXPECT_DOUBLE_EQ(w.snapshotTool().omega, 0.0);
+  // Everything that depends on r follows: J = I + m r^2, the coupling, the weight's lever.
+  const double r1 = before.radius + 0.01;
+  EXPECT_NEAR(w.tool().model().tool.pivotInertia(), before.inertia + before.mass * r1 * r1, 1e-15);
+  EXPECT_NEAR(w.tool().coupling(), w.tool().model().tool.pivotInertia() / r1, 1e-12);  // eq7: c = J / r
+  const double lever = (w.endpointWrench(0).tail<3>() - torque_before).norm();
+  EXPECT_NEAR(lever, before.mass * 9.81 * 0.01, 2e-5) << "the weight now acts 10 mm further out";
+  // Still in the grip: it stays put through a second of holding.
+  for (double t = 1e-3; t < 1.0; t += 1e-3) w.step(1e-3, t);
+  EXPECT_TRUE(w.gripping(0));
+  EXPECT_NEAR(w.tool().theta(), 0.4, 1e-9);
+  // Back by the same shift: the paper's r again.
+  ASSERT_TRUE(w.regrasp(-0.01).success);
+  EXPECT_NEAR(w.snapshotTool().radius, before.radius, 1e-12);
+}
+
+TEST(SimWorld, RegraspRefusesBadShiftsAndATurningTool) {
+  SimWorld w = makeWorld(0.0);
+  w.step(1e-3, 0.0);
+  const double r0 = w.snapshotTool().radius;
+  for (double shift : {std::nan(""), kInf, -kInf, -r0, -0.1}) {
+    const RegraspResult r = w.regrasp(shift);
+    EXPECT_FALSE(r.success) << shift;
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_DOUBLE_EQ(r.radius, r0) << shift;
+    EXPECT_DOUBLE_EQ(w.snapshotTool().radius, r0) << shift;
+  }
+  EXPECT_NE(w.regrasp(NAN).message.find("finite"), std::string::npos);
+  EXPECT_NE(w.regrasp(-0.1).message.find("r > 0"), std::string::npos);
+  // Loose fingers and a stop: the tool turns on in the fingers, and is not re-gripped meanwhile.
+  SimWorld loose = makeWorld(10.0);
+  const auto& names = loose.limb(0).arm->config().names;
+  double t = 0.0;
+  for (; t < 0.3; t += 1e-3) {
+    loose.limb(0).arm->command(kVelocityMode, {names[0]}, {0.3}, t);
+    loose.step(1e-3, t);
+  }
+  for (const double end = t + 0.05; t < end; t += 1e-3) {
+    loose.limb(0).arm->command(kVelocityMode, {names[0]}, {0.0}, t);
+    loose.step(1e-3, t);
+  }
+  ASSERT_GT(std::abs(loose.snapshotTool().omega), 0.01) << "the tool should still turn";
+  const RegraspResult turning = loose.regrasp(0.01);
+  EXPECT_FALSE(turning.success);
+  EXPECT_NE(turning.message.find("turning"), std::string::npos) << turning.message;
+  EXPECT_DOUBLE_EQ(loose.snapshotTool().radius, r0);
+}
+
+TEST(SimWorld, PadForceOnlyInTheToolsGripper) {
+  SimWorld w = makeWorld(0.0);
+  w.step(1e-3, 0.0);
+  // The default pads (10 kN/m) squeezed from 18.9 to 16 mm.
+  EXPECT_NEAR(w.padForce(0), 29.0, 1e-9);
+  EXPECT_DOUBLE_EQ(w.padForce(1), 0.0) << "the right gripper is closed on nothing";
+  SimWorld open = makeWorld(10.0);
+  open.step(1e-3, 0.0);
+  EXPECT_DOUBLE_EQ(open.padForce(0), 0.0);
 }
