@@ -80,6 +80,8 @@ if(CATKIN_ENABLE_TESTING)
   pivot_add_test_node(test_sim_grasp test/ros/test_sim_baxter_grasp.cpp)
   add_rostest(test/ros/sim_grasp.test DEPENDENCIES ${PROJECT_NAME}_test_sim_grasp ${PIVOT_SIM_NODES}
               ${PROJECT_NAME}_tag_angle)
+  add_rostest(test/ros/sim_grasp_mujoco.test DEPENDENCIES ${PROJECT_NAME}_test_sim_grasp ${PIVOT_SIM_NODES}
+              ${PROJECT_NAME}_tag_angle)
   # config/sim.yaml against the loader: every key read, every key read there.
   pivot_add_params_test(sim_baxter src/nodes/sim_baxter/sim_baxter_settings.cpp)
   target_link_libraries(${PROJECT_NAME}_test_sim_baxter_node_params ${PROJECT_NAME}_mujoco_world)

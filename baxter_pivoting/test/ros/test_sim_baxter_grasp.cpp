@@ -7,6 +7,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <cstdio>
 #include <sstream>
 
 #include "baxter_pivoting/Regrasp.h"
@@ -78,35 +79,39 @@ TEST_F(SimGraspTest, RegraspMovesTheGripAndTheTagWithTheTool) {
   angle.request.angle = 0.3;
   ASSERT_TRUE(set_angle.call(angle) && angle.response.success);
 
-  const double r = param("/pivot/sim_baxter/world/tool/radius");
-  const double tag_offset = param("/pivot/sim_baxter/world/tool/tag_offset");
-  const double before = tagDistance(pivot_T_camera);
-  EXPECT_NEAR(before, r + tag_offset, 1e-3) << "the tag sits tag_offset from the centre of mass";
-
+  // r now: a refused call answers it (the MuJoCo world's tool creeps a little along itself, so
+  // r is its own, not exactly world/tool/radius; 0.5 mm allows for that creep between calls).
   Regrasp srv;
-  srv.request.shift = 0.012;
-  ASSERT_TRUE(regrasp.call(srv));
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  EXPECT_NEAR(srv.response.radius, r + 0.012, 1e-9);
-  EXPECT_NEAR(trueAngle(), 0.3, 1e-9) << "the tool keeps its angle";
-  const double after = tagDistance(pivot_T_camera);
-  EXPECT_NEAR(after - before, 0.012, 1e-3) << "the tag moved with the tool: " << before << " -> " << after;
-
-  // Refused: nothing changes.
   srv.request.shift = std::nan("");
   ASSERT_TRUE(regrasp.call(srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("finite"), std::string::npos) << srv.response.message;
-  EXPECT_NEAR(srv.response.radius, r + 0.012, 1e-9);
+  const double r = srv.response.radius;
+  EXPECT_NEAR(r, param("/pivot/sim_baxter/world/tool/radius"), 5e-4);
+  const double tag_offset = param("/pivot/sim_baxter/world/tool/tag_offset");
+  const double before = tagDistance(pivot_T_camera);
+  EXPECT_NEAR(before, r + tag_offset, 1e-3) << "the tag sits tag_offset from the centre of mass";
+
+  srv.request.shift = 0.012;
+  ASSERT_TRUE(regrasp.call(srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_NEAR(srv.response.radius, r + 0.012, 5e-4);
+  EXPECT_NEAR(trueAngle(), 0.3, 1e-3) << "the tool keeps its angle";
+  const double after = tagDistance(pivot_T_camera);
+  std::printf("r %.5f -> %.5f m; tag from the pivot %.5f -> %.5f m\n", r, srv.response.radius, before, after);
+  EXPECT_NEAR(after - before, 0.012, 1e-3) << "the tag moved with the tool: " << before << " -> " << after;
+
+  // Refused: nothing changes.
   srv.request.shift = -0.2;
   ASSERT_TRUE(regrasp.call(srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("r > 0"), std::string::npos) << srv.response.message;
+  EXPECT_NEAR(srv.response.radius, r + 0.012, 5e-4);
   EXPECT_NEAR(tagDistance(pivot_T_camera, 5), after, 1e-3);
 
   srv.request.shift = -0.012;
   ASSERT_TRUE(regrasp.call(srv) && srv.response.success);
-  EXPECT_NEAR(srv.response.radius, r, 1e-9);
+  EXPECT_NEAR(srv.response.radius, r, 5e-4);
 }
 
 TEST_F(SimGraspTest, ForceRisesWhereTheFingersReachTheTool) {
@@ -131,6 +136,7 @@ TEST_F(SimGraspTest, ForceRisesWhereTheFingersReachTheTool) {
     const double d = closed + st.position * mpp + offset;  // no per-go error: noise is off
     const double expected = 100.0 * std::min(1.0, k * std::max(0.0, d0 - d) / full);
     EXPECT_NEAR(st.force, expected, 0.05) << "at " << p << " %, fingers " << d;
+    std::printf("%.2f %%: fingers %.5f m, force %.3f %% (expected %.3f)\n", p, d, st.force, expected);
     if (d > d0) {
       EXPECT_FLOAT_EQ(st.force, 0.0f) << p;
       ++above;
@@ -141,6 +147,36 @@ TEST_F(SimGraspTest, ForceRisesWhereTheFingersReachTheTool) {
   }
   EXPECT_EQ(above, 3);
   EXPECT_EQ(below, 4);
+}
+
+// The MuJoCo world (sim_grasp_mujoco.test; last: the tool falls out of the opened fingers): the
+// force is the pads' contact force, in the same percentage of full scale.
+TEST_F(SimGraspTest, MujocoForceIsThePadsContactForce) {
+  sendGripper("calibrate", "");
+  ASSERT_TRUE(waitFor([&] { return gripper_.calibrated == EndEffectorState::STATE_TRUE && gripper_.ready == 1; }, 5.0));
+  const double d0 = param("/pivot/sim_baxter/world/tool/d0");
+  const double closed = param("/pivot/sim_baxter/world/gripper/closed_distance");
+  const double mpp = param("/pivot/gripper/metres_per_percent");
+  auto forceAt = [&](double p) {
+    std::ostringstream args;
+    args << "{\"position\": " << p << "}";
+    sendGripper("go", args.str());
+    EXPECT_TRUE(waitFor([&] { return gripper_.moving == EndEffectorState::STATE_FALSE &&
+                                     std::abs(gripper_.position - p) < 1e-3; }, 5.0)) << p;
+    sleep(0.5);  // the pads settle
+    return gripper().force;
+  };
+  // Closed: each finger's servo at its 35 N clamp, full scale 35 N.
+  const double full = forceAt(0.0);
+  EXPECT_GT(full, 85.0);
+  EXPECT_LE(full, 100.0);
+  // 0.4 mm of squeeze: a fifth of that or so (the servo's 33 kN/m over half the squeeze).
+  const double light = forceAt((d0 - 0.0004 - closed) / mpp);
+  EXPECT_GT(light, 5.0);
+  EXPECT_LT(light, 0.5 * full);
+  std::printf("force: closed %.2f %%, 0.4 mm squeeze %.2f %%\n", full, light);
+  // Far wider than the tool (beyond its 27.5 mm diagonal): nothing between the pads.
+  EXPECT_FLOAT_EQ(forceAt((0.040 - closed) / mpp), 0.0f);
 }
 
 int main(int argc, char** argv) { return baxter_pivoting::test::runTests(argc, argv, "test_sim_baxter_grasp"); }
