@@ -108,6 +108,7 @@ TEST(SimBaxterParams, TheReplacedKeysAreRefused) {
   expectMisspeltKeyRefused(load, "arm/velocity_error_sigma", 0.02);
   expectMisspeltKeyRefused(load, "arm/max_acceleration", std::vector<double>(7, 20.0));
   expectMisspeltKeyRefused(load, "gripper/finger_sigma", 0.0001);
+  expectMisspeltKeyRefused(load, "tag/offset", 0.05);  // from the pivot; now world/tool/tag_offset
 }
 
 TEST(SimBaxterParams, AMissingOrInvalidKeyNamesItself) {
