@@ -54,7 +54,9 @@ TEST(SimBaxterParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
   EXPECT_DOUBLE_EQ(s.gripper.object_width, s.tool.d0);
   EXPECT_DOUBLE_EQ(s.arm.velocity_error_sigma, yamlValue("world/arm/velocity_error_sigma"));
   EXPECT_EQ(s.arm.max_acceleration, yamlParam<std::vector<double>>("world/arm/max_acceleration", {}));
-  EXPECT_DOUBLE_EQ(s.camera.tag_offset, yamlValue("tag/offset"));
+  EXPECT_DOUBLE_EQ(s.camera.tag_offset, yamlValue("world/tool/tag_offset"));
+  EXPECT_DOUBLE_EQ(s.gripper.pad_stiffness, yamlValue("world/gripper/pad_stiffness"));
+  EXPECT_DOUBLE_EQ(s.gripper.full_scale_force, yamlValue("world/gripper/full_scale_force"));
   EXPECT_EQ(s.start_positions.at("right"), yamlParam<std::vector<double>>("arm/start_positions/right", {}));
 }
 
@@ -106,6 +108,7 @@ TEST(SimBaxterParams, TheReplacedKeysAreRefused) {
   expectMisspeltKeyRefused(load, "arm/velocity_error_sigma", 0.02);
   expectMisspeltKeyRefused(load, "arm/max_acceleration", std::vector<double>(7, 20.0));
   expectMisspeltKeyRefused(load, "gripper/finger_sigma", 0.0001);
+  expectMisspeltKeyRefused(load, "tag/offset", 0.05);  // from the pivot; now world/tool/tag_offset
 }
 
 TEST(SimBaxterParams, AMissingOrInvalidKeyNamesItself) {
