@@ -3,6 +3,7 @@ pivot_add_node(friction_estimator src/nodes/friction_estimator/friction_estimato
                src/nodes/friction_estimator/friction_estimator_ros.cpp
                src/nodes/friction_estimator/friction_estimator_settings.cpp)
 pivot_add_bench(estimator bench/bench_estimator.cpp)
+pivot_add_bench(grasp bench/bench_grasp.cpp)
 
 if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/friction_estimator.test DEPENDENCIES ${PROJECT_NAME}_friction_estimator)

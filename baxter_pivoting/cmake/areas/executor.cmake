@@ -26,7 +26,7 @@ if(CATKIN_ENABLE_TESTING)
     e2e_multi_step
     e2e_one_step
     e2e_reach e2e_reach_limits e2e_reach_mismatch e2e_reach_tilted e2e_reach_velocity_moves e2e_safety e2e_startup_race
-    e2e_world_mismatch)
+    e2e_world_mismatch e2e_grasp_radial e2e_grasp_tag_at_pivot)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

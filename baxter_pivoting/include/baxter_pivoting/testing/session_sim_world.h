@@ -52,8 +52,6 @@ struct WorldSpec {
 /// The camera's grasp settings (config/camera.yaml grasp/*, tool.yaml tool/tag_offset*).
 inline GraspOffsetConfig graspOffsetConfig() { return GraspOffsetConfig{}; }
 
-/// Pads of 10 kN/m read on a 40 N scale, the world's gripper force (config/sim.yaml world/gripper/*).
-constexpr double kPadStiffness = 10000.0, kFullScaleForce = 40.0;
 
 inline GripperMapping robotGripper() {  // config/robot.yaml gripper/*
   GripperMapping g;
@@ -221,10 +219,17 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     return envelope_;
   }
   std::vector<GraspState> graspsUsed;
+  /// /pivot/sim/regrasp: the world's r changes by `shift`, the tag moves with the tool.
+  RegraspResult regrasp(double shift) {
+    const RegraspResult r = world_.regrasp(shift);
+    if (r.success) regrasped_ += shift;
+    return r;
+  }
   /// The world's tool: the belief's with the world's grasp.
   ToolParameters worldTool() const {
     ToolParameters t = tool_;
     if (spec_.world_radius > 0.0) t.radius = spec_.world_radius;
+    t.radius += regrasped_;
     if (spec_.world_d0 > 0.0) t.d0 = spec_.world_d0;
     return t;
   }
@@ -369,13 +374,13 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   /// The gripper's state at 100 Hz: its reported position and the pads' force (compliant pads
   /// squeezed by the true separation), its rests kept for takeContactSamples().
   void watchGripper() {
-    const double squeeze = std::max(0.0, worldTool().d0 - gripper().fingerDistance());
-    const double force = std::min(100.0, 100.0 * kPadStiffness * squeeze / kFullScaleForce);
+    const double force = gripForcePercent(gripper().padForce(), gripper().config().full_scale_force);
     if (auto rest = settle_.add(t_, gripper().nominalDistance(), force, gripper().moving())) rests_.push_back(*rest);
   }
 
   WorldSpec spec_;
   std::mt19937 rng_;
+  double regrasped_ = 0.0;  ///< m, the regrasps' shifts so far (before world_: its tool reads it)
   ToolParameters tool_;  ///< the paper's tool, in the world and in the belief (config/tool.yaml, sim.yaml)
   ArmKinematics kinematics_;
   Stage1Setup setup_;

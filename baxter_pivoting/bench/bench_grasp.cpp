@@ -1,0 +1,111 @@
+// The grasp, measured: the chain 0.79 -> 0.05 -> 0.52 in one attempt -> 1.0 from the paper's guess
+// (mu 0.1, xi 1) in worlds whose grasp is not the configured one, with the grasp measured (r from
+// the tag, d0 from the gripper's force) and without. The session, stages 1-3, planner and estimator
+// are the core's as the nodes run them (testing/session_sim_world.h); the seed varies the world's
+// finger and velocity errors, the tag's noise and the camera's calibration error.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "baxter_pivoting/testing/session_sim_world.h"
+
+using namespace baxter_pivoting;
+
+namespace {
+constexpr unsigned kSeeds = 10;
+
+struct World {
+  const char* name;
+  double dr, dd0, finger_sigma;
+  double regrasp = 0.0;  ///< m, /pivot/sim/regrasp after the first goal
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+SessionOutcome runGoal(PivotSession& session, double target, unsigned attempts) {
+  SessionGoal g;
+  g.goal = resolveGoal(PivotGoalRequest{target, 0.1, attempts, ""}, PivotGoalLimits{}, 0.1, 8);
+  session.begin(g);
+  return session.run();
+}
+
+void row(const World& w, bool measure) {
+  unsigned chains = 0, one_shot = 0, within = 0, xi_covered = 0;
+  std::vector<double> r_err, d0_err, mu_err, xi_err, attempts;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    sim_session::WorldSpec spec;
+    spec.seed = seed;
+    spec.world_radius = 0.084 + w.dr;  // before a regrasp
+    spec.world_d0 = 0.0189 + w.dd0;
+    const double truth_d0 = spec.world_d0;
+    spec.finger_sigma = w.finger_sigma;
+    spec.measure_grasp = measure;
+    sim_session::SimSessionWorld world(spec);
+    PivotSession session(world, world.sessionSettings());
+    world.attach(session);
+    bool ok = true;
+    unsigned total = 0;
+    const double targets[] = {0.79, 0.05, 0.52, 1.0};
+    const unsigned limits[] = {10, 10, 1, 10};
+    for (int i = 0; i < 4 && ok; ++i) {
+      if (i == 1 && w.regrasp != 0.0 && !world.regrasp(w.regrasp).success) ok = false;
+      const SessionOutcome out = runGoal(session, targets[i], limits[i]);
+      total += static_cast<unsigned>(out.attempts.size());
+      const bool hit = out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - targets[i]) <= 0.1;
+      if (i == 2 && hit) ++one_shot;
+      ok = hit || i == 2;  // the one-shot goal may miss; the chain goes on from where it landed
+    }
+    chains += ok;
+    attempts.push_back(total);
+    const GraspState& g = session.grasp();
+    r_err.push_back(std::abs(g.radius - world.worldTool().radius));
+    d0_err.push_back(std::abs(g.d0 - truth_d0));
+    const FrictionFit& fit = world.estimator().estimate();
+    const double em = std::abs(fit.mu / spec.true_mu - 1.0), ex = std::abs(fit.xi / spec.true_xi - 1.0);
+    mu_err.push_back(em);
+    xi_err.push_back(ex);
+    within += em <= 0.2 && ex <= 0.2;
+    if (fit.covariance_valid && std::abs(fit.xi - spec.true_xi) <= 2.0 * std::sqrt(fit.covariance[3])) ++xi_covered;
+  }
+  std::printf("| %s | %s | %u/%u | %.0f | %u/%u | %.1f / %.1f | %.3f / %.3f | %.0f %% / %.0f %% | %.0f %% / %.0f %% | "
+              "%u/%u | %u/%u |\n",
+              w.name, measure ? "measured" : "configured", chains, kSeeds, median(attempts), one_shot, kSeeds,
+              1e3 * median(r_err), 1e3 * *std::max_element(r_err.begin(), r_err.end()), 1e3 * median(d0_err),
+              1e3 * *std::max_element(d0_err.begin(), d0_err.end()), 100 * median(mu_err),
+              100 * *std::max_element(mu_err.begin(), mu_err.end()), 100 * median(xi_err),
+              100 * *std::max_element(xi_err.begin(), xi_err.end()), within, kSeeds, xi_covered, kSeeds);
+  std::fflush(stdout);
+}
+}  // namespace
+
+int main() {
+  std::printf("## The grasp, measured (bench_grasp)\n\n");
+  std::printf("The chain 0.79 -> 0.05 -> 0.52 (max_attempts 1) -> 1.0 rad from the paper's guess (mu 0.1, xi 1), "
+              "%u seeds per world, in worlds gripped elsewhere than config/tool.yaml says (r 0.084, d0 0.0189): "
+              "the grasp measured (r from the tag's place, d0 from where the gripper's force rises; executor "
+              "grasp/measure true) and not (false). The core session, stages 1-3, planner and estimator on the core "
+              "SimWorld (testing/session_sim_world.h): the tag's place with 0.3 mm of noise per frame and a 1 mm "
+              "calibration error per world, pads of 10 kN/m read on a 40 N scale. Errors after the chain: "
+              "median / max; chain = every goal but the one-shot reached; xi 2 sigma = the fit's 2-sigma "
+              "interval holds the world's xi.\n\n", kSeeds);
+  std::printf("| world | grasp | chain | median attempts | 0.52 in one | r error mm | d0 error mm | mu error | "
+              "xi error | mu, xi within 20 %% | xi 2 sigma |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  const World worlds[] = {{"default", 0.0, 0.0, 0.0001},     {"r - 2 cm", -0.02, 0.0, 0.0001},
+                          {"r - 1 cm", -0.01, 0.0, 0.0001},   {"r + 1 cm", 0.01, 0.0, 0.0001},
+                          {"r + 2 cm", 0.02, 0.0, 0.0001},    {"d0 - 0.3 mm", 0.0, -0.0003, 0.0001},
+                          {"d0 + 0.3 mm", 0.0, 0.0003, 0.0001}, {"finger sd 0.3 mm", 0.0, 0.0, 0.0003},
+                          {"regrasp + 1.5 cm after 0.79", 0.0, 0.0, 0.0001, 0.015}};
+  for (const World& w : worlds) {
+    row(w, true);
+    if (w.dr != 0.0 || w.dd0 != 0.0 || w.regrasp != 0.0) row(w, false);
+  }
+  return 0;
+}
