@@ -512,13 +512,7 @@ void MujocoWorld::setToolAngle(double theta) {
   const Eigen::Matrix3d r = world_pivot.linear() * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (int i = 0; i < 3; ++i) data_->qpos[tool_qpos_ + i] = world_pivot.translation()[i];
   toQuat(r, data_->qpos + tool_qpos_ + 3);
-  // At rest relative to the fingers: the tool moves with the pivot frame.
-  mjtNum vp[6];
-  mj_objectVelocity(model_, data_, mjOBJ_BODY, p, vp, 0);
-  for (int i = 0; i < 3; ++i) data_->qvel[tool_dof_ + i] = vp[3 + i];
-  const Eigen::Vector3d w_local = r.transpose() * Eigen::Vector3d(vp[0], vp[1], vp[2]);
-  for (int i = 0; i < 3; ++i) data_->qvel[tool_dof_ + 3 + i] = w_local[i];
-  mj_forward(model_, data_);
+  moveToolWithPivot();  // at rest relative to the fingers
   theta_ = theta;
 }
 
