@@ -2,7 +2,8 @@
 // state, enable; the head, IO and navigators in sim_baxter_peripherals.h) over the ROS-free world
 // physics_world.h (arms, grippers, tool; analytic or MuJoCo, world/physics), plus the
 // simulator-only truth (/pivot/sim/true_angle, /pivot/sim/true_finger_distance, the sim_tool
-// frame), its test hooks (/pivot/sim/set_tool_angle, /pivot/sim/regrasp) and the tag camera. The world's parameters are its own (config/sim.yaml world/*).
+// frame), its test hooks (/pivot/sim/set_tool_angle, /pivot/sim/regrasp) and the tag camera.
+// The world's parameters are its own (config/sim.yaml world/*).
 #pragma once
 
 #include <ros/ros.h>
