@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,9 @@ void row(const World& w, bool measure) {
     chains += ok;
     attempts.push_back(total);
     const GraspState& g = session.grasp();
+    if (std::getenv("PIVOT_BENCH_VERBOSE"))
+      std::fprintf(stderr, "%s seed %u: %s; %s\n", w.name, seed, g.message.c_str(),
+                   world.estimator().estimate().message.c_str());
     r_err.push_back(std::abs(g.radius - world.worldTool().radius));
     d0_err.push_back(std::abs(g.d0 - truth_d0));
     const FrictionFit& fit = world.estimator().estimate();
@@ -85,7 +89,9 @@ void row(const World& w, bool measure) {
 }
 }  // namespace
 
-int main() {
+/// With an argument, only the worlds whose name contains it (PIVOT_BENCH_VERBOSE=1: each seed's grasp).
+int main(int argc, char** argv) {
+  const std::string only = argc > 1 ? argv[1] : "";
   std::printf("## The grasp, measured (bench_grasp)\n\n");
   std::printf("The chain 0.79 -> 0.05 -> 0.52 (max_attempts 1) -> 1.0 rad from the paper's guess (mu 0.1, xi 1), "
               "%u seeds per world, in worlds gripped elsewhere than config/tool.yaml says (r 0.084, d0 0.0189): "
@@ -104,6 +110,7 @@ int main() {
                           {"d0 + 0.3 mm", 0.0, 0.0003, 0.0001}, {"finger sd 0.3 mm", 0.0, 0.0, 0.0003},
                           {"regrasp + 1.5 cm after 0.79", 0.0, 0.0, 0.0001, 0.015}};
   for (const World& w : worlds) {
+    if (!only.empty() && std::string(w.name).find(only) == std::string::npos) continue;
     row(w, true);
     if (w.dr != 0.0 || w.dd0 != 0.0 || w.regrasp != 0.0) row(w, false);
   }

@@ -37,6 +37,9 @@ stillness:
                             # of 0.45 s); a 15 Hz camera makes it 5 frames, 0.27 s
   min_samples: 5            # frames the window must hold
   jump_threshold: 0.3       # rad from a still tool's angle beyond which one frame is doubted
+  place_jump: 0.01          # m: a tag place this far from the window's median restarts the window (the tool
+                            # moved in the fingers while its angle stayed: a regrasp); the places' noise is
+                            # ~1.7 mm sd per frame on the sim camera (its depth error)
 pivot_frame: pivot          # the angle's frame (z = pivot axis)
 tool_frame: tool            # the measured tool frame broadcast as a child of pivot_frame
 tag_frame: tool_tag         # the measured tag broadcast as a child of the camera's frame

@@ -1735,6 +1735,17 @@
   meaning: >-
     rad from a still tool's angle beyond which one frame is doubted
 
+/pivot/tag_angle/stillness/place_jump:
+  file: camera.yaml
+  type: double
+  unit: 'm'
+  default: 0.01
+  range: [0.0001, 1.0]
+  level: expert
+  meaning: >-
+    a tag place (along the tool) this far from the still window's median restarts the window: the
+    tool moved in the fingers while its angle stayed (a regrasp)
+
 /pivot/tag_angle/pivot_frame:
   file: camera.yaml
   type: string

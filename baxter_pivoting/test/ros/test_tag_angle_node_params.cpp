@@ -21,7 +21,7 @@ using test::yamlParam;
 using test::yamlValue;
 
 TEST(TagAngleParams, EveryYamlKeyIsReadAndEveryReadKeyIsInTheYaml) {
-  const TagAngleNodeConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, 29u);
+  const TagAngleNodeConfig c = expectYamlIsTheOnlySource([](ParamReader& r) { return loadTagAngleConfig(r, ros::NodeHandle("/pivot")); }, 30u);
 
   EXPECT_EQ(c.pivot_frame, yamlParam<std::string>("pivot_frame", "unset"));
   EXPECT_EQ(c.tool_frame, yamlParam<std::string>("tool_frame", "unset"));

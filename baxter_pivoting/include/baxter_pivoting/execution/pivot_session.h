@@ -136,8 +136,9 @@ struct PivotSessionPorts {
   /// The gripper's rests on the tool (reported position, force) since the last call: where the
   /// force rises is d0 (GraspBelief). None from a gripper that reports no force.
   virtual std::vector<ContactSample> takeContactSamples() = 0;
-  /// The grasp the next pivots are planned and driven with (stage 1's lever is r): the node
-  /// publishes it (/pivot/grasp) and returns the velocity envelope for it.
+  /// The grasp the next pivots are planned and driven with (stage 1's lever is r), each time it or
+  /// what is known of it changes: the node publishes it (/pivot/grasp) and returns the velocity
+  /// envelope for it.
   virtual VelocityEnvelope useGrasp(const GraspState& grasp) = 0;
 };
 
@@ -267,6 +268,7 @@ class PivotSession {
   GraspBelief grasp_;           ///< across goals: the tool stays in the fingers between them
   GraspState plan_grasp_;       ///< the grasp the attempt under way was planned with
   std::string grasp_note_;      ///< the last note logged (each logged once)
+  std::string published_grasp_; ///< the message of the grasp last handed to useGrasp
 
   // Shared with other threads.
   mutable std::mutex mutex_;

@@ -78,6 +78,9 @@ struct StillnessConfig {
   double window = 0.5;         // s the angle must stay within the threshold
   std::size_t min_samples = 5;  // samples the window must hold
   double jump_threshold = 0.3;  // rad from a still angle beyond which a single sample is doubted
+  // m: a place (the tag's along the tool) this far from the window's median restarts the window:
+  // the tool moved in the fingers (a regrasp) while its angle stayed.
+  double place_jump = 0.01;
 
   void validate() const;
 };

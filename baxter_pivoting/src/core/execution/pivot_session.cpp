@@ -452,7 +452,12 @@ void PivotSession::updateGrasp(const RadiusReading* reading) {
     ports_.log(missing ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + note);
     grasp_note_ = note;
   }
-  if (changed) settings_.envelope = ports_.useGrasp(grasp_.state());
+  // The node hears of a changed grasp, and of news about it (a measurement that agrees, or why
+  // none is used), so that /pivot/grasp always says what the session believes and why.
+  if (changed || grasp_.state().message != published_grasp_) {
+    settings_.envelope = ports_.useGrasp(grasp_.state());
+    published_grasp_ = grasp_.state().message;
+  }
 }
 
 SessionState PivotSession::nextAttempt() {

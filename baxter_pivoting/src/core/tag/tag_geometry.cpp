@@ -87,6 +87,7 @@ void StillnessConfig::validate() const {
   require(std::isfinite(window) && window > 0.0, "stillness window must be positive");
   require(min_samples >= 2, "stillness min_samples must be >= 2");
   require(std::isfinite(jump_threshold) && jump_threshold > threshold, "jump_threshold must exceed the stillness threshold");
+  require(std::isfinite(place_jump) && place_jump > 0.0, "place_jump must be positive");
 }
 
 AngleTracker::AngleTracker(const StillnessConfig& config) : config_(config) { config_.validate(); }
@@ -103,6 +104,10 @@ SampleVerdict AngleTracker::add(double stamp, std::optional<double> angle, doubl
   }
   // Only what was watched continuously counts: a step back in time or a long gap restarts.
   if (!samples_.empty() && (stamp < samples_.back().stamp || stamp - samples_.back().stamp > config_.window)) reset();
+  if (std::isfinite(distance)) {
+    const std::optional<DistanceStats> places = distanceStats();
+    if (places && std::abs(distance - places->median) > config_.place_jump) reset();
+  }
   if (suspect_) {
     const Sample suspect = *suspect_;
     suspect_.reset();

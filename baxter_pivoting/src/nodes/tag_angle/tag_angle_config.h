@@ -68,6 +68,7 @@ inline TagAngleNodeConfig loadTagAngleConfig(ParamReader& p, const ros::NodeHand
   s.window = p.inRange("stillness/window", 1e-3, 60.0);
   s.min_samples = static_cast<std::size_t>(p.intInRange("stillness/min_samples", 2, 100000));
   s.jump_threshold = p.inRange("stillness/jump_threshold", 1e-6, M_PI);
+  s.place_jump = p.inRange("stillness/place_jump", 1e-4, 1.0);
   if (s.jump_threshold <= s.threshold)
     throw ParameterError("parameter " + p.resolve("stillness/jump_threshold") + " must exceed " +
                          p.resolve("stillness/threshold"));

@@ -557,7 +557,9 @@ TEST_F(SessionTest, WithoutAGraspMeasurementTheConfiguredToolIsUsedWithAWarningN
   ports.radius_reading = RadiusReading{false, 0.0, 0.0, "the tag's centre lies 0.005 m from the pivot axis"};
   const SessionOutcome out = run(goal(0.79, 8));
   ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << out.message;
-  EXPECT_TRUE(ports.grasps_used.empty());  // nothing changed
+  for (const GraspState& g : ports.grasps_used) EXPECT_FALSE(g.radius_measured);  // the news, not a change
+  ASSERT_FALSE(ports.grasps_used.empty());
+  EXPECT_NE(ports.grasps_used.back().message.find("0.005 m from the pivot axis"), std::string::npos);
   EXPECT_DOUBLE_EQ(session.grasp().radius, settings().grasp.radius);
   ASSERT_FALSE(ports.requests.empty());
   EXPECT_DOUBLE_EQ(ports.requests.front().grasp_radius, settings().grasp.radius);

@@ -91,6 +91,11 @@ TEST(GraspOffset, TheTrackerAveragesTheTagsPlaceOverTheStillWindow) {
   EXPECT_NEAR(stats->median, 0.05, 0.0011);  // one of the two places
   EXPECT_GT(stats->stddev, 5e-4);
   EXPECT_EQ(stats->count, t.size());
+  // The tool moved in the fingers (its angle unchanged): the window restarts from the new place.
+  t.add(0.5, 0.3, 0.065);
+  ASSERT_TRUE(t.distanceStats());
+  EXPECT_EQ(t.distanceStats()->count, 1u);
+  EXPECT_DOUBLE_EQ(t.distanceStats()->median, 0.065);
   t.add(0.6, std::nullopt);  // a frame without the tag restarts the window, and its places
   EXPECT_FALSE(t.distanceStats());
 }
