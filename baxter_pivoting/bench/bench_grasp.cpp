@@ -21,6 +21,7 @@ struct World {
   const char* name;
   double dr, dd0, finger_sigma;
   double regrasp = 0.0;  ///< m, /pivot/sim/regrasp after the first goal
+  bool believed = false;  ///< the configuration says the world's r (the model's own limit there)
 };
 
 double median(std::vector<double> v) {
@@ -48,6 +49,7 @@ void row(const World& w, bool measure) {
     const double truth_d0 = spec.world_d0;
     spec.finger_sigma = w.finger_sigma;
     spec.measure_grasp = measure;
+    if (w.believed) spec.belief_radius = spec.world_radius;
     sim_session::SimSessionWorld world(spec);
     PivotSession session(world, world.sessionSettings());
     world.attach(session);
@@ -108,11 +110,12 @@ int main(int argc, char** argv) {
                           {"r - 1 cm", -0.01, 0.0, 0.0001},   {"r + 1 cm", 0.01, 0.0, 0.0001},
                           {"r + 2 cm", 0.02, 0.0, 0.0001},    {"d0 - 0.3 mm", 0.0, -0.0003, 0.0001},
                           {"d0 + 0.3 mm", 0.0, 0.0003, 0.0001}, {"finger sd 0.3 mm", 0.0, 0.0, 0.0003},
-                          {"regrasp + 1.5 cm after 0.79", 0.0, 0.0, 0.0001, 0.015}};
+                          {"regrasp + 1.5 cm after 0.79", 0.0, 0.0, 0.0001, 0.015},
+                          {"r 0.064 configured as it is", -0.02, 0.0, 0.0001, 0.0, true}};
   for (const World& w : worlds) {
     if (!only.empty() && std::string(w.name).find(only) == std::string::npos) continue;
-    row(w, true);
-    if (w.dr != 0.0 || w.dd0 != 0.0 || w.regrasp != 0.0) row(w, false);
+    row(w, !w.believed);
+    if ((w.dr != 0.0 || w.dd0 != 0.0 || w.regrasp != 0.0) && !w.believed) row(w, false);
   }
   return 0;
 }

@@ -42,6 +42,7 @@ struct WorldSpec {
   unsigned seed = 1;
   // The grasp: the world's (0: the belief's, config/tool.yaml) and how the stack measures it.
   double world_radius = 0.0;     ///< m, r in the world
+  double belief_radius = 0.0;    ///< m, r in the nodes' configuration (0: the paper's 0.084)
   double world_d0 = 0.0;         ///< m, the tool's thickness at the grasp in the world
   double finger_offset = 0.0;    ///< m, the world's systematic finger error
   bool measure_grasp = true;     ///< executor grasp/measure
@@ -128,6 +129,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   explicit SimSessionWorld(const WorldSpec& spec)
       : spec_(spec),
         rng_(spec.seed),
+        tool_(beliefTool(spec)),
         kinematics_(ArmKinematics::fromUrdf(testing::baxterUrdf(), "base", "left_gripper")),
         setup_(envelopeSetup(tool_)),
         envelope_(envelopeFor(kinematics_, setup_)),
@@ -314,6 +316,11 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   void note(LogLevel level, const std::string& line) override { log(level, line); }
 
  private:
+  static ToolParameters beliefTool(const WorldSpec& spec) {
+    ToolParameters t;
+    if (spec.belief_radius > 0.0) t.radius = spec.belief_radius;
+    return t;
+  }
   SimWorld makeWorld(const WorldSpec& spec) const {
     SimLimb limb;
     limb.side = "left";
@@ -381,7 +388,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   WorldSpec spec_;
   std::mt19937 rng_;
   double regrasped_ = 0.0;  ///< m, the regrasps' shifts so far (before world_: its tool reads it)
-  ToolParameters tool_;  ///< the paper's tool, in the world and in the belief (config/tool.yaml, sim.yaml)
+  ToolParameters tool_;  ///< the belief (config/tool.yaml): the paper's tool unless belief_radius; the world's is worldTool()
   ArmKinematics kinematics_;
   Stage1Setup setup_;
   VelocityEnvelope envelope_;
