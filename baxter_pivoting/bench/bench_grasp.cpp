@@ -39,8 +39,9 @@ SessionOutcome runGoal(PivotSession& session, double target, unsigned attempts) 
 }
 
 void row(const World& w, bool measure) {
-  unsigned chains = 0, one_shot = 0, within = 0, xi_covered = 0;
-  std::vector<double> r_err, d0_err, mu_err, xi_err, attempts;
+  unsigned chains = 0, one_shot = 0, within = 0, xi_covered = 0, r_ok = 0, d0_ok = 0;
+  std::vector<double> r_err, d0_err, mu_err, xi_err;
+  std::vector<double> per_goal[4];
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     sim_session::WorldSpec spec;
     spec.seed = seed;
@@ -54,25 +55,25 @@ void row(const World& w, bool measure) {
     PivotSession session(world, world.sessionSettings());
     world.attach(session);
     bool ok = true;
-    unsigned total = 0;
     const double targets[] = {0.79, 0.05, 0.52, 1.0};
     const unsigned limits[] = {10, 10, 1, 10};
     for (int i = 0; i < 4 && ok; ++i) {
       if (i == 1 && w.regrasp != 0.0 && !world.regrasp(w.regrasp).success) ok = false;
       const SessionOutcome out = runGoal(session, targets[i], limits[i]);
-      total += static_cast<unsigned>(out.attempts.size());
+      per_goal[i].push_back(static_cast<double>(out.attempts.size()));
       const bool hit = out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - targets[i]) <= 0.1;
       if (i == 2 && hit) ++one_shot;
       ok = hit || i == 2;  // the one-shot goal may miss; the chain goes on from where it landed
     }
     chains += ok;
-    attempts.push_back(total);
     const GraspState& g = session.grasp();
     if (std::getenv("PIVOT_BENCH_VERBOSE"))
       std::fprintf(stderr, "%s seed %u: %s; %s\n", w.name, seed, g.message.c_str(),
                    world.estimator().estimate().message.c_str());
     r_err.push_back(std::abs(g.radius - world.worldTool().radius));
     d0_err.push_back(std::abs(g.d0 - truth_d0));
+    r_ok += r_err.back() <= 0.003;
+    d0_ok += d0_err.back() <= 0.0001;
     const FrictionFit& fit = world.estimator().estimate();
     const double em = std::abs(fit.mu / spec.true_mu - 1.0), ex = std::abs(fit.xi / spec.true_xi - 1.0);
     mu_err.push_back(em);
@@ -80,11 +81,12 @@ void row(const World& w, bool measure) {
     within += em <= 0.2 && ex <= 0.2;
     if (fit.covariance_valid && std::abs(fit.xi - spec.true_xi) <= 2.0 * std::sqrt(fit.covariance[3])) ++xi_covered;
   }
-  std::printf("| %s | %s | %u/%u | %.0f | %u/%u | %.1f / %.1f | %.3f / %.3f | %.0f %% / %.0f %% | %.0f %% / %.0f %% | "
-              "%u/%u | %u/%u |\n",
-              w.name, measure ? "measured" : "configured", chains, kSeeds, median(attempts), one_shot, kSeeds,
-              1e3 * median(r_err), 1e3 * *std::max_element(r_err.begin(), r_err.end()), 1e3 * median(d0_err),
-              1e3 * *std::max_element(d0_err.begin(), d0_err.end()), 100 * median(mu_err),
+  std::printf("| %s | %s | %u/%u | %.0f, %.0f, %.0f, %.0f | %u/%u | %.1f / %.1f (%u/%u) | %.3f / %.3f (%u/%u) | "
+              "%.0f %% / %.0f %% | %.0f %% / %.0f %% | %u/%u | %u/%u |\n",
+              w.name, measure ? "measured" : "configured", chains, kSeeds, median(per_goal[0]), median(per_goal[1]),
+              median(per_goal[2]), median(per_goal[3]), one_shot, kSeeds, 1e3 * median(r_err),
+              1e3 * *std::max_element(r_err.begin(), r_err.end()), r_ok, kSeeds, 1e3 * median(d0_err),
+              1e3 * *std::max_element(d0_err.begin(), d0_err.end()), d0_ok, kSeeds, 100 * median(mu_err),
               100 * *std::max_element(mu_err.begin(), mu_err.end()), 100 * median(xi_err),
               100 * *std::max_element(xi_err.begin(), xi_err.end()), within, kSeeds, xi_covered, kSeeds);
   std::fflush(stdout);
@@ -103,8 +105,8 @@ int main(int argc, char** argv) {
               "calibration error per world, pads of 10 kN/m read on a 40 N scale. Errors after the chain: "
               "median / max; chain = every goal but the one-shot reached; xi 2 sigma = the fit's 2-sigma "
               "interval holds the world's xi.\n\n", kSeeds);
-  std::printf("| world | grasp | chain | median attempts | 0.52 in one | r error mm | d0 error mm | mu error | "
-              "xi error | mu, xi within 20 %% | xi 2 sigma |\n");
+  std::printf("| world | grasp | chain | median attempts per goal | 0.52 in one | r error mm (within 3 mm) | d0 error mm "
+              "(within 0.1 mm) | mu error | xi error | mu, xi within 20 %% | xi 2 sigma |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   const World worlds[] = {{"default", 0.0, 0.0, 0.0001},     {"r - 2 cm", -0.02, 0.0, 0.0001},
                           {"r - 1 cm", -0.01, 0.0, 0.0001},   {"r + 1 cm", 0.01, 0.0, 0.0001},
