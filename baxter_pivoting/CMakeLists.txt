@@ -53,8 +53,8 @@ set(PIVOT_CORE_SOURCES
   src/core/execution/algorithm1.cpp
   src/core/execution/arm_motions.cpp
   src/core/execution/attempt_log.cpp
-  src/core/execution/grip_torque.cpp
   src/core/execution/grasp_belief.cpp
+  src/core/execution/grip_torque.cpp
   src/core/execution/gripper_mapping.cpp
   src/core/execution/gripper_timing.cpp
   src/core/execution/joint_move.cpp

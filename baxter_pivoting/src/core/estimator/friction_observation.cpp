@@ -48,6 +48,10 @@ std::string invalidObservationReason(const FrictionObservation& o, const Frictio
 
 namespace {
 
+bool graspFinite(const FrictionObservation& o) {
+  return std::isfinite(o.grasp_radius) && o.grasp_radius >= 0.0 && std::isfinite(o.grasp_d0) && o.grasp_d0 >= 0.0;
+}
+
 // The checks of the numbers themselves (finite, signs, the stop's and the ramp's ranges), before
 // those against the tool and the world; the first that fails is named.
 std::string numericProblem(const FrictionObservation& o) {
@@ -76,7 +80,7 @@ std::string numericProblem(const FrictionObservation& o) {
        << o.grip_distance << ")";
     return os.str();
   }
-  if (!std::isfinite(o.grasp_radius) || !(o.grasp_radius >= 0.0) || !std::isfinite(o.grasp_d0) || !(o.grasp_d0 >= 0.0)) {
+  if (!graspFinite(o)) {
     os << "the grasp's r and d0 must be finite and >= 0 (0: the configured tool's; got " << o.grasp_radius << ", "
        << o.grasp_d0 << ")";
     return os.str();

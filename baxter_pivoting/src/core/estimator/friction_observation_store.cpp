@@ -78,6 +78,32 @@ void saveFrictionObservations(const std::string& path, const StoredFriction& dat
     throw ObservationStoreError("cannot replace " + path + ": " + std::strerror(errno));
 }
 
+namespace {
+/// One stored observation. The keys added since the first files are optional, each with the
+/// value that reproduces how such a file was fitted then.
+FrictionObservation observationFrom(const std::map<std::string, double>& m) {
+  FrictionObservation o;
+  o.start_angle = field(m, "start_angle");
+  o.initial_velocity = field(m, "initial_velocity");
+  o.finger_distance = field(m, "finger_distance");
+  o.gravity.g_p = field(m, "gravity");
+  o.gravity.direction = field(m, "gravity_direction");
+  o.observed_angle = field(m, "observed_angle");
+  o.weight = field(m, "weight");
+  const std::pair<const char*, double*> optional[] = {
+      // Before the release model: an instantaneous stop. Before the stop's split: the whole stop
+      // across the tool. Before stage 1's ramp was modelled: the grip taken to hold. Before the
+      // grasp was measured: the configured tool's.
+      {"stop_deceleration", &o.stop_deceleration}, {"stop_turn_share", &o.stop_turn_share},
+      {"stop_along_share", &o.stop_along_share},   {"ramp_acceleration", &o.ramp_acceleration},
+      {"grip_distance", &o.grip_distance},         {"release_angle", &o.release_angle},
+      {"grasp_radius", &o.grasp_radius},           {"grasp_d0", &o.grasp_d0}};
+  for (const auto& [key, value] : optional)
+    if (m.count(key)) *value = field(m, key);
+  return o;
+}
+}  // namespace
+
 StoredFriction loadFrictionObservations(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ObservationStoreError("cannot read " + path + ": " + std::strerror(errno));
@@ -100,27 +126,7 @@ StoredFriction loadFrictionObservations(const std::string& path) {
         in_list = rest.empty();
         have_list = true;
       } else if (in_list && t.rfind("- ", 0) == 0) {
-        const auto m = parseFlowMapping(t.substr(2));
-        FrictionObservation o;
-        o.start_angle = field(m, "start_angle");
-        o.initial_velocity = field(m, "initial_velocity");
-        o.finger_distance = field(m, "finger_distance");
-        o.gravity.g_p = field(m, "gravity");
-        o.gravity.direction = field(m, "gravity_direction");
-        o.observed_angle = field(m, "observed_angle");
-        o.weight = field(m, "weight");
-        // Files written before the release model carry none: an instantaneous stop, as then fitted.
-        if (m.count("stop_deceleration")) o.stop_deceleration = field(m, "stop_deceleration");
-        // Files written before the stop's split carry no shares: the whole stop across the tool.
-        if (m.count("stop_turn_share")) o.stop_turn_share = field(m, "stop_turn_share");
-        if (m.count("stop_along_share")) o.stop_along_share = field(m, "stop_along_share");
-        // Files written before stage 1's ramp was modelled carry none: the grip taken to hold.
-        if (m.count("ramp_acceleration")) o.ramp_acceleration = field(m, "ramp_acceleration");
-        if (m.count("grip_distance")) o.grip_distance = field(m, "grip_distance");
-        if (m.count("release_angle")) o.release_angle = field(m, "release_angle");
-        // Files written before the grasp was measured carry none: the configured tool's.
-        if (m.count("grasp_radius")) o.grasp_radius = field(m, "grasp_radius");
-        if (m.count("grasp_d0")) o.grasp_d0 = field(m, "grasp_d0");
+        const FrictionObservation o = observationFrom(parseFlowMapping(t.substr(2)));
         data.observations.push_back(o);
         data.lines.push_back(number);
       } else {

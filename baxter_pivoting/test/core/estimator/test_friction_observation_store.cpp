@@ -35,6 +35,8 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   o.ramp_acceleration = 78.91234567;
   o.grip_distance = 0.0160001234;
   o.release_angle = 0.1134567890123;
+  o.grasp_radius = 0.10412345678;
+  o.grasp_d0 = 0.01923456789;
   data.observations = {goodObservation(), o};
   const std::string path = tempPath("friction_roundtrip.yaml");
   saveFrictionObservations(path, data);
@@ -55,6 +57,9 @@ TEST(FrictionObservationStore, RoundTripsExactly) {
   EXPECT_EQ(back.observations[1].grip_distance, o.grip_distance);
   EXPECT_EQ(back.observations[0].ramp_acceleration, 0.0);
   EXPECT_EQ(back.observations[1].release_angle, o.release_angle);
+  EXPECT_EQ(back.observations[1].grasp_radius, o.grasp_radius);
+  EXPECT_EQ(back.observations[1].grasp_d0, o.grasp_d0);
+  EXPECT_EQ(back.observations[0].grasp_radius, 0.0) << "no grasp stays the configured tool's";
   EXPECT_TRUE(std::isnan(back.observations[0].release_angle)) << "not measured stays not measured";
   data.observations.clear();
   saveFrictionObservations(path, data);
