@@ -51,6 +51,11 @@ void row(const World& w, bool measure) {
     spec.finger_sigma = w.finger_sigma;
     spec.measure_grasp = measure;
     if (w.believed) spec.belief_radius = spec.world_radius;
+    if (std::getenv("PIVOT_BENCH_NOISE_FREE")) {  // the model's own bias, without the world's noise
+      spec.finger_sigma = 0.0;
+      spec.velocity_error_sigma = 0.0;
+      spec.tag_sigma = 0.0005;
+    }
     sim_session::SimSessionWorld world(spec);
     PivotSession session(world, world.sessionSettings());
     world.attach(session);
@@ -93,7 +98,8 @@ void row(const World& w, bool measure) {
 }
 }  // namespace
 
-/// With an argument, only the worlds whose name contains it (PIVOT_BENCH_VERBOSE=1: each seed's grasp).
+/// With an argument, only the worlds whose name contains it (PIVOT_BENCH_VERBOSE=1: each seed's grasp;
+/// PIVOT_BENCH_NOISE_FREE=1: no finger or velocity error, 0.5 mrad of tag noise).
 int main(int argc, char** argv) {
   const std::string only = argc > 1 ? argv[1] : "";
   std::printf("## The grasp, measured (bench_grasp)\n\n");
