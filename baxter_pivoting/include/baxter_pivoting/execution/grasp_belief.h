@@ -33,7 +33,8 @@ struct ContactSample {
 };
 
 /// One ContactSample each time the gripper comes to rest: its state not moving and its position
-/// within `tolerance` (m) for `settle_time` s; the sample averages the states of that rest.
+/// within `tolerance` (m) for `settle_time` s; the sample averages the states of the rest's second
+/// half (the force still settles as the rest begins).
 class GripperSettleWatch {
  public:
   explicit GripperSettleWatch(double settle_time = 0.1, double tolerance = 2e-5);
@@ -44,8 +45,7 @@ class GripperSettleWatch {
   double settle_time_, tolerance_;
   bool resting_ = false, emitted_ = false;
   double since_ = 0.0, first_distance_ = 0.0;
-  double sum_distance_ = 0.0, sum_force_ = 0.0;
-  std::size_t count_ = 0;
+  std::vector<double> stamps_, distances_, forces_;  ///< this rest's states
 };
 
 struct FingerContactFit {

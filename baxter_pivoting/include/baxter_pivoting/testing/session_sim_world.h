@@ -181,7 +181,15 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     if (std::getenv("PIVOT_SIM_VERBOSE")) std::fprintf(stderr, "[%.3f] %s\n", t_, line.c_str());
   }
   void publish(const SessionFeedback&) override {}
-  void prepare() override {}
+  /// As the executor's start-up: the gripper's finger speed configured (gripper/configure_velocity
+  /// 100), which the release timing assumes (the robot's default 50 opens the fingers at half speed).
+  void prepare() override {
+    GripperCommand c;
+    c.id = gripper().id();
+    c.command = "configure";
+    c.args = "{\"velocity\": 100.0}";
+    gripper().handle(c, t_);
+  }
   Eigen::Isometry3d locateTarget() override { throw SessionAborted{"this world has no target poses"}; }
   AngleMeasurement measure() override {
     // The tag node's still window: the tool at rest for 0.1 s (within 2 s), then one noisy reading.

@@ -27,15 +27,26 @@ std::optional<ContactSample> GripperSettleWatch::add(double stamp, double distan
     emitted_ = false;
     since_ = stamp;
     first_distance_ = distance;
-    sum_distance_ = sum_force_ = 0.0;
-    count_ = 0;
+    stamps_.clear();
+    distances_.clear();
+    forces_.clear();
   }
-  sum_distance_ += distance;
-  sum_force_ += force;
-  ++count_;
+  stamps_.push_back(stamp);
+  distances_.push_back(distance);
+  forces_.push_back(force);
   if (emitted_ || stamp - since_ < settle_time_) return std::nullopt;
   emitted_ = true;
-  return ContactSample{sum_distance_ / static_cast<double>(count_), sum_force_ / static_cast<double>(count_)};
+  ContactSample out{0.0, 0.0};
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < stamps_.size(); ++i) {
+    if (stamps_[i] < since_ + 0.5 * settle_time_) continue;
+    out.distance += distances_[i];
+    out.force += forces_[i];
+    ++n;
+  }
+  out.distance /= static_cast<double>(n);  // n >= 1: this state is in the second half
+  out.force /= static_cast<double>(n);
+  return out;
 }
 
 FingerContactFit fitFingerContact(const std::vector<ContactSample>& samples, double min_force, double max_force,

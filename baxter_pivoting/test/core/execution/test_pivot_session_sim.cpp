@@ -87,7 +87,11 @@ TEST_P(PivotSessionSimGrasp, TheMeasuredGraspKeepsTheFrictionTheContacts) {
   SimSessionWorld world(spec);
   PivotSession session(world, world.sessionSettings());
   world.attach(session);
-  for (const double target : {0.79, 0.05, 0.52}) {
+  // d0 needs the more rests: each attempt gives two (the release, the firm grip), and at the
+  // believed 0.1 mm finger error per go the force's intercept is within max_d0_sigma after ~16.
+  const std::vector<double> targets = GetParam().dd0 != 0.0 ? std::vector<double>{0.79, 0.05, 0.52, 1.0, 0.3, 0.9, 0.1}
+                                                            : std::vector<double>{0.79, 0.05, 0.52};
+  for (const double target : targets) {
     const SessionOutcome out = runGoal(session, target, 10);
     ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << target << ": " << out.message;
   }
