@@ -62,13 +62,17 @@ void row(const World& w, bool measure) {
     bool ok = true;
     const double targets[] = {0.79, 0.05, 0.52, 1.0};
     const unsigned limits[] = {10, 10, 1, 10};
-    for (int i = 0; i < 4 && ok; ++i) {
+    for (int i = 0; i < 4; ++i) {
       if (i == 1 && w.regrasp != 0.0 && !world.regrasp(w.regrasp).success) ok = false;
       const SessionOutcome out = runGoal(session, targets[i], limits[i]);
       per_goal[i].push_back(static_cast<double>(out.attempts.size()));
-      const bool hit = out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - targets[i]) <= 0.1;
+      // Reached as the e2e tests judge it: the session's own measurement said so, and the true angle
+      // lies within the tolerance plus the tag's noise (3 sigma).
+      const bool hit = out.end == SessionOutcome::kSucceeded && std::abs(world.trueAngle() - targets[i]) <= 0.1 + 0.01;
       if (i == 2 && hit) ++one_shot;
-      ok = hit || i == 2;  // the one-shot goal may miss; the chain goes on from where it landed
+      if (!hit && std::getenv("PIVOT_BENCH_VERBOSE"))
+        std::fprintf(stderr, "%s seed %u: goal %.2f missed: %s\n", w.name, seed, targets[i], out.message.c_str());
+      ok = ok && (hit || i == 2);  // the one-shot goal may miss; every goal runs from where the last landed
     }
     chains += ok;
     const GraspState& g = session.grasp();
@@ -108,8 +112,8 @@ int main(int argc, char** argv) {
               "the grasp measured (r from the tag's place, d0 from where the gripper's force rises; executor "
               "grasp/measure true) and not (false). The core session, stages 1-3, planner and estimator on the core "
               "SimWorld (testing/session_sim_world.h): the tag's place with 0.3 mm of noise per frame and a 1 mm "
-              "calibration error per world, pads of 10 kN/m read on a 40 N scale. Errors after the chain: "
-              "median / max; chain = every goal but the one-shot reached; xi 2 sigma = the fit's 2-sigma "
+              "calibration error per world, pads of 10 kN/m read on a 35 N scale (config/sim.yaml world/gripper/*). Errors after the chain: "
+              "median / max; chain = every goal but the one-shot reached (the session said so, and the true angle within the tolerance + 0.01 rad of the tag's noise; a missed goal's successor starts where it landed); xi 2 sigma = the fit's 2-sigma "
               "interval holds the world's xi.\n\n", kSeeds);
   std::printf("| world | grasp | chain | median attempts per goal | 0.52 in one | r error mm (within 3 mm) | d0 error mm "
               "(within 0.1 mm) | mu error | xi error | mu, xi within 20 %% | xi 2 sigma |\n");

@@ -105,9 +105,10 @@ class TagAngleFailureTest(unittest.TestCase):
         # Before: +54 MB after one frame. A 12 MB frame may stay queued in the subscriber.
         self.assertLess(grown_mb, 30.0, "tag_angle grew by %.1f MB after 3 oversized frames" % grown_mb)
 
-    def run_node(self, name):
+    def run_node(self, name, ns=None):
         binary = roslib.packages.find_node("baxter_pivoting", "tag_angle")[0]
-        return subprocess.run([binary, "__name:=" + name], capture_output=True, text=True, timeout=WAIT)
+        args = [binary, "__name:=" + name] + (["__ns:=" + ns] if ns else [])
+        return subprocess.run(args, capture_output=True, text=True, timeout=WAIT)
 
     def test_bad_parameters_stop_the_node_naming_them(self):
         for name, parameter in [("bad_id", "/bad_id/tag/id"), ("bad_family", "/bad_family/tag"),
@@ -116,6 +117,10 @@ class TagAngleFailureTest(unittest.TestCase):
             done = self.run_node(name)
             self.assertEqual(done.returncode, 1, "%s: %s" % (name, done.stderr))
             self.assertIn(parameter, done.stdout + done.stderr)
+        # Without the shared tool in its namespace the node cannot place the tag on the tool.
+        done = self.run_node("bare_tag", "/bare")
+        self.assertEqual(done.returncode, 1, done.stderr)
+        self.assertIn("/bare/tool/tag_offset", done.stdout + done.stderr)
 
 
 if __name__ == "__main__":
