@@ -112,13 +112,16 @@ class GraspBelief {
   const GraspState& state() const { return state_; }
   /// What the last update said (a measurement refused, a regrasp, a measurement used), "" if nothing.
   const std::string& note() const { return note_; }
+  /// The note is about a measurement missing or refused (worth a warning: the configuration stands in).
+  bool noteWarns() const { return warns_; }
 
  private:
   void update();
 
   GraspBeliefConfig config_;
   GraspState state_;
-  std::string radius_note_, d0_note_, note_;
+  std::string radius_note_, note_;
+  bool warns_ = false;
   bool have_radius_ = false;
   double radius_ = 0.0, radius_sigma_ = 0.0;
   std::vector<ContactSample> contacts_;

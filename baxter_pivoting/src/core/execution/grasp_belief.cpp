@@ -119,21 +119,23 @@ ToolParameters GraspState::applied(ToolParameters tool) const {
 GraspBelief::GraspBelief(const GraspBeliefConfig& config) : config_(config) {
   config_.validate();
   radius_note_ = "r: not measured yet";
-  d0_note_ = "d0: not measured yet";
   update();
 }
 
 bool GraspBelief::observeRadius(const RadiusReading& reading) {
   const GraspState before = state_;
   note_.clear();
+  warns_ = false;
   if (!reading.measured || !std::isfinite(reading.radius) || !(reading.sigma >= 0.0)) {
     radius_note_ = "r: not measured (" + reading.message + "): " +
                    (have_radius_ ? "the last measurement stays" : "the configured tool/radius stays");
     note_ = radius_note_;
+    warns_ = true;
   } else if (reading.sigma > config_.max_radius_sigma) {
     radius_note_ = "r: " + formatNumber(reading.radius) + " +- " + formatNumber(reading.sigma) +
                    " m is less certain than max_radius_sigma " + formatNumber(config_.max_radius_sigma) + " m: not used";
     note_ = radius_note_;
+    warns_ = true;
   } else {
     if (have_radius_) {
       const double joint = std::hypot(reading.sigma, radius_sigma_);
@@ -156,6 +158,7 @@ bool GraspBelief::observeRadius(const RadiusReading& reading) {
 bool GraspBelief::addContacts(const std::vector<ContactSample>& samples) {
   const GraspState before = state_;
   note_.clear();
+  warns_ = false;
   for (const ContactSample& s : samples) {
     if (s.force > 0.0) any_force_ = true;
     contacts_.push_back(s);
@@ -163,7 +166,12 @@ bool GraspBelief::addContacts(const std::vector<ContactSample>& samples) {
   if (contacts_.size() > config_.max_samples)
     contacts_.erase(contacts_.begin(), contacts_.end() - static_cast<std::ptrdiff_t>(config_.max_samples));
   update();
-  if (!state_.sameAs(before)) note_ = state_.message;
+  if (!state_.sameAs(before)) {
+    note_ = state_.message;
+  } else if (!any_force_ && !contacts_.empty()) {
+    note_ = "d0: the gripper reports no force at its grips: the configured tool/d0 stays";
+    warns_ = true;
+  }
   return !state_.sameAs(before);
 }
 

@@ -439,17 +439,11 @@ SessionState PivotSession::observing() {
 
 void PivotSession::updateGrasp(const RadiusReading* reading) {
   if (!settings_.measure_grasp) return;
-  bool changed = reading ? grasp_.observeRadius(*reading) : false;
-  std::string note = grasp_.note();
-  if (!reading) {
-    changed = grasp_.addContacts(ports_.takeContactSamples());
-    note = grasp_.note();
-  }
+  const bool changed = reading ? grasp_.observeRadius(*reading) : grasp_.addContacts(ports_.takeContactSamples());
+  const std::string& note = grasp_.note();
   if (!note.empty() && note != grasp_note_) {
     // A measurement the grasp cannot use is worth a warning: the configuration stands in for it.
-    const bool missing = note.find("not measured") != std::string::npos || note.find("no force") != std::string::npos ||
-                         note.find("not used") != std::string::npos;
-    ports_.log(missing ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + note);
+    ports_.log(grasp_.noteWarns() ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + note);
     grasp_note_ = note;
   }
   // The node hears of a changed grasp, and of news about it (a measurement that agrees, or why

@@ -71,6 +71,7 @@ TEST(GraspBelief, AMeasuredGraspThatDisagreesReplacesTheConfigurationAndAnAgreei
   EXPECT_FALSE(b.state().radius_measured);
   EXPECT_DOUBLE_EQ(b.state().measured_radius, 0.0845);
   EXPECT_TRUE(b.observeRadius({true, 0.104, 0.001, ""}));
+  EXPECT_FALSE(b.noteWarns());  // news, not a warning
   EXPECT_TRUE(b.state().radius_measured);
   EXPECT_DOUBLE_EQ(b.state().radius, 0.104);
   EXPECT_DOUBLE_EQ(b.state().applied(ToolParameters{}).radius, 0.104);
@@ -85,12 +86,15 @@ TEST(GraspBelief, TooUncertainOrMissingMeasurementsLeaveTheConfigurationSayingWh
   GraspBelief b(GraspBeliefConfig{});
   EXPECT_FALSE(b.observeRadius({true, 0.104, 0.01, ""}));  // sigma 1 cm > 3 mm
   EXPECT_NE(b.note().find("max_radius_sigma"), std::string::npos) << b.note();
+  EXPECT_TRUE(b.noteWarns());
   EXPECT_FALSE(b.observeRadius({false, 0.0, 0.0, "no tag position over the still window"}));
   EXPECT_NE(b.note().find("no tag position"), std::string::npos) << b.note();
   EXPECT_NE(b.note().find("tool/radius"), std::string::npos) << b.note();
   // A gripper that reports no force.
   EXPECT_FALSE(b.addContacts({{0.017, 0.0}, {0.018, 0.0}, {0.016, 0.0}}));
   EXPECT_NE(b.state().message.find("no force"), std::string::npos) << b.state().message;
+  EXPECT_NE(b.note().find("tool/d0"), std::string::npos) << b.note();
+  EXPECT_TRUE(b.noteWarns());
   EXPECT_DOUBLE_EQ(b.state().d0, GraspBeliefConfig{}.d0);
 }
 
