@@ -25,7 +25,7 @@ set_target_properties(pivot_mujoco PROPERTIES
   IMPORTED_SONAME "libmujoco.so.${PIVOT_MUJOCO_VERSION}"
   INTERFACE_INCLUDE_DIRECTORIES "${PIVOT_MUJOCO_ROOT}/include")
 # The MuJoCo world, apart from the ROS-free core so that only what runs it needs libmujoco.
-add_library(${PROJECT_NAME}_mujoco_world src/core/sim/mujoco_world.cpp)
+add_library(${PROJECT_NAME}_mujoco_world src/core/sim/mujoco_world.cpp src/core/sim/mujoco_world_tool.cpp)
 target_link_libraries(${PROJECT_NAME}_mujoco_world PUBLIC ${PROJECT_NAME}_core PRIVATE pivot_mujoco)
 # libmujoco stays in its venv: the install space finds it through the RPATH.
 set_target_properties(${PROJECT_NAME}_mujoco_world PROPERTIES INSTALL_RPATH "${PIVOT_MUJOCO_ROOT}")
