@@ -32,4 +32,6 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)
+coulomb_bound: true         # while the estimate is not identified, the first step lands inside the state grid under
+                            # the Coulomb-only model too (mu -> 0, the estimate's xi): measurable whatever mu is
 max_cached_models: 8        # transition tables kept at once (one per gravity in use)

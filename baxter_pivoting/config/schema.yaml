@@ -1295,6 +1295,19 @@
   meaning: >-
     in the pivot frame (0 = Eq. 5)
 
+/pivot/planner/coulomb_bound:
+  file: planner.yaml
+  type: bool
+  unit: ''
+  default: true
+  level: expert
+  meaning: >-
+    while the friction estimate is not identified, the first step of every plan (the identifying
+    shot, the closest landing) only takes actions whose landing under the Coulomb-only model (mu ->
+    0 with the estimate's xi: the largest landing any mu gives) stays inside the state grid, so that
+    it stays measurable whatever the viscous part turns out to be (the MuJoCo world has none: from
+    the paper's guess its first shot turned the tool 2.8 rad). false: no such bound
+
 /pivot/planner/max_cached_models:
   file: planner.yaml
   type: int

@@ -10,3 +10,6 @@ bool converged
 bool identified              # the observations alone fix both mu and xi (else the prior decides one
                              # direction, named in message): worth varying the finger distance
 string message               # e.g. which direction is unconstrained by the data
+float64 xi_coulomb_only      # N: the xi that explains the observations best with mu at its lower bound (the
+                             # prior's xi without any): the planner bounds a not identified estimate's first
+                             # steps by it (docs/model.md, "The MuJoCo world"); 0 = unknown, the estimate's xi

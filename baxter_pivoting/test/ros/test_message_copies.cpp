@@ -43,6 +43,7 @@ TEST(MessageCopies, PlanAnswerFillsTheResponsesActionFields) {
   a.steps_to_goal = 1;
   a.success_probability = 0.83;
   a.contact_loss_probability = 0.02;
+  a.coulomb_bounded = true;
   PlanPivot::Response res;
   copyPlannedAction(a, res);
   EXPECT_TRUE(res.success);
@@ -53,6 +54,7 @@ TEST(MessageCopies, PlanAnswerFillsTheResponsesActionFields) {
   EXPECT_EQ(res.steps_to_goal, 1);
   EXPECT_EQ(res.success_probability, 0.83);
   EXPECT_EQ(res.contact_loss_probability, 0.02);
+  EXPECT_TRUE(res.coulomb_bounded);
 }
 
 TEST(MessageCopies, AttemptEntryBecomesAnAttemptRecord) {

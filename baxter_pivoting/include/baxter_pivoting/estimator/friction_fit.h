@@ -46,6 +46,12 @@ struct FrictionFit {
   std::array<double, 2> weak_direction{{0, 0}};
   double weak_direction_log_sigma = 0.0;  ///< data-only standard deviation along it (inf: none)
   std::string message;  ///< human-readable summary, naming the unconstrained direction if any
+  /// N: the Coulomb-only belief, the xi that explains the observations best with mu at its lower
+  /// bound (coulombOnlyXi); the prior's xi without observations; 0 (not computed) for a fit that
+  /// leaves no direction free (identified). With the data's xi it predicts
+  /// the largest landing any mu consistent with them gives for a faster or wider pivot: the planner
+  /// keeps a not yet identified estimate's first steps measurable under it (setCoulombBound).
+  double xi_coulomb_only = 0.0;
 };
 
 /// How many observations the believed noise (angle_sigma, finger_sigma) is worth against the
@@ -71,6 +77,12 @@ double fingerNoiseFactor(const FrictionObservation& obs, const FrictionEstimator
 /// fitObjective is returned.
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
                         double centre_mu, double centre_xi, double start_mu, double start_xi);
+
+/// The Coulomb-only belief's xi: fitObjective minimised over ln xi alone with mu = config.mu_min
+/// (a scan of [xi_min, xi_max] in 48 steps, then golden-section search in the best step's two
+/// neighbours). `centre_xi` without observations.
+double coulombOnlyXi(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& config,
+                     double centre_mu, double centre_xi);
 
 /// What the fit minimises at (mu, xi), up to a constant: the robust cost of the angle residuals,
 /// weighted by the finger error at (mu, xi), plus their normaliser -sum ln(factor), plus the

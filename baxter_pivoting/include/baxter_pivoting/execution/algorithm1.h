@@ -28,6 +28,7 @@ struct PlannedPivot {
   int steps_to_goal = -1;            ///< 1 = this action reaches the goal
   double success_probability = 0.0;
   double contact_loss_probability = 0.0;  ///< P(d + finger error >= d0) under the planner's noise model
+  bool coulomb_bounded = false;           ///< PlanAnswer::coulomb_bounded
 };
 
 // ---- Planning -------------------------------------------------------------------------------------
@@ -43,6 +44,12 @@ bool needsIdentification(bool vary_finger_distance, bool identified);
 /// contact exceeds `max_contact_loss` (the widest grips are the likeliest to lose the tool), is set
 /// aside and the next farthest is asked for, until the planner repeats one or the plain answer's
 /// distance comes up: no accepted probe is likelier than `max_contact_loss` to lose the tool.
+/// Nothing tried and a plain answer under the planner's Coulomb bound (PlanAnswer::coulomb_bounded,
+/// the first pivot from a guess): no probe, the plain answer stands. The bound lets a grip of
+/// squeeze s turn the tool at most ~sqrt(s) as fast, so the widest grip's safe pivot is the
+/// slowest, turns a viscous tool least and its landing is the one the finger error swamps (0.04 rad
+/// at 3 rad/s, 18.3 mm, in the paper's world: the fit then took xi to its bound); the firmest is
+/// the one the estimator can use, and the probe follows from the next attempt.
 /// Use: while (!finished()) offer(plan(awayFrom())).
 class IdentificationProbe {
  public:

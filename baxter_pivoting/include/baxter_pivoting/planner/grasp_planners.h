@@ -32,6 +32,7 @@ class GraspPlanners {
 
   void setFriction(const FrictionParameters<double>& friction);
   void setRampSlip(bool on);
+  void setCoulombBound(bool on, double xi = 0.0);
   const FrictionParameters<double>& friction() const { return configured_->friction(); }
   bool rampSlip() const { return configured_->rampSlip(); }
   /// The configured tool's planner.
@@ -54,6 +55,8 @@ class GraspPlanners {
   std::unique_ptr<PivotPlanner> configured_;
   std::list<Entry> others_;  ///< most recently used first
   bool ramp_slip_;
+  bool coulomb_bound_ = false;
+  double coulomb_xi_ = 0.0;
   std::size_t built_ = 0;
 };
 

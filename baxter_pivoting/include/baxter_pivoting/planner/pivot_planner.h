@@ -73,6 +73,9 @@ struct PlannerConfig {
   InPlaneGravity gravity;      ///< used when a request's gravity is NaN
   std::string method = "dp";   ///< "dp" | "q_learning"
   std::size_t max_cached_models = 8;  ///< transition tables kept (one per gravity in use)
+  /// While the estimate is a guess (PivotPlanner::setCoulombBound), the first step only takes
+  /// actions that stay inside the state grid under the Coulomb-only model (false: no such bound).
+  bool coulomb_bound = true;
   /// Throws std::invalid_argument naming the bad setting.
   void validate(const ToolParameters& tool) const;
 };
@@ -215,16 +218,18 @@ struct PlanAnswer {
   int steps_to_goal = kUnreachable;  ///< 0 = already there, 1 = this action reaches the goal
   double success_probability = 0.0;  ///< under the noise, the loss of contact counted
   double contact_loss_probability = 0.0;  ///< P(d + finger error >= d0): the fingers lose the tool
+  /// The Coulomb bound (PivotPlanner::setCoulombBound) was on for this first step.
+  bool coulomb_bounded = false;
   double mu = 0.0, xi = 0.0;         ///< friction used
 };
 
 /// The action fields every answer to a plan carries, from one answer type to another (PlanAnswer,
 /// the PlanPivot service response, the executor's PlannedPivot): success, message, the action
 /// (initial_velocity, finger_distance), predicted_stop_time, steps_to_goal, success_probability,
-/// contact_loss_probability.
+/// contact_loss_probability, coulomb_bounded.
 #define BAXTER_PIVOTING_PLANNED_ACTION_FIELDS(X) \
   X(success) X(message) X(initial_velocity) X(finger_distance) X(predicted_stop_time) X(steps_to_goal) \
-  X(success_probability) X(contact_loss_probability)
+  X(success_probability) X(contact_loss_probability) X(coulomb_bounded)
 
 template <typename To, typename From>
 To& copyPlannedAction(const From& from, To& to) {
@@ -272,6 +277,21 @@ class PivotPlanner {
   void setRampSlip(bool on);
   bool rampSlip() const { return config_.mdp.stop.grip_distance > 0.0; }
 
+  /// Whether the estimate is a guess whose viscous term may not exist: then (with
+  /// PlannerConfig::coulomb_bound) every first step also lands inside the state grid under the
+  /// Coulomb-only belief, mu at kCoulombOnlyMu with `xi` (the estimator's
+  /// FrictionFit::xi_coulomb_only, the xi that explains its observations with no viscous friction;
+  /// <= 0: the estimate's xi). For the data behind it, mu -> 0 predicts the largest landing of a
+  /// faster or wider pivot (the friction torque grows with mu), so such a step lands where the
+  /// camera can still measure it, and where the next plan can start, whatever the viscous part
+  /// turns out to be. A world with no viscous friction (the MuJoCo world) turns the paper's guess's
+  /// 0.034 rad shot 2.8 rad. The node turns it on until the estimate is identified. Drops every
+  /// table, policy and answer when it changes.
+  void setCoulombBound(bool on, double xi = 0.0);
+  bool coulombBound() const { return coulomb_bound_; }
+  /// N m s/rad: the viscous coefficient of the Coulomb-only model (the estimator's mu_min).
+  static constexpr double kCoulombOnlyMu = 1e-5;
+
   struct Stats {
     std::size_t tables_built = 0;
     std::size_t dp_solves = 0;
@@ -301,6 +321,7 @@ class PivotPlanner {
     std::map<std::pair<double, double>, StepsToGoal> dp_keeping;     // the same, by grips that keep the tool
     std::vector<bool> keeps;  // per action of mdp: keepsTheTool(its finger distance), set once with the table
     std::map<std::tuple<double, double, std::size_t>, QPolicy> q;    // by (target, tolerance, start)
+    std::unique_ptr<PivotMdp> coulomb;  // the Coulomb-only model (setCoulombBound), when the bound is on
   };
   using AnswerKey = std::tuple<std::string, double, double, double, double, double, double, bool, int>;
 
@@ -317,8 +338,14 @@ class PivotPlanner {
   /// (restricted to `only_distance` unless NaN) landing closest to the target, if closer than `current`.
   PlanAnswer unreachableAnswer(const ModelCache& m, double current, const GoalRegion& goal,
                                const std::vector<Transition>& row, double only_distance, bool closest,
-                               const std::string& why) const;
+                               const std::string& why, const std::vector<bool>& bounded = {},
+                               const std::vector<double>& coulomb_landings = {}) const;
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
+  /// Per action of m.mdp: whether a first step from `current` may take it under the Coulomb bound
+  /// (all true without the bound).
+  /// `landings` (if given): each action's landing under the Coulomb-only belief (`current` without
+  /// the bound).
+  std::vector<bool> withinCoulombBound(const ModelCache& m, double current, std::vector<double>* landings = nullptr) const;
   /// Whether a pivot at `finger_distance` loses the tool at most noise/max_contact_loss of the time.
   bool keepsTheTool(double finger_distance) const;
   /// The identification probe's finger distance: farthest from `tried` among those within
@@ -334,6 +361,8 @@ class PivotPlanner {
 
   PlannerConfig config_;
   double ramp_grip_ = 0.0;  ///< the configured stage-1 grip (m), kept while setRampSlip(false)
+  bool coulomb_bound_ = false;  ///< setCoulombBound
+  double coulomb_xi_ = 0.0;     ///< setCoulombBound's xi (<= 0: the estimate's)
   ToolParameters tool_;
   FrictionParameters<double> friction_;
   NoiseModel noise_;

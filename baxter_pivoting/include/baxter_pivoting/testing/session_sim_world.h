@@ -139,6 +139,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
         estimator_(estimatorConfig(tool_, spec.guess_mu, spec.guess_xi)),
         calibration_bias_(std::normal_distribution<double>(0.0, spec.calibration_sigma)(rng_)) {
     planner_.setRampSlip(false);
+    planner_.setCoulombBound(true);  // the guess is not identified
     refreshJoints();
   }
 
@@ -277,6 +278,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     // The planner node follows /pivot/friction: the new estimate, the ramp's slip once identified.
     planner_.setFriction(FrictionParameters<double>::make(fit.mu, fit.xi));
     planner_.setRampSlip(a.identified);
+    planner_.setCoulombBound(!a.identified, fit.xi_coulomb_only);
     return a;
   }
 

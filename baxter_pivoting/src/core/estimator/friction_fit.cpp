@@ -26,6 +26,9 @@ constexpr double kWeakDirectionWeight = 10.0;
 /// basin when the first leaves a direction free, and the objective a fit must gain to win.
 constexpr double kPlateauStarts[] = {-4.0, -2.0, 2.0, 4.0};
 constexpr double kPlateauMinGain = 1e-3;
+/// How much the hold of a free direction (holdWeakDirection) may raise the fit's objective (cost
+/// units: half a squared sd; 2 = one observation moved by 2 sd).
+constexpr double kHoldMaxCost = 2.0;
 
 /// Re-weightings of the finger error at most per fit, and the change of every factor that ends them.
 constexpr int kMaxWeightingPasses = 10;
@@ -199,6 +202,15 @@ void holdWeakDirection(const FitInputs& in, const std::vector<double>& factors, 
   const double rms = outcome.usable ? rmsResidual(in.observations, in.c, std::exp(held[0]), std::exp(held[1]))
                                     : std::numeric_limits<double>::infinity();
   if (!(outcome.usable && std::isfinite(rms))) return;
+  // The data must leave the direction free where the hold goes, not only at the free fit: a world
+  // with no viscous friction (the MuJoCo world) leaves ln mu free below mu ~1e-4, and holding the
+  // guess's mu 0.1 there (9 ln units away) costs the data more than the robust loss counts (its
+  // pull saturates): the held fit missed landings by 1 rad. More than kHoldMaxCost of the fit's
+  // own objective: the free fit stands.
+  const double free_cost = fitObjective(in.observations, in.c, in.centre_mu, in.centre_xi, std::exp(p[0]), std::exp(p[1]));
+  const double held_cost =
+      fitObjective(in.observations, in.c, in.centre_mu, in.centre_xi, std::exp(held[0]), std::exp(held[1]));
+  if (!(held_cost <= free_cost + kHoldMaxCost)) return;
   // The free fit's covariance in ln units, carried to the held point: scaled by diag(mu, xi).
   const double rm = std::exp(held[0] - p[0]), rx = std::exp(held[1] - p[1]);
   fit->covariance = {fit->covariance[0] * rm * rm, fit->covariance[1] * rm * rx, fit->covariance[2] * rm * rx,
@@ -328,9 +340,52 @@ double noiseScale(const std::vector<double>& normalised) {
   return std::sqrt(sum / (kNoisePriorObservations + static_cast<double>(normalised.size())));
 }
 
+double coulombOnlyXi(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
+                     double centre_mu, double centre_xi) {
+  if (observations.empty()) return centre_xi;
+  const double lo = std::log(c.xi_min), hi = std::log(c.xi_max);
+  constexpr int kSteps = 48;
+  const double step = (hi - lo) / kSteps;
+  auto cost = [&](double ln_xi) { return fitObjective(observations, c, centre_mu, centre_xi, c.mu_min, std::exp(ln_xi)); };
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kSteps; ++i) {
+    const double v = cost(lo + i * step);
+    if (v < best_cost) {
+      best_cost = v;
+      best = i;
+    }
+  }
+  if (best < 0) return centre_xi;  // no finite prediction anywhere
+  // Golden-section search between the best step's neighbours.
+  double a = lo + std::max(best - 1, 0) * step, b = lo + std::min(best + 1, kSteps) * step;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = cost(x1), f2 = cost(x2);
+  for (int i = 0; i < 30; ++i) {
+    if (f1 <= f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - g * (b - a);
+      f1 = cost(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + g * (b - a);
+      f2 = cost(x2);
+    }
+  }
+  const double x = f1 <= f2 ? x1 : x2;
+  return std::exp(std::min(f1, f2) <= best_cost ? x : lo + best * step);
+}
+
 FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
                         double centre_mu, double centre_xi, double start_mu, double start_xi) {
   FrictionFit fit = fitFrictionFrom(observations, c, centre_mu, centre_xi, start_mu, start_xi);
+  // Only a fit that leaves a direction free needs the Coulomb-only belief (the planner bounds by it
+  // until the estimate is identified); it costs ~80 objective evaluations.
+  if (fit.rank_deficient) fit.xi_coulomb_only = coulombOnlyXi(observations, c, centre_mu, centre_xi);
   if (!fit.rank_deficient || fit.failed || observations.size() < 2) return fit;
   // A direction the data seem to leave free may be a plateau, not the data's verdict: with xi far
   // too low the Coulomb term moves no angle, so ln xi has no gradient there and the fit stays where
@@ -339,14 +394,22 @@ FrictionFit fitFriction(const std::vector<FrictionObservation>& observations, co
   // Fits from starts along that direction find another basin if there is one; the likelier wins.
   double best = fitObjective(observations, c, centre_mu, centre_xi, fit.mu, fit.xi);
   const std::array<double, 2> w = fit.weak_direction;
-  for (double k : kPlateauStarts) {
-    const double mu = fit.mu * std::exp(k * w[0]), xi = fit.xi * std::exp(k * w[1]);
+  std::vector<std::pair<double, double>> starts;
+  for (double k : kPlateauStarts) starts.emplace_back(fit.mu * std::exp(k * w[0]), fit.xi * std::exp(k * w[1]));
+  // And from the Coulomb-only belief's xi, with the fit's mu and with mu at its bound: a first
+  // pivot small enough to be safe (the planner's Coulomb bound) leaves the fit at a viscous
+  // explanation (xi near the guess's 1), from which a faster pivot drives xi down its plateau to
+  // the bound; that xi is 3 to 7 ln units from where the Coulomb-only belief puts it.
+  starts.emplace_back(fit.mu, fit.xi_coulomb_only);
+  starts.emplace_back(c.mu_min, fit.xi_coulomb_only);
+  for (const auto& [mu, xi] : starts) {
     FrictionFit other = fitFrictionFrom(observations, c, centre_mu, centre_xi, mu, xi);
     if (other.failed) continue;
     const double objective = fitObjective(observations, c, centre_mu, centre_xi, other.mu, other.xi);
     if (objective < best - kPlateauMinGain) {
       best = objective;
       other.iterations += fit.iterations;
+      other.xi_coulomb_only = other.rank_deficient ? fit.xi_coulomb_only : 0.0;
       fit = std::move(other);
     }
   }

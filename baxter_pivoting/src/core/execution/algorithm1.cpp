@@ -20,7 +20,8 @@ IdentificationProbe::IdentificationProbe(PlannedPivot plain, const std::vector<d
     : plain_(std::move(plain)),
       away_(tried.empty() ? std::vector<double>{closed_distance} : tried),
       max_probability_loss_(max_probability_loss),
-      max_contact_loss_(max_contact_loss) {}
+      max_contact_loss_(max_contact_loss),
+      finished_(tried.empty() && plain_.coulomb_bounded) {}
 
 bool IdentificationProbe::offer(const PlannedPivot& probe) {
   if (finished_) return false;

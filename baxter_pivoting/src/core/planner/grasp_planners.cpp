@@ -42,6 +42,7 @@ PivotPlanner& GraspPlanners::forGrasp(double radius, double d0) {
   }
   auto planner = std::make_unique<PivotPlanner>(config, tool, configured_->friction());
   planner->setRampSlip(ramp_slip_);
+  planner->setCoulombBound(coulomb_bound_, coulomb_xi_);
   others_.push_front(Entry{radius, d0, std::move(planner)});
   if (others_.size() > capacity_) others_.pop_back();
   ++built_;
@@ -77,6 +78,13 @@ void GraspPlanners::setRampSlip(bool on) {
   ramp_slip_ = on;
   configured_->setRampSlip(on);
   for (Entry& e : others_) e.planner->setRampSlip(on);
+}
+
+void GraspPlanners::setCoulombBound(bool on, double xi) {
+  coulomb_bound_ = on;
+  coulomb_xi_ = xi;
+  configured_->setCoulombBound(on, xi);
+  for (Entry& e : others_) e.planner->setCoulombBound(on, xi);
 }
 
 }  // namespace baxter_pivoting

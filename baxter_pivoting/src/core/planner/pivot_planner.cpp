@@ -102,6 +102,17 @@ void PivotPlanner::setRampSlip(bool on) {
   answers_.clear();
 }
 
+void PivotPlanner::setCoulombBound(bool on, double xi) {
+  on = on && config_.coulomb_bound;
+  if (!on || !std::isfinite(xi) || xi < 0.0) xi = 0.0;
+  if (on == coulomb_bound_ && xi == coulomb_xi_) return;
+  coulomb_bound_ = on;
+  coulomb_xi_ = xi;
+  models_.clear();
+  model_use_.clear();
+  answers_.clear();
+}
+
 void PivotPlanner::setFriction(const FrictionParameters<double>& friction) {
   friction.validate();
   if (friction.mu == friction_.mu && friction.xi == friction_.xi && friction.gamma == friction_.gamma) return;
@@ -133,6 +144,16 @@ PivotPlanner::ModelCache& PivotPlanner::model(const InPlaneGravity& gravity) {
   auto cache = std::make_unique<ModelCache>(config_.mdp, m);
   for (std::size_t a = 0; a < cache->mdp.actions().size(); ++a)
     cache->keeps.push_back(keepsTheTool(cache->mdp.actions()[a].finger_distance));
+  if (coulomb_bound_) {
+    PivotModel<double> coulomb = m;
+    coulomb.friction.mu = std::min(kCoulombOnlyMu, friction_.mu);
+    if (coulomb_xi_ > 0.0) {
+      // The static coefficient keeps its ratio to xi (equal unless configured).
+      coulomb.friction.gamma = friction_.gamma * coulomb_xi_ / friction_.xi;
+      coulomb.friction.xi = coulomb_xi_;
+    }
+    cache->coulomb = std::make_unique<PivotMdp>(config_.mdp, coulomb);
+  }
   ++stats_.tables_built;
   ModelCache& ref = *cache;
   models_.emplace(key, std::move(cache));
@@ -235,6 +256,39 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
   return TransitionTable::row(m.mdp, current, limit);  // off the grid: the first step stays exact
 }
 
+std::vector<bool> PivotPlanner::withinCoulombBound(const ModelCache& m, double current,
+                                                   std::vector<double>* landings) const {
+  const std::size_t n = m.mdp.actions().size();
+  if (landings) landings->assign(n, current);
+  if (!m.coulomb) return std::vector<bool>(n, true);
+  // The Coulomb-only landing must stay inside the state grid and the tool must stop; from beyond
+  // the grid (a landing further than predicted) it may not go further out than it is. With the
+  // fingers 2 sd (noise finger_sigma) wider than commanded: with no viscous friction the travel
+  // goes as 1 / (d0 - d), and at the widest grips the finger error is most of the squeeze (a
+  // downward pivot at 18.7 mm, predicted to 1.14 rad with the Coulomb-only xi, turned the tool
+  // 3.4 rad, to -1.35). The estimator measures 1 rad beyond the grid either way
+  // (limits/angle_margin), which covers the velocity noise (+5 % velocity: +10 % travel).
+  const double wider = 2.0 * noise_.fingerSigma();
+  const UniformGrid& g = m.mdp.states();
+  const double lo = std::min(g.min(), current), hi = std::max(g.max(), current);
+  std::vector<bool> within(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    const PivotCommand& action = m.mdp.actions()[a];
+    if (action.velocity == 0.0) {
+      within[a] = false;  // a first step that teaches nothing (the rest of the plan is free)
+      continue;
+    }
+    if (action.finger_distance + wider >= tool_.d0) {
+      within[a] = false;  // may lose the tool; with no viscous friction nothing bounds its travel
+      continue;
+    }
+    const Transition t = m.coulomb->evaluate(current, PivotCommand{action.velocity, action.finger_distance + wider});
+    if (landings) (*landings)[a] = m.coulomb->evaluate(current, action).final_angle;
+    within[a] = t.stopped() && t.final_angle >= lo - kAngleSlack && t.final_angle <= hi + kAngleSlack;
+  }
+  return within;
+}
+
 namespace {
 /// The fewest steps to the goal by the plan `steps` over the first steps of `row` that `usable`
 /// admits (kUnreachable if none reaches it).
@@ -324,12 +378,18 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   const std::vector<Transition> row = rowFrom(m, current, limit);
   // Identification restricts the first step's finger distance (the rest of the plan is free).
   const bool restricted = !std::isnan(only_distance);
-  auto allowed = [&](std::size_t a) { return !restricted || m.mdp.actions()[a].finger_distance == only_distance; };
+  // A guess's first step stays measurable under the Coulomb-only model (setCoulombBound).
+  std::vector<double> coulomb_landings;
+  const std::vector<bool> bounded = withinCoulombBound(m, current, &coulomb_landings);
+  auto allowed = [&](std::size_t a) {
+    return bounded[a] && (!restricted || m.mdp.actions()[a].finger_distance == only_distance);
+  };
   const int shortest = fewestSteps(row, steps, goal, allowed);
   if (shortest == kUnreachable) {
     std::string why = unreachableMessage(m, current, goal);
     if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
-    return unreachableAnswer(m, current, goal, row, only_distance, closest, why);
+    if (m.coulomb) why += " by a first step that stays inside the state grid with no viscous friction";
+    return unreachableAnswer(m, current, goal, row, only_distance, closest, why, bounded, coulomb_landings);
   }
   // A plan whose every grip keeps the tool (noise/max_contact_loss) comes before a shorter one that
   // risks it, when it fits max_steps: a lost tool ends the task (and on the robot falls), one step
@@ -379,9 +439,13 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
   if (steps == kUnreachable) {
     // Unreachable for DP too? Then say so; otherwise Q-learning is under-trained.
     const StepsToGoal exact = solveShortestPath(m.table, goal);
-    if (exact.steps[start] == kUnreachable)
+    if (exact.steps[start] == kUnreachable) {
+      std::vector<double> coulomb_landings;
+      const std::vector<bool> bounded = withinCoulombBound(m, current, &coulomb_landings);
       return unreachableAnswer(m, current, goal, rowFrom(m, current, std::numeric_limits<double>::infinity()),
-                               std::numeric_limits<double>::quiet_NaN(), closest, unreachableMessage(m, current, goal));
+                               std::numeric_limits<double>::quiet_NaN(), closest, unreachableMessage(m, current, goal),
+                               bounded, coulomb_landings);
+    }
     return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
                    formatNumber(policy.episodes) + " episodes (dp reaches it in " + formatNumber(exact.steps[start]) +
                    " steps; raise q_learning/max_episodes or use method dp)");
@@ -399,7 +463,8 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
 
 PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, const GoalRegion& goal,
                                            const std::vector<Transition>& row, double only_distance, bool closest,
-                                           const std::string& why) const {
+                                           const std::string& why, const std::vector<bool>& bounded,
+                                           const std::vector<double>& coulomb_landings) const {
   if (!closest) return failure(why);
   // The landing nearest the target, among the actions that keep the tool (the planner's contact
   // limit) when one does; it must bring the tool closer than it is, by more than the landing
@@ -411,9 +476,14 @@ PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, 
   for (std::size_t a = 0; a < row.size(); ++a) {
     const PivotCommand& action = m.mdp.actions()[a];
     if (!std::isnan(only_distance) && action.finger_distance != only_distance) continue;
+    if (!bounded.empty() && !bounded[a]) continue;
     if (row[a].failed() || !row[a].stopped() || action.velocity == 0.0) continue;
     const double gap = std::abs(row[a].final_angle - goal.target);
-    if (!(gap < required)) continue;
+    // Under the Coulomb bound a step that the guess says barely moves the tool may still teach
+    // (the Coulomb-only belief takes it closer): the guess is what is in doubt.
+    const bool teaches = gap < required || (!coulomb_landings.empty() && m.coulomb &&
+                                            std::abs(coulomb_landings[a] - goal.target) < required);
+    if (!teaches) continue;
     const bool safe = m.keeps[a];
     if (chosen_safe && !safe) continue;
     if ((safe && !chosen_safe) || gap < chosen_gap - 1e-9) {
@@ -470,6 +540,7 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
   answer.steps_to_goal = steps;
   answer.success_probability = probability;
   answer.contact_loss_probability = noise_.contactLoss(tool_.d0 - a.finger_distance);
+  answer.coulomb_bounded = m.coulomb != nullptr;
   answer.mu = friction_.mu;
   answer.xi = friction_.xi;
   return answer;

@@ -114,6 +114,7 @@ FrictionEstimate FrictionEstimatorRos::toMsg() const {
   m.converged = f.converged;
   m.identified = !f.rank_deficient;
   m.message = f.message;
+  m.xi_coulomb_only = f.xi_coulomb_only;
   return m;
 }
 

@@ -53,6 +53,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   // The initial friction is a guess until the estimator identifies one (PivotPlanner::setRampSlip).
   planner_->setRampSlip(false);
+  planner_->setCoulombBound(true);
   tolerance_ = config.mdp.tolerance;
   planned_pub_ = nh.advertise<PlanAnswered>("planned", 1, true);
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
@@ -117,9 +118,12 @@ void PlannerRos::onFriction(const FrictionEstimate::ConstPtr& msg) {
     planner_->setFriction(f);
     // Stage 1's slip in the closed grip only from an identified xi (PivotPlanner::setRampSlip).
     planner_->setRampSlip(msg->identified);
-    ROS_INFO("planner: friction estimate mu %g xi %g (%u observations, %s): used from the next plan%s", msg->mu, msg->xi,
+    // A guess's first steps stay measurable with no viscous friction (PivotPlanner::setCoulombBound).
+    planner_->setCoulombBound(!msg->identified, msg->xi_coulomb_only);
+    ROS_INFO("planner: friction estimate mu %g xi %g (%u observations, %s): used from the next plan%s%s", msg->mu, msg->xi,
              msg->observations_used, msg->identified ? "identified" : "not identified",
-             planner_->rampSlip() ? ", with stage 1's ramp slip" : "");
+             planner_->rampSlip() ? ", with stage 1's ramp slip" : "",
+             planner_->configured().coulombBound() ? (", its first step inside the state grid with no viscous friction at xi " + formatNumber(msg->xi_coulomb_only)).c_str() : "");
   } catch (const std::invalid_argument& e) {
     ROS_WARN("planner: ignoring friction estimate (%s); keeping mu %g xi %g", e.what(), planner_->friction().mu,
              planner_->friction().xi);

@@ -49,6 +49,7 @@ PlannerConfig loadPlannerConfig(const ros::NodeHandle& shared, ParamReader& p) {
                         {"gravity/direction", &c.gravity.direction}});
   // Each cached table is states x actions x finger distances; more than a few dozen is a typo.
   c.max_cached_models = static_cast<std::size_t>(p.intInRange("max_cached_models", 1, 64));
+  c.coulomb_bound = p.require<bool>("coulomb_bound");
   return c;
 }
 

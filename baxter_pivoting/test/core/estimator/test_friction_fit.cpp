@@ -645,3 +645,53 @@ TEST(FrictionFit, TheNoiseScaleHasThePriorOfTheBelievedNoise) {
   EXPECT_NEAR(noiseScale({3.0}), std::sqrt(12.0 / 4.0), 1e-12);
   EXPECT_NEAR(noiseScale({2.0, 2.0, 2.0, 2.0, 2.0, 2.0}), std::sqrt((3.0 + 24.0) / 9.0), 1e-12);
 }
+
+namespace {
+/// An observation of a world with no viscous friction (the MuJoCo world's Eq. 4 fit: mu_eff ~0,
+/// xi_eff 15.4 N), noise-free.
+FrictionObservation coulombObservation(double start, double velocity, double distance) {
+  FrictionObservation o;
+  o.start_angle = start;
+  o.initial_velocity = velocity;
+  o.finger_distance = distance;
+  const auto world = estimator_sim::modelWith(ToolParameters{}, 1e-5, 15.4, {});
+  o.observed_angle = simulate(world, start, velocity, distance).final_angle;
+  return o;
+}
+}  // namespace
+
+TEST(FrictionFit, TheCoulombOnlyBeliefIsTheXiTheDataGiveWithNoViscousFriction) {
+  // Without observations: the prior's xi. From one safe first pivot of a Coulomb-only world the
+  // Coulomb-only xi is that world's, though the fit itself (the prior decides the free direction)
+  // explains the pivot by viscous friction near the guess's xi.
+  const FrictionEstimatorConfig c = wrongPriorConfig();
+  EXPECT_DOUBLE_EQ(fitFriction({}, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi).xi_coulomb_only, kWrongXi);
+  EXPECT_DOUBLE_EQ(coulombOnlyXi({}, c, kWrongMu, kWrongXi), kWrongXi);
+  const FrictionObservation first = coulombObservation(0.0, 5.3, 0.0171);
+  ASSERT_GT(first.observed_angle, 0.05);
+  const FrictionFit fit = fitFriction({first}, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  ASSERT_TRUE(fit.rank_deficient) << fit.message;
+  EXPECT_LT(fit.xi, 3.0) << fit.message;
+  EXPECT_NEAR(fit.xi_coulomb_only, 15.4, 0.02 * 15.4) << fit.message;
+  // In the paper's world (mu 0.00568, xi 11.976) the Coulomb-only xi overstates xi (the viscous
+  // torque is taken for Coulomb torque): a looser bound where the viscous term is real.
+  std::mt19937 rng(1);
+  const FrictionObservation paper = observe({5.3, 0.0171}, rng, 0.0, 0.0);
+  EXPECT_GT(coulombOnlyXi({paper}, c, kWrongMu, kWrongXi), kTrueXi);
+}
+
+TEST(FrictionFit, TheFreeDirectionIsNotHeldWhereHoldingItMissesTheData) {
+  // A Coulomb-only world leaves ln mu free (below ~1e-4 the viscous torque moves no angle), and
+  // holding the guess's coordinate along it (mu 0.1, 9 ln units away) missed its landings by
+  // 1 rad: the data's robust loss saturates while the hold does not. The fit must keep explaining
+  // the pivots (a safe first one and a fast one at another grip) and find the world's xi.
+  const FrictionEstimatorConfig c = wrongPriorConfig();
+  const std::vector<FrictionObservation> obs{coulombObservation(0.0, 5.3, 0.0171),
+                                             coulombObservation(0.09, 18.6, 0.0175)};
+  const FrictionFit fit = fitFriction(obs, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  // The hold still moves along the free direction as far as the data allow (kHoldMaxCost): xi
+  // comes out ~12 % low, mu ~2e-4, still negligible against the Coulomb torque.
+  EXPECT_LT(fit.rms, 0.01) << fit.message;
+  EXPECT_NEAR(fit.xi, 15.4, 0.15 * 15.4) << fit.message;
+  EXPECT_LT(fit.mu, 1e-3) << fit.message;
+}

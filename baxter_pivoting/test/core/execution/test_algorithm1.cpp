@@ -46,6 +46,27 @@ TEST(IdentificationProbe, FirstAsksAwayFromTheClosedGripperAndTakesAnEquallyGood
   EXPECT_DOUBLE_EQ(probe.chosen().finger_distance, 0.0190);
 }
 
+TEST(IdentificationProbe, TheFirstPivotUnderTheCoulombBoundIsThePlainAnswer) {
+  // Nothing tried and the plain answer under the planner's Coulomb bound (the first pivot from a
+  // guess): no probe, the plain (firmest, fastest safe) answer stands. Once a distance is tried
+  // the probe asks away from it as before, bound or not.
+  PlannedPivot bounded = plan(0.0171, -1, 0.0, 5.3);
+  bounded.coulomb_bounded = true;
+  IdentificationProbe first(bounded, {}, 0.016, 0.2, kMaxContactLoss);
+  EXPECT_TRUE(first.finished());
+  EXPECT_FALSE(first.offer(plan(0.0183, -1, 0.0, 3.1)));
+  EXPECT_DOUBLE_EQ(first.chosen().finger_distance, 0.0171);
+  IdentificationProbe second(bounded, {0.0171}, 0.016, 0.2, kMaxContactLoss);
+  ASSERT_FALSE(second.finished());
+  PlannedPivot wide = plan(0.0183, -1, 0.0, 13.7);
+  wide.coulomb_bounded = true;
+  EXPECT_TRUE(second.offer(wide));
+  EXPECT_DOUBLE_EQ(second.chosen().finger_distance, 0.0183);
+  // Without the bound the first probe asks away from the closed gripper, as before.
+  IdentificationProbe unbounded(plan(0.0171, -1, 0.0, 21.0), {}, 0.016, 0.2, kMaxContactLoss);
+  EXPECT_FALSE(unbounded.finished());
+}
+
 TEST(IdentificationProbe, LaterAsksAwayFromEveryDistanceTried) {
   IdentificationProbe probe(plan(0.0180, 2, 0.9), {0.0190, 0.0175}, 0.016, 0.2, kMaxContactLoss);
   ASSERT_EQ(probe.awayFrom().size(), 2u);

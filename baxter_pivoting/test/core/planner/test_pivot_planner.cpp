@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "baxter_pivoting/planner/pivot_planner.h"
@@ -509,4 +510,97 @@ TEST(PlannerPlan, ACurrentAngleBeyondTheGridIsPlannedFromExactly) {
   ASSERT_TRUE(a.success) << a.message;
   EXPECT_EQ(a.steps_to_goal, 1);
   EXPECT_NEAR(a.predicted_angle, 0.0, 0.05);
+}
+
+TEST(PlannerPlan, AGuesssFirstStepLandsInsideTheGridWithNoViscousFriction) {
+  // The paper's guess (mu 0.1, xi 1) is a strong viscous brake: no plan reaches 0.79 rad under it,
+  // and the closest landing is a fast pivot at a wide grip. In a world with no viscous friction
+  // (the MuJoCo world: mu_eff ~0, xi_eff 15.4; here the Coulomb-only model with the guess's own xi,
+  // the largest landing any mu gives) that pivot leaves the grid. With the bound the first step,
+  // probe or closest landing, stays inside the grid under the Coulomb-only model, and the bound is
+  // tight: the next faster velocity at the chosen grip would leave it.
+  const auto m = paperModel();
+  PlannerConfig c = paperConfig(21.0);
+  c.noise.finger_sigma = 0.0001;  // config/tool.yaml: the bound holds with the fingers 2 sd wider
+  const auto guess = FrictionParameters<double>::make(0.1, 1.0);
+  PivotPlanner p(c, m.tool, guess);
+  EXPECT_FALSE(p.coulombBound());
+  PlanRequest r = request(0.0, 0.79);
+  r.closest_if_unreachable = true;
+  const PlanAnswer free = p.plan(r);
+  ASSERT_TRUE(free.success) << free.message;
+
+  PivotModel<double> coulomb = m;
+  coulomb.friction = FrictionParameters<double>::make(PivotPlanner::kCoulombOnlyMu, 1.0);
+  const PivotMdp coulomb_mdp(c.mdp, coulomb);
+  const UniformGrid states(c.mdp.states, "states");
+  auto coulombLanding = [&](double v, double d) {
+    return coulomb_mdp.evaluate(0.0, PivotCommand{v, d + 2.0 * c.noise.finger_sigma}).final_angle;
+  };
+  std::printf("free: %.2f rad/s at %.4f m, predicted %.4f, Coulomb-only %.3f rad (%s)\n", free.initial_velocity,
+              free.finger_distance, free.predicted_angle, coulombLanding(free.initial_velocity, free.finger_distance),
+              free.message.c_str());
+  EXPECT_GT(coulombLanding(free.initial_velocity, free.finger_distance), states.max())
+      << "without the bound the guess's shot leaves the grid with no viscous friction";
+
+  p.setCoulombBound(true);
+  EXPECT_TRUE(p.coulombBound());
+  const UniformGrid velocities(c.mdp.velocities, "velocities");
+  for (const std::vector<double>& away : {std::vector<double>{}, std::vector<double>{0.0187}, std::vector<double>{0.0183}}) {
+    r.explore_away_from = away;
+    const PlanAnswer a = p.plan(r);
+    ASSERT_TRUE(a.success) << a.message;
+    EXPECT_TRUE(a.coulomb_bounded);
+    EXPECT_GT(a.initial_velocity, 0.0);
+    const double landing = coulombLanding(a.initial_velocity, a.finger_distance);
+    EXPECT_GE(landing, states.min()) << a.message;
+    EXPECT_LE(landing, states.max()) << a.message;
+    EXPECT_GT(a.predicted_angle, 0.0) << "it moves the tool under the guess too";
+    std::printf("away from %zu: %.2f rad/s at %.4f m, predicted %.4f, Coulomb-only %.3f rad (%s)\n", away.size(),
+                a.initial_velocity, a.finger_distance, a.predicted_angle, landing, a.message.c_str());
+    // The bound is tight: the next faster velocity at the chosen grip would leave the grid.
+    const double faster = a.initial_velocity + velocities.step();
+    if (faster <= velocities.max() + 1e-9) {
+      EXPECT_GT(coulombLanding(faster, a.finger_distance), states.max()) << "the bound is tight at " << a.finger_distance;
+    }
+    // In a Coulomb-only world with the MuJoCo world's xi (15.4 N) the shot turns the tool by a
+    // measurable angle (the estimator's min_rotation is 0.005 rad).
+    PivotModel<double> world = m;
+    world.friction = FrictionParameters<double>::make(PivotPlanner::kCoulombOnlyMu, 15.4);
+    EXPECT_GT(PivotMdp(c.mdp, world).evaluate(0.0, PivotCommand{a.initial_velocity, a.finger_distance}).final_angle,
+              0.02);
+  }
+  // The widest grip, 18.7 mm: 2 finger sd wider is the tool's d0, where nothing bounds a Coulomb-only
+  // travel: no first step there (the probe asking for it gets no answer, and the plain one stands).
+  r.explore_away_from = {0.0171};
+  const PlanAnswer widest = p.plan(r);
+  EXPECT_FALSE(widest.success) << widest.finger_distance << " " << widest.initial_velocity;
+  EXPECT_NE(widest.message.find("no viscous friction"), std::string::npos) << widest.message;
+  // With the Coulomb-only belief's xi from the data (the estimator's xi_coulomb_only; a Coulomb
+  // world of 15.4 N) the bound lets the first step go faster, still inside the grid under it.
+  r.explore_away_from.clear();
+  const PlanAnswer guess_bounded = p.plan(r);
+  EXPECT_TRUE(guess_bounded.coulomb_bounded);
+  p.setCoulombBound(true, 15.4);
+  const PlanAnswer data_bounded = p.plan(r);
+  ASSERT_TRUE(data_bounded.success) << data_bounded.message;
+  EXPECT_TRUE(data_bounded.coulomb_bounded);
+  EXPECT_GT(std::abs(data_bounded.initial_velocity), guess_bounded.initial_velocity + 1.0) << data_bounded.message;
+  PivotModel<double> belief = m;
+  belief.friction = FrictionParameters<double>::make(PivotPlanner::kCoulombOnlyMu, 15.4);
+  const double belief_landing = PivotMdp(c.mdp, belief)
+                                    .evaluate(0.0, PivotCommand{data_bounded.initial_velocity,
+                                                                data_bounded.finger_distance + 2.0 * c.noise.finger_sigma})
+                                    .final_angle;
+  EXPECT_LE(belief_landing, states.max()) << data_bounded.message;
+  // Off again: the free answer exactly; and the configuration can turn the bound off for good.
+  p.setCoulombBound(false);
+  r.explore_away_from.clear();
+  expectSame(p.plan(r), free);
+  EXPECT_FALSE(p.plan(r).coulomb_bounded);
+  c.coulomb_bound = false;
+  PivotPlanner unbounded(c, m.tool, guess);
+  unbounded.setCoulombBound(true);
+  EXPECT_FALSE(unbounded.coulombBound());
+  expectSame(unbounded.plan(r), free);
 }
