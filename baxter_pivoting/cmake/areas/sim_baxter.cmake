@@ -92,6 +92,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sdk_trajectory_mujoco.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # 0.79 rad end to end on the MuJoCo world, from its calibrated friction.
   pivot_add_e2e_rostest(e2e_mujoco_calibrated)
+  # Fig. 9 on the MuJoCo world: from the paper's guess (mu 0.1, xi 1) to 0.79 rad within 8 attempts.
+  pivot_add_e2e_rostest(e2e_mujoco_fig9)
   # The head, IO and navigators as baxter_interface's Head, DigitalIO, AnalogIO and Navigator use them.
   add_rostest(test/ros/sim_peripherals.test DEPENDENCIES ${PIVOT_SIM_NODES})
   # Baxter's IK service as Rethink's ik_service_client.py calls it.

@@ -53,7 +53,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   }
   // The initial friction is a guess until the estimator identifies one (PivotPlanner::setRampSlip).
   planner_->setRampSlip(false);
-  planner_->setCoulombBound(true);
+  // The Coulomb bound follows /pivot/friction's verdict (onFriction): a planner without an
+  // estimator plans with the configured friction as given.
   tolerance_ = config.mdp.tolerance;
   planned_pub_ = nh.advertise<PlanAnswered>("planned", 1, true);
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
