@@ -1,6 +1,7 @@
 // The pivot session's estimating state and the observations it keeps (see pivot_session.h): each
 // pivot's observation goes to the estimator; one the estimator could not take is kept and
 // delivered, oldest first, at the next goal's start, so nothing measured is lost.
+#include <cmath>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -81,8 +82,25 @@ SessionState PivotSession::estimating() {
     throw SessionAborted{estimate.message + "; the pivot's observation is kept and goes to the estimator at the "
                                             "next goal's start"};
   }
-  if (estimate.status == EstimateAnswer::kRefused)
-    throw SessionAborted{"the estimator refused the observation: " + clipEchoed(estimate.message, kEchoedMessage)};
+  if (estimate.status == EstimateAnswer::kRefused) {
+    // A landing the estimator cannot use (beyond its measurable range; "moved backwards" as a
+    // camera reads a whole turn) still says where the tool is: the estimate stays as it was and
+    // the goal goes on from the measured angle while attempts are left (the planner's Coulomb
+    // bound keeps a not yet identified estimate's next steps inside its grid). Before, the goal
+    // aborted on it.
+    ports_.log(LogLevel::kWarn, "the estimator refused the observation of attempt " + formatNumber(attempt_) + " (" +
+                                    clipEchoed(estimate.message, kEchoedMessage) +
+                                    "): the estimate stays, the goal goes on from the measured angle");
+    const AttemptEntry done = entry;
+    recordPending();
+    if (done.reached) {
+      reached_ = true;
+      return hasTargetPose(reach_) ? SessionState::kCorrecting : SessionState::kDone;
+    }
+    if (attempt_ >= goal_.goal.max_attempts || !std::isfinite(done.observed_angle))
+      throw SessionAborted{"the estimator refused the observation: " + clipEchoed(estimate.message, kEchoedMessage)};
+    return nextAttempt();
+  }
   entry.mu = feedback_.mu = estimate.mu;
   entry.xi = feedback_.xi = estimate.xi;
   accepted(estimate, plan_.finger_distance);

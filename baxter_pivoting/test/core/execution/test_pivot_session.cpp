@@ -26,6 +26,7 @@ struct FakePorts : PivotSessionPorts {
   double k_est = 2.0;
   unsigned observations = 0;
   bool estimator_up = true;
+  double refuse_beyond = 1e9;  ///< rad: the fake estimator refuses a turn larger than this (its range)
   std::vector<FrictionObservation> received;
   // The planner.
   double max_velocity = 10.0;   ///< rad/s; beyond it the target is unreachable under the estimate
@@ -159,6 +160,11 @@ struct FakePorts : PivotSessionPorts {
     if (!estimator_up) {
       a.status = EstimateAnswer::kUnavailable;
       a.message = "the friction estimator (add_observation) is not available (/pivot/add_observation)";
+      return a;
+    }
+    if (std::abs(o.observed_angle - o.start_angle) > refuse_beyond) {
+      a.status = EstimateAnswer::kRefused;
+      a.message = "invalid observation: observed_angle outside the measurable range; estimate unchanged";
       return a;
     }
     received.push_back(o);
@@ -373,6 +379,29 @@ TEST_F(SessionTest, AFailingEstimatorKeepsTheObservationAndTheNextGoalDeliversIt
   // Delivered once only.
   const SessionOutcome third = run(goal(0.05, 5));
   EXPECT_EQ(third.message.find("delivered"), std::string::npos) << third.message;
+}
+
+TEST_F(SessionTest, ARefusedObservationDoesNotAbortTheGoal) {
+  // The first pivot turns the tool 0.395 rad, beyond what this estimator accepts (0.3): it is
+  // refused, the estimate stays (k 2), and the goal goes on from the measured 0.395 rad: a pivot of
+  // 0.1975 (accepted, k 1.5), then one into the goal. Before, the goal aborted in attempt 1.
+  ports.refuse_beyond = 0.3;
+  const SessionOutcome out = run(goal(0.79, 5));
+  EXPECT_EQ(out.end, SessionOutcome::kSucceeded) << out.message;
+  ASSERT_EQ(out.attempts.size(), 3u) << out.message;
+  EXPECT_NEAR(out.attempts[0].observed_angle, 0.395, 1e-9);
+  EXPECT_DOUBLE_EQ(out.attempts[0].mu, 2.0);  // the plan's estimate: the refusal changed nothing
+  EXPECT_NEAR(out.attempts[1].start_angle, 0.395, 1e-9);
+  EXPECT_NEAR(out.attempts[1].initial_velocity, (0.79 - 0.395) / 2.0, 1e-9);
+  ASSERT_EQ(ports.received.size(), 2u);  // only the accepted ones
+  bool warned = false;
+  for (const std::string& w : ports.warnings) warned = warned || w.find("refused the observation of attempt 1") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // Out of attempts after a refusal: the goal still aborts naming the refusal.
+  ports.refuse_beyond = 0.0;
+  const SessionOutcome last = run(goal(0.05, 1));
+  EXPECT_EQ(last.end, SessionOutcome::kAborted);
+  EXPECT_NE(last.message.find("refused the observation"), std::string::npos) << last.message;
 }
 
 TEST_F(SessionTest, AKeptObservationStaysKeptWhileTheEstimatorIsStillAway) {
