@@ -34,4 +34,7 @@ gravity:                    # in-plane gravity used when a request's gravity is 
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)
 coulomb_bound: true         # while the estimate is not identified, the first step lands inside the state grid under
                             # the Coulomb-only model too (mu -> 0, the estimate's xi): measurable whatever mu is
+coulomb_bound_margin: 0.0   # rad beyond the state grid that landing may go (the estimator measures limits/angle_margin,
+                            # 1 rad, beyond it); 0: inside the grid, where the next plan can start (at 0.75 the envelope
+                            # could not bring the tool back from 2.1 rad in 2 of 10 Coulomb-only runs)
 max_cached_models: 8        # transition tables kept at once (one per gravity in use)

@@ -1308,6 +1308,20 @@
     it stays measurable whatever the viscous part turns out to be (the MuJoCo world has none: from
     the paper's guess its first shot turned the tool 2.8 rad). false: no such bound
 
+/pivot/planner/coulomb_bound_margin:
+  file: planner.yaml
+  type: double
+  unit: rad
+  default: 0.0
+  range: [0.0, 10.0]
+  level: expert
+  meaning: >-
+    how far beyond the state grid the Coulomb-bounded landing (coulomb_bound) may go (the estimator
+    measures its limits/angle_margin, 1 rad, beyond the grid). 0: inside the grid, where the next
+    plan can start; at 0.75 the Coulomb-only core world landed at ~2.1 rad in 2 of 10 runs, where
+    the envelope's downward pivots could not bring the tool back, and the goal aborted (the paper's
+    world gained: mu and xi within 20 % after Fig. 9 in 18/20 instead of 15/20)
+
 /pivot/planner/max_cached_models:
   file: planner.yaml
   type: int

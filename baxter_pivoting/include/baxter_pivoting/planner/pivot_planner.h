@@ -76,6 +76,11 @@ struct PlannerConfig {
   /// While the estimate is a guess (PivotPlanner::setCoulombBound), the first step only takes
   /// actions that stay inside the state grid under the Coulomb-only model (false: no such bound).
   bool coulomb_bound = true;
+  /// rad: how far beyond the state grid the bounded landing may go (the estimator measures
+  /// limits/angle_margin = 1 rad beyond it). 0: inside the grid, where the next plan can start: at
+  /// 0.75 the Coulomb-only core world landed at 2.1 rad in 2 of 10 runs, where the envelope's
+  /// downward pivots (5.6 rad/s) cannot bring the tool back into the grid, and the goal aborted.
+  double coulomb_bound_margin = 0.0;
   /// Throws std::invalid_argument naming the bad setting.
   void validate(const ToolParameters& tool) const;
 };
@@ -286,7 +291,8 @@ class PivotPlanner {
   /// camera can still measure it, and where the next plan can start, whatever the viscous part
   /// turns out to be. A world with no viscous friction (the MuJoCo world) turns the paper's guess's
   /// 0.034 rad shot 2.8 rad. The node turns it on until the estimate is identified. Drops every
-  /// table, policy and answer when it changes.
+  /// table, policy and answer when it changes. Not for a one-shot request (max_steps 1): the
+  /// bound protects the attempts after the step, and there are none.
   void setCoulombBound(bool on, double xi = 0.0);
   bool coulombBound() const { return coulomb_bound_; }
   /// N m s/rad: the viscous coefficient of the Coulomb-only model (the estimator's mu_min).
@@ -343,9 +349,10 @@ class PivotPlanner {
   std::vector<Transition> rowFrom(const ModelCache& m, double current, double limit) const;
   /// Per action of m.mdp: whether a first step from `current` may take it under the Coulomb bound
   /// (all true without the bound).
-  /// `landings` (if given): each action's landing under the Coulomb-only belief (`current` without
-  /// the bound).
-  std::vector<bool> withinCoulombBound(const ModelCache& m, double current, std::vector<double>* landings = nullptr) const;
+  /// `landings` (if given): each action's landing under the Coulomb-only belief (empty without the
+  /// bound). `apply` false: no bound (all true).
+  std::vector<bool> withinCoulombBound(const ModelCache& m, double current, std::vector<double>* landings = nullptr,
+                                       bool apply = true) const;
   /// Whether a pivot at `finger_distance` loses the tool at most noise/max_contact_loss of the time.
   bool keepsTheTool(double finger_distance) const;
   /// The identification probe's finger distance: farthest from `tried` among those within

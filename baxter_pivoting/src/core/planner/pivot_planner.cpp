@@ -182,7 +182,8 @@ PlanAnswer PivotPlanner::plan(const PlanRequest& request) {
   // NaN never compares equal: key "any distance" as -1.
   const AnswerKey key{method, request.current_angle, goal.target, goal.tolerance, gravity.g_p,
                       gravity.g_p == 0.0 ? 0.0 : gravity.direction, std::isnan(only_distance) ? -1.0 : only_distance,
-                      request.closest_if_unreachable, config_.noise.keep_tool_first ? request.max_steps : 0};
+                      request.closest_if_unreachable,
+                      config_.noise.keep_tool_first || coulomb_bound_ ? request.max_steps : 0};
   const auto cached = answers_.find(key);
   if (cached != answers_.end()) {
     ++stats_.answer_cache_hits;
@@ -257,12 +258,14 @@ std::vector<Transition> PivotPlanner::rowFrom(const ModelCache& m, double curren
 }
 
 std::vector<bool> PivotPlanner::withinCoulombBound(const ModelCache& m, double current,
-                                                   std::vector<double>* landings) const {
+                                                   std::vector<double>* landings, bool apply) const {
   const std::size_t n = m.mdp.actions().size();
+  if (landings) landings->clear();
+  if (!m.coulomb || !apply) return std::vector<bool>(n, true);
   if (landings) landings->assign(n, current);
-  if (!m.coulomb) return std::vector<bool>(n, true);
-  // The Coulomb-only landing must stay inside the state grid and the tool must stop; from beyond
-  // the grid (a landing further than predicted) it may not go further out than it is. With the
+  // The Coulomb-only landing must stay inside the state grid widened by coulomb_bound_margin (0 by
+  // default: where the next plan can start) and the tool must stop; from beyond
+  // that (a landing further than predicted) it may not go further out than it is. With the
   // fingers 2 sd (noise finger_sigma) wider than commanded: with no viscous friction the travel
   // goes as 1 / (d0 - d), and at the widest grips the finger error is most of the squeeze (a
   // downward pivot at 18.7 mm, predicted to 1.14 rad with the Coulomb-only xi, turned the tool
@@ -270,7 +273,8 @@ std::vector<bool> PivotPlanner::withinCoulombBound(const ModelCache& m, double c
   // (limits/angle_margin), which covers the velocity noise (+5 % velocity: +10 % travel).
   const double wider = 2.0 * noise_.fingerSigma();
   const UniformGrid& g = m.mdp.states();
-  const double lo = std::min(g.min(), current), hi = std::max(g.max(), current);
+  const double margin = config_.coulomb_bound_margin;
+  const double lo = std::min(g.min() - margin, current), hi = std::max(g.max() + margin, current);
   std::vector<bool> within(n);
   for (std::size_t a = 0; a < n; ++a) {
     const PivotCommand& action = m.mdp.actions()[a];
@@ -378,9 +382,12 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   const std::vector<Transition> row = rowFrom(m, current, limit);
   // Identification restricts the first step's finger distance (the rest of the plan is free).
   const bool restricted = !std::isnan(only_distance);
-  // A guess's first step stays measurable under the Coulomb-only model (setCoulombBound).
+  // A guess's first step stays measurable under the Coulomb-only model (setCoulombBound), for the
+  // attempts that follow it: a one-shot request (max_steps 1, Fig. 7's one attempt) has none, and
+  // the bound would only forbid the one pivot it may take.
+  const bool bound = m.coulomb && max_steps != 1;
   std::vector<double> coulomb_landings;
-  const std::vector<bool> bounded = withinCoulombBound(m, current, &coulomb_landings);
+  const std::vector<bool> bounded = withinCoulombBound(m, current, &coulomb_landings, bound);
   auto allowed = [&](std::size_t a) {
     return bounded[a] && (!restricted || m.mdp.actions()[a].finger_distance == only_distance);
   };
@@ -388,8 +395,10 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   if (shortest == kUnreachable) {
     std::string why = unreachableMessage(m, current, goal);
     if (restricted) why += " when the first step must use the finger distance " + formatNumber(only_distance) + " m";
-    if (m.coulomb) why += " by a first step that stays inside the state grid with no viscous friction";
-    return unreachableAnswer(m, current, goal, row, only_distance, closest, why, bounded, coulomb_landings);
+    if (bound) why += " by a first step that stays inside the state grid with no viscous friction";
+    PlanAnswer a = unreachableAnswer(m, current, goal, row, only_distance, closest, why, bounded, coulomb_landings);
+    a.coulomb_bounded = a.success && bound;
+    return a;
   }
   // A plan whose every grip keeps the tool (noise/max_contact_loss) comes before a shorter one that
   // risks it, when it fits max_steps: a lost tool ends the task (and on the robot falls), one step
@@ -417,6 +426,7 @@ PlanAnswer PivotPlanner::planDp(ModelCache& m, double current, const GoalRegion&
   const DpChoice choice = likeliestAction(m.mdp, keeps, noise_, current, goal, best, plan, candidates, row.size());
   PlanAnswer answer = answerFor(m, current, row[choice.action], m.mdp.actions()[choice.action], best, choice.probability);
   answer.message = dpMessage(best, shortest, only_distance);
+  answer.coulomb_bounded = bound;
   return answer;
 }
 
@@ -442,9 +452,11 @@ PlanAnswer PivotPlanner::planQLearning(ModelCache& m, double current, const Goal
     if (exact.steps[start] == kUnreachable) {
       std::vector<double> coulomb_landings;
       const std::vector<bool> bounded = withinCoulombBound(m, current, &coulomb_landings);
-      return unreachableAnswer(m, current, goal, rowFrom(m, current, std::numeric_limits<double>::infinity()),
-                               std::numeric_limits<double>::quiet_NaN(), closest, unreachableMessage(m, current, goal),
-                               bounded, coulomb_landings);
+      PlanAnswer a = unreachableAnswer(m, current, goal, rowFrom(m, current, std::numeric_limits<double>::infinity()),
+                                       std::numeric_limits<double>::quiet_NaN(), closest,
+                                       unreachableMessage(m, current, goal), bounded, coulomb_landings);
+      a.coulomb_bounded = a.success && m.coulomb != nullptr;
+      return a;
     }
     return failure("Q-learning's greedy policy does not reach the target from " + formatNumber(current) + " rad after " +
                    formatNumber(policy.episodes) + " episodes (dp reaches it in " + formatNumber(exact.steps[start]) +
@@ -481,8 +493,8 @@ PlanAnswer PivotPlanner::unreachableAnswer(const ModelCache& m, double current, 
     const double gap = std::abs(row[a].final_angle - goal.target);
     // Under the Coulomb bound a step that the guess says barely moves the tool may still teach
     // (the Coulomb-only belief takes it closer): the guess is what is in doubt.
-    const bool teaches = gap < required || (!coulomb_landings.empty() && m.coulomb &&
-                                            std::abs(coulomb_landings[a] - goal.target) < required);
+    const bool teaches =
+        gap < required || (!coulomb_landings.empty() && std::abs(coulomb_landings[a] - goal.target) < required);
     if (!teaches) continue;
     const bool safe = m.keeps[a];
     if (chosen_safe && !safe) continue;
@@ -540,7 +552,6 @@ PlanAnswer PivotPlanner::answerFor(const ModelCache& m, double current, const Tr
   answer.steps_to_goal = steps;
   answer.success_probability = probability;
   answer.contact_loss_probability = noise_.contactLoss(tool_.d0 - a.finger_distance);
-  answer.coulomb_bounded = m.coulomb != nullptr;
   answer.mu = friction_.mu;
   answer.xi = friction_.xi;
   return answer;

@@ -50,6 +50,7 @@ PlannerConfig loadPlannerConfig(const ros::NodeHandle& shared, ParamReader& p) {
   // Each cached table is states x actions x finger distances; more than a few dozen is a typo.
   c.max_cached_models = static_cast<std::size_t>(p.intInRange("max_cached_models", 1, 64));
   c.coulomb_bound = p.require<bool>("coulomb_bound");
+  c.coulomb_bound_margin = p.inRange("coulomb_bound_margin", 0.0, 10.0);
   return c;
 }
 

@@ -522,6 +522,7 @@ TEST(PlannerPlan, AGuesssFirstStepLandsInsideTheGridWithNoViscousFriction) {
   const auto m = paperModel();
   PlannerConfig c = paperConfig(21.0);
   c.noise.finger_sigma = 0.0001;  // config/tool.yaml: the bound holds with the fingers 2 sd wider
+  c.coulomb_bound_margin = 0.0;   // inside the grid itself here
   const auto guess = FrictionParameters<double>::make(0.1, 1.0);
   PivotPlanner p(c, m.tool, guess);
   EXPECT_FALSE(p.coulombBound());
@@ -593,6 +594,14 @@ TEST(PlannerPlan, AGuesssFirstStepLandsInsideTheGridWithNoViscousFriction) {
                                                                 data_bounded.finger_distance + 2.0 * c.noise.finger_sigma})
                                     .final_angle;
   EXPECT_LE(belief_landing, states.max()) << data_bounded.message;
+  // A one-shot request (max_steps 1: no attempt after it to protect) is not bounded: the free answer.
+  PlanRequest one = r;
+  one.max_steps = 1;
+  const PlanAnswer one_bounded = p.plan(one);
+  EXPECT_FALSE(one_bounded.coulomb_bounded);
+  p.setCoulombBound(false);
+  expectSame(p.plan(one), one_bounded);
+  p.setCoulombBound(true, 15.4);
   // Off again: the free answer exactly; and the configuration can turn the bound off for good.
   p.setCoulombBound(false);
   r.explore_away_from.clear();
