@@ -1295,6 +1295,33 @@
   meaning: >-
     in the pivot frame (0 = Eq. 5)
 
+/pivot/planner/coulomb_bound:
+  file: planner.yaml
+  type: bool
+  unit: ''
+  default: true
+  level: expert
+  meaning: >-
+    while the friction estimate is not identified, the first step of every plan (the identifying
+    shot, the closest landing) only takes actions whose landing under the Coulomb-only model (mu ->
+    0 with the estimate's xi: the largest landing any mu gives) stays inside the state grid, so that
+    it stays measurable whatever the viscous part turns out to be (the MuJoCo world has none: from
+    the paper's guess its first shot turned the tool 2.8 rad). false: no such bound
+
+/pivot/planner/coulomb_bound_margin:
+  file: planner.yaml
+  type: double
+  unit: rad
+  default: 0.0
+  range: [0.0, 10.0]
+  level: expert
+  meaning: >-
+    how far beyond the state grid the Coulomb-bounded landing (coulomb_bound) may go (the estimator
+    measures its limits/angle_margin, 1 rad, beyond the grid). 0: inside the grid, where the next
+    plan can start; at 0.75 the Coulomb-only core world landed at ~2.1 rad in 2 of 10 runs, where
+    the envelope's downward pivots could not bring the tool back, and the goal aborted (the paper's
+    world gained: mu and xi within 20 % after Fig. 9 in 18/20 instead of 15/20)
+
 /pivot/planner/max_cached_models:
   file: planner.yaml
   type: int
