@@ -32,8 +32,10 @@ noise:                      # actuation noise (Sec. III-D) for the robust choice
 gravity:                    # in-plane gravity used when a request's gravity is NaN
   g_p: 0.0                  # m/s^2 (0 = horizontal plane, as in the paper's first experiment)
   direction: 0.0            # rad, in the pivot frame (0 = Eq. 5)
-coulomb_bound: true         # while the estimate is not identified, the first step lands inside the state grid under
-                            # the Coulomb-only model too (mu -> 0, the estimate's xi): measurable whatever mu is
+coulomb_bound: false        # true: while the estimate is not identified, the first step lands inside the state grid
+                            # under the Coulomb-only model too (mu -> 0, the estimate's xi): measurable whatever mu is.
+                            # Off by default: in the analytic world it costs Fig. 9 an attempt and Fig. 6 from a known
+                            # prior its one-shot goals; the MuJoCo world's Fig. 9 needs it (e2e_mujoco_fig9)
 coulomb_bound_margin: 0.0   # rad beyond the state grid that landing may go (the estimator measures limits/angle_margin,
                             # 1 rad, beyond it); 0: inside the grid, where the next plan can start (at 0.75 the envelope
                             # could not bring the tool back from 2.1 rad in 2 of 10 Coulomb-only runs)

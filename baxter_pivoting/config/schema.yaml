@@ -1299,14 +1299,15 @@
   file: planner.yaml
   type: bool
   unit: ''
-  default: true
+  default: false
   level: expert
   meaning: >-
     while the friction estimate is not identified, the first step of every plan (the identifying
     shot, the closest landing) only takes actions whose landing under the Coulomb-only model (mu ->
     0 with the estimate's xi: the largest landing any mu gives) stays inside the state grid, so that
     it stays measurable whatever the viscous part turns out to be (the MuJoCo world has none: from
-    the paper's guess its first shot turned the tool 2.8 rad). false: no such bound
+    the paper's guess its first shot turned the tool 2.8 rad). false (the default): no such bound; in the
+    analytic world it costs Fig. 9 an attempt and Fig. 6 from a known prior its one-shot goals
 
 /pivot/planner/coulomb_bound_margin:
   file: planner.yaml

@@ -74,8 +74,9 @@ struct PlannerConfig {
   std::string method = "dp";   ///< "dp" | "q_learning"
   std::size_t max_cached_models = 8;  ///< transition tables kept (one per gravity in use)
   /// While the estimate is a guess (PivotPlanner::setCoulombBound), the first step only takes
-  /// actions that stay inside the state grid under the Coulomb-only model (false: no such bound).
-  bool coulomb_bound = true;
+  /// actions that stay inside the state grid under the Coulomb-only model (false: no such bound;
+  /// config/planner.yaml's default, which the MuJoCo world's Fig. 9 turns on).
+  bool coulomb_bound = false;
   /// rad: how far beyond the state grid the bounded landing may go (the estimator measures
   /// limits/angle_margin = 1 rad beyond it). 0: inside the grid, where the next plan can start: at
   /// 0.75 the Coulomb-only core world landed at 2.1 rad in 2 of 10 runs, where the envelope's

@@ -46,6 +46,7 @@ struct WorldSpec {
   double world_d0 = 0.0;         ///< m, the tool's thickness at the grasp in the world
   double finger_offset = 0.0;    ///< m, the world's systematic finger error
   bool measure_grasp = true;     ///< executor grasp/measure
+  bool coulomb_bound = false;    ///< planner coulomb_bound (the MuJoCo world's Fig. 9 turns it on)
   double tag_place_sigma = 0.0003;  ///< m, one still window's tag place, per frame (the camera's noise)
   double calibration_sigma = 0.001; ///< m, the camera's position error, drawn once per world
 };
@@ -81,8 +82,9 @@ inline VelocityEnvelope envelopeFor(const ArmKinematics& arm, const Stage1Setup&
   return envelope;
 }
 
-inline PlannerConfig plannerConfig(const VelocityEnvelope& envelope) {  // config/planner.yaml, tool.yaml release/*
+inline PlannerConfig plannerConfig(const VelocityEnvelope& envelope, bool coulomb_bound = false) {  // config/planner.yaml, tool.yaml release/*
   PlannerConfig c;
+  c.coulomb_bound = coulomb_bound;
   c.method = "dp";
   c.mdp.states = {-0.1, 1.75, 0.05};
   c.mdp.velocities = {-21.0, 21.0, 0.28};
@@ -136,7 +138,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
         world_(makeWorld(spec)),
         motions_(*this, motionSettings()),
         stages_(motions_, kinematics_, envelope_, setup_, stagesSettings()),
-        planner_(plannerConfig(envelope_), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi),
+        planner_(plannerConfig(envelope_, spec.coulomb_bound), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi),
                  [this](const ToolParameters& t) { return envelopeFor(kinematics_, envelopeSetup(t)); }),
         estimator_(estimatorConfig(tool_, spec.guess_mu, spec.guess_xi)),
         calibration_bias_(std::normal_distribution<double>(0.0, spec.calibration_sigma)(rng_)) {

@@ -522,6 +522,7 @@ TEST(PlannerPlan, AGuesssFirstStepLandsInsideTheGridWithNoViscousFriction) {
   const auto m = paperModel();
   PlannerConfig c = paperConfig(21.0);
   c.noise.finger_sigma = 0.0001;  // config/tool.yaml: the bound holds with the fingers 2 sd wider
+  c.coulomb_bound = true;
   c.coulomb_bound_margin = 0.0;   // inside the grid itself here
   const auto guess = FrictionParameters<double>::make(0.1, 1.0);
   PivotPlanner p(c, m.tool, guess);
