@@ -83,6 +83,7 @@ set(PIVOT_CORE_SOURCES
   src/core/planner/grasp_planners.cpp
   src/core/planner/pivot_mdp.cpp
   src/core/planner/pivot_planner.cpp
+  src/core/planner/pivot_planner_answers.cpp
   src/core/planner/pivot_planner_solvers.cpp
   src/core/sim/flat_json.cpp
   src/core/sim/sim_arm.cpp

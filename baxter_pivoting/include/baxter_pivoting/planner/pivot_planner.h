@@ -255,6 +255,9 @@ PlanRequest toPlanRequest(const From& from) {
   return to;
 }
 
+/// An answer with success = false and `message`.
+PlanAnswer failedPlan(const std::string& message);
+
 /// The entry of `distances` farthest from every value of `tried` (maximin; ties to the firmest,
 /// i.e. the first). NaN when `distances` is empty.
 double farthestFingerDistance(const std::vector<double>& distances, const std::vector<double>& tried);
@@ -338,6 +341,8 @@ class PivotPlanner {
   /// `max_steps`: PlanRequest's (0 = any).
   PlanAnswer solve(const std::string& method, double current, const GoalRegion& goal, const InPlaneGravity& gravity,
                    double only_distance, bool closest, int max_steps);
+  /// DP's shortest paths to `goal` on `m`'s table, solved on first use.
+  const StepsToGoal& shortestPaths(ModelCache& m, const GoalRegion& goal);
   PlanAnswer planDp(ModelCache& m, double current, const GoalRegion& goal, double only_distance, bool closest,
                     int max_steps);
   PlanAnswer planQLearning(ModelCache& m, double current, const GoalRegion& goal, bool closest);

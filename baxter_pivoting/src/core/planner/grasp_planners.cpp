@@ -52,20 +52,16 @@ PivotPlanner& GraspPlanners::forGrasp(double radius, double d0) {
 PlanAnswer GraspPlanners::plan(const PlanRequest& request) {
   const double r = request.grasp_radius, d0 = request.grasp_d0;
   if (!std::isfinite(r) || !std::isfinite(d0) || r < 0.0 || d0 < 0.0 || r > 1.0 || d0 > 0.2) {
-    PlanAnswer a;
-    a.message = "grasp_radius must lie in [0, 1] m and grasp_d0 in [0, 0.2] m (0: the configured tool's; got " +
-                formatNumber(r) + ", " + formatNumber(d0) + ")";
-    return a;
+    return failedPlan("grasp_radius must lie in [0, 1] m and grasp_d0 in [0, 0.2] m (0: the configured tool's; got " +
+                      formatNumber(r) + ", " + formatNumber(d0) + ")");
   }
   const double radius = r > 0.0 ? r : tool_.radius, thickness = d0 > 0.0 ? d0 : tool_.d0;
   if (radius == tool_.radius && thickness == tool_.d0) return configured_->plan(request);
   try {
     return forGrasp(radius, thickness).plan(request);
   } catch (const std::invalid_argument& e) {
-    PlanAnswer a;
-    a.message = "cannot plan for the grasp r " + formatNumber(radius) + " m, d0 " + formatNumber(thickness) +
-                " m: " + e.what();
-    return a;
+    return failedPlan("cannot plan for the grasp r " + formatNumber(radius) + " m, d0 " + formatNumber(thickness) +
+                      " m: " + e.what());
   }
 }
 
