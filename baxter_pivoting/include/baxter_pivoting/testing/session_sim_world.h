@@ -49,6 +49,7 @@ struct WorldSpec {
   bool coulomb_bound = false;    ///< planner coulomb_bound (the MuJoCo world's Fig. 9 turns it on)
   double tag_place_sigma = 0.0003;  ///< m, one still window's tag place, per frame (the camera's noise)
   double calibration_sigma = 0.001; ///< m, the camera's position error, drawn once per world
+  GridSpec velocities{-21.0, 21.0, 0.28};  ///< rad/s, the planner's grid (config/planner_v15.yaml: 0..15 step 0.2)
 };
 
 /// The camera's grasp settings (config/camera.yaml grasp/*, tool.yaml tool/tag_offset*).
@@ -82,12 +83,13 @@ inline VelocityEnvelope envelopeFor(const ArmKinematics& arm, const Stage1Setup&
   return envelope;
 }
 
-inline PlannerConfig plannerConfig(const VelocityEnvelope& envelope, bool coulomb_bound = false) {  // config/planner.yaml, tool.yaml release/*
+inline PlannerConfig plannerConfig(const VelocityEnvelope& envelope, bool coulomb_bound = false,
+                                   const GridSpec& velocities = {-21.0, 21.0, 0.28}) {  // config/planner.yaml, tool.yaml release/*
   PlannerConfig c;
   c.coulomb_bound = coulomb_bound;
   c.method = "dp";
   c.mdp.states = {-0.1, 1.75, 0.05};
-  c.mdp.velocities = {-21.0, 21.0, 0.28};
+  c.mdp.velocities = velocities;
   c.mdp.finger_distances = {0.0171, 0.0175, 0.0179, 0.0183, 0.0187};
   c.mdp.tolerance = 0.1;
   c.mdp.integration.max_step = 0.02;
@@ -138,7 +140,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
         world_(makeWorld(spec)),
         motions_(*this, motionSettings()),
         stages_(motions_, kinematics_, envelope_, setup_, stagesSettings()),
-        planner_(plannerConfig(envelope_, spec.coulomb_bound), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi),
+        planner_(plannerConfig(envelope_, spec.coulomb_bound, spec.velocities), tool_, FrictionParameters<double>::make(spec.guess_mu, spec.guess_xi),
                  [this](const ToolParameters& t) { return envelopeFor(kinematics_, envelopeSetup(t)); }),
         estimator_(estimatorConfig(tool_, spec.guess_mu, spec.guess_xi)),
         calibration_bias_(std::normal_distribution<double>(0.0, spec.calibration_sigma)(rng_)) {

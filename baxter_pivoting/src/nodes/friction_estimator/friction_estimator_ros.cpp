@@ -122,7 +122,14 @@ void FrictionEstimatorRos::publish() { friction_pub_.publish(toMsg()); }
 
 /// One observation (add_observation). Returns success and sets `message`.
 bool FrictionEstimatorRos::handle(const PivotObservation& msg, std::string* message) {
-  const auto result = estimator_.add(fromMsg(msg, default_stop_deceleration_));
+  const FrictionObservation o = fromMsg(msg, default_stop_deceleration_);
+  // Every field the fit uses, so that a surprising estimate can be traced to what it was given.
+  ROS_INFO("friction_estimator: observation: %.4f -> %.4f rad, theta_dot_0 %.3f rad/s, d %.5f m, in the cruise %.4f "
+           "rad, stop %.1f rad/s^2 (shares %.3f, %.3f), ramp %.1f at %.5f m, grasp r %.4f d0 %.5f, weight %g",
+           o.start_angle, o.observed_angle, o.initial_velocity, o.finger_distance, o.release_angle,
+           o.stop_deceleration, o.stop_turn_share, o.stop_along_share, o.ramp_acceleration, o.grip_distance,
+           o.grasp_radius, o.grasp_d0, o.weight);
+  const auto result = estimator_.add(o);
   switch (result.verdict) {
     case FrictionEstimator::Verdict::kInvalid:
       *message = "invalid observation: " + result.reason + "; estimate unchanged";

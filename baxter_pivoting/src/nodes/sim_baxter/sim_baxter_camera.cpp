@@ -63,7 +63,7 @@ Eigen::Isometry3d SimBaxterCamera::cameraTTag(double theta, double radius) const
          Eigen::Translation3d(radius + config_.tag_offset, 0.0, 0.0) * tool_T_tag_;
 }
 
-cv::Mat SimBaxterCamera::renderFrame(const CameraSnapshot& s) {
+cv::Mat SimBaxterCamera::renderFrame(const ToolSnapshot& s) {
   const double theta = s.theta, omega = s.omega;
   const auto bg = static_cast<unsigned char>(config_.background);
   // Motion blur: the tag sweeps omega * exposure during the exposure; average sub-frames about
@@ -114,14 +114,14 @@ void SimBaxterCamera::loop() {
     std::this_thread::sleep_until(next);
     if (clock::now() - next > 10 * period) next = clock::now();  // fell far behind: do not burst
     if (pub_.getNumSubscribers() == 0) continue;                 // nobody looks: save the CPU
-    const ros::Time stamp = ros::Time::now();
     const CameraSnapshot s = snapshot_();
+    const ros::Time stamp = s.stamp;
     cv_bridge::CvImage image;
     image.header.stamp = stamp;
     image.header.frame_id = config_.frame;
     image.encoding = sensor_msgs::image_encodings::MONO8;
     try {
-      image.image = renderFrame(s);
+      image.image = renderFrame(s.tool);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(5.0, "sim_baxter camera: rendering failed: %s", e.what());
       continue;

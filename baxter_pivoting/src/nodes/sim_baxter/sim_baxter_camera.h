@@ -22,8 +22,13 @@
 
 namespace baxter_pivoting {
 
-/// The tool's true state at the moment of a frame.
-using CameraSnapshot = ToolSnapshot;
+/// The tool's true state at the moment of a frame, and when the physics had it: a frame is stamped
+/// with its state's time, as a camera stamps its exposure, not with the time it was rendered (a
+/// thread descheduled between the two would stamp a later state earlier).
+struct CameraSnapshot {
+  ToolSnapshot tool;
+  ros::Time stamp;
+};
 
 /// Renders what SimCameraConfig (sim_baxter_settings.h, camera/* and tag/*) describes.
 class SimBaxterCamera {
@@ -37,7 +42,7 @@ class SimBaxterCamera {
   /// pivot (exposed for tests of the geometry).
   Eigen::Isometry3d cameraTTag(double theta, double radius) const;
   /// One frame (mono8) of the tool in state `s` (its angle, rate and r).
-  cv::Mat renderFrame(const CameraSnapshot& s);
+  cv::Mat renderFrame(const ToolSnapshot& s);
 
  private:
   void loop();

@@ -249,9 +249,14 @@ void SimBaxterNode::physicsLoop() {
     const bool fast = step % publish_every_.load() == 0;
     const double now = monotonicNow();
     bool enabled = false;
+    ros::Time stamp;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       world_->step(dt, now);
+      // The state's time, taken with it: a stamp taken after the lock would date a state late by
+      // however long this thread waited for the CPU.
+      stamp = ros::Time::now();
+      state_stamp_ = stamp;
       enabled = world_->enabled();
       if (fast) {
         for (std::size_t k = 0; k < world_->limbCount(); ++k) {
@@ -267,7 +272,6 @@ void SimBaxterNode::physicsLoop() {
       }
     }
     peripherals_->step(dt, now, enabled);
-    const ros::Time stamp = ros::Time::now();
     if (fast) publishFast(snap, stamp);
     if (step % state_every == 0) publishSlow(stamp);
   }
@@ -275,7 +279,7 @@ void SimBaxterNode::physicsLoop() {
 
 CameraSnapshot SimBaxterNode::cameraSnapshot() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return world_->snapshotTool();
+  return {world_->snapshotTool(), state_stamp_.isZero() ? ros::Time::now() : state_stamp_};
 }
 
 // ---- publishing ---------------------------------------------------------------------------------

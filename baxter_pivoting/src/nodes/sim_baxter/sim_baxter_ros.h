@@ -89,6 +89,7 @@ class SimBaxterNode {
 
   // World state, guarded by mutex_
   std::mutex mutex_;
+  ros::Time state_stamp_;  ///< when the physics last stepped the world (its state's stamp)
   std::unique_ptr<PhysicsWorld> world_;  ///< SimWorld or MujocoWorld (world/physics)
   std::vector<Limb> limbs_;
 
