@@ -22,9 +22,11 @@ find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)  # the planner fills its table on every hardware thread
 
 # ---- Interfaces: every file in msg/, srv/ and action/ is generated. -------------------------------
-add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg Grasp.msg PivotObservation.msg PlanAnswered.msg ToolAngle.msg)
+add_message_files(FILES AttemptRecord.msg FrictionEstimate.msg Grasp.msg PivotObservation.msg PlanAnswered.msg ToolAngle.msg
+  VelocityEnvelopeTable.msg)
 add_service_files(FILES
-  AddObservation.srv MeasureAngle.srv PlanPivot.srv Regrasp.srv ReplayObservations.srv ResetFriction.srv SetSimInput.srv
+  AddObservation.srv GetVelocityEnvelope.srv MeasureAngle.srv PlanPivot.srv Regrasp.srv ReplayObservations.srv ResetFriction.srv
+  SetSimInput.srv
   SetToolAngle.srv)
 add_action_files(FILES Pivot.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)

@@ -2,10 +2,11 @@
 """The executor node against a scripted Baxter: this test publishes /robot/state, the left arm's
 joint states and gripper state (calibrating on command, or losing the first calibrate as a
 not-yet-connected topic does), follows position and velocity commands instantly, and plays the tag
-node (/pivot/measure_angle), the planner (/pivot/plan: by default it never answers) and the
-estimator (/pivot/add_observation)."""
+node (/pivot/measure_angle), the planner (/pivot/plan: by default it never answers;
+/pivot/velocity_envelope: a flat table at velocity_limit()) and the estimator (/pivot/add_observation)."""
 import math
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -22,8 +23,9 @@ from sensor_msgs.msg import JointState
 
 from baxter_core_msgs.msg import (AssemblyState, EndEffectorCommand, EndEffectorProperties, EndEffectorState,
                                   JointCommand)
-from baxter_pivoting.msg import FrictionEstimate, PivotAction, PivotFeedback, PivotGoal
-from baxter_pivoting.srv import (AddObservation, AddObservationResponse, MeasureAngle, MeasureAngleResponse, PlanPivot,
+from baxter_pivoting.msg import FrictionEstimate, PivotAction, PivotFeedback, PivotGoal, VelocityEnvelopeTable
+from baxter_pivoting.srv import (AddObservation, AddObservationResponse, GetVelocityEnvelope,
+                                 GetVelocityEnvelopeResponse, MeasureAngle, MeasureAngleResponse, PlanPivot,
                                  PlanPivotResponse)
 from e2e_common import wait_done
 
@@ -53,9 +55,16 @@ def transform(parent, child, translation, rotation):
 
 
 def velocity_limit():
-    """theta_dot_0 the executor's envelope allows at the start pose: the search's cap (executor_node.test
-    sets it below what the joints deliver at 0 rad), less the envelope's margin."""
+    """theta_dot_0 the scripted planner's envelope allows everywhere: the real planner's cap
+    (executor_node.test sets it below what the joints deliver at 0 rad), less the envelope's margin."""
     return rospy.get_param("/pivot/envelope/max_velocity") * (1.0 - rospy.get_param("/pivot/envelope/margin"))
+
+
+def flat_envelope(limit):
+    """A table of `limit` rad/s both ways over the planner's angles (no stop or ramp columns)."""
+    angles = [0.05 * i for i in range(36)]
+    return VelocityEnvelopeTable(radius=rospy.get_param("/pivot/tool/radius"), angles=angles,
+                                 max_positive=[limit] * len(angles), max_negative=[limit] * len(angles))
 
 
 def plan_response(velocity, distance=0.0175, steps=1):
@@ -78,6 +87,8 @@ class ScriptedBaxter:
         self.calibrated_at = None   # when the calibration in progress ends
         self.echo = ("", "", 0)     # the last command handled: command, sender, sequence
         self.plan = None            # None: /pivot/plan never answers; else req -> PlanPivotResponse
+        self.envelope = None        # None: flat_envelope(velocity_limit()); else req -> GetVelocityEnvelopeResponse
+        self.envelope_requests = []
         self.measure = None         # None: the tool at rest at 0; else () -> MeasureAngleResponse
         self.observations = []
         self.identified = False     # what the scripted estimator answers each observation with
@@ -93,6 +104,7 @@ class ScriptedBaxter:
                          queue_size=100)
         rospy.Service("/pivot/measure_angle", MeasureAngle, self.on_measure)
         rospy.Service("/pivot/plan", PlanPivot, self.on_plan)
+        rospy.Service("/pivot/velocity_envelope", GetVelocityEnvelope, self.on_envelope)
         rospy.Service("/pivot/add_observation", AddObservation, self.on_observation)
         # The pivot frame level with the base: the horizontal plane (Debian ships no
         # static_transform_publisher binary, so the test broadcasts it). The gripper hangs off the
@@ -122,6 +134,14 @@ class ScriptedBaxter:
                 time.sleep(0.1)
             return PlanPivotResponse(success=False, message="shutting down")
         return plan(req)
+
+    def on_envelope(self, req):
+        with self.lock:
+            self.envelope_requests.append(req.grasp_radius)
+            envelope = self.envelope
+        if envelope is None:
+            return GetVelocityEnvelopeResponse(success=True, message="scripted", envelope=flat_envelope(velocity_limit()))
+        return envelope(req)
 
     def on_measure(self, req):
         with self.lock:
@@ -196,6 +216,7 @@ class ExecutorNode(unittest.TestCase):
             self.robot.calibrated, self.robot.calibrate_losses, self.robot.calibrated_at = True, 0, None
             self.robot.plan = None
             self.robot.measure = None
+            self.robot.envelope = None
         rospy.sleep(0.3)
 
     def wait_for_hold(self):
@@ -418,6 +439,34 @@ class ExecutorNode(unittest.TestCase):
             observations = self.robot.observations[seen:]
         self.assertEqual(len(observations), 1)
         self.assertGreater(observations[0].initial_velocity, 0.8 * limit)
+
+    def test_stage1_follows_the_planners_envelope(self):
+        # Each goal fetches the planner's table for the grasp in use (the configured r here) and
+        # checks the plan against it: a plan above a table the planner halved is refused, naming it.
+        half = velocity_limit() / 2.0
+        with self.robot.lock:
+            self.robot.envelope = lambda req: GetVelocityEnvelopeResponse(success=True, message="scripted",
+                                                                          envelope=flat_envelope(half))
+            asked = len(self.robot.envelope_requests)
+        self.scripted_pivot(1.5 * half, lambda: MeasureAngleResponse(success=True, message="", angle=0.5, spread=0.001,
+                                                                     samples=10))
+        state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=1), 30.0)
+        self.assertEqual(state, GoalStatus.ABORTED, result.message)
+        self.assertIn("velocity envelope", result.message)
+        delivers = re.search(r"at most ([0-9.eE+-]+) rad/s", result.message)
+        self.assertTrue(delivers, result.message)
+        self.assertAlmostEqual(float(delivers.group(1)), half, delta=1e-3 * half)
+        with self.robot.lock:
+            requests = self.robot.envelope_requests[asked:]
+        self.assertTrue(requests, "the goal never asked the planner for its envelope")
+        self.assertAlmostEqual(requests[0], rospy.get_param("/pivot/tool/radius"), places=9)
+        # A planner with no table for the grasp: the goal aborts naming it, before anything moves.
+        with self.robot.lock:
+            self.robot.envelope = lambda req: GetVelocityEnvelopeResponse(success=False, message="scripted refusal")
+        state, result = self.run_goal(PivotGoal(target_angle=0.5, max_attempts=1), 30.0)
+        self.assertEqual(state, GoalStatus.ABORTED, result.message)
+        self.assertIn("no velocity envelope", result.message)
+        self.assertIn("scripted refusal", result.message)
 
     def test_unidentified_friction_asks_for_the_closest_landing(self):
         # While the estimate is not identified the executor asks the planner for the closest landing

@@ -136,9 +136,9 @@ struct PivotSessionPorts {
   /// The gripper's rests on the tool (reported position, force) since the last call: where the
   /// force rises is d0 (GraspBelief). None from a gripper that reports no force.
   virtual std::vector<ContactSample> takeContactSamples() = 0;
-  /// The grasp the next pivots are planned and driven with (stage 1's lever is r), each time it or
-  /// what is known of it changes: the node publishes it (/pivot/grasp) and returns the velocity
-  /// envelope for it.
+  /// The grasp the next pivots are planned and driven with (stage 1's lever is r), at each goal's
+  /// start and each time it or what is known of it changes: the node publishes it (/pivot/grasp) and
+  /// returns the velocity envelope for it (the planner's table for that r).
   virtual VelocityEnvelope useGrasp(const GraspState& grasp) = 0;
 };
 

@@ -101,7 +101,8 @@ class PivotStages {
 
   /// `setup`: the envelope's stage-1 set-up for the start pose (ros/envelope_params.h), whose
   /// cruise the planner's table assumed; `envelope` the planner's table (the stop the plan
-  /// predicted), which must outlive this.
+  /// predicted), which must outlive this and hold the table before the first execute (empty:
+  /// execute throws SessionAborted).
   PivotStages(ArmMotions& motions, const ArmKinematics& kinematics, const VelocityEnvelope& envelope,
               Stage1Setup setup, PivotStagesSettings settings);
 

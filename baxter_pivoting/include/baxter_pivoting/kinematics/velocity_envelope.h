@@ -94,6 +94,16 @@ class VelocityEnvelope {
   /// *along; false (and both untouched) when the table has none.
   bool stopShares(double theta, double direction, double* turn, double* along) const;
 
+  /// The per-angle columns as set (empty: not set), towards larger angles when `positive`: what a
+  /// copy of the table (a message) carries.
+  const std::vector<double>& rotationFractions(bool positive) const {
+    return positive ? fraction_positive_ : fraction_negative_;
+  }
+  const std::vector<double>& stopDecelerations(bool positive) const { return positive ? stop_positive_ : stop_negative_; }
+  const std::vector<double>& turnShares(bool positive) const { return positive ? turn_positive_ : turn_negative_; }
+  const std::vector<double>& alongShares(bool positive) const { return positive ? along_positive_ : along_negative_; }
+  const std::vector<double>& rampAccelerations(bool positive) const { return positive ? ramp_positive_ : ramp_negative_; }
+
  private:
   std::size_t nearestAngle(double theta) const;
   /// The entry of a per-angle table (positive or negative by `direction`'s sign) at the table

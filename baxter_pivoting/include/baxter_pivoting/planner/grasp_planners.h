@@ -11,6 +11,7 @@
 #include <list>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "baxter_pivoting/planner/pivot_planner.h"
 
@@ -35,6 +36,11 @@ class GraspPlanners {
   void setCoulombBound(bool on, double xi = 0.0);
   const FrictionParameters<double>& friction() const { return configured_->friction(); }
   bool rampSlip() const { return configured_->rampSlip(); }
+  /// The velocity envelope the plans for a grasp of r `radius` (m; 0: the configured tool's) lie
+  /// within, empty when the configuration has none: the one table the executor drives stage 1 by.
+  /// Computed once per r (the few most recent kept). Throws std::invalid_argument for an r outside
+  /// (0, 1] m or one whose envelope cannot be computed.
+  VelocityEnvelope envelope(double radius);
   /// The configured tool's planner.
   PivotPlanner& configured() { return *configured_; }
   /// Planners built for grasps other than the configured one (for tests and logs).
@@ -54,6 +60,7 @@ class GraspPlanners {
   std::size_t capacity_;
   std::unique_ptr<PivotPlanner> configured_;
   std::list<Entry> others_;  ///< most recently used first
+  std::list<std::pair<double, VelocityEnvelope>> envelopes_;  ///< other grasps' r and table, most recent first
   bool ramp_slip_;
   bool coulomb_bound_ = false;
   double coulomb_xi_ = 0.0;

@@ -69,9 +69,7 @@ PivotStages::PivotStages(ArmMotions& motions, const ArmKinematics& kinematics, c
       kinematics_(kinematics),
       envelope_(envelope),
       setup_(std::move(setup)),
-      settings_(settings) {
-  if (envelope_.empty()) throw std::invalid_argument("stages 1-3 need the velocity envelope (its law drives stage 1)");
-}
+      settings_(settings) {}
 
 void PivotStages::useRadius(double radius) {
   if (!(std::isfinite(radius) && radius > 0.0)) throw std::invalid_argument("the grasp's r must be > 0");
@@ -141,6 +139,7 @@ PivotStages::Motion PivotStages::prepare(double angle, const PlanAnswer& action,
 }
 
 ExecutedPivot PivotStages::execute(const Motion& motion, const PlanAnswer& action, const ReachPlan* reach) {
+  if (envelope_.empty()) throw SessionAborted{"no velocity envelope: stage 1 is driven by its law"};
   const Stage1Outcome accelerated = stage1(motion, reach);
   const Stage2Outcome stopped = stage2(motion, accelerated.released);
   stage3(action, stopped, motion.arm_stop_duration);

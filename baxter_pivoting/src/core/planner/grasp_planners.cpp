@@ -36,10 +36,7 @@ PivotPlanner& GraspPlanners::forGrasp(double radius, double d0) {
   if (touching.empty())
     throw std::invalid_argument("no configured finger distance touches the tool at d0 = " + formatNumber(d0) + " m");
   config.mdp.finger_distances = touching;
-  if (radius != tool_.radius && !config.mdp.envelope.empty()) {
-    if (!envelope_for_) throw std::invalid_argument("no velocity envelope for r = " + formatNumber(radius) + " m");
-    config.mdp.envelope = envelope_for_(tool);
-  }
+  config.mdp.envelope = envelope(radius);
   auto planner = std::make_unique<PivotPlanner>(config, tool, configured_->friction());
   planner->setRampSlip(ramp_slip_);
   planner->setCoulombBound(coulomb_bound_, coulomb_xi_);
@@ -47,6 +44,26 @@ PivotPlanner& GraspPlanners::forGrasp(double radius, double d0) {
   if (others_.size() > capacity_) others_.pop_back();
   ++built_;
   return *others_.front().planner;
+}
+
+VelocityEnvelope GraspPlanners::envelope(double radius) {
+  if (!std::isfinite(radius) || radius < 0.0 || radius > 1.0)
+    throw std::invalid_argument("the grasp's r must lie in [0, 1] m (0: the configured tool's; got " +
+                                formatNumber(radius) + ")");
+  if (radius == 0.0 || radius == tool_.radius || config_.mdp.envelope.empty()) return config_.mdp.envelope;
+  for (auto it = envelopes_.begin(); it != envelopes_.end(); ++it) {
+    if (it->first == radius) {
+      envelopes_.splice(envelopes_.begin(), envelopes_, it);
+      return envelopes_.front().second;
+    }
+  }
+  if (!envelope_for_) throw std::invalid_argument("no velocity envelope for r = " + formatNumber(radius) + " m");
+  ToolParameters tool = tool_;
+  tool.radius = radius;
+  tool.validate();
+  envelopes_.emplace_front(radius, envelope_for_(tool));
+  if (envelopes_.size() > capacity_) envelopes_.pop_back();
+  return envelopes_.front().second;
 }
 
 PlanAnswer GraspPlanners::plan(const PlanRequest& request) {

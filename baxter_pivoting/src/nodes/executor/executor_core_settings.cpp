@@ -38,12 +38,10 @@ PivotStagesSettings stagesSettings(const ExecutorSettings& s) {
   return out;
 }
 
-VelocityEnvelope requiredEnvelope(const ros::NodeHandle& nh, const ExecutorSettings& s) {
-  VelocityEnvelope envelope = loadVelocityEnvelope(nh, startPose(s));
-  if (envelope.empty())
+void requireEnvelope(const ros::NodeHandle& nh) {
+  if (!envelopeEnabled(nh))
     throw ParameterError("parameter " + nh.resolveName("envelope/enabled") +
                          " must be true: the executor drives stage 1 by the envelope's law");
-  return envelope;
 }
 
 PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEnvelope& envelope) {

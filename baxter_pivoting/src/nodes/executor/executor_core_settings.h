@@ -16,9 +16,9 @@ namespace baxter_pivoting {
 
 /// start_pose as a std::vector (chain order).
 std::vector<double> startPose(const ExecutorSettings& s);
-/// The planner's table for the executor's start pose (ros/envelope_params.h); throws ParameterError
-/// when /pivot/envelope/enabled is false (the executor drives stage 1 by the envelope's law).
-VelocityEnvelope requiredEnvelope(const ros::NodeHandle& nh, const ExecutorSettings& s);
+/// Throws ParameterError when /pivot/envelope/enabled is false: the executor drives stage 1 by the
+/// envelope's law (the table itself is the planner's, /pivot/velocity_envelope).
+void requireEnvelope(const ros::NodeHandle& nh);
 PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEnvelope& envelope);
 ArmMotionSettings armMotionSettings(const ExecutorSettings& s);
 PivotStagesSettings stagesSettings(const ExecutorSettings& s);

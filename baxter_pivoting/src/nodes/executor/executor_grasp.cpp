@@ -4,7 +4,6 @@
 #include "executor_ros.h"
 
 #include "baxter_pivoting/Grasp.h"
-#include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/util/format.h"
 #include "executor_core_settings.h"
 
@@ -17,18 +16,13 @@ std::vector<ContactSample> PivotExecutor::takeContactSamples() {
 }
 
 VelocityEnvelope PivotExecutor::useGrasp(const GraspState& grasp) {
-  if (grasp.radius != envelope_radius_) {
-    // The planner computes the same table for the plan's grasp (PlanRequest grasp_radius).
-    VelocityEnvelope envelope;
-    try {
-      envelope = loadVelocityEnvelope(nh_, startPose(settings_), grasp.radius);
-    } catch (const ParameterError& e) {
-      throw SessionAborted{std::string("the velocity envelope for the grasp: ") + e.what()};
-    }
-    if (envelope.empty()) throw SessionAborted{"no velocity envelope for the grasp r " + formatNumber(grasp.radius) + " m"};
-    envelope_ = std::move(envelope);
+  if (envelope_.empty() || grasp.radius != envelope_radius_) {
+    envelope_ = fetchEnvelope(grasp.radius);
     envelope_radius_ = grasp.radius;
     stages_.useRadius(grasp.radius);
+    ROS_INFO("executor: the planner's velocity envelope for r %.4f m over %zu tool angles (at least %.2f rad/s towards "
+             "larger, %.2f towards smaller angles)", grasp.radius, envelope_.angles().size(), envelope_.minimum(1.0),
+             envelope_.minimum(-1.0));
   }
   publishGrasp(grasp);
   return envelope_;

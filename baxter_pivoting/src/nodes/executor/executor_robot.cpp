@@ -38,6 +38,9 @@ void PivotExecutor::prepare() {
   // The release timing assumes the configured finger speed (baxter_interface's default is 50 %).
   arm_.gripperConfigureVelocity(settings_.gripper_velocity);
   waitForHelpers();
+  // Each goal drives stage 1 by the planner's current table (a respawned planner may have new
+  // parameters): the session's useGrasp at its start fetches it again.
+  envelope_radius_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 void PivotExecutor::calibrateGripper() {

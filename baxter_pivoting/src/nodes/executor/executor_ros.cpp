@@ -15,10 +15,12 @@
 
 #include "async_service_call.h"
 #include "baxter_pivoting/AddObservation.h"
+#include "baxter_pivoting/GetVelocityEnvelope.h"
 #include "baxter_pivoting/Grasp.h"
 #include "baxter_pivoting/MeasureAngle.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/planner/pivot_planner.h"
+#include "baxter_pivoting/ros/envelope_msg.h"
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "executor_core_settings.h"
 #include "baxter_pivoting/util/format.h"
@@ -30,22 +32,20 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
     : nh_(nh),
       settings_(settings),
       kinematics_(std::move(kinematics)),
-      // The same table the planner plans within (ros/envelope_params.h), for the configured start pose.
-      envelope_(requiredEnvelope(nh_, settings_)),
       arm_(nh_, settings.side, kinematics_.jointNames(), settings.grasp_settle_time),
       motions_(*this, armMotionSettings(settings_)),
       stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)), stagesSettings(settings_)),
       tf_listener_(tf_buffer_),
       session_(*this, sessionSettings(settings_, envelope_)),
       server_(nh_, "pivot", false) {
-  ROS_INFO("executor: velocity envelope over %zu tool angles (at least %.2f rad/s towards larger, %.2f towards "
-           "smaller angles)", envelope_.angles().size(), envelope_.minimum(1.0), envelope_.minimum(-1.0));
+  requireEnvelope(nh_);
+  // The table the planner plans within, from the planner (useGrasp): never a second computation.
+  envelope_client_ = nh_.serviceClient<GetVelocityEnvelope>("velocity_envelope");
   measure_client_ = nh_.serviceClient<MeasureAngle>("measure_angle");
   plan_client_ = nh_.serviceClient<PlanPivot>("plan");
   observation_client_ = nh_.serviceClient<AddObservation>("add_observation");
   friction_sub_ = nh_.subscribe("friction", 1, &PivotExecutor::onFriction, this);
   angle_sub_ = nh_.subscribe("tool_angle", 50, &PivotExecutor::onToolAngle, this);
-  envelope_radius_ = settings_.tool_radius;
   grasp_pub_ = nh_.advertise<Grasp>("grasp", 1, true);
   publishGrasp(session_.grasp());
   server_.registerGoalCallback([this](GoalHandle gh) { onGoal(gh); });
@@ -198,6 +198,7 @@ void PivotExecutor::waitForHelpers() {
   // goal at once naming it (callService).
   const std::pair<ros::ServiceClient*, double> helpers[] = {{&measure_client_, settings_.timeouts.measure},
                                                            {&plan_client_, settings_.timeouts.plan},
+                                                           {&envelope_client_, settings_.timeouts.plan},
                                                            {&observation_client_, settings_.timeouts.estimate}};
   for (const auto& h : helpers) {
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(h.second);
@@ -208,6 +209,27 @@ void PivotExecutor::waitForHelpers() {
       ros::WallDuration(0.05).sleep();
     }
   }
+}
+
+VelocityEnvelope PivotExecutor::fetchEnvelope(double radius) {
+  // The plans for this grasp lie within the planner's table for it (PlanRequest grasp_radius): stage 1
+  // is driven by that table, not by a second computation that could differ.
+  GetVelocityEnvelope srv;
+  srv.request.grasp_radius = radius;
+  const GetVelocityEnvelope::Response r =
+      callService(envelope_client_, srv, settings_.timeouts.plan, "the planner (velocity_envelope)").response;
+  if (!r.success) throw SessionAborted{"the planner has no velocity envelope for the grasp r " + formatNumber(radius) +
+                                       " m: " + r.message};
+  VelocityEnvelope envelope;
+  try {
+    envelope = envelopeFromMsg(r.envelope);
+  } catch (const std::invalid_argument& e) {
+    throw SessionAborted{std::string("the planner's velocity envelope is malformed: ") + e.what()};
+  }
+  if (envelope.empty())
+    throw SessionAborted{"the planner plans without a velocity envelope (its envelope/enabled is false), but the "
+                         "executor drives stage 1 by the envelope's law"};
+  return envelope;
 }
 
 Eigen::Isometry3d PivotExecutor::locateTarget() {

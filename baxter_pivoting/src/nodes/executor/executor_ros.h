@@ -149,6 +149,9 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   template <typename Service>
   Service callService(ros::ServiceClient& client, const Service& request, double timeout, const std::string& what,
                       bool* unavailable = nullptr);
+  /// The planner's velocity envelope for the grasp r `radius` (m); throws SessionAborted naming why
+  /// there is none.
+  VelocityEnvelope fetchEnvelope(double radius);
   /// Zero velocities for the stop hold, then position hold: the arm is never left moving.
   void stopArm();
   Eigen::Isometry3d lookup(const std::string& target, const std::string& source);
@@ -157,18 +160,18 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   ros::NodeHandle nh_;
   ExecutorSettings settings_;
   ArmKinematics kinematics_;
-  /// /pivot/envelope/* (config/robot.yaml), the planner's table: the executor needs it (stage 1 is
-  /// driven by its law).
+  /// The planner's table for the grasp in use (/pivot/velocity_envelope, fetched by useGrasp): stage 1
+  /// is driven by its law. Empty until the first goal's start.
   VelocityEnvelope envelope_;
   BaxterArm arm_;
   ArmMotions motions_;
   PivotStages stages_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::ServiceClient measure_client_, plan_client_, observation_client_;
+  ros::ServiceClient measure_client_, plan_client_, observation_client_, envelope_client_;
   ros::Subscriber friction_sub_, angle_sub_;
   ros::Publisher grasp_pub_;  ///< /pivot/grasp, latched
-  double envelope_radius_;    ///< m, the r envelope_ was computed for
+  double envelope_radius_ = std::numeric_limits<double>::quiet_NaN();  ///< m, the r envelope_ is for
   std::mutex angles_mutex_;
   std::deque<AngleSample> angles_;  // detected tool angles, s of ros::Time
   /// Algorithm 1's loop, the friction state across goals and a kept observation.

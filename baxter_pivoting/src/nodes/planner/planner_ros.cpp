@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "baxter_pivoting/ros/envelope_msg.h"
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/params.h"
 #include "baxter_pivoting/ros/release_params.h"
@@ -27,6 +28,7 @@ VelocityEnvelope PlannerRos::loadEnvelope(const ros::NodeHandle& nh, double radi
 
 PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   const ToolParameters tool = loadToolParameters(nh);
+  configured_radius_ = tool.radius;
   const FrictionParameters<double> friction = loadFriction(nh, "initial_friction");
   static_friction_ = loadStaticFriction(nh);
   ParamReader private_params(pnh);
@@ -57,6 +59,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh) {
   // estimator plans with the configured friction as given.
   tolerance_ = config.mdp.tolerance;
   planned_pub_ = nh.advertise<PlanAnswered>("planned", 1, true);
+  envelope_service_ = nh.advertiseService("velocity_envelope", &PlannerRos::onEnvelope, this);
   service_ = nh.advertiseService("plan", &PlannerRos::onPlan, this);
   friction_sub_ = nh.subscribe("friction", 1, &PlannerRos::onFriction, this);
   const UniformGrid v(config.mdp.velocities, "velocities");
@@ -111,6 +114,22 @@ bool PlannerRos::onPlan(PlanPivot::Request& req, PlanPivot::Response& res) {
   planned.success_probability = res.success_probability;
   planned_pub_.publish(planned);
   return true;  // a refused request is still an answered one: success = false carries the reason
+}
+
+bool PlannerRos::onEnvelope(GetVelocityEnvelope::Request& req, GetVelocityEnvelope::Response& res) {
+  try {
+    const VelocityEnvelope envelope = planner_->envelope(req.grasp_radius);
+    res.envelope = envelopeToMsg(envelope, req.grasp_radius > 0.0 ? req.grasp_radius : configured_radius_);
+    res.success = true;
+    res.message = envelope.empty() ? "no velocity envelope (envelope/enabled is false): the velocity grid alone"
+                                   : "the velocity envelope over " + std::to_string(envelope.angles().size()) +
+                                         " tool angles for the grasp r " + formatNumber(res.envelope.radius) + " m";
+  } catch (const std::invalid_argument& e) {
+    res.success = false;
+    res.message = std::string("no velocity envelope for that grasp: ") + e.what();
+    ROS_WARN("planner: %s", res.message.c_str());
+  }
+  return true;
 }
 
 void PlannerRos::onFriction(const FrictionEstimate::ConstPtr& msg) {

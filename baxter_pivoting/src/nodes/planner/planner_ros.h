@@ -1,6 +1,7 @@
 // The planner node's wrapper: parameters in, /pivot/plan requests <-> PivotPlanner, friction
 // estimates from /pivot/friction into the planner; every answered plan out on /pivot/planned
-// (latched, for viewers).
+// (latched, for viewers); the velocity envelope per grasp on /pivot/velocity_envelope, the one table
+// the executor drives stage 1 by.
 #pragma once
 
 #include <ros/ros.h>
@@ -8,6 +9,7 @@
 #include <memory>
 
 #include "baxter_pivoting/FrictionEstimate.h"
+#include "baxter_pivoting/GetVelocityEnvelope.h"
 #include "baxter_pivoting/PlanPivot.h"
 #include "baxter_pivoting/PlanAnswered.h"
 #include "baxter_pivoting/planner/grasp_planners.h"
@@ -25,12 +27,15 @@ class PlannerRos {
   /// grid alone) when /pivot/envelope/enabled is not set, as for the planner on its own.
   static VelocityEnvelope loadEnvelope(const ros::NodeHandle& nh, double radius = 0.0);
   bool onPlan(PlanPivot::Request& req, PlanPivot::Response& res);
+  /// /pivot/velocity_envelope: the table the plans for a grasp lie within, for the executor.
+  bool onEnvelope(GetVelocityEnvelope::Request& req, GetVelocityEnvelope::Response& res);
   void onFriction(const FrictionEstimate::ConstPtr& msg);
 
   std::unique_ptr<GraspPlanners> planner_;  // one per grasp a request names
   double static_friction_ = 0.0;  // tool/static_friction: 0 = equal to xi
   double tolerance_ = 0.0;        // rad, the configured delta: a request's tolerance 0
-  ros::ServiceServer service_;
+  double configured_radius_ = 0.0;  // m, tool/radius
+  ros::ServiceServer service_, envelope_service_;
   ros::Publisher planned_pub_;
   ros::Subscriber friction_sub_;
 };

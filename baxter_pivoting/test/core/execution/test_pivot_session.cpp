@@ -605,7 +605,10 @@ TEST_F(SessionTest, AGraspMeasurementSwitchedOffLeavesTheConfiguredTool) {
   ports.radius_reading = RadiusReading{true, 0.104, 0.0015, ""};
   off.begin(goal(0.79, 8));
   ASSERT_EQ(off.run().end, SessionOutcome::kSucceeded);
-  EXPECT_TRUE(ports.grasps_used.empty());
+  // The node hears the configured grasp at the goal's start (its envelope), and nothing else.
+  ASSERT_EQ(ports.grasps_used.size(), 1u);
+  EXPECT_FALSE(ports.grasps_used.front().radius_measured);
+  EXPECT_DOUBLE_EQ(ports.grasps_used.front().radius, s.grasp.radius);
   ASSERT_FALSE(ports.requests.empty());
   EXPECT_DOUBLE_EQ(ports.requests.front().grasp_radius, s.grasp.radius);
 }

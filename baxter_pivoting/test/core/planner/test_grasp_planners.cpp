@@ -94,3 +94,28 @@ TEST(GraspPlanners, ABadGraspIsRefusedWithAMessageAndThePlannerServesOn) {
   }
   EXPECT_TRUE(p.plan(request(0.0, 0.52)).success);
 }
+
+TEST(GraspPlanners, EachGraspsEnvelopeIsComputedOnceAndItsPlansLieWithinIt) {
+  const auto m = paperModel();
+  PlannerConfig config = paperConfig();
+  config.mdp.envelope = VelocityEnvelope({0.0, 2.0}, {20.0, 20.0}, {20.0, 20.0});
+  int computed = 0;
+  GraspPlanners p(config, m.tool, m.friction, [&computed](const ToolParameters& t) {
+    ++computed;
+    // A longer grasp's arm gives the tool less: a limit that names the r it was computed for.
+    const double limit = 100.0 * t.radius;
+    return VelocityEnvelope({0.0, 2.0}, {limit, limit}, {limit, limit});
+  });
+  EXPECT_EQ(p.envelope(0.0).limit(0.3, 1.0), 20.0);
+  EXPECT_EQ(p.envelope(m.tool.radius).limit(0.3, 1.0), 20.0);
+  const double r = m.tool.radius + 0.02;
+  EXPECT_DOUBLE_EQ(p.envelope(r).limit(0.3, 1.0), 100.0 * r);
+  EXPECT_DOUBLE_EQ(p.envelope(r).limit(0.3, -1.0), 100.0 * r);
+  EXPECT_EQ(computed, 1);
+  // The plan for that grasp lies within the same table, which is not computed again.
+  const PlanAnswer a = p.plan(request(0.0, 1.0, r));
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_LE(std::abs(a.initial_velocity), 100.0 * r * (1.0 + kEnvelopeTolerance));
+  EXPECT_EQ(computed, 1);
+  for (double bad : {std::nan(""), -0.01, 1.5}) EXPECT_THROW(p.envelope(bad), std::invalid_argument);
+}
