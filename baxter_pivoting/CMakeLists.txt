@@ -10,7 +10,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(PIVOT_CATKIN_COMPONENTS
-  actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport message_generation
+  actionlib actionlib_msgs baxter_core_msgs cv_bridge dynamic_reconfigure geometry_msgs image_transport message_generation
   roscpp sensor_msgs std_msgs std_srvs tf2 tf2_eigen tf2_geometry_msgs tf2_ros urdf visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${PIVOT_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED)
@@ -29,11 +29,25 @@ add_service_files(FILES
 add_action_files(FILES Pivot.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 
+# ---- dynamic_reconfigure: one server per namespace with keys tunable while the stack runs. --------
+# Each cfg/<name>.cfg takes its parameters from config/schema.yaml (`reconfigure: true`) through
+# scripts/param_schema, so the schema is a dependency of what it generates too.
+set(PIVOT_RECONFIGURE_CFGS Executor ExecutorGrasp TagAngleDetector TagAngleStillness)
+set(PIVOT_CFG_FILES)
+foreach(cfg ${PIVOT_RECONFIGURE_CFGS})
+  list(APPEND PIVOT_CFG_FILES cfg/${cfg}.cfg)
+endforeach()
+generate_dynamic_reconfigure_options(${PIVOT_CFG_FILES})
+foreach(cfg ${PIVOT_RECONFIGURE_CFGS})
+  add_custom_command(OUTPUT ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_INCLUDE_DESTINATION}/${cfg}Config.h APPEND
+    DEPENDS ${PROJECT_SOURCE_DIR}/config/schema.yaml ${PROJECT_SOURCE_DIR}/scripts/param_schema)
+endforeach()
+
 # catkin_package cannot export imported targets (apriltag::, Ceres::): export plain variables.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib actionlib_msgs baxter_core_msgs cv_bridge geometry_msgs image_transport
+  CATKIN_DEPENDS actionlib actionlib_msgs baxter_core_msgs cv_bridge dynamic_reconfigure geometry_msgs image_transport
                  message_runtime roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros urdf visualization_msgs
   DEPENDS EIGEN3)
 

@@ -27,6 +27,7 @@
   <depend>tf2_eigen</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>cv_bridge</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>image_transport</depend>
   <depend>urdf</depend>
   <depend>visualization_msgs</depend>

@@ -23,6 +23,10 @@
 #   allowed  the values a string may take
 #   level    operator (set per tool, robot and camera) | expert (tuning and research)
 #   meaning  what it does
+#   reconfigure  true: also tunable while the stack runs (dynamic_reconfigure; applied from the
+#            next goal or measurement). cfg/*.cfg build their servers from these entries, one
+#            server per namespace (scripts/param_schema RECONFIGURE): dynamic_reconfigure's names
+#            cannot hold a '/'
 
 /pivot/side:
   file: tool.yaml
@@ -609,6 +613,7 @@
   default: 0.1
   range: [0.0001, 1.0]
   level: operator
+  reconfigure: true
   meaning: >-
     when a goal's tolerance is 0 (the paper's delta)
 
@@ -619,6 +624,7 @@
   default: 8
   range: [1, 100]
   level: operator
+  reconfigure: true
   meaning: >-
     when a goal's max_attempts is 0 (the paper's Fig. 9 needed 8)
 
@@ -931,6 +937,7 @@
   unit: ''
   default: true
   level: operator
+  reconfigure: true
   meaning: >-
     plan and drive with the grasp the tag (r) and the gripper's force (d0) measure once trusted
     (false: always the configured tool/radius and tool/d0)
@@ -1572,6 +1579,7 @@
   default: 2.0
   range: [1.0, 8.0]
   level: operator
+  reconfigure: true
   meaning: >-
     libapriltag quad_decimate: >1 is faster; the corners are refined at full resolution, so accuracy
     holds, but small tags are lost: 2 needs the black square >= ~30 px (the sim's is 46), use 1
@@ -1727,6 +1735,7 @@
   default: 0.01
   range: [1.0e-06, 1.0]
   level: expert
+  reconfigure: true
   meaning: >-
     max - min of the angle over the window for "stationary" (the sim camera's noise alone spreads
     still angles by up to ~0.003 rad)
@@ -1738,6 +1747,7 @@
   default: 0.25
   range: [0.001, 60.0]
   level: expert
+  reconfigure: true
   meaning: >-
     the window is the longer of this and min_samples frames. The executor waits it out after every
     pivot (the tool must be watched still): 0.25 s is 8 frames of the 30 Hz sim camera (it was 0.5
@@ -1750,6 +1760,7 @@
   default: 5
   range: [2, 100000]
   level: expert
+  reconfigure: true
   meaning: >-
     frames the window must hold
 
@@ -1760,6 +1771,7 @@
   default: 0.3
   range: [1.0e-06, 3.141592653589793]
   level: expert
+  reconfigure: true
   meaning: >-
     rad from a still tool's angle beyond which one frame is doubted
 
@@ -1770,6 +1782,7 @@
   default: 0.01
   range: [0.0001, 1.0]
   level: expert
+  reconfigure: true
   meaning: >-
     a tag place (along the tool) this far from the still window's median restarts the window: the
     tool moved in the fingers while its angle stayed (a regrasp)

@@ -8,7 +8,8 @@ pivot_add_node(executor
   src/nodes/executor/executor_grasp.cpp
   src/nodes/executor/executor_ros.cpp
   src/nodes/executor/executor_robot.cpp
-  src/nodes/executor/executor_reach.cpp)
+  src/nodes/executor/executor_reach.cpp
+  src/nodes/executor/executor_reconfigure.cpp)
 
 catkin_install_python(PROGRAMS scripts/pivot_client scripts/plot_attempts
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,6 +1,7 @@
 # Tag angle: node `tag_angle`, its rostests (with a rendering test camera, and on the simulator's
 # camera) and its bench.
-pivot_add_node(tag_angle src/nodes/tag_angle/tag_angle_node.cpp src/nodes/tag_angle/tag_angle_ros.cpp)
+pivot_add_node(tag_angle src/nodes/tag_angle/tag_angle_node.cpp src/nodes/tag_angle/tag_angle_ros.cpp
+               src/nodes/tag_angle/tag_angle_reconfigure.cpp)
 pivot_add_bench(tag_angle bench/bench_tag_angle.cpp)
 
 if(CATKIN_ENABLE_TESTING)

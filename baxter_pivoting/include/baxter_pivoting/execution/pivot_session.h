@@ -208,6 +208,12 @@ class PivotSession {
   bool hasKeptObservation() const;
   /// The grasp in use (goal thread).
   const GraspState& grasp() const { return grasp_.state(); }
+  /// grasp/measure changed between goals (no goal running; the executor's dynamic_reconfigure).
+  /// Off, the next goal plans and drives with the configured tool again: what was measured is
+  /// forgotten, and the node hears of the configured grasp at that goal's start (useGrasp). On,
+  /// the gripper's rests while off are dropped (ports' takeContactSamples, from the caller's
+  /// thread) and measurements are used from the next goal's first one.
+  void setMeasureGrasp(bool measure);
 
   SessionState state() const { return state_; }
   /// "measuring 0.05 s, planning 0.02 s, ...; total T s": the stages in the order this goal ran them.
@@ -225,6 +231,8 @@ class PivotSession {
   SessionState correcting();
   /// The tag's and the gripper's news of the grasp; a changed grasp goes to the node (useGrasp).
   void updateGrasp(const RadiusReading* reading);
+  /// At a goal's start: the configured grasp to the node after setMeasureGrasp(false) forgot one.
+  void applyGraspReset();
   /// After a missed attempt with attempts left: where the next one starts.
   SessionState nextAttempt();
   /// Combining infeasible: the fallback order, or the abort.
@@ -269,6 +277,7 @@ class PivotSession {
   GraspState plan_grasp_;       ///< the grasp the attempt under way was planned with
   std::string grasp_note_;      ///< the last note logged (each logged once)
   std::string published_grasp_; ///< the message of the grasp last handed to useGrasp
+  bool grasp_reset_ = false;    ///< setMeasureGrasp(false) forgot a grasp: the node hears at startup
 
   // Shared with other threads.
   mutable std::mutex mutex_;

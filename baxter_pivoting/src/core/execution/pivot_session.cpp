@@ -239,6 +239,7 @@ SessionState PivotSession::step(SessionState state) {
 
 SessionState PivotSession::startup() {
   ports_.prepare();
+  applyGraspReset();
   deliverKept();
   feedback_.attempt = 1;
   if (!hasTargetPose(reach_)) return SessionState::kResetting;

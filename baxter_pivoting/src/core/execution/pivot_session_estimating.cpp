@@ -1,6 +1,7 @@
 // The pivot session's estimating state and the observations it keeps (see pivot_session.h): each
 // pivot's observation goes to the estimator; one the estimator could not take is kept and
-// delivered, oldest first, at the next goal's start, so nothing measured is lost.
+// delivered, oldest first, at the next goal's start, so nothing measured is lost. And what the
+// session believes of the grasp when grasp/measure changes between goals.
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -128,6 +129,27 @@ void PivotSession::recordPending() {
   if (!pending_) return;
   log_.push_back(*pending_);
   pending_.reset();
+}
+
+void PivotSession::setMeasureGrasp(bool measure) {
+  if (measure == settings_.measure_grasp) return;
+  settings_.measure_grasp = measure;
+  if (measure) {
+    ports_.takeContactSamples();  // the gripper's rests while off are not measurements of this grasp
+    return;
+  }
+  // As at a start with grasp/measure false: the configured tool, nothing measured.
+  grasp_ = GraspBelief(settings_.grasp);
+  grasp_note_.clear();
+  grasp_reset_ = true;
+}
+
+void PivotSession::applyGraspReset() {
+  if (!grasp_reset_) return;
+  grasp_reset_ = false;
+  settings_.envelope = ports_.useGrasp(grasp_.state());
+  published_grasp_ = grasp_.state().message;
+  info("grasp: measurement off (grasp/measure false): the configured tool from this goal on");
 }
 
 }  // namespace baxter_pivoting

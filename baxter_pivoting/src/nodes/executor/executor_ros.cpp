@@ -37,6 +37,7 @@ PivotExecutor::PivotExecutor(ros::NodeHandle& nh, const ExecutorSettings& settin
       stages_(motions_, kinematics_, envelope_, loadStage1Setup(nh_, startPose(settings_)), stagesSettings(settings_)),
       tf_listener_(tf_buffer_),
       session_(*this, sessionSettings(settings_, envelope_)),
+      reconfigure_(ros::NodeHandle("~"), settings_),
       server_(nh_, "pivot", false) {
   ROS_INFO("executor: velocity envelope over %zu tool angles (at least %.2f rad/s towards larger, %.2f towards "
            "smaller angles)", envelope_.angles().size(), envelope_.minimum(1.0), envelope_.minimum(-1.0));
@@ -72,7 +73,8 @@ void PivotExecutor::onGoal(GoalHandle gh) {
   const auto& g = *gh.getGoal();
   PivotGoalRequest request{g.target_angle, g.tolerance, g.max_attempts, g.side};
   SessionGoal goal;
-  goal.goal = resolveGoal(request, settings_.limits, settings_.default_tolerance, settings_.default_max_attempts);
+  const ExecutorLiveSettings live = reconfigure_.current();  // as reconfigured until now, for this whole goal
+  goal.goal = resolveGoal(request, settings_.limits, live.default_tolerance, live.default_max_attempts);
   std::string pose_problem;
   if (goal.goal.valid && !g.target_pose.header.frame_id.empty()) {
     const auto& p = g.target_pose.pose;
@@ -89,6 +91,7 @@ void PivotExecutor::onGoal(GoalHandle gh) {
     return;
   }
   if (worker_.joinable()) worker_.join();  // the previous goal's thread has already sent its result
+  session_.setMeasureGrasp(live.measure_grasp);
   busy_ = true;
   active_ = gh;
   goal_msg_ = g;

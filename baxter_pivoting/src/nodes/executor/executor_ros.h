@@ -43,6 +43,7 @@
 #include "baxter_pivoting/execution/reach_motion.h"
 #include "baxter_pivoting/execution/stage1_profile.h"
 #include "baxter_pivoting/execution/target_pose.h"
+#include "executor_reconfigure.h"
 #include "executor_settings.h"
 
 namespace baxter_pivoting {
@@ -173,6 +174,8 @@ class PivotExecutor : private PivotSessionPorts, private ArmPort {
   std::deque<AngleSample> angles_;  // detected tool angles, s of ros::Time
   /// Algorithm 1's loop, the friction state across goals and a kept observation.
   PivotSession session_;
+  /// default_tolerance, default_max_attempts, grasp/measure as tuned while running: read per goal.
+  ExecutorReconfigure reconfigure_;
   Server server_;
 
   std::mutex goal_mutex_;

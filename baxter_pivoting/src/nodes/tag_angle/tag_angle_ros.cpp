@@ -53,10 +53,12 @@ std::optional<CameraIntrinsics> intrinsicsFrom(const sensor_msgs::CameraInfo& in
 TagAngleRos::TagAngleRos(ros::NodeHandle nh, ros::NodeHandle pnh, const TagAngleNodeConfig& config)
     : nh_(nh),
       config_(config),
-      detector_(config.detector),
+      detector_(std::make_shared<const TagDetector>(config.detector)),
+      stillness_(config.stillness),
       tracker_(config.stillness),
       tf_listener_(tf_buffer_),
-      it_(nh) {
+      it_(nh),
+      reconfigure_(pnh, config) {
   angle_pub_ = nh_.advertise<ToolAngle>("tool_angle", 10);
   pose_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("tag_pose", 10);
   camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &TagAngleRos::onFrame, this);
@@ -173,7 +175,12 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
     return FrameStatus::kNoTransform;
   }
 
-  const TagObservation obs = detector_.detect(mono->image, *camera);
+  std::shared_ptr<const TagDetector> detector;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    detector = detector_;
+  }
+  const TagObservation obs = detector->detect(mono->image, *camera);
   if (!obs.found) {
     *reason = obs.reason;
     ROS_DEBUG_THROTTLE(1.0, "tag_angle: %s", reason->c_str());
@@ -192,7 +199,7 @@ TagAngleRos::FrameStatus TagAngleRos::measureFrame(const sensor_msgs::ImageConst
   if (tracker_.add(image->header.stamp.toSec(), estimate.angle, estimate.tag_distance) ==
       SampleVerdict::kImplausibleJump) {
     *reason = "angle " + formatNumber(estimate.angle) + " jumped more than " +
-              formatNumber(config_.stillness.jump_threshold) + " rad from the still tool's " +
+              formatNumber(stillness_.jump_threshold) + " rad from the still tool's " +
               formatNumber(tracker_.median().value_or(NAN)) + ": frame ignored";
     ROS_WARN_THROTTLE(kWarnPeriod, "tag_angle: %s", reason->c_str());
     return FrameStatus::kImplausibleJump;
@@ -236,6 +243,7 @@ bool TagAngleRos::onMeasure(MeasureAngle::Request& req, MeasureAngle::Response& 
     res.message = "timeout must be >= 0 s (0 = the configured " + formatNumber(config_.measure_timeout) + " s)";
     return true;
   }
+  applyReconfigured();
   const double timeout = req.timeout > 0.0 ? req.timeout : config_.measure_timeout;
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   const ros::Time requested = ros::Time::now();
@@ -308,8 +316,33 @@ std::string TagAngleRos::failureReason(bool frames_arrived, double timeout) cons
       break;
   }
   return "tool never still" + waited + ": spread " + formatNumber(tracker_.spread()) + " rad over " +
-         formatNumber(tracker_.size()) + " samples (threshold " + formatNumber(config_.stillness.threshold) +
-         " rad over " + formatNumber(config_.stillness.window) + " s)";
+         formatNumber(tracker_.size()) + " samples (threshold " + formatNumber(stillness_.threshold) +
+         " rad over " + formatNumber(stillness_.window) + " s, at least " + formatNumber(stillness_.min_samples) +
+         " frames)";
+}
+
+void TagAngleRos::applyReconfigured() {
+  const TagAngleChange change = reconfigure_.take();
+  std::shared_ptr<const TagDetector> detector;
+  if (change.decimation) {
+    TagDetectorConfig d = config_.detector;
+    d.decimation = *change.decimation;
+    detector = std::make_shared<const TagDetector>(d);  // the frame in flight keeps the one it has
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (detector) {
+    detector_ = detector;
+    ROS_INFO("tag_angle: applied detector/decimation %s", formatNumber(detector_->config().decimation).c_str());
+  }
+  if (change.stillness) {
+    stillness_ = *change.stillness;
+    tracker_ = AngleTracker(stillness_);
+    ROS_INFO("tag_angle: applied stillness threshold %s rad, window %s s, min_samples %s, jump_threshold %s rad, "
+             "place_jump %s m (the window restarts)",
+             formatNumber(stillness_.threshold).c_str(), formatNumber(stillness_.window).c_str(),
+             formatNumber(stillness_.min_samples).c_str(), formatNumber(stillness_.jump_threshold).c_str(),
+             formatNumber(stillness_.place_jump).c_str());
+  }
 }
 
 }  // namespace baxter_pivoting

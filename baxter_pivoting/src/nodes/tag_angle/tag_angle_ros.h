@@ -32,6 +32,7 @@
 #include "baxter_pivoting/tag/tag_detector.h"
 #include "baxter_pivoting/tag/tag_geometry.h"
 #include "tag_angle_config.h"
+#include "tag_angle_reconfigure.h"
 
 namespace baxter_pivoting {
 
@@ -57,12 +58,17 @@ class TagAngleRos {
   void fillGrasp(MeasureAngle::Response& res) const;
   /// Why measure_angle could not answer within `timeout` (called with mutex_ held).
   std::string failureReason(bool frames_arrived, double timeout) const;
+  /// What dynamic_reconfigure changed since the last request, in force from this one (a new
+  /// stillness restarts the window); called at a measure_angle request's start.
+  void applyReconfigured();
 
   ros::NodeHandle nh_;
-  const TagAngleNodeConfig config_;
-  const TagDetector detector_;
+  const TagAngleNodeConfig config_;  ///< as loaded; the tunable ones in force are below
 
   std::mutex mutex_;  // guards everything below it that both threads touch
+  /// Each frame detects with the one in force when it arrived (replaced by applyReconfigured).
+  std::shared_ptr<const TagDetector> detector_;
+  StillnessConfig stillness_;  ///< tracker_'s
   AngleTracker tracker_;
   uint64_t frames_ = 0;
   ros::Time last_stamp_;
@@ -84,6 +90,7 @@ class TagAngleRos {
   ros::ServiceServer measure_srv_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::WallTimer health_timer_;
+  TagAngleReconfigure reconfigure_;
 };
 
 }  // namespace baxter_pivoting
