@@ -17,6 +17,8 @@ catkin_install_python(PROGRAMS scripts/pivot_client scripts/plot_attempts
 if(CATKIN_ENABLE_TESTING)
   # The executor alone against a scripted robot: rejections, aborts, bad parameters.
   add_rostest(test/ros/executor_node.test DEPENDENCIES ${PROJECT_NAME}_executor)
+  # Its dynamic_reconfigure servers on the same scripted robot: reported, clamped, applied per goal.
+  add_rostest(test/ros/executor_reconfigure.test DEPENDENCIES ${PROJECT_NAME}_executor)
   # config/executor.yaml against the loader: every key read, every key read there.
   pivot_add_params_test(executor src/nodes/executor/executor_settings.cpp)
   # scripts/plot_attempts on a made-up attempt CSV (no other node).

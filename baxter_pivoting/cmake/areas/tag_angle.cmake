@@ -8,6 +8,9 @@ if(CATKIN_ENABLE_TESTING)
   # The rostests' camera: renders the tag with the core TagRenderer, like the simulator's camera.
   pivot_add_test_node(tag_test_camera test/ros/tag_test_camera.cpp)
   add_rostest(test/ros/tag_angle.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera)
+  # Its dynamic_reconfigure servers: reported, clamped, applied from the next measure_angle request.
+  add_rostest(test/ros/tag_angle_reconfigure.test DEPENDENCIES ${PROJECT_NAME}_tag_angle
+              ${PROJECT_NAME}_tag_test_camera)
   add_rostest(test/ros/tag_angle_failures.test DEPENDENCIES ${PROJECT_NAME}_tag_angle ${PROJECT_NAME}_tag_test_camera
               ${PROJECT_NAME}_static_frame_publisher)
   # config/camera.yaml against the loader: every key read, every key read there.
