@@ -100,6 +100,12 @@ class TagAngleReconfigure(unittest.TestCase):
             res = self.measure(5.0)
             self.assertTrue(res.success, "decimation %.1f: %s" % (decimation, res.message))
             self.assertAlmostEqual(res.angle, 0.3, delta=0.02)
+        # At 8 the test camera's tag (~46 px) is ~6 px in the decimated image: lost, from the next
+        # request on (a frame still in flight may detect with the old detector).
+        self.detector.update_configuration({"decimation": 8.0})
+        res = self.measure(2.0)
+        self.assertFalse(res.success, res.message)
+        self.assertIn("tag not seen", res.message)
 
 
 if __name__ == "__main__":
