@@ -1,5 +1,5 @@
-// Every core header together with every generated message, service and action header in one
-// translation unit. The core and the generated code share the namespace baxter_pivoting, so a core
+// Every core header together with every generated message, service, action and dynamic_reconfigure
+// header in one translation unit. The core and the generated code share the namespace baxter_pivoting, so a core
 // type named like a generated one (PivotGoal, PivotAction, PivotResult<T> all did once) stops this
 // file from compiling, and CI fails. When adding a header or an interface file, add it here.
 #include <gtest/gtest.h>
@@ -86,6 +86,12 @@
 #include "baxter_pivoting/SetSimInput.h"
 #include "baxter_pivoting/SetToolAngle.h"
 #include "baxter_pivoting/PivotAction.h"
+
+// Generated from cfg/ (dynamic_reconfigure).
+#include "baxter_pivoting/ExecutorConfig.h"
+#include "baxter_pivoting/ExecutorGraspConfig.h"
+#include "baxter_pivoting/TagAngleDetectorConfig.h"
+#include "baxter_pivoting/TagAngleStillnessConfig.h"
 
 // Baxter's messages.
 #include "baxter_core_msgs/AssemblyState.h"
