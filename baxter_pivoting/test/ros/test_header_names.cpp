@@ -71,6 +71,7 @@
 #include "baxter_pivoting/ros/params.h"
 #include "baxter_pivoting/ros/envelope_params.h"
 #include "baxter_pivoting/ros/release_params.h"
+#include "baxter_pivoting/ros/reconfigure_keys.h"
 
 // Generated from msg/, srv/ and action/.
 #include "baxter_pivoting/AttemptRecord.h"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "baxter_pivoting/ros/reconfigure_keys.h"
 #include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
@@ -13,6 +14,8 @@ ExecutorReconfigure::ExecutorReconfigure(const ros::NodeHandle& pnh, const Execu
   live_.default_tolerance = loaded.default_tolerance;
   live_.default_max_attempts = loaded.default_max_attempts;
   live_.measure_grasp = loaded.measure_grasp;
+  requireReconfigureKeys<ExecutorConfig>({"default_tolerance", "default_max_attempts"}, "cfg/Executor.cfg");
+  requireReconfigureKeys<ExecutorGraspConfig>({"measure"}, "cfg/ExecutorGrasp.cfg");
   // Each server reads its keys from the parameter server (the values just loaded) and calls back
   // once with them: the start-up settings, unchanged.
   executor_server_ = std::make_unique<dynamic_reconfigure::Server<ExecutorConfig>>(executor_mutex_, pnh);

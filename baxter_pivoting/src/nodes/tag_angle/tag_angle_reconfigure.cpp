@@ -5,12 +5,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "baxter_pivoting/ros/reconfigure_keys.h"
 #include "baxter_pivoting/util/format.h"
 
 namespace baxter_pivoting {
 
 TagAngleReconfigure::TagAngleReconfigure(const ros::NodeHandle& pnh, const TagAngleNodeConfig& loaded)
     : decimation_(loaded.detector.decimation), stillness_(loaded.stillness) {
+  requireReconfigureKeys<TagAngleDetectorConfig>({"decimation"}, "cfg/TagAngleDetector.cfg");
+  requireReconfigureKeys<TagAngleStillnessConfig>({"threshold", "window", "min_samples", "jump_threshold", "place_jump"},
+                                                  "cfg/TagAngleStillness.cfg");
   // Each server reads its keys from the parameter server (the values just loaded) and calls back
   // once with them: nothing changes at start-up.
   detector_server_ = std::make_unique<dynamic_reconfigure::Server<TagAngleDetectorConfig>>(
