@@ -77,8 +77,8 @@ void row(const World& w, bool measure) {
     chains += ok;
     const GraspState& g = session.grasp();
     if (std::getenv("PIVOT_BENCH_VERBOSE"))
-      std::fprintf(stderr, "%s seed %u: %s; %s\n", w.name, seed, g.message.c_str(),
-                   world.estimator().estimate().message.c_str());
+      std::fprintf(stderr, "%s seed %u: %s; %s; xi sd %.3g\n", w.name, seed, g.message.c_str(),
+                   world.estimator().estimate().message.c_str(), std::sqrt(world.estimator().estimate().covariance[3]));
     r_err.push_back(std::abs(g.radius - world.worldTool().radius));
     d0_err.push_back(std::abs(g.d0 - truth_d0));
     r_ok += r_err.back() <= 0.003;

@@ -36,6 +36,9 @@ struct FrictionFit {
   /// fit's own residuals with the belief as a prior worth kNoisePriorObservations observations;
   /// the covariance is widened by its square when it exceeds 1 (never narrowed). 1: as believed.
   double noise_scale = 1.0;
+  /// The parameters the observations fit, out of the 2 (the trace of their share of the fit's
+  /// information against the prior's): residuals that many degrees of freedom smaller than the noise.
+  double fitted_parameters = 0.0;
   std::size_t observations_used = 0;
   bool converged = false;  ///< Ceres reported convergence with a finite cost (or nothing to fit)
   bool failed = false;     ///< no usable solution (non-finite cost or RMS): the start was returned
@@ -60,8 +63,10 @@ struct FrictionFit {
 constexpr double kNoisePriorObservations = 3.0;
 
 /// The noise scale of `normalised` residuals (each (predicted - observed) / its believed sd, capped
-/// at the outlier scale): sqrt((k0 + sum r^2) / (k0 + n)) with k0 = kNoisePriorObservations.
-double noiseScale(const std::vector<double>& normalised);
+/// at the outlier scale) of a fit of `fitted_parameters` parameters: sqrt((k0 + sum r^2) / (k0 + n - p))
+/// with k0 = kNoisePriorObservations. A fit's residuals are smaller than the noise by the parameters
+/// it fitted to them: n - p of them carry the noise (one observation fitted exactly carries none).
+double noiseScale(const std::vector<double>& normalised, double fitted_parameters = 0.0);
 
 /// angle_sigma / (the observation's whole sd): 1 without finger_sigma, less where the finger error
 /// moves the predicted angle (FrictionEstimatorConfig::finger_sigma), at (mu, xi). 1 when the

@@ -225,6 +225,7 @@ class PivotSession {
   SessionState correcting();
   /// The tag's and the gripper's news of the grasp; a changed grasp goes to the node (useGrasp).
   void updateGrasp(const RadiusReading* reading);
+  void logGraspNote();
   /// After a missed attempt with attempts left: where the next one starts.
   SessionState nextAttempt();
   /// Combining infeasible: the fallback order, or the abort.

@@ -310,6 +310,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   void setPositionSpeedRatio(double ratio) override { arm().setSpeedRatio(ratio); }
   void gripperGo(double percent) override {
     gripperCommands.emplace_back(t_, percent);
+    settle_.commanded();
     GripperCommand c;
     c.id = gripper().id();
     c.command = "go";

@@ -78,6 +78,11 @@ void assessIdentifiability(const std::vector<FrictionObservation>& observations,
   fit->weak_direction_log_sigma =
       lambda_min > 0.0 ? 1.0 / std::sqrt(lambda_min) : std::numeric_limits<double>::infinity();
   fit->rank_deficient = !(fit->weak_direction_log_sigma <= c.identifiability_log_sigma);
+  // The data's share of the fit's information (the prior's is prior_weight^2 per ln unit): what the
+  // fit took from the residuals' degrees of freedom.
+  const Eigen::Matrix2d prior = c.prior_weight * c.prior_weight * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d total = info + prior;
+  fit->fitted_parameters = total.determinant() > 0.0 ? (info * total.inverse()).trace() : 0.0;
 }
 
 /// Covariance of (mu, xi) from Ceres (in ln space, prior included), mapped by diag(mu, xi).
@@ -279,7 +284,8 @@ std::vector<double> normalisedResiduals(const std::vector<FrictionObservation>& 
 /// The noise scale from the residuals; the covariance widened by its square when above 1.
 void calibrateCovariance(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,
                          const std::vector<double>& factors, FrictionFit* fit) {
-  fit->noise_scale = noiseScale(normalisedResiduals(observations, c, factors, fit->mu, fit->xi));
+  fit->noise_scale =
+      noiseScale(normalisedResiduals(observations, c, factors, fit->mu, fit->xi), fit->fitted_parameters);
   if (!fit->covariance_valid || fit->noise_scale <= 1.0) return;
   const double widen = fit->noise_scale * fit->noise_scale;
   for (double& x : fit->covariance) x *= widen;
@@ -334,10 +340,11 @@ FrictionFit fitFrictionFrom(const std::vector<FrictionObservation>& observations
 
 }  // namespace
 
-double noiseScale(const std::vector<double>& normalised) {
+double noiseScale(const std::vector<double>& normalised, double fitted_parameters) {
   double sum = kNoisePriorObservations;
   for (double r : normalised) sum += r * r;
-  return std::sqrt(sum / (kNoisePriorObservations + static_cast<double>(normalised.size())));
+  const double dof = std::max(0.0, static_cast<double>(normalised.size()) - std::max(0.0, fitted_parameters));
+  return std::sqrt(sum / (kNoisePriorObservations + dof));
 }
 
 double coulombOnlyXi(const std::vector<FrictionObservation>& observations, const FrictionEstimatorConfig& c,

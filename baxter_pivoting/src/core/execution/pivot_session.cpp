@@ -1,12 +1,8 @@
 #include "baxter_pivoting/execution/pivot_session.h"
 
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <exception>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 
 #include "baxter_pivoting/util/format.h"
 #include "session_text.h"
@@ -433,25 +429,32 @@ SessionState PivotSession::observing() {
   entry.reached = GoalRegion{entry.target_angle, entry.tolerance}.contains(m.angle);
   angle_ = m.angle;
   feedback_.current_angle = m.angle;
+  updateGrasp(&m.grasp);  // for the next plan: this attempt's observation keeps the grasp it was planned with
   ports_.grip();
   return SessionState::kEstimating;
 }
 
 void PivotSession::updateGrasp(const RadiusReading* reading) {
   if (!settings_.measure_grasp) return;
-  const bool changed = reading ? grasp_.observeRadius(*reading) : grasp_.addContacts(ports_.takeContactSamples());
-  const std::string& note = grasp_.note();
-  if (!note.empty() && note != grasp_note_) {
-    // A measurement the grasp cannot use is worth a warning: the configuration stands in for it.
-    ports_.log(grasp_.noteWarns() ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + note);
-    grasp_note_ = note;
-  }
+  // The rests so far first: they were taken with the grasp believed until now, and a reading that
+  // finds the grasp moved then sets them aside with it.
+  bool changed = grasp_.addContacts(ports_.takeContactSamples());
+  logGraspNote();
+  if (reading) changed = grasp_.observeRadius(*reading) || changed;
+  if (reading) logGraspNote();
   // The node hears of a changed grasp, and of news about it (a measurement that agrees, or why
   // none is used), so that /pivot/grasp always says what the session believes and why.
   if (changed || grasp_.state().message != published_grasp_) {
     settings_.envelope = ports_.useGrasp(grasp_.state());
     published_grasp_ = grasp_.state().message;
   }
+}
+
+void PivotSession::logGraspNote() {
+  // A measurement the grasp cannot use is worth a warning: the configuration stands in for it.
+  if (grasp_.note().empty() || grasp_.note() == grasp_note_) return;
+  ports_.log(grasp_.noteWarns() ? LogLevel::kWarn : LogLevel::kInfo, "grasp: " + grasp_.note());
+  grasp_note_ = grasp_.note();
 }
 
 SessionState PivotSession::nextAttempt() {

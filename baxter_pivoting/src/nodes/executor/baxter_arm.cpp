@@ -174,6 +174,10 @@ uint32_t BaxterArm::sendGripper(const std::string& command, const std::string& a
 void BaxterArm::gripperGo(double percent) {
   std::ostringstream args;
   args << "{\"position\": " << std::clamp(percent, 0.0, 100.0) << "}";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    settle_watch_.commanded();  // a go to where the fingers are squeezes anew: a rest of its own
+  }
   sendGripper(EndEffectorCommand::CMD_GO, args.str());
 }
 

@@ -644,6 +644,21 @@ TEST(FrictionFit, TheNoiseScaleHasThePriorOfTheBelievedNoise) {
   // One residual of 3 sd among none else: sqrt((3 + 9) / 4) = 1.73, not 3.
   EXPECT_NEAR(noiseScale({3.0}), std::sqrt(12.0 / 4.0), 1e-12);
   EXPECT_NEAR(noiseScale({2.0, 2.0, 2.0, 2.0, 2.0, 2.0}), std::sqrt((3.0 + 24.0) / 9.0), 1e-12);
+  // A fit of two parameters took two degrees of freedom from the residuals: six carry four.
+  EXPECT_NEAR(noiseScale({2.0, 2.0, 2.0, 2.0, 2.0, 2.0}, 2.0), std::sqrt((3.0 + 24.0) / 7.0), 1e-12);
+  // Two observations fitted exactly by two parameters say nothing about the noise: as believed.
+  EXPECT_DOUBLE_EQ(noiseScale({0.0, 0.0}, 2.0), 1.0);
+}
+
+TEST(FrictionFit, TheFitCountsTheParametersItTookFromTheResiduals) {
+  // Spread actions identify both parameters (the prior's weight 1 per ln unit is small beside
+  // them): nearly two fitted; no observation, none.
+  FrictionEstimatorConfig c = wrongPriorConfig();
+  c.prior_weight = 1.0;
+  const FrictionFit fit = fitFriction(spreadObservations(1), c, kWrongMu, kWrongXi, kWrongMu, kWrongXi);
+  EXPECT_GT(fit.fitted_parameters, 1.5) << fit.message;
+  EXPECT_LE(fit.fitted_parameters, 2.0);
+  EXPECT_DOUBLE_EQ(fitFriction({}, c, kWrongMu, kWrongXi, kWrongMu, kWrongXi).fitted_parameters, 0.0);
 }
 
 namespace {

@@ -110,3 +110,93 @@ TEST(GraspBelief, ARegraspDropsTheForceSamplesOfTheOldPlace) {
   b.addContacts(rests(0.0186, 0.0001, 12, 6));
   EXPECT_NEAR(b.state().d0, 0.0186, 0.0001);
 }
+
+namespace {
+RadiusReading radiusReading(double r, double sigma) { return RadiusReading{true, r, sigma, ""}; }
+}  // namespace
+
+TEST(GraspBelief, AgreeingReadingsKeepTheIdenticalRadiusAndItsSigma) {
+  GraspBelief b(GraspBeliefConfig{});  // configured 0.084, radius_hold 0.5 sigma
+  EXPECT_TRUE(b.observeRadius(radiusReading(0.104, 0.0015)));
+  const double held = b.state().radius;
+  EXPECT_DOUBLE_EQ(held, 0.104);
+  // The window's scatter moves each reading a little: the planner and stage 1 keep the same r.
+  const double scatter[] = {0.0003, -0.0002, 0.0004, -0.0001, 0.0002, 0.0003, -0.0003, 0.0001};
+  for (const double e : scatter) {
+    EXPECT_FALSE(b.observeRadius(radiusReading(0.104 + e, 0.0015))) << e;
+    EXPECT_EQ(b.state().radius, held);
+    EXPECT_TRUE(b.state().radius_measured);
+  }
+  EXPECT_EQ(b.state().radius_readings, 9u);
+  // Their common errors (calibration, depth, placement) do not average out: no more certain than one.
+  EXPECT_DOUBLE_EQ(b.state().radius_sigma, 0.0015);
+}
+
+TEST(GraspBelief, TheHeldRadiusFollowsTheMeanOnceItMovesByMoreThanTheHold) {
+  GraspBeliefConfig c;
+  GraspBelief b(c);
+  b.observeRadius(radiusReading(0.104, 0.0015));
+  // Readings 1.2 mm longer (within the regrasp's 3 sigma): the mean creeps towards them and the r
+  // reported jumps to it once it is more than 0.5 sigma (0.75 mm) from the held one, not before.
+  bool moved = false;
+  for (int i = 1; i <= 10 && !moved; ++i) {
+    moved = b.observeRadius(radiusReading(0.1052, 0.0015));
+    const double mean = (0.104 + i * 0.1052) / (i + 1);
+    EXPECT_EQ(moved, std::abs(mean - 0.104) > c.radius_hold * 0.0015) << i;
+    if (moved) EXPECT_NEAR(b.state().radius, mean, 1e-12);
+  }
+  EXPECT_TRUE(moved);
+  EXPECT_FALSE(b.note().find("grasp moved") != std::string::npos) << b.note();
+}
+
+TEST(GraspBelief, ARegraspStartsTheMeanOverFromItsReading) {
+  GraspBelief b(GraspBeliefConfig{});
+  for (int i = 0; i < 5; ++i) b.observeRadius(radiusReading(0.084 + 0.0001 * i, 0.001));
+  EXPECT_EQ(b.state().radius_readings, 5u);
+  EXPECT_TRUE(b.observeRadius(radiusReading(0.099, 0.001)));  // 15 mm: far beyond 3 sigma
+  EXPECT_EQ(b.state().radius_readings, 1u);
+  EXPECT_DOUBLE_EQ(b.state().radius, 0.099);  // not pulled back towards the old place
+}
+
+TEST(GripperSettle, EachGoIsARestOfItsOwnEvenWhereTheFingersAre) {
+  // A go to the percent the fingers are at squeezes anew (its own finger error): two samples.
+  GripperSettleWatch w(0.1, 0.05);
+  std::vector<ContactSample> out;
+  for (int i = 0; i < 60; ++i) {
+    if (i == 30) w.commanded();
+    if (auto s = w.add(0.01 * i, 20.0, i < 30 ? 40.0 : 44.0, false)) out.push_back(*s);
+  }
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_DOUBLE_EQ(out[0].force, 40.0);
+  EXPECT_DOUBLE_EQ(out[1].force, 44.0);  // only the new squeeze's states
+}
+
+TEST(FingerContact, TheBelievedFingerErrorSetsSigmaUnlessTheResidualsRefuteIt) {
+  // Error-free rests: the residuals are zero, yet d0 is as uncertain as the believed finger error
+  // makes it (not zero); rests five times noisier than believed widen it to the residuals'.
+  const FingerContactFit exact = fitFingerContact(rests(0.0192, 1e-15, 10, 1), 1.0, 99.0, 0.0001);
+  ASSERT_TRUE(exact.valid);
+  EXPECT_NEAR(exact.d0, 0.0192, 1e-9);
+  EXPECT_DOUBLE_EQ(exact.noise, 0.0001);
+  EXPECT_GT(exact.sigma, 0.0001 / std::sqrt(10.0));
+  const FingerContactFit noisy = fitFingerContact(rests(0.0192, 0.0005, 10, 1), 1.0, 99.0, 0.0001);
+  ASSERT_TRUE(noisy.valid);
+  EXPECT_GT(noisy.noise, 0.0003);
+  EXPECT_GT(noisy.sigma, 2.0 * exact.sigma);
+}
+
+TEST(FingerContact, EarlierGraspsTellThePadsComplianceForANewGraspsD0) {
+  // The new grasp has only firm grips (one position): alone they say nothing about c, with the
+  // earlier grasp's rests (another d0) they give d0 through its c.
+  std::vector<ContactSample> grips;
+  for (const ContactSample& s : rests(0.0186, 1e-15, 10, 2))
+    if (s.distance == 0.016) grips.push_back(s);
+  ASSERT_GE(grips.size(), 2u);
+  EXPECT_FALSE(fitFingerContact(grips, 1.0, 99.0, 0.0001).valid);
+  const FingerContactFit fit = fitFingerContact(grips, 1.0, 99.0, 0.0001, {rests(0.0192, 1e-15, 10, 3)});
+  ASSERT_TRUE(fit.valid) << fit.message;
+  EXPECT_NEAR(fit.d0, 0.0186, 1e-9);  // exact rests
+  EXPECT_NEAR(fit.compliance, 1.0 / kPercentPerMetre, 1e-12);
+  EXPECT_EQ(fit.samples, grips.size());
+  EXPECT_EQ(fit.earlier_samples, 10u);
+}
