@@ -95,7 +95,9 @@ grasp:                        # how the tool is held, measured (execution/grasp_
   max_radius_sigma: 0.003     # m: a measured r less certain than this is not used
   max_d0_sigma: 0.0001        # m: a measured d0 less certain than this is not used
   disagreement: 2.0           # sigmas from the configuration beyond which a trusted measurement replaces it
-  regrasp: 3.0                # sigmas between two measured r beyond which the grasp moved (force samples dropped)
+  regrasp: 3.0                # sigmas between the grasp's r and a new reading beyond which the grasp moved (the force
+                              # samples then tell the pads' compliance only)
+  radius_hold: 0.5            # sigmas the mean of agreeing r readings must move before the r in use follows it
   min_force: 1.0              # %: the force reading's noise floor (a rest below it is not on the tool)
   max_force: 99.0             # %: saturated at or above it
   settle_time: 0.1            # s the gripper rests for one (position, force) sample

@@ -973,8 +973,19 @@
   range: [0.5, 20.0]
   level: expert
   meaning: >-
-    sigmas between two measured r beyond which the grasp moved: the gripper's force samples of the
-    old place are dropped
+    sigmas between the grasp's r and a new reading beyond which the grasp moved: the gripper's force
+    samples of the old place no longer give d0 (they still tell the pads' compliance)
+
+/pivot/executor/grasp/radius_hold:
+  file: executor.yaml
+  type: double
+  unit: ''
+  default: 0.5
+  range: [0.0, 3.0]
+  level: expert
+  meaning: >-
+    sigmas the mean of the agreeing r readings must move before the r in use follows it (0: every
+    reading moves it), so that attempts with one grasp plan and drive with the identical r
 
 /pivot/executor/grasp/min_force:
   file: executor.yaml

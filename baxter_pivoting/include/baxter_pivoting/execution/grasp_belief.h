@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "baxter_pivoting/dynamics/pivot_dynamics.h"
+#include "baxter_pivoting/tag/grasp_offset.h"
 
 namespace baxter_pivoting {
 
@@ -80,13 +81,6 @@ FingerContactFit fitFingerContact(const std::vector<ContactSample>& samples, dou
                                   double finger_sigma,
                                   const std::vector<std::vector<ContactSample>>& earlier = {});
 
-/// A measurement of r from the tag (tag/grasp_offset.h's reading).
-struct RadiusReading {
-  bool measured = false;
-  double radius = 0.0, sigma = 0.0;  ///< m
-  std::string message;               ///< why not measured
-};
-
 struct GraspBeliefConfig {
   double radius = 0.084;          ///< m, the configured r (tool/radius)
   double d0 = 0.0189;             ///< m, the configured d0 (tool/d0)
@@ -124,8 +118,9 @@ class GraspBelief {
  public:
   explicit GraspBelief(const GraspBeliefConfig& config);
 
-  /// A reading of r (each measure_angle). Returns true when the grasp in use changed.
-  bool observeRadius(const RadiusReading& reading);
+  /// A reading of r from the tag (each measure_angle; its message says why when not measured).
+  /// Returns true when the grasp in use changed.
+  bool observeRadius(const GraspOffsetReading& reading);
   /// Settled gripper samples since the last call. Returns true when the grasp in use changed.
   bool addContacts(const std::vector<ContactSample>& samples);
 
@@ -143,7 +138,7 @@ class GraspBelief {
   std::string radius_note_, note_;
   bool warns_ = false;
   /// A trusted reading of this grasp, or a regrasp (the readings averaged so far dropped).
-  void combineRadius(const RadiusReading& reading);
+  void combineRadius(const GraspOffsetReading& reading);
 
   bool have_radius_ = false;
   double radius_ = 0.0, radius_sigma_ = 0.0;  ///< the r reported (held while the mean stays near it)

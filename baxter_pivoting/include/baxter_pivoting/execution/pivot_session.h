@@ -72,7 +72,7 @@ struct AngleMeasurement {
   bool success = false;
   double angle = 0.0;   ///< rad
   std::string message;  ///< the tag node's reason when it failed
-  RadiusReading grasp;  ///< r from the tag's place on the tool (not measured: its reason)
+  GraspOffsetReading grasp;  ///< r from the tag's place on the tool (not measured: its reason)
 };
 
 /// The estimator's answer to an observation.
@@ -224,7 +224,7 @@ class PivotSession {
   SessionState estimating();
   SessionState correcting();
   /// The tag's and the gripper's news of the grasp; a changed grasp goes to the node (useGrasp).
-  void updateGrasp(const RadiusReading* reading);
+  void updateGrasp(const GraspOffsetReading* reading);
   void logGraspNote();
   /// After a missed attempt with attempts left: where the next one starts.
   SessionState nextAttempt();

@@ -208,7 +208,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   /// The tag node's grasp offset: the tag's true place (r + tag_offset) seen through the camera's
   /// calibration error and eight frames' noise.
-  RadiusReading radiusReading() {
+  GraspOffsetReading radiusReading() {
     const GraspOffsetConfig c = graspOffsetConfig();
     TagDistanceWindow w;
     w.count = 8;
@@ -216,8 +216,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     w.median = worldTool().radius + c.tag_offset + calibration_bias_ +
                std::normal_distribution<double>(0.0, spec_.tag_place_sigma / std::sqrt(8.0))(rng_);
     w.depth_sensitivity = w.median / 0.35;
-    const GraspOffsetReading g = graspOffsetFromTag(w, c);
-    return RadiusReading{g.measured, g.radius, g.sigma, g.message};
+    return graspOffsetFromTag(w, c);
   }
   std::vector<ContactSample> takeContactSamples() override {
     std::vector<ContactSample> out;

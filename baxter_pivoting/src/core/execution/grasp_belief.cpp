@@ -167,7 +167,7 @@ GraspBelief::GraspBelief(const GraspBeliefConfig& config) : config_(config) {
   update();
 }
 
-bool GraspBelief::observeRadius(const RadiusReading& reading) {
+bool GraspBelief::observeRadius(const GraspOffsetReading& reading) {
   const GraspState before = state_;
   note_.clear();
   warns_ = false;
@@ -190,7 +190,7 @@ bool GraspBelief::observeRadius(const RadiusReading& reading) {
   return !state_.sameAs(before);
 }
 
-void GraspBelief::combineRadius(const RadiusReading& reading) {
+void GraspBelief::combineRadius(const GraspOffsetReading& reading) {
   if (have_radius_) {
     const double joint = std::hypot(reading.sigma, radius_sigma_);
     if (std::abs(reading.radius - radius_) > config_.regrasp * joint) {

@@ -434,7 +434,7 @@ SessionState PivotSession::observing() {
   return SessionState::kEstimating;
 }
 
-void PivotSession::updateGrasp(const RadiusReading* reading) {
+void PivotSession::updateGrasp(const GraspOffsetReading* reading) {
   if (!settings_.measure_grasp) return;
   // The rests so far first: they were taken with the grasp believed until now, and a reading that
   // finds the grasp moved then sets them aside with it.

@@ -67,6 +67,7 @@ PivotSessionSettings sessionSettings(const ExecutorSettings& s, const VelocityEn
   g.max_d0_sigma = s.grasp_max_d0_sigma;
   g.disagreement = s.grasp_disagreement;
   g.regrasp = s.grasp_regrasp;
+  g.radius_hold = s.grasp_radius_hold;
   g.min_force = s.grasp_min_force;
   g.max_force = s.grasp_max_force;
   g.finger_sigma = s.finger_sigma;

@@ -225,6 +225,7 @@ AngleMeasurement PivotExecutor::measure() {
       callService(measure_client_, srv, settings_.timeouts.measure + 2.0, "the tag angle node (measure_angle)");
   AngleMeasurement m{static_cast<bool>(out.response.success), out.response.angle, out.response.message, {}};
   m.grasp.measured = out.response.grasp_measured;
+  m.grasp.tag_distance = out.response.tag_distance;
   m.grasp.radius = out.response.grasp_radius;
   m.grasp.sigma = out.response.grasp_radius_sigma;
   m.grasp.message = out.response.grasp_message.empty() ? "the tag node reports no grasp" : out.response.grasp_message;

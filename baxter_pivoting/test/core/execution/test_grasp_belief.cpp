@@ -24,6 +24,18 @@ std::vector<ContactSample> rests(double d0, double sigma, unsigned n, unsigned s
   }
   return out;
 }
+GraspOffsetReading radiusReading(double r, double sigma) {
+  GraspOffsetReading g;
+  g.measured = true;
+  g.radius = r;
+  g.sigma = sigma;
+  return g;
+}
+GraspOffsetReading notMeasured(const std::string& why) {
+  GraspOffsetReading g;
+  g.message = why;
+  return g;
+}
 }  // namespace
 
 TEST(FingerContact, TheForceRisingAtD0IsFoundWithinTheFingerError) {
@@ -67,10 +79,10 @@ TEST(GripperSettle, OneSamplePerRestAveragedOverIt) {
 TEST(GraspBelief, AMeasuredGraspThatDisagreesReplacesTheConfigurationAndAnAgreeingOneDoesNot) {
   GraspBeliefConfig c;  // r 0.084, d0 0.0189
   GraspBelief b(c);
-  EXPECT_FALSE(b.observeRadius({true, 0.0845, 0.001, ""}));  // within 2 sigma: the configuration stays
+  EXPECT_FALSE(b.observeRadius(radiusReading(0.0845, 0.001)));  // within 2 sigma: the configuration stays
   EXPECT_FALSE(b.state().radius_measured);
   EXPECT_DOUBLE_EQ(b.state().measured_radius, 0.0845);
-  EXPECT_TRUE(b.observeRadius({true, 0.104, 0.001, ""}));
+  EXPECT_TRUE(b.observeRadius(radiusReading(0.104, 0.001)));
   EXPECT_FALSE(b.noteWarns());  // news, not a warning
   EXPECT_TRUE(b.state().radius_measured);
   EXPECT_DOUBLE_EQ(b.state().radius, 0.104);
@@ -84,10 +96,10 @@ TEST(GraspBelief, AMeasuredGraspThatDisagreesReplacesTheConfigurationAndAnAgreei
 
 TEST(GraspBelief, TooUncertainOrMissingMeasurementsLeaveTheConfigurationSayingWhy) {
   GraspBelief b(GraspBeliefConfig{});
-  EXPECT_FALSE(b.observeRadius({true, 0.104, 0.01, ""}));  // sigma 1 cm > 3 mm
+  EXPECT_FALSE(b.observeRadius(radiusReading(0.104, 0.01)));  // sigma 1 cm > 3 mm
   EXPECT_NE(b.note().find("max_radius_sigma"), std::string::npos) << b.note();
   EXPECT_TRUE(b.noteWarns());
-  EXPECT_FALSE(b.observeRadius({false, 0.0, 0.0, "no tag position over the still window"}));
+  EXPECT_FALSE(b.observeRadius(notMeasured("no tag position over the still window")));
   EXPECT_NE(b.note().find("no tag position"), std::string::npos) << b.note();
   EXPECT_NE(b.note().find("tool/radius"), std::string::npos) << b.note();
   // A gripper that reports no force.
@@ -100,20 +112,16 @@ TEST(GraspBelief, TooUncertainOrMissingMeasurementsLeaveTheConfigurationSayingWh
 
 TEST(GraspBelief, ARegraspDropsTheForceSamplesOfTheOldPlace) {
   GraspBelief b(GraspBeliefConfig{});
-  b.observeRadius({true, 0.084, 0.001, ""});
+  b.observeRadius(radiusReading(0.084, 0.001));
   b.addContacts(rests(0.0192, 0.0001, 12, 5));
   ASSERT_TRUE(b.state().d0_measured);
   // Gripped 1.5 cm further out, where the tool is thinner: the old rests no longer apply.
-  EXPECT_TRUE(b.observeRadius({true, 0.099, 0.001, ""}));
+  EXPECT_TRUE(b.observeRadius(radiusReading(0.099, 0.001)));
   EXPECT_NE(b.note().find("grasp moved"), std::string::npos) << b.note();
   EXPECT_FALSE(b.state().d0_measured);
   b.addContacts(rests(0.0186, 0.0001, 12, 6));
   EXPECT_NEAR(b.state().d0, 0.0186, 0.0001);
 }
-
-namespace {
-RadiusReading radiusReading(double r, double sigma) { return RadiusReading{true, r, sigma, ""}; }
-}  // namespace
 
 TEST(GraspBelief, AgreeingReadingsKeepTheIdenticalRadiusAndItsSigma) {
   GraspBelief b(GraspBeliefConfig{});  // configured 0.084, radius_hold 0.5 sigma

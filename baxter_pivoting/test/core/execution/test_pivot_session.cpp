@@ -16,6 +16,13 @@
 using namespace baxter_pivoting;
 
 namespace {
+GraspOffsetReading tagReading(double r, double sigma) {
+  GraspOffsetReading g;
+  g.measured = true;
+  g.radius = r;
+  g.sigma = sigma;
+  return g;
+}
 
 struct FakePorts : PivotSessionPorts {
   // The world.
@@ -47,7 +54,7 @@ struct FakePorts : PivotSessionPorts {
   std::vector<SessionFeedback> feedback;
   PivotSession* session = nullptr;
   // The grasp: what the tag says of r, the gripper's rests, what the session settled on.
-  RadiusReading radius_reading;
+  GraspOffsetReading radius_reading;
   std::vector<ContactSample> rests;
   std::vector<GraspState> grasps_used;
   std::vector<std::string> warnings;
@@ -561,7 +568,7 @@ TEST_F(SessionTest, FeedbackNamesTheAttemptOfEachStage) {
 
 // ---- The measured grasp ----------------------------------------------------------------------------
 TEST_F(SessionTest, AMeasuredGraspOffTheConfigurationIsPlannedWithAndCarriedByEachObservation) {
-  ports.radius_reading = RadiusReading{true, 0.104, 0.0015, ""};  // configured 0.084
+  ports.radius_reading = tagReading(0.104, 0.0015);  // configured 0.084
   // Six rests on the tool, as three attempts' grips and releases give: the force rises at 18.6 mm
   // (10 % per 0.25 mm); with the finger error of 0.1 mm per go, six fix d0 within 0.1 mm.
   ports.rests = {{0.0171, 60.0}, {0.0181, 20.0}, {0.0171, 60.0}, {0.0181, 20.0}, {0.0171, 60.0}, {0.0181, 20.0}};
@@ -583,7 +590,8 @@ TEST_F(SessionTest, AMeasuredGraspOffTheConfigurationIsPlannedWithAndCarriedByEa
 }
 
 TEST_F(SessionTest, WithoutAGraspMeasurementTheConfiguredToolIsUsedWithAWarningNamingIt) {
-  ports.radius_reading = RadiusReading{false, 0.0, 0.0, "the tag's centre lies 0.005 m from the pivot axis"};
+  ports.radius_reading = GraspOffsetReading{};
+  ports.radius_reading.message = "the tag's centre lies 0.005 m from the pivot axis";
   const SessionOutcome out = run(goal(0.79, 8));
   ASSERT_EQ(out.end, SessionOutcome::kSucceeded) << out.message;
   for (const GraspState& g : ports.grasps_used) EXPECT_FALSE(g.radius_measured);  // the news, not a change
@@ -602,7 +610,7 @@ TEST_F(SessionTest, AGraspMeasurementSwitchedOffLeavesTheConfiguredTool) {
   s.measure_grasp = false;
   PivotSession off(ports, s);
   ports.session = &off;
-  ports.radius_reading = RadiusReading{true, 0.104, 0.0015, ""};
+  ports.radius_reading = tagReading(0.104, 0.0015);
   off.begin(goal(0.79, 8));
   ASSERT_EQ(off.run().end, SessionOutcome::kSucceeded);
   EXPECT_TRUE(ports.grasps_used.empty());

@@ -87,8 +87,9 @@ TEST_P(PivotSessionSimGrasp, TheMeasuredGraspKeepsTheFrictionTheContacts) {
   SimSessionWorld world(spec);
   PivotSession session(world, world.sessionSettings());
   world.attach(session);
-  // d0 needs the more rests: each attempt gives two (the release, the firm grip), and at the
-  // believed 0.1 mm finger error per go the force's intercept is within max_d0_sigma after ~16.
+  // d0 needs the more rests: each attempt gives two (the release, the firm grip), and the firm
+  // grips all sit at one commanded position, so the releases tell where the force rises: at the
+  // believed 0.1 mm finger error per go about 0.07 mm after five, closer with the longer chain.
   const std::vector<double> targets = GetParam().dd0 != 0.0 ? std::vector<double>{0.79, 0.05, 0.52, 1.0, 0.3, 0.9, 0.1}
                                                             : std::vector<double>{0.79, 0.05, 0.52};
   for (const double target : targets) {
