@@ -76,9 +76,14 @@ void row(const World& w, bool measure) {
     }
     chains += ok;
     const GraspState& g = session.grasp();
-    if (std::getenv("PIVOT_BENCH_VERBOSE"))
-      std::fprintf(stderr, "%s seed %u: %s; %s; xi sd %.3g\n", w.name, seed, g.message.c_str(),
-                   world.estimator().estimate().message.c_str(), std::sqrt(world.estimator().estimate().covariance[3]));
+    if (std::getenv("PIVOT_BENCH_VERBOSE")) {
+      unsigned changes = 0;  // how often the r in use changed: each change rebuilds the velocity envelope
+      for (std::size_t k = 1; k < world.graspsUsed.size(); ++k)
+        changes += world.graspsUsed[k].radius != world.graspsUsed[k - 1].radius;
+      std::fprintf(stderr, "%s seed %u: %s; %s; xi sd %.3g; the r in use changed %u times\n", w.name, seed,
+                   g.message.c_str(), world.estimator().estimate().message.c_str(),
+                   std::sqrt(world.estimator().estimate().covariance[3]), changes);
+    }
     r_err.push_back(std::abs(g.radius - world.worldTool().radius));
     d0_err.push_back(std::abs(g.d0 - truth_d0));
     r_ok += r_err.back() <= 0.003;
