@@ -58,6 +58,8 @@ double chiSquare95PerDof(double dof) {
 
 /// m: reported positions closer than this are one position (a few of the gripper's 0.01 % steps).
 constexpr double kDistanceResolution = 1e-6;
+/// m: the least sigma a reading of r weighs the mean with.
+constexpr double kMinRadiusSigma = 1e-6;
 
 /// The samples strictly between the floor and the saturation; `slope` when two of them lie at
 /// different positions and forces 2 * min_force apart, so that they tell c.
@@ -208,9 +210,10 @@ void GraspBelief::combineRadius(const GraspOffsetReading& reading) {
     weight_sum_ = weighted_radius_ = weighted_sigma_ = 0.0;
     readings_ = 0;
   }
-  // Weighted by each reading's sigma; the errors common to all readings stay, so the mean keeps
-  // their (weighted) sigma.
-  const double w = 1.0 / std::max(reading.sigma * reading.sigma, std::numeric_limits<double>::min());
+  // Weighted by each reading's sigma (a micron at least: a reading claiming none still weighs
+  // finitely); the errors common to all readings stay, so the mean keeps their (weighted) sigma.
+  const double floor_sigma = std::max(reading.sigma, kMinRadiusSigma);
+  const double w = 1.0 / (floor_sigma * floor_sigma);
   weight_sum_ += w;
   weighted_radius_ += w * reading.radius;
   weighted_sigma_ += w * reading.sigma;

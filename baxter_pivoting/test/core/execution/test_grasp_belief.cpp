@@ -208,3 +208,11 @@ TEST(FingerContact, EarlierGraspsTellThePadsComplianceForANewGraspsD0) {
   EXPECT_EQ(fit.samples, grips.size());
   EXPECT_EQ(fit.earlier_samples, 10u);
 }
+
+TEST(GraspBelief, ReadingsThatClaimNoUncertaintyStillAverageFinitely) {
+  GraspBelief b(GraspBeliefConfig{});
+  for (int i = 0; i < 5; ++i) b.observeRadius(radiusReading(0.104, 0.0));
+  EXPECT_DOUBLE_EQ(b.state().radius, 0.104);
+  EXPECT_EQ(b.state().radius_readings, 5u);
+  EXPECT_TRUE(std::isfinite(b.state().radius_sigma));
+}
