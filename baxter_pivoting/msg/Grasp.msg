@@ -12,4 +12,7 @@ float64 d0_sigma             # m (0 when configured)
 string d0_source             # "measured" | "configured"
 float64 measured_radius      # m, the last trusted measurement (NaN: none yet)
 float64 measured_d0          # m (NaN: none yet)
+float64 finger_sigma         # m, the finger error per go the gripper's rests show when it refutes the
+                             # configured /pivot/finger_sigma (0: as configured); the friction
+                             # estimator weighs its observations with the larger of the two
 string message               # why a measurement is not used, or what changed

@@ -45,6 +45,10 @@ class FrictionEstimator {
   /// unusable ones are skipped and returned with their reasons.
   std::vector<std::string> restore(double prior_mu, double prior_xi, const std::vector<FrictionObservation>& observations);
 
+  /// The finger error per go to believe from now on (m; the gripper's rests may show a larger one
+  /// than configured): every observation is weighed with it, refitted at once.
+  void setFingerSigma(double sigma);
+
   const FrictionFit& estimate() const { return estimate_; }
   const std::vector<FrictionObservation>& observations() const { return observations_; }
   std::size_t rejectedCount() const { return rejected_; }

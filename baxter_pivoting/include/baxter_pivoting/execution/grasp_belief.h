@@ -17,7 +17,8 @@
 // the error in f, and d0 is where the force starts to rise. The compliance c is the pads', not the
 // grasp's: the rests of earlier grasps keep informing it (each grasp with its own d0). Only rests
 // between the force's noise floor and its saturation count. d0's uncertainty is the fit's at the
-// believed finger error, or at the residuals' when they show a larger one (a 95 % chi-square test).
+// believed finger error, or at the residuals' when they show a larger one (a 99 % chi-square test);
+// that larger finger error is reported (GraspState::finger_sigma) for the friction estimator.
 //
 // A measurement is used when it is trusted (its sigma within the configured bound) and differs from
 // the configuration by more than `disagreement` sigmas: then it is reported as such. A new r that
@@ -105,6 +106,7 @@ struct GraspState {
   bool d0_measured = false;
   double measured_radius, measured_d0;  ///< m, the trusted measurements (NaN: none); r as held
   std::size_t radius_readings = 0;      ///< trusted readings of this grasp's r averaged
+  double finger_sigma = 0.0;  ///< m, the finger error per go the rests show when it refutes the believed one (0: as believed)
   std::string message;
   GraspState();
   /// The configured tool with this grasp's r and d0.

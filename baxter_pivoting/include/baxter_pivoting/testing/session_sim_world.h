@@ -225,6 +225,12 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   VelocityEnvelope useGrasp(const GraspState& grasp) override {
     graspsUsed.push_back(grasp);
+    // The estimator node follows /pivot/grasp: the finger error the gripper's rests show, if larger.
+    const double finger = std::max(estimatorConfig(tool_, spec_.guess_mu, spec_.guess_xi).finger_sigma, grasp.finger_sigma);
+    if (finger != estimator_.config().finger_sigma) {
+      estimator_.setFingerSigma(finger);
+      followEstimate();
+    }
     if (grasp.radius != setup_.tool_radius) {
       setup_.tool_radius = grasp.radius;
       envelope_ = envelopeFor(kinematics_, setup_);
@@ -288,11 +294,15 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     a.xi = fit.xi;
     a.identified = !fit.rank_deficient;
     a.observations_used = static_cast<unsigned>(fit.observations_used);
-    // The planner node follows /pivot/friction: the new estimate, the ramp's slip once identified.
-    planner_.setFriction(FrictionParameters<double>::make(fit.mu, fit.xi));
-    planner_.setRampSlip(a.identified);
-    planner_.setCoulombBound(!a.identified, fit.xi_coulomb_only);
+    followEstimate();
     return a;
+  }
+  /// The planner node follows /pivot/friction: the new estimate, the ramp's slip once identified.
+  void followEstimate() {
+    const FrictionFit& fit = estimator_.estimate();
+    planner_.setFriction(FrictionParameters<double>::make(fit.mu, fit.xi));
+    planner_.setRampSlip(!fit.rank_deficient);
+    planner_.setCoulombBound(fit.rank_deficient, fit.xi_coulomb_only);
   }
 
   // ---- ArmPort ----

@@ -97,6 +97,15 @@ std::vector<std::string> FrictionEstimator::restore(double prior_mu, double prio
   return skipped;
 }
 
+void FrictionEstimator::setFingerSigma(double sigma) {
+  FrictionEstimatorConfig c = config_;
+  c.finger_sigma = sigma;
+  c.validate();
+  if (c.finger_sigma == config_.finger_sigma) return;
+  config_ = c;
+  if (!observations_.empty()) refit();
+}
+
 bool FrictionEstimator::refit() {
   const bool have_previous = estimate_.mu > 0.0 && estimate_.xi > 0.0;
   const double start_mu = have_previous ? estimate_.mu : prior_mu_;

@@ -50,10 +50,13 @@ std::optional<ContactSample> GripperSettleWatch::add(double stamp, double distan
 }
 
 namespace {
-/// chi-square's 95 % quantile over its degrees of freedom (Wilson-Hilferty; within 1 % from 1 dof).
-double chiSquare95PerDof(double dof) {
+/// chi-square's 99 % quantile over its degrees of freedom (Wilson-Hilferty; within 2 % from 2 dof).
+/// 99 %, not 95 %: a refuted finger error changes what the friction estimator believes, and the
+/// belief refits at every update of a chain; at 95 % the right belief was refuted in one seed of ten
+/// in each of bench_grasp's 0.1 mm worlds.
+double chiSquare99PerDof(double dof) {
   const double h = 2.0 / (9.0 * dof);
-  return std::pow(1.0 - h + 1.645 * std::sqrt(h), 3.0);
+  return std::pow(1.0 - h + 2.326 * std::sqrt(h), 3.0);
 }
 
 /// m: reported positions closer than this are one position (a few of the gripper's 0.01 % steps).
@@ -124,7 +127,7 @@ FingerContactFit fitFingerContact(const std::vector<ContactSample>& samples, dou
   const double dof = static_cast<double>(n) - static_cast<double>(k);
   const double s2 = dof > 0.0 ? (y - A * x).squaredNorm() / (b * b) / dof : 0.0;
   const double believed = finger_sigma * finger_sigma;
-  const double var = dof > 0.0 && s2 > believed * chiSquare95PerDof(dof) ? s2 : believed;
+  const double var = dof > 0.0 && s2 > believed * chiSquare99PerDof(dof) ? s2 : believed;
   const Eigen::MatrixXd cov = var * b * b * AtA.inverse();  // of (a_g, b), in % and % per m
   const double ga = 1.0 / b, gb = -a / (b * b);              // d0 = a / b
   fit.valid = true;
@@ -273,6 +276,7 @@ void GraspBelief::update() {
   }
   const FingerContactFit fit =
       fitFingerContact(contacts_, config_.min_force, config_.max_force, config_.finger_sigma, earlier_);
+  if (fit.valid && fit.noise > config_.finger_sigma) s.finger_sigma = fit.noise;
   if (!any_force_ && !contacts_.empty()) {
     d_msg = "d0: the gripper reports no force at its grips: the configured tool/d0 stays";
   } else if (!fit.valid) {

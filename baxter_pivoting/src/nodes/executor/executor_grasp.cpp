@@ -46,6 +46,7 @@ void PivotExecutor::publishGrasp(const GraspState& g) {
   msg.d0_source = g.d0_measured ? "measured" : "configured";
   msg.measured_radius = g.measured_radius;
   msg.measured_d0 = g.measured_d0;
+  msg.finger_sigma = g.finger_sigma;
   msg.message = g.message;
   grasp_pub_.publish(msg);
 }

@@ -2,6 +2,7 @@
 // fit lives in the core (friction_estimator.h).
 #include "friction_estimator_ros.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -51,7 +52,11 @@ FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle p
     : FrictionEstimatorRos(nh, pnh, loadSettings(nh, pnh)) {}
 
 FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle pnh, const FrictionEstimatorSettings& s)
-    : nh_(nh), estimator_(s.config), file_(s.observations_file), default_stop_deceleration_(s.default_stop_deceleration) {
+    : nh_(nh),
+      estimator_(s.config),
+      file_(s.observations_file),
+      default_stop_deceleration_(s.default_stop_deceleration),
+      configured_finger_sigma_(s.config.finger_sigma) {
   if (!file_.empty()) restoreFromFile(pnh);
   const ObservationLimits& l = estimator_.config().limits;
   ROS_INFO("friction_estimator: refusing observations beyond %g rad/s, d outside [%g, %g] m, angles outside "
@@ -63,6 +68,7 @@ FrictionEstimatorRos::FrictionEstimatorRos(ros::NodeHandle nh, ros::NodeHandle p
   replay_srv_ = nh_.advertiseService("replay_observations", &FrictionEstimatorRos::onReplay, this);
   add_srv_ = nh_.advertiseService("add_observation", &FrictionEstimatorRos::onAdd, this);
   reset_srv_ = nh_.advertiseService("reset_friction", &FrictionEstimatorRos::onReset, this);
+  grasp_sub_ = nh_.subscribe("grasp", 1, &FrictionEstimatorRos::onGrasp, this);
   publish();
   ROS_INFO_STREAM("friction_estimator: " << estimator_.estimate().message);
 }
@@ -99,6 +105,23 @@ void FrictionEstimatorRos::saveReporting(std::string* message) {
     ROS_ERROR_STREAM("friction_estimator: " << e.what());
     *message += std::string(" (not saved: ") + e.what() + ")";
   }
+}
+
+/// The executor's grasp (/pivot/grasp): the finger error its gripper's rests show, when larger than
+/// the configured one, weighs every observation from now on.
+void FrictionEstimatorRos::onGrasp(const Grasp::ConstPtr& msg) {
+  const double sigma = std::isfinite(msg->finger_sigma) ? std::max(configured_finger_sigma_, msg->finger_sigma)
+                                                        : configured_finger_sigma_;
+  if (sigma == estimator_.config().finger_sigma) return;
+  try {
+    estimator_.setFingerSigma(sigma);
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_STREAM("friction_estimator: the grasp's finger error " << msg->finger_sigma << " m not used: " << e.what());
+    return;
+  }
+  ROS_INFO("friction_estimator: weighing the observations with a finger error of %g m per go (the gripper's rests; "
+           "configured %g m): %s", sigma, configured_finger_sigma_, estimator_.estimate().message.c_str());
+  publish();
 }
 
 FrictionEstimate FrictionEstimatorRos::toMsg() const {

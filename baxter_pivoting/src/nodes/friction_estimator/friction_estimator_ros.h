@@ -22,6 +22,7 @@
 
 #include "baxter_pivoting/AddObservation.h"
 #include "baxter_pivoting/FrictionEstimate.h"
+#include "baxter_pivoting/Grasp.h"
 #include "baxter_pivoting/PivotObservation.h"
 #include "baxter_pivoting/ReplayObservations.h"
 #include "baxter_pivoting/ResetFriction.h"
@@ -49,6 +50,7 @@ class FrictionEstimatorRos {
   bool onAdd(AddObservation::Request& req, AddObservation::Response& res);
   bool onReplay(ReplayObservations::Request& req, ReplayObservations::Response& res);
   bool onReset(ResetFriction::Request& req, ResetFriction::Response& res);
+  void onGrasp(const Grasp::ConstPtr& msg);
 
   ros::NodeHandle nh_;
   FrictionEstimator estimator_;
@@ -56,6 +58,8 @@ class FrictionEstimatorRos {
   double default_stop_deceleration_;  // an observation's stop_deceleration 0 means this (release/*)
   ros::Publisher friction_pub_, observations_pub_;
   ros::ServiceServer add_srv_, reset_srv_, replay_srv_;
+  ros::Subscriber grasp_sub_;
+  double configured_finger_sigma_;  // m, /pivot/finger_sigma: never believed smaller
 };
 
 }  // namespace baxter_pivoting

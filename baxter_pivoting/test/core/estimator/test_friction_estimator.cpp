@@ -172,3 +172,28 @@ TEST(FrictionEstimatorBatch, OneRefitForABatchWithAVerdictEach) {
 }
 
 }  // namespace input_checks
+
+namespace finger_error {
+
+TEST(FrictionEstimatorFingers, AFingerErrorTheGripperShowsWeighsEveryObservationAtOnce) {
+  // The gripper's rests show fingers three times less repeatable than configured: the estimator
+  // refits with it, and xi's uncertainty grows with it; an invalid value changes nothing.
+  FrictionEstimatorConfig c = config();
+  c.finger_sigma = 1e-4;
+  FrictionEstimator e(c);
+  for (const FrictionObservation& o : spreadObservations(1)) e.add(o);
+  const FrictionFit believed = e.estimate();
+  ASSERT_TRUE(believed.covariance_valid);
+  e.setFingerSigma(3e-4);
+  EXPECT_DOUBLE_EQ(e.config().finger_sigma, 3e-4);
+  ASSERT_TRUE(e.estimate().covariance_valid);
+  EXPECT_GT(e.estimate().covariance[3], believed.covariance[3]);
+  EXPECT_EQ(e.observations().size(), believed.observations_used);
+  EXPECT_THROW(e.setFingerSigma(-1.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(e.config().finger_sigma, 3e-4);
+  // Back to the configured value: the same fit as before.
+  e.setFingerSigma(1e-4);
+  EXPECT_NEAR(e.estimate().xi, believed.xi, 1e-3 * believed.xi);
+}
+
+}  // namespace finger_error

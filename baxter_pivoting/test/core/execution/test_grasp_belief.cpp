@@ -216,3 +216,13 @@ TEST(GraspBelief, ReadingsThatClaimNoUncertaintyStillAverageFinitely) {
   EXPECT_EQ(b.state().radius_readings, 5u);
   EXPECT_TRUE(std::isfinite(b.state().radius_sigma));
 }
+
+TEST(GraspBelief, AFingerErrorTheRestsRefuteIsReportedForTheEstimator) {
+  GraspBelief believed(GraspBeliefConfig{});  // finger_sigma 0.1 mm
+  believed.addContacts(rests(0.0192, 0.0001, 12, 3));
+  EXPECT_EQ(believed.state().finger_sigma, 0.0);  // as believed: nothing to report
+  GraspBelief noisy(GraspBeliefConfig{});
+  noisy.addContacts(rests(0.0192, 0.0005, 12, 3));
+  EXPECT_GT(noisy.state().finger_sigma, 0.0003);
+  EXPECT_NE(noisy.state().message.find("finger error"), std::string::npos) << noisy.state().message;
+}
