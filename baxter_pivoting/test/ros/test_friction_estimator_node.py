@@ -19,7 +19,7 @@ import rospy
 import rostest
 import yaml
 
-from baxter_pivoting.msg import FrictionEstimate, PivotObservation
+from baxter_pivoting.msg import FrictionEstimate, Grasp, PivotObservation
 from baxter_pivoting.srv import AddObservation, ReplayObservations, ResetFriction
 
 PKG = 'baxter_pivoting'
@@ -124,6 +124,30 @@ class FrictionEstimatorNodeTest(unittest.TestCase):
         self.assertIsNotNone(o, 'accepted observation not republished on /pivot/observations')
         friction.close()
         accepted.close()
+
+    def test_the_grasps_finger_error_weighs_the_observations(self):
+        # The executor's /pivot/grasp says the gripper's rests show 0.3 mm of finger error per go
+        # (configured 0.1 mm): the estimate is refitted with it and its covariance grows; back at 0
+        # (as configured) the first fit returns.
+        # One pivot at the widest grip, where the finger error moves the landing most.
+        self.assertTrue(self.add(observation(distance=0.0187, observed=1.2)).success)
+        friction = Latest('/pivot/friction', FrictionEstimate)
+        believed = friction.wait_for(lambda m: m.observations_used == 1)
+        self.assertIsNotNone(believed)
+        grasp = rospy.Publisher('/pivot/grasp', Grasp, queue_size=1, latch=True)
+        self.wait_connected(grasp)
+        try:
+            grasp.publish(Grasp(finger_sigma=3e-4))
+            wider = friction.wait_for(lambda m: m.header.stamp > believed.header.stamp and
+                                      m.covariance[0] > believed.covariance[0] * 1.01)
+            self.assertIsNotNone(wider, "/pivot/friction not refitted with the grasp's finger error")
+        finally:
+            grasp.publish(Grasp(finger_sigma=0.0))
+        back = friction.wait_for(lambda m: abs(m.covariance[0] - believed.covariance[0]) <= 1e-3 * believed.covariance[0]
+                                 and m.header.stamp > wider.header.stamp)
+        self.assertIsNotNone(back, 'the configured finger error not restored')
+        friction.close()
+        grasp.unregister()
 
     def test_the_stops_split_changes_the_fit_and_a_bad_one_is_refused(self):
         # A pivot whose stop ran partly along the tool (stop_along_share, a downward pivot's ~0.8)
