@@ -76,8 +76,8 @@ struct FingerContactFit {
 
 /// f = (d0 - d) / c by least squares over `samples` with min_force < f < max_force, the finger
 /// error in f; `earlier` (one vector per earlier grasp, each with its own d0) inform c only. Invalid
-/// without a sample of this grasp or without two samples of one grasp whose forces differ by
-/// 2 * min_force. `finger_sigma` (m): the believed finger error per command.
+/// without a sample of this grasp or without two samples of one grasp at different positions whose
+/// forces differ by 2 * min_force. `finger_sigma` (m): the believed finger error per command.
 FingerContactFit fitFingerContact(const std::vector<ContactSample>& samples, double min_force, double max_force,
                                   double finger_sigma,
                                   const std::vector<std::vector<ContactSample>>& earlier = {});

@@ -226,7 +226,8 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   VelocityEnvelope useGrasp(const GraspState& grasp) override {
     graspsUsed.push_back(grasp);
     // The estimator node follows /pivot/grasp: the finger error the gripper's rests show, if larger.
-    const double finger = std::max(estimatorConfig(tool_, spec_.guess_mu, spec_.guess_xi).finger_sigma, grasp.finger_sigma);
+    const double configured = estimatorConfig(tool_, spec_.guess_mu, spec_.guess_xi).finger_sigma;
+    const double finger = std::max(configured, grasp.finger_sigma);
     if (finger != estimator_.config().finger_sigma) {
       estimator_.setFingerSigma(finger);
       followEstimate();
