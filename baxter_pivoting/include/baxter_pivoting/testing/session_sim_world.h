@@ -208,7 +208,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   /// The tag node's grasp offset: the tag's true place (r + tag_offset) seen through the camera's
   /// calibration error and eight frames' noise.
-  RadiusReading radiusReading() {
+  GraspOffsetReading radiusReading() {
     const GraspOffsetConfig c = graspOffsetConfig();
     TagDistanceWindow w;
     w.count = 8;
@@ -216,8 +216,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     w.median = worldTool().radius + c.tag_offset + calibration_bias_ +
                std::normal_distribution<double>(0.0, spec_.tag_place_sigma / std::sqrt(8.0))(rng_);
     w.depth_sensitivity = w.median / 0.35;
-    const GraspOffsetReading g = graspOffsetFromTag(w, c);
-    return RadiusReading{g.measured, g.radius, g.sigma, g.message};
+    return graspOffsetFromTag(w, c);
   }
   std::vector<ContactSample> takeContactSamples() override {
     std::vector<ContactSample> out;
@@ -226,6 +225,13 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   }
   VelocityEnvelope useGrasp(const GraspState& grasp) override {
     graspsUsed.push_back(grasp);
+    // The estimator node follows /pivot/grasp: the finger error the gripper's rests show, if larger.
+    const double configured = estimatorConfig(tool_, spec_.guess_mu, spec_.guess_xi).finger_sigma;
+    const double finger = std::max(configured, grasp.finger_sigma);
+    if (finger != estimator_.config().finger_sigma) {
+      estimator_.setFingerSigma(finger);
+      followEstimate();
+    }
     if (grasp.radius != setup_.tool_radius) {
       setup_.tool_radius = grasp.radius;
       envelope_ = envelopeFor(kinematics_, setup_);
@@ -289,11 +295,15 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
     a.xi = fit.xi;
     a.identified = !fit.rank_deficient;
     a.observations_used = static_cast<unsigned>(fit.observations_used);
-    // The planner node follows /pivot/friction: the new estimate, the ramp's slip once identified.
-    planner_.setFriction(FrictionParameters<double>::make(fit.mu, fit.xi));
-    planner_.setRampSlip(a.identified);
-    planner_.setCoulombBound(!a.identified, fit.xi_coulomb_only);
+    followEstimate();
     return a;
+  }
+  /// The planner node follows /pivot/friction: the new estimate, the ramp's slip once identified.
+  void followEstimate() {
+    const FrictionFit& fit = estimator_.estimate();
+    planner_.setFriction(FrictionParameters<double>::make(fit.mu, fit.xi));
+    planner_.setRampSlip(!fit.rank_deficient);
+    planner_.setCoulombBound(fit.rank_deficient, fit.xi_coulomb_only);
   }
 
   // ---- ArmPort ----
@@ -310,6 +320,7 @@ class SimSessionWorld : public PivotSessionPorts, public ArmPort {
   void setPositionSpeedRatio(double ratio) override { arm().setSpeedRatio(ratio); }
   void gripperGo(double percent) override {
     gripperCommands.emplace_back(t_, percent);
+    settle_.commanded();
     GripperCommand c;
     c.id = gripper().id();
     c.command = "go";
