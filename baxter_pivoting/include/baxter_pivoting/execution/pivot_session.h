@@ -232,8 +232,9 @@ class PivotSession {
   /// The tag's and the gripper's news of the grasp; a changed grasp goes to the node (useGrasp).
   void updateGrasp(const GraspOffsetReading* reading);
   void logGraspNote();
-  /// At a goal's start: the configured grasp to the node after setMeasureGrasp(false) forgot one.
-  void applyGraspReset();
+  /// At a goal's start: the grasp believed now to the node (useGrasp: its envelope), the configured
+  /// one after setMeasureGrasp(false) forgot a measured one.
+  void startGrasp();
   /// After a missed attempt with attempts left: where the next one starts.
   SessionState nextAttempt();
   /// Combining infeasible: the fallback order, or the abort.

@@ -235,10 +235,7 @@ SessionState PivotSession::step(SessionState state) {
 
 SessionState PivotSession::startup() {
   ports_.prepare();
-  applyGraspReset();
-  // The node's table for the grasp believed now (for a node that fetches it, its first use).
-  settings_.envelope = ports_.useGrasp(grasp_.state());
-  published_grasp_ = grasp_.state().message;
+  startGrasp();
   deliverKept();
   feedback_.attempt = 1;
   if (!hasTargetPose(reach_)) return SessionState::kResetting;

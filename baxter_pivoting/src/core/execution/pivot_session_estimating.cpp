@@ -144,10 +144,14 @@ void PivotSession::setMeasureGrasp(bool measure) {
   grasp_reset_ = true;
 }
 
-void PivotSession::applyGraspReset() {
-  if (!grasp_reset_) return;
-  grasp_reset_ = false;
-  info("grasp: measurement off (grasp/measure false): the configured tool from this goal on");
+void PivotSession::startGrasp() {
+  if (grasp_reset_) {
+    grasp_reset_ = false;
+    info("grasp: measurement off (grasp/measure false): the configured tool from this goal on");
+  }
+  // The node's table for the grasp believed now (for a node that fetches it, its first use).
+  settings_.envelope = ports_.useGrasp(grasp_.state());
+  published_grasp_ = grasp_.state().message;
 }
 
 }  // namespace baxter_pivoting

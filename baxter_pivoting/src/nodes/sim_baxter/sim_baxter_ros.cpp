@@ -253,10 +253,8 @@ void SimBaxterNode::physicsLoop() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       world_->step(dt, now);
-      // The state's time, taken with it: a stamp taken after the lock would date a state late by
-      // however long this thread waited for the CPU.
-      stamp = ros::Time::now();
-      state_stamp_ = stamp;
+      // The state's time, taken with it (after the lock it would be late by any wait for the CPU).
+      stamp = state_stamp_ = ros::Time::now();
       enabled = world_->enabled();
       if (fast) {
         for (std::size_t k = 0; k < world_->limbCount(); ++k) {
@@ -283,7 +281,6 @@ CameraSnapshot SimBaxterNode::cameraSnapshot() {
 }
 
 // ---- publishing ---------------------------------------------------------------------------------
-
 void SimBaxterNode::publishFast(const Snapshot& s, const ros::Time& stamp) {
   sensor_msgs::JointState js;
   js.header.stamp = stamp;
