@@ -161,6 +161,7 @@ if(CATKIN_ENABLE_TESTING)
     execution/test_joint_move
     execution/test_pivot_goal
     execution/test_pivot_session
+    execution/test_pivot_session_grasp
     execution/test_pivot_session_sim
     execution/test_pivot_stages
     execution/test_plane_gravity
